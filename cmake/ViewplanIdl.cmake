@@ -1,0 +1,102 @@
+# Code generation from idl/, at build time (nothing generated is committed).
+#
+# viewplan_add_wire_types(IDL_ROOT <dir> FILES <relative .idl paths>) defines
+#   viewplan_wire        INTERFACE: the plain C++ structs service code uses (no vendor);
+#   viewplan_wire_dds    STATIC: the VIEWPLAN_DDS vendor's type support (idlc or fastddsgen
+#                        output) and the conversions between it and the plain structs.
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(VIEWPLAN_IDLGEN "${CMAKE_CURRENT_LIST_DIR}/viewplan_idlgen.py")
+
+if(VIEWPLAN_DDS STREQUAL "cyclonedds")
+  find_package(CycloneDDS 0.10 REQUIRED)
+  find_program(VIEWPLAN_IDLC idlc REQUIRED)
+else()
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+  find_program(VIEWPLAN_FASTDDSGEN fastddsgen REQUIRED)
+endif()
+
+function(viewplan_add_wire_types)
+  cmake_parse_arguments(ARG "" "IDL_ROOT" "FILES" ${ARGN})
+  set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  set(idl_paths "")
+  set(plain_headers "${gen}/plain/viewplan/wire/all_types.hpp")
+  foreach(rel IN LISTS ARG_FILES)
+    list(APPEND idl_paths "${ARG_IDL_ROOT}/${rel}")
+    string(REGEX REPLACE "\\.idl$" ".hpp" header "${rel}")
+    list(APPEND plain_headers "${gen}/plain/viewplan/wire/${header}")
+  endforeach()
+
+  # ---- plain structs and this vendor's conversions (one generator run for all files)
+  set(conversions "${gen}/${VIEWPLAN_DDS}_conversions.cpp")
+  add_custom_command(
+    OUTPUT ${plain_headers} ${conversions}
+    COMMAND Python3::Interpreter "${VIEWPLAN_IDLGEN}" --idl-root "${ARG_IDL_ROOT}"
+            --plain-out "${gen}/plain" --${VIEWPLAN_DDS}-out "${conversions}" ${ARG_FILES}
+    DEPENDS "${VIEWPLAN_IDLGEN}" ${idl_paths}
+    COMMENT "viewplan_idlgen: plain C++ wire types and ${VIEWPLAN_DDS} conversions"
+    VERBATIM)
+  add_custom_target(viewplan_wire_headers DEPENDS ${plain_headers})
+  add_library(viewplan_wire INTERFACE)
+  add_library(viewplan::wire ALIAS viewplan_wire)
+  target_include_directories(viewplan_wire SYSTEM INTERFACE "${gen}/plain")
+  add_dependencies(viewplan_wire viewplan_wire_headers)
+
+  # ---- the vendor's own type support
+  set(vendor_sources "")
+  if(VIEWPLAN_DDS STREQUAL "cyclonedds")
+    foreach(rel IN LISTS ARG_FILES)
+      get_filename_component(dir "${rel}" DIRECTORY)
+      get_filename_component(name "${rel}" NAME_WE)
+      set(out "${gen}/cyclonedds/${dir}")
+      add_custom_command(
+        OUTPUT "${out}/${name}.c" "${out}/${name}.h"
+        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
+        COMMAND "${VIEWPLAN_IDLC}" -I "${ARG_IDL_ROOT}" -o "${out}" "${ARG_IDL_ROOT}/${rel}"
+        DEPENDS ${idl_paths}
+        COMMENT "idlc ${rel}"
+        VERBATIM)
+      list(APPEND vendor_sources "${out}/${name}.c")  # C, not C++ (it uses _Alignof)
+    endforeach()
+    set(vendor_include "${gen}/cyclonedds")
+    set(vendor_libraries CycloneDDS::ddsc)
+  else()
+    # fastddsgen writes into one flat folder, so it runs once per IDL folder.
+    set(dirs "")
+    foreach(rel IN LISTS ARG_FILES)
+      get_filename_component(dir "${rel}" DIRECTORY)
+      list(APPEND dirs "${dir}")
+      list(APPEND files_in_${dir} "${rel}")
+    endforeach()
+    list(REMOVE_DUPLICATES dirs)
+    foreach(dir IN LISTS dirs)
+      set(out "${gen}/fastdds/${dir}")
+      set(outputs "")
+      set(inputs "")
+      foreach(rel IN LISTS files_in_${dir})
+        get_filename_component(name "${rel}" NAME_WE)
+        list(APPEND outputs "${out}/${name}.cxx" "${out}/${name}PubSubTypes.cxx")
+        list(APPEND inputs "${ARG_IDL_ROOT}/${rel}")
+      endforeach()
+      add_custom_command(
+        OUTPUT ${outputs}
+        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
+        COMMAND "${VIEWPLAN_FASTDDSGEN}" -I "${ARG_IDL_ROOT}" -d "${out}" -replace ${inputs}
+        DEPENDS ${idl_paths}
+        COMMENT "fastddsgen ${dir}"
+        VERBATIM)
+      list(APPEND vendor_sources ${outputs})
+    endforeach()
+    set(vendor_include "${gen}/fastdds")
+    set(vendor_libraries fastrtps fastcdr)
+  endif()
+
+  add_library(viewplan_wire_vendor_generated STATIC ${vendor_sources})
+  set_target_properties(viewplan_wire_vendor_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(viewplan_wire_vendor_generated PRIVATE -w)  # not our code
+  target_include_directories(viewplan_wire_vendor_generated SYSTEM PUBLIC "${vendor_include}")
+  target_link_libraries(viewplan_wire_vendor_generated PUBLIC ${vendor_libraries})
+
+  set(VIEWPLAN_WIRE_CONVERSIONS "${conversions}" PARENT_SCOPE)
+endfunction()

@@ -1,0 +1,669 @@
+#!/usr/bin/env python3
+"""Generates viewplan's vendor-neutral message code from the IDL in idl/.
+
+idl/ is the only definition of the wire types. The DDS vendors' own generators (idlc,
+fastddsgen) turn it into each vendor's type support; this script turns the same files into
+
+  * plain C++ structs (`viewplan::wire::<pkg>::msg::<Name>`) that service code uses and that
+    mention no vendor, with a field visitor (`ForEachField`) for generic code such as tests;
+  * for each vendor, the functions that copy a plain struct to the vendor's generated type
+    and back, plus a table that the vendor layer looks types up in by their DDS type name.
+
+It reads a deliberately small subset of IDL 4, the subset the project writes:
+`#include "..."`, nested `module`s, `@final struct`s, `const` declarations, fields of the
+classic primitive types, `string`, nested structs, one-dimensional arrays and unbounded or
+bounded `sequence<T>` of a non-sequence type, and `@default(value=...)` on a field.
+Anything else is an error naming the file and line, so that an IDL change the generator
+does not understand never turns into silently wrong code.
+"""
+
+import argparse
+import os
+import re
+import sys
+from dataclasses import dataclass, field
+
+PRIMITIVES = {
+    # IDL name: C++ type (the same spelling is what idlc and fastddsgen emit)
+    "boolean": "bool",
+    "octet": "std::uint8_t",
+    "char": "char",
+    "short": "std::int16_t",
+    "unsigned short": "std::uint16_t",
+    "long": "std::int32_t",
+    "unsigned long": "std::uint32_t",
+    "long long": "std::int64_t",
+    "unsigned long long": "std::uint64_t",
+    "float": "float",
+    "double": "double",
+}
+
+
+class IdlError(Exception):
+    pass
+
+
+@dataclass
+class TypeRef:
+    kind: str  # "primitive", "string", "struct", "sequence"
+    name: str = ""  # primitive IDL name, or the struct's full IDL scoped name
+    element: "TypeRef" = None  # for sequences
+    bound: int = 0  # bounded sequence maximum, 0 = unbounded
+
+
+@dataclass
+class Field:
+    name: str
+    type: TypeRef
+    array: int = 0  # 0 = not an array
+    default: str = ""
+
+
+@dataclass
+class Struct:
+    scope: list  # IDL modules, e.g. ["geometry_msgs", "msg", "dds_"]
+    name: str  # IDL name, e.g. "Point_"
+    fields: list
+    source: str  # IDL file, relative to the IDL root
+
+    @property
+    def idl_name(self):
+        return "::".join(self.scope + [self.name])
+
+
+@dataclass
+class Const:
+    scope: list
+    name: str
+    type: str
+    value: str
+
+
+@dataclass
+class IdlFile:
+    rel: str  # e.g. "geometry_msgs/msg/Point.idl"
+    includes: list = field(default_factory=list)
+    structs: list = field(default_factory=list)
+    consts: list = field(default_factory=list)
+
+
+TOKEN = re.compile(
+    r'\s*(?:(?P<string>"[^"]*")|(?P<number>-?[0-9][0-9.eE+\-]*)|(?P<word>[A-Za-z_][A-Za-z0-9_]*)'
+    r"|(?P<scope>::)|(?P<punct>[{}();<>,\[\]=@]))"
+)
+
+
+def strip_comments(text):
+    text = re.sub(r"/\*.*?\*/", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
+    return re.sub(r"//[^\n]*", "", text)
+
+
+def tokenize(text, path):
+    tokens = []
+    for line_no, line in enumerate(strip_comments(text).split("\n"), start=1):
+        stripped = line.strip()
+        if stripped.startswith("#"):
+            # Include guards (idlc's preprocessor has no #pragma once) and includes only.
+            if re.fullmatch(r"#(ifndef|define)\s+[A-Z0-9_]+|#endif(\s.*)?", stripped):
+                continue
+            match = re.fullmatch(r'#include\s+"([^"]+)"', stripped)
+            if not match:
+                raise IdlError(f"{path}:{line_no}: only include guards and '#include \"file.idl\"' are supported")
+            tokens.append(("include", match.group(1), line_no))
+            continue
+        pos = 0
+        while pos < len(line):
+            if line[pos:].strip() == "":
+                break
+            match = TOKEN.match(line, pos)
+            if not match:
+                raise IdlError(f"{path}:{line_no}: unexpected text '{line[pos:].strip()}'")
+            kind = match.lastgroup
+            tokens.append((kind, match.group(kind), line_no))
+            pos = match.end()
+    return tokens
+
+
+class Parser:
+    def __init__(self, rel, text):
+        self.rel = rel
+        self.tokens = tokenize(text, rel)
+        self.pos = 0
+        self.result = IdlFile(rel=rel)
+
+    def error(self, message):
+        line = self.tokens[min(self.pos, len(self.tokens) - 1)][2] if self.tokens else 1
+        raise IdlError(f"{self.rel}:{line}: {message}")
+
+    def peek(self, offset=0):
+        index = self.pos + offset
+        return self.tokens[index] if index < len(self.tokens) else (None, None, None)
+
+    def take(self, value=None):
+        token = self.peek()
+        if token[0] is None:
+            self.error("unexpected end of file")
+        if value is not None and token[1] != value:
+            self.error(f"expected '{value}', found '{token[1]}'")
+        self.pos += 1
+        return token[1]
+
+    def word(self):
+        kind, value, _ = self.peek()
+        if kind != "word":
+            self.error(f"expected a name, found '{value}'")
+        self.pos += 1
+        return value
+
+    def parse(self):
+        while self.peek()[0] == "include":
+            self.result.includes.append(self.take())
+        self.parse_definitions([])
+        if self.peek()[0] is not None:
+            self.error(f"unexpected '{self.peek()[1]}'")
+        return self.result
+
+    def parse_definitions(self, scope):
+        while self.peek()[0] is not None and self.peek()[1] != "}":
+            annotations = self.parse_annotations()
+            keyword = self.word()
+            if keyword == "module":
+                if annotations:
+                    self.error("annotations on modules are not supported")
+                name = self.word()
+                self.take("{")
+                self.parse_definitions(scope + [name])
+                self.take("}")
+                self.take(";")
+            elif keyword == "struct":
+                self.parse_struct(scope, annotations)
+            elif keyword == "const":
+                self.parse_const(scope)
+            else:
+                self.error(f"'{keyword}' is not supported here (module, struct or const expected)")
+
+    def parse_annotations(self):
+        annotations = {}
+        while self.peek()[1] == "@":
+            self.take("@")
+            name = self.word()
+            value = ""
+            if self.peek()[1] == "(":
+                self.take("(")
+                parts = []
+                while self.peek()[1] != ")":
+                    parts.append(self.take())
+                self.take(")")
+                value = " ".join(parts)
+            annotations[name] = value
+        return annotations
+
+    def parse_struct(self, scope, annotations):
+        if set(annotations) - {"final"}:
+            self.error("structs must be @final (key-less, XCDR1); other annotations are not supported")
+        if "final" not in annotations:
+            self.error("structs must be declared @final")
+        name = self.word()
+        self.take("{")
+        fields = []
+        while self.peek()[1] != "}":
+            field_annotations = self.parse_annotations()
+            if set(field_annotations) - {"default"}:
+                self.error("only @default(value=...) is supported on fields (no @key: types are key-less)")
+            field_type = self.parse_type(scope)
+            field_name = self.word()
+            array = 0
+            if self.peek()[1] == "[":
+                self.take("[")
+                array = int(self.take())
+                self.take("]")
+                if self.peek()[1] == "[":
+                    self.error("multi-dimensional arrays are not supported")
+            self.take(";")
+            default = ""
+            if "default" in field_annotations:
+                match = re.fullmatch(r"value = (\S+)", field_annotations["default"])
+                if not match:
+                    self.error("write defaults as @default(value=LITERAL)")
+                default = match.group(1)
+            fields.append(Field(field_name, field_type, array, default))
+        self.take("}")
+        self.take(";")
+        if not fields:
+            self.error(f"struct {name} has no fields")
+        self.result.structs.append(Struct(scope, name, fields, self.rel))
+
+    def parse_const(self, scope):
+        type_name = self.parse_primitive_name()
+        if type_name is None:
+            self.error("constants must have a primitive type")
+        name = self.word()
+        self.take("=")
+        value = self.take()
+        self.take(";")
+        self.result.consts.append(Const(scope, name, type_name, value))
+
+    def parse_primitive_name(self):
+        """The longest run of up to three words that names a primitive ("unsigned long long")."""
+        for length in (3, 2, 1):
+            words = [self.peek(i) for i in range(length)]
+            if all(kind == "word" for kind, _, _ in words):
+                name = " ".join(value for _, value, _ in words)
+                if name in PRIMITIVES:
+                    self.pos += length
+                    return name
+        return None
+
+    def parse_type(self, scope):
+        primitive = self.parse_primitive_name()
+        if primitive:
+            return TypeRef("primitive", primitive)
+        if self.peek()[1] == "string":
+            self.take()
+            if self.peek()[1] == "<":
+                self.error("bounded strings are not supported")
+            return TypeRef("string")
+        if self.peek()[1] == "sequence":
+            self.take()
+            self.take("<")
+            element = self.parse_type(scope)
+            if element.kind == "sequence":
+                self.error("sequences of sequences are not supported")
+            bound = 0
+            if self.peek()[1] == ",":
+                self.take(",")
+                bound = int(self.take())
+            self.take(">")
+            return TypeRef("sequence", element=element, bound=bound)
+        parts = [self.word()]
+        while self.peek()[0] == "scope":
+            self.take()
+            parts.append(self.word())
+        return TypeRef("struct", "::".join(parts))
+
+
+def load(idl_root, files):
+    """Parses every file (and what it includes), in include order."""
+    parsed = {}
+    order = []
+
+    def visit(rel, chain):
+        if rel in parsed:
+            return
+        if rel in chain:
+            raise IdlError(f"include cycle: {' -> '.join(chain + [rel])}")
+        path = os.path.join(idl_root, rel)
+        if not os.path.isfile(path):
+            raise IdlError(f"{chain[-1] if chain else rel}: included file '{rel}' not found under {idl_root}")
+        with open(path, encoding="utf-8") as handle:
+            result = Parser(rel, handle.read()).parse()
+        for include in result.includes:
+            visit(include, chain + [rel])
+        parsed[rel] = result
+        order.append(result)
+
+    for rel in files:
+        visit(rel, [])
+    return order
+
+
+def resolve_types(idl_files):
+    """Makes every struct reference a full scoped name, and checks it exists."""
+    structs = {s.idl_name: s for f in idl_files for s in f.structs}
+    for idl_file in idl_files:
+        for struct in idl_file.structs:
+            for fld in struct.fields:
+                ref = fld.type.element if fld.type.kind == "sequence" else fld.type
+                if ref.kind != "struct":
+                    continue
+                candidates = [ref.name] + [
+                    "::".join(struct.scope[:depth] + [ref.name]) for depth in range(len(struct.scope), 0, -1)
+                ]
+                for candidate in candidates:
+                    if candidate in structs:
+                        ref.name = candidate
+                        break
+                else:
+                    raise IdlError(f"{struct.source}: {struct.name}.{fld.name}: unknown type '{ref.name}'")
+    return structs
+
+
+# ----------------------------------------------------------------------------- naming
+
+
+def plain_scope(scope):
+    return ["viewplan", "wire"] + [s for s in scope if s != "dds_"]
+
+
+def plain_name(idl_scoped):
+    parts = idl_scoped.split("::")
+    name = parts[-1][:-1] if parts[-1].endswith("_") else parts[-1]
+    return "::" + "::".join(plain_scope(parts[:-1]) + [name])
+
+
+def cyclone_name(idl_scoped):
+    return idl_scoped.replace("::", "_")
+
+
+def header_for(rel):
+    return "viewplan/wire/" + rel[: -len(".idl")] + ".hpp"
+
+
+def cxx_type(ref):
+    if ref.kind == "primitive":
+        return PRIMITIVES[ref.name]
+    if ref.kind == "string":
+        return "std::string"
+    if ref.kind == "struct":
+        return plain_name(ref.name)
+    return f"std::vector<{cxx_type(ref.element)}>"
+
+
+def field_type(fld):
+    base = cxx_type(fld.type)
+    return f"std::array<{base}, {fld.array}>" if fld.array else base
+
+
+GENERATED = "// Generated by cmake/viewplan_idlgen.py from {source}. Do not edit.\n"
+
+# ----------------------------------------------------------------------------- plain C++
+
+
+def write_plain_header(idl_file, out_dir):
+    lines = [GENERATED.format(source="idl/" + idl_file.rel), "#pragma once", ""]
+    for system in ("array", "cstdint", "string", "vector"):
+        lines.append(f"#include <{system}>")
+    for include in idl_file.includes:
+        lines.append(f'#include "{header_for(include)}"')
+    lines.append("")
+    for const in idl_file.consts:
+        namespace = "::".join(plain_scope(const.scope))
+        lines.append(f"namespace {namespace} {{")
+        lines.append(f"inline constexpr {PRIMITIVES[const.type]} {const.name} = {const.value};")
+        lines.append(f"}}  // namespace {namespace}")
+    for struct in idl_file.structs:
+        namespace = "::".join(plain_scope(struct.scope))
+        name = plain_name(struct.idl_name).split("::")[-1]
+        lines.append(f"namespace {namespace} {{")
+        lines.append(f"/// Wire type `{struct.idl_name}` (idl/{struct.source}).")
+        lines.append(f"struct {name} {{")
+        lines.append(f'  static constexpr const char* kDdsTypeName = "{struct.idl_name}";')
+        for fld in struct.fields:
+            init = f"{{{fld.default}}}" if fld.default else "{}"
+            lines.append(f"  {field_type(fld)} {fld.name}{init};")
+        lines.append(f"  bool operator==(const {name}&) const = default;")
+        lines.append("};")
+        lines.append("")
+        lines.append("/// Calls visit(\"field\", value) for each field, in IDL order.")
+        for constness in ("const ", ""):
+            lines.append("template <class Visitor>")
+            lines.append(f"void ForEachField({constness}{name}& message, Visitor&& visit) {{")
+            for fld in struct.fields:
+                lines.append(f'  visit("{fld.name}", message.{fld.name});')
+            lines.append("}")
+        lines.append(f"}}  // namespace {namespace}")
+        lines.append("")
+    path = os.path.join(out_dir, header_for(idl_file.rel))
+    write_if_changed(path, "\n".join(lines) + "\n")
+
+
+def write_type_list(idl_files, out_path):
+    lines = [GENERATED.format(source="idl/"), "#pragma once", ""]
+    for idl_file in idl_files:
+        lines.append(f'#include "{header_for(idl_file.rel)}"')
+    lines.append("")
+    lines.append("/// X-macro over every wire type: X(PlainType).")
+    lines.append("#define VIEWPLAN_WIRE_FOR_EACH_TYPE(X) \\")
+    names = [plain_name(s.idl_name) for f in idl_files for s in f.structs]
+    lines.append(" \\\n".join(f"  X({n})" for n in names))
+    write_if_changed(out_path, "\n".join(lines) + "\n")
+
+
+# ----------------------------------------------------------------------------- Cyclone DDS
+
+
+def cyclone_to_vendor(fld):
+    name = fld.name
+    ref = fld.type
+    if fld.array:
+        if ref.kind == "primitive":
+            return [f"  std::copy(in.{name}.begin(), in.{name}.end(), out.{name});"]
+        body = (
+            f"out.{name}[i] = BorrowString(in.{name}[i]);"
+            if ref.kind == "string"
+            else f"ToVendor(in.{name}[i], out.{name}[i], arena);"
+        )
+        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) {body}"]
+    if ref.kind == "primitive":
+        return [f"  out.{name} = in.{name};"]
+    if ref.kind == "string":
+        return [f"  out.{name} = BorrowString(in.{name});"]
+    if ref.kind == "struct":
+        return [f"  ToVendor(in.{name}, out.{name}, arena);"]
+    element = ref.element
+    check = []
+    if ref.bound:
+        check = [f'  CheckBound(in.{name}.size(), {ref.bound}, "{name}");']
+    if element.kind == "primitive" and element.name != "boolean":
+        return check + [f"  BorrowSequence(out.{name}, in.{name}.data(), in.{name}.size());"]
+    if element.kind == "primitive":
+        convert = f"buffer[i] = in.{name}[i];"
+    elif element.kind == "string":
+        convert = f"buffer[i] = BorrowString(in.{name}[i]);"
+    else:
+        convert = f"ToVendor(in.{name}[i], buffer[i], arena);"
+    return check + [
+        "  {",
+        f"    auto* buffer = arena.Allocate<std::remove_pointer_t<decltype(out.{name}._buffer)>>(in.{name}.size());",
+        f"    for (std::size_t i = 0; i < in.{name}.size(); ++i) {convert}",
+        f"    SetSequence(out.{name}, buffer, in.{name}.size());",
+        "  }",
+    ]
+
+
+def cyclone_from_vendor(fld):
+    name = fld.name
+    ref = fld.type
+    if fld.array:
+        if ref.kind == "primitive":
+            return [f"  std::copy(std::begin(in.{name}), std::end(in.{name}), out.{name}.begin());"]
+        body = (
+            f"out.{name}[i] = CopyString(in.{name}[i]);"
+            if ref.kind == "string"
+            else f"FromVendor(in.{name}[i], out.{name}[i]);"
+        )
+        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) {body}"]
+    if ref.kind == "primitive":
+        return [f"  out.{name} = in.{name};"]
+    if ref.kind == "string":
+        return [f"  out.{name} = CopyString(in.{name});"]
+    if ref.kind == "struct":
+        return [f"  FromVendor(in.{name}, out.{name});"]
+    element = ref.element
+    if element.kind == "primitive":
+        convert = f"out.{name}[i] = in.{name}._buffer[i];"
+    elif element.kind == "string":
+        convert = f"out.{name}[i] = CopyString(in.{name}._buffer[i]);"
+    else:
+        convert = f"FromVendor(in.{name}._buffer[i], out.{name}[i]);"
+    return [
+        f"  out.{name}.resize(in.{name}._length);",
+        f"  for (std::size_t i = 0; i < in.{name}._length; ++i) {convert}",
+    ]
+
+
+def write_cyclone(idl_files, out_path):
+    structs = [s for f in idl_files for s in f.structs]
+    lines = [GENERATED.format(source="idl/"), '#include "cyclonedds/type_support.hpp"', ""]
+    lines += ["#include <algorithm>", "#include <iterator>", "#include <type_traits>", ""]
+    for idl_file in idl_files:
+        lines.append(f'#include "{idl_file.rel[:-4]}.h"')
+        lines.append(f'#include "{header_for(idl_file.rel)}"')
+    lines += ["", "namespace viewplan::transport::cyclonedds {", "namespace {", ""]
+    for struct in structs:
+        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {cyclone_name(struct.idl_name)}& out, Arena& arena);")
+        lines.append(f"void FromVendor(const {cyclone_name(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out);")
+    lines.append("")
+    for struct in structs:
+        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {cyclone_name(struct.idl_name)}& out, Arena& arena) {{")
+        lines.append("  static_cast<void>(arena);")
+        for fld in struct.fields:
+            lines += cyclone_to_vendor(fld)
+        lines.append("}")
+        lines.append(f"void FromVendor(const {cyclone_name(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out) {{")
+        for fld in struct.fields:
+            lines += cyclone_from_vendor(fld)
+        lines.append("}")
+        lines.append("")
+    lines += ["}  // namespace", "", "const CycloneType* FindCycloneType(std::string_view dds_type_name) {"]
+    lines.append("  static const CycloneType kTypes[] = {")
+    for struct in structs:
+        plain, c_type = plain_name(struct.idl_name), cyclone_name(struct.idl_name)
+        lines += [
+            f"      {{{plain}::kDdsTypeName, &{c_type}_desc, sizeof({c_type}),",
+            f"       [](const void* p, void* s, Arena& a) {{ ToVendor(*static_cast<const {plain}*>(p), *static_cast<{c_type}*>(s), a); }},",
+            f"       [](const void* s, void* p) {{ FromVendor(*static_cast<const {c_type}*>(s), *static_cast<{plain}*>(p)); }}}},",
+        ]
+    lines += [
+        "  };",
+        "  for (const CycloneType& type : kTypes) {",
+        "    if (type.dds_type_name == dds_type_name) return &type;",
+        "  }",
+        "  return nullptr;",
+        "}",
+        "",
+        "}  // namespace viewplan::transport::cyclonedds",
+    ]
+    write_if_changed(out_path, "\n".join(lines) + "\n")
+
+
+# ----------------------------------------------------------------------------- Fast DDS
+
+
+def fastdds_class(idl_scoped):
+    return "::" + idl_scoped
+
+
+def fastdds_to_vendor(fld):
+    name = fld.name
+    ref = fld.type
+    element = ref.element if ref.kind == "sequence" else ref
+    check = []
+    if ref.kind == "sequence" and ref.bound:
+        check = [f'  CheckBound(in.{name}.size(), {ref.bound}, "{name}");']
+    if element.kind != "struct":
+        return check + [f"  out.{name}(in.{name});"]
+    if fld.array:
+        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) ToVendor(in.{name}[i], out.{name}()[i]);"]
+    if ref.kind == "struct":
+        return [f"  ToVendor(in.{name}, out.{name}());"]
+    return check + [
+        f"  out.{name}().resize(in.{name}.size());",
+        f"  for (std::size_t i = 0; i < in.{name}.size(); ++i) ToVendor(in.{name}[i], out.{name}()[i]);",
+    ]
+
+
+def fastdds_from_vendor(fld):
+    name = fld.name
+    ref = fld.type
+    element = ref.element if ref.kind == "sequence" else ref
+    if element.kind != "struct":
+        return [f"  out.{name} = in.{name}();"]
+    if fld.array:
+        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) FromVendor(in.{name}()[i], out.{name}[i]);"]
+    if ref.kind == "struct":
+        return [f"  FromVendor(in.{name}(), out.{name});"]
+    return [
+        f"  out.{name}.resize(in.{name}().size());",
+        f"  for (std::size_t i = 0; i < out.{name}.size(); ++i) FromVendor(in.{name}()[i], out.{name}[i]);",
+    ]
+
+
+def write_fastdds(idl_files, out_path):
+    structs = [s for f in idl_files for s in f.structs]
+    lines = [GENERATED.format(source="idl/"), '#include "fastdds/type_support.hpp"', ""]
+    for idl_file in idl_files:
+        lines.append(f'#include "{idl_file.rel[:-4]}PubSubTypes.h"')
+        lines.append(f'#include "{header_for(idl_file.rel)}"')
+    lines += ["", "namespace viewplan::transport::fastdds {", "namespace {", ""]
+    for struct in structs:
+        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {fastdds_class(struct.idl_name)}& out);")
+        lines.append(f"void FromVendor(const {fastdds_class(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out);")
+    lines.append("")
+    for struct in structs:
+        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {fastdds_class(struct.idl_name)}& out) {{")
+        for fld in struct.fields:
+            lines += fastdds_to_vendor(fld)
+        lines.append("}")
+        lines.append(f"void FromVendor(const {fastdds_class(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out) {{")
+        for fld in struct.fields:
+            lines += fastdds_from_vendor(fld)
+        lines.append("}")
+        lines.append("")
+    lines += ["}  // namespace", "", "const FastDdsType* FindFastDdsType(std::string_view dds_type_name) {"]
+    lines.append("  static const FastDdsType kTypes[] = {")
+    for struct in structs:
+        plain, vendor = plain_name(struct.idl_name), fastdds_class(struct.idl_name)
+        lines += [
+            f"      {{{plain}::kDdsTypeName,",
+            f"       []() -> eprosima::fastdds::dds::TopicDataType* {{ return new {vendor}PubSubType(); }},",
+            f"       []() -> void* {{ return new {vendor}(); }},",
+            f"       [](void* s) {{ delete static_cast<{vendor}*>(s); }},",
+            f"       [](const void* p, void* s) {{ ToVendor(*static_cast<const {plain}*>(p), *static_cast<{vendor}*>(s)); }},",
+            f"       [](const void* s, void* p) {{ FromVendor(*static_cast<const {vendor}*>(s), *static_cast<{plain}*>(p)); }}}},",
+        ]
+    lines += [
+        "  };",
+        "  for (const FastDdsType& type : kTypes) {",
+        "    if (type.dds_type_name == dds_type_name) return &type;",
+        "  }",
+        "  return nullptr;",
+        "}",
+        "",
+        "}  // namespace viewplan::transport::fastdds",
+    ]
+    write_if_changed(out_path, "\n".join(lines) + "\n")
+
+
+# ----------------------------------------------------------------------------- main
+
+
+def write_if_changed(path, text):
+    """Leaves an unchanged file alone, so that a re-run does not trigger a rebuild."""
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as handle:
+            if handle.read() == text:
+                return
+    temporary = path + ".tmp"
+    with open(temporary, "w", encoding="utf-8") as handle:
+        handle.write(text)
+    os.replace(temporary, path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--idl-root", required=True, help="folder the IDL file names are relative to")
+    parser.add_argument("--plain-out", required=True, help="folder for the plain C++ headers")
+    parser.add_argument("--cyclonedds-out", help="C++ file for the Cyclone DDS conversions")
+    parser.add_argument("--fastdds-out", help="C++ file for the Fast DDS conversions")
+    parser.add_argument("files", nargs="+", help="IDL files, relative to --idl-root")
+    args = parser.parse_args()
+    try:
+        idl_files = load(args.idl_root, args.files)
+        resolve_types(idl_files)
+        for idl_file in idl_files:
+            write_plain_header(idl_file, args.plain_out)
+        write_type_list(idl_files, os.path.join(args.plain_out, "viewplan/wire/all_types.hpp"))
+        if args.cyclonedds_out:
+            write_cyclone(idl_files, args.cyclonedds_out)
+        if args.fastdds_out:
+            write_fastdds(idl_files, args.fastdds_out)
+    except IdlError as error:
+        print(f"viewplan_idlgen: error: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,315 @@
+// The transport every viewplan service talks through: typed topics over DDS, or over an
+// in-memory network inside one process. Service code includes only this header; which DDS
+// vendor sits behind CreateDdsParticipant() is chosen when the project is configured
+// (VIEWPLAN_DDS=cyclonedds|fastdds), and nothing here names either vendor.
+//
+//   auto participant = CreateDdsParticipant({.domain_id = 17, .name = "camera/wide"});
+//   auto commands = participant->CreateReader<ViewCommand>(
+//       "viewplan/camera/wide/command", QosFor(QosProfile::kLockstep),
+//       [&](const ViewCommand& command) { Apply(command); });
+//   auto measurements = participant->CreateWriter<StereoMeasurement>(
+//       "viewplan/camera/wide/measurement", QosFor(QosProfile::kLockstep));
+//   while (running) participant->Dispatch(std::chrono::milliseconds(100));
+//
+// Threading: Dispatch() runs the handlers on the calling thread, one at a time. Writers and
+// readers may be used from one thread at a time each; Wake() may be called from any thread.
+// A participant must outlive the writers and readers it created.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "viewplan/wire/builtin_interfaces/msg/Time.hpp"
+
+namespace viewplan::transport {
+
+/// A vendor or configuration error: the message carries the vendor's own words.
+class TransportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Reliability { kBestEffort, kReliable };
+enum class Durability { kVolatile, kTransientLocal };
+
+/// The QoS of one writer or reader. History is always KEEP_LAST `depth`.
+struct Qos {
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  std::int32_t depth = 10;
+  /// DDS partitions of the endpoint's publisher/subscriber; empty means the default
+  /// partition. Only for project-internal topics: ROS 2 uses no partitions.
+  std::vector<std::string> partitions;
+
+  bool operator==(const Qos&) const = default;
+};
+
+/// The project's QoS table: every endpoint uses one of these, on every vendor.
+enum class QosProfile {
+  kRosDefault,  ///< ROS 2 default: reliable, volatile, keep-last 10.
+  kSensorData,  ///< ROS 2 sensor data: best effort, volatile, keep-last 5.
+  kLatched,     ///< Reliable, transient-local, keep-last 1 (like ROS 2 /tf_static).
+  kLockstep,    ///< Reliable, volatile, keep-last 64: nothing of an instant is lost.
+};
+
+/// The QoS of a profile, optionally restricted to DDS partitions.
+Qos QosFor(QosProfile profile, std::vector<std::string> partitions = {});
+
+/// "reliable/volatile/depth 10/partitions [a, b]", for messages.
+std::string Describe(const Qos& qos);
+
+struct ParticipantOptions {
+  /// DDS domain id, 0..232. Runs and tests that share a machine use distinct ids.
+  std::uint32_t domain_id = 0;
+  /// Participant name, also written into the `info.source` of every stamped sample.
+  std::string name = "viewplan";
+};
+
+/// What an endpoint knows about its peers.
+struct EndpointStatus {
+  std::int32_t matched = 0;  ///< Peers currently matched.
+  /// Peers seen on the same topic and partition whose QoS could not match ours (total).
+  std::int32_t incompatible_qos = 0;
+};
+
+namespace detail {
+
+/// How a backend handles a message type it does not know at compile time.
+struct PlainType {
+  const char* dds_type_name;
+  void* (*create)();
+  void (*destroy)(void*);
+  void (*copy)(const void* from, void* to);
+  void (*move)(void* from, void* to);
+};
+
+template <class T>
+const PlainType& PlainTypeOf() {
+  static const PlainType kType{
+      T::kDdsTypeName, []() -> void* { return new T(); },
+      [](void* sample) { delete static_cast<T*>(sample); },
+      [](const void* from, void* to) { *static_cast<T*>(to) = *static_cast<const T*>(from); },
+      [](void* from, void* to) { *static_cast<T*>(to) = std::move(*static_cast<T*>(from)); }};
+  return kType;
+}
+
+/// A sample of any wire type, owned.
+using SamplePtr = std::unique_ptr<void, void (*)(void*)>;
+
+class WriterBackend {
+ public:
+  virtual ~WriterBackend() = default;
+  /// Writes `sample`, a pointer to the plain type the backend was created for.
+  virtual void Write(const void* sample) = 0;
+  virtual EndpointStatus Status() const = 0;
+};
+
+class ReaderBackend {
+ public:
+  virtual ~ReaderBackend() = default;
+  /// Moves the oldest unread sample into `sample` (the plain type); false when none.
+  virtual bool Take(void* sample) = 0;
+  virtual EndpointStatus Status() const = 0;
+};
+
+/// Wakes Dispatch(); backends call Notify() from whatever thread data arrives on.
+class DataNotifier {
+ public:
+  virtual ~DataNotifier() = default;
+  virtual void Notify() noexcept = 0;
+};
+
+class Registry;  // readers with handlers, for Dispatch()
+struct ReaderState;
+
+/// Stamps `info` if the message type carries viewplan's MessageInfo.
+template <class T>
+concept HasMessageInfo = requires(T message) {
+  message.info.sequence_number;
+  message.info.send_stamp;
+  message.info.source;
+};
+
+wire::builtin_interfaces::msg::Time WallClockNow();
+
+}  // namespace detail
+
+template <class T>
+class Writer {
+ public:
+  /// Writes `sample`. For viewplan_msgs types, first sets `sample.info`: the next sequence
+  /// number of this writer (1, 2, ...), the send time (wall clock) and the participant
+  /// name. Returns the sequence number (0 for types without MessageInfo).
+  /// Throws TransportError if the vendor refuses the sample.
+  std::uint64_t Write(T& sample) {
+    std::uint64_t sequence = 0;
+    if constexpr (detail::HasMessageInfo<T>) {
+      sequence = ++last_sequence_;
+      sample.info.sequence_number = sequence;
+      sample.info.source = source_;
+      sample.info.send_stamp = detail::WallClockNow();
+    }
+    backend_->Write(&sample);
+    return sequence;
+  }
+
+  /// Writes `sample` unchanged (a relay, a replay, a test).
+  void WriteAsIs(const T& sample) { backend_->Write(&sample); }
+
+  EndpointStatus Status() const { return backend_->Status(); }
+  const std::string& topic() const { return topic_; }
+
+ private:
+  friend class Participant;
+  Writer(std::string topic, std::string source, std::unique_ptr<detail::WriterBackend> backend)
+      : topic_(std::move(topic)), source_(std::move(source)), backend_(std::move(backend)) {}
+
+  std::string topic_;
+  std::string source_;
+  std::unique_ptr<detail::WriterBackend> backend_;
+  std::uint64_t last_sequence_ = 0;
+};
+
+namespace detail {
+struct ReaderState {
+  std::string topic;
+  std::unique_ptr<ReaderBackend> backend;
+  /// Called by Dispatch() with each sample (a pointer to the plain type); may be empty.
+  std::function<void(const void*)> handler;
+  SamplePtr scratch;  // reused by Dispatch()
+};
+}  // namespace detail
+
+template <class T>
+class Reader {
+ public:
+  Reader(Reader&&) noexcept = default;
+  Reader& operator=(Reader&&) noexcept = default;
+  ~Reader();
+
+  /// The oldest unread sample, or nothing when there is none.
+  std::optional<T> Take() {
+    T sample;
+    if (!state_->backend->Take(&sample)) return std::nullopt;
+    return sample;
+  }
+
+  EndpointStatus Status() const { return state_->backend->Status(); }
+  const std::string& topic() const { return state_->topic; }
+
+ private:
+  friend class Participant;
+  Reader(std::shared_ptr<detail::ReaderState> state, std::shared_ptr<detail::Registry> registry)
+      : state_(std::move(state)), registry_(std::move(registry)) {}
+
+  std::shared_ptr<detail::ReaderState> state_;
+  std::shared_ptr<detail::Registry> registry_;
+};
+
+class Participant {
+ public:
+  virtual ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// A writer of T on `topic`. Throws TransportError with the vendor's reason on failure
+  /// (e.g. the topic exists in this participant with another type).
+  template <class T>
+  Writer<T> CreateWriter(const std::string& topic, const Qos& qos) {
+    return Writer<T>(topic, options_.name,
+                     CreateWriterBackend(topic, detail::PlainTypeOf<T>(), qos));
+  }
+
+  /// A reader of T on `topic`. With a handler, Dispatch() calls it for each sample and
+  /// Take() should not be used; without one, poll with Take().
+  template <class T>
+  Reader<T> CreateReader(const std::string& topic, const Qos& qos,
+                         std::function<void(const T&)> on_sample = nullptr) {
+    auto state = std::make_shared<detail::ReaderState>(detail::ReaderState{
+        topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos), nullptr,
+        detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy)});
+    if (on_sample) {
+      state->handler = [handler = std::move(on_sample)](const void* sample) {
+        handler(*static_cast<const T*>(sample));
+      };
+      Register(state);
+    }
+    return Reader<T>(std::move(state), registry_);
+  }
+
+  /// Waits up to `timeout` for samples on the readers that have handlers, then takes every
+  /// available sample of each and calls its handler on this thread. Returns how many
+  /// samples were dispatched: 0 means the timeout passed (or Wake() was called) with none.
+  std::size_t Dispatch(std::chrono::milliseconds timeout);
+
+  /// Makes a Dispatch() that is waiting in another thread return. Thread-safe.
+  void Wake();
+
+  const ParticipantOptions& options() const { return options_; }
+  /// "cyclonedds", "fastdds" or "inproc".
+  virtual std::string_view backend_name() const = 0;
+
+ protected:
+  explicit Participant(ParticipantOptions options);
+  /// The notifier that backends of this participant call when data arrives.
+  std::shared_ptr<detail::DataNotifier> notifier() const;
+
+  virtual std::unique_ptr<detail::WriterBackend> CreateWriterBackend(
+      const std::string& topic, const detail::PlainType& type, const Qos& qos) = 0;
+  virtual std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(
+      const std::string& topic, const detail::PlainType& type, const Qos& qos) = 0;
+
+ private:
+  void Register(const std::shared_ptr<detail::ReaderState>& state);
+
+  ParticipantOptions options_;
+  std::shared_ptr<detail::Registry> registry_;
+};
+
+namespace detail {
+void Unregister(Registry& registry, const ReaderState* state);
+}  // namespace detail
+
+template <class T>
+Reader<T>::~Reader() {
+  if (state_ && registry_) detail::Unregister(*registry_, state_.get());
+}
+
+/// A participant on the DDS vendor this build was configured with. Throws TransportError
+/// with the vendor's message if the vendor refuses (bad domain id, bad configuration).
+std::unique_ptr<Participant> CreateDdsParticipant(const ParticipantOptions& options);
+
+/// "cyclonedds" or "fastdds": the vendor behind CreateDdsParticipant() in this build.
+std::string_view DdsVendorName();
+
+/// A network inside one process. Participants created on the same network and domain id
+/// see each other's topics with DDS semantics (QoS matching, partitions, keep-last,
+/// transient-local); nothing leaves the process. Thread-safe.
+class InProcessNetwork;
+std::shared_ptr<InProcessNetwork> CreateInProcessNetwork();
+std::unique_ptr<Participant> CreateInProcessParticipant(std::shared_ptr<InProcessNetwork> network,
+                                                        const ParticipantOptions& options);
+
+/// Polls `endpoint.Status().matched` until it reaches `count`; false after `timeout`.
+template <class Endpoint>
+bool WaitForMatched(const Endpoint& endpoint, std::int32_t count,
+                    std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (endpoint.Status().matched < count) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace viewplan::transport

@@ -1,0 +1,242 @@
+// The transport on Eclipse Cyclone DDS 0.10 (C API). The only file besides type_support.hpp
+// and the generated conversions that includes a Cyclone header.
+#include <dds/dds.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cyclonedds/type_support.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::transport {
+
+namespace cyclonedds {
+
+void CheckBound(std::size_t length, std::size_t bound, const char* field) {
+  if (length > bound) {
+    throw TransportError("cyclonedds: field '" + std::string(field) + "' has " +
+                         std::to_string(length) + " elements, more than its IDL bound " +
+                         std::to_string(bound));
+  }
+}
+
+namespace {
+
+/// A Cyclone return code that is an error becomes a TransportError naming the call.
+dds_entity_t Check(dds_entity_t result, const std::string& what) {
+  if (result < 0) {
+    throw TransportError("cyclonedds: " + what + " failed: " + dds_strretcode(result));
+  }
+  return result;
+}
+
+/// Owns one Cyclone entity; deleting it deletes its children.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  Entity(Entity&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
+  Entity& operator=(Entity&& other) noexcept {
+    Reset();
+    handle_ = std::exchange(other.handle_, 0);
+    return *this;
+  }
+  ~Entity() { Reset(); }
+  dds_entity_t get() const { return handle_; }
+
+ private:
+  void Reset() {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = 0;
+  }
+  dds_entity_t handle_ = 0;
+};
+
+struct QosDeleter {
+  void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+};
+using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+QosPtr EndpointQos(const Qos& qos) {
+  QosPtr result(dds_create_qos());
+  dds_qset_reliability(result.get(),
+                       qos.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
+                                                                 : DDS_RELIABILITY_BEST_EFFORT,
+                       DDS_MSECS(100));
+  dds_qset_durability(result.get(), qos.durability == Durability::kTransientLocal
+                                        ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                        : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(result.get(), DDS_HISTORY_KEEP_LAST, qos.depth);
+  return result;
+}
+
+QosPtr PartitionQos(const Qos& qos) {
+  QosPtr result(dds_create_qos());
+  std::vector<const char*> names;
+  for (const std::string& partition : qos.partitions) names.push_back(partition.c_str());
+  if (!names.empty()) {
+    dds_qset_partition(result.get(), static_cast<uint32_t>(names.size()), names.data());
+  }
+  return result;
+}
+
+const CycloneType& TypeFor(const detail::PlainType& type) {
+  const CycloneType* found = FindCycloneType(type.dds_type_name);
+  if (found == nullptr) {
+    throw TransportError(std::string("cyclonedds: no type support for ") + type.dds_type_name);
+  }
+  return *found;
+}
+
+class CycloneWriter final : public detail::WriterBackend {
+ public:
+  CycloneWriter(dds_entity_t participant, const std::string& topic, const CycloneType& type,
+                const Qos& qos)
+      : type_(type), sample_(type.sample_size / sizeof(std::max_align_t) + 1) {
+    const std::string where = "topic '" + topic + "' (" + std::string(type.dds_type_name) + ")";
+    topic_ = Entity(Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr,
+                                           nullptr),
+                          "dds_create_topic for " + where));
+    publisher_ = Entity(Check(dds_create_publisher(participant, PartitionQos(qos).get(), nullptr),
+                              "dds_create_publisher for " + where));
+    writer_ = Entity(Check(dds_create_writer(publisher_.get(), topic_.get(),
+                                             EndpointQos(qos).get(), nullptr),
+                           "dds_create_writer on " + where + " with QoS " + Describe(qos)));
+  }
+
+  ~CycloneWriter() override {
+    // Children first: the writer, then its publisher and topic.
+    writer_ = Entity();
+    publisher_ = Entity();
+    topic_ = Entity();
+  }
+
+  void Write(const void* sample) override {
+    std::fill(sample_.begin(), sample_.end(), std::max_align_t{});
+    arena_.Clear();
+    type_.to_vendor(sample, sample_.data(), arena_);
+    Check(dds_write(writer_.get(), sample_.data()), "dds_write");
+  }
+
+  EndpointStatus Status() const override {
+    dds_publication_matched_status_t matched{};
+    dds_offered_incompatible_qos_status_t incompatible{};
+    Check(dds_get_publication_matched_status(writer_.get(), &matched),
+          "dds_get_publication_matched_status");
+    Check(dds_get_offered_incompatible_qos_status(writer_.get(), &incompatible),
+          "dds_get_offered_incompatible_qos_status");
+    return {static_cast<std::int32_t>(matched.current_count),
+            static_cast<std::int32_t>(incompatible.total_count)};
+  }
+
+ private:
+  const CycloneType& type_;
+  std::vector<std::max_align_t> sample_;  // the C struct dds_write() reads
+  Arena arena_;
+  Entity topic_;
+  Entity publisher_;
+  Entity writer_;
+};
+
+class CycloneReader final : public detail::ReaderBackend {
+ public:
+  CycloneReader(dds_entity_t participant, const std::string& topic, const CycloneType& type,
+                const Qos& qos, std::shared_ptr<detail::DataNotifier> notifier)
+      : type_(type), notifier_(std::move(notifier)) {
+    const std::string where = "topic '" + topic + "' (" + std::string(type.dds_type_name) + ")";
+    topic_ = Entity(Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr,
+                                           nullptr),
+                          "dds_create_topic for " + where));
+    subscriber_ =
+        Entity(Check(dds_create_subscriber(participant, PartitionQos(qos).get(), nullptr),
+                     "dds_create_subscriber for " + where));
+    dds_listener_t* listener = dds_create_listener(notifier_.get());
+    dds_lset_data_available(listener, &CycloneReader::OnDataAvailable);
+    const dds_entity_t reader =
+        dds_create_reader(subscriber_.get(), topic_.get(), EndpointQos(qos).get(), listener);
+    dds_delete_listener(listener);
+    reader_ = Entity(Check(reader, "dds_create_reader on " + where + " with QoS " + Describe(qos)));
+  }
+
+  ~CycloneReader() override {
+    reader_ = Entity();  // waits for a listener call in progress
+    subscriber_ = Entity();
+    topic_ = Entity();
+  }
+
+  bool Take(void* sample) override {
+    while (true) {
+      void* loaned[1] = {nullptr};
+      dds_sample_info_t info{};
+      const dds_return_t count = Check(dds_take(reader_.get(), loaned, &info, 1, 1), "dds_take");
+      if (count == 0) return false;
+      const bool valid = info.valid_data;
+      if (valid) type_.from_vendor(loaned[0], sample);
+      dds_return_loan(reader_.get(), loaned, count);
+      if (valid) return true;  // otherwise an instance-state change: look further
+    }
+  }
+
+  EndpointStatus Status() const override {
+    dds_subscription_matched_status_t matched{};
+    dds_requested_incompatible_qos_status_t incompatible{};
+    Check(dds_get_subscription_matched_status(reader_.get(), &matched),
+          "dds_get_subscription_matched_status");
+    Check(dds_get_requested_incompatible_qos_status(reader_.get(), &incompatible),
+          "dds_get_requested_incompatible_qos_status");
+    return {static_cast<std::int32_t>(matched.current_count),
+            static_cast<std::int32_t>(incompatible.total_count)};
+  }
+
+ private:
+  // Runs on a Cyclone thread: only wakes the participant's Dispatch().
+  static void OnDataAvailable(dds_entity_t /*reader*/, void* notifier) {
+    static_cast<detail::DataNotifier*>(notifier)->Notify();
+  }
+
+  const CycloneType& type_;
+  std::shared_ptr<detail::DataNotifier> notifier_;
+  Entity topic_;
+  Entity subscriber_;
+  Entity reader_;
+};
+
+class CycloneParticipant final : public Participant {
+ public:
+  explicit CycloneParticipant(const ParticipantOptions& options) : Participant(options) {
+    participant_ = Entity(Check(dds_create_participant(options.domain_id, nullptr, nullptr),
+                                "dds_create_participant on domain " +
+                                    std::to_string(options.domain_id)));
+  }
+
+  std::string_view backend_name() const override { return "cyclonedds"; }
+
+ protected:
+  std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,
+                                                             const detail::PlainType& type,
+                                                             const Qos& qos) override {
+    return std::make_unique<CycloneWriter>(participant_.get(), topic, TypeFor(type), qos);
+  }
+
+  std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(const std::string& topic,
+                                                             const detail::PlainType& type,
+                                                             const Qos& qos) override {
+    return std::make_unique<CycloneReader>(participant_.get(), topic, TypeFor(type), qos,
+                                           notifier());
+  }
+
+ private:
+  Entity participant_;
+};
+
+}  // namespace
+}  // namespace cyclonedds
+
+std::unique_ptr<Participant> CreateDdsParticipant(const ParticipantOptions& options) {
+  return std::make_unique<cyclonedds::CycloneParticipant>(options);
+}
+
+std::string_view DdsVendorName() { return "cyclonedds"; }
+
+}  // namespace viewplan::transport

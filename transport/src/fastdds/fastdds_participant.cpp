@@ -1,0 +1,312 @@
+// The transport on eProsima Fast DDS 2.9. The only file besides type_support.hpp and the
+// generated conversions that includes a Fast DDS header.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "fastdds/type_support.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::transport {
+
+namespace fastdds {
+
+namespace dds = eprosima::fastdds::dds;
+
+void CheckBound(std::size_t length, std::size_t bound, const char* field) {
+  if (length > bound) {
+    throw TransportError("fastdds: field '" + std::string(field) + "' has " +
+                         std::to_string(length) + " elements, more than its IDL bound " +
+                         std::to_string(bound));
+  }
+}
+
+namespace {
+
+/// Keeps the last error Fast DDS logged: its API returns nullptr or a bare return code, and
+/// says why only in its log. The default console output stays as it is.
+class LastErrorLog final : public dds::LogConsumer {
+ public:
+  static LastErrorLog& Instance() {
+    static LastErrorLog* instance = [] {
+      auto consumer = std::make_unique<LastErrorLog>();
+      LastErrorLog* raw = consumer.get();
+      dds::Log::RegisterConsumer(std::move(consumer));  // the log owns it from here
+      return raw;
+    }();
+    return *instance;
+  }
+
+  void Consume(const dds::Log::Entry& entry) override {
+    if (entry.kind != dds::Log::Kind::Error) return;
+    std::lock_guard lock(mutex_);
+    last_error_ = "[" + std::string(entry.context.category ? entry.context.category : "") + "] " +
+                  entry.message;
+  }
+
+  /// The error logged since the last call, or a generic text.
+  std::string Take() {
+    dds::Log::Flush();
+    std::lock_guard lock(mutex_);
+    std::string text = last_error_.empty() ? "(Fast DDS logged no reason)" : last_error_;
+    last_error_.clear();
+    return text;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::string last_error_;
+};
+
+[[noreturn]] void Fail(const std::string& what) {
+  throw TransportError("fastdds: " + what + " failed: " + LastErrorLog::Instance().Take());
+}
+
+void CheckReturn(const eprosima::fastrtps::types::ReturnCode_t& code, const std::string& what) {
+  if (code != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) Fail(what);
+}
+
+dds::PublisherQos PublisherQosFor(const Qos& qos) {
+  dds::PublisherQos result = dds::PUBLISHER_QOS_DEFAULT;
+  for (const std::string& partition : qos.partitions) result.partition().push_back(partition.c_str());
+  return result;
+}
+
+dds::SubscriberQos SubscriberQosFor(const Qos& qos) {
+  dds::SubscriberQos result = dds::SUBSCRIBER_QOS_DEFAULT;
+  for (const std::string& partition : qos.partitions) result.partition().push_back(partition.c_str());
+  return result;
+}
+
+template <class EndpointQos>
+EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos) {
+  result.reliability().kind = qos.reliability == Reliability::kReliable
+                                  ? dds::RELIABLE_RELIABILITY_QOS
+                                  : dds::BEST_EFFORT_RELIABILITY_QOS;
+  result.durability().kind = qos.durability == Durability::kTransientLocal
+                                 ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                 : dds::VOLATILE_DURABILITY_QOS;
+  result.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  result.history().depth = qos.depth;
+  return result;
+}
+
+const FastDdsType& TypeFor(const detail::PlainType& type) {
+  const FastDdsType* found = FindFastDdsType(type.dds_type_name);
+  if (found == nullptr) {
+    throw TransportError(std::string("fastdds: no type support for ") + type.dds_type_name);
+  }
+  return *found;
+}
+
+/// The DomainParticipant and its topics; writers and readers share it, so it is deleted
+/// only after the last of them.
+class Core {
+ public:
+  explicit Core(const ParticipantOptions& options) {
+    LastErrorLog::Instance();
+    dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+    qos.name(options.name);
+    participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+        options.domain_id, qos);
+    if (participant_ == nullptr) {
+      Fail("create_participant on domain " + std::to_string(options.domain_id));
+    }
+  }
+
+  ~Core() {
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  dds::DomainParticipant* participant() const { return participant_; }
+
+  /// The topic, created (and its type registered) on first use.
+  dds::Topic* TopicFor(const std::string& name, const FastDdsType& type) {
+    std::lock_guard lock(mutex_);
+    auto found = topics_.find(name);
+    if (found != topics_.end()) {
+      if (found->second->get_type_name() != type.dds_type_name) {
+        throw TransportError("fastdds: topic '" + name + "' has type " +
+                             found->second->get_type_name() + " in this participant, not " +
+                             std::string(type.dds_type_name));
+      }
+      return found->second;
+    }
+    if (registered_types_.insert(std::string(type.dds_type_name)).second) {
+      dds::TypeSupport support(type.create_type_support());
+      CheckReturn(support.register_type(participant_),
+                  "register_type " + std::string(type.dds_type_name));
+    }
+    dds::Topic* topic = participant_->create_topic(name, std::string(type.dds_type_name),
+                                                   dds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) Fail("create_topic '" + name + "'");
+    topics_[name] = topic;
+    return topic;
+  }
+
+ private:
+  dds::DomainParticipant* participant_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+  std::set<std::string> registered_types_;
+};
+
+class FastDdsWriter final : public detail::WriterBackend {
+ public:
+  FastDdsWriter(std::shared_ptr<Core> core, const std::string& topic, const FastDdsType& type,
+                const Qos& qos)
+      : core_(std::move(core)),
+        type_(type),
+        sample_(type.create_sample(), type.destroy_sample) {
+    dds::Topic* dds_topic = core_->TopicFor(topic, type);
+    publisher_ = core_->participant()->create_publisher(PublisherQosFor(qos));
+    if (publisher_ == nullptr) Fail("create_publisher for topic '" + topic + "'");
+    writer_ = publisher_->create_datawriter(
+        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos));
+    if (writer_ == nullptr) {
+      Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
+    }
+  }
+
+  ~FastDdsWriter() override {
+    publisher_->delete_datawriter(writer_);
+    core_->participant()->delete_publisher(publisher_);
+  }
+
+  void Write(const void* sample) override {
+    type_.to_vendor(sample, sample_.get());
+    if (!writer_->write(sample_.get())) Fail("write");
+  }
+
+  EndpointStatus Status() const override {
+    dds::PublicationMatchedStatus matched;
+    dds::OfferedIncompatibleQosStatus incompatible;
+    CheckReturn(writer_->get_publication_matched_status(matched), "get_publication_matched_status");
+    CheckReturn(writer_->get_offered_incompatible_qos_status(incompatible),
+                "get_offered_incompatible_qos_status");
+    return {matched.current_count, static_cast<std::int32_t>(incompatible.total_count)};
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  const FastDdsType& type_;
+  std::unique_ptr<void, void (*)(void*)> sample_;
+  dds::Publisher* publisher_ = nullptr;
+  dds::DataWriter* writer_ = nullptr;
+};
+
+/// Runs on a Fast DDS thread: only wakes the participant's Dispatch().
+class WakeOnData final : public dds::DataReaderListener {
+ public:
+  explicit WakeOnData(std::shared_ptr<detail::DataNotifier> notifier)
+      : notifier_(std::move(notifier)) {}
+  void on_data_available(dds::DataReader* /*reader*/) override { notifier_->Notify(); }
+
+ private:
+  std::shared_ptr<detail::DataNotifier> notifier_;
+};
+
+class FastDdsReader final : public detail::ReaderBackend {
+ public:
+  FastDdsReader(std::shared_ptr<Core> core, const std::string& topic, const FastDdsType& type,
+                const Qos& qos, std::shared_ptr<detail::DataNotifier> notifier)
+      : core_(std::move(core)),
+        type_(type),
+        sample_(type.create_sample(), type.destroy_sample),
+        listener_(std::move(notifier)) {
+    dds::Topic* dds_topic = core_->TopicFor(topic, type);
+    subscriber_ = core_->participant()->create_subscriber(SubscriberQosFor(qos));
+    if (subscriber_ == nullptr) Fail("create_subscriber for topic '" + topic + "'");
+    reader_ = subscriber_->create_datareader(dds_topic,
+                                             EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos),
+                                             &listener_, dds::StatusMask::data_available());
+    if (reader_ == nullptr) {
+      Fail("create_datareader on topic '" + topic + "' with QoS " + Describe(qos));
+    }
+  }
+
+  ~FastDdsReader() override {
+    subscriber_->delete_datareader(reader_);  // before the listener goes
+    core_->participant()->delete_subscriber(subscriber_);
+  }
+
+  bool Take(void* sample) override {
+    dds::SampleInfo info;
+    while (reader_->take_next_sample(sample_.get(), &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        type_.from_vendor(sample_.get(), sample);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  EndpointStatus Status() const override {
+    dds::SubscriptionMatchedStatus matched;
+    dds::RequestedIncompatibleQosStatus incompatible;
+    CheckReturn(reader_->get_subscription_matched_status(matched),
+                "get_subscription_matched_status");
+    CheckReturn(reader_->get_requested_incompatible_qos_status(incompatible),
+                "get_requested_incompatible_qos_status");
+    return {matched.current_count, static_cast<std::int32_t>(incompatible.total_count)};
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  const FastDdsType& type_;
+  std::unique_ptr<void, void (*)(void*)> sample_;
+  WakeOnData listener_;
+  dds::Subscriber* subscriber_ = nullptr;
+  dds::DataReader* reader_ = nullptr;
+};
+
+class FastDdsParticipant final : public Participant {
+ public:
+  explicit FastDdsParticipant(const ParticipantOptions& options)
+      : Participant(options), core_(std::make_shared<Core>(options)) {}
+
+  std::string_view backend_name() const override { return "fastdds"; }
+
+ protected:
+  std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,
+                                                             const detail::PlainType& type,
+                                                             const Qos& qos) override {
+    return std::make_unique<FastDdsWriter>(core_, topic, TypeFor(type), qos);
+  }
+
+  std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(const std::string& topic,
+                                                             const detail::PlainType& type,
+                                                             const Qos& qos) override {
+    return std::make_unique<FastDdsReader>(core_, topic, TypeFor(type), qos, notifier());
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+};
+
+}  // namespace
+}  // namespace fastdds
+
+std::unique_ptr<Participant> CreateDdsParticipant(const ParticipantOptions& options) {
+  return std::make_unique<fastdds::FastDdsParticipant>(options);
+}
+
+std::string_view DdsVendorName() { return "fastdds"; }
+
+}  // namespace viewplan::transport
