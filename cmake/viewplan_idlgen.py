@@ -89,7 +89,7 @@ class IdlFile:
 
 TOKEN = re.compile(
     r'\s*(?:(?P<string>"[^"]*")|(?P<number>-?[0-9][0-9.eE+\-]*)|(?P<word>[A-Za-z_][A-Za-z0-9_]*)'
-    r"|(?P<scope>::)|(?P<punct>[{}();<>,\[\]=@]))"
+    r"|(?P<scope>::)|(?P<punct>[{}();<>,\[\]=@:]))"
 )
 
 
@@ -376,11 +376,18 @@ def write_plain_header(idl_file, out_dir):
     for include in idl_file.includes:
         lines.append(f'#include "{header_for(include)}"')
     lines.append("")
+    namespaces = []  # constants grouped by namespace, in file order
     for const in idl_file.consts:
         namespace = "::".join(plain_scope(const.scope))
+        if namespace not in namespaces:
+            namespaces.append(namespace)
+    for namespace in namespaces:
         lines.append(f"namespace {namespace} {{")
-        lines.append(f"inline constexpr {PRIMITIVES[const.type]} {const.name} = {const.value};")
+        for const in idl_file.consts:
+            if "::".join(plain_scope(const.scope)) == namespace:
+                lines.append(f"inline constexpr {PRIMITIVES[const.type]} {const.name} = {const.value};")
         lines.append(f"}}  // namespace {namespace}")
+        lines.append("")
     for struct in idl_file.structs:
         namespace = "::".join(plain_scope(struct.scope))
         name = plain_name(struct.idl_name).split("::")[-1]

@@ -1,0 +1,91 @@
+# Tests, labelled by kind: unit (no DDS), dds (talks through the configured vendor),
+# cross_vendor (this build with the other vendor's, VIEWPLAN_PEER_BUILD), lint.
+# Every test that touches DDS gets its own domain id, from VIEWPLAN_TEST_DOMAIN_BASE up,
+# so that tests and build trees run in parallel never cross-talk.
+find_package(GTest REQUIRED)
+
+set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BASE})
+# viewplan_test_domain(<var>): the next free test domain id.
+function(viewplan_test_domain out)
+  get_property(domain GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN)
+  math(EXPR next "${domain} + 1")
+  set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${next})
+  set(${out} ${domain} PARENT_SCOPE)
+endfunction()
+
+# viewplan_add_dds_test(NAME <n> COMMAND <cmd...> LABELS <l...> [ENVIRONMENT <k=v...>] [TIMEOUT s])
+function(viewplan_add_dds_test)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "COMMAND;LABELS;ENVIRONMENT" ${ARGN})
+  viewplan_test_domain(domain)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_COMMAND})
+  set_tests_properties(${ARG_NAME} PROPERTIES
+    LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "VIEWPLAN_TEST_DOMAIN=${domain};${ARG_ENVIRONMENT}")
+endfunction()
+
+add_library(viewplan_test_support INTERFACE)
+target_include_directories(viewplan_test_support INTERFACE support)
+target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
+
+# ---------------------------------------------------------------- transport
+add_executable(transport_contract_test transport/transport_contract_test.cpp)
+target_link_libraries(transport_contract_test PRIVATE viewplan_test_support GTest::gtest_main)
+viewplan_set_warnings(transport_contract_test)
+viewplan_add_dds_test(NAME transport_contract_inproc LABELS unit TIMEOUT 60
+  COMMAND transport_contract_test --gtest_filter=*inproc*)
+viewplan_add_dds_test(NAME transport_contract_dds LABELS dds TIMEOUT 180
+  COMMAND transport_contract_test --gtest_filter=*dds*:DdsParticipant.*)
+
+add_executable(viewplan_echo_peer transport/echo_peer.cpp)
+target_link_libraries(viewplan_echo_peer PRIVATE viewplan_test_support)
+viewplan_set_warnings(viewplan_echo_peer)
+
+add_executable(transport_process_test transport/transport_process_test.cpp)
+target_link_libraries(transport_process_test PRIVATE viewplan_test_support GTest::gtest_main)
+target_compile_definitions(transport_process_test PRIVATE
+  VIEWPLAN_DEFAULT_ECHO_PEER="$<TARGET_FILE:viewplan_echo_peer>")
+add_dependencies(transport_process_test viewplan_echo_peer)
+viewplan_set_warnings(transport_process_test)
+viewplan_add_dds_test(NAME transport_two_processes LABELS dds TIMEOUT 180
+  COMMAND transport_process_test)
+
+# The interim main job: two child processes exchange ticks on the domain given.
+viewplan_test_domain(demo_domain)
+add_test(NAME transport_demo
+  COMMAND viewplan_transport_demo --count 20 --rate 200 --domain ${demo_domain})
+set_tests_properties(transport_demo PROPERTIES LABELS dds TIMEOUT 60)
+
+# ---------------------------------------------------------------- cross-vendor
+if(VIEWPLAN_PEER_BUILD)
+  load_cache("${VIEWPLAN_PEER_BUILD}" READ_WITH_PREFIX PEER_ VIEWPLAN_DDS)
+  if(NOT PEER_VIEWPLAN_DDS OR PEER_VIEWPLAN_DDS STREQUAL VIEWPLAN_DDS)
+    message(FATAL_ERROR "VIEWPLAN_PEER_BUILD='${VIEWPLAN_PEER_BUILD}' must be a configured build "
+                        "tree of the other DDS vendor (it has '${PEER_VIEWPLAN_DDS}', this is '${VIEWPLAN_DDS}')")
+  endif()
+  set(peer_tests "${VIEWPLAN_PEER_BUILD}/tests")
+  # This vendor writes first and reads the echo; the peer vendor echoes.
+  viewplan_add_dds_test(NAME cross_vendor_${VIEWPLAN_DDS}_to_${PEER_VIEWPLAN_DDS}
+    LABELS cross_vendor TIMEOUT 180
+    COMMAND transport_process_test
+    ENVIRONMENT "VIEWPLAN_ECHO_PEER=${peer_tests}/viewplan_echo_peer")
+  # And the other way round.
+  viewplan_add_dds_test(NAME cross_vendor_${PEER_VIEWPLAN_DDS}_to_${VIEWPLAN_DDS}
+    LABELS cross_vendor TIMEOUT 180
+    COMMAND "${peer_tests}/transport_process_test"
+    ENVIRONMENT "VIEWPLAN_ECHO_PEER=$<TARGET_FILE:viewplan_echo_peer>")
+endif()
+
+# ---------------------------------------------------------------- lint
+add_test(NAME lint_layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-layers.sh")
+add_test(NAME lint_format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-format.sh")
+add_test(NAME lint_unknown_vendor_fails_configure
+  COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-unknown-vendor.sh" "${CMAKE_COMMAND}")
+add_test(NAME lint_idlgen_rejects_unsupported_idl
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tests/idl/idlgen_test.py"
+          "${VIEWPLAN_IDLGEN}")
+set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
+  lint_idlgen_rejects_unsupported_idl PROPERTIES LABELS lint TIMEOUT 120
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -33,8 +33,8 @@ double SecondsOf(const viewplan::wire::builtin_interfaces::msg::Time& time) {
 
 int RunTalker(std::uint32_t domain, int count, double rate_hz) {
   auto participant = transport::CreateDdsParticipant({domain, "demo/talker"});
-  auto writer = participant->CreateWriter<Tick>(
-      kTopic, transport::QosFor(transport::QosProfile::kLockstep));
+  auto writer =
+      participant->CreateWriter<Tick>(kTopic, transport::QosFor(transport::QosProfile::kLockstep));
   if (!transport::WaitForMatched(writer, 1, kMatchTimeout)) {
     std::cerr << "talker: no listener matched on domain " << domain << " within "
               << kMatchTimeout.count() << " s\n";
@@ -78,9 +78,9 @@ int RunListener(std::uint32_t domain, int count) {
   }
   std::sort(latencies.begin(), latencies.end());
   const auto percentile = [&](double p) {
-    return latencies.empty() ? 0.0
-                             : latencies[static_cast<std::size_t>(
-                                   p * static_cast<double>(latencies.size() - 1))];
+    return latencies.empty()
+               ? 0.0
+               : latencies[static_cast<std::size_t>(p * static_cast<double>(latencies.size() - 1))];
   };
   std::printf("listener (%s, domain %u): received %zu of %d ticks, %d out of sequence\n",
               std::string(transport::DdsVendorName()).c_str(), domain, latencies.size(), count,
@@ -121,7 +121,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   app.add_option("--count", count, "ticks to send")->check(CLI::Range(1, 1000000));
   app.add_option("--rate", rate_hz, "ticks per second")->check(CLI::Range(0.1, 10000.0));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);  // prints the help or the error
+    return code == 0 ? 0 : 2;          // a bad argument is a configuration error
+  }
 
   try {
     if (role == "talker") return RunTalker(domain, count, rate_hz);
@@ -129,9 +134,9 @@ int main(int argc, char** argv) {
     std::printf("viewplan transport demo: vendor %s, domain %u, %d ticks at %.0f Hz\n",
                 std::string(transport::DdsVendorName()).c_str(), domain, count, rate_hz);
     std::fflush(stdout);  // before the children write to the same stream
-    const std::vector<std::string> common = {"--domain", std::to_string(domain), "--count",
-                                             std::to_string(count), "--rate",
-                                             std::to_string(rate_hz)};
+    const std::vector<std::string> common = {"--domain", std::to_string(domain),
+                                             "--count",  std::to_string(count),
+                                             "--rate",   std::to_string(rate_hz)};
     std::vector<std::string> listener = {"viewplan_transport_demo", "--role", "listener"};
     std::vector<std::string> talker = {"viewplan_transport_demo", "--role", "talker"};
     listener.insert(listener.end(), common.begin(), common.end());

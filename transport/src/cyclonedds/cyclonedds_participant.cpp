@@ -2,7 +2,10 @@
 // and the generated conversions that includes a Cyclone header.
 #include <dds/dds.h>
 
+#include <atomic>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -81,6 +84,31 @@ QosPtr PartitionQos(const Qos& qos) {
   return result;
 }
 
+/// Incompatible-QoS events other than a partition mismatch. Cyclone reports a peer in
+/// another partition as incompatible (policy PARTITION); Fast DDS and the in-memory
+/// transport do not, and another partition is isolation, not a conflict. Cyclone 0.10
+/// calls no listener for a writer's offered-incompatible status, so both sides poll it:
+/// each read adds the change since the previous read unless its last policy was PARTITION
+/// (events of several policies between two reads count as the last one).
+class IncompatibleQosCount {
+ public:
+  template <class Status>
+  std::int32_t Add(const Status& status) {
+    if (status.last_policy_id != DDS_PARTITION_QOS_POLICY_ID) {
+      count_ += status.total_count_change;
+    }
+    return count_;
+  }
+
+ private:
+  std::atomic<std::int32_t> count_{0};
+};
+
+struct ListenerDeleter {
+  void operator()(dds_listener_t* listener) const { dds_delete_listener(listener); }
+};
+using ListenerPtr = std::unique_ptr<dds_listener_t, ListenerDeleter>;
+
 const CycloneType& TypeFor(const detail::PlainType& type) {
   const CycloneType* found = FindCycloneType(type.dds_type_name);
   if (found == nullptr) {
@@ -95,14 +123,14 @@ class CycloneWriter final : public detail::WriterBackend {
                 const Qos& qos)
       : type_(type), sample_(type.sample_size / sizeof(std::max_align_t) + 1) {
     const std::string where = "topic '" + topic + "' (" + std::string(type.dds_type_name) + ")";
-    topic_ = Entity(Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr,
-                                           nullptr),
-                          "dds_create_topic for " + where));
+    topic_ = Entity(
+        Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr, nullptr),
+              "dds_create_topic for " + where));
     publisher_ = Entity(Check(dds_create_publisher(participant, PartitionQos(qos).get(), nullptr),
                               "dds_create_publisher for " + where));
-    writer_ = Entity(Check(dds_create_writer(publisher_.get(), topic_.get(),
-                                             EndpointQos(qos).get(), nullptr),
-                           "dds_create_writer on " + where + " with QoS " + Describe(qos)));
+    writer_ = Entity(
+        Check(dds_create_writer(publisher_.get(), topic_.get(), EndpointQos(qos).get(), nullptr),
+              "dds_create_writer on " + where + " with QoS " + Describe(qos)));
   }
 
   ~CycloneWriter() override {
@@ -126,11 +154,11 @@ class CycloneWriter final : public detail::WriterBackend {
           "dds_get_publication_matched_status");
     Check(dds_get_offered_incompatible_qos_status(writer_.get(), &incompatible),
           "dds_get_offered_incompatible_qos_status");
-    return {static_cast<std::int32_t>(matched.current_count),
-            static_cast<std::int32_t>(incompatible.total_count)};
+    return {static_cast<std::int32_t>(matched.current_count), incompatible_qos_.Add(incompatible)};
   }
 
  private:
+  mutable IncompatibleQosCount incompatible_qos_;
   const CycloneType& type_;
   std::vector<std::max_align_t> sample_;  // the C struct dds_write() reads
   Arena arena_;
@@ -145,17 +173,15 @@ class CycloneReader final : public detail::ReaderBackend {
                 const Qos& qos, std::shared_ptr<detail::DataNotifier> notifier)
       : type_(type), notifier_(std::move(notifier)) {
     const std::string where = "topic '" + topic + "' (" + std::string(type.dds_type_name) + ")";
-    topic_ = Entity(Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr,
-                                           nullptr),
-                          "dds_create_topic for " + where));
-    subscriber_ =
-        Entity(Check(dds_create_subscriber(participant, PartitionQos(qos).get(), nullptr),
-                     "dds_create_subscriber for " + where));
-    dds_listener_t* listener = dds_create_listener(notifier_.get());
-    dds_lset_data_available(listener, &CycloneReader::OnDataAvailable);
+    topic_ = Entity(
+        Check(dds_create_topic(participant, type.descriptor, topic.c_str(), nullptr, nullptr),
+              "dds_create_topic for " + where));
+    subscriber_ = Entity(Check(dds_create_subscriber(participant, PartitionQos(qos).get(), nullptr),
+                               "dds_create_subscriber for " + where));
+    ListenerPtr listener(dds_create_listener(notifier_.get()));
+    dds_lset_data_available(listener.get(), &CycloneReader::OnDataAvailable);
     const dds_entity_t reader =
-        dds_create_reader(subscriber_.get(), topic_.get(), EndpointQos(qos).get(), listener);
-    dds_delete_listener(listener);
+        dds_create_reader(subscriber_.get(), topic_.get(), EndpointQos(qos).get(), listener.get());
     reader_ = Entity(Check(reader, "dds_create_reader on " + where + " with QoS " + Describe(qos)));
   }
 
@@ -185,8 +211,7 @@ class CycloneReader final : public detail::ReaderBackend {
           "dds_get_subscription_matched_status");
     Check(dds_get_requested_incompatible_qos_status(reader_.get(), &incompatible),
           "dds_get_requested_incompatible_qos_status");
-    return {static_cast<std::int32_t>(matched.current_count),
-            static_cast<std::int32_t>(incompatible.total_count)};
+    return {static_cast<std::int32_t>(matched.current_count), incompatible_qos_.Add(incompatible)};
   }
 
  private:
@@ -195,6 +220,7 @@ class CycloneReader final : public detail::ReaderBackend {
     static_cast<detail::DataNotifier*>(notifier)->Notify();
   }
 
+  mutable IncompatibleQosCount incompatible_qos_;
   const CycloneType& type_;
   std::shared_ptr<detail::DataNotifier> notifier_;
   Entity topic_;
@@ -205,9 +231,9 @@ class CycloneReader final : public detail::ReaderBackend {
 class CycloneParticipant final : public Participant {
  public:
   explicit CycloneParticipant(const ParticipantOptions& options) : Participant(options) {
-    participant_ = Entity(Check(dds_create_participant(options.domain_id, nullptr, nullptr),
-                                "dds_create_participant on domain " +
-                                    std::to_string(options.domain_id)));
+    participant_ =
+        Entity(Check(dds_create_participant(options.domain_id, nullptr, nullptr),
+                     "dds_create_participant on domain " + std::to_string(options.domain_id)));
   }
 
   std::string_view backend_name() const override { return "cyclonedds"; }
@@ -216,18 +242,33 @@ class CycloneParticipant final : public Participant {
   std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,
                                                              const detail::PlainType& type,
                                                              const Qos& qos) override {
-    return std::make_unique<CycloneWriter>(participant_.get(), topic, TypeFor(type), qos);
+    return std::make_unique<CycloneWriter>(participant_.get(), topic, TypeForTopic(topic, type),
+                                           qos);
   }
 
   std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(const std::string& topic,
                                                              const detail::PlainType& type,
                                                              const Qos& qos) override {
-    return std::make_unique<CycloneReader>(participant_.get(), topic, TypeFor(type), qos,
-                                           notifier());
+    return std::make_unique<CycloneReader>(participant_.get(), topic, TypeForTopic(topic, type),
+                                           qos, notifier());
   }
 
  private:
+  /// Cyclone 0.10 (XTypes) lets one participant use a topic name with several types; the
+  /// other backends do not, and a second type on a topic is a mistake here: refuse it.
+  const CycloneType& TypeForTopic(const std::string& topic, const detail::PlainType& type) {
+    std::lock_guard lock(mutex_);
+    const auto [entry, inserted] = topic_types_.emplace(topic, type.dds_type_name);
+    if (!inserted && entry->second != type.dds_type_name) {
+      throw TransportError("cyclonedds: topic '" + topic + "' has type " + entry->second +
+                           " in this participant, not " + type.dds_type_name);
+    }
+    return TypeFor(type);
+  }
+
   Entity participant_;
+  std::mutex mutex_;
+  std::map<std::string, std::string> topic_types_;
 };
 
 }  // namespace

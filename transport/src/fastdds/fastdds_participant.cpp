@@ -82,13 +82,15 @@ void CheckReturn(const eprosima::fastrtps::types::ReturnCode_t& code, const std:
 
 dds::PublisherQos PublisherQosFor(const Qos& qos) {
   dds::PublisherQos result = dds::PUBLISHER_QOS_DEFAULT;
-  for (const std::string& partition : qos.partitions) result.partition().push_back(partition.c_str());
+  for (const std::string& partition : qos.partitions)
+    result.partition().push_back(partition.c_str());
   return result;
 }
 
 dds::SubscriberQos SubscriberQosFor(const Qos& qos) {
   dds::SubscriberQos result = dds::SUBSCRIBER_QOS_DEFAULT;
-  for (const std::string& partition : qos.partitions) result.partition().push_back(partition.c_str());
+  for (const std::string& partition : qos.partitions)
+    result.partition().push_back(partition.c_str());
   return result;
 }
 
@@ -113,16 +115,25 @@ const FastDdsType& TypeFor(const detail::PlainType& type) {
   return *found;
 }
 
+constexpr std::uint32_t kMaxDomainId = 232;
+
 /// The DomainParticipant and its topics; writers and readers share it, so it is deleted
 /// only after the last of them.
 class Core {
  public:
   explicit Core(const ParticipantOptions& options) {
+    // Fast DDS 2.9 calls exit() from create_participant when 7400 + 250 * domain + offsets
+    // exceeds the UDP port range, instead of returning an error: refuse such ids first.
+    if (options.domain_id > kMaxDomainId) {
+      throw TransportError("fastdds: domain id " + std::to_string(options.domain_id) +
+                           " is out of range 0.." + std::to_string(kMaxDomainId) +
+                           " (its RTPS ports would exceed 65535)");
+    }
     LastErrorLog::Instance();
     dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
     qos.name(options.name);
-    participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-        options.domain_id, qos);
+    participant_ =
+        dds::DomainParticipantFactory::get_instance()->create_participant(options.domain_id, qos);
     if (participant_ == nullptr) {
       Fail("create_participant on domain " + std::to_string(options.domain_id));
     }
@@ -152,8 +163,8 @@ class Core {
       CheckReturn(support.register_type(participant_),
                   "register_type " + std::string(type.dds_type_name));
     }
-    dds::Topic* topic = participant_->create_topic(name, std::string(type.dds_type_name),
-                                                   dds::TOPIC_QOS_DEFAULT);
+    dds::Topic* topic =
+        participant_->create_topic(name, std::string(type.dds_type_name), dds::TOPIC_QOS_DEFAULT);
     if (topic == nullptr) Fail("create_topic '" + name + "'");
     topics_[name] = topic;
     return topic;
@@ -170,14 +181,12 @@ class FastDdsWriter final : public detail::WriterBackend {
  public:
   FastDdsWriter(std::shared_ptr<Core> core, const std::string& topic, const FastDdsType& type,
                 const Qos& qos)
-      : core_(std::move(core)),
-        type_(type),
-        sample_(type.create_sample(), type.destroy_sample) {
+      : core_(std::move(core)), type_(type), sample_(type.create_sample(), type.destroy_sample) {
     dds::Topic* dds_topic = core_->TopicFor(topic, type);
     publisher_ = core_->participant()->create_publisher(PublisherQosFor(qos));
     if (publisher_ == nullptr) Fail("create_publisher for topic '" + topic + "'");
-    writer_ = publisher_->create_datawriter(
-        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos));
+    writer_ =
+        publisher_->create_datawriter(dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos));
     if (writer_ == nullptr) {
       Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
     }
@@ -232,9 +241,9 @@ class FastDdsReader final : public detail::ReaderBackend {
     dds::Topic* dds_topic = core_->TopicFor(topic, type);
     subscriber_ = core_->participant()->create_subscriber(SubscriberQosFor(qos));
     if (subscriber_ == nullptr) Fail("create_subscriber for topic '" + topic + "'");
-    reader_ = subscriber_->create_datareader(dds_topic,
-                                             EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos),
-                                             &listener_, dds::StatusMask::data_available());
+    reader_ =
+        subscriber_->create_datareader(dds_topic, EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos),
+                                       &listener_, dds::StatusMask::data_available());
     if (reader_ == nullptr) {
       Fail("create_datareader on topic '" + topic + "' with QoS " + Describe(qos));
     }

@@ -179,10 +179,10 @@ class InProcessReader final : public detail::ReaderBackend {
     EndpointStatus status;
     status.incompatible_qos = endpoint_.incompatible_qos;
     for (WriterEndpoint* writer : topic_.writers) {
-      status.matched +=
-          PartitionsIntersect(writer->qos, endpoint_.qos) && QosCompatible(writer->qos, endpoint_.qos)
-              ? 1
-              : 0;
+      status.matched += PartitionsIntersect(writer->qos, endpoint_.qos) &&
+                                QosCompatible(writer->qos, endpoint_.qos)
+                            ? 1
+                            : 0;
     }
     return status;
   }

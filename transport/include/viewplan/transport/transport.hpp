@@ -235,9 +235,9 @@ class Participant {
   template <class T>
   Reader<T> CreateReader(const std::string& topic, const Qos& qos,
                          std::function<void(const T&)> on_sample = nullptr) {
-    auto state = std::make_shared<detail::ReaderState>(detail::ReaderState{
-        topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos), nullptr,
-        detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy)});
+    auto state = std::make_shared<detail::ReaderState>(
+        detail::ReaderState{topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos),
+                            nullptr, detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy)});
     if (on_sample) {
       state->handler = [handler = std::move(on_sample)](const void* sample) {
         handler(*static_cast<const T*>(sample));
@@ -264,10 +264,12 @@ class Participant {
   /// The notifier that backends of this participant call when data arrives.
   std::shared_ptr<detail::DataNotifier> notifier() const;
 
-  virtual std::unique_ptr<detail::WriterBackend> CreateWriterBackend(
-      const std::string& topic, const detail::PlainType& type, const Qos& qos) = 0;
-  virtual std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(
-      const std::string& topic, const detail::PlainType& type, const Qos& qos) = 0;
+  virtual std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,
+                                                                     const detail::PlainType& type,
+                                                                     const Qos& qos) = 0;
+  virtual std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(const std::string& topic,
+                                                                     const detail::PlainType& type,
+                                                                     const Qos& qos) = 0;
 
  private:
   void Register(const std::shared_ptr<detail::ReaderState>& state);
@@ -301,6 +303,12 @@ std::unique_ptr<Participant> CreateInProcessParticipant(std::shared_ptr<InProces
                                                         const ParticipantOptions& options);
 
 /// Polls `endpoint.Status().matched` until it reaches `count`; false after `timeout`.
+///
+/// Matching is seen from one side at a time: a writer that has matched a remote reader may
+/// still be unknown to that reader for a few milliseconds, and a reader drops data from a
+/// writer it does not know. So a volatile sample written right after WaitForMatched() on
+/// the writer alone can be lost; when the first sample matters, wait for a sign of life
+/// from the far side (a status message, an echo) or use a transient-local topic.
 template <class Endpoint>
 bool WaitForMatched(const Endpoint& endpoint, std::int32_t count,
                     std::chrono::milliseconds timeout) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 (bookworm) packages viewplan needs to build and test, if missing.
+# Safe to run again: it installs only what is not there yet.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build git python3 pkg-config clang-format
+  cyclonedds-dev cyclonedds-tools                                 # Cyclone DDS 0.10, idlc, ddsperf
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools         # Fast DDS 2.9, fastddsgen 2.3
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: run as root or install sudo" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# README command 2 (and .ci/run): installs what is missing, builds both DDS vendors with
+# warnings as errors and an ASan+UBSan tree, and runs every test:
+#   build/ci-fastdds    Fast DDS: unit and dds tests
+#   build/ci-cyclonedds Cyclone DDS: unit, dds, lint, and the cross-vendor tests against
+#                       the Fast DDS tree
+#   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
+#                       unit and dds tests
+# Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
+set -uo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+start=$(date +%s)
+
+bash scripts/install-deps.sh || exit 1
+
+step() { echo; echo "=== $* ($(( $(date +%s) - start )) s)"; }
+
+step "build: Fast DDS"
+bash scripts/build.sh fastdds build/ci-fastdds -DVIEWPLAN_WERROR=ON \
+  -DVIEWPLAN_TEST_DOMAIN_BASE=110 || exit 1
+step "build: Cyclone DDS (cross-vendor peer: build/ci-fastdds)"
+bash scripts/build.sh cyclonedds build/ci-cyclonedds -DVIEWPLAN_WERROR=ON \
+  -DVIEWPLAN_TEST_DOMAIN_BASE=130 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
+step "build: Cyclone DDS with ASan+UBSan"
+bash scripts/build.sh cyclonedds build/ci-asan -DVIEWPLAN_WERROR=ON \
+  -DVIEWPLAN_TEST_DOMAIN_BASE=150 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
+
+passed=0
+failed=0
+run_ctest() {  # run_ctest DIR CTEST_ARGS...
+  local dir=$1
+  shift
+  step "tests: $dir $*"
+  local log
+  log=$(mktemp)
+  (cd "$dir" && ctest -j2 --output-on-failure "$@") 2>&1 | tee "$log"
+  local summary
+  summary=$(grep -E '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -1)
+  if [ -z "$summary" ]; then
+    echo "test-all: no ctest summary from $dir"
+    failed=$((failed + 1))
+  else
+    local bad total
+    bad=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$summary")
+    total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$summary")
+    passed=$((passed + total - bad))
+    failed=$((failed + bad))
+  fi
+  rm -f "$log"
+}
+
+run_ctest build/ci-fastdds -LE lint
+run_ctest build/ci-cyclonedds
+# LeakSanitizer is off for the DDS tests: the vendors' libraries are not instrumented and
+# keep process-wide state alive until exit. Memory errors in our code still abort.
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L dds
+UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L unit
+
+echo
+echo "test-all: $(( $(date +%s) - start )) s"
+echo "all trees: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,282 @@
+// One behavioural contract, checked on every backend: the in-memory network and the DDS
+// vendor of this build (two participants in this process, talking through real DDS).
+// What passes here for "inproc" and fails for DDS, or the other way, is a difference that
+// service code could see.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <thread>
+
+#include <unistd.h>
+
+#include "transport_test_support.hpp"
+#include "viewplan/transport/transport.hpp"
+#include "viewplan/wire/all_types.hpp"
+#include "wire_samples.hpp"
+
+namespace viewplan::transport {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::MakeSample;
+using testing::TakeUntil;
+using testing::ToText;
+using testing::TypeLabel;
+using Tick = wire::viewplan_msgs::msg::Tick;
+using JointState = wire::sensor_msgs::msg::JointState;
+
+constexpr auto kMatchTimeout = 20s;
+
+std::uint32_t TestDomain() { return testing::TestDomain(42); }
+
+/// A unique topic prefix per test, so that tests sharing a domain never see each other.
+std::string TopicPrefix() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string("test/") + info->test_suite_name() + "/" + info->name();
+  for (char& c : name) {
+    if (c == '.') c = '_';
+  }
+  return name + "/" + std::to_string(::getpid());
+}
+
+class TransportContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Participant> MakeParticipant(const std::string& name) {
+    if (GetParam() == "inproc") return CreateInProcessParticipant(network_, {TestDomain(), name});
+    return CreateDdsParticipant({TestDomain(), name});
+  }
+
+  template <class T>
+  void ExpectRoundTrip(Participant& sender, Participant& receiver) {
+    SCOPED_TRACE(TypeLabel<T>());
+    const std::string topic = TopicPrefix() + "/" + TypeLabel<T>();
+    const Qos qos = QosFor(QosProfile::kLockstep);
+    auto reader = receiver.CreateReader<T>(topic, qos);
+    auto writer = sender.CreateWriter<T>(topic, qos);
+    ASSERT_TRUE(WaitForMatched(writer, 1, kMatchTimeout));
+    ASSERT_TRUE(WaitForMatched(reader, 1, kMatchTimeout));
+    std::vector<T> sent;
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+      sent.push_back(MakeSample<T>(seed));
+      writer.WriteAsIs(sent.back());
+    }
+    const std::vector<T> received = TakeUntil(reader, sent.size());
+    ASSERT_EQ(received.size(), sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      EXPECT_TRUE(received[i] == sent[i]) << "sample " << i << "\nsent:     " << ToText(sent[i])
+                                          << "\nreceived: " << ToText(received[i]);
+    }
+  }
+
+  std::shared_ptr<InProcessNetwork> network_ = CreateInProcessNetwork();
+};
+
+TEST_P(TransportContract, EveryWireTypeRoundTripsUnchanged) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+#define VIEWPLAN_ROUND_TRIP(Type) ExpectRoundTrip<Type>(*sender, *receiver);
+  VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ROUND_TRIP)
+#undef VIEWPLAN_ROUND_TRIP
+}
+
+TEST_P(TransportContract, SamplesWithDifferentSeedsDiffer) {
+  // Guards the round-trip test: equal samples would hide a backend that drops fields.
+  EXPECT_FALSE(MakeSample<wire::viewplan_msgs::msg::Estimate>(1) ==
+               MakeSample<wire::viewplan_msgs::msg::Estimate>(2));
+}
+
+TEST_P(TransportContract, WriteStampsSequenceSourceAndSendTime) {
+  auto sender = MakeParticipant("camera/wide");
+  auto receiver = MakeParticipant("receiver");
+  const Qos qos = QosFor(QosProfile::kLockstep);
+  auto reader = receiver->CreateReader<Tick>(TopicPrefix(), qos);
+  auto writer = sender->CreateWriter<Tick>(TopicPrefix(), qos);
+  ASSERT_TRUE(WaitForMatched(writer, 1, kMatchTimeout));
+  const auto before = detail::WallClockNow();
+  Tick tick;
+  EXPECT_EQ(writer.Write(tick), 1u);
+  EXPECT_EQ(writer.Write(tick), 2u);
+  const auto received = TakeUntil(reader, 2);
+  ASSERT_EQ(received.size(), 2u);
+  EXPECT_EQ(received[0].info.sequence_number, 1u);
+  EXPECT_EQ(received[1].info.sequence_number, 2u);
+  EXPECT_EQ(received[1].info.source, "camera/wide");
+  EXPECT_GE(received[1].info.send_stamp.sec, before.sec);
+}
+
+TEST_P(TransportContract, IncompatibleQosIsReportedOnBothSidesAndNothingFlows) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  // A reader that asks for reliable delivery from a best-effort writer, and one that asks
+  // for transient-local history from a volatile writer: DDS request/offer forbids both.
+  auto best_effort =
+      sender->CreateWriter<Tick>(TopicPrefix() + "/a", QosFor(QosProfile::kSensorData));
+  auto wants_reliable =
+      receiver->CreateReader<Tick>(TopicPrefix() + "/a", QosFor(QosProfile::kRosDefault));
+  auto volatile_writer =
+      sender->CreateWriter<Tick>(TopicPrefix() + "/b", QosFor(QosProfile::kRosDefault));
+  auto wants_history =
+      receiver->CreateReader<Tick>(TopicPrefix() + "/b", QosFor(QosProfile::kLatched));
+
+  const auto deadline = std::chrono::steady_clock::now() + kMatchTimeout;
+  while ((best_effort.Status().incompatible_qos == 0 ||
+          wants_reliable.Status().incompatible_qos == 0 ||
+          volatile_writer.Status().incompatible_qos == 0 ||
+          wants_history.Status().incompatible_qos == 0) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+  }
+  EXPECT_GE(best_effort.Status().incompatible_qos, 1);
+  EXPECT_GE(wants_reliable.Status().incompatible_qos, 1);
+  EXPECT_GE(volatile_writer.Status().incompatible_qos, 1);
+  EXPECT_GE(wants_history.Status().incompatible_qos, 1);
+  EXPECT_EQ(best_effort.Status().matched, 0);
+  EXPECT_EQ(wants_history.Status().matched, 0);
+  Tick tick;
+  best_effort.Write(tick);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(wants_reliable.Take().has_value());
+}
+
+TEST_P(TransportContract, CompatibleButDifferentQosMatches) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  // A reliable, transient-local writer serves a best-effort, volatile reader.
+  auto writer = sender->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLatched));
+  auto reader = receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kSensorData));
+  EXPECT_TRUE(WaitForMatched(writer, 1, kMatchTimeout));
+  EXPECT_TRUE(WaitForMatched(reader, 1, kMatchTimeout));
+  EXPECT_EQ(reader.Status().incompatible_qos, 0);
+}
+
+TEST_P(TransportContract, PartitionsIsolateTopicsOfTheSameName) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  auto sl_writer = sender->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep, {"sl"}));
+  auto ot_reader =
+      receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep, {"ot"}));
+  auto sl_reader =
+      receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep, {"sl"}));
+  ASSERT_TRUE(WaitForMatched(sl_reader, 1, kMatchTimeout));
+  Tick tick;
+  tick.instant = 7;
+  sl_writer.Write(tick);
+  const auto received = TakeUntil(sl_reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_EQ(received[0].instant, 7u);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(ot_reader.Take().has_value());
+  EXPECT_EQ(ot_reader.Status().matched, 0);
+  EXPECT_EQ(ot_reader.Status().incompatible_qos, 0);  // another partition is no QoS conflict
+  EXPECT_EQ(sl_writer.Status().matched, 1);
+}
+
+TEST_P(TransportContract, LateTransientLocalReaderGetsTheLastSampleVolatileGetsNone) {
+  auto sender = MakeParticipant("sender");
+  auto writer = sender->CreateWriter<JointState>(TopicPrefix(), QosFor(QosProfile::kLatched));
+  JointState first = MakeSample<JointState>(1);
+  JointState last = MakeSample<JointState>(2);
+  writer.WriteAsIs(first);
+  writer.WriteAsIs(last);
+
+  auto receiver = MakeParticipant("receiver");
+  auto latched = receiver->CreateReader<JointState>(TopicPrefix(), QosFor(QosProfile::kLatched));
+  auto late_volatile =
+      receiver->CreateReader<JointState>(TopicPrefix(), QosFor(QosProfile::kRosDefault));
+  const auto received = TakeUntil(latched, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_TRUE(received[0] == last) << ToText(received[0]);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(latched.Take().has_value());  // keep-last 1: the first one is gone
+  EXPECT_FALSE(late_volatile.Take().has_value());
+}
+
+TEST_P(TransportContract, DispatchRunsHandlersOnTheCallingThreadInOrder) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  std::vector<std::uint32_t> instants;
+  std::thread::id handler_thread;
+  auto reader = receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep),
+                                             [&](const Tick& tick) {
+                                               instants.push_back(tick.instant);
+                                               handler_thread = std::this_thread::get_id();
+                                             });
+  auto writer = sender->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep));
+  ASSERT_TRUE(WaitForMatched(writer, 1, kMatchTimeout));
+  for (std::uint32_t instant = 0; instant < 5; ++instant) {
+    Tick tick;
+    tick.instant = instant;
+    writer.Write(tick);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (instants.size() < 5 && std::chrono::steady_clock::now() < deadline) {
+    receiver->Dispatch(100ms);
+  }
+  EXPECT_EQ(instants, (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(handler_thread, std::this_thread::get_id());
+}
+
+TEST_P(TransportContract, DispatchTimesOutWithNothingAndWakeEndsTheWait) {
+  auto receiver = MakeParticipant("receiver");
+  auto reader = receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep),
+                                             [](const Tick&) {});
+  EXPECT_EQ(receiver->Dispatch(50ms), 0u);
+
+  const auto start = std::chrono::steady_clock::now();
+  std::thread waker([&] {
+    std::this_thread::sleep_for(100ms);
+    receiver->Wake();
+  });
+  EXPECT_EQ(receiver->Dispatch(20s), 0u);
+  waker.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+}
+
+TEST_P(TransportContract, AHandlerMayDestroyAnotherReaderDuringDispatch) {
+  auto participant = MakeParticipant("both");
+  std::optional<Reader<Tick>> second;
+  int first_calls = 0;
+  auto first = participant->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep),
+                                               [&](const Tick&) {
+                                                 ++first_calls;
+                                                 second.reset();
+                                               });
+  second.emplace(
+      participant->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep),
+                                      [](const Tick&) { FAIL() << "destroyed reader called"; }));
+  auto writer = participant->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep));
+  ASSERT_TRUE(WaitForMatched(writer, 2, kMatchTimeout));
+  Tick tick;
+  writer.Write(tick);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (first_calls == 0 && std::chrono::steady_clock::now() < deadline)
+    participant->Dispatch(100ms);
+  EXPECT_EQ(first_calls, 1);
+}
+
+TEST_P(TransportContract, ATopicKeepsItsTypeWithinAParticipant) {
+  auto participant = MakeParticipant("one");
+  auto writer = participant->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep));
+  EXPECT_THROW(participant->CreateReader<JointState>(TopicPrefix(), QosFor(QosProfile::kLockstep)),
+               TransportError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TransportContract, ::testing::Values("inproc", "dds"),
+                         [](const auto& backend) { return backend.param; });
+
+TEST(DdsParticipant, AnInvalidDomainIdIsAnErrorWithTheVendorsReason) {
+  try {
+    CreateDdsParticipant({5000, "bad"});
+    FAIL() << "domain 5000 was accepted";
+  } catch (const TransportError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(std::string(DdsVendorName())), std::string::npos) << message;
+    EXPECT_NE(message.find("5000"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace viewplan::transport
