@@ -18,13 +18,13 @@ step() { echo; echo "=== $* ($(( $(date +%s) - start )) s)"; }
 
 step "build: Fast DDS"
 bash scripts/build.sh fastdds build/ci-fastdds -DVIEWPLAN_WERROR=ON \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=110 || exit 1
+  -DVIEWPLAN_TEST_DOMAIN_BASE=10 || exit 1
 step "build: Cyclone DDS (cross-vendor peer: build/ci-fastdds)"
 bash scripts/build.sh cyclonedds build/ci-cyclonedds -DVIEWPLAN_WERROR=ON \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=130 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
+  -DVIEWPLAN_TEST_DOMAIN_BASE=30 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
 step "build: Cyclone DDS with ASan+UBSan"
 bash scripts/build.sh cyclonedds build/ci-asan -DVIEWPLAN_WERROR=ON \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=150 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
+  -DVIEWPLAN_TEST_DOMAIN_BASE=50 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
 
 passed=0
 failed=0

@@ -1,13 +1,19 @@
 # Tests, labelled by kind: unit (no DDS), dds (talks through the configured vendor),
 # cross_vendor (this build with the other vendor's, VIEWPLAN_PEER_BUILD), lint.
 # Every test that touches DDS gets its own domain id, from VIEWPLAN_TEST_DOMAIN_BASE up,
-# so that tests and build trees run in parallel never cross-talk.
+# so that tests and build trees run in parallel never cross-talk. Keep ids at or below
+# 101: RTPS ports are 7400 + 250 * id + small offsets, and above that they fall inside
+# Linux's ephemeral range (32768-60999), where any socket may already hold them.
 find_package(GTest REQUIRED)
 
 set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BASE})
 # viewplan_test_domain(<var>): the next free test domain id.
 function(viewplan_test_domain out)
   get_property(domain GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN)
+  if(domain GREATER 101)
+    message(FATAL_ERROR "test domain id ${domain} is above 101 (ports in the ephemeral range); "
+                        "lower VIEWPLAN_TEST_DOMAIN_BASE")
+  endif()
   math(EXPR next "${domain} + 1")
   set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${next})
   set(${out} ${domain} PARENT_SCOPE)

@@ -112,13 +112,14 @@ int Wait(pid_t pid) {
 int main(int argc, char** argv) {
   CLI::App app{"viewplan_transport_demo: two processes exchange ticks over DDS"};
   std::string role = "both";
-  // 200..232: clear of the test trees' domain ids (VIEWPLAN_TEST_DOMAIN_BASE 10..199).
-  std::uint32_t domain = 200 + static_cast<std::uint32_t>(getpid() % 33);
+  // 80..100: clear of the test trees' ids (10..69), and below 102, so that its ports
+  // (7400 + 250 * id) stay under Linux's ephemeral range (32768-60999).
+  std::uint32_t domain = 80 + static_cast<std::uint32_t>(getpid() % 21);
   int count = 30;
   double rate_hz = 50.0;
   app.add_option("--role", role, "talker, listener, or both (as two child processes)")
       ->check(CLI::IsMember({"talker", "listener", "both"}));
-  app.add_option("--domain", domain, "DDS domain id (default: 200-232, derived from the pid)")
+  app.add_option("--domain", domain, "DDS domain id (default: 80-100, derived from the pid)")
       ->check(CLI::Range(0, 232));
   app.add_option("--count", count, "ticks to send")->check(CLI::Range(1, 1000000));
   app.add_option("--rate", rate_hz, "ticks per second")->check(CLI::Range(0.1, 10000.0));

@@ -53,6 +53,16 @@ class EchoPeerTest : public ::testing::Test {
     participant_ = CreateDdsParticipant({domain_, "echo_test"});
   }
 
+  /// False, with the peer's exit status as a test failure, once the peer has exited.
+  bool PeerRunning() {
+    if (peer_pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(peer_pid_, &status, WNOHANG) == 0) return true;
+    peer_pid_ = -1;
+    ADD_FAILURE() << "echo peer exited early (status " << status << "); its stderr says why";
+    return false;
+  }
+
   void TearDown() override {
     participant_.reset();
     if (peer_pid_ <= 0) return;
@@ -67,6 +77,7 @@ class EchoPeerTest : public ::testing::Test {
   void ExpectEchoed() {
     SCOPED_TRACE(TypeLabel<T>());
     const Qos qos = QosFor(QosProfile::kLockstep);
+    ASSERT_TRUE(PeerRunning());
     auto reader = participant_->CreateReader<T>(prefix_ + "/out/" + TypeLabel<T>(), qos);
     auto writer = participant_->CreateWriter<T>(prefix_ + "/in/" + TypeLabel<T>(), qos);
     ASSERT_TRUE(WaitForMatched(writer, 1, kMatchTimeout)) << "peer's reader never matched";
@@ -114,7 +125,9 @@ class EchoPeerTest : public ::testing::Test {
 };
 
 TEST_F(EchoPeerTest, EveryWireTypeTravelsToThePeerAndBackUnchanged) {
-#define VIEWPLAN_ECHOED(Type) ExpectEchoed<Type>();
+#define VIEWPLAN_ECHOED(Type) \
+  ExpectEchoed<Type>();       \
+  if (HasFatalFailure()) return;
   VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ECHOED)
 #undef VIEWPLAN_ECHOED
 }
