@@ -44,6 +44,7 @@ include(ViewplanIdl)
 
 message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 
+add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(services)
 

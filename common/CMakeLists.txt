@@ -1,0 +1,15 @@
+# The science core: no DDS, clocks, threads or files. Eigen only.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(viewplan_core STATIC
+  src/geometry.cpp
+  src/walking.cpp
+  src/stereo_camera.cpp
+  src/ekf.cpp
+  src/information.cpp
+  src/planner.cpp)
+add_library(viewplan::core ALIAS viewplan_core)
+target_include_directories(viewplan_core PUBLIC include)
+target_link_libraries(viewplan_core PUBLIC Eigen3::Eigen)
+target_compile_features(viewplan_core PUBLIC cxx_std_20)
+viewplan_set_warnings(viewplan_core)

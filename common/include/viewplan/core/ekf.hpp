@@ -1,0 +1,140 @@
+// The hybrid EKF (paper eq. 5; Lorch et al. 2002 via Seara & Schmidt 2005). The robot's
+// state is its support foot (x, y, theta) in the world: it stays put between foot changes
+// and is carried over to the new foot at a foot change. Landmarks and objects are in the
+// state as world positions (objects with a velocity under the constant-velocity model).
+//
+// Two architectures are built from these pieces (strategy.hpp):
+//  - coupled (S1/S2): one state with the robot, landmarks and objects; every observed
+//    feature corrects everything;
+//  - decoupled (S3): a localization state (robot + landmarks) fed by the wide camera's
+//    landmarks, and a tracker state (objects only) fed by the tele camera's objects with
+//    the robot pose as a consider parameter: its uncertainty inflates the measurement
+//    noise, and it is not corrected.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "viewplan/core/geometry.hpp"
+#include "viewplan/core/stereo_camera.hpp"
+#include "viewplan/core/walking.hpp"
+
+namespace viewplan::core {
+
+enum class FeatureKind : std::uint8_t { kLandmark = 0, kObject = 1 };
+
+/// Where a feature's state sits in the filter state.
+struct FeatureSlot {
+  std::uint32_t id = 0;
+  FeatureKind kind = FeatureKind::kLandmark;
+  int offset = 0;     ///< index of its x
+  int dimension = 3;  ///< 3: position; 6: position and velocity [m per instant]
+};
+
+/// A Gaussian over [support foot (x, y, theta) when has_robot] + features.
+struct FilterState {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;
+  bool has_robot = false;
+  Foot support = Foot::kRight;
+  std::vector<FeatureSlot> features;
+
+  static constexpr int kRobotDimension = 3;
+
+  /// A state holding only the robot.
+  static FilterState WithRobot(const Pose2& X_WF, Foot support, const Matrix3d& covariance);
+  /// A state without the robot (the S3 object tracker).
+  static FilterState WithoutRobot();
+
+  /// Appends a feature, uncorrelated with the rest. Velocity starts at zero with
+  /// `velocity_covariance` when given (constant-velocity objects).
+  void AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
+                  const Matrix3d& position_covariance,
+                  const std::optional<Matrix3d>& velocity_covariance = std::nullopt);
+
+  /// The feature with this id, or nullptr.
+  const FeatureSlot* Find(std::uint32_t id) const;
+
+  Pose2 robot() const;
+  Matrix3d robot_covariance() const;
+  Vector3d position(const FeatureSlot& feature) const;
+  Matrix3d position_covariance(const FeatureSlot& feature) const;
+  int dimension() const { return static_cast<int>(mean.size()); }
+};
+
+/// Object motion between instants, as the filter models it.
+struct ObjectMotionModel {
+  enum class Kind { kRandomWalk, kConstantVelocity };
+  Kind kind = Kind::kRandomWalk;
+  /// Random walk: standard deviation of an object's displacement per instant and axis [m].
+  double random_walk_sigma = 0.01;
+  /// Constant velocity: standard deviation of the velocity change per instant and axis
+  /// [m per instant per instant].
+  double acceleration_sigma = 0.002;
+};
+
+/// Eq. (5) with gamma = 1: the support foot changes. x_F <- x_F (+) (u + w), where u is the
+/// nominal step in the old foot's frame and w ~ N(0, step_noise); the rest is unchanged.
+void PredictFootChange(FilterState& state, const Pose2& control, const Matrix3d& step_noise,
+                       Foot new_support);
+
+/// One instant of object motion (landmarks do not move).
+void PredictObjects(FilterState& state, const ObjectMotionModel& model);
+
+/// A stereo observation of one feature: its triangulated position in the camera's
+/// optical frame [m]. The noise model is TriangulationCovarianceWorld.
+struct Observation {
+  std::uint32_t feature_id = 0;
+  Vector3d p_C;
+};
+
+/// Where a camera was looking: its intrinsics and head angles [rad].
+struct View {
+  const StereoIntrinsics* camera = nullptr;
+  double pan = 0.0;
+  double tilt = 0.0;
+};
+
+/// The robot pose given from outside, for a state without the robot (consider parameter).
+struct RobotPrior {
+  Pose2 X_WF;
+  Foot support = Foot::kRight;
+  Matrix3d covariance = Matrix3d::Zero();
+};
+
+/// The measurement model of one feature, linearized: z = R_WC^T (p_W - p_WC(robot)).
+struct Linearization {
+  Vector3d predicted_p_C;
+  Matrix3d H_robot;    ///< d z / d (x, y, theta) of the support foot
+  Matrix3d H_feature;  ///< d z / d p_W
+  Matrix3d noise;      ///< measurement covariance in the optical frame
+};
+Linearization Linearize(const WalkConfig& walk, const View& view, const Pose2& X_WF, Foot support,
+                        const Vector3d& p_W);
+
+/// Corrects `state` with the observations of one camera. Observations of features not in
+/// the state are skipped and counted. Without a robot in the state, `robot` must be given
+/// and is used as a consider parameter. Returns the number of observations used.
+int Update(FilterState& state, const WalkConfig& walk, const View& view,
+           const std::vector<Observation>& observations,
+           const std::optional<RobotPrior>& robot = std::nullopt);
+
+/// The stacked Jacobian and noise of observing `feature_ids` (all in the state), for the
+/// planner's covariance-only update. With `robot` (consider parameter), the robot's
+/// covariance is folded into the noise.
+struct StackedMeasurement {
+  Eigen::MatrixXd H;
+  Eigen::MatrixXd noise;
+};
+StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& walk,
+                                    const View& view, const std::vector<int>& feature_indices,
+                                    const std::optional<RobotPrior>& robot);
+
+/// The covariance after a linear measurement with Jacobian H and noise R (Joseph form,
+/// symmetrized): what the planner predicts a view would leave (eqs. 2, 4).
+Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
+                                    const Eigen::MatrixXd& noise);
+
+}  // namespace viewplan::core

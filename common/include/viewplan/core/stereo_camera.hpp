@@ -1,0 +1,76 @@
+// A pinhole stereo pair on a pan/tilt head (paper §4.1: ideal cameras, no distortion or
+// quantization), its field of view, and the measurement it gives the filter.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "viewplan/core/geometry.hpp"
+
+namespace viewplan::core {
+
+/// A stereo camera as configured. Give the focal length and pixel pitch (the image size
+/// then follows from the aperture), or the resolution (the focal length in pixels then
+/// follows from the aperture), or all three: then they must agree (MakeIntrinsics).
+struct StereoCameraConfig {
+  std::string name = "wide";
+  double aperture_deg = 60.0;           ///< full field of view, both axes
+  std::optional<double> focal_length;   ///< [m]
+  std::optional<double> pixel_pitch;    ///< [m]
+  std::optional<double> resolution_px;  ///< image width = height [px]
+  double baseline = 0.20;               ///< [m] (assumption)
+  double pixel_sigma = 0.5;             ///< per pixel coordinate [px] (assumption)
+  double min_depth = 0.3;               ///< nothing closer is measured [m] (assumption)
+};
+
+/// The paper's cameras: wide 60° / 2 mm, tele 30° / 20 mm, both with a 6 µm pitch.
+StereoCameraConfig PaperWideCamera();
+StereoCameraConfig PaperTeleCamera();
+
+struct StereoIntrinsics {
+  double focal_px = 0.0;     ///< focal length [px]
+  double image_size = 0.0;   ///< width = height [px]; principal point at its centre
+  double baseline = 0.0;     ///< [m]
+  double pixel_sigma = 0.0;  ///< [px]
+  double min_depth = 0.0;    ///< [m]
+};
+
+/// Intrinsics from either parametrization. Throws std::invalid_argument naming the camera
+/// and the values when the configuration is incomplete, non-physical, or inconsistent
+/// (focal length / pitch and resolution disagreeing by more than 1 %).
+StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config);
+
+/// Pose of the stereo centre's optical frame (z along the view, x right, y down) in W.
+struct CameraPose {
+  Vector3d p_WC;
+  Matrix3d R_WC;
+};
+
+/// The camera at head position `p_WH` with body heading `heading`, panned by `pan` (+ to
+/// the left) and tilted by `tilt` (+ up), both relative to the body [rad].
+CameraPose CameraPoseInWorld(const Vector3d& p_WH, double heading, double pan, double tilt);
+
+/// A point's position in the optical frame.
+Vector3d ToCamera(const CameraPose& X_WC, const Vector3d& p_W);
+
+/// Pixels (u_left, v_left, u_right, v_right) of a point given in the optical frame; the
+/// left camera sits at x = -baseline/2. Requires p_C.z() > 0.
+Eigen::Vector4d ProjectStereo(const StereoIntrinsics& camera, const Vector3d& p_C);
+/// d ProjectStereo / d p_C: 4x3.
+Eigen::Matrix<double, 4, 3> ProjectStereoJacobian(const StereoIntrinsics& camera,
+                                                  const Vector3d& p_C);
+
+/// True when both images contain the point and it is at least min_depth ahead.
+bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C);
+
+/// Covariance, in W, of the position the stereo pair triangulates for a point at
+/// `offset_W` = p_W - p_WC. Line-of-sight model: along the ray, the depth error of
+/// disparity d = u_left - u_right, sigma_r = r² sqrt(2) sigma_px / (f b); across it, the
+/// error of the mean image position, sigma_perp = r sigma_px / (sqrt(2) f). It is the
+/// exact first-order triangulation covariance on the optical axis and depends only on the
+/// point's distance and direction, not on where it falls in the image, so a feature's
+/// information does not depend on the pan and tilt that see it (docs/model.md).
+Matrix3d TriangulationCovarianceWorld(const StereoIntrinsics& camera, const Vector3d& offset_W);
+
+}  // namespace viewplan::core

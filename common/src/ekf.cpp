@@ -1,0 +1,214 @@
+#include "viewplan/core/ekf.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace viewplan::core {
+
+namespace {
+
+Matrix3d SkewZ() {
+  Matrix3d skew;
+  skew << 0, -1, 0, 1, 0, 0, 0, 0, 0;
+  return skew;
+}
+
+void Symmetrize(Eigen::MatrixXd& matrix) { matrix = 0.5 * (matrix + matrix.transpose()).eval(); }
+
+}  // namespace
+
+FilterState FilterState::WithRobot(const Pose2& X_WF, Foot support, const Matrix3d& covariance) {
+  FilterState state;
+  state.has_robot = true;
+  state.support = support;
+  state.mean = X_WF.AsVector();
+  state.covariance = covariance;
+  return state;
+}
+
+FilterState FilterState::WithoutRobot() {
+  FilterState state;
+  state.mean = Eigen::VectorXd(0);
+  state.covariance = Eigen::MatrixXd(0, 0);
+  return state;
+}
+
+void FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
+                             const Matrix3d& position_covariance,
+                             const std::optional<Matrix3d>& velocity_covariance) {
+  if (Find(id) != nullptr) {
+    throw std::invalid_argument("feature " + std::to_string(id) + " is already in the state");
+  }
+  const int offset = dimension();
+  const int size = velocity_covariance ? 6 : 3;
+  mean.conservativeResize(offset + size);
+  mean.segment<3>(offset) = p_W;
+  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(offset + size, offset + size);
+  grown.topLeftCorner(offset, offset) = covariance;
+  grown.block<3, 3>(offset, offset) = position_covariance;
+  if (velocity_covariance) {
+    mean.segment<3>(offset + 3).setZero();
+    grown.block<3, 3>(offset + 3, offset + 3) = *velocity_covariance;
+  }
+  covariance = std::move(grown);
+  features.push_back({id, kind, offset, size});
+}
+
+const FeatureSlot* FilterState::Find(std::uint32_t id) const {
+  for (const FeatureSlot& feature : features) {
+    if (feature.id == id) return &feature;
+  }
+  return nullptr;
+}
+
+Pose2 FilterState::robot() const { return Pose2::FromVector(mean.head<3>()); }
+Matrix3d FilterState::robot_covariance() const { return covariance.topLeftCorner<3, 3>(); }
+Vector3d FilterState::position(const FeatureSlot& feature) const {
+  return mean.segment<3>(feature.offset);
+}
+Matrix3d FilterState::position_covariance(const FeatureSlot& feature) const {
+  return covariance.block<3, 3>(feature.offset, feature.offset);
+}
+
+void PredictFootChange(FilterState& state, const Pose2& control, const Matrix3d& step_noise,
+                       Foot new_support) {
+  if (!state.has_robot) throw std::logic_error("PredictFootChange on a state without a robot");
+  const Pose2 old_foot = state.robot();
+  // Eq. (5) with gamma = 1: f_s(x, u, w) = x_F (+) (u + w), linearized at w = 0.
+  const Matrix3d F = ComposeJacobianFirst(old_foot, control);
+  const Matrix3d G = ComposeJacobianSecond(old_foot, control);
+  state.mean.head<3>() = Compose(old_foot, control).AsVector();
+  const int n = state.dimension();
+  auto& P = state.covariance;
+  P.topLeftCorner<3, 3>() =
+      F * P.topLeftCorner<3, 3>() * F.transpose() + G * step_noise * G.transpose();
+  if (n > 3) {
+    P.topRightCorner(3, n - 3) = F * P.topRightCorner(3, n - 3);
+    P.bottomLeftCorner(n - 3, 3) = P.topRightCorner(3, n - 3).transpose();
+  }
+  state.support = new_support;
+}
+
+void PredictObjects(FilterState& state, const ObjectMotionModel& model) {
+  for (const FeatureSlot& feature : state.features) {
+    if (feature.kind != FeatureKind::kObject) continue;
+    const int o = feature.offset;
+    auto& P = state.covariance;
+    if (feature.dimension == 3) {
+      // Random walk: p <- p + w, w ~ N(0, sigma² I).
+      P.block<3, 3>(o, o) +=
+          model.random_walk_sigma * model.random_walk_sigma * Matrix3d::Identity();
+      continue;
+    }
+    // Constant velocity: p <- p + v, v <- v + a, a ~ N(0, sigma² I) (white acceleration,
+    // entering p by half).
+    state.mean.segment<3>(o) += state.mean.segment<3>(o + 3);
+    const int n = state.dimension();
+    Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
+    F.block<3, 3>(o, o + 3) = Matrix3d::Identity();
+    const double q = model.acceleration_sigma * model.acceleration_sigma;
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+    Q.block<3, 3>(o, o) = 0.25 * q * Matrix3d::Identity();
+    Q.block<3, 3>(o, o + 3) = 0.5 * q * Matrix3d::Identity();
+    Q.block<3, 3>(o + 3, o) = 0.5 * q * Matrix3d::Identity();
+    Q.block<3, 3>(o + 3, o + 3) = q * Matrix3d::Identity();
+    P = F * P * F.transpose() + Q;
+  }
+  Symmetrize(state.covariance);
+}
+
+Linearization Linearize(const WalkConfig& walk, const View& view, const Pose2& X_WF, Foot support,
+                        const Vector3d& p_W) {
+  const Vector3d p_WH = HeadInWorld(walk, X_WF, support);
+  const CameraPose X_WC = CameraPoseInWorld(p_WH, X_WF.theta, view.pan, view.tilt);
+  const Matrix3d R_CW = X_WC.R_WC.transpose();
+  Linearization linearization;
+  linearization.predicted_p_C = R_CW * (p_W - p_WH);
+  linearization.H_feature = R_CW;
+  linearization.H_robot.col(0) = -R_CW.col(0);
+  linearization.H_robot.col(1) = -R_CW.col(1);
+  // d/dtheta of R_WC^T (p_W - p_WF - R_z(theta) o) = -R_WC^T S_z (p_W - p_WF).
+  linearization.H_robot.col(2) = -R_CW * SkewZ() * (p_W - Vector3d(X_WF.x, X_WF.y, 0.0));
+  linearization.noise =
+      R_CW * TriangulationCovarianceWorld(*view.camera, p_W - p_WH) * R_CW.transpose();
+  return linearization;
+}
+
+StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& walk,
+                                    const View& view, const std::vector<int>& feature_indices,
+                                    const std::optional<RobotPrior>& robot) {
+  if (!state.has_robot && !robot) {
+    throw std::logic_error("a state without the robot needs the robot as a consider parameter");
+  }
+  const Pose2 X_WF = state.has_robot ? state.robot() : robot->X_WF;
+  const Foot support = state.has_robot ? state.support : robot->support;
+  const int rows = 3 * static_cast<int>(feature_indices.size());
+  StackedMeasurement stacked{Eigen::MatrixXd::Zero(rows, state.dimension()),
+                             Eigen::MatrixXd::Zero(rows, rows)};
+  Eigen::MatrixXd H_consider = Eigen::MatrixXd::Zero(rows, 3);
+  for (std::size_t i = 0; i < feature_indices.size(); ++i) {
+    const FeatureSlot& feature = state.features[static_cast<std::size_t>(feature_indices[i])];
+    const Linearization lin = Linearize(walk, view, X_WF, support, state.position(feature));
+    const int row = 3 * static_cast<int>(i);
+    stacked.H.block<3, 3>(row, feature.offset) = lin.H_feature;
+    if (state.has_robot)
+      stacked.H.block<3, 3>(row, 0) = lin.H_robot;
+    else
+      H_consider.block<3, 3>(row, 0) = lin.H_robot;
+    stacked.noise.block<3, 3>(row, row) = lin.noise;
+  }
+  if (!state.has_robot) {
+    // Consider parameter: the robot's uncertainty is noise common to all observations.
+    stacked.noise += H_consider * robot->covariance * H_consider.transpose();
+  }
+  return stacked;
+}
+
+Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
+                                    const Eigen::MatrixXd& noise) {
+  if (H.rows() == 0) return P;
+  const Eigen::MatrixXd S = H * P * H.transpose() + noise;
+  const Eigen::MatrixXd K =
+      P * H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
+  const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(P.rows(), P.cols()) - K * H;
+  Eigen::MatrixXd posterior = I_KH * P * I_KH.transpose() + K * noise * K.transpose();
+  Symmetrize(posterior);
+  return posterior;
+}
+
+int Update(FilterState& state, const WalkConfig& walk, const View& view,
+           const std::vector<Observation>& observations, const std::optional<RobotPrior>& robot) {
+  std::vector<int> indices;
+  std::vector<const Observation*> used;
+  for (const Observation& observation : observations) {
+    for (std::size_t i = 0; i < state.features.size(); ++i) {
+      if (state.features[i].id == observation.feature_id) {
+        indices.push_back(static_cast<int>(i));
+        used.push_back(&observation);
+        break;
+      }
+    }
+  }
+  if (indices.empty()) return 0;
+  const StackedMeasurement stacked = StackMeasurement(state, walk, view, indices, robot);
+  const Pose2 X_WF = state.has_robot ? state.robot() : robot->X_WF;
+  const Foot support = state.has_robot ? state.support : robot->support;
+  Eigen::VectorXd innovation(stacked.H.rows());
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const FeatureSlot& feature = state.features[static_cast<std::size_t>(indices[i])];
+    const Vector3d predicted =
+        Linearize(walk, view, X_WF, support, state.position(feature)).predicted_p_C;
+    innovation.segment<3>(3 * static_cast<int>(i)) = used[i]->p_C - predicted;
+  }
+  const Eigen::MatrixXd& P = state.covariance;
+  const Eigen::MatrixXd S = stacked.H * P * stacked.H.transpose() + stacked.noise;
+  const Eigen::MatrixXd K =
+      P * stacked.H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
+  state.mean += K * innovation;
+  if (state.has_robot) state.mean(2) = WrapAngle(state.mean(2));
+  state.covariance = PosteriorCovariance(P, stacked.H, stacked.noise);
+  return static_cast<int>(indices.size());
+}
+
+}  // namespace viewplan::core
