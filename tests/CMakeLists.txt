@@ -37,7 +37,7 @@ target_include_directories(viewplan_test_support INTERFACE support)
 target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 
 # ---------------------------------------------------------------- science core
-foreach(name geometry_walking stereo_camera ekf planner)
+foreach(name geometry_walking stereo_camera ekf planner simulation)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)

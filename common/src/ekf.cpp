@@ -136,27 +136,33 @@ Linearization Linearize(const WalkConfig& walk, const View& view, const Pose2& X
 }
 
 StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& walk,
-                                    const View& view, const std::vector<int>& feature_indices,
+                                    const std::vector<ViewedFeatures>& parts,
                                     const std::optional<RobotPrior>& robot) {
   if (!state.has_robot && !robot) {
     throw std::logic_error("a state without the robot needs the robot as a consider parameter");
   }
   const Pose2 X_WF = state.has_robot ? state.robot() : robot->X_WF;
   const Foot support = state.has_robot ? state.support : robot->support;
-  const int rows = 3 * static_cast<int>(feature_indices.size());
+  int rows = 0;
+  for (const ViewedFeatures& part : parts)
+    rows += 3 * static_cast<int>(part.feature_indices.size());
   StackedMeasurement stacked{Eigen::MatrixXd::Zero(rows, state.dimension()),
                              Eigen::MatrixXd::Zero(rows, rows)};
   Eigen::MatrixXd H_consider = Eigen::MatrixXd::Zero(rows, 3);
-  for (std::size_t i = 0; i < feature_indices.size(); ++i) {
-    const FeatureSlot& feature = state.features[static_cast<std::size_t>(feature_indices[i])];
-    const Linearization lin = Linearize(walk, view, X_WF, support, state.position(feature));
-    const int row = 3 * static_cast<int>(i);
-    stacked.H.block<3, 3>(row, feature.offset) = lin.H_feature;
-    if (state.has_robot)
-      stacked.H.block<3, 3>(row, 0) = lin.H_robot;
-    else
-      H_consider.block<3, 3>(row, 0) = lin.H_robot;
-    stacked.noise.block<3, 3>(row, row) = lin.noise;
+  int row = 0;
+  for (const ViewedFeatures& part : parts) {
+    for (const int index : part.feature_indices) {
+      const FeatureSlot& feature = state.features[static_cast<std::size_t>(index)];
+      const Linearization lin = Linearize(walk, part.view, X_WF, support, state.position(feature));
+      stacked.H.block<3, 3>(row, feature.offset) = lin.H_feature;
+      if (state.has_robot) {
+        stacked.H.block<3, 3>(row, 0) = lin.H_robot;
+      } else {
+        H_consider.block<3, 3>(row, 0) = lin.H_robot;
+      }
+      stacked.noise.block<3, 3>(row, row) = lin.noise;
+      row += 3;
+    }
   }
   if (!state.has_robot) {
     // Consider parameter: the robot's uncertainty is noise common to all observations.
@@ -191,7 +197,7 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
     }
   }
   if (indices.empty()) return 0;
-  const StackedMeasurement stacked = StackMeasurement(state, walk, view, indices, robot);
+  const StackedMeasurement stacked = StackMeasurement(state, walk, {{view, indices}}, robot);
   const Pose2 X_WF = state.has_robot ? state.robot() : robot->X_WF;
   const Foot support = state.has_robot ? state.support : robot->support;
   Eigen::VectorXd innovation(stacked.H.rows());

@@ -15,8 +15,9 @@ int GridCount(double min, double max, double resolution) {
   return static_cast<int>(std::floor((max - min) / resolution + 1e-9)) + 1;
 }
 
-/// Indices (into predicted.features) of the usable features this direction would see.
-std::vector<int> VisibleFeatures(const PlanningProblem& problem, const ViewDirection& direction) {
+/// Indices (into predicted.features) of the usable features `camera` would see.
+std::vector<int> VisibleFeatures(const PlanningProblem& problem, const StereoIntrinsics& camera,
+                                 const ViewDirection& direction) {
   const FilterState& state = *problem.predicted;
   const Pose2 X_WF = state.has_robot ? state.robot() : problem.consider->X_WF;
   const Foot support = state.has_robot ? state.support : problem.consider->support;
@@ -26,18 +27,38 @@ std::vector<int> VisibleFeatures(const PlanningProblem& problem, const ViewDirec
   for (std::size_t i = 0; i < state.features.size(); ++i) {
     const FeatureSlot& feature = state.features[i];
     if (problem.usable && !problem.usable(feature)) continue;
-    if (InFieldOfView(*problem.camera, ToCamera(X_WC, state.position(feature)))) {
+    if (InFieldOfView(camera, ToCamera(X_WC, state.position(feature)))) {
       visible.push_back(static_cast<int>(i));
     }
   }
   return visible;
 }
 
+/// What the cameras would see in `direction`: the first camera's visible features and,
+/// for rigidly coupled cameras, the second's (a feature seen by both is observed twice).
+struct VisibleSets {
+  std::vector<int> first;
+  std::vector<int> coupled;
+  auto operator<=>(const VisibleSets&) const = default;
+};
+
+VisibleSets Visible(const PlanningProblem& problem, const ViewDirection& direction) {
+  VisibleSets sets{VisibleFeatures(problem, *problem.camera, direction), {}};
+  if (problem.coupled_camera != nullptr) {
+    sets.coupled = VisibleFeatures(problem, *problem.coupled_camera, direction);
+  }
+  return sets;
+}
+
 double MeasureAfter(const PlanningProblem& problem, const ViewDirection& direction,
-                    const std::vector<int>& visible) {
-  const View view{problem.camera, direction.pan, direction.tilt};
+                    const VisibleSets& visible) {
+  std::vector<ViewedFeatures> parts{
+      {{problem.camera, direction.pan, direction.tilt}, visible.first}};
+  if (problem.coupled_camera != nullptr) {
+    parts.push_back({{problem.coupled_camera, direction.pan, direction.tilt}, visible.coupled});
+  }
   const StackedMeasurement stacked =
-      StackMeasurement(*problem.predicted, *problem.walk, view, visible, problem.consider);
+      StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
   return problem.measure(
       PosteriorCovariance(problem.predicted->covariance, stacked.H, stacked.noise));
 }
@@ -62,6 +83,18 @@ std::vector<ViewDirection> GridDirections(const ViewGrid& grid) {
   return directions;
 }
 
+double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views) {
+  std::vector<ViewedFeatures> parts;
+  for (const CameraView& view : views) {
+    parts.push_back({{view.camera, view.direction.pan, view.direction.tilt},
+                     VisibleFeatures(problem, *view.camera, view.direction)});
+  }
+  const StackedMeasurement stacked =
+      StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
+  return problem.measure(
+      PosteriorCovariance(problem.predicted->covariance, stacked.H, stacked.noise));
+}
+
 PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
                     const ViewDirection& current, PlannerMode mode) {
   if (problem.predicted == nullptr || problem.walk == nullptr || problem.camera == nullptr ||
@@ -73,7 +106,7 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
   }
   PlanResult result;
   result.information_before = problem.measure(problem.predicted->covariance);
-  std::map<std::vector<int>, double> after_by_visible_set;
+  std::map<VisibleSets, double> after_by_visible_set;
   bool have_best = false;
   double best_motion = 0.0;
 
@@ -85,7 +118,7 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
       if (pan_change > limit || tilt_change > limit) continue;
     }
     ++result.candidates;
-    const std::vector<int> visible = VisibleFeatures(problem, direction);
+    const VisibleSets visible = Visible(problem, direction);
     double after = 0.0;
     if (mode == PlannerMode::kNaivePerCell) {
       after = MeasureAfter(problem, direction, visible);

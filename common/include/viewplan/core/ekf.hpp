@@ -121,15 +121,20 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
            const std::vector<Observation>& observations,
            const std::optional<RobotPrior>& robot = std::nullopt);
 
-/// The stacked Jacobian and noise of observing `feature_ids` (all in the state), for the
-/// planner's covariance-only update. With `robot` (consider parameter), the robot's
-/// covariance is folded into the noise.
+/// The stacked Jacobian and noise of observing features of the state, for the planner's
+/// covariance-only update. With `robot` (consider parameter), the robot's covariance is
+/// folded into the noise, once for all rows (it is common to them).
 struct StackedMeasurement {
   Eigen::MatrixXd H;
   Eigen::MatrixXd noise;
 };
+/// Features (indices into state.features) seen from one view.
+struct ViewedFeatures {
+  View view;
+  std::vector<int> feature_indices;
+};
 StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& walk,
-                                    const View& view, const std::vector<int>& feature_indices,
+                                    const std::vector<ViewedFeatures>& parts,
                                     const std::optional<RobotPrior>& robot);
 
 /// The covariance after a linear measurement with Jacobian H and noise R (Joseph form,

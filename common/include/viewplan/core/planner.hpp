@@ -32,6 +32,9 @@ struct PlanningProblem {
   const FilterState* predicted = nullptr;  ///< the prior at the instant planned for
   const WalkConfig* walk = nullptr;
   const StereoIntrinsics* camera = nullptr;
+  /// A second camera fixed to the first (strategy S1): both look in the same direction and
+  /// both measurements count. Its observations feed the same features (`usable`).
+  const StereoIntrinsics* coupled_camera = nullptr;
   /// For a state without the robot: the robot pose, as a consider parameter.
   std::optional<RobotPrior> consider;
   /// Which features this camera's observations would feed to the filter.
@@ -64,6 +67,14 @@ enum class PlannerMode {
 PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
                     const ViewDirection& current,
                     PlannerMode mode = PlannerMode::kGroupByVisibleSet);
+
+/// The task's measure after each camera looks in its own direction (strategy S2's joint
+/// prediction); `problem.camera` and `coupled_camera` are ignored.
+struct CameraView {
+  const StereoIntrinsics* camera = nullptr;
+  ViewDirection direction;
+};
+double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views);
 
 /// The grid's directions, pan-major.
 std::vector<ViewDirection> GridDirections(const ViewGrid& grid);

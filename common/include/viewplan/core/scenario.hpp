@@ -1,0 +1,67 @@
+// A scenario: the walk, the cameras, the features, the filter's models and the planner's
+// grid. Plain structs with defaults (the paper's values and DESIGN.md's assumptions);
+// loading them from YAML is scenario_file.hpp's job.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/planner.hpp"
+#include "viewplan/core/stereo_camera.hpp"
+#include "viewplan/core/walking.hpp"
+
+namespace viewplan::core {
+
+/// A landmark or an object in the world.
+struct FeatureSpec {
+  std::uint32_t id = 0;
+  FeatureKind kind = FeatureKind::kLandmark;
+  Vector3d position = Vector3d::Zero();           ///< at the start of the run [m]
+  Vector3d velocity_per_step = Vector3d::Zero();  ///< true motion [m per robot step]
+};
+
+/// What the filters assume.
+struct FilterConfig {
+  double robot_position_sigma = 0.02;  ///< prior, x and y of the start foot [m] (paper)
+  /// Prior heading uncertainty [rad]. The paper gives none; the robot is taken to know
+  /// the heading it starts with (assumption).
+  double robot_heading_sigma = 0.0;
+  double landmark_sigma = 0.02;     ///< prior per axis [m] (assumption)
+  double object_sigma = 0.02;       ///< prior per axis [m] (paper)
+  ObjectMotionModel object_motion;  ///< random walk by default, as the paper
+  /// Constant-velocity model: prior velocity uncertainty per axis [m per instant].
+  double object_velocity_sigma = 0.01;
+};
+
+/// How S1 and S2 pick the one task of an instant.
+enum class TaskPolicy {
+  /// The task with the larger relative predicted gain (v - v')/v, since v_sl and v_ot
+  /// have different scales (assumption; the paper cites Seara & Schmidt 2005).
+  kRelativeGain,
+  /// sl and ot in turn.
+  kAlternate,
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  WalkConfig walk;
+  StereoCameraConfig wide = PaperWideCamera();
+  StereoCameraConfig tele = PaperTeleCamera();
+  std::vector<FeatureSpec> features;
+  FilterConfig filter;
+  ViewGrid grid;
+  double nearest_object_hysteresis = 0.5;  ///< [m] (assumption)
+  TaskPolicy task_policy = TaskPolicy::kRelativeGain;
+};
+
+enum class Strategy { kS1, kS2, kS3 };
+const char* StrategyName(Strategy strategy);
+
+/// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.
+Scenario PaperStaticScenario(int measurements_per_step = 3);
+Scenario PaperDynamicScenario(int measurements_per_step = 3);
+Scenario PaperMultiObjectScenario(int measurements_per_step = 3);
+
+}  // namespace viewplan::core

@@ -1,0 +1,61 @@
+#include "viewplan/core/scenario.hpp"
+
+namespace viewplan::core {
+
+const char* StrategyName(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kS1:
+      return "S1";
+    case Strategy::kS2:
+      return "S2";
+    case Strategy::kS3:
+      return "S3";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kFeatureHeight = 0.5;  // assumption: landmarks and objects at z = 0.5 m
+
+Scenario PaperBase(const std::string& name, int measurements_per_step) {
+  Scenario scenario;
+  scenario.name = name;
+  scenario.walk.measurements_per_step = measurements_per_step;
+  std::uint32_t id = 1;
+  for (const auto& [x, y] : {std::pair{1.0, 4.0}, {2.0, -2.0}, {6.0, 4.0}, {7.0, -2.0}}) {
+    scenario.features.push_back({id++, FeatureKind::kLandmark, {x, y, kFeatureHeight}, Vector3d::Zero()});
+  }
+  return scenario;
+}
+
+}  // namespace
+
+Scenario PaperStaticScenario(int measurements_per_step) {
+  Scenario scenario = PaperBase("paper_static", measurements_per_step);
+  // The object stands still; it is still an object to the filters (the paper: "also
+  // treated as a landmark", which it is for S1/S2's coupled filter).
+  scenario.features.push_back({100, FeatureKind::kObject, {5.5, 4.0, kFeatureHeight}, Vector3d::Zero()});
+  return scenario;
+}
+
+Scenario PaperDynamicScenario(int measurements_per_step) {
+  Scenario scenario = PaperBase("paper_dynamic", measurements_per_step);
+  scenario.features.push_back(
+      {100, FeatureKind::kObject, {5.5, 4.0, kFeatureHeight}, {-0.03, 0.0, 0.0}});
+  return scenario;
+}
+
+Scenario PaperMultiObjectScenario(int measurements_per_step) {
+  Scenario scenario = PaperDynamicScenario(measurements_per_step);
+  scenario.name = "paper_multi_object";
+  // A second object walks from (3, -2) towards the robot's path (+y); its speed is not
+  // given: the first object's, 0.03 m per step (assumption). A static object at (8, -2)
+  // serves as a landmark.
+  scenario.features.push_back(
+      {101, FeatureKind::kObject, {3.0, -2.0, kFeatureHeight}, {0.0, 0.03, 0.0}});
+  scenario.features.push_back({5, FeatureKind::kLandmark, {8.0, -2.0, kFeatureHeight}, Vector3d::Zero()});
+  return scenario;
+}
+
+}  // namespace viewplan::core

@@ -1,0 +1,318 @@
+#include "viewplan/core/simulation.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace viewplan::core {
+
+std::uint64_t StreamSeed(std::uint64_t run_seed, std::uint64_t stream) {
+  // splitmix64 of (seed, stream): well-separated streams for nearby seeds.
+  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull + stream * 0xBF58476D1CE4E5B9ull + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// ----------------------------------------------------------------------------- World
+
+World::World(const Scenario& scenario, std::uint64_t seed)
+    : scenario_(scenario),
+      schedule_(Schedule(scenario.walk)),
+      walk_(scenario.walk),
+      rng_(StreamSeed(seed, kWalkStream)) {
+  truth_.X_WF = walk_.support_foot();
+  truth_.support = walk_.support_side();
+  truth_.head = walk_.head();
+  for (const FeatureSpec& feature : scenario.features) {
+    truth_.features.push_back({feature.id, feature.kind, feature.position});
+  }
+}
+
+void World::Advance() {
+  const int index = truth_.instant + 1;
+  const Instant& instant = schedule_.at(static_cast<std::size_t>(index));
+  walk_.Advance(instant, rng_);
+  truth_.instant = index;
+  truth_.X_WF = walk_.support_foot();
+  truth_.support = walk_.support_side();
+  truth_.head = walk_.head();
+  // Instant k happens (k + 1) / m steps after the start.
+  const double steps_elapsed =
+      static_cast<double>(index + 1) / scenario_.walk.measurements_per_step;
+  for (std::size_t i = 0; i < truth_.features.size(); ++i) {
+    const FeatureSpec& spec = scenario_.features[i];
+    truth_.features[i].position = spec.position + steps_elapsed * spec.velocity_per_step;
+  }
+}
+
+std::vector<Observation> World::Observe(const StereoIntrinsics& camera,
+                                        const ViewDirection& direction,
+                                        std::mt19937_64& rng) const {
+  const CameraPose X_WC =
+      CameraPoseInWorld(truth_.head, truth_.X_WF.theta, direction.pan, direction.tilt);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Observation> observations;
+  for (const TrueFeature& feature : truth_.features) {
+    const Vector3d p_C = ToCamera(X_WC, feature.position);
+    if (!InFieldOfView(camera, p_C)) continue;
+    const Matrix3d noise = X_WC.R_WC.transpose() *
+                           TriangulationCovarianceWorld(camera, feature.position - X_WC.p_WC) *
+                           X_WC.R_WC;
+    const Matrix3d L = noise.llt().matrixL();
+    observations.push_back({feature.id, p_C + L * Vector3d(normal(rng), normal(rng), normal(rng))});
+  }
+  return observations;
+}
+
+// ----------------------------------------------------------------------------- Estimator
+
+Estimator::Estimator(const Scenario& scenario, Strategy strategy)
+    : scenario_(scenario),
+      wide_(MakeIntrinsics(scenario.wide)),
+      tele_(MakeIntrinsics(scenario.tele)) {
+  const FilterConfig& filter = scenario.filter;
+  Matrix3d robot = Matrix3d::Zero();
+  robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,
+      filter.robot_position_sigma * filter.robot_position_sigma,
+      filter.robot_heading_sigma * filter.robot_heading_sigma;
+  // The estimate starts at the true start (as the paper's figures do), with the priors'
+  // uncertainty.
+  localization_ = FilterState::WithRobot(scenario.walk.start_foot, scenario.walk.start_side, robot);
+  if (strategy == Strategy::kS3) tracker_ = FilterState::WithoutRobot();
+  const bool constant_velocity =
+      filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
+  for (const FeatureSpec& feature : scenario.features) {
+    if (feature.kind == FeatureKind::kLandmark) {
+      localization_.AddFeature(
+          feature.id, feature.kind, feature.position,
+          filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity());
+      continue;
+    }
+    std::optional<Matrix3d> velocity;
+    if (constant_velocity) {
+      velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
+    }
+    FilterState& holder = tracker_ ? *tracker_ : localization_;
+    holder.AddFeature(feature.id, feature.kind, feature.position,
+                      filter.object_sigma * filter.object_sigma * Matrix3d::Identity(), velocity);
+  }
+}
+
+void Estimator::Predict(const Instant& instant) {
+  if (instant.foot_change) {
+    PredictFootChange(localization_, instant.control, StepNoiseCovariance(scenario_.walk),
+                      instant.support);
+  }
+  PredictObjects(tracker_ ? *tracker_ : localization_, scenario_.filter.object_motion);
+}
+
+void Estimator::Correct(CameraRole role, const ViewDirection& direction,
+                        const std::vector<Observation>& observations) {
+  const View view{role == CameraRole::kWide ? &wide_ : &tele_, direction.pan, direction.tilt};
+  if (!tracker_) {
+    Update(localization_, scenario_.walk, view, observations);
+  } else if (role == CameraRole::kWide) {
+    Update(localization_, scenario_.walk, view, observations);  // holds only landmarks
+  } else {
+    Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
+  }
+}
+
+RobotPrior Estimator::robot() const {
+  return {localization_.robot(), localization_.support, localization_.robot_covariance()};
+}
+
+// ----------------------------------------------------------------------------- planning
+
+namespace {
+
+double RelativeGain(const PlanResult& plan) {
+  return plan.information_before > 0.0 ? plan.gain / plan.information_before : 0.0;
+}
+
+}  // namespace
+
+ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
+    : scenario_(scenario),
+      strategy_(strategy),
+      wide_(MakeIntrinsics(scenario.wide)),
+      tele_(MakeIntrinsics(scenario.tele)),
+      selector_(scenario.nearest_object_hysteresis) {}
+
+Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
+  Estimator predicted = estimator;
+  predicted.Predict(next);
+  const FilterState& robot_state = predicted.localization();
+  const FilterState& object_state = predicted.objects();
+  const WalkConfig& walk = scenario_.walk;
+  const Pose2 X_WF = robot_state.robot();
+  const Foot support = robot_state.support;
+
+  PlanningProblem sl;
+  sl.predicted = &robot_state;
+  sl.walk = &walk;
+  sl.measure = [&walk, X_WF, support](const Eigen::MatrixXd& P) {
+    return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), walk, X_WF, support);
+  };
+
+  Plan plan;
+  plan.target = selector_.Select(object_state, HeadInWorld(walk, X_WF, support).head<2>());
+  std::optional<PlanningProblem> ot;
+  if (plan.target) {
+    const int offset = object_state.Find(*plan.target)->offset;
+    ot.emplace();
+    ot->predicted = &object_state;
+    ot->walk = &walk;
+    if (predicted.decoupled()) ot->consider = predicted.robot();
+    ot->measure = [offset](const Eigen::MatrixXd& P) {
+      return ObjectTrackingMeasure(P.block<3, 3>(offset, offset));
+    };
+  }
+  const ViewGrid& grid = scenario_.grid;
+  const auto plan_with = [&](PlanningProblem problem, const StereoIntrinsics& camera,
+                             const StereoIntrinsics* coupled, const ViewDirection& from) {
+    problem.camera = &camera;
+    problem.coupled_camera = coupled;
+    const PlanResult result = PlanView(problem, grid, from);
+    plan.filter_updates += result.distinct_visible_sets;
+    return result;
+  };
+
+  if (strategy_ == Strategy::kS3) {
+    // Each planner alone, with its own criterion (eqs. 2 and 4).
+    const PlanResult wide = plan_with(sl, wide_, nullptr, current.wide);
+    plan.wide = wide.direction;
+    plan.sl_gain = wide.gain;
+    plan.tele = current.tele;
+    if (ot) {
+      const PlanResult tele = plan_with(*ot, tele_, nullptr, current.tele);
+      plan.tele = tele.direction;
+      plan.ot_gain = tele.gain;
+    }
+    return plan;
+  }
+
+  // S1 and S2: one task for both cameras, by the task-decision policy.
+  const auto decide = [&](double sl_relative, double ot_relative) {
+    if (!ot) return Task::kSelfLocalization;
+    if (scenario_.task_policy == TaskPolicy::kAlternate) {
+      return decisions_ % 2 == 0 ? Task::kSelfLocalization : Task::kObjectTracking;
+    }
+    return ot_relative > sl_relative ? Task::kObjectTracking : Task::kSelfLocalization;
+  };
+  if (strategy_ == Strategy::kS1) {
+    // Rigidly coupled: one direction, planned with both cameras' measurements.
+    const PlanResult for_sl = plan_with(sl, wide_, &tele_, current.wide);
+    std::optional<PlanResult> for_ot;
+    if (ot) for_ot = plan_with(*ot, wide_, &tele_, current.wide);
+    plan.sl_gain = for_sl.gain;
+    plan.ot_gain = for_ot ? for_ot->gain : 0.0;
+    plan.task = decide(RelativeGain(for_sl), for_ot ? RelativeGain(*for_ot) : 0.0);
+    plan.wide = plan.task == Task::kObjectTracking ? for_ot->direction : for_sl.direction;
+    plan.tele = plan.wide;
+  } else {
+    // S2: each camera plans its own direction for the task of the instant.
+    const auto both_for = [&](const PlanningProblem& problem) {
+      const PlanResult wide = plan_with(problem, wide_, nullptr, current.wide);
+      const PlanResult tele = plan_with(problem, tele_, nullptr, current.tele);
+      const double after =
+          MeasureAfterViews(problem, {{&wide_, wide.direction}, {&tele_, tele.direction}});
+      const double before = wide.information_before;
+      return std::tuple{wide.direction, tele.direction, before - after,
+                        before > 0.0 ? (before - after) / before : 0.0};
+    };
+    const auto [sl_wide, sl_tele, sl_gain, sl_relative] = both_for(sl);
+    plan.sl_gain = sl_gain;
+    ViewDirection ot_wide, ot_tele;
+    double ot_relative = 0.0;
+    if (ot) std::tie(ot_wide, ot_tele, plan.ot_gain, ot_relative) = both_for(*ot);
+    plan.task = decide(sl_relative, ot_relative);
+    const bool tracking = plan.task == Task::kObjectTracking;
+    plan.wide = tracking ? ot_wide : sl_wide;
+    plan.tele = tracking ? ot_tele : sl_tele;
+  }
+  ++decisions_;
+  return plan;
+}
+
+// ----------------------------------------------------------------------------- a run
+
+RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed) {
+  World world(scenario, seed);
+  Estimator estimator(scenario, strategy);
+  ViewPlanner planner(scenario, strategy);
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+  std::mt19937_64 wide_rng(StreamSeed(seed, kWideCameraStream));
+  std::mt19937_64 tele_rng(StreamSeed(seed, kTeleCameraStream));
+  const WalkConfig& walk = scenario.walk;
+
+  RunResult result;
+  const std::vector<Instant>& schedule = world.schedule();
+  Plan plan = planner.PlanFor(estimator, schedule.front(), Plan{});
+  for (const Instant& instant : schedule) {
+    world.Advance();
+    estimator.Predict(instant);
+    const std::vector<Observation> seen_wide = world.Observe(wide, plan.wide, wide_rng);
+    const std::vector<Observation> seen_tele = world.Observe(tele, plan.tele, tele_rng);
+    estimator.Correct(CameraRole::kWide, plan.wide, seen_wide);
+    estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
+
+    const Truth& truth = world.truth();
+    const FilterState& robot_state = estimator.localization();
+    InstantRecord record;
+    record.instant = instant.index;
+    record.step = instant.step;
+    record.foot_change = instant.foot_change;
+    record.true_foot = truth.X_WF;
+    record.true_head = truth.head;
+    record.estimated_foot = robot_state.robot();
+    record.estimated_head = HeadInWorld(walk, record.estimated_foot, robot_state.support);
+    record.head_error = (record.estimated_head - record.true_head).norm();
+    const Vector2d foot_error(record.estimated_foot.x - truth.X_WF.x,
+                              record.estimated_foot.y - truth.X_WF.y);
+    record.foot_error = foot_error.norm();
+    record.foot_nees =
+        foot_error.dot(robot_state.covariance.topLeftCorner<2, 2>().ldlt().solve(foot_error));
+    record.v_sl = SelfLocalizationMeasure(robot_state.robot_covariance(), walk,
+                                          record.estimated_foot, robot_state.support);
+    int objects = 0;
+    for (const TrueFeature& feature : truth.features) {
+      if (feature.kind != FeatureKind::kObject) continue;
+      const FeatureSlot* slot = estimator.objects().Find(feature.id);
+      record.object_error += (estimator.objects().position(*slot) - feature.position).norm();
+      ++objects;
+    }
+    if (objects > 0) record.object_error /= objects;
+    if (plan.target) {
+      const FeatureSlot* slot = estimator.objects().Find(*plan.target);
+      record.v_ot = ObjectTrackingMeasure(estimator.objects().position_covariance(*slot));
+    }
+    record.wide = plan.wide;
+    record.tele = plan.tele;
+    record.task = plan.task;
+    record.wide_observations = static_cast<int>(seen_wide.size());
+    record.tele_observations = static_cast<int>(seen_tele.size());
+    record.planner_updates = plan.filter_updates;
+    result.instants.push_back(record);
+
+    if (instant.index + 1 < static_cast<int>(schedule.size())) {
+      plan =
+          planner.PlanFor(estimator, schedule[static_cast<std::size_t>(instant.index + 1)], plan);
+    }
+  }
+  for (const InstantRecord& record : result.instants) {
+    result.mean_head_error += record.head_error;
+    result.mean_foot_error += record.foot_error;
+    result.mean_object_error += record.object_error;
+    result.mean_foot_nees += record.foot_nees;
+  }
+  const double count = static_cast<double>(result.instants.size());
+  result.mean_head_error /= count;
+  result.mean_foot_error /= count;
+  result.mean_object_error /= count;
+  result.mean_foot_nees /= count;
+  return result;
+}
+
+}  // namespace viewplan::core

@@ -1,0 +1,88 @@
+// Whole runs of the core, in process. A 3° grid keeps them fast; the mechanisms tested
+// do not depend on the resolution.
+#include <gtest/gtest.h>
+
+#include "viewplan/core/simulation.hpp"
+
+namespace viewplan::core {
+namespace {
+
+Scenario Coarse(Scenario scenario) {
+  scenario.grid.resolution_deg = 3.0;
+  return scenario;
+}
+
+double MeanHeadError(const Scenario& scenario, Strategy strategy, int seeds) {
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed)
+    sum += Simulate(scenario, strategy, seed).mean_head_error;
+  return sum / seeds;
+}
+
+TEST(Simulation, ARunIsDeterministicForItsSeed) {
+  const Scenario scenario = Coarse(PaperDynamicScenario());
+  const RunResult first = Simulate(scenario, Strategy::kS2, 11);
+  const RunResult again = Simulate(scenario, Strategy::kS2, 11);
+  const RunResult other = Simulate(scenario, Strategy::kS2, 12);
+  ASSERT_EQ(first.instants.size(), 71u);
+  for (std::size_t i = 0; i < first.instants.size(); ++i) {
+    EXPECT_EQ(first.instants[i].head_error, again.instants[i].head_error);
+    EXPECT_EQ(first.instants[i].wide.pan, again.instants[i].wide.pan);
+  }
+  EXPECT_NE(first.mean_head_error, other.mean_head_error);
+}
+
+TEST(Simulation, S3LocalizationDoesNotDependOnTheObjectModel) {
+  // The decoupled localization filter never takes an object's measurement, so nothing
+  // about objects can change the robot's estimate.
+  Scenario scenario = Coarse(PaperDynamicScenario());
+  scenario.filter.object_motion.random_walk_sigma = 0.0;
+  const RunResult static_model = Simulate(scenario, Strategy::kS3, 5);
+  scenario.filter.object_motion.kind = ObjectMotionModel::Kind::kConstantVelocity;
+  const RunResult velocity_model = Simulate(scenario, Strategy::kS3, 5);
+  for (std::size_t i = 0; i < static_model.instants.size(); ++i) {
+    EXPECT_EQ(static_model.instants[i].head_error, velocity_model.instants[i].head_error) << i;
+  }
+  EXPECT_NE(static_model.mean_object_error, velocity_model.mean_object_error);
+}
+
+TEST(Simulation, AnUnmodelledMovingObjectCorruptsOnlyTheCoupledFilter) {
+  // The mechanism the paper gives for S1/S2's failure: when the filter takes the moving
+  // object for (nearly) static, the coupled filter's robot estimate follows the object.
+  Scenario dynamic = Coarse(PaperDynamicScenario());
+  dynamic.filter.object_motion.random_walk_sigma = 0.0;
+  const double s1 = MeanHeadError(dynamic, Strategy::kS1, 4);
+  const double s3 = MeanHeadError(dynamic, Strategy::kS3, 4);
+  EXPECT_GT(s1, 2.0 * s3) << "S1 " << s1 << " m, S3 " << s3 << " m";
+  // With the object standing still the coupled filter is not corrupted; it even does
+  // better, the object being one more landmark to it (S3's localization ignores it).
+  Scenario still = Coarse(PaperStaticScenario());
+  still.filter.object_motion.random_walk_sigma = 0.0;
+  const double s1_still = MeanHeadError(still, Strategy::kS1, 4);
+  const double s3_still = MeanHeadError(still, Strategy::kS3, 4);
+  EXPECT_LT(s1_still, 1.5 * s3_still) << "S1 " << s1_still << " m, S3 " << s3_still << " m";
+  EXPECT_LT(s1_still, 0.5 * s1) << "the moving object is what corrupts S1";
+}
+
+TEST(Simulation, CamerasSeeWhatTheirTasksNeed) {
+  const Scenario scenario = Coarse(PaperDynamicScenario());
+  const RunResult run = Simulate(scenario, Strategy::kS3, 3);
+  int wide_seeing = 0;
+  int tele_seeing = 0;
+  for (const InstantRecord& record : run.instants) {
+    wide_seeing += record.wide_observations > 0 ? 1 : 0;
+    tele_seeing += record.tele_observations > 0 ? 1 : 0;
+    EXPECT_FALSE(record.task.has_value());  // S3 has no task decision
+  }
+  EXPECT_GT(wide_seeing, 60);  // of 71: landmarks are nearly always in reach
+  EXPECT_GT(tele_seeing, 10);
+  const RunResult s1 = Simulate(scenario, Strategy::kS1, 3);
+  for (const InstantRecord& record : s1.instants) {
+    ASSERT_TRUE(record.task.has_value());
+    EXPECT_EQ(record.wide.pan, record.tele.pan);  // rigidly coupled
+    EXPECT_EQ(record.wide.tilt, record.tele.tilt);
+  }
+}
+
+}  // namespace
+}  // namespace viewplan::core
