@@ -1,9 +1,10 @@
 #include "viewplan/core/planner.hpp"
 
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 namespace viewplan::core {
 
@@ -15,47 +16,95 @@ int GridCount(double min, double max, double resolution) {
   return static_cast<int>(std::floor((max - min) / resolution + 1e-9)) + 1;
 }
 
-/// Indices (into predicted.features) of the usable features `camera` would see.
-std::vector<int> VisibleFeatures(const PlanningProblem& problem, const StereoIntrinsics& camera,
-                                 const ViewDirection& direction) {
+/// The grid's directions and their camera orientations in the body frame (heading
+/// removed), computed once per grid: R_BC = R_z(pan) R_y(-tilt) R_BO.
+struct GridGeometry {
+  std::vector<ViewDirection> directions;
+  std::vector<Matrix3d> R_CB;  // transposed, to map body-frame offsets into the camera
+};
+
+const GridGeometry& GeometryFor(const ViewGrid& grid) {
+  thread_local ViewGrid cached_grid{};
+  thread_local std::optional<GridGeometry> cached;
+  const auto same = [](const ViewGrid& a, const ViewGrid& b) {
+    return a.pan_min_deg == b.pan_min_deg && a.pan_max_deg == b.pan_max_deg &&
+           a.tilt_min_deg == b.tilt_min_deg && a.tilt_max_deg == b.tilt_max_deg &&
+           a.resolution_deg == b.resolution_deg;
+  };
+  if (!cached || !same(cached_grid, grid)) {
+    GridGeometry geometry;
+    geometry.directions = GridDirections(grid);
+    geometry.R_CB.reserve(geometry.directions.size());
+    for (const ViewDirection& direction : geometry.directions) {
+      geometry.R_CB.push_back(
+          CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose());
+    }
+    cached = std::move(geometry);
+    cached_grid = grid;
+  }
+  return *cached;
+}
+
+/// The usable features' offsets from the head, in the body frame (heading removed).
+struct BodyFrameFeatures {
+  std::vector<int> indices;  // into predicted.features
+  std::vector<Vector3d> p_BF;
+};
+
+BodyFrameFeatures FeaturesInBody(const PlanningProblem& problem) {
   const FilterState& state = *problem.predicted;
   const Pose2 X_WF = state.has_robot ? state.robot() : problem.consider->X_WF;
   const Foot support = state.has_robot ? state.support : problem.consider->support;
-  const CameraPose X_WC = CameraPoseInWorld(HeadInWorld(*problem.walk, X_WF, support), X_WF.theta,
-                                            direction.pan, direction.tilt);
-  std::vector<int> visible;
+  const Vector3d p_WH = HeadInWorld(*problem.walk, X_WF, support);
+  const Matrix3d R_BW = RotationZ(X_WF.theta).transpose();
+  BodyFrameFeatures body;
   for (std::size_t i = 0; i < state.features.size(); ++i) {
     const FeatureSlot& feature = state.features[i];
     if (problem.usable && !problem.usable(feature)) continue;
-    if (InFieldOfView(camera, ToCamera(X_WC, state.position(feature)))) {
-      visible.push_back(static_cast<int>(i));
+    body.indices.push_back(static_cast<int>(i));
+    body.p_BF.push_back(R_BW * (state.position(feature) - p_WH));
+  }
+  return body;
+}
+
+/// Appends to `key` one bit per usable feature: is it in `camera`'s field of view?
+void AppendVisibility(const StereoIntrinsics& camera, const Matrix3d& R_CB,
+                      const BodyFrameFeatures& body, std::string& key) {
+  char bits = 0;
+  for (std::size_t i = 0; i < body.p_BF.size(); ++i) {
+    if (InFieldOfView(camera, R_CB * body.p_BF[i])) bits = static_cast<char>(bits | (1 << (i % 8)));
+    if (i % 8 == 7 || i + 1 == body.p_BF.size()) {
+      key.push_back(bits);
+      bits = 0;
     }
+  }
+}
+
+/// The feature indices whose bits are set in `key`, starting at byte `from`.
+std::vector<int> FromKey(const std::string& key, std::size_t from, const BodyFrameFeatures& body) {
+  std::vector<int> visible;
+  for (std::size_t i = 0; i < body.indices.size(); ++i) {
+    if ((key[from + i / 8] >> (i % 8)) & 1) visible.push_back(body.indices[i]);
   }
   return visible;
 }
 
-/// What the cameras would see in `direction`: the first camera's visible features and,
-/// for rigidly coupled cameras, the second's (a feature seen by both is observed twice).
-struct VisibleSets {
-  std::vector<int> first;
-  std::vector<int> coupled;
-  auto operator<=>(const VisibleSets&) const = default;
-};
-
-VisibleSets Visible(const PlanningProblem& problem, const ViewDirection& direction) {
-  VisibleSets sets{VisibleFeatures(problem, *problem.camera, direction), {}};
-  if (problem.coupled_camera != nullptr) {
-    sets.coupled = VisibleFeatures(problem, *problem.coupled_camera, direction);
-  }
-  return sets;
+/// Indices (into predicted.features) of the usable features `camera` would see.
+std::vector<int> VisibleFeatures(const PlanningProblem& problem, const StereoIntrinsics& camera,
+                                 const ViewDirection& direction) {
+  const BodyFrameFeatures body = FeaturesInBody(problem);
+  const Matrix3d R_CB =
+      CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose();
+  std::string key;
+  AppendVisibility(camera, R_CB, body, key);
+  return FromKey(key, 0, body);
 }
 
 double MeasureAfter(const PlanningProblem& problem, const ViewDirection& direction,
-                    const VisibleSets& visible) {
-  std::vector<ViewedFeatures> parts{
-      {{problem.camera, direction.pan, direction.tilt}, visible.first}};
+                    const std::vector<int>& first, const std::vector<int>& coupled) {
+  std::vector<ViewedFeatures> parts{{{problem.camera, direction.pan, direction.tilt}, first}};
   if (problem.coupled_camera != nullptr) {
-    parts.push_back({{problem.coupled_camera, direction.pan, direction.tilt}, visible.coupled});
+    parts.push_back({{problem.coupled_camera, direction.pan, direction.tilt}, coupled});
   }
   const StackedMeasurement stacked =
       StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
@@ -106,11 +155,16 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
   }
   PlanResult result;
   result.information_before = problem.measure(problem.predicted->covariance);
-  std::map<VisibleSets, double> after_by_visible_set;
+  const GridGeometry& geometry = GeometryFor(grid);
+  const BodyFrameFeatures body = FeaturesInBody(problem);
+  const std::size_t bytes = (body.indices.size() + 7) / 8;
+  std::unordered_map<std::string, double> after_by_visible_set;
+  std::string key;  // the visible sets of this direction: first camera, then coupled one
   bool have_best = false;
   double best_motion = 0.0;
 
-  for (const ViewDirection& direction : GridDirections(grid)) {
+  for (std::size_t cell = 0; cell < geometry.directions.size(); ++cell) {
+    const ViewDirection& direction = geometry.directions[cell];
     const double pan_change = std::abs(direction.pan - current.pan);
     const double tilt_change = std::abs(direction.tilt - current.tilt);
     if (grid.max_slew_deg) {
@@ -118,16 +172,22 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
       if (pan_change > limit || tilt_change > limit) continue;
     }
     ++result.candidates;
-    const VisibleSets visible = Visible(problem, direction);
+    key.clear();
+    AppendVisibility(*problem.camera, geometry.R_CB[cell], body, key);
+    if (problem.coupled_camera != nullptr) {
+      AppendVisibility(*problem.coupled_camera, geometry.R_CB[cell], body, key);
+    }
+    const auto compute = [&] {
+      return MeasureAfter(problem, direction, FromKey(key, 0, body),
+                          problem.coupled_camera ? FromKey(key, bytes, body) : std::vector<int>{});
+    };
     double after = 0.0;
     if (mode == PlannerMode::kNaivePerCell) {
-      after = MeasureAfter(problem, direction, visible);
+      after = compute();
     } else {
-      auto found = after_by_visible_set.find(visible);
-      if (found == after_by_visible_set.end()) {
-        found =
-            after_by_visible_set.emplace(visible, MeasureAfter(problem, direction, visible)).first;
-      }
+      auto found = after_by_visible_set.find(key);
+      if (found == after_by_visible_set.end())
+        found = after_by_visible_set.emplace(key, compute()).first;
       after = found->second;
     }
     const double gain = result.information_before - after;
