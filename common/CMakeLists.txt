@@ -15,3 +15,8 @@ target_include_directories(viewplan_core PUBLIC include)
 target_link_libraries(viewplan_core PUBLIC Eigen3::Eigen)
 target_compile_features(viewplan_core PUBLIC cxx_std_20)
 viewplan_set_warnings(viewplan_core)
+
+# YAML scenarios: text in, Scenario out (reading the file is the caller's job).
+find_package(yaml-cpp REQUIRED)
+target_sources(viewplan_core PRIVATE src/scenario_yaml.cpp)
+target_link_libraries(viewplan_core PRIVATE yaml-cpp)

@@ -37,13 +37,15 @@ target_include_directories(viewplan_test_support INTERFACE support)
 target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 
 # ---------------------------------------------------------------- science core
-foreach(name geometry_walking stereo_camera ekf planner simulation)
+foreach(name geometry_walking stereo_camera ekf planner simulation scenario_yaml)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
   add_test(NAME core_${name} COMMAND ${name}_test)
   set_tests_properties(core_${name} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+target_compile_definitions(scenario_yaml_test PRIVATE
+  VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # ---------------------------------------------------------------- transport
 add_executable(transport_contract_test transport/transport_contract_test.cpp)

@@ -22,9 +22,14 @@ Scenario PaperBase(const std::string& name, int measurements_per_step) {
   Scenario scenario;
   scenario.name = name;
   scenario.walk.measurements_per_step = measurements_per_step;
+  // Assumption: the filters' random walk spreads an object per instant by as much as the
+  // paper's object truly moves in an instant (0.03 m per step), so it is neither told
+  // the motion nor made overconfident about it.
+  scenario.filter.object_motion.random_walk_sigma = 0.03 / measurements_per_step;
   std::uint32_t id = 1;
   for (const auto& [x, y] : {std::pair{1.0, 4.0}, {2.0, -2.0}, {6.0, 4.0}, {7.0, -2.0}}) {
-    scenario.features.push_back({id++, FeatureKind::kLandmark, {x, y, kFeatureHeight}, Vector3d::Zero()});
+    scenario.features.push_back(
+        {id++, FeatureKind::kLandmark, {x, y, kFeatureHeight}, Vector3d::Zero()});
   }
   return scenario;
 }
@@ -35,7 +40,8 @@ Scenario PaperStaticScenario(int measurements_per_step) {
   Scenario scenario = PaperBase("paper_static", measurements_per_step);
   // The object stands still; it is still an object to the filters (the paper: "also
   // treated as a landmark", which it is for S1/S2's coupled filter).
-  scenario.features.push_back({100, FeatureKind::kObject, {5.5, 4.0, kFeatureHeight}, Vector3d::Zero()});
+  scenario.features.push_back(
+      {100, FeatureKind::kObject, {5.5, 4.0, kFeatureHeight}, Vector3d::Zero()});
   return scenario;
 }
 
@@ -54,7 +60,10 @@ Scenario PaperMultiObjectScenario(int measurements_per_step) {
   // serves as a landmark.
   scenario.features.push_back(
       {101, FeatureKind::kObject, {3.0, -2.0, kFeatureHeight}, {0.0, 0.03, 0.0}});
-  scenario.features.push_back({5, FeatureKind::kLandmark, {8.0, -2.0, kFeatureHeight}, Vector3d::Zero()});
+  // Landmarks first, as in the scenario files.
+  scenario.features.insert(
+      scenario.features.begin() + 4,
+      {5, FeatureKind::kLandmark, {8.0, -2.0, kFeatureHeight}, Vector3d::Zero()});
   return scenario;
 }
 

@@ -1,0 +1,306 @@
+#include "viewplan/core/scenario_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace viewplan::core {
+
+namespace {
+
+double Radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+/// Reads one YAML mapping, remembering which keys were read so that the rest can be
+/// reported as unknown.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (!node_.IsMap()) Fail(path_.empty() ? "the document" : path_, node_, "must be a mapping");
+  }
+
+  bool Has(const std::string& key) {
+    allowed_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
+
+  YAML::Node Child(const std::string& key) {
+    allowed_.insert(key);
+    return node_[key];
+  }
+
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  double Number(const std::string& key, double fallback, double min, double max,
+                bool min_inclusive = true) {
+    if (!Has(key)) return fallback;
+    return NumberAt(Child(key), Path(key), min, max, min_inclusive);
+  }
+
+  int Integer(const std::string& key, int fallback, int min, int max) {
+    if (!Has(key)) return fallback;
+    const YAML::Node value = Child(key);
+    const double number = NumberAt(value, Path(key), min, max, true);
+    if (number != std::floor(number)) Fail(Path(key), value, "must be a whole number");
+    return static_cast<int>(number);
+  }
+
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) {
+    if (!Has(key)) return fallback;
+    const YAML::Node value = Child(key);
+    if (!value.IsScalar()) Fail(Path(key), value, "must be one of " + Join(choices));
+    const std::string text = value.Scalar();
+    for (const std::string& choice : choices) {
+      if (text == choice) return text;
+    }
+    Fail(Path(key), value, "must be one of " + Join(choices));
+  }
+
+  /// A [x, y, z] list.
+  Vector3d Vector(const std::string& key, const Vector3d& fallback, double bound = 1e6) {
+    if (!Has(key)) return fallback;
+    const YAML::Node value = Child(key);
+    if (!value.IsSequence() || value.size() != 3)
+      Fail(Path(key), value, "must be a list [x, y, z]");
+    Vector3d result;
+    for (std::size_t i = 0; i < 3; ++i) {
+      result(static_cast<int>(i)) =
+          NumberAt(value[i], Path(key) + "[" + std::to_string(i) + "]", -bound, bound, true);
+    }
+    return result;
+  }
+
+  /// A [min, max] list.
+  std::pair<double, double> Interval(const std::string& key, std::pair<double, double> fallback,
+                                     double min, double max) {
+    if (!Has(key)) return fallback;
+    const YAML::Node value = Child(key);
+    if (!value.IsSequence() || value.size() != 2)
+      Fail(Path(key), value, "must be a list [min, max]");
+    const double low = NumberAt(value[0], Path(key) + "[0]", min, max, true);
+    const double high = NumberAt(value[1], Path(key) + "[1]", min, max, true);
+    if (high < low) Fail(Path(key), value, "must have min <= max");
+    return {low, high};
+  }
+
+  /// Throws for every key that was not read.
+  void RejectUnknownKeys() const {
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!allowed_.count(key)) {
+        Fail(Path(key), entry.first,
+             "unknown key (known here: " + Join({allowed_.begin(), allowed_.end()}) + ")");
+      }
+    }
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const YAML::Node& at,
+                         const std::string& why) const {
+    std::ostringstream message;
+    message << source_;
+    if (at.Mark().line >= 0) message << ":" << at.Mark().line + 1;
+    message << ": " << key << ": " << why;
+    if (at.IsScalar()) message << " (got '" << at.Scalar() << "')";
+    throw ScenarioError(message.str());
+  }
+
+ private:
+  double NumberAt(const YAML::Node& value, const std::string& key, double min, double max,
+                  bool min_inclusive) const {
+    if (!value.IsScalar()) Fail(key, value, "must be a number");
+    double number = 0.0;
+    if (!YAML::convert<double>::decode(value, number)) Fail(key, value, "must be a number");
+    if (!std::isfinite(number)) Fail(key, value, "must be finite");
+    const bool above = min_inclusive ? number >= min : number > min;
+    if (!above || number > max) {
+      std::ostringstream range;
+      range << "must be in " << (min_inclusive ? "[" : "(") << min << ", " << max << "]";
+      Fail(key, value, range.str());
+    }
+    return number;
+  }
+
+  static std::string Join(const std::vector<std::string>& words) {
+    std::string text;
+    for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+    return text;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> allowed_;
+};
+
+constexpr double kLarge = 1e6;
+
+void ReadWalk(MapReader& reader, WalkConfig& walk) {
+  walk.steps = reader.Integer("steps", walk.steps, 1, 100000);
+  walk.step_length = reader.Number("step_length", walk.step_length, 0.0, 10.0);
+  walk.foot_separation = reader.Number("foot_separation", walk.foot_separation, 0.0, 10.0);
+  const Vector3d start = reader.Vector("start_foot", walk.start_foot.AsVector(), kLarge);
+  walk.start_foot = {start.x(), start.y(), start.z()};
+  walk.start_side = reader.Choice("start_side", walk.start_side == Foot::kRight ? "right" : "left",
+                                  {"left", "right"}) == "right"
+                        ? Foot::kRight
+                        : Foot::kLeft;
+  walk.measurements_per_step =
+      reader.Integer("measurements_per_step", walk.measurements_per_step, 1, 1000);
+  walk.step_sigma_xy = reader.Number("step_sigma_xy", walk.step_sigma_xy, 0.0, 10.0);
+  walk.step_sigma_theta = Radians(reader.Number(
+      "step_sigma_theta_deg", walk.step_sigma_theta * 180.0 / std::numbers::pi, 0.0, 180.0));
+  walk.head_height = reader.Number("head_height", walk.head_height, 0.0, 100.0, false);
+  reader.RejectUnknownKeys();
+}
+
+void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string& source) {
+  camera.aperture_deg = reader.Number("aperture_deg", camera.aperture_deg, 0.0, 180.0, false);
+  const bool has_lens = reader.Has("focal_length") || reader.Has("pixel_pitch");
+  if (has_lens || reader.Has("resolution_px")) {
+    // A file that sizes the camera replaces the default sizing entirely.
+    camera.focal_length.reset();
+    camera.pixel_pitch.reset();
+    camera.resolution_px.reset();
+  }
+  if (reader.Has("focal_length"))
+    camera.focal_length = reader.Number("focal_length", 0.0, 0.0, 10.0, false);
+  if (reader.Has("pixel_pitch"))
+    camera.pixel_pitch = reader.Number("pixel_pitch", 0.0, 0.0, 1.0, false);
+  if (reader.Has("resolution_px"))
+    camera.resolution_px = reader.Number("resolution_px", 0.0, 1.0, 1e6);
+  camera.baseline = reader.Number("baseline", camera.baseline, 0.0, 100.0, false);
+  camera.pixel_sigma = reader.Number("pixel_sigma", camera.pixel_sigma, 0.0, 1e4, false);
+  camera.min_depth = reader.Number("min_depth", camera.min_depth, 0.0, 1e3);
+  reader.RejectUnknownKeys();
+  try {
+    MakeIntrinsics(camera);
+  } catch (const std::invalid_argument& error) {
+    throw ScenarioError(source + ": " + reader.Path("") + " " + error.what());
+  }
+}
+
+void ReadFeatures(MapReader& parent, const std::string& key, FeatureKind kind,
+                  const std::string& source, std::vector<FeatureSpec>& features,
+                  std::set<std::uint32_t>& ids) {
+  if (!parent.Has(key)) return;
+  const YAML::Node list = parent.Child(key);
+  if (!list.IsSequence()) parent.Fail(key, list, "must be a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader reader(list[i], key + "[" + std::to_string(i) + "]", source);
+    if (!reader.Has("id")) reader.Fail(reader.Path("id"), list[i], "is required");
+    FeatureSpec feature;
+    feature.kind = kind;
+    feature.id = static_cast<std::uint32_t>(reader.Integer("id", 0, 0, 1000000000));
+    if (!ids.insert(feature.id).second) {
+      reader.Fail(reader.Path("id"), list[i]["id"], "duplicates another feature's id");
+    }
+    if (!reader.Has("position")) reader.Fail(reader.Path("position"), list[i], "is required");
+    feature.position = reader.Vector("position", Vector3d::Zero(), kLarge);
+    if (kind == FeatureKind::kObject) {
+      feature.velocity_per_step = reader.Vector("velocity_per_step", Vector3d::Zero(), 100.0);
+    }
+    reader.RejectUnknownKeys();
+    features.push_back(feature);
+  }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw ScenarioError(source + ":" + std::to_string(error.mark.line + 1) +
+                        ": not valid YAML: " + error.msg);
+  }
+  if (!root || root.IsNull()) throw ScenarioError(source + ": empty scenario");
+  Scenario scenario;
+  scenario.features.clear();
+  MapReader top(root, "", source);
+  if (top.Has("name")) {
+    const YAML::Node name = top.Child("name");
+    if (!name.IsScalar() || name.Scalar().empty())
+      top.Fail("name", name, "must be a non-empty text");
+    scenario.name = name.Scalar();
+  }
+  if (top.Has("walk")) {
+    MapReader walk(top.Child("walk"), "walk", source);
+    ReadWalk(walk, scenario.walk);
+  }
+  if (top.Has("cameras")) {
+    MapReader cameras(top.Child("cameras"), "cameras", source);
+    if (cameras.Has("wide")) {
+      MapReader wide(cameras.Child("wide"), "cameras.wide", source);
+      ReadCamera(wide, scenario.wide, source);
+    }
+    if (cameras.Has("tele")) {
+      MapReader tele(cameras.Child("tele"), "cameras.tele", source);
+      ReadCamera(tele, scenario.tele, source);
+    }
+    cameras.RejectUnknownKeys();
+  }
+  std::set<std::uint32_t> ids;
+  ReadFeatures(top, "landmarks", FeatureKind::kLandmark, source, scenario.features, ids);
+  ReadFeatures(top, "objects", FeatureKind::kObject, source, scenario.features, ids);
+  if (top.Has("filter")) {
+    MapReader filter(top.Child("filter"), "filter", source);
+    FilterConfig& f = scenario.filter;
+    f.robot_position_sigma =
+        filter.Number("robot_position_sigma", f.robot_position_sigma, 0.0, 100.0);
+    f.robot_heading_sigma = Radians(filter.Number(
+        "robot_heading_sigma_deg", f.robot_heading_sigma * 180.0 / std::numbers::pi, 0.0, 180.0));
+    f.landmark_sigma = filter.Number("landmark_sigma", f.landmark_sigma, 0.0, 100.0);
+    f.object_sigma = filter.Number("object_sigma", f.object_sigma, 0.0, 100.0);
+    const bool random_walk = f.object_motion.kind == ObjectMotionModel::Kind::kRandomWalk;
+    f.object_motion.kind =
+        filter.Choice("object_model", random_walk ? "random_walk" : "constant_velocity",
+                      {"random_walk", "constant_velocity"}) == "random_walk"
+            ? ObjectMotionModel::Kind::kRandomWalk
+            : ObjectMotionModel::Kind::kConstantVelocity;
+    f.object_motion.random_walk_sigma =
+        filter.Number("random_walk_sigma", f.object_motion.random_walk_sigma, 0.0, 100.0);
+    f.object_motion.acceleration_sigma =
+        filter.Number("acceleration_sigma", f.object_motion.acceleration_sigma, 0.0, 100.0);
+    f.object_velocity_sigma =
+        filter.Number("object_velocity_sigma", f.object_velocity_sigma, 0.0, 100.0);
+    filter.RejectUnknownKeys();
+  }
+  if (top.Has("planner")) {
+    MapReader planner(top.Child("planner"), "planner", source);
+    ViewGrid& grid = scenario.grid;
+    std::tie(grid.pan_min_deg, grid.pan_max_deg) =
+        planner.Interval("pan_deg", {grid.pan_min_deg, grid.pan_max_deg}, -180.0, 180.0);
+    std::tie(grid.tilt_min_deg, grid.tilt_max_deg) =
+        planner.Interval("tilt_deg", {grid.tilt_min_deg, grid.tilt_max_deg}, -90.0, 90.0);
+    grid.resolution_deg = planner.Number("resolution_deg", grid.resolution_deg, 0.01, 90.0);
+    if (planner.Has("max_slew_deg")) {
+      grid.max_slew_deg = planner.Number("max_slew_deg", 0.0, 0.0, 360.0, false);
+    }
+    scenario.nearest_object_hysteresis = planner.Number(
+        "nearest_object_hysteresis", scenario.nearest_object_hysteresis, 0.0, 1000.0);
+    scenario.task_policy = planner.Choice("task_policy", "relative_gain",
+                                          {"relative_gain", "alternate"}) == "alternate"
+                               ? TaskPolicy::kAlternate
+                               : TaskPolicy::kRelativeGain;
+    planner.RejectUnknownKeys();
+  }
+  top.RejectUnknownKeys();
+  // A feature at the start head would be "seen" from zero distance.
+  const Vector3d head =
+      HeadInWorld(scenario.walk, scenario.walk.start_foot, scenario.walk.start_side);
+  for (const FeatureSpec& feature : scenario.features) {
+    if ((feature.position - head).norm() < 1e-6) {
+      throw ScenarioError(source + ": feature " + std::to_string(feature.id) +
+                          ": position is at the camera head");
+    }
+  }
+  return scenario;
+}
+
+}  // namespace viewplan::core

@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "viewplan/core/scenario_yaml.hpp"
+
+namespace viewplan::core {
+namespace {
+
+std::string ReadFile(const std::string& name) {
+  std::ifstream file(std::string(VIEWPLAN_SCENARIO_DIR) + "/" + name);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+void ExpectSameScenario(const Scenario& loaded, const Scenario& built_in) {
+  EXPECT_EQ(loaded.name, built_in.name);
+  EXPECT_EQ(loaded.walk.steps, built_in.walk.steps);
+  EXPECT_EQ(loaded.walk.measurements_per_step, built_in.walk.measurements_per_step);
+  EXPECT_DOUBLE_EQ(loaded.walk.step_length, built_in.walk.step_length);
+  EXPECT_DOUBLE_EQ(loaded.walk.start_foot.y, built_in.walk.start_foot.y);
+  EXPECT_NEAR(loaded.walk.step_sigma_theta, built_in.walk.step_sigma_theta, 1e-9);
+  EXPECT_DOUBLE_EQ(loaded.walk.head_height, built_in.walk.head_height);
+  for (const auto& [file_camera, code_camera] :
+       {std::pair{loaded.wide, built_in.wide}, {loaded.tele, built_in.tele}}) {
+    EXPECT_NEAR(MakeIntrinsics(file_camera).focal_px, MakeIntrinsics(code_camera).focal_px, 1e-9);
+    EXPECT_NEAR(MakeIntrinsics(file_camera).image_size, MakeIntrinsics(code_camera).image_size,
+                1e-9);
+  }
+  ASSERT_EQ(loaded.features.size(), built_in.features.size());
+  for (std::size_t i = 0; i < loaded.features.size(); ++i) {
+    EXPECT_EQ(loaded.features[i].id, built_in.features[i].id);
+    EXPECT_EQ(loaded.features[i].kind, built_in.features[i].kind);
+    EXPECT_TRUE(loaded.features[i].position.isApprox(built_in.features[i].position));
+    EXPECT_TRUE(
+        loaded.features[i].velocity_per_step.isApprox(built_in.features[i].velocity_per_step));
+  }
+  EXPECT_DOUBLE_EQ(loaded.filter.object_motion.random_walk_sigma,
+                   built_in.filter.object_motion.random_walk_sigma);
+  EXPECT_DOUBLE_EQ(loaded.filter.robot_position_sigma, built_in.filter.robot_position_sigma);
+  EXPECT_EQ(loaded.grid.resolution_deg, built_in.grid.resolution_deg);
+  EXPECT_EQ(loaded.task_policy, built_in.task_policy);
+}
+
+TEST(ScenarioYaml, TheScenarioFilesAreThePapersScenarios) {
+  ExpectSameScenario(ParseScenario(ReadFile("paper_static.yaml"), "paper_static.yaml"),
+                     PaperStaticScenario(3));
+  ExpectSameScenario(ParseScenario(ReadFile("paper_dynamic.yaml"), "paper_dynamic.yaml"),
+                     PaperDynamicScenario(3));
+  Scenario six = PaperDynamicScenario(6);
+  six.name = "paper_dynamic_6";
+  ExpectSameScenario(ParseScenario(ReadFile("paper_dynamic_6.yaml"), "paper_dynamic_6.yaml"), six);
+  ExpectSameScenario(ParseScenario(ReadFile("paper_multi_object.yaml"), "paper_multi_object.yaml"),
+                     PaperMultiObjectScenario(3));
+}
+
+/// The error for `text`, or "" when it parses.
+std::string ErrorFor(const std::string& text) {
+  try {
+    ParseScenario(text, "bad.yaml");
+  } catch (const ScenarioError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
+  struct Case {
+    std::string text;
+    std::vector<std::string> expected;
+  };
+  const std::vector<Case> cases = {
+      {"walk: {step_lenght: 0.3}\n",
+       {"bad.yaml:1", "walk.step_lenght", "unknown key", "step_length"}},
+      {"walk:\n  steps: many\n", {"bad.yaml:2", "walk.steps", "must be a number", "'many'"}},
+      {"walk: {steps: 2.5}\n", {"walk.steps", "whole number", "'2.5'"}},
+      {"walk: {step_sigma_xy: -0.1}\n", {"walk.step_sigma_xy", "must be in [0", "'-0.1'"}},
+      {"walk: {step_length: .nan}\n", {"walk.step_length", "must be finite", "'.nan'"}},
+      {"walk: {head_height: .inf}\n", {"walk.head_height", "must be finite"}},
+      {"cameras: {wide: {aperture_deg: 0}}\n",
+       {"cameras.wide.aperture_deg", "must be in (0", "'0'"}},
+      {"cameras: {tele: {focal_length: 0.02, pixel_pitch: 6.0e-6, resolution_px: 640}}\n",
+       {"cameras.tele", "inconsistent"}},
+      {"cameras: {tele: {focal_length: 0.02}}\n",
+       {"cameras.tele", "focal_length and pixel_pitch go together"}},
+      {"landmarks: [{id: 1, position: [1, 2]}]\n", {"landmarks[0].position", "[x, y, z]"}},
+      {"landmarks: [{id: 1, position: [1, 2, 0]}, {id: 1, position: [3, 4, 0]}]\n",
+       {"landmarks[1].id", "duplicates", "'1'"}},
+      {"objects: [{position: [1, 2, 0]}]\n", {"objects[0].id", "is required"}},
+      {"landmarks: [{id: 1, position: [0.0, 1.0, 1.5]}]\n", {"feature 1", "at the camera head"}},
+      {"filter: {object_model: kalman}\n",
+       {"filter.object_model", "random_walk, constant_velocity", "'kalman'"}},
+      {"planner: {pan_deg: [30, -30]}\n", {"planner.pan_deg", "min <= max"}},
+      {"colour: red\n", {"colour", "unknown key"}},
+      {"", {"bad.yaml", "empty"}},
+      {"walk: [1, 2\n", {"bad.yaml", "not valid YAML"}},
+      {std::string("\x00\x01\xff\xfe garbage", 14), {"bad.yaml"}},
+      {"- just\n- a list\n", {"the document", "must be a mapping"}},
+  };
+  for (const Case& test : cases) {
+    const std::string error = ErrorFor(test.text);
+    ASSERT_FALSE(error.empty()) << "accepted: " << test.text;
+    for (const std::string& part : test.expected) {
+      EXPECT_NE(error.find(part), std::string::npos) << "'" << part << "' not in: " << error;
+    }
+  }
+}
+
+TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
+  const Scenario minimal =
+      ParseScenario("name: tiny\nlandmarks: [{id: 7, position: [1, 2, 0.5]}]\n", "tiny.yaml");
+  const Scenario defaults;
+  EXPECT_EQ(minimal.walk.steps, defaults.walk.steps);
+  EXPECT_DOUBLE_EQ(minimal.walk.step_sigma_theta, defaults.walk.step_sigma_theta);
+  EXPECT_NEAR(MakeIntrinsics(minimal.wide).focal_px, MakeIntrinsics(PaperWideCamera()).focal_px,
+              1e-9);
+  ASSERT_EQ(minimal.features.size(), 1u);
+  EXPECT_EQ(minimal.features[0].velocity_per_step, Vector3d::Zero());
+  EXPECT_FALSE(minimal.grid.max_slew_deg.has_value());
+}
+
+}  // namespace
+}  // namespace viewplan::core
