@@ -47,6 +47,7 @@ message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(services)
+add_subdirectory(tools)
 
 if(VIEWPLAN_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,8 @@ add_library(viewplan_core STATIC
   src/information.cpp
   src/planner.cpp
   src/scenario.cpp
-  src/simulation.cpp)
+  src/simulation.cpp
+  src/evaluation.cpp)
 add_library(viewplan::core ALIAS viewplan_core)
 target_include_directories(viewplan_core PUBLIC include)
 target_link_libraries(viewplan_core PUBLIC Eigen3::Eigen)

@@ -47,5 +47,6 @@ planner:
   tilt_deg: [-60, 30]            # assumption
   resolution_deg: 1.0            # assumption
   # max_slew_deg: 30             # per instant; unlimited when left out (as the paper)
+  visibility_margin_deg: 2.0     # assumption: plan with features this far inside the image
   nearest_object_hysteresis: 0.5 # assumption [m]
   task_policy: relative_gain     # S1/S2 task decision: relative_gain or alternate

@@ -67,12 +67,20 @@ BodyFrameFeatures FeaturesInBody(const PlanningProblem& problem) {
   return body;
 }
 
-/// Appends to `key` one bit per usable feature: is it in `camera`'s field of view?
-void AppendVisibility(const StereoIntrinsics& camera, const Matrix3d& R_CB,
+/// The planning margin in `camera`'s pixels.
+double MarginPx(const StereoIntrinsics& camera, double margin_deg) {
+  return camera.focal_px * std::tan(Radians(margin_deg));
+}
+
+/// Appends to `key` one bit per usable feature: is it in `camera`'s field of view, at
+/// least `margin_px` inside the border?
+void AppendVisibility(const StereoIntrinsics& camera, double margin_px, const Matrix3d& R_CB,
                       const BodyFrameFeatures& body, std::string& key) {
   char bits = 0;
   for (std::size_t i = 0; i < body.p_BF.size(); ++i) {
-    if (InFieldOfView(camera, R_CB * body.p_BF[i])) bits = static_cast<char>(bits | (1 << (i % 8)));
+    if (InFieldOfView(camera, R_CB * body.p_BF[i], margin_px)) {
+      bits = static_cast<char>(bits | (1 << (i % 8)));
+    }
     if (i % 8 == 7 || i + 1 == body.p_BF.size()) {
       key.push_back(bits);
       bits = 0;
@@ -91,12 +99,12 @@ std::vector<int> FromKey(const std::string& key, std::size_t from, const BodyFra
 
 /// Indices (into predicted.features) of the usable features `camera` would see.
 std::vector<int> VisibleFeatures(const PlanningProblem& problem, const StereoIntrinsics& camera,
-                                 const ViewDirection& direction) {
+                                 const ViewDirection& direction, double margin_deg) {
   const BodyFrameFeatures body = FeaturesInBody(problem);
   const Matrix3d R_CB =
       CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose();
   std::string key;
-  AppendVisibility(camera, R_CB, body, key);
+  AppendVisibility(camera, MarginPx(camera, margin_deg), R_CB, body, key);
   return FromKey(key, 0, body);
 }
 
@@ -132,11 +140,13 @@ std::vector<ViewDirection> GridDirections(const ViewGrid& grid) {
   return directions;
 }
 
-double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views) {
+double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views,
+                         double visibility_margin_deg) {
   std::vector<ViewedFeatures> parts;
   for (const CameraView& view : views) {
-    parts.push_back({{view.camera, view.direction.pan, view.direction.tilt},
-                     VisibleFeatures(problem, *view.camera, view.direction)});
+    parts.push_back(
+        {{view.camera, view.direction.pan, view.direction.tilt},
+         VisibleFeatures(problem, *view.camera, view.direction, visibility_margin_deg)});
   }
   const StackedMeasurement stacked =
       StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
@@ -159,6 +169,9 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
   const BodyFrameFeatures body = FeaturesInBody(problem);
   const std::size_t bytes = (body.indices.size() + 7) / 8;
   std::unordered_map<std::string, double> after_by_visible_set;
+  const double margin_first = MarginPx(*problem.camera, grid.visibility_margin_deg);
+  const double margin_coupled =
+      problem.coupled_camera ? MarginPx(*problem.coupled_camera, grid.visibility_margin_deg) : 0.0;
   std::string key;  // the visible sets of this direction: first camera, then coupled one
   bool have_best = false;
   double best_motion = 0.0;
@@ -173,9 +186,9 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
     }
     ++result.candidates;
     key.clear();
-    AppendVisibility(*problem.camera, geometry.R_CB[cell], body, key);
+    AppendVisibility(*problem.camera, margin_first, geometry.R_CB[cell], body, key);
     if (problem.coupled_camera != nullptr) {
-      AppendVisibility(*problem.coupled_camera, geometry.R_CB[cell], body, key);
+      AppendVisibility(*problem.coupled_camera, margin_coupled, geometry.R_CB[cell], body, key);
     }
     const auto compute = [&] {
       return MeasureAfter(problem, direction, FromKey(key, 0, body),

@@ -282,6 +282,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     if (planner.Has("max_slew_deg")) {
       grid.max_slew_deg = planner.Number("max_slew_deg", 0.0, 0.0, 360.0, false);
     }
+    grid.visibility_margin_deg =
+        planner.Number("visibility_margin_deg", grid.visibility_margin_deg, 0.0, 45.0);
     scenario.nearest_object_hysteresis = planner.Number(
         "nearest_object_hysteresis", scenario.nearest_object_hysteresis, 0.0, 1000.0);
     scenario.task_policy = planner.Choice("task_policy", "relative_gain",

@@ -216,7 +216,8 @@ Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const
       const PlanResult wide = plan_with(problem, wide_, nullptr, current.wide);
       const PlanResult tele = plan_with(problem, tele_, nullptr, current.tele);
       const double after =
-          MeasureAfterViews(problem, {{&wide_, wide.direction}, {&tele_, tele.direction}});
+          MeasureAfterViews(problem, {{&wide_, wide.direction}, {&tele_, tele.direction}},
+                            grid.visibility_margin_deg);
       const double before = wide.information_before;
       return std::tuple{wide.direction, tele.direction, before - after,
                         before > 0.0 ? (before - after) / before : 0.0};

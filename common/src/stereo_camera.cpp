@@ -123,10 +123,11 @@ Eigen::Matrix<double, 4, 3> ProjectStereoJacobian(const StereoIntrinsics& camera
   return jacobian;
 }
 
-bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C) {
+bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C, double margin_px) {
   if (!(p_C.z() > camera.min_depth) || p_C.z() <= 0.0) return false;
   const Eigen::Vector4d pixels = ProjectStereo(camera, p_C);
-  return (pixels.array() >= 0.0).all() && (pixels.array() <= camera.image_size).all();
+  return (pixels.array() >= margin_px).all() &&
+         (pixels.array() <= camera.image_size - margin_px).all();
 }
 
 Matrix3d TriangulationCovarianceWorld(const StereoIntrinsics& camera, const Vector3d& offset_W) {

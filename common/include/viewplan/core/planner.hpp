@@ -20,6 +20,11 @@ struct ViewGrid {
   /// Largest change of pan or of tilt from one instant to the next; none by default (as
   /// in the paper).
   std::optional<double> max_slew_deg;
+  /// The planner counts a feature as visible only this far inside the image border
+  /// (as an angle from the border). Ties go to the smallest head motion, which puts the
+  /// chosen direction at the edge of the directions that see a set; without a margin
+  /// the smallest pose error then takes the feature out of view (assumption).
+  double visibility_margin_deg = 2.0;
 };
 
 struct ViewDirection {
@@ -74,7 +79,8 @@ struct CameraView {
   const StereoIntrinsics* camera = nullptr;
   ViewDirection direction;
 };
-double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views);
+double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views,
+                         double visibility_margin_deg);
 
 /// The grid's directions, pan-major.
 std::vector<ViewDirection> GridDirections(const ViewGrid& grid);

@@ -61,8 +61,9 @@ Eigen::Vector4d ProjectStereo(const StereoIntrinsics& camera, const Vector3d& p_
 Eigen::Matrix<double, 4, 3> ProjectStereoJacobian(const StereoIntrinsics& camera,
                                                   const Vector3d& p_C);
 
-/// True when both images contain the point and it is at least min_depth ahead.
-bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C);
+/// True when both images contain the point, at least `margin_px` inside their borders,
+/// and it is at least min_depth ahead.
+bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C, double margin_px = 0.0);
 
 /// Covariance, in W, of the position the stereo pair triangulates for a point at
 /// `offset_W` = p_W - p_WC. Line-of-sight model: along the ray, the depth error of

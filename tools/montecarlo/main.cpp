@@ -1,0 +1,145 @@
+// viewplan_montecarlo: runs strategies over many seeds in this process (the science core
+// alone, no DDS) and prints a markdown table of means with 95 % confidence intervals.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "viewplan/core/evaluation.hpp"
+#include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/core/simulation.hpp"
+
+namespace {
+
+using namespace viewplan::core;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ScenarioError(path + ": cannot read the file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+Strategy ParseStrategy(const std::string& name) {
+  if (name == "S1") return Strategy::kS1;
+  if (name == "S2") return Strategy::kS2;
+  if (name == "S3") return Strategy::kS3;
+  throw CLI::ValidationError("--strategies", "unknown strategy '" + name + "' (S1, S2, S3)");
+}
+
+struct Outcome {
+  double head = 0, foot = 0, object = 0, nees = 0, seconds = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"viewplan_montecarlo: strategies over many seeds, in process (no DDS)"};
+  std::string scenario_path;
+  int seeds = 50;
+  int first_seed = 1;
+  std::vector<std::string> strategy_names = {"S1", "S2", "S3"};
+  std::string object_model;
+  double random_walk_sigma = -1.0;
+  double resolution_deg = 0.0;
+  int jobs = 2;
+  app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("--seeds", seeds, "runs per strategy")->check(CLI::Range(1, 100000));
+  app.add_option("--first-seed", first_seed, "seed of the first run")
+      ->check(CLI::Range(0, 1 << 30));
+  app.add_option("--strategies", strategy_names, "strategies to run")->delimiter(',');
+  app.add_option("--object-model", object_model, "override filter.object_model")
+      ->check(CLI::IsMember({"random_walk", "constant_velocity"}));
+  app.add_option("--random-walk-sigma", random_walk_sigma, "override filter.random_walk_sigma [m]")
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--resolution-deg", resolution_deg, "override planner.resolution_deg")
+      ->check(CLI::Range(0.01, 90.0));
+  app.add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;
+  }
+  try {
+    Scenario scenario = ParseScenario(ReadFile(scenario_path), scenario_path);
+    if (!object_model.empty()) {
+      scenario.filter.object_motion.kind = object_model == "random_walk"
+                                               ? ObjectMotionModel::Kind::kRandomWalk
+                                               : ObjectMotionModel::Kind::kConstantVelocity;
+    }
+    if (random_walk_sigma >= 0.0)
+      scenario.filter.object_motion.random_walk_sigma = random_walk_sigma;
+    if (resolution_deg > 0.0) scenario.grid.resolution_deg = resolution_deg;
+    std::vector<Strategy> strategies;
+    for (const std::string& name : strategy_names) strategies.push_back(ParseStrategy(name));
+
+    // Every (strategy, seed) is one independent task.
+    const std::size_t tasks = strategies.size() * static_cast<std::size_t>(seeds);
+    std::vector<Outcome> outcomes(tasks);
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> done{0};
+    const auto worker = [&] {
+      for (std::size_t task = next++; task < tasks; task = next++) {
+        const Strategy strategy = strategies[task / static_cast<std::size_t>(seeds)];
+        const auto seed =
+            static_cast<std::uint64_t>(first_seed) + task % static_cast<std::size_t>(seeds);
+        const auto start = std::chrono::steady_clock::now();
+        const RunResult run = Simulate(scenario, strategy, seed);
+        outcomes[task] = {
+            run.mean_head_error, run.mean_foot_error, run.mean_object_error, run.mean_foot_nees,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+        std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (std::thread& thread : pool) thread.join();
+    std::fprintf(stderr, "\n");
+
+    const auto model = scenario.filter.object_motion;
+    std::printf(
+        "scenario `%s`, %d seeds from %d, grid %.2f deg, object model %s", scenario.name.c_str(),
+        seeds, first_seed, scenario.grid.resolution_deg,
+        model.kind == ObjectMotionModel::Kind::kRandomWalk ? "random walk" : "constant velocity");
+    if (model.kind == ObjectMotionModel::Kind::kRandomWalk)
+      std::printf(" (sigma %.4f m/instant)", model.random_walk_sigma);
+    std::printf(
+        "\n\n| strategy | runs | head error [m] | foot error [m] | object error [m] | foot NEES (2 "
+        "dof) | s/run (median) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (std::size_t s = 0; s < strategies.size(); ++s) {
+      std::vector<double> head, foot, object, nees, seconds;
+      for (int i = 0; i < seeds; ++i) {
+        const Outcome& outcome =
+            outcomes[s * static_cast<std::size_t>(seeds) + static_cast<std::size_t>(i)];
+        head.push_back(outcome.head);
+        foot.push_back(outcome.foot);
+        object.push_back(outcome.object);
+        nees.push_back(outcome.nees);
+        seconds.push_back(outcome.seconds);
+      }
+      std::sort(seconds.begin(), seconds.end());
+      const auto cell = [](const std::vector<double>& values) {
+        const Statistic stat = Summarize(values);
+        char text[64];
+        std::snprintf(text, sizeof text, "%.4f ± %.4f", stat.mean, stat.ci95);
+        return std::string(text);
+      };
+      std::printf("| %s | %d | %s | %s | %s | %s | %.3f |\n", StrategyName(strategies[s]), seeds,
+                  cell(head).c_str(), cell(foot).c_str(), cell(object).c_str(), cell(nees).c_str(),
+                  seconds[seconds.size() / 2]);
+    }
+    return 0;
+  } catch (const ScenarioError& error) {
+    std::fprintf(stderr, "viewplan_montecarlo: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "viewplan_montecarlo: %s\n", error.what());
+    return 1;
+  }
+}
