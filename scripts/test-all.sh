@@ -2,8 +2,8 @@
 # README command 2 (and .ci/run): installs what is missing, builds both DDS vendors with
 # warnings as errors and an ASan+UBSan tree, and runs every test:
 #   build/ci-fastdds    Fast DDS: unit and dds tests
-#   build/ci-cyclonedds Cyclone DDS: unit, dds, lint, and the cross-vendor tests against
-#                       the Fast DDS tree
+#   build/ci-cyclonedds Cyclone DDS: unit, statistical, dds, lint, and the cross-vendor
+#                       tests against the Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
 #                       unit and dds tests
 # Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
@@ -50,7 +50,7 @@ run_ctest() {  # run_ctest DIR CTEST_ARGS...
   rm -f "$log"
 }
 
-run_ctest build/ci-fastdds -LE lint
+run_ctest build/ci-fastdds -LE "lint|statistical"
 run_ctest build/ci-cyclonedds
 # LeakSanitizer is off for the DDS tests: the vendors' libraries are not instrumented and
 # keep process-wide state alive until exit. Memory errors in our code still abort.

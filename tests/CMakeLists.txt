@@ -1,5 +1,6 @@
-# Tests, labelled by kind: unit (no DDS), dds (talks through the configured vendor),
-# cross_vendor (this build with the other vendor's, VIEWPLAN_PEER_BUILD), lint.
+# Tests, labelled by kind: unit (no DDS), statistical (the paper's findings over many
+# seeds), dds (talks through the configured vendor), cross_vendor (this build with the
+# other vendor's, VIEWPLAN_PEER_BUILD), lint.
 # Every test that touches DDS gets its own domain id, from VIEWPLAN_TEST_DOMAIN_BASE up,
 # so that tests and build trees run in parallel never cross-talk. Keep ids at or below
 # 101: RTPS ports are 7400 + 250 * id + small offsets, and above that they fall inside
@@ -44,6 +45,13 @@ foreach(name geometry_walking stereo_camera ekf planner simulation scenario_yaml
   add_test(NAME core_${name} COMMAND ${name}_test)
   set_tests_properties(core_${name} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+# The paper's findings over 50 seeds: seconds in a normal build, so not in the sanitizer tree.
+add_executable(reproduction_test core/reproduction_test.cpp)
+target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main)
+viewplan_set_warnings(reproduction_test)
+add_test(NAME core_reproduction COMMAND reproduction_test)
+set_tests_properties(core_reproduction PROPERTIES LABELS statistical TIMEOUT 600)
+
 target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "viewplan/core/evaluation.hpp"
+#include "viewplan/core/geometry.hpp"
 #include "viewplan/core/simulation.hpp"
 
 namespace viewplan::core {
@@ -103,6 +104,37 @@ TEST(Evaluation, MeanAndConfidenceInterval) {
   EXPECT_NEAR(five.ci95, 2.776 * std::sqrt(2.5 / 5), 1e-12);
   EXPECT_NEAR(StudentT975(49), 2.0096, 1e-3);
   EXPECT_NEAR(StudentT975(1000), 1.9623, 1e-3);
+}
+
+}  // namespace
+}  // namespace viewplan::core
+
+namespace viewplan::core {
+namespace {
+
+TEST(Simulation, RigidMotionOfTheWholeWorldLeavesTheErrorsUnchanged) {
+  // Move the start foot and every feature (and its motion) by one rotation about z and
+  // a translation: steps, views and noise are all relative, so errors must not change.
+  const Scenario scenario = Coarse(PaperDynamicScenario());
+  Scenario moved = scenario;
+  const double angle = -1.1;
+  const Vector3d shift(-4.0, 7.0, 0.0);
+  const Matrix3d R = RotationZ(angle);
+  const Vector3d start =
+      R * Vector3d(scenario.walk.start_foot.x, scenario.walk.start_foot.y, 0) + shift;
+  moved.walk.start_foot = {start.x(), start.y(), scenario.walk.start_foot.theta + angle};
+  for (FeatureSpec& feature : moved.features) {
+    feature.position = R * feature.position + shift;
+    feature.velocity_per_step = R * feature.velocity_per_step;
+  }
+  for (Strategy strategy : {Strategy::kS1, Strategy::kS3}) {
+    const RunResult original = Simulate(scenario, strategy, 21);
+    const RunResult transformed = Simulate(moved, strategy, 21);
+    EXPECT_NEAR(transformed.mean_head_error, original.mean_head_error, 1e-9)
+        << StrategyName(strategy);
+    EXPECT_NEAR(transformed.mean_object_error, original.mean_object_error, 1e-9)
+        << StrategyName(strategy);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,70 @@
+// The paper's findings, statistically, over 50 seeds (docs/results.md explains each). A
+// 3° planning grid keeps this to seconds; docs/results.md has the 1° numbers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "viewplan/core/evaluation.hpp"
+#include "viewplan/core/simulation.hpp"
+
+namespace viewplan::core {
+namespace {
+
+constexpr int kSeeds = 50;
+
+struct StrategyErrors {
+  Statistic head;
+  Statistic object;
+};
+
+StrategyErrors OverSeeds(Scenario scenario, Strategy strategy) {
+  scenario.grid.resolution_deg = 3.0;
+  std::vector<double> head, object;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const RunResult run = Simulate(scenario, strategy, static_cast<std::uint64_t>(seed));
+    head.push_back(run.mean_head_error);
+    object.push_back(run.mean_object_error);
+  }
+  return {Summarize(head), Summarize(object)};
+}
+
+double Upper(const Statistic& s) { return s.mean + s.ci95; }
+double Lower(const Statistic& s) { return s.mean - s.ci95; }
+
+TEST(Reproduction, StaticEnvironmentNoStrategyIsMuchBetter) {
+  const Scenario scenario = PaperStaticScenario();
+  const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
+  const double s2 = OverSeeds(scenario, Strategy::kS2).head.mean;
+  const double s3 = OverSeeds(scenario, Strategy::kS3).head.mean;
+  const double best = std::min({s1, s2, s3});
+  const double worst = std::max({s1, s2, s3});
+  EXPECT_LT(worst / best, 1.5) << "S1 " << s1 << ", S2 " << s2 << ", S3 " << s3;
+}
+
+TEST(Reproduction, DynamicEnvironmentWithObjectsTakenAsStaticS3IsFarBetter) {
+  // The regime the paper describes: the filters do not expect the object to move.
+  Scenario scenario = PaperDynamicScenario();
+  scenario.filter.object_motion.random_walk_sigma = 0.0;
+  const StrategyErrors s1 = OverSeeds(scenario, Strategy::kS1);
+  const StrategyErrors s2 = OverSeeds(scenario, Strategy::kS2);
+  const StrategyErrors s3 = OverSeeds(scenario, Strategy::kS3);
+  // At least 2x lower, confidence intervals included.
+  EXPECT_LT(2.0 * Upper(s3.head), Lower(s1.head)) << s3.head.mean << " vs S1 " << s1.head.mean;
+  EXPECT_LT(2.0 * Upper(s3.head), Lower(s2.head)) << s3.head.mean << " vs S2 " << s2.head.mean;
+  EXPECT_LT(Upper(s3.object), Lower(s1.object));
+  EXPECT_LT(Upper(s3.object), Lower(s2.object));
+}
+
+TEST(Reproduction, DynamicEnvironmentWithAMatchedObjectModelTheGapIsGone) {
+  // What the model gives with its default (docs/results.md): the paper's gap of at least
+  // 2x does not appear (1° grid: S1/S3 1.24, S2/S3 0.99; this 3° grid: about 1.5).
+  const Scenario scenario = PaperDynamicScenario();
+  const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
+  const double s2 = OverSeeds(scenario, Strategy::kS2).head.mean;
+  const double s3 = OverSeeds(scenario, Strategy::kS3).head.mean;
+  EXPECT_LT(s1 / s3, 2.0) << "S1 " << s1 << ", S3 " << s3;
+  EXPECT_LT(s2 / s3, 2.0) << "S2 " << s2 << ", S3 " << s3;
+}
+
+}  // namespace
+}  // namespace viewplan::core
