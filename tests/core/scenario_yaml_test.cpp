@@ -66,6 +66,9 @@ std::string ErrorFor(const std::string& text) {
   return "";
 }
 
+// Binary garbage with NUL bytes in it (sizeof, not strlen, gives its length).
+constexpr char kGarbage[] = "\x00\x01\xff\xfe garbage";
+
 TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
   struct Case {
     std::string text;
@@ -96,7 +99,7 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
       {"colour: red\n", {"colour", "unknown key"}},
       {"", {"bad.yaml", "empty"}},
       {"walk: [1, 2\n", {"bad.yaml", "not valid YAML"}},
-      {std::string("\x00\x01\xff\xfe garbage", 14), {"bad.yaml"}},
+      {std::string(kGarbage, sizeof kGarbage - 1), {"bad.yaml"}},
       {"- just\n- a list\n", {"the document", "must be a mapping"}},
   };
   for (const Case& test : cases) {
