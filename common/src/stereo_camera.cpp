@@ -25,23 +25,23 @@ Matrix3d OpticalInBody() {
 
 }  // namespace
 
-StereoCameraConfig PaperWideCamera() {
+namespace {
+
+/// The paper's cameras differ in name, aperture and focal length; the pitch (6 µm) is an
+/// assumption shared by both.
+StereoCameraConfig PaperCamera(const char* name, double aperture_deg, double focal_length) {
   StereoCameraConfig config;
-  config.name = "wide";
-  config.aperture_deg = 60.0;
-  config.focal_length = 0.002;
+  config.name = name;
+  config.aperture_deg = aperture_deg;
+  config.focal_length = focal_length;
   config.pixel_pitch = 6e-6;
   return config;
 }
 
-StereoCameraConfig PaperTeleCamera() {
-  StereoCameraConfig config;
-  config.name = "tele";
-  config.aperture_deg = 30.0;
-  config.focal_length = 0.020;
-  config.pixel_pitch = 6e-6;
-  return config;
-}
+}  // namespace
+
+StereoCameraConfig PaperWideCamera() { return PaperCamera("wide", 60.0, 0.002); }
+StereoCameraConfig PaperTeleCamera() { return PaperCamera("tele", 30.0, 0.020); }
 
 StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   if (!(config.aperture_deg > 0.0 && config.aperture_deg < 180.0)) {
