@@ -281,10 +281,16 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     for (const TrueFeature& feature : truth.features) {
       if (feature.kind != FeatureKind::kObject) continue;
       const FeatureSlot* slot = estimator.objects().Find(feature.id);
-      record.object_error += (estimator.objects().position(*slot) - feature.position).norm();
+      const Vector3d error = estimator.objects().position(*slot) - feature.position;
+      record.object_error += error.norm();
+      record.object_nees +=
+          error.dot(estimator.objects().position_covariance(*slot).ldlt().solve(error));
       ++objects;
     }
-    if (objects > 0) record.object_error /= objects;
+    if (objects > 0) {
+      record.object_error /= objects;
+      record.object_nees /= objects;
+    }
     if (plan.target) {
       const FeatureSlot* slot = estimator.objects().Find(*plan.target);
       record.v_ot = ObjectTrackingMeasure(estimator.objects().position_covariance(*slot));
@@ -307,12 +313,14 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     result.mean_foot_error += record.foot_error;
     result.mean_object_error += record.object_error;
     result.mean_foot_nees += record.foot_nees;
+    result.mean_object_nees += record.object_nees;
   }
   const double count = static_cast<double>(result.instants.size());
   result.mean_head_error /= count;
   result.mean_foot_error /= count;
   result.mean_object_error /= count;
   result.mean_foot_nees /= count;
+  result.mean_object_nees /= count;
   return result;
 }
 

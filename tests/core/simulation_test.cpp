@@ -139,3 +139,22 @@ TEST(Simulation, RigidMotionOfTheWholeWorldLeavesTheErrorsUnchanged) {
 
 }  // namespace
 }  // namespace viewplan::core
+
+namespace viewplan::core {
+namespace {
+
+TEST(Simulation, ObjectNeesShowsAnOverconfidentTrackerWhenTheModelIsTooNarrow) {
+  // A filter that takes the moving object for static is overconfident about it; one with
+  // a random walk as wide as the motion is not.
+  Scenario scenario = Coarse(PaperDynamicScenario());
+  scenario.filter.object_motion.random_walk_sigma = 0.0;
+  const double narrow = Simulate(scenario, Strategy::kS1, 2).mean_object_nees;
+  scenario.filter.object_motion.random_walk_sigma = 0.01;
+  const double matched = Simulate(scenario, Strategy::kS1, 2).mean_object_nees;
+  EXPECT_GT(narrow, 10.0 * matched);
+  EXPECT_LT(matched, 3.0 * 3.0);  // around its expectation of 3
+  EXPECT_GT(matched, 0.0);
+}
+
+}  // namespace
+}  // namespace viewplan::core

@@ -33,7 +33,7 @@ Strategy ParseStrategy(const std::string& name) {
 }
 
 struct Outcome {
-  double head = 0, foot = 0, object = 0, nees = 0, seconds = 0;
+  double head = 0, foot = 0, object = 0, nees = 0, object_nees = 0, seconds = 0;
 };
 
 }  // namespace
@@ -90,9 +90,14 @@ int main(int argc, char** argv) {
             static_cast<std::uint64_t>(first_seed) + task % static_cast<std::size_t>(seeds);
         const auto start = std::chrono::steady_clock::now();
         const RunResult run = Simulate(scenario, strategy, seed);
-        outcomes[task] = {
-            run.mean_head_error, run.mean_foot_error, run.mean_object_error, run.mean_foot_nees,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+        Outcome& outcome = outcomes[task];
+        outcome.head = run.mean_head_error;
+        outcome.foot = run.mean_foot_error;
+        outcome.object = run.mean_object_error;
+        outcome.nees = run.mean_foot_nees;
+        outcome.object_nees = run.mean_object_nees;
+        outcome.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);
       }
     };
@@ -110,10 +115,10 @@ int main(int argc, char** argv) {
       std::printf(" (sigma %.4f m/instant)", model.random_walk_sigma);
     std::printf(
         "\n\n| strategy | runs | head error [m] | foot error [m] | object error [m] | foot NEES (2 "
-        "dof) | s/run (median) |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+        "dof) | object NEES (3 dof) | s/run (median) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
     for (std::size_t s = 0; s < strategies.size(); ++s) {
-      std::vector<double> head, foot, object, nees, seconds;
+      std::vector<double> head, foot, object, nees, object_nees, seconds;
       for (int i = 0; i < seeds; ++i) {
         const Outcome& outcome =
             outcomes[s * static_cast<std::size_t>(seeds) + static_cast<std::size_t>(i)];
@@ -121,6 +126,7 @@ int main(int argc, char** argv) {
         foot.push_back(outcome.foot);
         object.push_back(outcome.object);
         nees.push_back(outcome.nees);
+        object_nees.push_back(outcome.object_nees);
         seconds.push_back(outcome.seconds);
       }
       std::sort(seconds.begin(), seconds.end());
@@ -130,9 +136,9 @@ int main(int argc, char** argv) {
         std::snprintf(text, sizeof text, "%.4f ± %.4f", stat.mean, stat.ci95);
         return std::string(text);
       };
-      std::printf("| %s | %d | %s | %s | %s | %s | %.3f |\n", StrategyName(strategies[s]), seeds,
-                  cell(head).c_str(), cell(foot).c_str(), cell(object).c_str(), cell(nees).c_str(),
-                  seconds[seconds.size() / 2]);
+      std::printf("| %s | %d | %s | %s | %s | %s | %s | %.3f |\n", StrategyName(strategies[s]),
+                  seeds, cell(head).c_str(), cell(foot).c_str(), cell(object).c_str(),
+                  cell(nees).c_str(), cell(object_nees).c_str(), seconds[seconds.size() / 2]);
     }
     return 0;
   } catch (const ScenarioError& error) {

@@ -132,6 +132,7 @@ struct InstantRecord {
   double v_sl = 0.0;          ///< eq. (1) after the update
   double v_ot = 0.0;          ///< eq. (3) of the tracked object after the update
   double foot_nees = 0.0;     ///< e^T P^-1 e of the foot position (2 dof)
+  double object_nees = 0.0;   ///< e^T P^-1 e of each object's position (3 dof), mean
   ViewDirection wide, tele;
   std::optional<Task> task;
   int wide_observations = 0;
@@ -145,6 +146,7 @@ struct RunResult {
   double mean_foot_error = 0.0;
   double mean_object_error = 0.0;
   double mean_foot_nees = 0.0;
+  double mean_object_nees = 0.0;
 };
 
 /// A whole run of `strategy` on `scenario` for `seed`, in this process.
