@@ -147,7 +147,7 @@ StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& 
   for (const ViewedFeatures& part : parts)
     rows += 3 * static_cast<int>(part.feature_indices.size());
   StackedMeasurement stacked{Eigen::MatrixXd::Zero(rows, state.dimension()),
-                             Eigen::MatrixXd::Zero(rows, rows)};
+                             Eigen::MatrixXd::Zero(rows, rows), Eigen::VectorXd::Zero(rows)};
   Eigen::MatrixXd H_consider = Eigen::MatrixXd::Zero(rows, 3);
   int row = 0;
   for (const ViewedFeatures& part : parts) {
@@ -161,6 +161,7 @@ StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& 
         H_consider.block<3, 3>(row, 0) = lin.H_robot;
       }
       stacked.noise.block<3, 3>(row, row) = lin.noise;
+      stacked.predicted.segment<3>(row) = lin.predicted_p_C;
       row += 3;
     }
   }
@@ -171,16 +172,30 @@ StackedMeasurement StackMeasurement(const FilterState& state, const WalkConfig& 
   return stacked;
 }
 
-Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
-                                    const Eigen::MatrixXd& noise) {
-  if (H.rows() == 0) return P;
+namespace {
+
+/// K = P H^T (H P H^T + R)^-1.
+Eigen::MatrixXd KalmanGain(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
+                           const Eigen::MatrixXd& noise) {
   const Eigen::MatrixXd S = H * P * H.transpose() + noise;
-  const Eigen::MatrixXd K =
-      P * H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
+  return P * H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
+}
+
+/// Joseph form (I - K H) P (I - K H)^T + K R K^T, symmetrized.
+Eigen::MatrixXd JosephPosterior(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
+                                const Eigen::MatrixXd& noise, const Eigen::MatrixXd& K) {
   const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(P.rows(), P.cols()) - K * H;
   Eigen::MatrixXd posterior = I_KH * P * I_KH.transpose() + K * noise * K.transpose();
   Symmetrize(posterior);
   return posterior;
+}
+
+}  // namespace
+
+Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::MatrixXd& H,
+                                    const Eigen::MatrixXd& noise) {
+  if (H.rows() == 0) return P;
+  return JosephPosterior(P, H, noise, KalmanGain(P, H, noise));
 }
 
 int Update(FilterState& state, const WalkConfig& walk, const View& view,
@@ -198,22 +213,14 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
   }
   if (indices.empty()) return 0;
   const StackedMeasurement stacked = StackMeasurement(state, walk, {{view, indices}}, robot);
-  const Pose2 X_WF = state.has_robot ? state.robot() : robot->X_WF;
-  const Foot support = state.has_robot ? state.support : robot->support;
-  Eigen::VectorXd innovation(stacked.H.rows());
+  Eigen::VectorXd measured(stacked.predicted.size());
   for (std::size_t i = 0; i < used.size(); ++i) {
-    const FeatureSlot& feature = state.features[static_cast<std::size_t>(indices[i])];
-    const Vector3d predicted =
-        Linearize(walk, view, X_WF, support, state.position(feature)).predicted_p_C;
-    innovation.segment<3>(3 * static_cast<int>(i)) = used[i]->p_C - predicted;
+    measured.segment<3>(3 * static_cast<int>(i)) = used[i]->p_C;
   }
-  const Eigen::MatrixXd& P = state.covariance;
-  const Eigen::MatrixXd S = stacked.H * P * stacked.H.transpose() + stacked.noise;
-  const Eigen::MatrixXd K =
-      P * stacked.H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
-  state.mean += K * innovation;
+  const Eigen::MatrixXd K = KalmanGain(state.covariance, stacked.H, stacked.noise);
+  state.mean += K * (measured - stacked.predicted);
   if (state.has_robot) state.mean(2) = WrapAngle(state.mean(2));
-  state.covariance = PosteriorCovariance(P, stacked.H, stacked.noise);
+  state.covariance = JosephPosterior(state.covariance, stacked.H, stacked.noise, K);
   return static_cast<int>(indices.size());
 }
 

@@ -127,6 +127,7 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
 struct StackedMeasurement {
   Eigen::MatrixXd H;
   Eigen::MatrixXd noise;
+  Eigen::VectorXd predicted;  ///< h(x) at the state's mean, the rows' order
 };
 /// Features (indices into state.features) seen from one view.
 struct ViewedFeatures {
