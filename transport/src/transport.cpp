@@ -1,7 +1,6 @@
 // The vendor-independent half of the transport: the QoS table and Dispatch().
 #include "viewplan/transport/transport.hpp"
 
-#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <utility>
@@ -98,7 +97,8 @@ class Registry {
     std::lock_guard lock(mutex_);
     readers_.push_back(std::move(state));
   }
-  void Remove(const ReaderState* state) {
+  void Remove(ReaderState* state) {
+    state->registered = false;
     std::lock_guard lock(mutex_);
     std::erase_if(readers_, [state](const auto& reader) { return reader.get() == state; });
   }
@@ -107,18 +107,13 @@ class Registry {
     std::lock_guard lock(mutex_);
     return readers_;
   }
-  bool Contains(const ReaderState* state) {
-    std::lock_guard lock(mutex_);
-    return std::any_of(readers_.begin(), readers_.end(),
-                       [state](const auto& reader) { return reader.get() == state; });
-  }
 
  private:
   std::mutex mutex_;
   std::vector<std::shared_ptr<ReaderState>> readers_;
 };
 
-void Unregister(Registry& registry, const ReaderState* state) { registry.Remove(state); }
+void Unregister(Registry& registry, ReaderState* state) { registry.Remove(state); }
 
 }  // namespace detail
 
@@ -143,7 +138,7 @@ std::size_t Participant::Dispatch(std::chrono::milliseconds timeout) {
     std::size_t dispatched = 0;
     for (const auto& reader : registry_->Snapshot()) {
       // A handler may have destroyed this reader while this loop was running.
-      while (registry_->Contains(reader.get()) && reader->backend->Take(reader->scratch.get())) {
+      while (reader->registered && reader->backend->Take(reader->scratch.get())) {
         reader->handler(reader->scratch.get());
         ++dispatched;
       }

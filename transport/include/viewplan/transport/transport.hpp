@@ -16,6 +16,7 @@
 // A participant must outlive the writers and readers it created.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -182,11 +183,19 @@ class Writer {
 
 namespace detail {
 struct ReaderState {
+  ReaderState(std::string topic_name, std::unique_ptr<ReaderBackend> reader_backend,
+              SamplePtr scratch_sample)
+      : topic(std::move(topic_name)),
+        backend(std::move(reader_backend)),
+        scratch(std::move(scratch_sample)) {}
+
   std::string topic;
   std::unique_ptr<ReaderBackend> backend;
   /// Called by Dispatch() with each sample (a pointer to the plain type); may be empty.
   std::function<void(const void*)> handler;
   SamplePtr scratch;  // reused by Dispatch()
+  /// Cleared when the Reader goes, so that a Dispatch() in progress skips it.
+  std::atomic<bool> registered{true};
 };
 }  // namespace detail
 
@@ -236,8 +245,8 @@ class Participant {
   Reader<T> CreateReader(const std::string& topic, const Qos& qos,
                          std::function<void(const T&)> on_sample = nullptr) {
     auto state = std::make_shared<detail::ReaderState>(
-        detail::ReaderState{topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos),
-                            nullptr, detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy)});
+        topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos),
+        detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy));
     if (on_sample) {
       state->handler = [handler = std::move(on_sample)](const void* sample) {
         handler(*static_cast<const T*>(sample));
@@ -279,7 +288,7 @@ class Participant {
 };
 
 namespace detail {
-void Unregister(Registry& registry, const ReaderState* state);
+void Unregister(Registry& registry, ReaderState* state);
 }  // namespace detail
 
 template <class T>
