@@ -9,6 +9,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools         # Fast DDS 2.9, fastddsgen 2.3
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib python3-numpy                                # results figures
 )
 
 missing=()

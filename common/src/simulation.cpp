@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 
 namespace viewplan::core {
 
@@ -48,11 +49,16 @@ void World::Advance() {
 std::vector<Observation> World::Observe(const StereoIntrinsics& camera,
                                         const ViewDirection& direction,
                                         std::mt19937_64& rng) const {
+  return core::Observe(truth_, camera, direction, rng);
+}
+
+std::vector<Observation> Observe(const Truth& truth, const StereoIntrinsics& camera,
+                                 const ViewDirection& direction, std::mt19937_64& rng) {
   const CameraPose X_WC =
-      CameraPoseInWorld(truth_.head, truth_.X_WF.theta, direction.pan, direction.tilt);
+      CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::vector<Observation> observations;
-  for (const TrueFeature& feature : truth_.features) {
+  for (const TrueFeature& feature : truth.features) {
     const Vector3d p_C = ToCamera(X_WC, feature.position);
     if (!InFieldOfView(camera, p_C)) continue;
     const Matrix3d noise = X_WC.R_WC.transpose() *
@@ -62,6 +68,26 @@ std::vector<Observation> World::Observe(const StereoIntrinsics& camera,
     observations.push_back({feature.id, p_C + L * Vector3d(normal(rng), normal(rng), normal(rng))});
   }
   return observations;
+}
+
+// ----------------------------------------------------------------------------- prediction
+
+void PredictState(FilterState& state, const Scenario& scenario, const Instant& instant) {
+  if (state.has_robot && instant.foot_change) {
+    PredictFootChange(state, instant.control, StepNoiseCovariance(scenario.walk), instant.support);
+  }
+  const bool has_objects =
+      std::any_of(state.features.begin(), state.features.end(),
+                  [](const FeatureSlot& feature) { return feature.kind == FeatureKind::kObject; });
+  if (has_objects) PredictObjects(state, scenario.filter.object_motion);
+}
+
+RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const Instant& instant) {
+  // The robot block of a foot change depends on the robot block alone (eq. 5), so a
+  // robot-only state predicts it exactly as the full localization filter does.
+  FilterState alone = FilterState::WithRobot(robot.X_WF, robot.support, robot.covariance);
+  PredictState(alone, scenario, instant);
+  return {alone.robot(), alone.support, alone.robot_covariance()};
 }
 
 // ----------------------------------------------------------------------------- Estimator
@@ -99,11 +125,8 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
 }
 
 void Estimator::Predict(const Instant& instant) {
-  if (instant.foot_change) {
-    PredictFootChange(localization_, instant.control, StepNoiseCovariance(scenario_.walk),
-                      instant.support);
-  }
-  PredictObjects(tracker_ ? *tracker_ : localization_, scenario_.filter.object_motion);
+  PredictState(localization_, scenario_, instant);
+  if (tracker_) PredictState(*tracker_, scenario_, instant);
 }
 
 void Estimator::Correct(CameraRole role, const ViewDirection& direction,
@@ -139,35 +162,75 @@ ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
       tele_(MakeIntrinsics(scenario.tele)),
       selector_(scenario.nearest_object_hysteresis) {}
 
-Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
-  Estimator predicted = estimator;
-  predicted.Predict(next);
-  const FilterState& robot_state = predicted.localization();
-  const FilterState& object_state = predicted.objects();
-  const WalkConfig& walk = scenario_.walk;
-  const Pose2 X_WF = robot_state.robot();
-  const Foot support = robot_state.support;
+namespace {
 
+PlanningProblem SelfLocalizationProblem(const FilterState& predicted, const WalkConfig& walk) {
   PlanningProblem sl;
-  sl.predicted = &robot_state;
+  sl.predicted = &predicted;
   sl.walk = &walk;
-  sl.measure = [&walk, X_WF, support](const Eigen::MatrixXd& P) {
+  sl.measure = [&walk, X_WF = predicted.robot(), support = predicted.support](
+                   const Eigen::MatrixXd& P) {
     return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), walk, X_WF, support);
   };
+  return sl;
+}
+
+PlanningProblem ObjectTrackingProblem(const FilterState& predicted, const WalkConfig& walk,
+                                      std::uint32_t target, std::optional<RobotPrior> consider) {
+  const int offset = predicted.Find(target)->offset;
+  PlanningProblem ot;
+  ot.predicted = &predicted;
+  ot.walk = &walk;
+  ot.consider = std::move(consider);
+  ot.measure = [offset](const Eigen::MatrixXd& P) {
+    return ObjectTrackingMeasure(P.block<3, 3>(offset, offset));
+  };
+  return ot;
+}
+
+CameraPlan CameraPlanOf(const PlanResult& result) {
+  return {result.direction, result.information_before, result.gain, std::nullopt,
+          result.distinct_visible_sets};
+}
+
+}  // namespace
+
+CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, const Instant& next,
+                                             const ViewDirection& current) const {
+  FilterState predicted = localization;
+  PredictState(predicted, scenario_, next);
+  PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
+  sl.camera = &wide_;
+  return CameraPlanOf(PlanView(sl, scenario_.grid, current));
+}
+
+CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const RobotPrior& robot,
+                                           const Instant& next, const ViewDirection& current) {
+  FilterState predicted = tracker;
+  PredictState(predicted, scenario_, next);
+  const RobotPrior predicted_robot = PredictRobot(robot, scenario_, next);
+  const std::optional<std::uint32_t> target = selector_.Select(
+      predicted,
+      HeadInWorld(scenario_.walk, predicted_robot.X_WF, predicted_robot.support).head<2>());
+  if (!target) return {current, 0.0, 0.0, std::nullopt, 0};
+  PlanningProblem ot = ObjectTrackingProblem(predicted, scenario_.walk, *target, predicted_robot);
+  ot.camera = &tele_;
+  CameraPlan plan = CameraPlanOf(PlanView(ot, scenario_.grid, current));
+  plan.target = target;
+  return plan;
+}
+
+Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current) {
+  FilterState predicted = joint;
+  PredictState(predicted, scenario_, next);
+  const WalkConfig& walk = scenario_.walk;
+  const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);
 
   Plan plan;
-  plan.target = selector_.Select(object_state, HeadInWorld(walk, X_WF, support).head<2>());
+  plan.target = selector_.Select(
+      predicted, HeadInWorld(walk, predicted.robot(), predicted.support).head<2>());
   std::optional<PlanningProblem> ot;
-  if (plan.target) {
-    const int offset = object_state.Find(*plan.target)->offset;
-    ot.emplace();
-    ot->predicted = &object_state;
-    ot->walk = &walk;
-    if (predicted.decoupled()) ot->consider = predicted.robot();
-    ot->measure = [offset](const Eigen::MatrixXd& P) {
-      return ObjectTrackingMeasure(P.block<3, 3>(offset, offset));
-    };
-  }
+  if (plan.target) ot = ObjectTrackingProblem(predicted, walk, *plan.target, std::nullopt);
   const ViewGrid& grid = scenario_.grid;
   const auto plan_with = [&](PlanningProblem problem, const StereoIntrinsics& camera,
                              const StereoIntrinsics* coupled, const ViewDirection& from) {
@@ -177,22 +240,7 @@ Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const
     plan.filter_updates += result.distinct_visible_sets;
     return result;
   };
-
-  if (strategy_ == Strategy::kS3) {
-    // Each planner alone, with its own criterion (eqs. 2 and 4).
-    const PlanResult wide = plan_with(sl, wide_, nullptr, current.wide);
-    plan.wide = wide.direction;
-    plan.sl_gain = wide.gain;
-    plan.tele = current.tele;
-    if (ot) {
-      const PlanResult tele = plan_with(*ot, tele_, nullptr, current.tele);
-      plan.tele = tele.direction;
-      plan.ot_gain = tele.gain;
-    }
-    return plan;
-  }
-
-  // S1 and S2: one task for both cameras, by the task-decision policy.
+  // One task for both cameras, by the task-decision policy.
   const auto decide = [&](double sl_relative, double ot_relative) {
     if (!ot) return Task::kSelfLocalization;
     if (scenario_.task_policy == TaskPolicy::kAlternate) {
@@ -236,7 +284,89 @@ Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const
   return plan;
 }
 
+Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
+  if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
+  // Each planner alone, with its own criterion (eqs. 2 and 4).
+  const CameraPlan wide = PlanSelfLocalization(estimator.localization(), next, current.wide);
+  const CameraPlan tele =
+      PlanObjectTracking(*estimator.tracker(), estimator.robot(), next, current.tele);
+  Plan plan;
+  plan.wide = wide.direction;
+  plan.sl_gain = wide.gain;
+  plan.tele = tele.direction;
+  plan.ot_gain = tele.gain;
+  plan.target = tele.target;
+  plan.filter_updates = wide.filter_updates + tele.filter_updates;
+  return plan;
+}
+
 // ----------------------------------------------------------------------------- a run
+
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization, const FilterState& objects,
+                            const Plan& plan, int wide_observations, int tele_observations) {
+  InstantRecord record;
+  record.instant = instant.index;
+  record.step = instant.step;
+  record.foot_change = instant.foot_change;
+  record.true_foot = truth.X_WF;
+  record.true_head = truth.head;
+  record.estimated_foot = localization.robot();
+  record.estimated_head = HeadInWorld(walk, record.estimated_foot, localization.support);
+  record.head_error = (record.estimated_head - record.true_head).norm();
+  const Vector2d foot_error(record.estimated_foot.x - truth.X_WF.x,
+                            record.estimated_foot.y - truth.X_WF.y);
+  record.foot_error = foot_error.norm();
+  record.foot_nees =
+      foot_error.dot(localization.covariance.topLeftCorner<2, 2>().ldlt().solve(foot_error));
+  record.v_sl = SelfLocalizationMeasure(localization.robot_covariance(), walk,
+                                        record.estimated_foot, localization.support);
+  int counted = 0;
+  for (const TrueFeature& feature : truth.features) {
+    if (feature.kind != FeatureKind::kObject) continue;
+    const FeatureSlot* slot = objects.Find(feature.id);
+    if (slot == nullptr) continue;
+    const Vector3d error = objects.position(*slot) - feature.position;
+    record.object_error += error.norm();
+    record.object_nees += error.dot(objects.position_covariance(*slot).ldlt().solve(error));
+    ++counted;
+  }
+  if (counted > 0) {
+    record.object_error /= counted;
+    record.object_nees /= counted;
+  }
+  if (plan.target) {
+    if (const FeatureSlot* slot = objects.Find(*plan.target)) {
+      record.v_ot = ObjectTrackingMeasure(objects.position_covariance(*slot));
+    }
+  }
+  record.wide = plan.wide;
+  record.tele = plan.tele;
+  record.task = plan.task;
+  record.wide_observations = wide_observations;
+  record.tele_observations = tele_observations;
+  record.planner_updates = plan.filter_updates;
+  return record;
+}
+
+void SummarizeRun(RunResult& result) {
+  result.mean_head_error = result.mean_foot_error = result.mean_object_error = 0.0;
+  result.mean_foot_nees = result.mean_object_nees = 0.0;
+  for (const InstantRecord& record : result.instants) {
+    result.mean_head_error += record.head_error;
+    result.mean_foot_error += record.foot_error;
+    result.mean_object_error += record.object_error;
+    result.mean_foot_nees += record.foot_nees;
+    result.mean_object_nees += record.object_nees;
+  }
+  if (result.instants.empty()) return;
+  const double count = static_cast<double>(result.instants.size());
+  result.mean_head_error /= count;
+  result.mean_foot_error /= count;
+  result.mean_object_error /= count;
+  result.mean_foot_nees /= count;
+  result.mean_object_nees /= count;
+}
 
 RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed) {
   World world(scenario, seed);
@@ -259,68 +389,17 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     estimator.Correct(CameraRole::kWide, plan.wide, seen_wide);
     estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
 
-    const Truth& truth = world.truth();
-    const FilterState& robot_state = estimator.localization();
-    InstantRecord record;
-    record.instant = instant.index;
-    record.step = instant.step;
-    record.foot_change = instant.foot_change;
-    record.true_foot = truth.X_WF;
-    record.true_head = truth.head;
-    record.estimated_foot = robot_state.robot();
-    record.estimated_head = HeadInWorld(walk, record.estimated_foot, robot_state.support);
-    record.head_error = (record.estimated_head - record.true_head).norm();
-    const Vector2d foot_error(record.estimated_foot.x - truth.X_WF.x,
-                              record.estimated_foot.y - truth.X_WF.y);
-    record.foot_error = foot_error.norm();
-    record.foot_nees =
-        foot_error.dot(robot_state.covariance.topLeftCorner<2, 2>().ldlt().solve(foot_error));
-    record.v_sl = SelfLocalizationMeasure(robot_state.robot_covariance(), walk,
-                                          record.estimated_foot, robot_state.support);
-    int objects = 0;
-    for (const TrueFeature& feature : truth.features) {
-      if (feature.kind != FeatureKind::kObject) continue;
-      const FeatureSlot* slot = estimator.objects().Find(feature.id);
-      const Vector3d error = estimator.objects().position(*slot) - feature.position;
-      record.object_error += error.norm();
-      record.object_nees +=
-          error.dot(estimator.objects().position_covariance(*slot).ldlt().solve(error));
-      ++objects;
-    }
-    if (objects > 0) {
-      record.object_error /= objects;
-      record.object_nees /= objects;
-    }
-    if (plan.target) {
-      const FeatureSlot* slot = estimator.objects().Find(*plan.target);
-      record.v_ot = ObjectTrackingMeasure(estimator.objects().position_covariance(*slot));
-    }
-    record.wide = plan.wide;
-    record.tele = plan.tele;
-    record.task = plan.task;
-    record.wide_observations = static_cast<int>(seen_wide.size());
-    record.tele_observations = static_cast<int>(seen_tele.size());
-    record.planner_updates = plan.filter_updates;
-    result.instants.push_back(record);
+    result.instants.push_back(RecordInstant(walk, instant, world.truth(),
+                                            estimator.localization(), estimator.objects(), plan,
+                                            static_cast<int>(seen_wide.size()),
+                                            static_cast<int>(seen_tele.size())));
 
     if (instant.index + 1 < static_cast<int>(schedule.size())) {
       plan =
           planner.PlanFor(estimator, schedule[static_cast<std::size_t>(instant.index + 1)], plan);
     }
   }
-  for (const InstantRecord& record : result.instants) {
-    result.mean_head_error += record.head_error;
-    result.mean_foot_error += record.foot_error;
-    result.mean_object_error += record.object_error;
-    result.mean_foot_nees += record.foot_nees;
-    result.mean_object_nees += record.object_nees;
-  }
-  const double count = static_cast<double>(result.instants.size());
-  result.mean_head_error /= count;
-  result.mean_foot_error /= count;
-  result.mean_object_error /= count;
-  result.mean_foot_nees /= count;
-  result.mean_object_nees /= count;
+  SummarizeRun(result);
   return result;
 }
 

@@ -49,8 +49,7 @@ class World {
   void Advance();
   const Truth& truth() const { return truth_; }
 
-  /// What `camera` sees now from `direction` (relative to the true body heading), with
-  /// the line-of-sight noise drawn from `rng`.
+  /// What `camera` sees now from `direction`; see core::Observe.
   std::vector<Observation> Observe(const StereoIntrinsics& camera, const ViewDirection& direction,
                                    std::mt19937_64& rng) const;
 
@@ -61,6 +60,20 @@ class World {
   std::mt19937_64 rng_;
   Truth truth_;
 };
+
+/// What `camera` sees of `truth` from `direction` (relative to the true body heading),
+/// with the line-of-sight noise drawn from `rng`. A camera service calls this with the
+/// truth it received; the in-process World with its own.
+std::vector<Observation> Observe(const Truth& truth, const StereoIntrinsics& camera,
+                                 const ViewDirection& direction, std::mt19937_64& rng);
+
+/// The prediction of eq. (5) for `instant`, of one filter: the foot change with the
+/// nominal step if the state holds the robot, and one instant of object motion if it
+/// holds objects. The estimator and the planners predict with this same function.
+void PredictState(FilterState& state, const Scenario& scenario, const Instant& instant);
+
+/// The robot pose of a consider parameter, predicted to `instant` (a foot change moves it).
+RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const Instant& instant);
 
 class Estimator {
  public:
@@ -92,6 +105,15 @@ class Estimator {
   std::optional<FilterState> tracker_;
 };
 
+/// One camera's view planned for one task (S3's planners each make one).
+struct CameraPlan {
+  ViewDirection direction;
+  double information_before = 0.0;      ///< v^s of the task
+  double gain = 0.0;                    ///< predicted decrease of v
+  std::optional<std::uint32_t> target;  ///< the object the ot task looks after
+  int filter_updates = 0;               ///< covariance updates computed
+};
+
 /// The directions planned for the next instant.
 struct Plan {
   ViewDirection wide;
@@ -103,11 +125,25 @@ struct Plan {
   int filter_updates = 0;               ///< covariance updates computed
 };
 
+/// The view planners. Each entry point sees only what its process receives: in S3 the sl
+/// planner the localization filter, the ot planner the tracker and the robot pose; in
+/// S1/S2 the task-decision coordinator the joint filter. Each predicts the state it is
+/// given to `next` (PredictState) before planning.
 class ViewPlanner {
  public:
   ViewPlanner(const Scenario& scenario, Strategy strategy);
 
-  /// Plans the views for `next` from the estimator's state after the current instant.
+  /// S3's sl planner: the wide camera's view for `next` (eqs. 1, 2).
+  CameraPlan PlanSelfLocalization(const FilterState& localization, const Instant& next,
+                                  const ViewDirection& current) const;
+  /// S3's ot planner: the tele camera's view for `next` on the nearest object (eqs. 3, 4),
+  /// with the robot pose as a consider parameter. Without objects it keeps `current`.
+  CameraPlan PlanObjectTracking(const FilterState& tracker, const RobotPrior& robot,
+                                const Instant& next, const ViewDirection& current);
+  /// S1/S2's task-decision coordinator: one task for both cameras, and their views.
+  Plan PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current);
+
+  /// Whichever of the above the strategy uses, from an estimator in this process.
   Plan PlanFor(const Estimator& estimator, const Instant& next, const Plan& current);
 
  private:
@@ -148,6 +184,15 @@ struct RunResult {
   double mean_foot_nees = 0.0;
   double mean_object_nees = 0.0;
 };
+
+/// The outcome of `instant`, from the truth and the filters after its measurements, and
+/// the plan its views came from. The recorder service calls this with what it received.
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization, const FilterState& objects,
+                            const Plan& plan, int wide_observations, int tele_observations);
+
+/// Fills the run's means from its instants.
+void SummarizeRun(RunResult& result);
 
 /// A whole run of `strategy` on `scenario` for `seed`, in this process.
 RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed);
