@@ -1,1 +1,43 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# The service classes: science core + transport, no vendor.
+add_library(viewplan_services STATIC
+  common/src/run_settings.cpp
+  common/src/topics.cpp
+  common/src/wire_convert.cpp
+  common/src/service.cpp
+  common/src/service_main.cpp
+  common/src/world_service.cpp
+  common/src/camera_service.cpp
+  common/src/estimator_service.cpp
+  common/src/planner_service.cpp
+  common/src/recorder_service.cpp
+  common/src/results.cpp
+  common/src/supervisor.cpp)
+add_library(viewplan::services ALIAS viewplan_services)
+target_include_directories(viewplan_services PUBLIC common/include)
+target_link_libraries(viewplan_services
+  PUBLIC viewplan::core viewplan::transport CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json)
+viewplan_set_warnings(viewplan_services)
+
+# Every executable of a run lands in one folder, where `viewplan run` finds its siblings.
+set(VIEWPLAN_BIN_DIR ${CMAKE_BINARY_DIR}/bin CACHE INTERNAL "")
+foreach(service world camera estimator planner recorder)
+  add_executable(viewplan_${service} ${service}/main.cpp)
+  target_link_libraries(viewplan_${service} PRIVATE viewplan::services)
+  set_target_properties(viewplan_${service} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+  viewplan_set_warnings(viewplan_${service})
+endforeach()
+
+add_executable(viewplan viewplan/main.cpp)
+target_link_libraries(viewplan PRIVATE viewplan::services)
+set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+target_compile_definitions(viewplan PRIVATE VIEWPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+viewplan_set_warnings(viewplan)
+# The figures script, beside the executables, where `viewplan` looks for it.
+configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py
+               ${VIEWPLAN_BIN_DIR}/viewplan_figures.py COPYONLY)
+
 add_subdirectory(transport_demo)

@@ -168,8 +168,8 @@ PlanningProblem SelfLocalizationProblem(const FilterState& predicted, const Walk
   PlanningProblem sl;
   sl.predicted = &predicted;
   sl.walk = &walk;
-  sl.measure = [&walk, X_WF = predicted.robot(), support = predicted.support](
-                   const Eigen::MatrixXd& P) {
+  sl.measure = [&walk, X_WF = predicted.robot(),
+                support = predicted.support](const Eigen::MatrixXd& P) {
     return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), walk, X_WF, support);
   };
   return sl;
@@ -227,8 +227,8 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);
 
   Plan plan;
-  plan.target = selector_.Select(
-      predicted, HeadInWorld(walk, predicted.robot(), predicted.support).head<2>());
+  plan.target = selector_.Select(predicted,
+                                 HeadInWorld(walk, predicted.robot(), predicted.support).head<2>());
   std::optional<PlanningProblem> ot;
   if (plan.target) ot = ObjectTrackingProblem(predicted, walk, *plan.target, std::nullopt);
   const ViewGrid& grid = scenario_.grid;
@@ -389,10 +389,9 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     estimator.Correct(CameraRole::kWide, plan.wide, seen_wide);
     estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
 
-    result.instants.push_back(RecordInstant(walk, instant, world.truth(),
-                                            estimator.localization(), estimator.objects(), plan,
-                                            static_cast<int>(seen_wide.size()),
-                                            static_cast<int>(seen_tele.size())));
+    result.instants.push_back(RecordInstant(
+        walk, instant, world.truth(), estimator.localization(), estimator.objects(), plan,
+        static_cast<int>(seen_wide.size()), static_cast<int>(seen_tele.size())));
 
     if (instant.index + 1 < static_cast<int>(schedule.size())) {
       plan =

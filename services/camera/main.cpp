@@ -1,0 +1,15 @@
+// viewplan_camera --name wide|tele: one stereo camera on its pan/tilt head. Applies its
+// view command and publishes the stereo measurements of what is in its field of view.
+#include "viewplan/services/service_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"viewplan_camera: one simulated stereo camera of a viewplan run"};
+  viewplan::services::ProcessOptions options;
+  viewplan::services::AddRunOptions(app, options);
+  std::string name;
+  app.add_option("--name", name, "which camera")
+      ->required()
+      ->check(CLI::IsMember({"wide", "tele"}));
+  CLI11_PARSE(app, argc, argv);
+  return viewplan::services::RunServiceProcess("camera/" + name, options);
+}

@@ -1,0 +1,42 @@
+// What every service of a run is told: the scenario, the strategy, the seed and how the
+// run advances. `viewplan run` passes the same settings to every process it starts.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "viewplan/core/scenario.hpp"
+
+namespace viewplan::services {
+
+enum class Mode {
+  /// An instant starts only when every message of the previous one has arrived.
+  kLockstep,
+  /// The world advances on a clock; a command that is late is a deadline miss.
+  kRealtime,
+};
+
+struct RunSettings {
+  std::string scenario_path;
+  core::Scenario scenario;
+  core::Strategy strategy = core::Strategy::kS3;
+  std::uint64_t seed = 1;
+  Mode mode = Mode::kLockstep;
+  /// Real-time mode: instants per second.
+  double rate_hz = 100.0;
+  /// Lockstep: how long a service waits for an expected message before it reports it.
+  std::chrono::milliseconds timeout{10000};
+};
+
+/// Reads and validates a scenario file (core::ParseScenario); throws core::ScenarioError
+/// naming the file, or std::runtime_error if it cannot be read.
+core::Scenario LoadScenarioFile(const std::string& path);
+
+/// "S1", "S2", "S3" -> the strategy; throws std::invalid_argument otherwise.
+core::Strategy ParseStrategy(const std::string& name);
+/// "lockstep", "realtime" -> the mode; throws std::invalid_argument otherwise.
+Mode ParseMode(const std::string& name);
+const char* ModeName(Mode mode);
+
+}  // namespace viewplan::services

@@ -1,0 +1,68 @@
+// What every service has in common: it turns incoming messages into outgoing ones, says
+// what it waits for, and runs under one loop that speaks the run protocol:
+//
+//   STARTING -> READY (endpoints created) -> START from the supervisor -> RUNNING
+//   -> DONE (its part of the run is over) -> STOP from the supervisor -> exit 0.
+//
+// In lockstep mode a service that waits longer than the run's timeout for an expected
+// message reports FAILED, naming the topic and the process that should have sent it.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "viewplan/services/run_settings.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::services {
+
+class Service {
+ public:
+  virtual ~Service() = default;
+  /// Called once, when the run starts (RunControl START).
+  virtual void Start() {}
+  /// Called after every dispatch round: time-driven work (the real-time world).
+  virtual void Poll(std::chrono::steady_clock::time_point /*now*/) {}
+  /// Its part of the run is done (it may still be needed by late readers).
+  virtual bool Finished() const = 0;
+  /// What it waits for now, e.g. "viewplan/camera/tele/measurement of instant 12 from
+  /// camera/tele"; nothing when it is not waiting.
+  virtual std::optional<std::string> WaitingFor() const = 0;
+  /// The last instant it completed, -1 before the first.
+  virtual int last_instant() const = 0;
+  /// Samples it rejected (malformed, from another run, out of order).
+  std::uint64_t rejected_samples() const { return rejected_; }
+  std::uint64_t deadline_misses() const { return deadline_misses_; }
+
+ protected:
+  std::uint64_t rejected_ = 0;
+  std::uint64_t deadline_misses_ = 0;
+};
+
+/// Exit codes of a service, also used for its thread in an in-process run.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailed = 1,    ///< an error: the FAILED status says which
+  kExitUsage = 2,     ///< bad arguments or configuration
+  kExitTimedOut = 3,  ///< lockstep: an expected message did not come
+  kExitAborted = 4,   ///< the supervisor sent ABORT
+};
+
+struct LoopOptions {
+  std::string name;  ///< "camera/wide"
+  Mode mode = Mode::kLockstep;
+  std::chrono::milliseconds timeout{10000};
+  /// How long to wait for START (the supervisor may still be starting others).
+  std::chrono::milliseconds start_timeout{60000};
+};
+
+/// Runs `service` on `participant` until STOP (exit 0), ABORT, a failure, a timeout, or
+/// `stop` becoming true (a signal: returns 128 + `signal_number`). Publishes the
+/// service's status on topics::kRunStatus as it goes. `service` must have created its
+/// endpoints on the same participant.
+int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
+               const std::atomic<bool>& stop, const std::atomic<int>& signal_number);
+
+}  // namespace viewplan::services

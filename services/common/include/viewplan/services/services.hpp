@@ -1,0 +1,187 @@
+// The run's services, each a class around the science core (common/). Each creates its
+// own readers and writers on the participant it is given, so the same classes run as
+// separate processes over DDS (services/<name>/main.cpp) or as threads over the
+// in-memory transport (`viewplan run --transport inproc`).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/simulation.hpp"
+#include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/service.hpp"
+#include "viewplan/services/wire_convert.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::services {
+
+/// Owns the truth. Lockstep: publishes instant k's tick and truth once both cameras'
+/// commands for k are in. Real time: one instant every 1/rate s, whatever has arrived.
+class WorldService final : public Service {
+ public:
+  WorldService(transport::Participant& participant, const RunSettings& settings);
+  void Start() override;
+  void Poll(std::chrono::steady_clock::time_point now) override;
+  bool Finished() const override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return world_.truth().instant; }
+
+ private:
+  void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
+  void AdvanceLockstep();
+  void Advance();
+
+  RunSettings settings_;
+  core::World world_;
+  std::map<std::uint32_t, int> commands_[2];  // per camera: instants commanded
+  bool started_ = false;
+  std::chrono::steady_clock::time_point start_time_;
+  transport::Writer<msg::Tick> tick_writer_;
+  transport::Writer<msg::GroundTruth> truth_writer_;
+  transport::Reader<msg::ViewCommand> wide_commands_;
+  transport::Reader<msg::ViewCommand> tele_commands_;
+};
+
+/// One stereo camera: at each truth, observes from its commanded direction with its own
+/// noise stream, and publishes what it saw.
+class CameraService final : public Service {
+ public:
+  CameraService(transport::Participant& participant, const RunSettings& settings,
+                core::CameraRole role);
+  bool Finished() const override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return last_instant_; }
+
+ private:
+  void OnCommand(const msg::ViewCommand& command);
+  void OnTruth(const msg::GroundTruth& truth);
+  void MeasurePending();
+
+  RunSettings settings_;
+  core::CameraRole role_;
+  core::StereoIntrinsics intrinsics_;
+  std::mt19937_64 rng_;
+  int instants_ = 0;
+  int last_instant_ = -1;
+  std::map<std::uint32_t, msg::ViewCommand> commands_;
+  std::optional<msg::ViewCommand> latest_command_;  // real time: the direction it keeps
+  std::map<std::uint32_t, core::Truth> pending_truth_;
+  transport::Reader<msg::ViewCommand> command_reader_;
+  transport::Writer<msg::StereoMeasurement> measurement_writer_;
+  transport::Reader<msg::GroundTruth> truth_reader_;
+};
+
+/// The estimator of the strategy: one coupled filter (S1/S2) or the decoupled pair (S3).
+/// Publishes the prior at the start and the estimate after each instant's measurements.
+class EstimatorService final : public Service {
+ public:
+  EstimatorService(transport::Participant& participant, const RunSettings& settings);
+  void Start() override;
+  bool Finished() const override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return next_instant_ - 1; }
+
+ private:
+  void EstimatePending();
+  void Publish(int instant, bool prior, double compute_time);
+
+  RunSettings settings_;
+  core::Estimator estimator_;
+  int instants_ = 0;
+  int next_instant_ = 0;
+  std::map<std::uint32_t, msg::Tick> ticks_;
+  std::map<std::uint32_t, msg::StereoMeasurement> measurements_[2];
+  std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
+  std::optional<transport::Writer<msg::Estimate>> localization_writer_;
+  std::optional<transport::Writer<msg::Estimate>> tracker_writer_;
+  transport::Reader<msg::Tick> tick_reader_;
+  transport::Reader<msg::StereoMeasurement> wide_reader_;
+  transport::Reader<msg::StereoMeasurement> tele_reader_;
+};
+
+/// What a planner process does: S3's sl planner (wide camera), S3's ot planner (tele
+/// camera), or the S1/S2 task-decision coordinator (both cameras).
+enum class PlannerTask { kSelfLocalization, kObjectTracking, kDecide };
+PlannerTask ParsePlannerTask(const std::string& name);  // "sl", "ot", "decide"
+const char* PlannerTaskName(PlannerTask task);
+
+class PlannerService final : public Service {
+ public:
+  PlannerService(transport::Participant& participant, const RunSettings& settings,
+                 PlannerTask task);
+  bool Finished() const override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return next_estimate_ - 1; }
+
+ private:
+  void OnEstimate(const msg::Estimate& estimate);
+
+  RunSettings settings_;
+  PlannerTask task_;
+  core::ViewPlanner planner_;
+  std::vector<core::Instant> schedule_;
+  core::Plan current_;
+  int next_estimate_ = -1;  // -1: the prior
+  std::optional<transport::Writer<msg::ViewCommand>> wide_writer_;
+  std::optional<transport::Writer<msg::ViewCommand>> tele_writer_;
+  std::string estimate_topic_;
+  transport::Reader<msg::Estimate> estimate_reader_;
+};
+
+/// Collects truth, estimates, commands and measurements, turns each complete instant into
+/// a core::InstantRecord, and when the run is over writes its files (results.hpp).
+class RecorderService final : public Service {
+ public:
+  RecorderService(transport::Participant& participant, const RunSettings& settings,
+                  std::string out_dir);
+  bool Finished() const override { return written_; }
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return static_cast<int>(result_.instants.size()) - 1; }
+  const core::RunResult& result() const { return result_; }
+
+ private:
+  struct InstantInputs {
+    std::optional<core::Truth> truth;
+    std::optional<msg::Estimate> localization;  // coupled or localization filter
+    std::optional<msg::Estimate> tracker;
+    std::optional<msg::ViewCommand> command[2];
+    std::optional<msg::StereoMeasurement> measurement[2];
+  };
+  void RecordPending();
+  bool Complete(const InstantInputs& inputs) const;
+
+  RunSettings settings_;
+  std::string out_dir_;
+  std::vector<core::Instant> schedule_;
+  std::map<std::uint32_t, InstantInputs> inputs_;
+  core::RunResult result_;
+  std::vector<std::vector<core::TrueFeature>> true_features_;
+  std::vector<std::vector<core::TrueFeature>> estimated_features_;
+  struct StageTimes {
+    std::vector<double> planning, estimation, measurement;
+  } times_;
+  std::uint64_t misses_ = 0;
+  bool written_ = false;
+  transport::Reader<msg::GroundTruth> truth_reader_;
+  std::optional<transport::Reader<msg::Estimate>> coupled_reader_;
+  std::optional<transport::Reader<msg::Estimate>> localization_reader_;
+  std::optional<transport::Reader<msg::Estimate>> tracker_reader_;
+  transport::Reader<msg::ViewCommand> wide_commands_;
+  transport::Reader<msg::ViewCommand> tele_commands_;
+  transport::Reader<msg::StereoMeasurement> wide_measurements_;
+  transport::Reader<msg::StereoMeasurement> tele_measurements_;
+};
+
+/// The service called `name` ("world", "camera/wide", "camera/tele", "estimator",
+/// "planner/sl", "planner/ot", "planner/decide", "recorder"), on `participant`.
+/// Throws std::invalid_argument for another name.
+std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
+                                     const RunSettings& settings, const std::string& out_dir);
+
+}  // namespace viewplan::services

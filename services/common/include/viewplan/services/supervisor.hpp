@@ -1,0 +1,55 @@
+// Runs one strategy on one seed: starts every service (as OS processes over DDS, or as
+// threads over the in-memory transport), waits until all are READY, sends START, shows
+// progress, and sends STOP when the recorder is DONE. If a service fails, times out or
+// dies, it stops the others, names the service, and leaves no run file that looks
+// complete.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "viewplan/services/run_settings.hpp"
+
+namespace viewplan::services {
+
+enum class TransportKind { kDds, kInProcess };
+
+struct SupervisorOptions {
+  RunSettings settings;
+  TransportKind transport = TransportKind::kDds;
+  std::uint32_t domain = 0;
+  std::string out_dir;
+  /// Where the service executables are (DDS runs): by default the supervisor's own folder.
+  std::string bin_dir;
+  /// Per service name ("camera/tele"), another folder to take its executable from: a
+  /// mixed-vendor run takes some services from a tree built with the other vendor.
+  std::map<std::string, std::string> bin_dir_for;
+  std::chrono::milliseconds start_timeout{30000};
+  /// Print a progress line (instants done) to stderr.
+  bool progress = false;
+};
+
+struct RunOutcome {
+  int exit_code = 0;    ///< 0: the run's files are complete
+  std::string message;  ///< what happened, naming the service on failure
+};
+
+RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool>& interrupted);
+
+/// A domain id in 70..101 that no other `viewplan run` on this machine holds (a lock file
+/// in /tmp is kept while `holder` lives). Throws std::runtime_error if all are taken.
+struct DomainLease {
+  std::uint32_t domain = 0;
+  int fd = -1;
+  DomainLease() = default;
+  DomainLease(const DomainLease&) = delete;
+  DomainLease& operator=(const DomainLease&) = delete;
+  DomainLease(DomainLease&& other) noexcept : domain(other.domain), fd(other.fd) { other.fd = -1; }
+  ~DomainLease();
+};
+DomainLease LeaseFreeDomain();
+
+}  // namespace viewplan::services

@@ -1,0 +1,60 @@
+// The run's topics, their QoS and who is in a run: the one place that says which process
+// talks to which (docs/architecture.md has the same table).
+//
+// Isolation of S3's planners is structural: the estimator publishes the localization
+// filter on its own topic in partition "sl" and the tracker on another in partition "ot";
+// the sl planner's reader is in partition "sl" only, the ot planner's in "ot" only, so
+// neither can receive what only the other needs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "viewplan/core/scenario.hpp"
+#include "viewplan/core/simulation.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::services::topics {
+
+inline constexpr const char* kRunControl = "viewplan/run/control";
+inline constexpr const char* kRunStatus = "viewplan/run/status";
+inline constexpr const char* kTick = "viewplan/world/tick";
+inline constexpr const char* kTruth = "viewplan/world/truth";
+inline constexpr const char* kCoupledEstimate = "viewplan/estimate/coupled";
+inline constexpr const char* kLocalizationEstimate = "viewplan/estimate/localization";
+inline constexpr const char* kTrackerEstimate = "viewplan/estimate/tracker";
+
+inline constexpr const char* kSelfLocalizationPartition = "sl";
+inline constexpr const char* kObjectTrackingPartition = "ot";
+
+/// "wide" or "tele".
+const char* CameraName(core::CameraRole role);
+/// viewplan/camera/<name>/command and .../measurement.
+std::string CameraCommand(core::CameraRole role);
+std::string CameraMeasurement(core::CameraRole role);
+
+/// Lockstep topics: reliable, transient-local, deep enough for a whole run, so that a
+/// reader that matches late still receives everything (no start-up race).
+transport::Qos LockstepQos(std::vector<std::string> partitions = {});
+/// Run control (latched: a late joiner sees the last command).
+transport::Qos ControlQos();
+/// Service status: each writer keeps its last state for late joiners; readers keep many.
+transport::Qos StatusWriterQos();
+transport::Qos StatusReaderQos();
+
+}  // namespace viewplan::services::topics
+
+namespace viewplan::services {
+
+/// One service of a run, as `viewplan run` starts it.
+struct ServiceSpec {
+  std::string name;                    ///< "camera/wide": also its participant and status name
+  std::string executable;              ///< "viewplan_camera"
+  std::vector<std::string> arguments;  ///< its own, e.g. {"--name", "wide"}
+};
+
+/// The services of a run of `strategy`: world, both cameras, estimator, the planners (sl
+/// and ot for S3; the task-decision coordinator for S1/S2) and the recorder.
+std::vector<ServiceSpec> ServicesOf(core::Strategy strategy);
+
+}  // namespace viewplan::services

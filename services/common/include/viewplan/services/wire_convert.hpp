@@ -1,0 +1,56 @@
+// Between the science core's types and the wire types. Every double crosses unchanged, so
+// a service that rebuilds a filter state from an Estimate plans from exactly the state
+// the estimator holds: a distributed lockstep run gives the same numbers as Simulate().
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/simulation.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/Estimate.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/GroundTruth.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/StereoMeasurement.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/Tick.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ViewCommand.hpp"
+
+namespace viewplan::services {
+
+namespace msg = wire::viewplan_msgs::msg;
+
+/// Simulation time of an instant, for header stamps: instant k at k / rate seconds.
+wire::builtin_interfaces::msg::Time InstantStamp(int instant, double rate_hz);
+
+msg::Tick ToTick(const core::Instant& instant, bool last_instant);
+core::Instant FromTick(const msg::Tick& tick);
+
+msg::GroundTruth ToGroundTruth(const core::Truth& truth);
+core::Truth FromGroundTruth(const msg::GroundTruth& truth);
+
+/// An Estimate of `state` after `instant` (or the prior). `filter` is one of
+/// Estimate_Constants; a tracker carries the robot pose `consider` with it.
+msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, int instant,
+                         bool prior, const std::optional<core::RobotPrior>& consider);
+/// The filter state an Estimate describes. Throws std::invalid_argument if it is
+/// inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.
+core::FilterState FromEstimate(const msg::Estimate& estimate);
+/// The robot pose an Estimate carries (a tracker's consider parameter).
+core::RobotPrior RobotOf(const msg::Estimate& estimate);
+
+/// A camera's measurement: the triangulated observations with their noise, and the
+/// stereo pixels they come from.
+msg::StereoMeasurement ToMeasurement(core::CameraRole role, const core::StereoIntrinsics& camera,
+                                     int instant, const core::ViewDirection& direction,
+                                     std::uint32_t command_instant, const core::Truth& truth,
+                                     const std::vector<core::Observation>& observations);
+std::vector<core::Observation> ObservationsOf(const msg::StereoMeasurement& measurement);
+
+/// A planner's command for `instant`.
+msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
+                           std::optional<core::Task> task, std::optional<std::uint32_t> target,
+                           double information_before, double gain, int filter_updates,
+                           double planning_time);
+core::ViewDirection DirectionOf(const msg::ViewCommand& command);
+
+}  // namespace viewplan::services

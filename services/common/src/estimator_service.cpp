@@ -1,0 +1,110 @@
+#include <chrono>
+#include <string>
+
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+EstimatorService::EstimatorService(transport::Participant& participant, const RunSettings& settings)
+    : settings_(settings),
+      estimator_(settings.scenario, settings.strategy),
+      instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
+      tick_reader_(participant.CreateReader<msg::Tick>(topics::kTick, topics::LockstepQos(),
+                                                       [this](const msg::Tick& tick) {
+                                                         ticks_[tick.instant] = tick;
+                                                         EstimatePending();
+                                                       })),
+      wide_reader_(participant.CreateReader<msg::StereoMeasurement>(
+          topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
+          [this](const msg::StereoMeasurement& measurement) {
+            measurements_[0][measurement.instant] = measurement;
+            EstimatePending();
+          })),
+      tele_reader_(participant.CreateReader<msg::StereoMeasurement>(
+          topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
+          [this](const msg::StereoMeasurement& measurement) {
+            measurements_[1][measurement.instant] = measurement;
+            EstimatePending();
+          })) {
+  if (estimator_.decoupled()) {
+    localization_writer_.emplace(participant.CreateWriter<msg::Estimate>(
+        topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition})));
+    tracker_writer_.emplace(participant.CreateWriter<msg::Estimate>(
+        topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition})));
+  } else {
+    coupled_writer_.emplace(
+        participant.CreateWriter<msg::Estimate>(topics::kCoupledEstimate, topics::LockstepQos()));
+  }
+}
+
+void EstimatorService::Start() { Publish(0, /*prior=*/true, 0.0); }
+
+void EstimatorService::EstimatePending() {
+  // Instant k: the prediction of its tick, then the wide camera's and the tele camera's
+  // measurements, always in this order (as Simulate does).
+  while (next_instant_ < instants_) {
+    const auto k = static_cast<std::uint32_t>(next_instant_);
+    const auto tick = ticks_.find(k);
+    const auto wide = measurements_[0].find(k);
+    const auto tele = measurements_[1].find(k);
+    if (tick == ticks_.end() || wide == measurements_[0].end() || tele == measurements_[1].end()) {
+      return;
+    }
+    const auto started = std::chrono::steady_clock::now();
+    estimator_.Predict(FromTick(tick->second));
+    estimator_.Correct(core::CameraRole::kWide, {wide->second.pan, wide->second.tilt},
+                       ObservationsOf(wide->second));
+    estimator_.Correct(core::CameraRole::kTele, {tele->second.pan, tele->second.tilt},
+                       ObservationsOf(tele->second));
+    const double compute_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    ticks_.erase(tick);
+    measurements_[0].erase(wide);
+    measurements_[1].erase(tele);
+    ++next_instant_;
+    Publish(static_cast<int>(k), /*prior=*/false, compute_time);
+  }
+}
+
+void EstimatorService::Publish(int instant, bool prior, double compute_time) {
+  const auto stamp = InstantStamp(instant, settings_.rate_hz);
+  const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {
+    estimate.header.stamp = stamp;
+    estimate.compute_time = compute_time;
+    writer.Write(estimate);
+  };
+  if (coupled_writer_) {
+    send(*coupled_writer_,
+         ToEstimate(estimator_.localization(), msg::Estimate_Constants::FILTER_COUPLED, instant,
+                    prior, std::nullopt));
+    return;
+  }
+  send(*localization_writer_,
+       ToEstimate(estimator_.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,
+                  prior, std::nullopt));
+  send(*tracker_writer_, ToEstimate(*estimator_.tracker(), msg::Estimate_Constants::FILTER_TRACKER,
+                                    instant, prior, estimator_.robot()));
+}
+
+bool EstimatorService::Finished() const { return next_instant_ == instants_; }
+
+std::optional<std::string> EstimatorService::WaitingFor() const {
+  if (Finished()) return std::nullopt;
+  const auto k = static_cast<std::uint32_t>(next_instant_);
+  std::string missing;
+  const auto add = [&missing](const std::string& what) {
+    if (!missing.empty()) missing += ", ";
+    missing += what;
+  };
+  if (ticks_.count(k) == 0) add(std::string(topics::kTick) + " (from world)");
+  if (measurements_[0].count(k) == 0) {
+    add(topics::CameraMeasurement(core::CameraRole::kWide) + " (from camera/wide)");
+  }
+  if (measurements_[1].count(k) == 0) {
+    add(topics::CameraMeasurement(core::CameraRole::kTele) + " (from camera/tele)");
+  }
+  return missing + " of instant " + std::to_string(k);
+}
+
+}  // namespace viewplan::services

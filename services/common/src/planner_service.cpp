@@ -1,0 +1,153 @@
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+PlannerTask ParsePlannerTask(const std::string& name) {
+  if (name == "sl") return PlannerTask::kSelfLocalization;
+  if (name == "ot") return PlannerTask::kObjectTracking;
+  if (name == "decide") return PlannerTask::kDecide;
+  throw std::invalid_argument("unknown planner task '" + name + "' (sl, ot or decide)");
+}
+
+const char* PlannerTaskName(PlannerTask task) {
+  switch (task) {
+    case PlannerTask::kSelfLocalization:
+      return "sl";
+    case PlannerTask::kObjectTracking:
+      return "ot";
+    case PlannerTask::kDecide:
+      return "decide";
+  }
+  return "?";
+}
+
+namespace {
+
+void CheckStrategy(PlannerTask task, core::Strategy strategy) {
+  const bool decoupled = strategy == core::Strategy::kS3;
+  if (decoupled == (task == PlannerTask::kDecide)) {
+    throw std::invalid_argument(std::string("planner task '") + PlannerTaskName(task) +
+                                "' is not part of strategy " + core::StrategyName(strategy) +
+                                " (S3 has the sl and ot planners; S1/S2 the 'decide' coordinator)");
+  }
+}
+
+const char* EstimateTopicOf(PlannerTask task) {
+  switch (task) {
+    case PlannerTask::kSelfLocalization:
+      return topics::kLocalizationEstimate;
+    case PlannerTask::kObjectTracking:
+      return topics::kTrackerEstimate;
+    case PlannerTask::kDecide:
+      return topics::kCoupledEstimate;
+  }
+  return "";
+}
+
+std::vector<std::string> PartitionsOf(PlannerTask task) {
+  switch (task) {
+    case PlannerTask::kSelfLocalization:
+      return {topics::kSelfLocalizationPartition};
+    case PlannerTask::kObjectTracking:
+      return {topics::kObjectTrackingPartition};
+    case PlannerTask::kDecide:
+      return {};
+  }
+  return {};
+}
+
+}  // namespace
+
+PlannerService::PlannerService(transport::Participant& participant, const RunSettings& settings,
+                               PlannerTask task)
+    : settings_(settings),
+      task_((CheckStrategy(task, settings.strategy), task)),
+      planner_(settings.scenario, settings.strategy),
+      schedule_(core::Schedule(settings.scenario.walk)),
+      estimate_topic_(EstimateTopicOf(task)),
+      estimate_reader_(participant.CreateReader<msg::Estimate>(
+          estimate_topic_, topics::LockstepQos(PartitionsOf(task)),
+          [this](const msg::Estimate& estimate) { OnEstimate(estimate); })) {
+  if (task != PlannerTask::kObjectTracking) {
+    wide_writer_.emplace(participant.CreateWriter<msg::ViewCommand>(
+        topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos()));
+  }
+  if (task != PlannerTask::kSelfLocalization) {
+    tele_writer_.emplace(participant.CreateWriter<msg::ViewCommand>(
+        topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos()));
+  }
+}
+
+void PlannerService::OnEstimate(const msg::Estimate& estimate) {
+  // The prior first, then the estimate after each instant, in order.
+  const int index = estimate.prior ? -1 : static_cast<int>(estimate.instant);
+  if (index != next_estimate_) {
+    ++rejected_;
+    return;
+  }
+  const core::FilterState state = FromEstimate(estimate);
+  ++next_estimate_;
+  const auto next = static_cast<std::size_t>(index + 1);
+  if (next >= schedule_.size()) return;  // the run is over: nothing left to plan
+  const core::Instant& instant = schedule_[next];
+
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [&started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  const auto stamp = InstantStamp(instant.index, settings_.rate_hz);
+  const auto send = [&](transport::Writer<msg::ViewCommand>& writer, msg::ViewCommand command) {
+    command.header.stamp = stamp;
+    writer.Write(command);
+  };
+  switch (task_) {
+    case PlannerTask::kSelfLocalization: {
+      const core::CameraPlan plan = planner_.PlanSelfLocalization(state, instant, current_.wide);
+      current_.wide = plan.direction;
+      send(*wide_writer_, ToCommand(core::CameraRole::kWide, instant.index, plan.direction,
+                                    std::nullopt, std::nullopt, plan.information_before, plan.gain,
+                                    plan.filter_updates, elapsed()));
+      break;
+    }
+    case PlannerTask::kObjectTracking: {
+      const core::CameraPlan plan =
+          planner_.PlanObjectTracking(state, RobotOf(estimate), instant, current_.tele);
+      current_.tele = plan.direction;
+      send(*tele_writer_, ToCommand(core::CameraRole::kTele, instant.index, plan.direction,
+                                    std::nullopt, plan.target, plan.information_before, plan.gain,
+                                    plan.filter_updates, elapsed()));
+      break;
+    }
+    case PlannerTask::kDecide: {
+      const core::Plan plan = planner_.PlanCoupled(state, instant, current_);
+      current_ = plan;
+      const double time = elapsed();
+      const bool tracking = plan.task == core::Task::kObjectTracking;
+      const double gain = tracking ? plan.ot_gain : plan.sl_gain;
+      // Both commands carry the one decision's cost (the recorder counts it once).
+      send(*wide_writer_, ToCommand(core::CameraRole::kWide, instant.index, plan.wide, plan.task,
+                                    plan.target, 0.0, gain, plan.filter_updates, time));
+      send(*tele_writer_, ToCommand(core::CameraRole::kTele, instant.index, plan.tele, plan.task,
+                                    plan.target, 0.0, gain, plan.filter_updates, time));
+      break;
+    }
+  }
+}
+
+bool PlannerService::Finished() const {
+  return next_estimate_ == static_cast<int>(schedule_.size());
+}
+
+std::optional<std::string> PlannerService::WaitingFor() const {
+  if (Finished()) return std::nullopt;
+  const std::string which =
+      next_estimate_ < 0 ? std::string("the prior") : "instant " + std::to_string(next_estimate_);
+  return estimate_topic_ + " of " + which + " (from estimator)";
+}
+
+}  // namespace viewplan::services

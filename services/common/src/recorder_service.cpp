@@ -1,0 +1,187 @@
+#include <string>
+
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+RecorderService::RecorderService(transport::Participant& participant, const RunSettings& settings,
+                                 std::string out_dir)
+    : settings_(settings),
+      out_dir_(std::move(out_dir)),
+      schedule_(core::Schedule(settings.scenario.walk)),
+      truth_reader_(participant.CreateReader<msg::GroundTruth>(
+          topics::kTruth, topics::LockstepQos(),
+          [this](const msg::GroundTruth& truth) {
+            inputs_[truth.instant].truth = FromGroundTruth(truth);
+            RecordPending();
+          })),
+      wide_commands_(participant.CreateReader<msg::ViewCommand>(
+          topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
+          [this](const msg::ViewCommand& command) {
+            inputs_[command.instant].command[0] = command;
+            RecordPending();
+          })),
+      tele_commands_(participant.CreateReader<msg::ViewCommand>(
+          topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
+          [this](const msg::ViewCommand& command) {
+            inputs_[command.instant].command[1] = command;
+            RecordPending();
+          })),
+      wide_measurements_(participant.CreateReader<msg::StereoMeasurement>(
+          topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
+          [this](const msg::StereoMeasurement& measurement) {
+            inputs_[measurement.instant].measurement[0] = measurement;
+            RecordPending();
+          })),
+      tele_measurements_(participant.CreateReader<msg::StereoMeasurement>(
+          topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
+          [this](const msg::StereoMeasurement& measurement) {
+            inputs_[measurement.instant].measurement[1] = measurement;
+            RecordPending();
+          })) {
+  const auto on_estimate = [this](const msg::Estimate& estimate) {
+    if (estimate.prior) return;  // the records are of the estimates after each instant
+    InstantInputs& inputs = inputs_[estimate.instant];
+    if (estimate.filter == msg::Estimate_Constants::FILTER_TRACKER) {
+      inputs.tracker = estimate;
+    } else {
+      inputs.localization = estimate;
+    }
+    RecordPending();
+  };
+  if (settings.strategy == core::Strategy::kS3) {
+    localization_reader_.emplace(participant.CreateReader<msg::Estimate>(
+        topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
+        on_estimate));
+    tracker_reader_.emplace(participant.CreateReader<msg::Estimate>(
+        topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
+        on_estimate));
+  } else {
+    coupled_reader_.emplace(participant.CreateReader<msg::Estimate>(
+        topics::kCoupledEstimate, topics::LockstepQos(), on_estimate));
+  }
+}
+
+bool RecorderService::Complete(const InstantInputs& inputs) const {
+  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  return inputs.truth && inputs.localization && (!decoupled || inputs.tracker) &&
+         inputs.command[0] && inputs.command[1] && inputs.measurement[0] && inputs.measurement[1];
+}
+
+void RecorderService::RecordPending() {
+  while (!written_) {
+    const auto k = static_cast<std::uint32_t>(result_.instants.size());
+    const auto found = inputs_.find(k);
+    if (found == inputs_.end() || !Complete(found->second)) return;
+    const InstantInputs& in = found->second;
+    const core::FilterState localization = FromEstimate(*in.localization);
+    const core::FilterState tracker = in.tracker ? FromEstimate(*in.tracker) : core::FilterState{};
+    const core::FilterState& objects = in.tracker ? tracker : localization;
+
+    // The plan the views of instant k came from, as the commands tell it.
+    const msg::ViewCommand& wide = *in.command[0];
+    const msg::ViewCommand& tele = *in.command[1];
+    core::Plan plan;
+    plan.wide = {in.measurement[0]->pan, in.measurement[0]->tilt};  // what was applied
+    plan.tele = {in.measurement[1]->pan, in.measurement[1]->tilt};
+    const bool decoupled = settings_.strategy == core::Strategy::kS3;
+    if (!decoupled) {
+      plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
+                                                                   : core::Task::kSelfLocalization;
+    }
+    const msg::ViewCommand& tracking = decoupled ? tele : wide;
+    if (tracking.has_target) plan.target = tracking.target_id;
+    plan.filter_updates = static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates
+                                                     : wide.filter_updates);
+    result_.instants.push_back(
+        core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth, localization, objects,
+                            plan, static_cast<int>(in.measurement[0]->observations.size()),
+                            static_cast<int>(in.measurement[1]->observations.size())));
+
+    std::vector<core::TrueFeature> estimated;
+    for (const core::FilterState* state : {&localization, &tracker}) {
+      for (const core::FeatureSlot& slot : state->features) {
+        estimated.push_back({slot.id, slot.kind, state->position(slot)});
+      }
+    }
+    true_features_.push_back(in.truth->features);
+    estimated_features_.push_back(std::move(estimated));
+    times_.planning.push_back(decoupled ? wide.planning_time + tele.planning_time
+                                        : wide.planning_time);
+    times_.estimation.push_back(in.localization->compute_time);
+    times_.measurement.push_back(in.measurement[0]->compute_time);
+    times_.measurement.push_back(in.measurement[1]->compute_time);
+    for (const auto& measurement : in.measurement) {
+      if (measurement->command_instant != measurement->instant) ++misses_;
+    }
+    deadline_misses_ = misses_;
+    inputs_.erase(found);
+
+    if (result_.instants.size() == schedule_.size()) {
+      core::SummarizeRun(result_);
+      RunReport report;
+      report.settings = &settings_;
+      report.result = &result_;
+      report.true_features = &true_features_;
+      report.estimated_features = &estimated_features_;
+      report.deadline_misses = misses_;
+      report.planning = Describe(times_.planning);
+      report.estimation = Describe(times_.estimation);
+      report.measurement = Describe(times_.measurement);
+      WriteRunFiles(out_dir_, report);
+      written_ = true;
+    }
+  }
+}
+
+std::optional<std::string> RecorderService::WaitingFor() const {
+  if (written_) return std::nullopt;
+  const auto k = static_cast<std::uint32_t>(result_.instants.size());
+  const auto found = inputs_.find(k);
+  const InstantInputs empty;
+  const InstantInputs& in = found == inputs_.end() ? empty : found->second;
+  std::string missing;
+  const auto add = [&missing](bool have, const std::string& what) {
+    if (have) return;
+    if (!missing.empty()) missing += ", ";
+    missing += what;
+  };
+  add(in.truth.has_value(), std::string(topics::kTruth) + " (from world)");
+  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  add(in.localization.has_value(),
+      std::string(decoupled ? topics::kLocalizationEstimate : topics::kCoupledEstimate) +
+          " (from estimator)");
+  if (decoupled)
+    add(in.tracker.has_value(), std::string(topics::kTrackerEstimate) + " (from estimator)");
+  add(in.command[0].has_value(),
+      topics::CameraCommand(core::CameraRole::kWide) + " (from its planner)");
+  add(in.command[1].has_value(),
+      topics::CameraCommand(core::CameraRole::kTele) + " (from its planner)");
+  add(in.measurement[0].has_value(),
+      topics::CameraMeasurement(core::CameraRole::kWide) + " (from camera/wide)");
+  add(in.measurement[1].has_value(),
+      topics::CameraMeasurement(core::CameraRole::kTele) + " (from camera/tele)");
+  return missing + " of instant " + std::to_string(k);
+}
+
+std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
+                                     const RunSettings& settings, const std::string& out_dir) {
+  if (name == "world") return std::make_unique<WorldService>(participant, settings);
+  if (name == "camera/wide") {
+    return std::make_unique<CameraService>(participant, settings, core::CameraRole::kWide);
+  }
+  if (name == "camera/tele") {
+    return std::make_unique<CameraService>(participant, settings, core::CameraRole::kTele);
+  }
+  if (name == "estimator") return std::make_unique<EstimatorService>(participant, settings);
+  if (name.rfind("planner/", 0) == 0) {
+    return std::make_unique<PlannerService>(participant, settings,
+                                            ParsePlannerTask(name.substr(8)));
+  }
+  if (name == "recorder") return std::make_unique<RecorderService>(participant, settings, out_dir);
+  throw std::invalid_argument("unknown service '" + name + "'");
+}
+
+}  // namespace viewplan::services

@@ -1,0 +1,303 @@
+#include "viewplan/services/results.hpp"
+
+#include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "viewplan/core/evaluation.hpp"
+
+namespace viewplan::services {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const std::string temporary = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    file << content;
+    file.flush();
+    if (!file) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + reason);
+  }
+}
+
+std::string RunName(core::Strategy strategy, std::uint64_t seed) {
+  return std::string(core::StrategyName(strategy)) + "-seed" + std::to_string(seed);
+}
+
+StageTime Describe(std::vector<double> seconds) {
+  StageTime time;
+  time.samples = static_cast<int>(seconds.size());
+  if (seconds.empty()) return time;
+  std::sort(seconds.begin(), seconds.end());
+  const auto at = [&seconds](double q) {
+    return seconds[static_cast<std::size_t>(q * static_cast<double>(seconds.size() - 1) + 0.5)];
+  };
+  time.median = at(0.5);
+  time.p90 = at(0.9);
+  time.max = seconds.back();
+  return time;
+}
+
+namespace {
+
+// Round-trip precision: the CSV of a distributed run and of an in-process run are compared
+// byte for byte.
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+const char* TaskName(const std::optional<core::Task>& task) {
+  if (!task) return "";
+  return *task == core::Task::kSelfLocalization ? "sl" : "ot";
+}
+
+json StageJson(const StageTime& time) {
+  return {{"median_s", time.median},
+          {"p90_s", time.p90},
+          {"max_s", time.max},
+          {"samples", time.samples}};
+}
+
+}  // namespace
+
+std::string RunCsv(const core::RunResult& result) {
+  std::ostringstream csv;
+  csv << "instant,step,foot_change,true_foot_x,true_foot_y,true_foot_theta,est_foot_x,"
+         "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
+         "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees,"
+         "wide_pan,wide_tilt,tele_pan,tele_tilt,task,wide_observations,tele_observations,"
+         "planner_updates\n";
+  for (const core::InstantRecord& r : result.instants) {
+    const double values[] = {r.true_foot.x,
+                             r.true_foot.y,
+                             r.true_foot.theta,
+                             r.estimated_foot.x,
+                             r.estimated_foot.y,
+                             r.estimated_foot.theta,
+                             r.true_head.x(),
+                             r.true_head.y(),
+                             r.true_head.z(),
+                             r.estimated_head.x(),
+                             r.estimated_head.y(),
+                             r.estimated_head.z(),
+                             r.head_error,
+                             r.foot_error,
+                             r.object_error,
+                             r.v_sl,
+                             r.v_ot,
+                             r.foot_nees,
+                             r.object_nees,
+                             r.wide.pan,
+                             r.wide.tilt,
+                             r.tele.pan,
+                             r.tele.tilt};
+    csv << r.instant << ',' << r.step << ',' << (r.foot_change ? 1 : 0);
+    for (const double value : values) csv << ',' << Number(value);
+    csv << ',' << TaskName(r.task) << ',' << r.wide_observations << ',' << r.tele_observations
+        << ',' << r.planner_updates << '\n';
+  }
+  return csv.str();
+}
+
+void WriteRunFiles(const std::string& out_dir, const RunReport& report) {
+  const RunSettings& settings = *report.settings;
+  const core::RunResult& result = *report.result;
+  const std::string base =
+      (fs::path(out_dir) / "runs" / RunName(settings.strategy, settings.seed)).string();
+
+  std::ostringstream features;
+  features << "instant,id,kind,true_x,true_y,true_z,est_x,est_y,est_z\n";
+  for (std::size_t k = 0; k < report.true_features->size(); ++k) {
+    const auto& truth = (*report.true_features)[k];
+    const auto& estimate = (*report.estimated_features)[k];
+    for (const core::TrueFeature& feature : truth) {
+      const auto found =
+          std::find_if(estimate.begin(), estimate.end(),
+                       [&](const core::TrueFeature& e) { return e.id == feature.id; });
+      if (found == estimate.end()) continue;
+      features << k << ',' << feature.id << ','
+               << (feature.kind == core::FeatureKind::kLandmark ? "landmark" : "object");
+      for (int axis = 0; axis < 3; ++axis) features << ',' << Number(feature.position[axis]);
+      for (int axis = 0; axis < 3; ++axis) features << ',' << Number(found->position[axis]);
+      features << '\n';
+    }
+  }
+
+  json run = {
+      {"scenario", settings.scenario.name},
+      {"scenario_file", settings.scenario_path},
+      {"strategy", core::StrategyName(settings.strategy)},
+      {"seed", settings.seed},
+      {"mode", ModeName(settings.mode)},
+      {"instants", result.instants.size()},
+      {"mean_head_error", result.mean_head_error},
+      {"mean_foot_error", result.mean_foot_error},
+      {"mean_object_error", result.mean_object_error},
+      {"mean_foot_nees", result.mean_foot_nees},
+      {"mean_object_nees", result.mean_object_nees},
+      {"deadline_misses", report.deadline_misses},
+      {"compute",
+       {{"planning", StageJson(report.planning)},
+        {"estimation", StageJson(report.estimation)},
+        {"measurement", StageJson(report.measurement)}}},
+  };
+  // The CSVs first: a run counts as written when its .json exists.
+  WriteFileAtomically(base + ".csv", RunCsv(result));
+  WriteFileAtomically(base + "-features.csv", features.str());
+  WriteFileAtomically(base + ".json", run.dump(2) + "\n");
+}
+
+namespace {
+
+struct PaperRow {
+  double robot, object;
+};
+
+// The paper's Table values (§4.2), mean absolute errors [m].
+const std::map<std::string, std::map<std::string, PaperRow>>& PaperNumbers() {
+  static const std::map<std::string, std::map<std::string, PaperRow>> kNumbers = {
+      {"paper_dynamic",
+       {{"S1", {0.3119, 0.1295}}, {"S2", {0.6841, 0.2300}}, {"S3", {0.0623, 0.0976}}}},
+      {"paper_static",
+       {{"S1", {0.0384, 0.0229}}, {"S2", {0.030, 0.0250}}, {"S3", {0.0285, 0.0214}}}},
+  };
+  return kNumbers;
+}
+
+json StatisticJson(const std::vector<double>& values) {
+  const core::Statistic statistic = core::Summarize(values);
+  return {{"mean", statistic.mean}, {"ci95", statistic.ci95}};
+}
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+}  // namespace
+
+std::string WriteSummary(const std::string& out_dir) {
+  const fs::path runs = fs::path(out_dir) / "runs";
+  std::vector<json> all;
+  if (fs::is_directory(runs)) {
+    for (const auto& entry : fs::directory_iterator(runs)) {
+      if (entry.path().extension() != ".json") continue;
+      std::ifstream file(entry.path());
+      all.push_back(json::parse(file));
+    }
+  }
+  if (all.empty()) throw std::runtime_error("no finished run in " + runs.string());
+  const std::string scenario = all.front().at("scenario");
+  std::map<std::string, std::vector<json>> by_strategy;
+  for (const json& run : all) {
+    if (run.at("scenario") != scenario) {
+      throw std::runtime_error("runs of two scenarios in " + runs.string() + ": " + scenario +
+                               " and " + run.at("scenario").get<std::string>());
+    }
+    by_strategy[run.at("strategy")].push_back(run);
+  }
+
+  json summary = {{"scenario", scenario},
+                  {"scenario_file", all.front().at("scenario_file")},
+                  {"mode", all.front().at("mode")},
+                  {"strategies", json::object()}};
+  for (auto& [strategy, list] : by_strategy) {
+    std::sort(list.begin(), list.end(),
+              [](const json& a, const json& b) { return a.at("seed") < b.at("seed"); });
+    std::vector<double> head, foot, object, foot_nees, object_nees, planning, estimation;
+    std::vector<std::uint64_t> seeds;
+    std::uint64_t misses = 0;
+    for (const json& run : list) {
+      head.push_back(run.at("mean_head_error"));
+      foot.push_back(run.at("mean_foot_error"));
+      object.push_back(run.at("mean_object_error"));
+      foot_nees.push_back(run.at("mean_foot_nees"));
+      object_nees.push_back(run.at("mean_object_nees"));
+      planning.push_back(run.at("compute").at("planning").at("median_s"));
+      estimation.push_back(run.at("compute").at("estimation").at("median_s"));
+      seeds.push_back(run.at("seed"));
+      misses += run.at("deadline_misses").get<std::uint64_t>();
+    }
+    summary["strategies"][strategy] = {
+        {"runs", list.size()},
+        {"seeds", seeds},
+        {"robot_head_error", StatisticJson(head)},
+        {"robot_foot_error", StatisticJson(foot)},
+        {"object_error", StatisticJson(object)},
+        {"foot_nees", StatisticJson(foot_nees)},
+        {"object_nees", StatisticJson(object_nees)},
+        {"deadline_misses", misses},
+        {"compute_median_s",
+         {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
+    };
+  }
+  WriteFileAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+
+  const auto paper = PaperNumbers().find(scenario);
+  std::ostringstream table;
+  table << "| strategy | runs | robot head error [m] | object error [m] | foot NEES (2 dof) |"
+        << (paper != PaperNumbers().end() ? " paper: robot / object [m] |" : "") << "\n"
+        << "|---|---|---|---|---|" << (paper != PaperNumbers().end() ? "---|" : "") << "\n";
+  for (const auto& [strategy, entry] : summary["strategies"].items()) {
+    const auto cell = [&entry](const char* key) {
+      return Format("%.4f", entry.at(key).at("mean")) + " ± " +
+             Format("%.4f", entry.at(key).at("ci95"));
+    };
+    table << "| " << strategy << " | " << entry.at("runs").get<int>() << " | "
+          << cell("robot_head_error") << " | " << cell("object_error") << " | "
+          << Format("%.2f", entry.at("foot_nees").at("mean")) << " |";
+    if (paper != PaperNumbers().end()) {
+      const auto row = paper->second.find(strategy);
+      if (row != paper->second.end()) {
+        table << ' ' << Format("%.4f", row->second.robot) << " / "
+              << Format("%.4f", row->second.object) << " |";
+      } else {
+        table << " |";
+      }
+    }
+    table << "\n";
+  }
+
+  std::ostringstream report;
+  report << "# viewplan results: " << scenario << "\n\n"
+         << "Scenario file `" << summary.at("scenario_file").get<std::string>() << "`, mode "
+         << summary.at("mode").get<std::string>()
+         << ". Errors are each run's mean over its instants, then the mean over runs ± the 95 % "
+            "confidence interval of that mean (Student t).\n\n"
+         << table.str() << "\n";
+  if (paper != PaperNumbers().end()) {
+    report << "The paper's walking error comes from a real robot, ours from Gaussian step noise, "
+              "so only the ordering and the size of the gaps can be compared; docs/results.md "
+              "explains what the model reproduces and what it does not (in particular how the "
+              "dynamic gap depends on the filters' object model).\n\n";
+  }
+  report << "Figures: `figures/` (top view, errors and covariances over instants, view "
+            "directions, compute). Per-run data: `runs/`.\n";
+  WriteFileAtomically((fs::path(out_dir) / "report.md").string(), report.str());
+  return table.str();
+}
+
+}  // namespace viewplan::services

@@ -1,0 +1,34 @@
+#include "viewplan/services/run_settings.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "viewplan/core/scenario_yaml.hpp"
+
+namespace viewplan::services {
+
+core::Scenario LoadScenarioFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error("cannot read scenario file " + path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return core::ParseScenario(text.str(), path);
+}
+
+core::Strategy ParseStrategy(const std::string& name) {
+  if (name == "S1") return core::Strategy::kS1;
+  if (name == "S2") return core::Strategy::kS2;
+  if (name == "S3") return core::Strategy::kS3;
+  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2 or S3)");
+}
+
+Mode ParseMode(const std::string& name) {
+  if (name == "lockstep") return Mode::kLockstep;
+  if (name == "realtime") return Mode::kRealtime;
+  throw std::invalid_argument("unknown mode '" + name + "' (lockstep or realtime)");
+}
+
+const char* ModeName(Mode mode) { return mode == Mode::kLockstep ? "lockstep" : "realtime"; }
+
+}  // namespace viewplan::services

@@ -1,0 +1,114 @@
+#include "viewplan/services/service.hpp"
+
+#include <exception>
+#include <iostream>
+
+#include "viewplan/services/topics.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
+
+namespace viewplan::services {
+
+namespace {
+
+namespace msg = wire::viewplan_msgs::msg;
+using Clock = std::chrono::steady_clock;
+
+class StatusReporter {
+ public:
+  StatusReporter(transport::Participant& participant, std::string name, const Service& service)
+      : name_(std::move(name)),
+        service_(service),
+        writer_(participant.CreateWriter<msg::ServiceStatus>(topics::kRunStatus,
+                                                             topics::StatusWriterQos())) {}
+
+  void Report(std::uint8_t state, const std::string& message = {}) {
+    msg::ServiceStatus status;
+    status.header.stamp = transport::detail::WallClockNow();
+    status.service = name_;
+    status.state = state;
+    const int last = service_.last_instant();
+    status.last_instant = last < 0 ? 0 : static_cast<std::uint32_t>(last);
+    status.rejected_samples = service_.rejected_samples();
+    status.deadline_misses = service_.deadline_misses();
+    status.message = message;
+    writer_.Write(status);
+  }
+
+ private:
+  std::string name_;
+  const Service& service_;
+  transport::Writer<msg::ServiceStatus> writer_;
+};
+
+}  // namespace
+
+int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
+               const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
+  StatusReporter status(participant, options.name, service);
+  std::optional<msg::RunControl> control;
+  auto control_reader = participant.CreateReader<msg::RunControl>(
+      topics::kRunControl, topics::ControlQos(),
+      [&control](const msg::RunControl& command) { control = command; });
+  const auto fail = [&](int code, const std::string& message) {
+    std::cerr << options.name << ": " << message << "\n";
+    status.Report(msg::ServiceStatus_Constants::FAILED, message);
+    return code;
+  };
+
+  try {
+    status.Report(msg::ServiceStatus_Constants::READY);
+    const auto start_deadline = Clock::now() + options.start_timeout;
+    while (!control || control->command != msg::RunControl_Constants::START) {
+      if (stop) return 128 + signal_number;
+      if (control && control->command == msg::RunControl_Constants::ABORT) {
+        return fail(kExitAborted, "aborted before the start: " + control->reason);
+      }
+      if (control && control->command == msg::RunControl_Constants::STOP) return kExitOk;
+      if (Clock::now() > start_deadline) {
+        return fail(kExitTimedOut, "no START on " + std::string(topics::kRunControl) + " within " +
+                                       std::to_string(options.start_timeout.count() / 1000) +
+                                       " s (is a `viewplan run` supervising this domain?)");
+      }
+      participant.Dispatch(std::chrono::milliseconds(50));
+    }
+
+    service.Start();
+    status.Report(msg::ServiceStatus_Constants::RUNNING);
+    bool reported_done = false;
+    int last_instant = service.last_instant();
+    auto last_progress = Clock::now();
+    auto last_report = Clock::now();
+    while (true) {
+      if (stop) return 128 + signal_number;
+      participant.Dispatch(std::chrono::milliseconds(20));
+      const auto now = Clock::now();
+      service.Poll(now);
+      if (control && control->command == msg::RunControl_Constants::STOP) return kExitOk;
+      if (control && control->command == msg::RunControl_Constants::ABORT) {
+        return fail(kExitAborted, "aborted: " + control->reason);
+      }
+      if (service.Finished() && !reported_done) {
+        status.Report(msg::ServiceStatus_Constants::DONE);
+        reported_done = true;
+      }
+      if (service.last_instant() != last_instant) {
+        last_instant = service.last_instant();
+        last_progress = now;
+      }
+      if (!reported_done && now - last_report > std::chrono::milliseconds(500)) {
+        status.Report(msg::ServiceStatus_Constants::RUNNING);
+        last_report = now;
+      }
+      const std::optional<std::string> waiting = service.WaitingFor();
+      if (options.mode == Mode::kLockstep && waiting && now - last_progress > options.timeout) {
+        return fail(kExitTimedOut, "timed out after " + std::to_string(options.timeout.count()) +
+                                       " ms waiting for " + *waiting);
+      }
+    }
+  } catch (const std::exception& error) {
+    return fail(kExitFailed, error.what());
+  }
+}
+
+}  // namespace viewplan::services

@@ -1,0 +1,74 @@
+#include "viewplan/services/service_main.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/services/services.hpp"
+
+namespace viewplan::services {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void OnSignal(int signal_number) {
+  g_signal = signal_number;
+  g_stop = true;
+}
+
+}  // namespace
+
+void AddRunOptions(CLI::App& app, ProcessOptions& options) {
+  app.add_option("--scenario", options.scenario_path, "scenario YAML file")->capture_default_str();
+  app.add_option("--strategy", options.strategy, "S1, S2 or S3")->capture_default_str();
+  app.add_option("--seed", options.seed, "run seed (walk and camera noise)")->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain id of the run (0-232)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--mode", options.mode, "lockstep or realtime")->capture_default_str();
+  app.add_option("--rate", options.rate_hz, "real-time mode: instants per second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--timeout", options.timeout_s,
+                 "lockstep: seconds to wait for an expected message before failing")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
+  RunSettings settings;
+  try {
+    settings.scenario_path = options.scenario_path;
+    settings.scenario = LoadScenarioFile(options.scenario_path);
+    settings.strategy = ParseStrategy(options.strategy);
+    settings.seed = options.seed;
+    settings.mode = ParseMode(options.mode);
+    settings.rate_hz = options.rate_hz;
+    settings.timeout = std::chrono::milliseconds(static_cast<long>(options.timeout_s * 1000.0));
+  } catch (const std::exception& error) {
+    std::cerr << name << ": " << error.what() << "\n";
+    return kExitUsage;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  try {
+    auto participant = transport::CreateDdsParticipant({options.domain, name});
+    std::unique_ptr<Service> service = MakeService(name, *participant, settings, options.out_dir);
+    LoopOptions loop;
+    loop.name = name;
+    loop.mode = settings.mode;
+    loop.timeout = settings.timeout;
+    return RunService(*participant, *service, loop, g_stop, g_signal);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << name << ": " << error.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& error) {
+    std::cerr << name << ": " << error.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+}  // namespace viewplan::services

@@ -1,0 +1,450 @@
+#include "viewplan/services/supervisor.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/topics.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
+
+extern char** environ;
+
+namespace viewplan::services {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using Status = wire::viewplan_msgs::msg::ServiceStatus;
+using Control = wire::viewplan_msgs::msg::RunControl;
+namespace StatusCode = wire::viewplan_msgs::msg::ServiceStatus_Constants;
+namespace ControlCode = wire::viewplan_msgs::msg::RunControl_Constants;
+
+/// How a service ended, once it has.
+struct Ended {
+  std::string name;
+  int exit_code = 0;
+  std::string how;  // "exited with code 3", "was killed by signal 9"
+};
+
+/// Starts the services and tells when one ends.
+class Launcher {
+ public:
+  virtual ~Launcher() = default;
+  virtual void Start(const ServiceSpec& spec) = 0;
+  /// Services that have ended since the last call.
+  virtual std::vector<Ended> Reap() = 0;
+  /// Asks every running service to stop (SIGTERM / the stop flag).
+  virtual void TerminateAll() = 0;
+  /// Forces whatever still runs to end (SIGKILL); threads cannot be, and are waited for.
+  virtual void KillAll() = 0;
+  virtual bool AnyRunning() const = 0;
+  virtual std::string Describe(const std::string& name) const = 0;
+};
+
+std::string LogName(const std::string& service) {
+  std::string name = service;
+  for (char& c : name) {
+    if (c == '/') c = '-';
+  }
+  return name + ".log";
+}
+
+class ProcessLauncher final : public Launcher {
+ public:
+  ProcessLauncher(const SupervisorOptions& options, std::vector<std::string> common_arguments)
+      : options_(options),
+        common_(std::move(common_arguments)),
+        log_dir_(fs::path(options.out_dir) / "logs" /
+                 RunName(options.settings.strategy, options.settings.seed)) {
+    fs::create_directories(log_dir_);
+  }
+
+  void Start(const ServiceSpec& spec) override {
+    const auto dir = options_.bin_dir_for.find(spec.name);
+    const std::string executable =
+        (fs::path(dir != options_.bin_dir_for.end() ? dir->second : options_.bin_dir) /
+         spec.executable)
+            .string();
+    if (access(executable.c_str(), X_OK) != 0) {
+      throw std::runtime_error("cannot start " + spec.name + ": " + executable +
+                               " is not an executable (was it built?)");
+    }
+    std::vector<std::string> arguments = {executable};
+    arguments.insert(arguments.end(), spec.arguments.begin(), spec.arguments.end());
+    arguments.insert(arguments.end(), common_.begin(), common_.end());
+    if (spec.name == "recorder") {
+      arguments.push_back("--out");
+      arguments.push_back(options_.out_dir);
+    }
+    std::vector<char*> argv;
+    for (std::string& argument : arguments) argv.push_back(argument.data());
+    argv.push_back(nullptr);
+
+    const std::string log = (log_dir_ / LogName(spec.name)).string();
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    pid_t pid = 0;
+    const int error =
+        posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) {
+      throw std::runtime_error("cannot start " + spec.name + " (" + executable +
+                               "): " + std::strerror(error));
+    }
+    children_.push_back({spec.name, executable, log, pid, true});
+  }
+
+  std::vector<Ended> Reap() override {
+    std::vector<Ended> ended;
+    for (Child& child : children_) {
+      if (!child.running) continue;
+      int status = 0;
+      if (waitpid(child.pid, &status, WNOHANG) != child.pid) continue;
+      child.running = false;
+      Ended end{child.name, 0, ""};
+      if (WIFSIGNALED(status)) {
+        end.exit_code = 128 + WTERMSIG(status);
+        end.how = "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+                  strsignal(WTERMSIG(status)) + ")";
+      } else {
+        end.exit_code = WEXITSTATUS(status);
+        end.how = "exited with code " + std::to_string(end.exit_code);
+      }
+      ended.push_back(end);
+    }
+    return ended;
+  }
+
+  void TerminateAll() override {
+    for (const Child& child : children_) {
+      if (child.running) kill(child.pid, SIGTERM);
+    }
+  }
+
+  void KillAll() override {
+    for (Child& child : children_) {
+      if (!child.running) continue;
+      kill(child.pid, SIGKILL);
+      waitpid(child.pid, nullptr, 0);
+      child.running = false;
+    }
+  }
+
+  bool AnyRunning() const override {
+    for (const Child& child : children_) {
+      if (child.running) return true;
+    }
+    return false;
+  }
+
+  std::string Describe(const std::string& name) const override {
+    for (const Child& child : children_) {
+      if (child.name == name) {
+        return name + " (" + fs::path(child.executable).filename().string() + ", pid " +
+               std::to_string(child.pid) + ", log " + child.log + ")";
+      }
+    }
+    return name;
+  }
+
+  ~ProcessLauncher() override { KillAll(); }
+
+ private:
+  struct Child {
+    std::string name, executable, log;
+    pid_t pid;
+    bool running;
+  };
+  const SupervisorOptions& options_;
+  std::vector<std::string> common_;
+  fs::path log_dir_;
+  std::vector<Child> children_;
+};
+
+class ThreadLauncher final : public Launcher {
+ public:
+  ThreadLauncher(const SupervisorOptions& options,
+                 std::shared_ptr<transport::InProcessNetwork> network)
+      : options_(options), network_(std::move(network)) {}
+
+  void Start(const ServiceSpec& spec) override {
+    auto worker = std::make_unique<Worker>();
+    worker->name = spec.name;
+    Worker* raw = worker.get();
+    worker->thread = std::thread([this, raw] {
+      int code = kExitFailed;
+      try {
+        auto participant =
+            transport::CreateInProcessParticipant(network_, {options_.domain, raw->name});
+        std::unique_ptr<Service> service =
+            MakeService(raw->name, *participant, options_.settings, options_.out_dir);
+        LoopOptions loop;
+        loop.name = raw->name;
+        loop.mode = options_.settings.mode;
+        loop.timeout = options_.settings.timeout;
+        code = RunService(*participant, *service, loop, stop_, signal_);
+      } catch (const std::exception& error) {
+        std::cerr << raw->name << ": " << error.what() << "\n";
+      }
+      raw->exit_code = code;
+      raw->finished = true;
+    });
+    workers_.push_back(std::move(worker));
+  }
+
+  std::vector<Ended> Reap() override {
+    std::vector<Ended> ended;
+    for (auto& worker : workers_) {
+      if (worker->reaped || !worker->finished) continue;
+      worker->thread.join();
+      worker->reaped = true;
+      ended.push_back({worker->name, worker->exit_code,
+                       "ended with code " + std::to_string(worker->exit_code)});
+    }
+    return ended;
+  }
+
+  void TerminateAll() override {
+    signal_ = SIGTERM;
+    stop_ = true;
+  }
+
+  void KillAll() override {
+    TerminateAll();
+    for (auto& worker : workers_) {
+      if (worker->thread.joinable()) worker->thread.join();
+      worker->reaped = true;
+    }
+  }
+
+  bool AnyRunning() const override {
+    for (const auto& worker : workers_) {
+      if (!worker->reaped) return true;
+    }
+    return false;
+  }
+
+  std::string Describe(const std::string& name) const override { return name + " (thread)"; }
+
+  ~ThreadLauncher() override { KillAll(); }
+
+ private:
+  struct Worker {
+    std::string name;
+    std::thread thread;
+    std::atomic<bool> finished{false};
+    std::atomic<int> exit_code{0};
+    bool reaped = false;
+  };
+  const SupervisorOptions& options_;
+  std::shared_ptr<transport::InProcessNetwork> network_;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> signal_{0};
+  std::vector<std::unique_ptr<Worker>> workers_;
+};
+
+void RemoveRunFiles(const SupervisorOptions& options) {
+  const fs::path base = fs::path(options.out_dir) / "runs" /
+                        RunName(options.settings.strategy, options.settings.seed);
+  std::error_code ignored;
+  fs::remove(base.string() + ".json", ignored);
+  fs::remove(base.string() + ".csv", ignored);
+  fs::remove(base.string() + "-features.csv", ignored);
+}
+
+const char* StateName(std::uint8_t state) {
+  switch (state) {
+    case StatusCode::STARTING:
+      return "STARTING";
+    case StatusCode::READY:
+      return "READY";
+    case StatusCode::RUNNING:
+      return "RUNNING";
+    case StatusCode::DONE:
+      return "DONE";
+    case StatusCode::FAILED:
+      return "FAILED";
+  }
+  return "?";
+}
+
+}  // namespace
+
+RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool>& interrupted) {
+  const RunSettings& settings = options.settings;
+  const std::vector<ServiceSpec> services = ServicesOf(settings.strategy);
+  const std::string run_name = RunName(settings.strategy, settings.seed);
+  RemoveRunFiles(options);
+
+  std::shared_ptr<transport::InProcessNetwork> network;
+  std::unique_ptr<transport::Participant> participant;
+  std::unique_ptr<Launcher> launcher;
+  if (options.transport == TransportKind::kInProcess) {
+    network = transport::CreateInProcessNetwork();
+    participant = transport::CreateInProcessParticipant(network, {options.domain, "supervisor"});
+    launcher = std::make_unique<ThreadLauncher>(options, network);
+  } else {
+    participant = transport::CreateDdsParticipant({options.domain, "supervisor"});
+    char timeout[32];
+    std::snprintf(timeout, sizeof timeout, "%g",
+                  static_cast<double>(settings.timeout.count()) / 1e3);
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", settings.rate_hz);
+    launcher = std::make_unique<ProcessLauncher>(
+        options, std::vector<std::string>{
+                     "--scenario", settings.scenario_path, "--strategy",
+                     core::StrategyName(settings.strategy), "--seed", std::to_string(settings.seed),
+                     "--domain", std::to_string(options.domain), "--mode", ModeName(settings.mode),
+                     "--rate", rate, "--timeout", timeout});
+  }
+
+  std::map<std::string, Status> states;
+  std::string failure;
+  auto status_reader = participant->CreateReader<Status>(
+      topics::kRunStatus, topics::StatusReaderQos(), [&](const Status& status) {
+        states[status.service] = status;
+        if (status.state == StatusCode::FAILED && failure.empty()) {
+          failure = launcher->Describe(status.service) + " failed: " + status.message;
+        }
+      });
+  auto control_writer =
+      participant->CreateWriter<Control>(topics::kRunControl, topics::ControlQos());
+  const auto send = [&](std::uint8_t command, const std::string& reason) {
+    Control control;
+    control.command = command;
+    control.run_name = run_name;
+    control.scenario = settings.scenario_path;
+    control.strategy = core::StrategyName(settings.strategy);
+    control.seed = settings.seed;
+    control.reason = reason;
+    control_writer.Write(control);
+  };
+
+  const auto abort_run = [&](const std::string& message) {
+    send(ControlCode::ABORT, message);
+    launcher->TerminateAll();
+    const auto deadline = Clock::now() + std::chrono::seconds(3);
+    while (launcher->AnyRunning() && Clock::now() < deadline) {
+      launcher->Reap();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    launcher->KillAll();
+    RemoveRunFiles(options);
+    return RunOutcome{1, message};
+  };
+
+  try {
+    for (const ServiceSpec& spec : services) launcher->Start(spec);
+  } catch (const std::exception& error) {
+    return abort_run(error.what());
+  }
+
+  enum class Phase { kStarting, kRunning, kStopping } phase = Phase::kStarting;
+  const auto started = Clock::now();
+  auto last_print = Clock::now();
+  std::vector<std::string> ended_ok;
+  const int instants = static_cast<int>(core::Schedule(settings.scenario.walk).size());
+  while (true) {
+    participant->Dispatch(std::chrono::milliseconds(20));
+    if (interrupted) return abort_run("interrupted");
+    if (!failure.empty()) return abort_run(failure);
+    for (const Ended& ended : launcher->Reap()) {
+      if (phase == Phase::kStopping && ended.exit_code == 0) {
+        ended_ok.push_back(ended.name);
+        continue;
+      }
+      const auto state = states.find(ended.name);
+      std::string message = launcher->Describe(ended.name) + " " + ended.how;
+      if (state != states.end() && state->second.state == StatusCode::FAILED) {
+        message += ": " + state->second.message;
+      } else if (state != states.end()) {
+        message += " at instant " + std::to_string(state->second.last_instant) + " (last state " +
+                   StateName(state->second.state) + ")";
+      }
+      if (phase != Phase::kStopping) message += ", before the run was over";
+      return abort_run(message + "; stopped the other services");
+    }
+    const auto now = Clock::now();
+    if (phase == Phase::kStarting) {
+      std::string missing;
+      for (const ServiceSpec& spec : services) {
+        const auto state = states.find(spec.name);
+        if (state == states.end() || state->second.state == StatusCode::STARTING) {
+          missing += (missing.empty() ? "" : ", ") + spec.name;
+        }
+      }
+      if (missing.empty()) {
+        send(ControlCode::START, "");
+        phase = Phase::kRunning;
+      } else if (now - started > options.start_timeout) {
+        return abort_run("no READY within " + std::to_string(options.start_timeout.count() / 1000) +
+                         " s from " + missing);
+      }
+    } else if (phase == Phase::kRunning) {
+      const auto recorder = states.find("recorder");
+      if (recorder != states.end() && recorder->second.state == StatusCode::DONE) {
+        send(ControlCode::STOP, "");
+        phase = Phase::kStopping;
+      }
+      if (options.progress && now - last_print > std::chrono::milliseconds(250)) {
+        const int done =
+            recorder == states.end() ? 0 : static_cast<int>(recorder->second.last_instant) + 1;
+        std::fprintf(stderr, "\r%s: instant %d/%d", run_name.c_str(),
+                     phase == Phase::kStopping ? instants : std::min(done, instants), instants);
+        last_print = now;
+      }
+    } else if (!launcher->AnyRunning()) {
+      if (options.progress)
+        std::fprintf(stderr, "\r%s: instant %d/%d\n", run_name.c_str(), instants, instants);
+      break;
+    }
+    if (phase == Phase::kStopping && now - started > std::chrono::hours(1)) break;
+  }
+  return {0, run_name + " complete"};
+}
+
+DomainLease::~DomainLease() {
+  if (fd >= 0) close(fd);
+}
+
+DomainLease LeaseFreeDomain() {
+  constexpr std::uint32_t kFirst = 70;
+  constexpr std::uint32_t kLast = 101;  // ids above 101 have ports in the ephemeral range
+  std::random_device random;
+  const std::uint32_t offset = random() % (kLast - kFirst + 1);
+  for (std::uint32_t i = 0; i <= kLast - kFirst; ++i) {
+    const std::uint32_t domain = kFirst + (offset + i) % (kLast - kFirst + 1);
+    const std::string path = "/tmp/viewplan-domain-" + std::to_string(domain) + ".lock";
+    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      DomainLease lease;
+      lease.domain = domain;
+      lease.fd = fd;
+      return lease;
+    }
+    close(fd);
+  }
+  throw std::runtime_error("every DDS domain id from 70 to 101 is held by another viewplan run");
+}
+
+}  // namespace viewplan::services

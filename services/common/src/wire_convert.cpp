@@ -1,0 +1,299 @@
+#include "viewplan/services/wire_convert.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+namespace {
+
+std::uint8_t FootCode(core::Foot foot) {
+  return foot == core::Foot::kLeft ? msg::Tick_Constants::LEFT_FOOT
+                                   : msg::Tick_Constants::RIGHT_FOOT;
+}
+
+core::Foot FootOf(std::uint8_t code) {
+  if (code == msg::Tick_Constants::LEFT_FOOT) return core::Foot::kLeft;
+  if (code == msg::Tick_Constants::RIGHT_FOOT) return core::Foot::kRight;
+  throw std::invalid_argument("support foot code " + std::to_string(code) + " is neither foot");
+}
+
+std::uint8_t KindCode(core::FeatureKind kind) {
+  return kind == core::FeatureKind::kLandmark ? msg::FeatureState_Constants::KIND_LANDMARK
+                                              : msg::FeatureState_Constants::KIND_OBJECT;
+}
+
+core::FeatureKind KindOf(std::uint8_t code) {
+  if (code == msg::FeatureState_Constants::KIND_LANDMARK) return core::FeatureKind::kLandmark;
+  if (code == msg::FeatureState_Constants::KIND_OBJECT) return core::FeatureKind::kObject;
+  throw std::invalid_argument("feature kind code " + std::to_string(code) + " is unknown");
+}
+
+wire::geometry_msgs::msg::Point PointOf(const core::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+core::Vector3d VectorOf(const wire::geometry_msgs::msg::Point& p) { return {p.x, p.y, p.z}; }
+
+wire::geometry_msgs::msg::Pose PoseOf(const core::Vector3d& position, double heading) {
+  wire::geometry_msgs::msg::Pose pose;
+  pose.position = PointOf(position);
+  pose.orientation.x = 0.0;
+  pose.orientation.y = 0.0;
+  pose.orientation.z = std::sin(0.5 * heading);
+  pose.orientation.w = std::cos(0.5 * heading);
+  return pose;
+}
+
+}  // namespace
+
+wire::builtin_interfaces::msg::Time InstantStamp(int instant, double rate_hz) {
+  const auto since_start = std::chrono::nanoseconds(
+      static_cast<std::int64_t>(std::llround(1e9 * static_cast<double>(instant) / rate_hz)));
+  wire::builtin_interfaces::msg::Time stamp;
+  stamp.sec = static_cast<std::int32_t>(since_start.count() / 1000000000);
+  stamp.nanosec = static_cast<std::uint32_t>(since_start.count() % 1000000000);
+  return stamp;
+}
+
+msg::Tick ToTick(const core::Instant& instant, bool last_instant) {
+  msg::Tick tick;
+  tick.header.frame_id = "world";
+  tick.instant = static_cast<std::uint32_t>(instant.index);
+  tick.step = static_cast<std::uint32_t>(instant.step);
+  tick.phase = static_cast<std::uint8_t>(instant.phase);
+  tick.foot_change = instant.foot_change;
+  tick.support_foot = FootCode(instant.support);
+  tick.control = {instant.control.x, instant.control.y, instant.control.theta};
+  tick.last_instant = last_instant;
+  return tick;
+}
+
+core::Instant FromTick(const msg::Tick& tick) {
+  core::Instant instant;
+  instant.index = static_cast<int>(tick.instant);
+  instant.step = static_cast<int>(tick.step);
+  instant.phase = tick.phase;
+  instant.foot_change = tick.foot_change;
+  instant.support = FootOf(tick.support_foot);
+  instant.control = {tick.control[0], tick.control[1], tick.control[2]};
+  return instant;
+}
+
+msg::GroundTruth ToGroundTruth(const core::Truth& truth) {
+  msg::GroundTruth message;
+  message.header.frame_id = "world";
+  message.instant = static_cast<std::uint32_t>(truth.instant);
+  message.support_foot = FootCode(truth.support);
+  message.support_foot_pose = PoseOf({truth.X_WF.x, truth.X_WF.y, 0.0}, truth.X_WF.theta);
+  message.support_foot_heading = truth.X_WF.theta;
+  message.head_pose = PoseOf(truth.head, truth.X_WF.theta);
+  for (const core::TrueFeature& feature : truth.features) {
+    msg::FeatureState state;
+    state.id = feature.id;
+    state.kind = KindCode(feature.kind);
+    state.position = PointOf(feature.position);
+    message.features.push_back(state);
+  }
+  return message;
+}
+
+core::Truth FromGroundTruth(const msg::GroundTruth& message) {
+  core::Truth truth;
+  truth.instant = static_cast<int>(message.instant);
+  truth.support = FootOf(message.support_foot);
+  truth.X_WF = {message.support_foot_pose.position.x, message.support_foot_pose.position.y,
+                message.support_foot_heading};
+  truth.head = VectorOf(message.head_pose.position);
+  for (const msg::FeatureState& state : message.features) {
+    truth.features.push_back({state.id, KindOf(state.kind), VectorOf(state.position)});
+  }
+  return truth;
+}
+
+msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, int instant,
+                         bool prior, const std::optional<core::RobotPrior>& consider) {
+  msg::Estimate estimate;
+  estimate.header.frame_id = "world";
+  estimate.instant = static_cast<std::uint32_t>(instant);
+  estimate.prior = prior;
+  estimate.filter = filter;
+  core::RobotPrior robot;
+  if (state.has_robot) {
+    robot = {state.robot(), state.support, state.robot_covariance()};
+  } else if (consider) {
+    robot = *consider;
+  }
+  estimate.support_foot = FootCode(robot.support);
+  estimate.robot = {robot.X_WF.x, robot.X_WF.y, robot.X_WF.theta};
+  for (int row = 0; row < 3; ++row) {
+    for (int column = 0; column < 3; ++column) {
+      estimate.robot_covariance[static_cast<std::size_t>(3 * row + column)] =
+          robot.covariance(row, column);
+    }
+  }
+  for (const core::FeatureSlot& slot : state.features) {
+    msg::FeatureEstimate feature;
+    feature.id = slot.id;
+    feature.kind = KindCode(slot.kind);
+    feature.position = PointOf(state.mean.segment<3>(slot.offset));
+    if (slot.dimension == 6) {
+      const core::Vector3d v = state.mean.segment<3>(slot.offset + 3);
+      feature.velocity = {v.x(), v.y(), v.z()};
+    }
+    feature.state_offset = static_cast<std::uint32_t>(slot.offset);
+    feature.state_dimension = static_cast<std::uint8_t>(slot.dimension);
+    estimate.features.push_back(feature);
+  }
+  const int n = state.dimension();
+  estimate.dimension = static_cast<std::uint32_t>(n);
+  estimate.covariance.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  for (int row = 0; row < n; ++row) {
+    for (int column = 0; column < n; ++column) {
+      estimate.covariance[static_cast<std::size_t>(row * n + column)] =
+          state.covariance(row, column);
+    }
+  }
+  return estimate;
+}
+
+core::FilterState FromEstimate(const msg::Estimate& estimate) {
+  const bool has_robot = estimate.filter != msg::Estimate_Constants::FILTER_TRACKER;
+  if (estimate.filter > msg::Estimate_Constants::FILTER_TRACKER) {
+    throw std::invalid_argument("estimate filter code " + std::to_string(estimate.filter) +
+                                " is unknown");
+  }
+  const int n = static_cast<int>(estimate.dimension);
+  if (n < 0 || n > 3000 ||
+      estimate.covariance.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) {
+    throw std::invalid_argument("estimate of dimension " + std::to_string(estimate.dimension) +
+                                " carries " + std::to_string(estimate.covariance.size()) +
+                                " covariance entries");
+  }
+  core::FilterState state =
+      has_robot
+          ? core::FilterState::WithRobot({estimate.robot[0], estimate.robot[1], estimate.robot[2]},
+                                         FootOf(estimate.support_foot), core::Matrix3d::Zero())
+          : core::FilterState::WithoutRobot();
+  state.mean.conservativeResize(n);
+  int expected_offset = has_robot ? core::FilterState::kRobotDimension : 0;
+  for (const msg::FeatureEstimate& feature : estimate.features) {
+    const int offset = static_cast<int>(feature.state_offset);
+    const int dimension = feature.state_dimension;
+    if (offset != expected_offset || (dimension != 3 && dimension != 6) || offset + dimension > n) {
+      throw std::invalid_argument(
+          "estimate feature " + std::to_string(feature.id) + " has state offset " +
+          std::to_string(offset) + " and size " + std::to_string(dimension) + ", expected offset " +
+          std::to_string(expected_offset) + " in a state of " + std::to_string(n));
+    }
+    state.mean.segment<3>(offset) = VectorOf(feature.position);
+    if (dimension == 6) {
+      state.mean.segment<3>(offset + 3) =
+          core::Vector3d(feature.velocity.x, feature.velocity.y, feature.velocity.z);
+    }
+    state.features.push_back({feature.id, KindOf(feature.kind), offset, dimension});
+    expected_offset += dimension;
+  }
+  if (expected_offset != n) {
+    throw std::invalid_argument("estimate features fill " + std::to_string(expected_offset) +
+                                " of its " + std::to_string(n) + " state entries");
+  }
+  state.covariance.resize(n, n);
+  for (int row = 0; row < n; ++row) {
+    for (int column = 0; column < n; ++column) {
+      state.covariance(row, column) =
+          estimate.covariance[static_cast<std::size_t>(row * n + column)];
+    }
+  }
+  return state;
+}
+
+core::RobotPrior RobotOf(const msg::Estimate& estimate) {
+  core::RobotPrior robot;
+  robot.X_WF = {estimate.robot[0], estimate.robot[1], estimate.robot[2]};
+  robot.support = FootOf(estimate.support_foot);
+  for (int row = 0; row < 3; ++row) {
+    for (int column = 0; column < 3; ++column) {
+      robot.covariance(row, column) =
+          estimate.robot_covariance[static_cast<std::size_t>(3 * row + column)];
+    }
+  }
+  return robot;
+}
+
+msg::StereoMeasurement ToMeasurement(core::CameraRole role, const core::StereoIntrinsics& camera,
+                                     int instant, const core::ViewDirection& direction,
+                                     std::uint32_t command_instant, const core::Truth& truth,
+                                     const std::vector<core::Observation>& observations) {
+  msg::StereoMeasurement measurement;
+  measurement.header.frame_id = std::string(topics::CameraName(role)) + "_optical";
+  measurement.camera = topics::CameraName(role);
+  measurement.instant = static_cast<std::uint32_t>(instant);
+  measurement.pan = direction.pan;
+  measurement.tilt = direction.tilt;
+  measurement.command_instant = command_instant;
+  const core::CameraPose X_WC =
+      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  for (const core::Observation& observation : observations) {
+    msg::FeatureObservation feature;
+    feature.feature_id = observation.feature_id;
+    for (const core::TrueFeature& known : truth.features) {
+      if (known.id == observation.feature_id) feature.kind = KindCode(known.kind);
+    }
+    const Eigen::Vector4d pixels = core::ProjectStereo(camera, observation.p_C);
+    feature.left_pixel = {pixels[0], pixels[1]};
+    feature.right_pixel = {pixels[2], pixels[3]};
+    feature.pixel_sigma = camera.pixel_sigma;
+    feature.position_camera = PointOf(observation.p_C);
+    const core::Matrix3d noise =
+        X_WC.R_WC.transpose() *
+        core::TriangulationCovarianceWorld(camera, X_WC.R_WC * observation.p_C) * X_WC.R_WC;
+    for (int row = 0; row < 3; ++row) {
+      for (int column = 0; column < 3; ++column) {
+        feature.position_covariance[static_cast<std::size_t>(3 * row + column)] =
+            noise(row, column);
+      }
+    }
+    measurement.observations.push_back(feature);
+  }
+  return measurement;
+}
+
+std::vector<core::Observation> ObservationsOf(const msg::StereoMeasurement& measurement) {
+  std::vector<core::Observation> observations;
+  observations.reserve(measurement.observations.size());
+  for (const msg::FeatureObservation& feature : measurement.observations) {
+    observations.push_back({feature.feature_id, VectorOf(feature.position_camera)});
+  }
+  return observations;
+}
+
+msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
+                           std::optional<core::Task> task, std::optional<std::uint32_t> target,
+                           double information_before, double gain, int filter_updates,
+                           double planning_time) {
+  msg::ViewCommand command;
+  command.header.frame_id = "base_link";
+  command.camera = topics::CameraName(role);
+  command.instant = static_cast<std::uint32_t>(instant);
+  command.pan = direction.pan;
+  command.tilt = direction.tilt;
+  const core::Task served =
+      task.value_or(role == core::CameraRole::kWide ? core::Task::kSelfLocalization
+                                                    : core::Task::kObjectTracking);
+  command.task = served == core::Task::kSelfLocalization ? msg::ViewCommand_Constants::TASK_SL
+                                                         : msg::ViewCommand_Constants::TASK_OT;
+  command.has_target = target.has_value();
+  command.target_id = target.value_or(0);
+  command.information_before = information_before;
+  command.predicted_gain = gain;
+  command.filter_updates = static_cast<std::uint32_t>(filter_updates);
+  command.planning_time = planning_time;
+  return command;
+}
+
+core::ViewDirection DirectionOf(const msg::ViewCommand& command) {
+  return {command.pan, command.tilt};
+}
+
+}  // namespace viewplan::services

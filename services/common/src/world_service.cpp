@@ -1,0 +1,92 @@
+#include <chrono>
+#include <string>
+
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+WorldService::WorldService(transport::Participant& participant, const RunSettings& settings)
+    : settings_(settings),
+      world_(settings.scenario, settings.seed),
+      tick_writer_(participant.CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos())),
+      truth_writer_(
+          participant.CreateWriter<msg::GroundTruth>(topics::kTruth, topics::LockstepQos())),
+      wide_commands_(participant.CreateReader<msg::ViewCommand>(
+          topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
+          [this](const msg::ViewCommand& command) {
+            OnCommand(core::CameraRole::kWide, command);
+          })),
+      tele_commands_(participant.CreateReader<msg::ViewCommand>(
+          topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
+          [this](const msg::ViewCommand& command) {
+            OnCommand(core::CameraRole::kTele, command);
+          })) {}
+
+void WorldService::Start() {
+  started_ = true;
+  start_time_ = std::chrono::steady_clock::now();
+  AdvanceLockstep();
+}
+
+void WorldService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
+  const auto count = static_cast<std::uint32_t>(world_.schedule().size());
+  if (command.instant >= count) {
+    ++rejected_;
+    return;
+  }
+  ++commands_[static_cast<int>(role)][command.instant];
+  AdvanceLockstep();
+}
+
+void WorldService::AdvanceLockstep() {
+  if (!started_ || settings_.mode != Mode::kLockstep) return;
+  // Instant k starts when both cameras know where to look at k.
+  while (!Finished()) {
+    const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
+    if (commands_[0].count(next) == 0 || commands_[1].count(next) == 0) return;
+    Advance();
+  }
+}
+
+void WorldService::Poll(std::chrono::steady_clock::time_point now) {
+  if (!started_ || settings_.mode != Mode::kRealtime) return;
+  // Instant k is due k / rate seconds after the start.
+  while (!Finished()) {
+    const double due = static_cast<double>(world_.truth().instant + 1) / settings_.rate_hz;
+    if (std::chrono::duration<double>(now - start_time_).count() < due) return;
+    Advance();
+  }
+}
+
+void WorldService::Advance() {
+  world_.Advance();
+  const core::Truth& truth = world_.truth();
+  const auto index = static_cast<std::size_t>(truth.instant);
+  const bool last = index + 1 == world_.schedule().size();
+  msg::GroundTruth truth_message = ToGroundTruth(truth);
+  truth_message.header.stamp = InstantStamp(truth.instant, settings_.rate_hz);
+  truth_writer_.Write(truth_message);
+  msg::Tick tick = ToTick(world_.schedule()[index], last);
+  tick.header.stamp = truth_message.header.stamp;
+  tick_writer_.Write(tick);
+}
+
+bool WorldService::Finished() const {
+  return world_.truth().instant + 1 == static_cast<int>(world_.schedule().size());
+}
+
+std::optional<std::string> WorldService::WaitingFor() const {
+  if (Finished() || settings_.mode != Mode::kLockstep) return std::nullopt;
+  const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
+  std::string missing;
+  for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
+    if (commands_[static_cast<int>(role)].count(next) == 0) {
+      if (!missing.empty()) missing += " and ";
+      missing += topics::CameraCommand(role);
+    }
+  }
+  return missing + " for instant " + std::to_string(next) + " (from the planners)";
+}
+
+}  // namespace viewplan::services

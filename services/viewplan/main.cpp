@@ -1,0 +1,347 @@
+// viewplan: the main job.
+//
+//   viewplan run      one strategy, one seed: every service as its own process over DDS
+//                     (or as threads in this process with --transport inproc)
+//   viewplan compare  S1, S2 and S3 over many seeds, with a progress display
+//
+// Both write a results folder (services/common/include/viewplan/services/results.hpp).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/supervisor.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace services = viewplan::services;
+namespace core = viewplan::core;
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void OnSignal(int) { g_interrupted = true; }
+
+fs::path SelfDirectory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+
+// Where the figures script is: beside the executables (copied there by CMake).
+std::string FiguresScript() { return (SelfDirectory() / "viewplan_figures.py").string(); }
+
+std::string Python() {
+  if (const char* python = std::getenv("VIEWPLAN_PYTHON")) return python;
+  // Debian's python3-matplotlib is for Debian's interpreter, whatever else is on PATH.
+  return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+}
+
+int Spawn(const std::vector<std::string>& arguments, bool quiet) {
+  std::vector<char*> argv;
+  std::vector<std::string> copy = arguments;
+  for (std::string& argument : copy) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) return -1;
+  return pid;
+}
+
+int WaitFor(int pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int MakeFigures(const std::string& out_dir) {
+  std::cout.flush();
+  const int pid = Spawn({Python(), FiguresScript(), out_dir}, false);
+  const int code = pid < 0 ? 127 : WaitFor(pid);
+  if (code != 0) {
+    std::cerr << "viewplan: the figures were not made (" << FiguresScript() << " exited with "
+              << code << "); the tables and CSVs are complete\n";
+  }
+  return code;
+}
+
+struct CommonOptions {
+  std::string scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  std::string mode = "lockstep";
+  std::string transport = "dds";
+  double rate_hz = 100.0;
+  double timeout_s = 10.0;
+  std::string out_dir;
+  bool no_figures = false;
+};
+
+void AddCommon(CLI::App& app, CommonOptions& options) {
+  app.add_option("--scenario", options.scenario, "scenario YAML file")->capture_default_str();
+  app.add_option("--mode", options.mode, "lockstep (deterministic) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("--transport", options.transport,
+                 "dds: every service its own process; inproc: threads in this process")
+      ->check(CLI::IsMember({"dds", "inproc"}))
+      ->capture_default_str();
+  app.add_option("--rate", options.rate_hz, "real-time mode: instants per second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--timeout", options.timeout_s,
+                 "lockstep: seconds a service waits for an expected message")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--no-figures", options.no_figures, "skip the PNG figures");
+}
+
+int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
+        std::optional<std::uint32_t> domain, const std::vector<std::string>& bin_dir_for,
+        bool no_report, bool quiet) {
+  services::SupervisorOptions options;
+  try {
+    options.settings.scenario_path = common.scenario;
+    options.settings.scenario = services::LoadScenarioFile(common.scenario);
+    options.settings.strategy = services::ParseStrategy(strategy);
+    options.settings.seed = seed;
+    options.settings.mode = services::ParseMode(common.mode);
+    options.settings.rate_hz = common.rate_hz;
+    options.settings.timeout =
+        std::chrono::milliseconds(static_cast<long>(common.timeout_s * 1000.0));
+    for (const std::string& entry : bin_dir_for) {
+      const auto equals = entry.find('=');
+      if (equals == std::string::npos) {
+        throw std::invalid_argument("--bin-dir-for wants SERVICE=DIR, got '" + entry + "'");
+      }
+      options.bin_dir_for[entry.substr(0, equals)] = entry.substr(equals + 1);
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan run: " << error.what() << "\n";
+    return 2;
+  }
+  options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
+                                                   : services::TransportKind::kDds;
+  options.out_dir = common.out_dir.empty() ? "results/" + options.settings.scenario.name + "-" +
+                                                 strategy + "-seed" + std::to_string(seed)
+                                           : common.out_dir;
+  options.bin_dir = SelfDirectory().string();
+  options.progress = !quiet && isatty(STDERR_FILENO);
+  std::optional<services::DomainLease> lease;
+  if (domain) {
+    options.domain = *domain;
+  } else if (options.transport == services::TransportKind::kDds) {
+    try {
+      lease.emplace(services::LeaseFreeDomain());
+    } catch (const std::exception& error) {
+      std::cerr << "viewplan run: " << error.what() << "\n";
+      return 1;
+    }
+    options.domain = lease->domain;
+  }
+  if (!quiet) {
+    std::cerr << "viewplan run: " << options.settings.scenario.name << ", " << strategy << ", seed "
+              << seed << ", " << common.mode << ", "
+              << (options.transport == services::TransportKind::kDds
+                      ? "DDS domain " + std::to_string(options.domain)
+                      : std::string("in-process"))
+              << "\n";
+  }
+  const services::RunOutcome outcome = services::SuperviseRun(options, g_interrupted);
+  if (outcome.exit_code != 0) {
+    std::cerr << "viewplan run: FAILED: " << outcome.message << "\n";
+    return outcome.exit_code;
+  }
+  if (no_report) return 0;
+  try {
+    const std::string table = services::WriteSummary(options.out_dir);
+    if (!quiet) std::cout << table;
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan run: " << error.what() << "\n";
+    return 1;
+  }
+  if (!common.no_figures && MakeFigures(options.out_dir) != 0) return 1;
+  std::cout << "results: " << fs::absolute(options.out_dir).string() << "\n";
+  return 0;
+}
+
+int Compare(const CommonOptions& common, const std::vector<std::string>& strategies, int seeds,
+            std::uint64_t first_seed, int jobs) {
+  core::Scenario scenario;
+  try {
+    scenario = services::LoadScenarioFile(common.scenario);
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan compare: " << error.what() << "\n";
+    return 2;
+  }
+  const std::string out_dir =
+      common.out_dir.empty() ? "results/" + scenario.name + "-compare" : common.out_dir;
+  std::error_code ignored;
+  fs::remove_all(fs::path(out_dir) / "runs", ignored);
+  struct Job {
+    std::string strategy;
+    std::uint64_t seed;
+  };
+  std::vector<Job> queue;
+  for (int i = 0; i < seeds; ++i) {
+    for (const std::string& strategy : strategies) {
+      queue.push_back({strategy, first_seed + static_cast<std::uint64_t>(i)});
+    }
+  }
+  char timeout[32], rate[32];
+  std::snprintf(timeout, sizeof timeout, "%g", common.timeout_s);
+  std::snprintf(rate, sizeof rate, "%g", common.rate_hz);
+  std::map<int, Job> running;
+  std::size_t next = 0, done = 0;
+  std::vector<std::string> failures;
+  const bool tty = isatty(STDERR_FILENO);
+  while (done < queue.size()) {
+    while (!g_interrupted && running.size() < static_cast<std::size_t>(jobs) &&
+           next < queue.size()) {
+      const Job& job = queue[next++];
+      const int pid = Spawn({(SelfDirectory() / "viewplan").string(),
+                             "run",
+                             "--scenario",
+                             common.scenario,
+                             "--strategy",
+                             job.strategy,
+                             "--seed",
+                             std::to_string(job.seed),
+                             "--mode",
+                             common.mode,
+                             "--transport",
+                             common.transport,
+                             "--rate",
+                             rate,
+                             "--timeout",
+                             timeout,
+                             "--out",
+                             out_dir,
+                             "--no-report",
+                             "--quiet"},
+                            true);
+      if (pid < 0) {
+        failures.push_back(job.strategy + " seed " + std::to_string(job.seed) + ": cannot start");
+        ++done;
+        continue;
+      }
+      running[pid] = job;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const int pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto found = running.find(pid);
+    if (found == running.end()) continue;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      failures.push_back(found->second.strategy + " seed " + std::to_string(found->second.seed) +
+                         " failed (see " + out_dir + "/logs/)");
+    }
+    running.erase(found);
+    ++done;
+    std::fprintf(stderr,
+                 tty ? "\rviewplan compare: %zu/%zu runs done, %zu failed"
+                     : "viewplan compare: %zu/%zu runs done, %zu failed\n",
+                 done, queue.size(), failures.size());
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  if (g_interrupted) {
+    for (const auto& [pid, job] : running) kill(pid, SIGTERM);
+    for (const auto& [pid, job] : running) WaitFor(pid);
+    std::cerr << "viewplan compare: interrupted; no summary written\n";
+    return 130;
+  }
+  if (!failures.empty()) {
+    for (const std::string& failure : failures)
+      std::cerr << "viewplan compare: " << failure << "\n";
+    std::cerr << "viewplan compare: " << failures.size() << " of " << queue.size()
+              << " runs failed; no summary written\n";
+    return 1;
+  }
+  try {
+    std::cout << services::WriteSummary(out_dir);
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan compare: " << error.what() << "\n";
+    return 1;
+  }
+  if (!common.no_figures && MakeFigures(out_dir) != 0) return 1;
+  std::cout << "results: " << fs::absolute(out_dir).string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "viewplan: multi-camera view direction planning for a walking robot.\n"
+      "With no subcommand: `viewplan run` (the paper's dynamic scenario, S3, lockstep, over DDS)."};
+  app.require_subcommand(0, 1);
+
+  CommonOptions run_common;
+  std::string strategy = "S3";
+  std::uint64_t seed = 1;
+  std::optional<std::uint32_t> domain;
+  std::vector<std::string> bin_dir_for;
+  bool no_report = false, quiet = false;
+  CLI::App* run =
+      app.add_subcommand("run", "run one strategy on one seed, every service a process");
+  AddCommon(*run, run_common);
+  run->add_option("--strategy", strategy, "S1, S2 or S3")
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  run->add_option("--seed", seed, "run seed")->capture_default_str();
+  run->add_option("--domain", domain,
+                  "DDS domain id (0-232); default: a free one in 70-101, held while running")
+      ->check(CLI::Range(0, 232));
+  run->add_option("--out", run_common.out_dir,
+                  "results folder (default results/<scenario>-<strategy>-seed<N>)");
+  run->add_option("--bin-dir-for", bin_dir_for,
+                  "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs)");
+  run->add_flag("--no-report", no_report, "write only the run's files (used by compare)");
+  run->add_flag("--quiet", quiet, "no progress or table");
+
+  CommonOptions compare_common;
+  int seeds = 20;
+  std::uint64_t first_seed = 1;
+  int jobs = 2;
+  std::vector<std::string> strategies = {"S1", "S2", "S3"};
+  CLI::App* compare = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
+  AddCommon(*compare, compare_common);
+  compare->add_option("--seeds", seeds, "seeds per strategy")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  compare->add_option("--first-seed", first_seed, "first seed")->capture_default_str();
+  compare->add_option("--jobs", jobs, "runs at a time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  compare->add_option("--strategies", strategies, "strategies to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  compare->add_option("--out", compare_common.out_dir,
+                      "results folder (default results/<scenario>-compare)");
+
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  if (*compare) return Compare(compare_common, strategies, seeds, first_seed, jobs);
+  return Run(run_common, strategy, seed, domain, bin_dir_for, no_report, quiet);
+}
