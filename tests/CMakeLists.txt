@@ -114,3 +114,48 @@ add_test(NAME lint_idlgen_rejects_unsupported_idl
 set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
   lint_idlgen_rejects_unsupported_idl PROPERTIES LABELS lint TIMEOUT 120
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
+# ---------------------------------------------------------------- services
+add_executable(services_test services/services_test.cpp)
+target_link_libraries(services_test PRIVATE viewplan::services GTest::gtest_main)
+viewplan_set_warnings(services_test)
+add_test(NAME services_inproc COMMAND services_test)
+set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
+
+# Integration: CTest starts the real executables. Every strategy, lockstep over DDS, as
+# separate processes, against the in-process run of the same seed.
+set(viewplan_exe "${VIEWPLAN_BIN_DIR}/viewplan")
+set(paper_dynamic "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
+foreach(strategy S1 S2 S3)
+  viewplan_test_domain(domain)
+  add_test(NAME run_${strategy}_dds_matches_inproc
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/run_dds_matches_inproc.sh"
+            "${viewplan_exe}" "${paper_dynamic}" ${strategy} 2 ${domain})
+  set_tests_properties(run_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+endforeach()
+viewplan_test_domain(domain)
+add_test(NAME run_kill_one_service
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/kill_one_service.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(run_kill_one_service PROPERTIES LABELS dds TIMEOUT 120)
+
+if(VIEWPLAN_PEER_BUILD)
+  # Mixed vendors: the cameras and the ot planner from the other vendor's tree.
+  set(peer_bin "${VIEWPLAN_PEER_BUILD}/bin")
+  foreach(strategy S1 S3)
+    viewplan_test_domain(domain)
+    add_test(NAME run_${strategy}_mixed_vendors_matches_inproc
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/run_dds_matches_inproc.sh"
+              "${viewplan_exe}" "${paper_dynamic}" ${strategy} 3 ${domain}
+              --bin-dir-for "camera/wide=${peer_bin}" --bin-dir-for "camera/tele=${peer_bin}"
+              --bin-dir-for "estimator=${peer_bin}" --bin-dir-for "planner/ot=${peer_bin}"
+              --bin-dir-for "planner/decide=${peer_bin}")
+    set_tests_properties(run_${strategy}_mixed_vendors_matches_inproc PROPERTIES
+      LABELS cross_vendor TIMEOUT 240)
+  endforeach()
+endif()
+viewplan_test_domain(domain)
+add_test(NAME run_realtime_counts_deadline_misses
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/realtime_counts_misses.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)

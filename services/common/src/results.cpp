@@ -258,9 +258,10 @@ std::string WriteSummary(const std::string& out_dir) {
 
   const auto paper = PaperNumbers().find(scenario);
   std::ostringstream table;
-  table << "| strategy | runs | robot head error [m] | object error [m] | foot NEES (2 dof) |"
+  table << "| strategy | runs | robot head error [m] | object error [m] | foot NEES (2 dof) | "
+           "deadline misses |"
         << (paper != PaperNumbers().end() ? " paper: robot / object [m] |" : "") << "\n"
-        << "|---|---|---|---|---|" << (paper != PaperNumbers().end() ? "---|" : "") << "\n";
+        << "|---|---|---|---|---|---|" << (paper != PaperNumbers().end() ? "---|" : "") << "\n";
   for (const auto& [strategy, entry] : summary["strategies"].items()) {
     const auto cell = [&entry](const char* key) {
       return Format("%.4f", entry.at(key).at("mean")) + " ± " +
@@ -268,7 +269,8 @@ std::string WriteSummary(const std::string& out_dir) {
     };
     table << "| " << strategy << " | " << entry.at("runs").get<int>() << " | "
           << cell("robot_head_error") << " | " << cell("object_error") << " | "
-          << Format("%.2f", entry.at("foot_nees").at("mean")) << " |";
+          << Format("%.2f", entry.at("foot_nees").at("mean")) << " | "
+          << entry.at("deadline_misses").get<std::uint64_t>() << " |";
     if (paper != PaperNumbers().end()) {
       const auto row = paper->second.find(strategy);
       if (row != paper->second.end()) {

@@ -1,0 +1,204 @@
+// The services over the in-memory transport: lossless wire conversions, an in-process run
+// that gives exactly what core::Simulate gives, structural isolation of S3's planners,
+// and the lockstep timeout that names what is missing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "viewplan/core/scenario.hpp"
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/services.hpp"
+#include "viewplan/services/supervisor.hpp"
+#include "viewplan/services/topics.hpp"
+#include "viewplan/services/wire_convert.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
+
+namespace viewplan::services {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunSettings PaperSettings(core::Strategy strategy, std::uint64_t seed) {
+  RunSettings settings;
+  settings.scenario_path = "(in memory)";
+  settings.scenario = core::PaperDynamicScenario();
+  // A coarser grid keeps the test in seconds; equality does not depend on it.
+  settings.scenario.grid.resolution_deg = 3.0;
+  settings.strategy = strategy;
+  settings.seed = seed;
+  return settings;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+fs::path TemporaryDirectory(const std::string& name) {
+  const fs::path path = fs::temp_directory_path() /
+                        ("viewplan-services-test-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(path);
+  return path;
+}
+
+TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
+  core::Estimator estimator(core::PaperDynamicScenario(), core::Strategy::kS3);
+  core::World world(core::PaperDynamicScenario(), 3);
+  std::mt19937_64 rng(5);
+  const core::StereoIntrinsics wide = core::MakeIntrinsics(core::PaperWideCamera());
+  for (const core::Instant& instant : world.schedule()) {
+    if (instant.index == 8) break;
+    world.Advance();
+    estimator.Predict(instant);
+    estimator.Correct(core::CameraRole::kWide, {0.3, -0.2}, world.Observe(wide, {0.3, -0.2}, rng));
+  }
+  const msg::Estimate localization =
+      ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, 7, false,
+                 std::nullopt);
+  const core::FilterState back = FromEstimate(localization);
+  EXPECT_EQ(back.mean, estimator.localization().mean);
+  EXPECT_EQ(back.covariance, estimator.localization().covariance);
+  EXPECT_EQ(back.support, estimator.localization().support);
+  ASSERT_EQ(back.features.size(), estimator.localization().features.size());
+
+  const msg::Estimate tracker = ToEstimate(
+      *estimator.tracker(), msg::Estimate_Constants::FILTER_TRACKER, 7, false, estimator.robot());
+  const core::RobotPrior robot = RobotOf(tracker);
+  EXPECT_EQ(robot.covariance, estimator.robot().covariance);
+  EXPECT_EQ(robot.X_WF.theta, estimator.robot().X_WF.theta);
+  EXPECT_FALSE(FromEstimate(tracker).has_robot);
+}
+
+TEST(WireConvert, AnInconsistentEstimateIsRefused) {
+  msg::Estimate estimate =
+      ToEstimate(core::FilterState::WithRobot({}, core::Foot::kLeft, core::Matrix3d::Identity()),
+                 msg::Estimate_Constants::FILTER_COUPLED, 0, true, std::nullopt);
+  estimate.covariance.pop_back();
+  EXPECT_THROW(FromEstimate(estimate), std::invalid_argument);
+  estimate =
+      ToEstimate(core::FilterState::WithRobot({}, core::Foot::kLeft, core::Matrix3d::Identity()),
+                 msg::Estimate_Constants::FILTER_COUPLED, 0, true, std::nullopt);
+  estimate.features.push_back({});  // claims a feature the state has no room for
+  EXPECT_THROW(FromEstimate(estimate), std::invalid_argument);
+}
+
+TEST(WireConvert, GroundTruthKeepsTheHeadingExactly) {
+  core::World world(core::PaperDynamicScenario(), 11);
+  for (int i = 0; i < 10; ++i) world.Advance();
+  const core::Truth back = FromGroundTruth(ToGroundTruth(world.truth()));
+  EXPECT_EQ(back.X_WF.theta, world.truth().X_WF.theta);
+  EXPECT_EQ(back.head, world.truth().head);
+  ASSERT_EQ(back.features.size(), world.truth().features.size());
+  EXPECT_EQ(back.features[4].position, world.truth().features[4].position);
+}
+
+class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
+
+TEST_P(InProcessRun, GivesExactlyWhatSimulateGives) {
+  const RunSettings settings = PaperSettings(GetParam(), 4);
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = TemporaryDirectory(core::StrategyName(GetParam())).string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+
+  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 4);
+  const std::string run = RunName(settings.strategy, 4);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(expected));
+  EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
+  fs::remove_all(options.out_dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
+                         ::testing::Values(core::Strategy::kS1, core::Strategy::kS2,
+                                           core::Strategy::kS3),
+                         [](const auto& param_info) {
+                           return core::StrategyName(param_info.param);
+                         });
+
+TEST(Isolation, EachS3PlannerCanReceiveOnlyItsOwnFilter) {
+  auto network = transport::CreateInProcessNetwork();
+  auto estimator_participant = transport::CreateInProcessParticipant(network, {0, "estimator"});
+  auto spy = transport::CreateInProcessParticipant(network, {0, "spy"});
+  EstimatorService estimator(*estimator_participant, PaperSettings(core::Strategy::kS3, 1));
+  // What the sl planner's reader could see (partition sl), on both estimate topics; and
+  // the same for the ot planner.
+  int sl_sees_tracker = 0, sl_sees_localization = 0, ot_sees_localization = 0, ot_sees_tracker = 0;
+  const auto count = [](int& counter) { return [&counter](const msg::Estimate&) { ++counter; }; };
+  auto r1 = spy->CreateReader<msg::Estimate>(
+      topics::kTrackerEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
+      count(sl_sees_tracker));
+  auto r2 = spy->CreateReader<msg::Estimate>(
+      topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
+      count(sl_sees_localization));
+  auto r3 = spy->CreateReader<msg::Estimate>(
+      topics::kLocalizationEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
+      count(ot_sees_localization));
+  auto r4 = spy->CreateReader<msg::Estimate>(
+      topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
+      count(ot_sees_tracker));
+  estimator.Start();  // publishes the priors
+  for (int i = 0; i < 5; ++i) spy->Dispatch(std::chrono::milliseconds(20));
+  EXPECT_EQ(sl_sees_localization, 1);
+  EXPECT_EQ(ot_sees_tracker, 1);
+  EXPECT_EQ(sl_sees_tracker, 0);
+  EXPECT_EQ(ot_sees_localization, 0);
+}
+
+TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {
+  auto network = transport::CreateInProcessNetwork();
+  auto camera_participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
+  auto supervisor = transport::CreateInProcessParticipant(network, {0, "supervisor"});
+  std::optional<wire::viewplan_msgs::msg::ServiceStatus> failed;
+  auto status = supervisor->CreateReader<wire::viewplan_msgs::msg::ServiceStatus>(
+      topics::kRunStatus, topics::StatusReaderQos(), [&](const auto& message) {
+        if (message.state == wire::viewplan_msgs::msg::ServiceStatus_Constants::FAILED) {
+          failed = message;
+        }
+      });
+  auto control = supervisor->CreateWriter<wire::viewplan_msgs::msg::RunControl>(
+      topics::kRunControl, topics::ControlQos());
+  wire::viewplan_msgs::msg::RunControl start;
+  start.command = wire::viewplan_msgs::msg::RunControl_Constants::START;
+  control.Write(start);
+
+  CameraService camera(*camera_participant, PaperSettings(core::Strategy::kS3, 1),
+                       core::CameraRole::kTele);
+  LoopOptions loop;
+  loop.name = "camera/tele";
+  loop.timeout = std::chrono::milliseconds(300);
+  const std::atomic<bool> stop{false};
+  const std::atomic<int> signal_number{0};
+  const auto begun = std::chrono::steady_clock::now();
+  EXPECT_EQ(RunService(*camera_participant, camera, loop, stop, signal_number), kExitTimedOut);
+  EXPECT_LT(std::chrono::steady_clock::now() - begun, std::chrono::seconds(5));
+  for (int i = 0; i < 5 && !failed; ++i) supervisor->Dispatch(std::chrono::milliseconds(20));
+  ASSERT_TRUE(failed.has_value());
+  EXPECT_EQ(failed->service, "camera/tele");
+  EXPECT_NE(failed->message.find("viewplan/world/truth of instant 0 (from world)"),
+            std::string::npos)
+      << failed->message;
+}
+
+TEST(Results, FilesAreWrittenWholeOrNotAtAll) {
+  const fs::path dir = TemporaryDirectory("atomic");
+  WriteFileAtomically((dir / "a" / "b.txt").string(), "content\n");
+  EXPECT_EQ(ReadFile(dir / "a" / "b.txt"), "content\n");
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+  }
+  EXPECT_THROW(WriteFileAtomically("/proc/viewplan-cannot-write-here/x", "y"), std::exception);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace viewplan::services
