@@ -159,3 +159,16 @@ add_test(NAME run_realtime_counts_deadline_misses
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/realtime_counts_misses.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
+
+# The main job's claim, over DDS: 20 seeds of each strategy, every run its own processes
+# (about 30 s each). The paper's gap where the filters take the object as static; no gap
+# with the matched random walk (docs/results.md explains both).
+add_test(NAME compare_dds_unmodelled_motion_s3_2x_better
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_unmodelled_motion.yaml"
+          20 gap)
+add_test(NAME compare_dds_matched_model_no_gap
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
+          "${viewplan_exe}" "${paper_dynamic}" 20 no-gap)
+set_tests_properties(compare_dds_unmodelled_motion_s3_2x_better compare_dds_matched_model_no_gap
+  PROPERTIES LABELS statistical TIMEOUT 600)
