@@ -1,9 +1,13 @@
 # Code generation from idl/, at build time (nothing generated is committed).
 #
-# viewplan_add_wire_types(IDL_ROOT <dir> FILES <relative .idl paths>) defines
-#   viewplan_wire        INTERFACE: the plain C++ structs service code uses (no vendor);
-#   viewplan_wire_dds    STATIC: the VIEWPLAN_DDS vendor's type support (idlc or fastddsgen
-#                        output) and the conversions between it and the plain structs.
+# viewplan_add_wire_types(IDL_ROOT <dir> FILES <relative .idl paths> [PREFIX <name>])
+# defines, with <name> = viewplan_wire unless PREFIX says otherwise,
+#   <name>                    INTERFACE: the plain C++ structs service code uses (no vendor);
+#   <name>_vendor_generated   STATIC: the VIEWPLAN_DDS vendor's type support (idlc or
+#                             fastddsgen output);
+# and sets VIEWPLAN_WIRE_CONVERSIONS to the generated conversions between the two, which
+# the transport library compiles. A second PREFIX makes a second, separate set of types
+# (the ROS 2 listener test's, from upstream .msg files), never linked with the first.
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(VIEWPLAN_IDLGEN "${CMAKE_CURRENT_LIST_DIR}/viewplan_idlgen.py")
@@ -18,8 +22,11 @@ else()
 endif()
 
 function(viewplan_add_wire_types)
-  cmake_parse_arguments(ARG "" "IDL_ROOT" "FILES" ${ARGN})
-  set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  cmake_parse_arguments(ARG "" "IDL_ROOT;PREFIX" "FILES" ${ARGN})
+  if(NOT ARG_PREFIX)
+    set(ARG_PREFIX viewplan_wire)
+  endif()
+  set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_PREFIX}")
   set(idl_paths "")
   set(plain_headers "${gen}/plain/viewplan/wire/all_types.hpp")
   foreach(rel IN LISTS ARG_FILES)
@@ -37,11 +44,13 @@ function(viewplan_add_wire_types)
     DEPENDS "${VIEWPLAN_IDLGEN}" ${idl_paths}
     COMMENT "viewplan_idlgen: plain C++ wire types and ${VIEWPLAN_DDS} conversions"
     VERBATIM)
-  add_custom_target(viewplan_wire_headers DEPENDS ${plain_headers})
-  add_library(viewplan_wire INTERFACE)
-  add_library(viewplan::wire ALIAS viewplan_wire)
-  target_include_directories(viewplan_wire SYSTEM INTERFACE "${gen}/plain")
-  add_dependencies(viewplan_wire viewplan_wire_headers)
+  add_custom_target(${ARG_PREFIX}_headers DEPENDS ${plain_headers})
+  add_library(${ARG_PREFIX} INTERFACE)
+  if(ARG_PREFIX STREQUAL "viewplan_wire")
+    add_library(viewplan::wire ALIAS viewplan_wire)
+  endif()
+  target_include_directories(${ARG_PREFIX} SYSTEM INTERFACE "${gen}/plain")
+  add_dependencies(${ARG_PREFIX} ${ARG_PREFIX}_headers)
 
   # ---- the vendor's own type support
   set(vendor_sources "")
@@ -92,11 +101,11 @@ function(viewplan_add_wire_types)
     set(vendor_libraries fastrtps fastcdr)
   endif()
 
-  add_library(viewplan_wire_vendor_generated STATIC ${vendor_sources})
-  set_target_properties(viewplan_wire_vendor_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(viewplan_wire_vendor_generated PRIVATE -w)  # not our code
-  target_include_directories(viewplan_wire_vendor_generated SYSTEM PUBLIC "${vendor_include}")
-  target_link_libraries(viewplan_wire_vendor_generated PUBLIC ${vendor_libraries})
+  add_library(${ARG_PREFIX}_vendor_generated STATIC ${vendor_sources})
+  set_target_properties(${ARG_PREFIX}_vendor_generated PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${ARG_PREFIX}_vendor_generated PRIVATE -w)  # not our code
+  target_include_directories(${ARG_PREFIX}_vendor_generated SYSTEM PUBLIC "${vendor_include}")
+  target_link_libraries(${ARG_PREFIX}_vendor_generated PUBLIC ${vendor_libraries})
 
   set(VIEWPLAN_WIRE_CONVERSIONS "${conversions}" PARENT_SCOPE)
 endfunction()

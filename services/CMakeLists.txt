@@ -14,9 +14,12 @@ add_library(viewplan_services STATIC
   common/src/planner_service.cpp
   common/src/recorder_service.cpp
   common/src/results.cpp
+  common/src/ros_outputs.cpp
   common/src/supervisor.cpp)
 add_library(viewplan::services ALIAS viewplan_services)
 target_include_directories(viewplan_services PUBLIC common/include)
+# Default scenario files are found in the source tree, whatever the working directory.
+target_compile_definitions(viewplan_services PUBLIC VIEWPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viewplan_services
   PUBLIC viewplan::core viewplan::transport CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json)
@@ -34,7 +37,6 @@ endforeach()
 add_executable(viewplan viewplan/main.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::services)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
-target_compile_definitions(viewplan PRIVATE VIEWPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 viewplan_set_warnings(viewplan)
 # The figures script, beside the executables, where `viewplan` looks for it.
 configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py

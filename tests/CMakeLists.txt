@@ -172,3 +172,67 @@ add_test(NAME compare_dds_matched_model_no_gap
           "${viewplan_exe}" "${paper_dynamic}" 20 no-gap)
 set_tests_properties(compare_dds_unmodelled_motion_s3_2x_better compare_dds_matched_model_no_gap
   PROPERTIES LABELS statistical TIMEOUT 600)
+
+# ---------------------------------------------------------------- ROS 2 on the wire
+# ros2_listener uses types generated from the upstream ROS 2 .msg files (not from idl/),
+# with a second build of the transport around them, and checks a run's ROS 2 topics.
+set(ros2_interfaces "${PROJECT_SOURCE_DIR}/../shared/ros2_interfaces")
+if(EXISTS "${ros2_interfaces}")
+  set(ros2_reference_idl "${CMAKE_CURRENT_BINARY_DIR}/ros2_reference_idl")
+  file(GLOB_RECURSE upstream_msgs CONFIGURE_DEPENDS "${ros2_interfaces}/*.msg")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py")
+  execute_process(
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py"
+            "${ros2_interfaces}" "${ros2_reference_idl}"
+            geometry_msgs/PoseWithCovarianceStamped geometry_msgs/PoseStamped tf2_msgs/TFMessage
+            sensor_msgs/JointState sensor_msgs/CameraInfo visualization_msgs/MarkerArray
+    OUTPUT_VARIABLE ros2_reference_files OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE ros2_reference_result)
+  if(NOT ros2_reference_result EQUAL 0)
+    message(FATAL_ERROR "tests/ros2/msg_to_idl.py failed on ${ros2_interfaces}")
+  endif()
+  viewplan_add_wire_types(PREFIX ros2ref_wire IDL_ROOT "${ros2_reference_idl}"
+                          FILES ${ros2_reference_files})
+  add_library(ros2ref_transport STATIC
+    ${PROJECT_SOURCE_DIR}/transport/src/transport.cpp
+    ${PROJECT_SOURCE_DIR}/transport/src/inproc/inproc_participant.cpp
+    ${PROJECT_SOURCE_DIR}/transport/src/${VIEWPLAN_DDS}/${VIEWPLAN_DDS}_participant.cpp
+    ${VIEWPLAN_WIRE_CONVERSIONS})
+  target_include_directories(ros2ref_transport
+    PUBLIC ${PROJECT_SOURCE_DIR}/transport/include
+    PRIVATE ${PROJECT_SOURCE_DIR}/transport/src)
+  target_link_libraries(ros2ref_transport PUBLIC ros2ref_wire PRIVATE ros2ref_wire_vendor_generated)
+  target_compile_features(ros2ref_transport PUBLIC cxx_std_20)
+  viewplan_set_warnings(ros2ref_transport)
+
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  find_package(CLI11 REQUIRED)
+  add_executable(ros2_listener ros2/ros2_listener.cpp)
+  target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11)
+  viewplan_set_warnings(ros2_listener)
+  foreach(strategy S1 S3)
+    viewplan_test_domain(domain)
+    add_test(NAME ros2_topics_${strategy}
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
+              "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${strategy}
+              ${domain})
+    set_tests_properties(ros2_topics_${strategy} PROPERTIES LABELS dds TIMEOUT 180)
+  endforeach()
+  add_executable(ros2_teleop ros2/ros2_teleop.cpp)
+  target_link_libraries(ros2_teleop PRIVATE ros2ref_transport CLI11::CLI11)
+  viewplan_set_warnings(ros2_teleop)
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_external_commands
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_teleop_test.sh"
+            "$<TARGET_FILE:ros2_teleop>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
+  set_tests_properties(ros2_external_commands PROPERTIES LABELS dds TIMEOUT 120)
+else()
+  message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")
+endif()
+
+# The ROS 2 interface package and idl/ agree field for field (both parsed).
+add_test(NAME lint_ros2_interface_package_matches_idl
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/ros2/interface_package_test.py"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(lint_ros2_interface_package_matches_idl PROPERTIES LABELS lint TIMEOUT 60)

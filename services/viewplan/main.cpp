@@ -25,6 +25,7 @@
 
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/results.hpp"
+#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/supervisor.hpp"
 
 extern char** environ;
@@ -88,6 +89,9 @@ struct CommonOptions {
   std::string transport = "dds";
   double rate_hz = 100.0;
   double timeout_s = 10.0;
+  std::string ros_namespace = "/viewplan";
+  bool external_commands = false;
+  int ros_subscribers = 0;
   std::string out_dir;
   bool no_figures = false;
 };
@@ -108,6 +112,9 @@ void AddCommon(CLI::App& app, CommonOptions& options) {
                  "lockstep: seconds a service waits for an expected message")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--ros-namespace", options.ros_namespace,
+                 "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md")
+      ->capture_default_str();
   app.add_flag("--no-figures", options.no_figures, "skip the PNG figures");
 }
 
@@ -124,6 +131,10 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
     options.settings.rate_hz = common.rate_hz;
     options.settings.timeout =
         std::chrono::milliseconds(static_cast<long>(common.timeout_s * 1000.0));
+    services::ros::CheckNamespace(common.ros_namespace);
+    options.settings.accept_external_commands = common.external_commands;
+    options.settings.ros_subscribers = common.ros_subscribers;
+    options.settings.ros_namespace = common.ros_namespace;
     for (const std::string& entry : bin_dir_for) {
       const auto equals = entry.find('=');
       if (equals == std::string::npos) {
@@ -166,6 +177,10 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   if (outcome.exit_code != 0) {
     std::cerr << "viewplan run: FAILED: " << outcome.message << "\n";
     return outcome.exit_code;
+  }
+  // Always said when something was rejected, even with --quiet.
+  if (!quiet || outcome.message.find("rejected") != std::string::npos) {
+    std::cerr << "viewplan run: " << outcome.message << "\n";
   }
   if (no_report) return 0;
   try {
@@ -230,6 +245,8 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
                              rate,
                              "--timeout",
                              timeout,
+                             "--ros-namespace",
+                             common.ros_namespace,
                              "--out",
                              out_dir,
                              "--no-report",
@@ -315,6 +332,13 @@ int main(int argc, char** argv) {
                   "results folder (default results/<scenario>-<strategy>-seed<N>)");
   run->add_option("--bin-dir-for", bin_dir_for,
                   "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs)");
+  run->add_flag("--external-commands", run_common.external_commands,
+                "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
+                "sensor_msgs/JointState) once one has come; see docs/ros2.md");
+  run->add_option("--ros-subscribers", run_common.ros_subscribers,
+                  "start only when every ROS 2 topic has this many subscribers (a viewer, a "
+                  "recorder), so they see the whole run")
+      ->check(CLI::Range(0, 1000));
   run->add_flag("--no-report", no_report, "write only the run's files (used by compare)");
   run->add_flag("--quiet", quiet, "no progress or table");
 

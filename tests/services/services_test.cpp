@@ -184,7 +184,7 @@ TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {
   for (int i = 0; i < 5 && !failed; ++i) supervisor->Dispatch(std::chrono::milliseconds(20));
   ASSERT_TRUE(failed.has_value());
   EXPECT_EQ(failed->service, "camera/tele");
-  EXPECT_NE(failed->message.find("viewplan/world/truth of instant 0 (from world)"),
+  EXPECT_NE(failed->message.find("rt/viewplan/world/truth of instant 0 (from world)"),
             std::string::npos)
       << failed->message;
 }

@@ -75,10 +75,12 @@ def save(figure, path):
 def top_view(runs, path):
     strategies = sorted(runs)
     figure, axes = plt.subplots(1, len(strategies), figsize=(5.2 * len(strategies), 4.6),
-                                squeeze=False, sharey=True)
+                                squeeze=False)
     for axis, strategy in zip(axes[0], strategies):
         run = runs[strategy][0]
         rows = run["instants"]
+        xs = np.concatenate([column(rows, "true_head_x"), column(run["features"], "true_x")])
+        ys = np.concatenate([column(rows, "true_head_y"), column(run["features"], "true_y")])
         axis.plot(column(rows, "true_head_x"), column(rows, "true_head_y"), "k-", lw=1.5,
                   label="true head path")
         axis.plot(column(rows, "est_head_x"), column(rows, "est_head_y"), "--",
@@ -101,10 +103,12 @@ def top_view(runs, path):
         axis.plot([], [], "m:", label="object, estimated")
         axis.set_title(f"{strategy}, seed {run['seed']}")
         axis.set_xlabel("x [m]")
-        axis.set_aspect("equal", adjustable="datalim")
+        axis.set_xlim(xs.min() - 0.5, xs.max() + 0.5)
+        axis.set_ylim(ys.min() - 0.5, ys.max() + 0.5)
+        axis.set_aspect("equal", adjustable="box")
         axis.grid(alpha=0.3)
     axes[0][0].set_ylabel("y [m]")
-    axes[0][-1].legend(loc="best", fontsize=7)
+    axes[0][-1].legend(loc="center right", fontsize=7)
     figure.suptitle("Top view: true and estimated paths (paper Figs. 4, 6, 8)")
     save(figure, path)
 

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -36,7 +37,61 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
           topics::CameraMeasurement(role), topics::LockstepQos())),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
-          [this](const msg::GroundTruth& truth) { OnTruth(truth); })) {}
+          [this](const msg::GroundTruth& truth) { OnTruth(truth); })),
+      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::DefaultQos())),
+      ros_tf_static_(
+          participant.CreateWriter<ros::TFMessage>(ros::kTfStaticTopic, ros::TfStaticQos())),
+      ros_joints_(participant.CreateWriter<ros::JointState>(
+          ros::Topic(settings.ros_namespace, "joint_states"), ros::DefaultQos())),
+      ros_left_info_(participant.CreateWriter<ros::CameraInfo>(
+          ros::Topic(settings.ros_namespace,
+                     std::string("camera/") + topics::CameraName(role) + "/left/camera_info"),
+          ros::DefaultQos())),
+      ros_right_info_(participant.CreateWriter<ros::CameraInfo>(
+          ros::Topic(settings.ros_namespace,
+                     std::string("camera/") + topics::CameraName(role) + "/right/camera_info"),
+          ros::DefaultQos())),
+      ros_markers_(participant.CreateWriter<ros::MarkerArray>(
+          ros::Topic(settings.ros_namespace,
+                     std::string("markers/camera/") + topics::CameraName(role)),
+          ros::DefaultQos())) {
+  WatchRosWriter(ros_tf_);
+  WatchRosWriter(ros_tf_static_);
+  WatchRosWriter(ros_joints_);
+  WatchRosWriter(ros_left_info_);
+  WatchRosWriter(ros_right_info_);
+  WatchRosWriter(ros_markers_);
+  ros::TFMessage frames = ros::CameraStaticTransforms(role, intrinsics_);
+  ros_tf_static_.Write(frames);
+  if (settings.accept_external_commands) {
+    external_commands_.emplace(participant.CreateReader<ros::JointState>(
+        ros::Topic(settings.ros_namespace,
+                   std::string("camera/") + topics::CameraName(role) + "/external_command"),
+        ros::DefaultQos(), [this](const ros::JointState& command) { OnExternalCommand(command); }));
+  }
+}
+
+void CameraService::OnExternalCommand(const ros::JointState& command) {
+  // {name: [<cam>_pan, <cam>_tilt], position: [pan, tilt]} in radians, inside the planner's
+  // grid; anything else is rejected and counted (ServiceStatus.rejected_samples).
+  const std::string camera = topics::CameraName(role_);
+  std::optional<double> pan, tilt;
+  for (std::size_t i = 0; i < command.name.size() && i < command.position.size(); ++i) {
+    if (command.name[i] == camera + "_pan") pan = command.position[i];
+    if (command.name[i] == camera + "_tilt") tilt = command.position[i];
+  }
+  const core::ViewGrid& grid = settings_.scenario.grid;
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  const auto inside = [](const std::optional<double>& value, double low, double high) {
+    return value && std::isfinite(*value) && *value >= low * kDegree && *value <= high * kDegree;
+  };
+  if (!inside(pan, grid.pan_min_deg, grid.pan_max_deg) ||
+      !inside(tilt, grid.tilt_min_deg, grid.tilt_max_deg)) {
+    ++rejected_;
+    return;
+  }
+  external_ = core::ViewDirection{*pan, *tilt};
+}
 
 void CameraService::OnCommand(const msg::ViewCommand& command) {
   if (command.instant >= static_cast<std::uint32_t>(instants_) ||
@@ -77,18 +132,34 @@ void CameraService::MeasurePending() {
       command_instant = latest_command_->instant;
     }
     if (command_instant != instant) ++deadline_misses_;
+    if (external_) direction = *external_;
     const auto started = std::chrono::steady_clock::now();
     const std::vector<core::Observation> seen = core::Observe(truth, intrinsics_, direction, rng_);
     msg::StereoMeasurement measurement = ToMeasurement(
         role_, intrinsics_, static_cast<int>(instant), direction, command_instant, truth, seen);
-    measurement.header.stamp = InstantStamp(static_cast<int>(instant), settings_.rate_hz);
+    measurement.header.stamp = StampFor(settings_, static_cast<int>(instant));
+    measurement.external_command = external_.has_value();
     measurement.compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     measurement_writer_.Write(measurement);
+    PublishForRos(direction, measurement.header.stamp);
     last_instant_ = static_cast<int>(instant);
     pending_truth_.erase(pending_truth_.begin());
     commands_.erase(commands_.begin(), commands_.upper_bound(instant));
   }
+}
+
+void CameraService::PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp) {
+  ros::TFMessage transform = ros::CameraTransform(role_, direction, stamp);
+  ros_tf_.Write(transform);
+  ros::JointState joints = ros::CameraJoints(role_, direction, stamp);
+  ros_joints_.Write(joints);
+  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp);
+  ros_left_info_.Write(left);
+  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp);
+  ros_right_info_.Write(right);
+  ros::MarkerArray markers = ros::CameraMarkers(role_, intrinsics_, stamp);
+  ros_markers_.Write(markers);
 }
 
 bool CameraService::Finished() const { return last_instant_ + 1 == instants_; }

@@ -26,7 +26,15 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
           [this](const msg::StereoMeasurement& measurement) {
             measurements_[1][measurement.instant] = measurement;
             EstimatePending();
-          })) {
+          })),
+      ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
+          ros::Topic(settings.ros_namespace, "robot/pose"), ros::DefaultQos())),
+      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::DefaultQos())),
+      ros_markers_(participant.CreateWriter<ros::MarkerArray>(
+          ros::Topic(settings.ros_namespace, "markers/estimate"), ros::DefaultQos())) {
+  WatchRosWriter(ros_pose_);
+  WatchRosWriter(ros_tf_);
+  WatchRosWriter(ros_markers_);
   if (estimator_.decoupled()) {
     localization_writer_.emplace(participant.CreateWriter<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition})));
@@ -68,7 +76,16 @@ void EstimatorService::EstimatePending() {
 }
 
 void EstimatorService::Publish(int instant, bool prior, double compute_time) {
-  const auto stamp = InstantStamp(instant, settings_.rate_hz);
+  const auto stamp = StampFor(settings_, instant);
+  const core::FilterState& robot = estimator_.localization();
+  ros::PoseWithCovarianceStamped pose = ros::HeadPose(settings_.scenario.walk, robot, stamp);
+  ros_pose_.Write(pose);
+  ros::TFMessage transforms =
+      ros::RobotTransforms(settings_.scenario.walk, robot.robot(), robot.support, stamp);
+  ros_tf_.Write(transforms);
+  ros::MarkerArray markers = ros::EstimateMarkers(robot, estimator_.tracker(), stamp);
+  ros_markers_.Write(markers);
+
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {
     estimate.header.stamp = stamp;
     estimate.compute_time = compute_time;

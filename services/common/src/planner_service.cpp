@@ -100,7 +100,7 @@ void PlannerService::OnEstimate(const msg::Estimate& estimate) {
   const auto elapsed = [&started] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
-  const auto stamp = InstantStamp(instant.index, settings_.rate_hz);
+  const auto stamp = StampFor(settings_, instant.index);
   const auto send = [&](transport::Writer<msg::ViewCommand>& writer, msg::ViewCommand command) {
     command.header.stamp = stamp;
     writer.Write(command);

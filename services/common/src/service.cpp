@@ -1,5 +1,6 @@
 #include "viewplan/services/service.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 
@@ -43,6 +44,12 @@ class StatusReporter {
 
 }  // namespace
 
+std::int32_t Service::fewest_ros_subscribers() const {
+  std::int32_t fewest = std::numeric_limits<std::int32_t>::max();
+  for (const auto& status : ros_writers_) fewest = std::min(fewest, status().matched);
+  return fewest;
+}
+
 int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
                const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
   StatusReporter status(participant, options.name, service);
@@ -57,8 +64,18 @@ int RunService(transport::Participant& participant, Service& service, const Loop
   };
 
   try {
-    status.Report(msg::ServiceStatus_Constants::READY);
     const auto start_deadline = Clock::now() + options.start_timeout;
+    while (service.fewest_ros_subscribers() < options.ros_subscribers) {
+      if (stop) return 128 + signal_number;
+      if (Clock::now() > start_deadline) {
+        return fail(kExitTimedOut, "fewer than " + std::to_string(options.ros_subscribers) +
+                                       " ROS 2 subscriber(s) matched within " +
+                                       std::to_string(options.start_timeout.count() / 1000) +
+                                       " s (--ros-subscribers)");
+      }
+      participant.Dispatch(std::chrono::milliseconds(20));
+    }
+    status.Report(msg::ServiceStatus_Constants::READY);
     while (!control || control->command != msg::RunControl_Constants::START) {
       if (stop) return 128 + signal_number;
       if (control && control->command == msg::RunControl_Constants::ABORT) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/services.hpp"
 
 namespace viewplan::services {
@@ -36,6 +37,17 @@ void AddRunOptions(CLI::App& app, ProcessOptions& options) {
                  "lockstep: seconds to wait for an expected message before failing")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--ros-namespace", options.ros_namespace,
+                 "namespace of the ROS 2 topics (rt/<namespace>/...)")
+      ->capture_default_str();
+  app.add_flag("--accept-external-commands", options.accept_external_commands,
+               "cameras: take pan/tilt from rt/<ns>/camera/<name>/external_command "
+               "(sensor_msgs/JointState) once one has come");
+  app.add_option("--ros-subscribers", options.ros_subscribers,
+                 "report READY only when every ROS 2 topic of this service has this many "
+                 "subscribers")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
 }
 
 int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
@@ -48,6 +60,10 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     settings.mode = ParseMode(options.mode);
     settings.rate_hz = options.rate_hz;
     settings.timeout = std::chrono::milliseconds(static_cast<long>(options.timeout_s * 1000.0));
+    ros::CheckNamespace(options.ros_namespace);
+    settings.ros_namespace = options.ros_namespace;
+    settings.accept_external_commands = options.accept_external_commands;
+    settings.ros_subscribers = options.ros_subscribers;
   } catch (const std::exception& error) {
     std::cerr << name << ": " << error.what() << "\n";
     return kExitUsage;
@@ -61,6 +77,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     loop.name = name;
     loop.mode = settings.mode;
     loop.timeout = settings.timeout;
+    loop.ros_subscribers = settings.ros_subscribers;
     return RunService(*participant, *service, loop, g_stop, g_signal);
   } catch (const std::invalid_argument& error) {
     std::cerr << name << ": " << error.what() << "\n";

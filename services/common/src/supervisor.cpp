@@ -201,6 +201,7 @@ class ThreadLauncher final : public Launcher {
         loop.name = raw->name;
         loop.mode = options_.settings.mode;
         loop.timeout = options_.settings.timeout;
+        loop.ros_subscribers = options_.settings.ros_subscribers;
         code = RunService(*participant, *service, loop, stop_, signal_);
       } catch (const std::exception& error) {
         std::cerr << raw->name << ": " << error.what() << "\n";
@@ -309,12 +310,20 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
                   static_cast<double>(settings.timeout.count()) / 1e3);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", settings.rate_hz);
-    launcher = std::make_unique<ProcessLauncher>(
-        options, std::vector<std::string>{
-                     "--scenario", settings.scenario_path, "--strategy",
-                     core::StrategyName(settings.strategy), "--seed", std::to_string(settings.seed),
-                     "--domain", std::to_string(options.domain), "--mode", ModeName(settings.mode),
-                     "--rate", rate, "--timeout", timeout});
+    std::vector<std::string> arguments = {"--scenario",      settings.scenario_path,
+                                          "--strategy",      core::StrategyName(settings.strategy),
+                                          "--seed",          std::to_string(settings.seed),
+                                          "--domain",        std::to_string(options.domain),
+                                          "--mode",          ModeName(settings.mode),
+                                          "--rate",          rate,
+                                          "--timeout",       timeout,
+                                          "--ros-namespace", settings.ros_namespace};
+    if (settings.accept_external_commands) arguments.push_back("--accept-external-commands");
+    if (settings.ros_subscribers > 0) {
+      arguments.push_back("--ros-subscribers");
+      arguments.push_back(std::to_string(settings.ros_subscribers));
+    }
+    launcher = std::make_unique<ProcessLauncher>(options, std::move(arguments));
   }
 
   std::map<std::string, Status> states;
@@ -419,7 +428,14 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     }
     if (phase == Phase::kStopping && now - started > std::chrono::hours(1)) break;
   }
-  return {0, run_name + " complete"};
+  std::string message = run_name + " complete";
+  for (const auto& [name, status] : states) {
+    if (status.rejected_samples > 0) {
+      message +=
+          "; " + name + " rejected " + std::to_string(status.rejected_samples) + " sample(s)";
+    }
+  }
+  return {0, message};
 }
 
 DomainLease::~DomainLease() {

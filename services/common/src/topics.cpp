@@ -7,11 +7,11 @@ const char* CameraName(core::CameraRole role) {
 }
 
 std::string CameraCommand(core::CameraRole role) {
-  return std::string("viewplan/camera/") + CameraName(role) + "/command";
+  return std::string("rt/viewplan/camera/") + CameraName(role) + "/command";
 }
 
 std::string CameraMeasurement(core::CameraRole role) {
-  return std::string("viewplan/camera/") + CameraName(role) + "/measurement";
+  return std::string("rt/viewplan/camera/") + CameraName(role) + "/measurement";
 }
 
 transport::Qos LockstepQos(std::vector<std::string> partitions) {

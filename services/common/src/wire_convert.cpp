@@ -56,6 +56,11 @@ wire::builtin_interfaces::msg::Time InstantStamp(int instant, double rate_hz) {
   return stamp;
 }
 
+wire::builtin_interfaces::msg::Time StampFor(const RunSettings& settings, int instant) {
+  return settings.mode == Mode::kLockstep ? InstantStamp(instant, settings.rate_hz)
+                                          : transport::detail::WallClockNow();
+}
+
 msg::Tick ToTick(const core::Instant& instant, bool last_instant) {
   msg::Tick tick;
   tick.header.frame_id = "world";

@@ -21,7 +21,14 @@ WorldService::WorldService(transport::Participant& participant, const RunSetting
           topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
           [this](const msg::ViewCommand& command) {
             OnCommand(core::CameraRole::kTele, command);
-          })) {}
+          })),
+      ros_true_pose_(participant.CreateWriter<ros::PoseStamped>(
+          ros::Topic(settings.ros_namespace, "robot/true_pose"), ros::DefaultQos())),
+      ros_truth_markers_(participant.CreateWriter<ros::MarkerArray>(
+          ros::Topic(settings.ros_namespace, "markers/truth"), ros::DefaultQos())) {
+  WatchRosWriter(ros_true_pose_);
+  WatchRosWriter(ros_truth_markers_);
+}
 
 void WorldService::Start() {
   started_ = true;
@@ -65,11 +72,15 @@ void WorldService::Advance() {
   const auto index = static_cast<std::size_t>(truth.instant);
   const bool last = index + 1 == world_.schedule().size();
   msg::GroundTruth truth_message = ToGroundTruth(truth);
-  truth_message.header.stamp = InstantStamp(truth.instant, settings_.rate_hz);
+  truth_message.header.stamp = StampFor(settings_, truth.instant);
   truth_writer_.Write(truth_message);
   msg::Tick tick = ToTick(world_.schedule()[index], last);
   tick.header.stamp = truth_message.header.stamp;
   tick_writer_.Write(tick);
+  ros::PoseStamped true_pose = ros::TrueHeadPose(truth, tick.header.stamp);
+  ros_true_pose_.Write(true_pose);
+  ros::MarkerArray markers = ros::TruthMarkers(truth, tick.header.stamp);
+  ros_truth_markers_.Write(markers);
 }
 
 bool WorldService::Finished() const {

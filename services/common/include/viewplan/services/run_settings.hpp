@@ -27,6 +27,14 @@ struct RunSettings {
   double rate_hz = 100.0;
   /// Lockstep: how long a service waits for an expected message before it reports it.
   std::chrono::milliseconds timeout{10000};
+  /// ROS 2 namespace of the standard topics (ros_outputs.hpp): rt/<namespace>/...
+  std::string ros_namespace = "/viewplan";
+  /// Cameras take their direction from rt/<ns>/camera/<name>/external_command
+  /// (sensor_msgs/JointState) when one has come; the planners' commands still pace the run.
+  bool accept_external_commands = false;
+  /// Services wait for this many ROS 2 subscribers on each of their ROS 2 topics before
+  /// they report READY (so a viewer sees the whole run); 0: do not wait.
+  int ros_subscribers = 0;
 };
 
 /// Reads and validates a scenario file (core::ParseScenario); throws core::ScenarioError

@@ -10,8 +10,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/transport/transport.hpp"
@@ -35,10 +38,21 @@ class Service {
   /// Samples it rejected (malformed, from another run, out of order).
   std::uint64_t rejected_samples() const { return rejected_; }
   std::uint64_t deadline_misses() const { return deadline_misses_; }
+  /// The fewest readers matched by any of its ROS 2 writers (INT32_MAX without any).
+  std::int32_t fewest_ros_subscribers() const;
 
  protected:
+  /// Registers a ROS 2 writer, so that a run can wait for ROS 2 subscribers to match.
+  template <class T>
+  void WatchRosWriter(const transport::Writer<T>& writer) {
+    ros_writers_.push_back([&writer] { return writer.Status(); });
+  }
+
   std::uint64_t rejected_ = 0;
   std::uint64_t deadline_misses_ = 0;
+
+ private:
+  std::vector<std::function<transport::EndpointStatus()>> ros_writers_;
 };
 
 /// Exit codes of a service, also used for its thread in an in-process run.
@@ -56,6 +70,9 @@ struct LoopOptions {
   std::chrono::milliseconds timeout{10000};
   /// How long to wait for START (the supervisor may still be starting others).
   std::chrono::milliseconds start_timeout{60000};
+  /// Report READY only once every ROS 2 writer has matched this many readers (an RViz, a
+  /// bag recorder, a test), so that they see the run from its first instant.
+  int ros_subscribers = 0;
 };
 
 /// Runs `service` on `participant` until STOP (exit 0), ABORT, a failure, a timeout, or

@@ -11,13 +11,16 @@
 namespace viewplan::services {
 
 struct ProcessOptions {
-  std::string scenario_path = "scenarios/paper_dynamic.yaml";
+  std::string scenario_path = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
   std::string strategy = "S3";
   std::uint64_t seed = 1;
   std::uint32_t domain = 0;
   std::string mode = "lockstep";
   double rate_hz = 100.0;
   double timeout_s = 10.0;
+  std::string ros_namespace = "/viewplan";
+  bool accept_external_commands = false;
+  int ros_subscribers = 0;
   std::string out_dir = "results";  // the recorder's
 };
 

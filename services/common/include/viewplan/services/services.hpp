@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "viewplan/core/simulation.hpp"
+#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/service.hpp"
 #include "viewplan/services/wire_convert.hpp"
@@ -46,6 +47,9 @@ class WorldService final : public Service {
   transport::Writer<msg::GroundTruth> truth_writer_;
   transport::Reader<msg::ViewCommand> wide_commands_;
   transport::Reader<msg::ViewCommand> tele_commands_;
+  // ROS 2 (simulation only): the true head pose, landmarks and objects.
+  transport::Writer<ros::PoseStamped> ros_true_pose_;
+  transport::Writer<ros::MarkerArray> ros_truth_markers_;
 };
 
 /// One stereo camera: at each truth, observes from its commanded direction with its own
@@ -62,6 +66,8 @@ class CameraService final : public Service {
   void OnCommand(const msg::ViewCommand& command);
   void OnTruth(const msg::GroundTruth& truth);
   void MeasurePending();
+  void PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp);
+  void OnExternalCommand(const ros::JointState& command);
 
   RunSettings settings_;
   core::CameraRole role_;
@@ -71,10 +77,19 @@ class CameraService final : public Service {
   int last_instant_ = -1;
   std::map<std::uint32_t, msg::ViewCommand> commands_;
   std::optional<msg::ViewCommand> latest_command_;  // real time: the direction it keeps
+  std::optional<core::ViewDirection> external_;     // from ROS 2, when accepted
   std::map<std::uint32_t, core::Truth> pending_truth_;
   transport::Reader<msg::ViewCommand> command_reader_;
   transport::Writer<msg::StereoMeasurement> measurement_writer_;
   transport::Reader<msg::GroundTruth> truth_reader_;
+  // ROS 2: its joint angles, pan/tilt frame, intrinsics and field of view.
+  transport::Writer<ros::TFMessage> ros_tf_;
+  transport::Writer<ros::TFMessage> ros_tf_static_;
+  transport::Writer<ros::JointState> ros_joints_;
+  transport::Writer<ros::CameraInfo> ros_left_info_;
+  transport::Writer<ros::CameraInfo> ros_right_info_;
+  transport::Writer<ros::MarkerArray> ros_markers_;
+  std::optional<transport::Reader<ros::JointState>> external_commands_;
 };
 
 /// The estimator of the strategy: one coupled filter (S1/S2) or the decoupled pair (S3).
@@ -103,6 +118,10 @@ class EstimatorService final : public Service {
   transport::Reader<msg::Tick> tick_reader_;
   transport::Reader<msg::StereoMeasurement> wide_reader_;
   transport::Reader<msg::StereoMeasurement> tele_reader_;
+  // ROS 2: the estimated robot (pose with covariance, tf) and features (ellipsoids).
+  transport::Writer<ros::PoseWithCovarianceStamped> ros_pose_;
+  transport::Writer<ros::TFMessage> ros_tf_;
+  transport::Writer<ros::MarkerArray> ros_markers_;
 };
 
 /// What a planner process does: S3's sl planner (wide camera), S3's ot planner (tele

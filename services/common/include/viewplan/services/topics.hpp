@@ -1,5 +1,7 @@
 // The run's topics, their QoS and who is in a run: the one place that says which process
-// talks to which (docs/architecture.md has the same table).
+// talks to which (docs/architecture.md has the same table). They carry ROS 2's "rt/"
+// prefix, so that ROS 2 tools with the interface package (ros2/viewplan_msgs) can echo
+// those in the default partition; the ROS 2 namespace option does not move them.
 //
 // Isolation of S3's planners is structural: the estimator publishes the localization
 // filter on its own topic in partition "sl" and the tracker on another in partition "ot";
@@ -16,13 +18,13 @@
 
 namespace viewplan::services::topics {
 
-inline constexpr const char* kRunControl = "viewplan/run/control";
-inline constexpr const char* kRunStatus = "viewplan/run/status";
-inline constexpr const char* kTick = "viewplan/world/tick";
-inline constexpr const char* kTruth = "viewplan/world/truth";
-inline constexpr const char* kCoupledEstimate = "viewplan/estimate/coupled";
-inline constexpr const char* kLocalizationEstimate = "viewplan/estimate/localization";
-inline constexpr const char* kTrackerEstimate = "viewplan/estimate/tracker";
+inline constexpr const char* kRunControl = "rt/viewplan/run/control";
+inline constexpr const char* kRunStatus = "rt/viewplan/run/status";
+inline constexpr const char* kTick = "rt/viewplan/world/tick";
+inline constexpr const char* kTruth = "rt/viewplan/world/truth";
+inline constexpr const char* kCoupledEstimate = "rt/viewplan/estimate/coupled";
+inline constexpr const char* kLocalizationEstimate = "rt/viewplan/estimate/localization";
+inline constexpr const char* kTrackerEstimate = "rt/viewplan/estimate/tracker";
 
 inline constexpr const char* kSelfLocalizationPartition = "sl";
 inline constexpr const char* kObjectTrackingPartition = "ot";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "viewplan/core/simulation.hpp"
+#include "viewplan/services/run_settings.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/Estimate.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/GroundTruth.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/StereoMeasurement.hpp"
@@ -21,6 +22,9 @@ namespace msg = wire::viewplan_msgs::msg;
 
 /// Simulation time of an instant, for header stamps: instant k at k / rate seconds.
 wire::builtin_interfaces::msg::Time InstantStamp(int instant, double rate_hz);
+/// The header stamp of data of `instant`: simulation time in lockstep, wall-clock time in
+/// real-time mode (docs/ros2.md).
+wire::builtin_interfaces::msg::Time StampFor(const RunSettings& settings, int instant);
 
 msg::Tick ToTick(const core::Instant& instant, bool last_instant);
 core::Instant FromTick(const msg::Tick& tick);

@@ -1,0 +1,89 @@
+// What the services publish for ROS 2 users: standard message types on `rt/` topics under
+// a namespace (default /viewplan), ROS 2 default QoS, no partitions (docs/ros2.md lists
+// them). Nothing here links ROS 2: compatibility is on the wire.
+//
+// Frames (REP 103/105 style; docs/ros2.md):
+//   world -> base_footprint (support foot, estimated) -> head
+//         -> <cam>_camera_link (pan/tilt; x along the view) -> <cam>_camera_optical
+//            (z along the view, x right, y down; stereo centre)
+//         -> <cam>_left_optical, <cam>_right_optical (static, -/+ baseline/2 along x)
+#pragma once
+
+#include <string>
+
+#include "viewplan/core/simulation.hpp"
+#include "viewplan/transport/transport.hpp"
+#include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
+#include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "viewplan/wire/sensor_msgs/msg/CameraInfo.hpp"
+#include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
+#include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
+#include "viewplan/wire/visualization_msgs/msg/MarkerArray.hpp"
+
+namespace viewplan::services::ros {
+
+using Time = wire::builtin_interfaces::msg::Time;
+using TFMessage = wire::tf2_msgs::msg::TFMessage;
+using PoseStamped = wire::geometry_msgs::msg::PoseStamped;
+using PoseWithCovarianceStamped = wire::geometry_msgs::msg::PoseWithCovarianceStamped;
+using JointState = wire::sensor_msgs::msg::JointState;
+using CameraInfo = wire::sensor_msgs::msg::CameraInfo;
+using MarkerArray = wire::visualization_msgs::msg::MarkerArray;
+
+inline constexpr const char* kWorldFrame = "world";
+inline constexpr const char* kFootFrame = "base_footprint";
+inline constexpr const char* kHeadFrame = "head";
+std::string CameraLinkFrame(core::CameraRole role);             // "wide_camera_link"
+std::string CameraOpticalFrame(core::CameraRole role);          // "wide_camera_optical"
+std::string EyeOpticalFrame(core::CameraRole role, bool left);  // "wide_left_optical"
+
+/// "rt/tf", "rt/tf_static" (no namespace, as ROS 2 has them), and "rt" + ns + "/" + name.
+inline constexpr const char* kTfTopic = "rt/tf";
+inline constexpr const char* kTfStaticTopic = "rt/tf_static";
+std::string Topic(const std::string& ros_namespace, const std::string& name);
+/// Throws std::invalid_argument unless `ros_namespace` is "/" + ROS name tokens.
+void CheckNamespace(const std::string& ros_namespace);
+
+/// ROS 2's default QoS (reliable, volatile, keep-last 10), and /tf_static's (reliable,
+/// transient-local, keep-last 1... deep enough for every static frame: 100).
+transport::Qos DefaultQos();
+transport::Qos TfStaticQos();
+
+/// head -> <cam>_camera_link: pan about z, then tilt (up is a negative pitch).
+core::Matrix3d CameraLinkRotation(const core::ViewDirection& direction);
+/// <cam>_camera_link -> <cam>_camera_optical.
+core::Matrix3d LinkToOptical();
+
+/// world -> base_footprint -> head of the estimated robot.
+TFMessage RobotTransforms(const core::WalkConfig& walk, const core::Pose2& X_WF, core::Foot support,
+                          const Time& stamp);
+/// The estimated head pose with its covariance (position from the foot's covariance
+/// through the head's Jacobian; yaw is the foot's; z, roll and pitch are known).
+PoseWithCovarianceStamped HeadPose(const core::WalkConfig& walk, const core::FilterState& state,
+                                   const Time& stamp);
+/// The true head pose (simulation only).
+PoseStamped TrueHeadPose(const core::Truth& truth, const Time& stamp);
+
+/// head -> <cam>_camera_link for the direction applied.
+TFMessage CameraTransform(core::CameraRole role, const core::ViewDirection& direction,
+                          const Time& stamp);
+/// <cam>_camera_link -> optical -> left/right optical (static).
+TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrinsics& camera);
+/// <cam>_pan and <cam>_tilt [rad].
+JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
+                        const Time& stamp);
+/// The left or right camera of a stereo head (ideal pinhole, no distortion; the right
+/// camera's projection has Tx = -f * baseline, as ROS stereo expects).
+CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
+                        const Time& stamp);
+
+/// Landmarks (cubes) and objects (spheres) where they truly are.
+MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
+/// Estimated landmarks and objects, each a 2-sigma covariance ellipsoid.
+MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
+                            const Time& stamp);
+/// The camera's field-of-view frustum (to `range` metres) and its view direction.
+MarkerArray CameraMarkers(core::CameraRole role, const core::StereoIntrinsics& camera,
+                          const Time& stamp, double range = 3.0);
+
+}  // namespace viewplan::services::ros

@@ -1,0 +1,256 @@
+#include "viewplan/services/ros_outputs.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services::ros {
+
+namespace {
+
+namespace geometry = wire::geometry_msgs::msg;
+namespace visualization = wire::visualization_msgs::msg;
+using core::Matrix3d;
+using core::Vector3d;
+
+geometry::Quaternion QuaternionOf(const Matrix3d& rotation) {
+  const Eigen::Quaterniond q(rotation);
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+geometry::TransformStamped Transform(const std::string& parent, const std::string& child,
+                                     const Vector3d& translation, const Matrix3d& rotation,
+                                     const Time& stamp) {
+  geometry::TransformStamped transform;
+  transform.header.stamp = stamp;
+  transform.header.frame_id = parent;
+  transform.child_frame_id = child;
+  transform.transform.translation = {translation.x(), translation.y(), translation.z()};
+  transform.transform.rotation = QuaternionOf(rotation);
+  return transform;
+}
+
+std::string Name(core::CameraRole role) { return topics::CameraName(role); }
+
+wire::std_msgs::msg::ColorRGBA Colour(float r, float g, float b, float a = 1.0f) {
+  return {r, g, b, a};
+}
+
+visualization::Marker MarkerAt(const std::string& frame, const std::string& ns, int id,
+                               std::int32_t type, const Time& stamp) {
+  visualization::Marker marker;
+  marker.header.stamp = stamp;
+  marker.header.frame_id = frame;
+  marker.ns = ns;
+  marker.id = id;
+  marker.type = type;
+  marker.action = visualization::Marker_Constants::ADD;
+  marker.pose.orientation.w = 1.0;
+  return marker;
+}
+
+}  // namespace
+
+std::string CameraLinkFrame(core::CameraRole role) { return Name(role) + "_camera_link"; }
+std::string CameraOpticalFrame(core::CameraRole role) { return Name(role) + "_camera_optical"; }
+std::string EyeOpticalFrame(core::CameraRole role, bool left) {
+  return Name(role) + (left ? "_left_optical" : "_right_optical");
+}
+
+void CheckNamespace(const std::string& ros_namespace) {
+  static const std::regex kValid("(/[A-Za-z][A-Za-z0-9_]*)+");
+  if (!std::regex_match(ros_namespace, kValid)) {
+    throw std::invalid_argument("ROS namespace '" + ros_namespace +
+                                "' is not of the form /name[/name...] (letters, digits, _)");
+  }
+}
+
+std::string Topic(const std::string& ros_namespace, const std::string& name) {
+  return "rt" + ros_namespace + "/" + name;
+}
+
+transport::Qos DefaultQos() { return transport::QosFor(transport::QosProfile::kRosDefault); }
+
+transport::Qos TfStaticQos() {
+  transport::Qos qos = transport::QosFor(transport::QosProfile::kLatched);
+  qos.depth = 100;
+  return qos;
+}
+
+Matrix3d CameraLinkRotation(const core::ViewDirection& direction) {
+  return core::RotationZ(direction.pan) * core::RotationY(-direction.tilt);
+}
+
+Matrix3d LinkToOptical() {
+  Matrix3d optical_in_link;
+  // Columns: the optical frame's x (right), y (down), z (view) in the link frame.
+  optical_in_link << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return optical_in_link;
+}
+
+TFMessage RobotTransforms(const core::WalkConfig& walk, const core::Pose2& X_WF, core::Foot support,
+                          const Time& stamp) {
+  TFMessage message;
+  message.transforms.push_back(Transform(kWorldFrame, kFootFrame, {X_WF.x, X_WF.y, 0.0},
+                                         core::RotationZ(X_WF.theta), stamp));
+  message.transforms.push_back(Transform(kFootFrame, kHeadFrame, core::HeadInFoot(walk, support),
+                                         Matrix3d::Identity(), stamp));
+  return message;
+}
+
+PoseWithCovarianceStamped HeadPose(const core::WalkConfig& walk, const core::FilterState& state,
+                                   const Time& stamp) {
+  PoseWithCovarianceStamped pose;
+  pose.header.stamp = stamp;
+  pose.header.frame_id = kWorldFrame;
+  const core::Pose2 X_WF = state.robot();
+  const Vector3d head = core::HeadInWorld(walk, X_WF, state.support);
+  pose.pose.pose.position = {head.x(), head.y(), head.z()};
+  pose.pose.pose.orientation = QuaternionOf(core::RotationZ(X_WF.theta));
+  // (x, y, z, roll, pitch, yaw) <- (foot x, y, theta) through this Jacobian.
+  Eigen::Matrix<double, 6, 3> J = Eigen::Matrix<double, 6, 3>::Zero();
+  J.topRows<3>() = core::HeadJacobian(walk, X_WF, state.support);
+  J(5, 2) = 1.0;
+  const Eigen::Matrix<double, 6, 6> covariance = J * state.robot_covariance() * J.transpose();
+  for (int row = 0; row < 6; ++row) {
+    for (int column = 0; column < 6; ++column) {
+      pose.pose.covariance[static_cast<std::size_t>(6 * row + column)] = covariance(row, column);
+    }
+  }
+  return pose;
+}
+
+PoseStamped TrueHeadPose(const core::Truth& truth, const Time& stamp) {
+  PoseStamped pose;
+  pose.header.stamp = stamp;
+  pose.header.frame_id = kWorldFrame;
+  pose.pose.position = {truth.head.x(), truth.head.y(), truth.head.z()};
+  pose.pose.orientation = QuaternionOf(core::RotationZ(truth.X_WF.theta));
+  return pose;
+}
+
+TFMessage CameraTransform(core::CameraRole role, const core::ViewDirection& direction,
+                          const Time& stamp) {
+  TFMessage message;
+  message.transforms.push_back(Transform(kHeadFrame, CameraLinkFrame(role), Vector3d::Zero(),
+                                         CameraLinkRotation(direction), stamp));
+  return message;
+}
+
+TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrinsics& camera) {
+  TFMessage message;
+  const Time zero{};
+  message.transforms.push_back(Transform(CameraLinkFrame(role), CameraOpticalFrame(role),
+                                         Vector3d::Zero(), LinkToOptical(), zero));
+  for (const bool left : {true, false}) {
+    const double x = (left ? -0.5 : 0.5) * camera.baseline;
+    message.transforms.push_back(Transform(CameraOpticalFrame(role), EyeOpticalFrame(role, left),
+                                           {x, 0.0, 0.0}, Matrix3d::Identity(), zero));
+  }
+  return message;
+}
+
+JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
+                        const Time& stamp) {
+  JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = {Name(role) + "_pan", Name(role) + "_tilt"};
+  joints.position = {direction.pan, direction.tilt};
+  return joints;
+}
+
+CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
+                        const Time& stamp) {
+  CameraInfo info;
+  info.header.stamp = stamp;
+  info.header.frame_id = EyeOpticalFrame(role, left);
+  const auto size = static_cast<std::uint32_t>(std::lround(camera.image_size));
+  info.width = size;
+  info.height = size;
+  info.distortion_model = "plumb_bob";
+  info.d = {0.0, 0.0, 0.0, 0.0, 0.0};  // ideal pinhole (the paper's cameras)
+  const double f = camera.focal_px;
+  const double c = camera.image_size / 2.0;
+  info.k = {f, 0.0, c, 0.0, f, c, 0.0, 0.0, 1.0};
+  info.r = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  const double tx = left ? 0.0 : -f * camera.baseline;
+  info.p = {f, 0.0, c, tx, 0.0, f, c, 0.0, 0.0, 0.0, 1.0, 0.0};
+  return info;
+}
+
+MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp) {
+  MarkerArray markers;
+  for (const core::TrueFeature& feature : truth.features) {
+    const bool landmark = feature.kind == core::FeatureKind::kLandmark;
+    auto marker = MarkerAt(
+        kWorldFrame, landmark ? "truth/landmarks" : "truth/objects", static_cast<int>(feature.id),
+        landmark ? visualization::Marker_Constants::CUBE : visualization::Marker_Constants::SPHERE,
+        stamp);
+    marker.pose.position = {feature.position.x(), feature.position.y(), feature.position.z()};
+    marker.scale = {0.15, 0.15, 0.15};
+    marker.color = landmark ? Colour(0.1f, 0.1f, 0.1f) : Colour(0.9f, 0.1f, 0.1f);
+    markers.markers.push_back(marker);
+  }
+  return markers;
+}
+
+MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
+                            const Time& stamp) {
+  MarkerArray markers;
+  for (const core::FilterState* state : {&localization, tracker}) {
+    if (state == nullptr) continue;
+    for (const core::FeatureSlot& slot : state->features) {
+      const bool landmark = slot.kind == core::FeatureKind::kLandmark;
+      auto marker =
+          MarkerAt(kWorldFrame, landmark ? "estimate/landmarks" : "estimate/objects",
+                   static_cast<int>(slot.id), visualization::Marker_Constants::SPHERE, stamp);
+      const Vector3d p = state->position(slot);
+      marker.pose.position = {p.x(), p.y(), p.z()};
+      // The 2-sigma ellipsoid: axes along the covariance's eigenvectors.
+      const Eigen::SelfAdjointEigenSolver<Matrix3d> eigen(state->position_covariance(slot));
+      Matrix3d axes = eigen.eigenvectors();
+      if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+      marker.pose.orientation = QuaternionOf(axes);
+      const Vector3d sigma = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+      marker.scale = {4.0 * sigma.x(), 4.0 * sigma.y(), 4.0 * sigma.z()};
+      marker.color = landmark ? Colour(0.2f, 0.4f, 1.0f, 0.6f) : Colour(1.0f, 0.5f, 0.0f, 0.6f);
+      markers.markers.push_back(marker);
+    }
+  }
+  return markers;
+}
+
+MarkerArray CameraMarkers(core::CameraRole role, const core::StereoIntrinsics& camera,
+                          const Time& stamp, double range) {
+  MarkerArray markers;
+  const std::string frame = CameraOpticalFrame(role);
+  auto frustum = MarkerAt(frame, Name(role) + "/frustum", 0,
+                          visualization::Marker_Constants::LINE_LIST, stamp);
+  frustum.scale.x = 0.01;
+  frustum.color =
+      role == core::CameraRole::kWide ? Colour(0.0f, 0.7f, 0.0f) : Colour(0.6f, 0.0f, 0.8f);
+  const double half = range * (camera.image_size / 2.0) / camera.focal_px;
+  const geometry::Point apex{0.0, 0.0, 0.0};
+  const geometry::Point corners[] = {
+      {-half, -half, range}, {half, -half, range}, {half, half, range}, {-half, half, range}};
+  for (int i = 0; i < 4; ++i) {
+    frustum.points.push_back(apex);
+    frustum.points.push_back(corners[i]);
+    frustum.points.push_back(corners[i]);
+    frustum.points.push_back(corners[(i + 1) % 4]);
+  }
+  markers.markers.push_back(frustum);
+  auto arrow =
+      MarkerAt(frame, Name(role) + "/direction", 1, visualization::Marker_Constants::ARROW, stamp);
+  arrow.points = {apex, {0.0, 0.0, range}};
+  arrow.scale = {0.02, 0.05, 0.1};
+  arrow.color = frustum.color;
+  markers.markers.push_back(arrow);
+  return markers;
+}
+
+}  // namespace viewplan::services::ros

@@ -1,0 +1,256 @@
+// A ROS 2 user's view of a run, built from types generated from the upstream ROS 2 .msg
+// files (msg_to_idl.py), not from the project's idl/. It subscribes to every standard
+// topic a run publishes, with ROS 2's QoS, and after the run checks what it received
+// against the run's own results (runs/<run>.csv): the frame chain, the estimated pose and
+// its covariance, the true pose, the joint states, the camera intrinsics, the markers.
+//
+//   ros2_listener --domain D --csv DIR/runs/S3-seed1.csv [--namespace /viewplan]
+//                 [--rate 100] [--timeout 60]
+#include <CLI/CLI.hpp>
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "viewplan/transport/transport.hpp"
+#include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
+#include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "viewplan/wire/sensor_msgs/msg/CameraInfo.hpp"
+#include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
+#include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
+#include "viewplan/wire/visualization_msgs/msg/MarkerArray.hpp"
+
+namespace {
+
+namespace transport = viewplan::transport;
+namespace wire = viewplan::wire;
+using PoseCov = wire::geometry_msgs::msg::PoseWithCovarianceStamped;
+using Pose = wire::geometry_msgs::msg::PoseStamped;
+using Tf = wire::tf2_msgs::msg::TFMessage;
+using Joints = wire::sensor_msgs::msg::JointState;
+using Info = wire::sensor_msgs::msg::CameraInfo;
+using Markers = wire::visualization_msgs::msg::MarkerArray;
+
+int failures = 0;
+void Check(bool ok, const std::string& what) {
+  std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  if (!ok) ++failures;
+}
+
+using Row = std::map<std::string, double>;
+std::vector<Row> ReadCsv(const std::string& path) {
+  std::ifstream file(path);
+  std::string line;
+  std::getline(file, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::vector<Row> rows;
+  while (std::getline(file, line)) {
+    std::stringstream cells(line);
+    Row row;
+    std::size_t i = 0;
+    for (std::string cell; std::getline(cells, cell, ',') && i < names.size(); ++i) {
+      try {
+        row[names[i]] = std::stod(cell);
+      } catch (const std::exception&) {
+        row[names[i]] = 0.0;  // the task column ("sl", "ot" or empty)
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int InstantOf(const wire::builtin_interfaces::msg::Time& stamp, double rate) {
+  return static_cast<int>(std::lround((stamp.sec + stamp.nanosec * 1e-9) * rate));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ros2_listener: checks a run's ROS 2 topics with upstream-generated types"};
+  std::uint32_t domain = 0;
+  std::string ns = "/viewplan";
+  std::string csv;
+  double rate = 100.0;
+  double timeout_s = 60.0;
+  app.add_option("--domain", domain, "DDS domain of the run")->required();
+  app.add_option("--csv", csv, "the run's runs/<run>.csv (waited for)")->required();
+  app.add_option("--namespace", ns, "ROS namespace of the run");
+  app.add_option("--rate", rate, "the run's instant rate (lockstep stamps are k / rate)");
+  app.add_option("--timeout", timeout_s, "seconds to wait for the run");
+  CLI11_PARSE(app, argc, argv);
+
+  auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
+  const transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
+  transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
+  tf_static.depth = 100;
+  const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
+
+  std::map<int, PoseCov> poses;
+  std::map<int, Pose> true_poses;
+  std::set<std::pair<std::string, std::string>> edges, static_edges;
+  std::map<std::string, std::map<int, double>> joints;  // joint -> instant -> position
+  std::map<std::string, Info> infos;
+  std::map<std::string, Markers> markers;
+  auto r1 = participant->CreateReader<PoseCov>(topic("robot/pose"), ros, [&](const PoseCov& m) {
+    poses[InstantOf(m.header.stamp, rate)] = m;
+  });
+  auto r2 = participant->CreateReader<Pose>(topic("robot/true_pose"), ros, [&](const Pose& m) {
+    true_poses[InstantOf(m.header.stamp, rate)] = m;
+  });
+  auto r3 = participant->CreateReader<Tf>("rt/tf", ros, [&](const Tf& m) {
+    for (const auto& t : m.transforms) edges.insert({t.header.frame_id, t.child_frame_id});
+  });
+  auto r4 = participant->CreateReader<Tf>("rt/tf_static", tf_static, [&](const Tf& m) {
+    for (const auto& t : m.transforms) static_edges.insert({t.header.frame_id, t.child_frame_id});
+  });
+  auto r5 = participant->CreateReader<Joints>(topic("joint_states"), ros, [&](const Joints& m) {
+    for (std::size_t i = 0; i < m.name.size() && i < m.position.size(); ++i) {
+      joints[m.name[i]][InstantOf(m.header.stamp, rate)] = m.position[i];
+    }
+  });
+  std::vector<transport::Reader<Info>> info_readers;
+  std::vector<transport::Reader<Markers>> marker_readers;
+  for (const std::string camera : {"wide", "tele"}) {
+    for (const std::string eye : {"left", "right"}) {
+      const std::string key = camera + "/" + eye;
+      info_readers.push_back(
+          participant->CreateReader<Info>(topic("camera/" + key + "/camera_info"), ros,
+                                          [&infos, key](const Info& m) { infos[key] = m; }));
+    }
+  }
+  for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
+    marker_readers.push_back(participant->CreateReader<Markers>(
+        topic("markers/" + name), ros, [&markers, name](const Markers& m) { markers[name] = m; }));
+  }
+  std::printf("ros2_listener: ready on domain %u\n", domain);
+  std::fflush(stdout);
+
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!std::filesystem::exists(csv) && std::chrono::steady_clock::now() < deadline) {
+    participant->Dispatch(std::chrono::milliseconds(50));
+  }
+  for (int i = 0; i < 10; ++i) participant->Dispatch(std::chrono::milliseconds(20));  // the tail
+  if (!std::filesystem::exists(csv)) {
+    std::printf("FAIL no results file %s within %.0f s\n", csv.c_str(), timeout_s);
+    return 1;
+  }
+  const std::vector<Row> rows = ReadCsv(csv);
+  const int instants = static_cast<int>(rows.size());
+
+  // Every sample may not arrive (volatile QoS, as ROS 2's default): nearly all must.
+  Check(poses.size() * 10 >= static_cast<std::size_t>(instants) * 9,
+        "robot/pose: " + std::to_string(poses.size()) + " of " + std::to_string(instants + 1) +
+            " estimates (prior included)");
+  Check(
+      true_poses.size() * 10 >= static_cast<std::size_t>(instants) * 9,
+      "robot/true_pose: " + std::to_string(true_poses.size()) + " of " + std::to_string(instants));
+
+  int pose_mismatch = 0, covariance_mismatch = 0, asymmetric = 0, truth_mismatch = 0, checked = 0;
+  for (const auto& [k, pose] : poses) {
+    if (k < 0 || k >= instants || pose.header.frame_id != "world") continue;
+    // The prior and instant 0 share a stamp; the later one (after instant 0) is kept.
+    const Row& row = rows[static_cast<std::size_t>(k)];
+    ++checked;
+    const auto& p = pose.pose.pose.position;
+    if (std::abs(p.x - row.at("est_head_x")) > 1e-12 ||
+        std::abs(p.y - row.at("est_head_y")) > 1e-12) {
+      ++pose_mismatch;
+    }
+    Eigen::Matrix<double, 6, 6> c;
+    for (int i = 0; i < 36; ++i)
+      c(i / 6, i % 6) = pose.pose.covariance[static_cast<std::size_t>(i)];
+    if (!c.isApprox(c.transpose(), 1e-12)) ++asymmetric;
+    // eq. (1) from the message's own x/y block equals the run's v_sl.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(c.topLeftCorner<2, 2>());
+    const double v_sl = 0.5 * (std::sqrt(std::max(0.0, eigen.eigenvalues()[0])) +
+                               std::sqrt(std::max(0.0, eigen.eigenvalues()[1])));
+    if (std::abs(v_sl - row.at("v_sl")) > 1e-9 * std::max(1.0, row.at("v_sl")))
+      ++covariance_mismatch;
+  }
+  for (const auto& [k, pose] : true_poses) {
+    if (k < 0 || k >= instants) continue;
+    const Row& row = rows[static_cast<std::size_t>(k)];
+    if (std::abs(pose.pose.position.x - row.at("true_head_x")) > 1e-12 ||
+        std::abs(pose.pose.position.y - row.at("true_head_y")) > 1e-12) {
+      ++truth_mismatch;
+    }
+  }
+  Check(checked > 0 && pose_mismatch == 0,
+        "estimated head position equals the run's, " + std::to_string(checked) + " instants");
+  Check(asymmetric == 0, "pose covariance symmetric");
+  Check(covariance_mismatch == 0, "v_sl (eq. 1) of the pose covariance equals the run's");
+  Check(truth_mismatch == 0, "true head position equals the run's");
+
+  const std::pair<std::string, std::string> chain[] = {{"world", "base_footprint"},
+                                                       {"base_footprint", "head"},
+                                                       {"head", "wide_camera_link"},
+                                                       {"head", "tele_camera_link"}};
+  for (const auto& edge : chain) {
+    Check(edges.count(edge) == 1, "tf " + edge.first + " -> " + edge.second);
+  }
+  for (const std::string camera : {"wide", "tele"}) {
+    for (const auto& edge : std::vector<std::pair<std::string, std::string>>{
+             {camera + "_camera_link", camera + "_camera_optical"},
+             {camera + "_camera_optical", camera + "_left_optical"},
+             {camera + "_camera_optical", camera + "_right_optical"}}) {
+      Check(static_edges.count(edge) == 1, "tf_static " + edge.first + " -> " + edge.second);
+    }
+    for (const std::string angle : {"pan", "tilt"}) {
+      const auto& received = joints[camera + "_" + angle];
+      int mismatch = 0;
+      for (const auto& [k, value] : received) {
+        if (k >= 0 && k < instants &&
+            std::abs(value - rows[static_cast<std::size_t>(k)].at(camera + "_" + angle)) > 1e-12) {
+          ++mismatch;
+        }
+      }
+      Check(received.size() * 10 >= static_cast<std::size_t>(instants) * 9 && mismatch == 0,
+            "joint_states " + camera + "_" + angle + ": " + std::to_string(received.size()) +
+                " samples, equal to the run's view directions");
+    }
+    const auto left = infos.find(camera + "/left");
+    const auto right = infos.find(camera + "/right");
+    Check(left != infos.end() && right != infos.end(), "camera_info " + camera + " left and right");
+    if (left != infos.end() && right != infos.end()) {
+      const Info& l = left->second;
+      const Info& r = right->second;
+      const bool pinhole = l.k[0] > 0 && l.k[0] == l.k[4] &&
+                           std::abs(l.k[2] - l.width / 2.0) <= 0.5 && l.k[8] == 1.0 &&
+                           l.distortion_model == "plumb_bob" && l.p[3] == 0.0 && r.p[3] < 0.0 &&
+                           r.p[0] == l.k[0] && l.header.frame_id == camera + "_left_optical" &&
+                           r.header.frame_id == camera + "_right_optical";
+      Check(pinhole, "camera_info " + camera + ": f " + std::to_string(l.k[0]) + " px, " +
+                         std::to_string(l.width) + " px wide, right Tx " + std::to_string(r.p[3]));
+    }
+    const auto frustum = markers.find("camera/" + camera);
+    Check(frustum != markers.end() && !frustum->second.markers.empty() &&
+              frustum->second.markers[0].points.size() == 16,
+          "markers/camera/" + camera + ": frustum of 8 lines");
+  }
+  const auto truth = markers.find("truth");
+  const auto estimate = markers.find("estimate");
+  Check(truth != markers.end() && truth->second.markers.size() >= 5,
+        "markers/truth: landmarks and objects");
+  bool ellipsoids = estimate != markers.end() && estimate->second.markers.size() >= 5;
+  if (ellipsoids) {
+    for (const auto& marker : estimate->second.markers) {
+      ellipsoids = ellipsoids && marker.scale.x > 0 && marker.scale.y > 0 && marker.scale.z > 0;
+    }
+  }
+  Check(ellipsoids, "markers/estimate: a covariance ellipsoid per feature");
+  std::printf("%s: %d checks failed\n", failures == 0 ? "ros2_listener ok" : "ros2_listener FAILED",
+              failures);
+  return failures == 0 ? 0 : 1;
+}

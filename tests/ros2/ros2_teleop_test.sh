@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Commands from ROS 2: with --external-commands, the tele camera looks where a ROS 2 node
+# tells it (sensor_msgs/JointState), rejects and counts invalid commands, and the run
+# completes; the run's CSV shows the commanded direction.
+#   ros2_teleop_test.sh TELEOP VIEWPLAN SCENARIO DOMAIN
+set -euo pipefail
+teleop=$1 viewplan=$2 scenario=$3 domain=$4
+work=$(mktemp -d)
+trap 'kill $teleop_pid 2>/dev/null || true; rm -rf "$work"' EXIT
+"$teleop" --domain "$domain" --camera tele --pan 0.5 --tilt -0.1 --duration 15 >"$work/teleop.out" &
+teleop_pid=$!
+sleep 1
+"$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 20 --external-commands \
+  --domain "$domain" --out "$work/out" --no-figures --quiet 2>"$work/stderr" >/dev/null
+cat "$work/stderr"
+python3 - "$work/out/runs/S3-seed1.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+late = rows[len(rows) // 2:]
+commanded = [r for r in late if float(r["tele_pan"]) == 0.5 and float(r["tele_tilt"]) == -0.1]
+print(f"{len(commanded)} of the last {len(late)} instants looked where ROS 2 said")
+sys.exit(0 if len(commanded) == len(late) else 1)
+PY
+grep -Eq "camera/tele rejected [1-9][0-9]* sample" "$work/stderr" || { echo "FAIL: no rejection reported"; exit 1; }
+echo "invalid commands were rejected and counted"
