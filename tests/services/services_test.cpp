@@ -11,6 +11,7 @@
 
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/services/results.hpp"
+#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/services.hpp"
 #include "viewplan/services/supervisor.hpp"
 #include "viewplan/services/topics.hpp"
@@ -187,6 +188,27 @@ TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {
   EXPECT_NE(failed->message.find("rt/viewplan/world/truth of instant 0 (from world)"),
             std::string::npos)
       << failed->message;
+}
+
+TEST(RosOutputs, NamespacesAreChecked) {
+  EXPECT_NO_THROW(ros::CheckNamespace("/viewplan"));
+  EXPECT_NO_THROW(ros::CheckNamespace("/robot_1/viewplan"));
+  for (const char* bad : {"", "/", "viewplan", "/viewplan/", "//a", "/1a", "/a-b", "/a b"}) {
+    EXPECT_THROW(ros::CheckNamespace(bad), std::invalid_argument) << "'" << bad << "'";
+  }
+  EXPECT_EQ(ros::Topic("/viewplan", "robot/pose"), "rt/viewplan/robot/pose");
+}
+
+TEST(RosOutputs, CameraFramesComposeToTheModelsCameraPose) {
+  // world -> base_footprint (heading) -> head -> camera_link (pan, tilt) -> optical must be
+  // the camera pose the science core observes with.
+  const double heading = 0.3;
+  const core::ViewDirection direction{0.7, -0.25};
+  const core::CameraPose expected =
+      core::CameraPoseInWorld({1.0, 2.0, 1.5}, heading, direction.pan, direction.tilt);
+  const core::Matrix3d chained =
+      core::RotationZ(heading) * ros::CameraLinkRotation(direction) * ros::LinkToOptical();
+  EXPECT_TRUE(chained.isApprox(expected.R_WC, 1e-12)) << chained << "\n" << expected.R_WC;
 }
 
 TEST(Results, FilesAreWrittenWholeOrNotAtAll) {

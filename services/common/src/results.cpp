@@ -191,7 +191,9 @@ const std::map<std::string, std::map<std::string, PaperRow>>& PaperNumbers() {
 
 json StatisticJson(const std::vector<double>& values) {
   const core::Statistic statistic = core::Summarize(values);
-  return {{"mean", statistic.mean}, {"ci95", statistic.ci95}};
+  // One run has no spread: its interval is unknown (null), not zero.
+  return {{"mean", statistic.mean},
+          {"ci95", values.size() > 1 ? json(statistic.ci95) : json(nullptr)}};
 }
 
 std::string Format(const char* format, double value) {
@@ -267,8 +269,10 @@ std::string WriteSummary(const std::string& out_dir) {
         << "|---|---|---|---|---|---|" << (paper != PaperNumbers().end() ? "---|" : "") << "\n";
   for (const auto& [strategy, entry] : summary["strategies"].items()) {
     const auto cell = [&entry](const char* key) {
-      return Format("%.4f", entry.at(key).at("mean")) + " ± " +
-             Format("%.4f", entry.at(key).at("ci95"));
+      const json& interval = entry.at(key).at("ci95");
+      return Format("%.4f", entry.at(key).at("mean")) +
+             (interval.is_null() ? std::string(" (1 run)")
+                                 : " ± " + Format("%.4f", interval.get<double>()));
     };
     table << "| " << strategy << " | " << entry.at("runs").get<int>() << " | "
           << cell("robot_head_error") << " | " << cell("object_error") << " | "

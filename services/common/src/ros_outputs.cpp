@@ -2,8 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <cctype>
 #include <cmath>
-#include <regex>
 #include <stdexcept>
 
 #include "viewplan/services/topics.hpp"
@@ -62,8 +62,21 @@ std::string EyeOpticalFrame(core::CameraRole role, bool left) {
 }
 
 void CheckNamespace(const std::string& ros_namespace) {
-  static const std::regex kValid("(/[A-Za-z][A-Za-z0-9_]*)+");
-  if (!std::regex_match(ros_namespace, kValid)) {
+  // "/" name ("/" name)*, each name a letter followed by letters, digits and '_'. (No
+  // std::regex: GCC 12 warns inside it under the sanitizers.)
+  bool valid = !ros_namespace.empty() && ros_namespace.back() != '/';
+  for (std::size_t i = 0; valid && i < ros_namespace.size(); ++i) {
+    const char c = ros_namespace[i];
+    const bool starts_name = i > 0 && ros_namespace[i - 1] == '/';
+    if (i == 0) {
+      valid = c == '/';
+    } else if (starts_name) {
+      valid = std::isalpha(static_cast<unsigned char>(c)) != 0;
+    } else {
+      valid = c == '/' || c == '_' || std::isalnum(static_cast<unsigned char>(c)) != 0;
+    }
+  }
+  if (!valid) {
     throw std::invalid_argument("ROS namespace '" + ros_namespace +
                                 "' is not of the form /name[/name...] (letters, digits, _)");
   }
