@@ -48,6 +48,7 @@ add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(services)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 if(VIEWPLAN_BUILD_TESTS)
   enable_testing()

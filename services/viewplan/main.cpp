@@ -178,8 +178,8 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
     std::cerr << "viewplan run: FAILED: " << outcome.message << "\n";
     return outcome.exit_code;
   }
-  // Always said when something was rejected, even with --quiet.
-  if (!quiet || outcome.message.find("rejected") != std::string::npos) {
+  // Always said when something was rejected or had to be killed, even with --quiet.
+  if (!quiet || outcome.message.find(";") != std::string::npos) {
     std::cerr << "viewplan run: " << outcome.message << "\n";
   }
   if (no_report) return 0;

@@ -368,6 +368,8 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   }
 
   enum class Phase { kStarting, kRunning, kStopping } phase = Phase::kStarting;
+  auto stop_sent = Clock::now();
+  bool hung_at_stop = false;
   const auto started = Clock::now();
   auto last_print = Clock::now();
   std::vector<std::string> ended_ok;
@@ -413,6 +415,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
       if (recorder != states.end() && recorder->second.state == StatusCode::DONE) {
         send(ControlCode::STOP, "");
         phase = Phase::kStopping;
+        stop_sent = now;
       }
       if (options.progress && now - last_print > std::chrono::milliseconds(250)) {
         const int done =
@@ -426,9 +429,16 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
         std::fprintf(stderr, "\r%s: instant %d/%d\n", run_name.c_str(), instants, instants);
       break;
     }
-    if (phase == Phase::kStopping && now - started > std::chrono::hours(1)) break;
+    if (phase == Phase::kStopping && now - stop_sent > std::chrono::seconds(10)) {
+      // The results are complete (the recorder is DONE); a service that hangs on its way
+      // out is killed and reported, and the run still counts.
+      launcher->KillAll();
+      hung_at_stop = true;
+      break;
+    }
   }
   std::string message = run_name + " complete";
+  if (hung_at_stop) message += "; some services did not exit within 10 s of STOP and were killed";
   for (const auto& [name, status] : states) {
     if (status.rejected_samples > 0) {
       message +=

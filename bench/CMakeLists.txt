@@ -1,0 +1,11 @@
+# Benchmarks (issue 7): speed is measured here, as ratios within one invocation, never
+# asserted in tests. CTest only runs a short smoke to keep them working.
+find_package(benchmark REQUIRED)
+add_executable(viewplan_compute_bench compute_bench.cpp)
+target_link_libraries(viewplan_compute_bench PRIVATE viewplan::core benchmark::benchmark)
+viewplan_set_warnings(viewplan_compute_bench)
+
+add_test(NAME bench_compute_smoke
+  COMMAND viewplan_compute_bench --benchmark_min_time=0.001
+          "--benchmark_filter=BM_PlannerDecisionFast|BM_S3PlannersPerInstant/landmarks:4/objects:1/res_decideg:20|BM_EstimatorInstant/landmarks:4")
+set_tests_properties(bench_compute_smoke PROPERTIES LABELS bench TIMEOUT 120)
