@@ -44,8 +44,7 @@ Scenario Scene(int landmarks, int objects, double resolution_deg) {
   }
   for (; added_objects < objects; ++added_objects) {
     const double y = (added_objects % 2 == 0 ? 1.0 : -1.0) * side(rng) + 1.0;
-    features.push_back(
-        {id++, FeatureKind::kObject, {x(rng), y, 0.5}, Vector3d(-0.03, 0.0, 0.0)});
+    features.push_back({id++, FeatureKind::kObject, {x(rng), y, 0.5}, Vector3d(-0.03, 0.0, 0.0)});
   }
   scenario.features = features;
   return scenario;
@@ -87,9 +86,9 @@ BENCHMARK(BM_PlannerDecisionNaive)->Unit(benchmark::kMillisecond)->Iterations(3)
 /// Both S3 planners for one instant (what planner/sl and planner/ot compute), by
 /// landmarks, objects and grid resolution (tenths of a degree).
 void BM_S3PlannersPerInstant(benchmark::State& state) {
-  const Scenario scenario = Scene(static_cast<int>(state.range(0)),
-                                  static_cast<int>(state.range(1)),
-                                  static_cast<double>(state.range(2)) / 10.0);
+  const Scenario scenario =
+      Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+            static_cast<double>(state.range(2)) / 10.0);
   const Estimator estimator(scenario, Strategy::kS3);
   ViewPlanner planner(scenario, Strategy::kS3);
   const std::vector<Instant> schedule = Schedule(scenario.walk);

@@ -92,6 +92,11 @@ int RunService(transport::Participant& participant, Service& service, const Loop
 
     service.Start();
     status.Report(msg::ServiceStatus_Constants::RUNNING);
+    auto stall_limit = options.timeout;
+    if (options.mode == Mode::kRealtime && options.rate_hz > 0) {
+      stall_limit = std::max(
+          stall_limit, std::chrono::milliseconds(static_cast<long>(3000.0 / options.rate_hz)));
+    }
     bool reported_done = false;
     int last_instant = service.last_instant();
     auto last_progress = Clock::now();
@@ -118,7 +123,9 @@ int RunService(transport::Participant& participant, Service& service, const Loop
         last_report = now;
       }
       const std::optional<std::string> waiting = service.WaitingFor();
-      if (options.mode == Mode::kLockstep && waiting && now - last_progress > options.timeout) {
+      // Real time too: a wait longer than the timeout (and than three instants) means a
+      // message is not coming; say which, instead of hanging.
+      if (waiting && now - last_progress > stall_limit) {
         return fail(kExitTimedOut, "timed out after " + std::to_string(options.timeout.count()) +
                                        " ms waiting for " + *waiting);
       }

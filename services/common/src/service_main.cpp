@@ -77,6 +77,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     loop.name = name;
     loop.mode = settings.mode;
     loop.timeout = settings.timeout;
+    loop.rate_hz = settings.rate_hz;
     loop.ros_subscribers = settings.ros_subscribers;
     return RunService(*participant, *service, loop, g_stop, g_signal);
   } catch (const std::invalid_argument& error) {

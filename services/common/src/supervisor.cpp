@@ -201,6 +201,7 @@ class ThreadLauncher final : public Launcher {
         loop.name = raw->name;
         loop.mode = options_.settings.mode;
         loop.timeout = options_.settings.timeout;
+        loop.rate_hz = options_.settings.rate_hz;
         loop.ros_subscribers = options_.settings.ros_subscribers;
         code = RunService(*participant, *service, loop, stop_, signal_);
       } catch (const std::exception& error) {

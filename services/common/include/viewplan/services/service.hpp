@@ -67,7 +67,9 @@ enum ExitCode : int {
 struct LoopOptions {
   std::string name;  ///< "camera/wide"
   Mode mode = Mode::kLockstep;
+  /// How long a wait for an expected message may last (real time: at least 3 instants).
   std::chrono::milliseconds timeout{10000};
+  double rate_hz = 100.0;
   /// How long to wait for START (the supervisor may still be starting others).
   std::chrono::milliseconds start_timeout{60000};
   /// Report READY only once every ROS 2 writer has matched this many readers (an RViz, a
