@@ -10,9 +10,18 @@ trap 'kill $teleop_pid 2>/dev/null || true; rm -rf "$work"' EXIT
 "$teleop" --domain "$domain" --camera tele --pan 0.5 --tilt -0.1 --duration 15 >"$work/teleop.out" &
 teleop_pid=$!
 sleep 1
+rc=0
 "$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 20 --external-commands \
-  --domain "$domain" --out "$work/out" --no-figures --quiet 2>"$work/stderr" >/dev/null
+  --domain "$domain" --out "$work/out" --no-figures --quiet 2>"$work/stderr" >/dev/null || rc=$?
 cat "$work/stderr"
+if [ "$rc" -ne 0 ]; then
+  # The services' own logs say what went wrong; show them, not just the exit code.
+  for log in "$work"/out/logs/*/*.log; do
+    [ -f "$log" ] && { echo "--- $log"; tail -n 20 "$log"; }
+  done
+  echo "FAIL: viewplan run exited $rc"
+  exit 1
+fi
 python3 - "$work/out/runs/S3-seed1.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

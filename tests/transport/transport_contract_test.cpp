@@ -194,6 +194,31 @@ TEST_P(TransportContract, LateTransientLocalReaderGetsTheLastSampleVolatileGetsN
   EXPECT_FALSE(late_volatile.Take().has_value());
 }
 
+// A late reader of a transient-local writer gets the writer's whole history (its depth),
+// not only the last sample: the services' lockstep topics rely on it when a reader
+// matches after the first samples were written. (Cyclone keeps historical data by the
+// durability-service QoS, whose default depth is 1; the backend sets it to the depth.)
+TEST_P(TransportContract, LateTransientLocalReaderGetsTheWritersWholeHistory) {
+  const Qos qos{Reliability::kReliable, Durability::kTransientLocal, 8, {}};
+  auto sender = MakeParticipant("sender");
+  auto writer = sender->CreateWriter<JointState>(TopicPrefix(), qos);
+  std::vector<JointState> sent;
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    sent.push_back(MakeSample<JointState>(seed));
+    writer.WriteAsIs(sent.back());
+  }
+
+  auto receiver = MakeParticipant("receiver");
+  auto late = receiver->CreateReader<JointState>(TopicPrefix(), qos);
+  const auto received = TakeUntil(late, 8);
+  ASSERT_EQ(received.size(), 8u);  // the last 8 of the 10, in order
+  for (std::size_t i = 0; i < received.size(); ++i) {
+    EXPECT_TRUE(received[i] == sent[i + 2]) << "sample " << i << ": " << ToText(received[i]);
+  }
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(late.Take().has_value());
+}
+
 TEST_P(TransportContract, DispatchRunsHandlersOnTheCallingThreadInOrder) {
   auto sender = MakeParticipant("sender");
   auto receiver = MakeParticipant("receiver");

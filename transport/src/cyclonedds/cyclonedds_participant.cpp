@@ -71,6 +71,12 @@ QosPtr EndpointQos(const Qos& qos) {
                                         ? DDS_DURABILITY_TRANSIENT_LOCAL
                                         : DDS_DURABILITY_VOLATILE);
   dds_qset_history(result.get(), DDS_HISTORY_KEEP_LAST, qos.depth);
+  // Cyclone keeps a transient-local writer's historical data (what a late reader gets) by
+  // the durability-service QoS, whose default is keep-last 1; Fast DDS uses the history
+  // depth (the contract test holds both to it). Without this a reader that matched after
+  // the first two samples lost the first: a real-time run's tick 0, in 2 of 20 loaded runs.
+  dds_qset_durability_service(result.get(), 0, DDS_HISTORY_KEEP_LAST, qos.depth,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return result;
 }
 
