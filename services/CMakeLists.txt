@@ -15,7 +15,8 @@ add_library(viewplan_services STATIC
   common/src/recorder_service.cpp
   common/src/results.cpp
   common/src/ros_outputs.cpp
-  common/src/supervisor.cpp)
+  common/src/supervisor.cpp
+  common/src/timing_log.cpp)
 add_library(viewplan::services ALIAS viewplan_services)
 target_include_directories(viewplan_services PUBLIC common/include)
 # Default scenario files are found in the source tree, whatever the working directory.
@@ -34,10 +35,16 @@ foreach(service world camera estimator planner recorder)
   viewplan_set_warnings(viewplan_${service})
 endforeach()
 
-add_executable(viewplan viewplan/main.cpp)
+add_executable(viewplan viewplan/main.cpp viewplan/process.cpp viewplan/bench_latency.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::services)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
 viewplan_set_warnings(viewplan)
+# The raw-DDS baseline of `viewplan bench latency`.
+add_executable(viewplan_latency_probe latency_probe/main.cpp)
+target_link_libraries(viewplan_latency_probe PRIVATE viewplan::services)
+set_target_properties(viewplan_latency_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+viewplan_set_warnings(viewplan_latency_probe)
+add_dependencies(viewplan viewplan_latency_probe)
 # The figures script, beside the executables, where `viewplan` looks for it.
 configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py
                ${VIEWPLAN_BIN_DIR}/viewplan_figures.py COPYONLY)

@@ -160,6 +160,13 @@ add_test(NAME run_realtime_counts_deadline_misses
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
 
+# The latency benchmark's short run: it must produce its report (label bench; speed is
+# measured in docs/benchmarks.md, never judged by a test).
+viewplan_test_domain(domain)
+add_test(NAME bench_latency_smoke
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench/latency_smoke.sh" "${viewplan_exe}" ${domain})
+set_tests_properties(bench_latency_smoke PROPERTIES LABELS bench TIMEOUT 180)
+
 # The main job's claim, over DDS: 20 seeds of each strategy, every run its own processes
 # (about 30 s each). The paper's gap where the filters take the object as static; no gap
 # with the matched random walk (docs/results.md explains both).

@@ -3,6 +3,9 @@
 //   viewplan run      one strategy, one seed: every service as its own process over DDS
 //                     (or as threads in this process with --transport inproc)
 //   viewplan compare  S1, S2 and S3 over many seeds, with a progress display
+//   viewplan bench latency
+//                     the system in real time: per-hop latency and jitter against a raw
+//                     DDS baseline, deadline misses, CPU per process (bench_latency.hpp)
 //
 // Both write a results folder (services/common/include/viewplan/services/results.hpp).
 #include <fcntl.h>
@@ -23,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_latency.hpp"
+#include "process.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -35,6 +40,8 @@ namespace {
 namespace fs = std::filesystem;
 namespace services = viewplan::services;
 namespace core = viewplan::core;
+using viewplan::cli::Spawn;
+using viewplan::cli::WaitFor;
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void OnSignal(int) { g_interrupted = true; }
@@ -48,28 +55,6 @@ std::string Python() {
   if (const char* python = std::getenv("VIEWPLAN_PYTHON")) return python;
   // Debian's python3-matplotlib is for Debian's interpreter, whatever else is on PATH.
   return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-}
-
-int Spawn(const std::vector<std::string>& arguments, bool quiet) {
-  std::vector<char*> argv;
-  std::vector<std::string> copy = arguments;
-  for (std::string& argument : copy) argv.push_back(argument.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) return -1;
-  return pid;
-}
-
-int WaitFor(int pid) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 int MakeFigures(const std::string& out_dir) {
@@ -363,9 +348,58 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_common.out_dir,
                       "results folder (default results/<scenario>-compare)");
 
+  viewplan::cli::LatencyBenchOptions bench_options;
+  bench_options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
+  bench->require_subcommand(1);
+  CLI::App* latency = bench->add_subcommand(
+      "latency",
+      "the whole system in real time on this build's DDS vendor: per-hop and end-to-end "
+      "latency and jitter, each hop next to the vendor's raw one-way latency for the same "
+      "payload (measured in the same invocation), deadline misses, CPU per process");
+  latency
+      ->add_option("--scenario", bench_options.scenario,
+                   "scenario YAML file (its walk is lengthened to fill --duration)")
+      ->capture_default_str();
+  latency->add_option("--strategy", bench_options.strategy, "S1, S2 or S3")
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  latency->add_option("--rate", bench_options.rate_hz, "instants per second")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  latency->add_option("--duration", bench_options.duration_s, "seconds of the system run")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  latency
+      ->add_option("--baseline-duration", bench_options.baseline_s,
+                   "seconds of the raw-DDS baseline (at --rate)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  latency
+      ->add_option("--warmup", bench_options.warmup_s,
+                   "seconds at the start not counted (DDS discovery settling)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  latency->add_option("--cpus", bench_options.cpus, "CPUs to pin everything to, as for taskset -c")
+      ->capture_default_str();
+  latency->add_flag("--load", bench_options.load,
+                    "keep the last of --cpus busy with a spinning process during the run");
+  latency->add_flag("--fifo", bench_options.fifo,
+                    "run the services under SCHED_FIFO (the report says if it was refused)");
+  latency
+      ->add_option("--domain", bench_options.domain,
+                   "DDS domain id (0-232); default: a free one in 70-101")
+      ->check(CLI::Range(0, 232));
+  latency->add_option("--out", bench_options.out_dir,
+                      "output folder (default results/bench-latency-<vendor>)");
+
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  if (*latency) {
+    bench_options.bin_dir = SelfDirectory().string();
+    return viewplan::cli::BenchLatency(bench_options, g_interrupted);
+  }
   if (*compare) return Compare(compare_common, strategies, seeds, first_seed, jobs);
   return Run(run_common, strategy, seed, domain, bin_dir_for, no_report, quiet);
 }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -14,8 +15,11 @@
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/services.hpp"
 #include "viewplan/services/supervisor.hpp"
+#include "viewplan/services/timing_log.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/services/wire_convert.hpp"
+#include "viewplan/transport/cdr_size.hpp"
+#include "viewplan/wire/std_msgs/msg/Header.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
 
@@ -126,6 +130,85 @@ INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
                            return core::StrategyName(param_info.param);
                          });
 
+std::map<std::string, int> CountEvents(const fs::path& csv, bool* receive_after_send) {
+  std::map<std::string, int> counts;
+  std::ifstream file(csv);
+  std::string line;
+  std::getline(file, line);
+  while (std::getline(file, line)) {
+    std::stringstream fields(line);
+    std::string event, instant, send, receive;
+    std::getline(fields, event, ',');
+    std::getline(fields, instant, ',');
+    std::getline(fields, send, ',');
+    std::getline(fields, receive, ',');
+    ++counts[event];
+    if (std::stoll(receive) < std::stoll(send)) *receive_after_send = false;
+  }
+  return counts;
+}
+
+// The latency benchmark's records: every hop of every instant, and the science unchanged.
+TEST(Timing, ARunRecordsEveryHopOfEveryInstantAndGivesTheSameResults) {
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 2);
+  const fs::path dir = TemporaryDirectory("timing");
+  settings.timing_dir = (dir / "timing").string();
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = (dir / "out").string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 2);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (RunName(settings.strategy, 2) + ".csv")),
+            RunCsv(expected));
+
+  const int instants = static_cast<int>(expected.instants.size());
+  bool ordered = true;
+  for (const char* camera : {"camera-wide", "camera-tele"}) {
+    SCOPED_TRACE(camera);
+    const auto counts = CountEvents(dir / "timing" / (std::string(camera) + ".csv"), &ordered);
+    EXPECT_EQ(counts.at("truth"), instants);
+    EXPECT_EQ(counts.at("command"), instants);
+    EXPECT_EQ(counts.at("compute"), instants);
+    EXPECT_EQ(counts.count("deadline_miss"), 0u);  // lockstep never misses
+  }
+  const auto estimator = CountEvents(dir / "timing" / "estimator.csv", &ordered);
+  EXPECT_EQ(estimator.at("measurement"), 2 * instants);
+  EXPECT_EQ(estimator.at("compute"), instants);
+  for (const char* planner : {"planner-sl", "planner-ot"}) {
+    SCOPED_TRACE(planner);
+    const auto counts = CountEvents(dir / "timing" / (std::string(planner) + ".csv"), &ordered);
+    EXPECT_EQ(counts.at("estimate"), instants);  // after each instant; not the prior
+    EXPECT_EQ(counts.at("compute"), instants);   // from the prior and all but the last estimate
+  }
+  EXPECT_TRUE(ordered) << "a message was received before it was sent";
+  fs::remove_all(dir);
+}
+
+TEST(Timing, AFullLogDropsRecordsInsteadOfGrowing) {
+  TimingLog log;
+  log.Computed(0, 1.0);  // not enabled: nothing
+  EXPECT_TRUE(log.records().empty());
+  EXPECT_EQ(log.dropped(), 0u);
+  log.Enable(2);
+  for (std::uint32_t instant = 0; instant < 3; ++instant) log.Computed(instant, 0.5);
+  EXPECT_EQ(log.records().size(), 2u);
+  EXPECT_EQ(log.records().capacity(), 2u);
+  EXPECT_EQ(log.dropped(), 1u);
+}
+
+TEST(CdrSize, CountsClassicCdrWithItsAlignment) {
+  wire::builtin_interfaces::msg::Time stamp{};
+  EXPECT_EQ(transport::CdrSize(stamp), 4u + 8u);  // encapsulation, sec, nanosec
+  wire::std_msgs::msg::Header header{};
+  header.frame_id = "map";
+  EXPECT_EQ(transport::CdrSize(header), 4u + 8u + 4u + 4u);  // + length, "map\0"
+  wire::std_msgs::msg::Header empty_frame{};
+  EXPECT_EQ(transport::CdrSize(empty_frame), 4u + 8u + 4u + 1u);
+}
+
 TEST(Isolation, EachS3PlannerCanReceiveOnlyItsOwnFilter) {
   auto network = transport::CreateInProcessNetwork();
   auto estimator_participant = transport::CreateInProcessParticipant(network, {0, "estimator"});
@@ -153,6 +236,41 @@ TEST(Isolation, EachS3PlannerCanReceiveOnlyItsOwnFilter) {
   EXPECT_EQ(ot_sees_tracker, 1);
   EXPECT_EQ(sl_sees_tracker, 0);
   EXPECT_EQ(ot_sees_localization, 0);
+}
+
+// A planner whose reader matched late gets the estimator's history, and a vendor may hand
+// over a newer estimate before the prior (seen with Cyclone in real time): it plans every
+// instant all the same, in order.
+TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
+  auto network = transport::CreateInProcessNetwork();
+  auto planner_participant = transport::CreateInProcessParticipant(network, {0, "planner/sl"});
+  auto estimator_participant = transport::CreateInProcessParticipant(network, {0, "estimator"});
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  PlannerService planner(*planner_participant, settings, PlannerTask::kSelfLocalization);
+  std::vector<std::uint32_t> commanded;
+  auto commands = estimator_participant->CreateReader<msg::ViewCommand>(
+      topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
+      [&commanded](const msg::ViewCommand& command) { commanded.push_back(command.instant); });
+  auto writer = estimator_participant->CreateWriter<msg::Estimate>(
+      topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}));
+  const core::Estimator estimator(settings.scenario, settings.strategy);
+  const auto estimate = [&](int instant, bool prior) {
+    return ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION,
+                      instant, prior, std::nullopt);
+  };
+  for (auto [instant, prior] : {std::pair{1, false}, {0, false}, {0, true}, {2, false}}) {
+    msg::Estimate sample = estimate(instant, prior);
+    writer.Write(sample);
+  }
+  msg::Estimate repeat = estimate(1, false);
+  writer.Write(repeat);
+  for (int i = 0; i < 5; ++i) {
+    planner_participant->Dispatch(std::chrono::milliseconds(10));
+    estimator_participant->Dispatch(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(commanded, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  EXPECT_EQ(planner.last_instant(), 2);
+  EXPECT_EQ(planner.rejected_samples(), 1u);  // the repeat
 }
 
 TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {

@@ -160,6 +160,8 @@ TEST_P(TransportContract, PartitionsIsolateTopicsOfTheSameName) {
       receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep, {"ot"}));
   auto sl_reader =
       receiver->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep, {"sl"}));
+  // Both sides: a volatile sample reaches only a reader its writer has matched already.
+  ASSERT_TRUE(WaitForMatched(sl_writer, 1, kMatchTimeout));
   ASSERT_TRUE(WaitForMatched(sl_reader, 1, kMatchTimeout));
   Tick tick;
   tick.instant = 7;

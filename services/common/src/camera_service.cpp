@@ -94,6 +94,7 @@ void CameraService::OnExternalCommand(const ros::JointState& command) {
 }
 
 void CameraService::OnCommand(const msg::ViewCommand& command) {
+  RecordReceived(TimingEvent::kCommand, command);
   if (command.instant >= static_cast<std::uint32_t>(instants_) ||
       command.camera != topics::CameraName(role_)) {
     ++rejected_;
@@ -105,6 +106,7 @@ void CameraService::OnCommand(const msg::ViewCommand& command) {
 }
 
 void CameraService::OnTruth(const msg::GroundTruth& truth) {
+  RecordReceived(TimingEvent::kTruth, truth);
   try {
     pending_truth_[truth.instant] = FromGroundTruth(truth);
   } catch (const std::invalid_argument&) {
@@ -131,7 +133,10 @@ void CameraService::MeasurePending() {
       direction = DirectionOf(*latest_command_);
       command_instant = latest_command_->instant;
     }
-    if (command_instant != instant) ++deadline_misses_;
+    if (command_instant != instant) {
+      ++deadline_misses_;
+      timing_.DeadlineMissed(instant);
+    }
     if (external_) direction = *external_;
     const auto started = std::chrono::steady_clock::now();
     const std::vector<core::Observation> seen = core::Observe(truth, intrinsics_, direction, rng_);
@@ -142,6 +147,7 @@ void CameraService::MeasurePending() {
     measurement.compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     measurement_writer_.Write(measurement);
+    timing_.Computed(instant, measurement.compute_time);
     PublishForRos(direction, measurement.header.stamp);
     last_instant_ = static_cast<int>(instant);
     pending_truth_.erase(pending_truth_.begin());

@@ -18,12 +18,14 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       wide_reader_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
+            RecordReceived(TimingEvent::kMeasurement, measurement);
             measurements_[0][measurement.instant] = measurement;
             EstimatePending();
           })),
       tele_reader_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
+            RecordReceived(TimingEvent::kMeasurement, measurement);
             measurements_[1][measurement.instant] = measurement;
             EstimatePending();
           })),
@@ -71,6 +73,7 @@ void EstimatorService::EstimatePending() {
     measurements_[0].erase(wide);
     measurements_[1].erase(tele);
     ++next_instant_;
+    timing_.Computed(k, compute_time);
     Publish(static_cast<int>(k), /*prior=*/false, compute_time);
   }
 }

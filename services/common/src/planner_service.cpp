@@ -86,10 +86,27 @@ PlannerService::PlannerService(transport::Participant& participant, const RunSet
 void PlannerService::OnEstimate(const msg::Estimate& estimate) {
   // The prior first, then the estimate after each instant, in order.
   const int index = estimate.prior ? -1 : static_cast<int>(estimate.instant);
-  if (index != next_estimate_) {
-    ++rejected_;
+  if (!estimate.prior) RecordReceived(TimingEvent::kEstimate, estimate);
+  if (index < next_estimate_ || index >= static_cast<int>(schedule_.size()) ||
+      early_estimates_.count(index) > 0) {
+    ++rejected_;  // a repeat, or not of this run
     return;
   }
+  if (index > next_estimate_) {
+    early_estimates_.emplace(index, estimate);
+    return;
+  }
+  PlanFrom(estimate);
+  for (auto next = early_estimates_.find(next_estimate_); next != early_estimates_.end();
+       next = early_estimates_.find(next_estimate_)) {
+    const msg::Estimate early = std::move(next->second);
+    early_estimates_.erase(next);
+    PlanFrom(early);
+  }
+}
+
+void PlannerService::PlanFrom(const msg::Estimate& estimate) {
+  const int index = estimate.prior ? -1 : static_cast<int>(estimate.instant);
   const core::FilterState state = FromEstimate(estimate);
   ++next_estimate_;
   const auto next = static_cast<std::size_t>(index + 1);
@@ -137,6 +154,7 @@ void PlannerService::OnEstimate(const msg::Estimate& estimate) {
       break;
     }
   }
+  timing_.Computed(static_cast<std::uint32_t>(instant.index), elapsed());
 }
 
 bool PlannerService::Finished() const {

@@ -114,9 +114,8 @@ void RecorderService::RecordPending() {
     times_.measurement.push_back(in.measurement[0]->compute_time);
     times_.measurement.push_back(in.measurement[1]->compute_time);
     for (const auto& measurement : in.measurement) {
-      if (measurement->command_instant != measurement->instant) ++misses_;
+      if (measurement->command_instant != measurement->instant) ++deadline_misses_;
     }
-    deadline_misses_ = misses_;
     inputs_.erase(found);
 
     if (result_.instants.size() == schedule_.size()) {
@@ -126,7 +125,7 @@ void RecorderService::RecordPending() {
       report.result = &result_;
       report.true_features = &true_features_;
       report.estimated_features = &estimated_features_;
-      report.deadline_misses = misses_;
+      report.deadline_misses = deadline_misses_;
       report.planning = Describe(times_.planning);
       report.estimation = Describe(times_.estimation);
       report.measurement = Describe(times_.measurement);
@@ -166,8 +165,11 @@ std::optional<std::string> RecorderService::WaitingFor() const {
   return missing + " of instant " + std::to_string(k);
 }
 
-std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
-                                     const RunSettings& settings, const std::string& out_dir) {
+namespace {
+
+std::unique_ptr<Service> MakeServiceNamed(const std::string& name,
+                                          transport::Participant& participant,
+                                          const RunSettings& settings, const std::string& out_dir) {
   if (name == "world") return std::make_unique<WorldService>(participant, settings);
   if (name == "camera/wide") {
     return std::make_unique<CameraService>(participant, settings, core::CameraRole::kWide);
@@ -182,6 +184,17 @@ std::unique_ptr<Service> MakeService(const std::string& name, transport::Partici
   }
   if (name == "recorder") return std::make_unique<RecorderService>(participant, settings, out_dir);
   throw std::invalid_argument("unknown service '" + name + "'");
+}
+
+}  // namespace
+
+std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
+                                     const RunSettings& settings, const std::string& out_dir) {
+  std::unique_ptr<Service> service = MakeServiceNamed(name, participant, settings, out_dir);
+  if (!settings.timing_dir.empty()) {
+    service->EnableTiming(core::Schedule(settings.scenario.walk).size());
+  }
+  return service;
 }
 
 }  // namespace viewplan::services

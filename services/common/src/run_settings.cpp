@@ -16,6 +16,15 @@ core::Scenario LoadScenarioFile(const std::string& path) {
   return core::ParseScenario(text.str(), path);
 }
 
+std::string TimingPath(const RunSettings& settings, const std::string& service) {
+  if (settings.timing_dir.empty()) return "";
+  std::string file = service;
+  for (char& c : file) {
+    if (c == '/') c = '-';
+  }
+  return settings.timing_dir + "/" + file + ".csv";
+}
+
 core::Strategy ParseStrategy(const std::string& name) {
   if (name == "S1") return core::Strategy::kS1;
   if (name == "S2") return core::Strategy::kS2;

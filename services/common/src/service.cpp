@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <thread>
 
 #include "viewplan/services/topics.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
@@ -103,12 +104,30 @@ int RunService(transport::Participant& participant, Service& service, const Loop
     auto last_report = Clock::now();
     while (true) {
       if (stop) return 128 + signal_number;
-      participant.Dispatch(std::chrono::milliseconds(20));
+      // Wait for messages, but not past the service's next time-driven work (the real-time
+      // world's next instant): a fixed wait would send instants in bursts of two.
+      auto wait = std::chrono::milliseconds(20);
+      const auto due = service.NextDue();
+      if (due) {
+        const auto left = std::chrono::floor<std::chrono::milliseconds>(*due - Clock::now());
+        wait = std::clamp(left, std::chrono::milliseconds(0), wait);
+      }
+      participant.Dispatch(wait);
+      if (due && *due > Clock::now() && *due - Clock::now() < std::chrono::milliseconds(1)) {
+        std::this_thread::sleep_until(*due);  // Dispatch() waits in whole milliseconds
+      }
       const auto now = Clock::now();
       service.Poll(now);
-      if (control && control->command == msg::RunControl_Constants::STOP) return kExitOk;
+      if (control && control->command == msg::RunControl_Constants::STOP) {
+        // The run is over: now, off the hot path, the timing records go to their file.
+        if (!options.timing_path.empty()) service.timing().WriteCsv(options.timing_path);
+        return kExitOk;
+      }
       if (control && control->command == msg::RunControl_Constants::ABORT) {
-        return fail(kExitAborted, "aborted: " + control->reason);
+        // Said in its log: what it was waiting for, which may be why another one failed.
+        const std::optional<std::string> waiting = service.WaitingFor();
+        return fail(kExitAborted, "aborted: " + control->reason +
+                                      (waiting ? "; it was waiting for " + *waiting : ""));
       }
       if (service.Finished() && !reported_done) {
         status.Report(msg::ServiceStatus_Constants::DONE);

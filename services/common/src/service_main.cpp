@@ -48,6 +48,9 @@ void AddRunOptions(CLI::App& app, ProcessOptions& options) {
                  "subscribers")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  app.add_option("--timing-dir", options.timing_dir,
+                 "write this service's receive and compute times to DIR/<service>.csv when "
+                 "the run stops (viewplan bench latency)");
 }
 
 int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
@@ -64,6 +67,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     settings.ros_namespace = options.ros_namespace;
     settings.accept_external_commands = options.accept_external_commands;
     settings.ros_subscribers = options.ros_subscribers;
+    settings.timing_dir = options.timing_dir;
   } catch (const std::exception& error) {
     std::cerr << name << ": " << error.what() << "\n";
     return kExitUsage;
@@ -79,6 +83,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     loop.timeout = settings.timeout;
     loop.rate_hz = settings.rate_hz;
     loop.ros_subscribers = settings.ros_subscribers;
+    loop.timing_path = TimingPath(settings, name);
     return RunService(*participant, *service, loop, g_stop, g_signal);
   } catch (const std::invalid_argument& error) {
     std::cerr << name << ": " << error.what() << "\n";

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -55,6 +56,9 @@ class Launcher {
   virtual void KillAll() = 0;
   virtual bool AnyRunning() const = 0;
   virtual std::string Describe(const std::string& name) const = 0;
+  /// CPU time (user + system) of each service that has ended, in seconds; empty for
+  /// threads, which share the process's.
+  virtual std::map<std::string, double> CpuSeconds() const { return {}; }
 };
 
 std::string LogName(const std::string& service) {
@@ -118,8 +122,10 @@ class ProcessLauncher final : public Launcher {
     for (Child& child : children_) {
       if (!child.running) continue;
       int status = 0;
-      if (waitpid(child.pid, &status, WNOHANG) != child.pid) continue;
+      rusage usage{};
+      if (wait4(child.pid, &status, WNOHANG, &usage) != child.pid) continue;
       child.running = false;
+      child.cpu_seconds = CpuSecondsOf(usage);
       Ended end{child.name, 0, ""};
       if (WIFSIGNALED(status)) {
         end.exit_code = 128 + WTERMSIG(status);
@@ -144,8 +150,10 @@ class ProcessLauncher final : public Launcher {
     for (Child& child : children_) {
       if (!child.running) continue;
       kill(child.pid, SIGKILL);
-      waitpid(child.pid, nullptr, 0);
+      rusage usage{};
+      wait4(child.pid, nullptr, 0, &usage);
       child.running = false;
+      child.cpu_seconds = CpuSecondsOf(usage);
     }
   }
 
@@ -166,6 +174,14 @@ class ProcessLauncher final : public Launcher {
     return name;
   }
 
+  std::map<std::string, double> CpuSeconds() const override {
+    std::map<std::string, double> seconds;
+    for (const Child& child : children_) {
+      if (!child.running) seconds[child.name] = child.cpu_seconds;
+    }
+    return seconds;
+  }
+
   ~ProcessLauncher() override { KillAll(); }
 
  private:
@@ -173,7 +189,14 @@ class ProcessLauncher final : public Launcher {
     std::string name, executable, log;
     pid_t pid;
     bool running;
+    double cpu_seconds = 0.0;
   };
+  static double CpuSecondsOf(const rusage& usage) {
+    const auto seconds = [](const timeval& time) {
+      return static_cast<double>(time.tv_sec) + static_cast<double>(time.tv_usec) * 1e-6;
+    };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  }
   const SupervisorOptions& options_;
   std::vector<std::string> common_;
   fs::path log_dir_;
@@ -203,6 +226,7 @@ class ThreadLauncher final : public Launcher {
         loop.timeout = options_.settings.timeout;
         loop.rate_hz = options_.settings.rate_hz;
         loop.ros_subscribers = options_.settings.ros_subscribers;
+        loop.timing_path = TimingPath(options_.settings, raw->name);
         code = RunService(*participant, *service, loop, stop_, signal_);
       } catch (const std::exception& error) {
         std::cerr << raw->name << ": " << error.what() << "\n";
@@ -296,6 +320,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   const std::vector<ServiceSpec> services = ServicesOf(settings.strategy);
   const std::string run_name = RunName(settings.strategy, settings.seed);
   RemoveRunFiles(options);
+  if (!settings.timing_dir.empty()) fs::create_directories(settings.timing_dir);
 
   std::shared_ptr<transport::InProcessNetwork> network;
   std::unique_ptr<transport::Participant> participant;
@@ -323,6 +348,10 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     if (settings.ros_subscribers > 0) {
       arguments.push_back("--ros-subscribers");
       arguments.push_back(std::to_string(settings.ros_subscribers));
+    }
+    if (!settings.timing_dir.empty()) {
+      arguments.push_back("--timing-dir");
+      arguments.push_back(settings.timing_dir);
     }
     launcher = std::make_unique<ProcessLauncher>(options, std::move(arguments));
   }
@@ -359,7 +388,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     }
     launcher->KillAll();
     RemoveRunFiles(options);
-    return RunOutcome{1, message};
+    return RunOutcome{1, message, {}};
   };
 
   try {
@@ -439,6 +468,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     }
   }
   std::string message = run_name + " complete";
+  const std::map<std::string, double> cpu_seconds = launcher->CpuSeconds();
   if (hung_at_stop) message += "; some services did not exit within 10 s of STOP and were killed";
   for (const auto& [name, status] : states) {
     if (status.rejected_samples > 0) {
@@ -446,7 +476,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
           "; " + name + " rejected " + std::to_string(status.rejected_samples) + " sample(s)";
     }
   }
-  return {0, message};
+  return {0, message, cpu_seconds};
 }
 
 DomainLease::~DomainLease() {

@@ -66,6 +66,13 @@ void WorldService::Poll(std::chrono::steady_clock::time_point now) {
   }
 }
 
+std::optional<std::chrono::steady_clock::time_point> WorldService::NextDue() const {
+  if (!started_ || settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
+  const double due = static_cast<double>(world_.truth().instant + 1) / settings_.rate_hz;
+  return start_time_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(due));
+}
+
 void WorldService::Advance() {
   world_.Advance();
   const core::Truth& truth = world_.truth();

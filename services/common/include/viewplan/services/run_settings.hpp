@@ -35,7 +35,13 @@ struct RunSettings {
   /// Services wait for this many ROS 2 subscribers on each of their ROS 2 topics before
   /// they report READY (so a viewer sees the whole run); 0: do not wait.
   int ros_subscribers = 0;
+  /// Every service records its receive and compute times and writes them to
+  /// <timing_dir>/<service>.csv when the run stops (`viewplan bench latency`); empty: off.
+  std::string timing_dir;
 };
+
+/// <timing_dir>/<service>.csv, "camera/wide" -> "camera-wide.csv"; empty without a dir.
+std::string TimingPath(const RunSettings& settings, const std::string& service);
 
 /// Reads and validates a scenario file (core::ParseScenario); throws core::ScenarioError
 /// naming the file, or std::runtime_error if it cannot be read.

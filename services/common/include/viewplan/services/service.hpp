@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/timing_log.hpp"
+#include "viewplan/transport/cdr_size.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
@@ -28,6 +30,10 @@ class Service {
   virtual void Start() {}
   /// Called after every dispatch round: time-driven work (the real-time world).
   virtual void Poll(std::chrono::steady_clock::time_point /*now*/) {}
+  /// When Poll() next has time-driven work to do; nothing if it has none.
+  virtual std::optional<std::chrono::steady_clock::time_point> NextDue() const {
+    return std::nullopt;
+  }
   /// Its part of the run is done (it may still be needed by late readers).
   virtual bool Finished() const = 0;
   /// What it waits for now, e.g. "viewplan/camera/tele/measurement of instant 12 from
@@ -40,6 +46,10 @@ class Service {
   std::uint64_t deadline_misses() const { return deadline_misses_; }
   /// The fewest readers matched by any of its ROS 2 writers (INT32_MAX without any).
   std::int32_t fewest_ros_subscribers() const;
+  /// Its receive and compute times, when enabled (the latency benchmark).
+  const TimingLog& timing() const { return timing_; }
+  /// Starts recording them, with room for a run of `instants` instants.
+  void EnableTiming(std::size_t instants) { timing_.Enable(8 * (instants + 1)); }
 
  protected:
   /// Registers a ROS 2 writer, so that a run can wait for ROS 2 subscribers to match.
@@ -47,9 +57,18 @@ class Service {
   void WatchRosWriter(const transport::Writer<T>& writer) {
     ros_writers_.push_back([&writer] { return writer.Status(); });
   }
+  /// Notes, when timing is on, that `message` (a viewplan_msgs type) has just arrived.
+  template <class T>
+  void RecordReceived(TimingEvent event, const T& message) noexcept {
+    if (timing_.enabled()) {
+      timing_.Received(event, message.instant, message.info.send_stamp,
+                       transport::CdrSize(message));
+    }
+  }
 
   std::uint64_t rejected_ = 0;
   std::uint64_t deadline_misses_ = 0;
+  TimingLog timing_;
 
  private:
   std::vector<std::function<transport::EndpointStatus()>> ros_writers_;
@@ -72,6 +91,8 @@ struct LoopOptions {
   double rate_hz = 100.0;
   /// How long to wait for START (the supervisor may still be starting others).
   std::chrono::milliseconds start_timeout{60000};
+  /// Where to write the service's TimingLog (CSV) when the run stops; empty: nowhere.
+  std::string timing_path;
   /// Report READY only once every ROS 2 writer has matched this many readers (an RViz, a
   /// bag recorder, a test), so that they see the run from its first instant.
   int ros_subscribers = 0;

@@ -22,6 +22,7 @@ struct ProcessOptions {
   bool accept_external_commands = false;
   int ros_subscribers = 0;
   std::string out_dir = "results";  // the recorder's
+  std::string timing_dir;           // RunSettings::timing_dir
 };
 
 /// Adds --scenario, --strategy, --seed, --domain, --mode, --rate, --timeout to `app`.

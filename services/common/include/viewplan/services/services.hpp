@@ -29,6 +29,7 @@ class WorldService final : public Service {
   WorldService(transport::Participant& participant, const RunSettings& settings);
   void Start() override;
   void Poll(std::chrono::steady_clock::time_point now) override;
+  std::optional<std::chrono::steady_clock::time_point> NextDue() const override;
   bool Finished() const override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return world_.truth().instant; }
@@ -140,6 +141,8 @@ class PlannerService final : public Service {
 
  private:
   void OnEstimate(const msg::Estimate& estimate);
+  /// Plans from the estimate that comes next in the run (the prior, then instant 0, ...).
+  void PlanFrom(const msg::Estimate& estimate);
 
   RunSettings settings_;
   PlannerTask task_;
@@ -147,6 +150,9 @@ class PlannerService final : public Service {
   std::vector<core::Instant> schedule_;
   core::Plan current_;
   int next_estimate_ = -1;  // -1: the prior
+  /// Estimates that came before the one they follow (a reader that matched late gets the
+  /// writer's history, and the vendor may hand over newer samples first).
+  std::map<int, msg::Estimate> early_estimates_;
   std::optional<transport::Writer<msg::ViewCommand>> wide_writer_;
   std::optional<transport::Writer<msg::ViewCommand>> tele_writer_;
   std::string estimate_topic_;
@@ -185,7 +191,6 @@ class RecorderService final : public Service {
   struct StageTimes {
     std::vector<double> planning, estimation, measurement;
   } times_;
-  std::uint64_t misses_ = 0;
   bool written_ = false;
   transport::Reader<msg::GroundTruth> truth_reader_;
   std::optional<transport::Reader<msg::Estimate>> coupled_reader_;

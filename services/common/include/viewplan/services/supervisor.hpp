@@ -35,6 +35,9 @@ struct SupervisorOptions {
 struct RunOutcome {
   int exit_code = 0;    ///< 0: the run's files are complete
   std::string message;  ///< what happened, naming the service on failure
+  /// CPU time (user + system, seconds) of each service process of a complete run; empty
+  /// for an in-process run.
+  std::map<std::string, double> cpu_seconds;
 };
 
 RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool>& interrupted);

@@ -1,0 +1,462 @@
+#include "bench_latency.hpp"
+
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+#include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/core/walking.hpp"
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/supervisor.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace services = viewplan::services;
+
+// ---------------------------------------------------------------- the machine
+
+/// "0,1" or "0-1,3" -> CPU numbers; throws std::invalid_argument.
+std::vector<int> ParseCpuList(const std::string& text) {
+  std::vector<int> cpus;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const auto dash = item.find('-');
+    try {
+      const int first = std::stoi(item.substr(0, dash));
+      const int last = dash == std::string::npos ? first : std::stoi(item.substr(dash + 1));
+      if (first < 0 || last < first || last >= CPU_SETSIZE) throw std::out_of_range(item);
+      for (int cpu = first; cpu <= last; ++cpu) cpus.push_back(cpu);
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument("--cpus wants a list like 0,1 or 0-1, got '" + text + "'");
+    }
+  }
+  if (cpus.empty()) throw std::invalid_argument("--cpus is empty");
+  return cpus;
+}
+
+/// Pins this process (and so every process it starts) to `cpus`; throws with the reason.
+void PinTo(const std::vector<int>& cpus) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int cpu : cpus) CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof set, &set) != 0) {
+    throw std::runtime_error("cannot pin to CPUs (--cpus): " + std::string(std::strerror(errno)) +
+                             " (does this machine have them? see nproc)");
+  }
+}
+
+/// A process that keeps one CPU busy until it is destroyed (the --load option).
+class BusyLoop {
+ public:
+  explicit BusyLoop(int cpu) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(cpu, &set);
+      sched_setaffinity(0, sizeof set, &set);
+      volatile std::uint64_t spin = 0;
+      while (true) spin = spin + 1;
+    }
+    if (pid_ < 0)
+      throw std::runtime_error("cannot start the CPU load: " + std::string(strerror(errno)));
+  }
+  BusyLoop(const BusyLoop&) = delete;
+  BusyLoop& operator=(const BusyLoop&) = delete;
+  ~BusyLoop() {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+/// Switches this process (and what it starts) to SCHED_FIFO; what happened, in words.
+std::string TryFifo() {
+  sched_param param{};
+  param.sched_priority = 10;
+  if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) return "SCHED_FIFO, priority 10";
+  return std::string("SCHED_OTHER: SCHED_FIFO was asked for but is not permitted here (") +
+         std::strerror(errno) + ")";
+}
+
+// ---------------------------------------------------------------- the scenario
+
+/// The scenario's text with walk.steps set to `steps`, checked by parsing it back.
+std::string WithSteps(const std::string& path, int steps) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error("cannot read scenario file " + path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(file, line);) lines.push_back(line);
+  bool in_walk = false, replaced = false;
+  for (std::string& line : lines) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') in_walk = line.rfind("walk:", 0) == 0;
+    const auto key = line.find("steps:");
+    if (in_walk && !replaced && key != std::string::npos && line.find_first_not_of(' ') == key) {
+      line = line.substr(0, key) + "steps: " + std::to_string(steps) +
+             "  # set by viewplan bench latency";
+      replaced = true;
+    }
+  }
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  if (!replaced || core::ParseScenario(text, path).walk.steps != steps) {
+    throw std::runtime_error("cannot set walk.steps in " + path +
+                             " (the benchmark lengthens the walk to fill --duration)");
+  }
+  return text;
+}
+
+// ---------------------------------------------------------------- the numbers
+
+struct Stats {
+  std::size_t count = 0;
+  double p50 = 0, p90 = 0, p99 = 0, p999 = 0, max = 0;
+  double jitter() const { return p99 - p50; }
+};
+
+/// Nearest-rank percentiles of `values`.
+Stats Describe(std::vector<double> values) {
+  Stats stats;
+  stats.count = values.size();
+  if (values.empty()) return stats;
+  std::sort(values.begin(), values.end());
+  const auto at = [&values](double q) {
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+  };
+  stats.p50 = at(0.50);
+  stats.p90 = at(0.90);
+  stats.p99 = at(0.99);
+  stats.p999 = at(0.999);
+  stats.max = values.back();
+  return stats;
+}
+
+double Median(std::vector<double> values) { return values.empty() ? 0.0 : Describe(values).p50; }
+
+struct TimingRow {
+  std::string event;
+  std::uint32_t instant = 0;
+  std::int64_t send_ns = 0, receive_ns = 0;
+  std::uint32_t bytes = 0;
+  double value = 0;
+};
+
+std::vector<TimingRow> ReadTiming(const fs::path& path) {
+  std::ifstream file(path);
+  if (!file)
+    throw std::runtime_error("no timing file " + path.string() + " (did the service run?)");
+  std::vector<TimingRow> rows;
+  std::string line;
+  std::getline(file, line);  // header
+  while (std::getline(file, line)) {
+    TimingRow row;
+    char event[32] = {};
+    long long send = 0, receive = 0;
+    if (std::sscanf(line.c_str(), "%31[^,],%u,%lld,%lld,%u,%lf", event, &row.instant, &send,
+                    &receive, &row.bytes, &row.value) != 6) {
+      throw std::runtime_error("malformed line in " + path.string() + ": " + line);
+    }
+    row.event = event;
+    row.send_ns = send;
+    row.receive_ns = receive;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// One hop: latencies [µs] and payload sizes of the messages that made it.
+struct Hop {
+  std::string name;
+  std::vector<double> latency_us;
+  std::vector<double> bytes;
+  void Add(const TimingRow& row) {
+    latency_us.push_back(static_cast<double>(row.receive_ns - row.send_ns) / 1e3);
+    bytes.push_back(row.bytes);
+  }
+};
+
+std::string Us(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", value);
+  return text;
+}
+
+std::string Ratio(double value, double baseline) {
+  if (baseline <= 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f×", value / baseline);
+  return text;
+}
+
+// ---------------------------------------------------------------- the baseline
+
+/// Raw one-way latencies [µs] by payload size, from two viewplan_latency_probe processes.
+std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
+    const LatencyBenchOptions& options, std::uint32_t domain,
+    const std::vector<std::uint32_t>& sizes, const fs::path& out) {
+  std::string list;
+  for (std::uint32_t size : sizes) list += (list.empty() ? "" : ",") + std::to_string(size);
+  const int count =
+      std::max(1, static_cast<int>(std::lround(options.rate_hz * options.baseline_s)));
+  const std::string probe = (fs::path(options.bin_dir) / "viewplan_latency_probe").string();
+  const std::string csv = (out / "baseline.csv").string();
+  const std::vector<std::string> common = {"--domain", std::to_string(domain), "--bytes", list,
+                                           "--count",  std::to_string(count)};
+  std::vector<std::string> receive = {probe, "--role", "receive", "--out", csv};
+  receive.insert(receive.end(), common.begin(), common.end());
+  std::vector<std::string> send = {probe, "--role", "send", "--rate",
+                                   std::to_string(options.rate_hz)};
+  send.insert(send.end(), common.begin(), common.end());
+  const int receiver = Spawn(receive, false, (out / "logs" / "probe-receive.log").string());
+  const int sender = Spawn(send, false, (out / "logs" / "probe-send.log").string());
+  if (receiver < 0 || sender < 0) throw std::runtime_error("cannot start " + probe);
+  const int send_code = WaitFor(sender);
+  const int receive_code = WaitFor(receiver);
+  if (send_code != 0 || receive_code != 0) {
+    throw std::runtime_error("the raw-DDS baseline failed (see " + (out / "logs").string() +
+                             "/probe-*.log)");
+  }
+  std::map<std::uint32_t, std::vector<double>> latencies;
+  std::ifstream file(csv);
+  std::string line;
+  std::getline(file, line);
+  while (std::getline(file, line)) {
+    unsigned bytes = 0;
+    long long sent = 0, received = 0;
+    if (std::sscanf(line.c_str(), "%u,%lld,%lld", &bytes, &sent, &received) == 3) {
+      latencies[bytes].push_back(static_cast<double>(received - sent) / 1e3);
+    }
+  }
+  return latencies;
+}
+
+}  // namespace
+
+int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& interrupted) {
+  const std::string vendor(transport::DdsVendorName());
+  const fs::path out = options.out_dir.empty() ? fs::path("results") / ("bench-latency-" + vendor)
+                                               : fs::path(options.out_dir);
+  services::SupervisorOptions run;
+  std::vector<int> cpus;
+  int instants = 0;
+  try {
+    cpus = ParseCpuList(options.cpus);
+    run.settings.scenario_path = (out / "scenario.yaml").string();
+    const core::Scenario original = services::LoadScenarioFile(options.scenario);
+    // Lengthen the walk so that the run lasts --duration at --rate.
+    const int wanted = std::max(
+        2,
+        static_cast<int>(std::lround(options.rate_hz * (options.warmup_s + options.duration_s))));
+    core::WalkConfig walk = original.walk;
+    walk.steps = (wanted + 1 + walk.measurements_per_step - 1) / walk.measurements_per_step;
+    instants = static_cast<int>(core::Schedule(walk).size());
+    fs::create_directories(out / "logs");
+    services::WriteFileAtomically(run.settings.scenario_path,
+                                  WithSteps(options.scenario, walk.steps));
+    run.settings.scenario = services::LoadScenarioFile(run.settings.scenario_path);
+    run.settings.strategy = services::ParseStrategy(options.strategy);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
+
+  std::string scheduling = "SCHED_OTHER";
+  std::optional<BusyLoop> load;
+  std::optional<services::DomainLease> lease;
+  std::uint32_t domain = 0;
+  try {
+    PinTo(cpus);
+    if (options.load) load.emplace(cpus.back());  // before SCHED_FIFO: the load stays normal
+    if (options.fifo) scheduling = TryFifo();
+    if (options.domain) {
+      domain = *options.domain;
+    } else {
+      lease.emplace(services::LeaseFreeDomain());
+      domain = lease->domain;
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
+
+  run.settings.seed = 1;
+  run.settings.mode = services::Mode::kRealtime;
+  run.settings.rate_hz = options.rate_hz;
+  run.settings.timing_dir = (out / "timing").string();
+  run.transport = services::TransportKind::kDds;
+  run.domain = domain;
+  run.out_dir = (out / "run").string();
+  run.bin_dir = options.bin_dir;
+  std::error_code ignored;
+  fs::remove_all(run.settings.timing_dir, ignored);
+  std::cerr << "viewplan bench latency: " << vendor << ", " << options.strategy << ", " << instants
+            << " instants at " << options.rate_hz << " Hz, CPUs " << options.cpus
+            << (options.load ? " with a busy loop on CPU " + std::to_string(cpus.back()) : "")
+            << ", " << scheduling << ", DDS domain " << domain << "\n";
+  const auto started = std::chrono::steady_clock::now();
+  const services::RunOutcome outcome = services::SuperviseRun(run, interrupted);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (outcome.exit_code != 0) {
+    std::cerr << "viewplan bench latency: the run FAILED: " << outcome.message << "\n";
+    return 1;
+  }
+
+  // ---- the hops, from the services' timing files
+  Hop world_camera{"world → camera (truth)", {}, {}};
+  Hop camera_estimator{"camera → estimator (measurement)", {}, {}};
+  Hop estimator_planner{"estimator → planner (estimate)", {}, {}};
+  Hop planner_camera{"planner → camera (command)", {}, {}};
+  std::vector<double> end_to_end_us;
+  std::map<std::uint32_t, double> compute_s;  // estimator + planners, per instant
+  std::size_t misses = 0, warmup_misses = 0;
+  // The first instants are not counted: while DDS discovery settles, samples written
+  // before a reader matched arrive late, as history.
+  const auto first_counted = static_cast<std::uint32_t>(
+      std::min<long>(instants - 1, std::lround(options.rate_hz * options.warmup_s)));
+  const int counted = instants - static_cast<int>(first_counted);
+  try {
+    std::map<std::uint32_t, std::int64_t> truth_sent;
+    std::map<std::uint32_t, std::vector<std::int64_t>> command_received;
+    for (const auto& entry : fs::directory_iterator(run.settings.timing_dir)) {
+      const std::string name = entry.path().stem().string();
+      for (const TimingRow& row : ReadTiming(entry.path())) {
+        if (row.instant < first_counted) {
+          if (row.event == "deadline_miss") ++warmup_misses;
+          continue;
+        }
+        if (row.event == "truth") {
+          world_camera.Add(row);
+          truth_sent[row.instant] = row.send_ns;
+        } else if (row.event == "command") {
+          planner_camera.Add(row);
+          command_received[row.instant].push_back(row.receive_ns);
+        } else if (row.event == "measurement") {
+          camera_estimator.Add(row);
+        } else if (row.event == "estimate") {
+          estimator_planner.Add(row);
+        } else if (row.event == "deadline_miss") {
+          ++misses;
+        } else if (row.event == "compute" && name.rfind("camera", 0) != 0) {
+          compute_s[row.instant] += row.value;
+        }
+      }
+    }
+    // End to end: the world sends instant k; both cameras hold their commands for k + 1.
+    for (const auto& [instant, sent] : truth_sent) {
+      const auto commands = command_received.find(instant + 1);
+      if (commands == command_received.end() || commands->second.size() != 2) continue;
+      const std::int64_t last = std::max(commands->second[0], commands->second[1]);
+      end_to_end_us.push_back(static_cast<double>(last - sent) / 1e3);
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
+
+  // ---- the baseline, with each hop's median payload
+  std::vector<Hop*> hops = {&world_camera, &camera_estimator, &estimator_planner, &planner_camera};
+  std::vector<std::uint32_t> sizes;
+  for (const Hop* hop : hops) sizes.push_back(static_cast<std::uint32_t>(Median(hop->bytes)));
+  std::map<std::uint32_t, std::vector<double>> baseline;
+  try {
+    baseline = MeasureBaseline(options, domain, sizes, out);
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
+
+  // ---- the report
+  std::ostringstream report;
+  std::ostringstream csv;
+  csv << "hop,count,bytes,p50_us,p90_us,p99_us,p99_9_us,max_us,jitter_us,baseline_p50_us,"
+         "baseline_p99_us\n";
+  report << "# Latency: " << vendor << ", " << options.strategy << ", " << options.rate_hz
+         << " Hz, " << counted << " instants counted after " << first_counted << " of warm-up\n\n"
+         << "CPUs " << options.cpus
+         << (options.load ? " (busy loop on CPU " + std::to_string(cpus.back()) + ")" : "") << ", "
+         << scheduling << ". Latencies in µs, from a message's send stamp to the "
+         << "receiving service's handler (wall clock, one machine). Baseline: the same vendor, "
+         << "QoS and payload between two otherwise idle probe processes, "
+         << std::lround(options.rate_hz * options.baseline_s) << " samples per size, measured "
+         << "right after the run.\n\n"
+         << "| hop | n | bytes | p50 | p90 | p99 | p99.9 | max | jitter (p99−p50) | "
+            "baseline p50 | baseline p99 | p50 ratio | p99 ratio |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < hops.size(); ++i) {
+    const Stats stats = Describe(hops[i]->latency_us);
+    const Stats base = Describe(baseline[sizes[i]]);
+    report << "| " << hops[i]->name << " | " << stats.count << " | " << sizes[i] << " | "
+           << Us(stats.p50) << " | " << Us(stats.p90) << " | " << Us(stats.p99) << " | "
+           << Us(stats.p999) << " | " << Us(stats.max) << " | " << Us(stats.jitter()) << " | "
+           << Us(base.p50) << " | " << Us(base.p99) << " | " << Ratio(stats.p50, base.p50) << " | "
+           << Ratio(stats.p99, base.p99) << " |\n";
+    csv << '"' << hops[i]->name << "\"," << stats.count << ',' << sizes[i] << ',' << stats.p50
+        << ',' << stats.p90 << ',' << stats.p99 << ',' << stats.p999 << ',' << stats.max << ','
+        << stats.jitter() << ',' << base.p50 << ',' << base.p99 << "\n";
+  }
+  const Stats e2e = Describe(end_to_end_us);
+  report << "| **end to end** (truth k sent → both commands for k+1 received) | " << e2e.count
+         << " | | " << Us(e2e.p50) << " | " << Us(e2e.p90) << " | " << Us(e2e.p99) << " | "
+         << Us(e2e.p999) << " | " << Us(e2e.max) << " | " << Us(e2e.jitter()) << " | | | | |\n\n";
+  csv << "\"end to end\"," << e2e.count << ",," << e2e.p50 << ',' << e2e.p90 << ',' << e2e.p99
+      << ',' << e2e.p999 << ',' << e2e.max << ',' << e2e.jitter() << ",,\n";
+
+  std::vector<double> compute_ms;
+  for (const auto& [instant, seconds] : compute_s) compute_ms.push_back(seconds * 1e3);
+  const Stats compute = Describe(compute_ms);
+  const double period_ms = 1e3 / options.rate_hz;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "Deadline misses: %zu of %d camera measurements (%.2f %%) were made without "
+                "their instant's command (period %.1f ms); %zu more in the %u warm-up "
+                "instants, not counted.\n\n"
+                "Compute per instant (estimator update + planners), ms: p50 %.3f, p99 %.3f, "
+                "max %.3f.\n\n",
+                misses, 2 * counted, 100.0 * static_cast<double>(misses) / (2.0 * counted),
+                period_ms, warmup_misses, first_counted, compute.p50, compute.p99, compute.max);
+  report << line << "| process | CPU time [s] | CPU use (% of one core, over " << Us(wall_s)
+         << " s) |\n|---|---|---|\n";
+  for (const auto& [name, seconds] : outcome.cpu_seconds) {
+    std::snprintf(line, sizeof line, "| %s | %.2f | %.1f |\n", name.c_str(), seconds,
+                  100.0 * seconds / wall_s);
+    report << line;
+  }
+  try {
+    services::WriteFileAtomically((out / "report.md").string(), report.str());
+    services::WriteFileAtomically((out / "hops.csv").string(), csv.str());
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
+  std::cout << report.str() << "\nreport: " << fs::absolute(out / "report.md").string() << "\n";
+  return 0;
+}
+
+}  // namespace viewplan::cli

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# CI's short run of the latency benchmark (issue 7): it must produce its report, with every
+# hop measured and next to its baseline. Speed is not judged here (docs/benchmarks.md).
+#   latency_smoke.sh VIEWPLAN DOMAIN
+set -euo pipefail
+viewplan=$1 domain=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$viewplan" bench latency --duration 10 --warmup 1 --baseline-duration 2 --domain "$domain" \
+  --out "$work/bench" >"$work/stdout"
+cat "$work/stdout"
+python3 - "$work/bench" <<'PY'
+import csv, pathlib, sys
+out = pathlib.Path(sys.argv[1])
+rows = list(csv.DictReader(open(out / "hops.csv")))
+names = [r["hop"] for r in rows]
+assert len(rows) == 5, f"5 rows (4 hops and end to end) expected, got {names}"
+for r in rows:
+    assert int(r["count"]) > 0 and float(r["p50_us"]) > 0, f"nothing measured for {r['hop']}"
+for r in rows[:4]:
+    assert int(r["bytes"]) > 0 and float(r["baseline_p50_us"]) > 0, f"no baseline for {r['hop']}"
+report = (out / "report.md").read_text()
+for needed in ("Deadline misses:", "Compute per instant", "| world |", "| estimator |"):
+    assert needed in report, f"report.md lacks '{needed}'"
+print(f"report with {len(rows)} rows and CPU use per process")
+PY
