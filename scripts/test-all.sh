@@ -6,6 +6,7 @@
 #                       tests against the Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
 #                       unit and dds tests
+# and then the compose smoke test with Podman for both vendors (tests/compose/).
 # Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -56,6 +57,23 @@ run_ctest build/ci-cyclonedds
 # keep process-wide state alive until exit. Memory errors in our code still abort.
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L dds
 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L unit
+
+# The compose stack for real, with Podman: each vendor's image built from docker/Dockerfile,
+# a whole S3 run in eight containers, its results checked on the host.
+step "compose: Podman, both vendors' images (tests/compose/compose_smoke.sh)"
+if bash scripts/prepare-podman.sh; then
+  for vendor in cyclonedds fastdds; do
+    if bash tests/compose/compose_smoke.sh "$vendor" "$top/build/ci-cyclonedds/bin/viewplan"; then
+      passed=$((passed + 1))
+    else
+      echo "test-all: compose smoke test FAILED for $vendor"
+      failed=$((failed + 1))
+    fi
+  done
+else
+  echo "test-all: could not prepare Podman"
+  failed=$((failed + 2))
+fi
 
 echo
 echo "test-all: $(( $(date +%s) - start )) s"

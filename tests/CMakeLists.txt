@@ -160,6 +160,14 @@ add_test(NAME run_realtime_counts_deadline_misses
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
 
+# Services started elsewhere (one container each in deploy/docker-compose.yml), supervised
+# by `viewplan run --external-services`.
+viewplan_test_domain(domain)
+add_test(NAME run_external_services
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/external_services.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(run_external_services PROPERTIES LABELS dds TIMEOUT 120)
+
 # The latency benchmark's short run: it must produce its report (label bench; speed is
 # measured in docs/benchmarks.md, never judged by a test).
 viewplan_test_domain(domain)

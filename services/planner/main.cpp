@@ -1,6 +1,10 @@
 // viewplan_planner --task sl|ot|decide: a view-direction planner. In S3, `sl` plans the
 // wide camera from the localization filter and `ot` the tele camera from the object
 // tracker, each alone; in S1/S2, `decide` is the task-decision coordinator for both.
+// `--task none` fills a planner slot the strategy does not use (the second planner
+// container of deploy/docker-compose.yml under S1/S2): it says so and exits 0.
+#include <iostream>
+
 #include "viewplan/services/service_main.hpp"
 
 int main(int argc, char** argv) {
@@ -8,9 +12,14 @@ int main(int argc, char** argv) {
   viewplan::services::ProcessOptions options;
   viewplan::services::AddRunOptions(app, options);
   std::string task;
-  app.add_option("--task", task, "sl, ot (S3) or decide (S1/S2)")
+  app.add_option("--task", task, "sl, ot (S3), decide (S1/S2), or none (an unused slot)")
       ->required()
-      ->check(CLI::IsMember({"sl", "ot", "decide"}));
+      ->check(CLI::IsMember({"sl", "ot", "decide", "none"}));
   CLI11_PARSE(app, argc, argv);
+  if (task == "none") {
+    std::cout << "viewplan_planner: --task none: this strategy (" << options.strategy
+              << ") needs no planner here\n";
+    return 0;
+  }
   return viewplan::services::RunServiceProcess("planner/" + task, options);
 }

@@ -79,6 +79,8 @@ struct CommonOptions {
   int ros_subscribers = 0;
   std::string out_dir;
   bool no_figures = false;
+  bool external_services = false;
+  double start_timeout_s = 30.0;
 };
 
 void AddCommon(CLI::App& app, CommonOptions& options) {
@@ -138,6 +140,14 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
                                            : common.out_dir;
   options.bin_dir = SelfDirectory().string();
   options.progress = !quiet && isatty(STDERR_FILENO);
+  options.launch_services = !common.external_services;
+  options.start_timeout =
+      std::chrono::milliseconds(static_cast<long>(common.start_timeout_s * 1000.0));
+  if (common.external_services && (!domain || options.transport != services::TransportKind::kDds)) {
+    std::cerr << "viewplan run: --external-services needs --domain (the services' domain) and "
+                 "--transport dds\n";
+    return 2;
+  }
   std::optional<services::DomainLease> lease;
   if (domain) {
     options.domain = *domain;
@@ -324,6 +334,13 @@ int main(int argc, char** argv) {
                   "start only when every ROS 2 topic has this many subscribers (a viewer, a "
                   "recorder), so they see the whole run")
       ->check(CLI::Range(0, 1000));
+  run->add_flag("--external-services", run_common.external_services,
+                "start no service: supervise the ones started elsewhere on --domain (one "
+                "container each: deploy/docker-compose.yml, docs/deploy.md)");
+  run->add_option("--start-timeout", run_common.start_timeout_s,
+                  "seconds to wait for every service to report READY")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   run->add_flag("--no-report", no_report, "write only the run's files (used by compare)");
   run->add_flag("--quiet", quiet, "no progress or table");
 

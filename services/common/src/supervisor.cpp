@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -203,6 +204,26 @@ class ProcessLauncher final : public Launcher {
   std::vector<Child> children_;
 };
 
+/// Services started by someone else (a container engine): nothing to start, reap or
+/// signal; what they do is known only from the status topic, and ABORT stops them. One
+/// runs while its status writer is matched (so STOP and ABORT have reached them all when
+/// none is left).
+class ExternalLauncher final : public Launcher {
+ public:
+  void Start(const ServiceSpec&) override {}
+  std::vector<Ended> Reap() override { return {}; }
+  void TerminateAll() override {}
+  void KillAll() override {}
+  void WatchStatusWriters(std::function<std::int32_t()> matched) { matched_ = std::move(matched); }
+  bool AnyRunning() const override { return matched_ && matched_() > 0; }
+  std::string Describe(const std::string& name) const override {
+    return name + " (started outside this supervisor)";
+  }
+
+ private:
+  std::function<std::int32_t()> matched_;
+};
+
 class ThreadLauncher final : public Launcher {
  public:
   ThreadLauncher(const SupervisorOptions& options,
@@ -325,6 +346,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   std::shared_ptr<transport::InProcessNetwork> network;
   std::unique_ptr<transport::Participant> participant;
   std::unique_ptr<Launcher> launcher;
+  ExternalLauncher* external = nullptr;  // owned by `launcher`
   if (options.transport == TransportKind::kInProcess) {
     network = transport::CreateInProcessNetwork();
     participant = transport::CreateInProcessParticipant(network, {options.domain, "supervisor"});
@@ -353,7 +375,12 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
       arguments.push_back("--timing-dir");
       arguments.push_back(settings.timing_dir);
     }
-    launcher = std::make_unique<ProcessLauncher>(options, std::move(arguments));
+    if (options.launch_services) {
+      launcher = std::make_unique<ProcessLauncher>(options, std::move(arguments));
+    } else {
+      external = new ExternalLauncher();
+      launcher.reset(external);
+    }
   }
 
   std::map<std::string, Status> states;
@@ -365,6 +392,9 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
           failure = launcher->Describe(status.service) + " failed: " + status.message;
         }
       });
+  if (external) {
+    external->WatchStatusWriters([&status_reader] { return status_reader.Status().matched; });
+  }
   auto control_writer =
       participant->CreateWriter<Control>(topics::kRunControl, topics::ControlQos());
   const auto send = [&](std::uint8_t command, const std::string& reason) {

@@ -28,6 +28,9 @@ struct SupervisorOptions {
   /// mixed-vendor run takes some services from a tree built with the other vendor.
   std::map<std::string, std::string> bin_dir_for;
   std::chrono::milliseconds start_timeout{30000};
+  /// false: start no service; supervise the ones started elsewhere (one container each,
+  /// deploy/docker-compose.yml) that report on `domain`. DDS only.
+  bool launch_services = true;
   /// Print a progress line (instants done) to stderr.
   bool progress = false;
 };

@@ -1,0 +1,88 @@
+# One viewplan run, every service in its own container (docs/deploy.md).
+#
+#   podman build -f docker/Dockerfile --build-arg VIEWPLAN_DDS=cyclonedds -t localhost/viewplan:cyclonedds .
+#   VIEWPLAN_RESULTS=$PWD/results/compose podman-compose -f deploy/docker-compose.yml up
+#   (docker compose -f deploy/docker-compose.yml up works the same)
+#
+# Settings, from the environment (defaults after ":-"):
+#   VIEWPLAN_DDS       cyclonedds | fastdds: which image, and so which vendor
+#   VIEWPLAN_STRATEGY  S1 | S2 | S3
+#   VIEWPLAN_PLANNER_1, VIEWPLAN_PLANNER_2
+#                      the two planner containers' tasks: sl and ot for S3 (default);
+#                      decide and none for S1/S2 (their one task-decision coordinator)
+#   VIEWPLAN_SCENARIO  a file name in VIEWPLAN_SCENARIOS
+#   VIEWPLAN_SEED, VIEWPLAN_DOMAIN
+#   VIEWPLAN_SCENARIOS the host's scenario folder (default: the repository's scenarios/)
+#   VIEWPLAN_RESULTS   the host folder the results are written to; it must be writable
+#                      by the containers' user (uid 10001)
+#
+# The supervisor waits for every service to report READY, starts the run and stops it when
+# the recorder is done; every container then exits and `up` returns. The supervisor's
+# exit code is the run's (0: results complete in VIEWPLAN_RESULTS).
+x-viewplan: &viewplan
+  image: localhost/viewplan:${VIEWPLAN_DDS:-cyclonedds}
+  environment:
+    CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml
+    FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/dds/fastdds.xml
+  volumes:
+    - ${VIEWPLAN_SCENARIOS:-../scenarios}:/etc/viewplan/scenarios:ro
+    - ./dds:/etc/viewplan/dds:ro
+  restart: "no"
+
+services:
+  supervisor:
+    <<: *viewplan
+    volumes:
+      - ${VIEWPLAN_SCENARIOS:-../scenarios}:/etc/viewplan/scenarios:ro
+      - ./dds:/etc/viewplan/dds:ro
+      - ${VIEWPLAN_RESULTS:-../results/compose}:/results
+    command: >-
+      viewplan run --external-services --no-figures --out /results
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  world:
+    <<: *viewplan
+    command: >-
+      viewplan_world
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  camera-wide:
+    <<: *viewplan
+    command: >-
+      viewplan_camera --name wide
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  camera-tele:
+    <<: *viewplan
+    command: >-
+      viewplan_camera --name tele
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  estimator:
+    <<: *viewplan
+    command: >-
+      viewplan_estimator
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  planner-1:
+    <<: *viewplan
+    command: >-
+      viewplan_planner --task ${VIEWPLAN_PLANNER_1:-sl}
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  planner-2:
+    <<: *viewplan
+    command: >-
+      viewplan_planner --task ${VIEWPLAN_PLANNER_2:-ot}
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+  recorder:
+    <<: *viewplan
+    volumes:
+      - ${VIEWPLAN_SCENARIOS:-../scenarios}:/etc/viewplan/scenarios:ro
+      - ./dds:/etc/viewplan/dds:ro
+      - ${VIEWPLAN_RESULTS:-../results/compose}:/results
+    command: >-
+      viewplan_recorder --out /results
+      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
