@@ -57,17 +57,13 @@ void WorldService::AdvanceLockstep() {
 }
 
 void WorldService::Poll(std::chrono::steady_clock::time_point now) {
-  if (!started_ || settings_.mode != Mode::kRealtime) return;
-  // Instant k is due k / rate seconds after the start.
-  while (!Finished()) {
-    const double due = static_cast<double>(world_.truth().instant + 1) / settings_.rate_hz;
-    if (std::chrono::duration<double>(now - start_time_).count() < due) return;
-    Advance();
-  }
+  // Every instant that is due by now (NextDue: nothing in lockstep or once finished).
+  for (auto due = NextDue(); due && now >= *due; due = NextDue()) Advance();
 }
 
 std::optional<std::chrono::steady_clock::time_point> WorldService::NextDue() const {
   if (!started_ || settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
+  // Instant k is due k / rate seconds after the start.
   const double due = static_cast<double>(world_.truth().instant + 1) / settings_.rate_hz;
   return start_time_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double>(due));
