@@ -168,6 +168,13 @@ add_test(NAME run_external_services
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_external_services PROPERTIES LABELS dds TIMEOUT 120)
 
+# ---------------------------------------------------------------- robustness (docs/reliability.md)
+# Bad scenario files: exit code 2, one error naming file, key and value, no results folder.
+add_test(NAME robustness_bad_scenarios
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/bad_scenarios.py"
+          "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
+set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
+
 # The latency benchmark's short run: it must produce its report (label bench; speed is
 # measured in docs/benchmarks.md, never judged by a test).
 viewplan_test_domain(domain)

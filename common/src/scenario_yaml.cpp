@@ -34,6 +34,7 @@ class MapReader {
   }
 
   std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& path() const { return path_; }
 
   double Number(const std::string& key, double fallback, double min, double max,
                 bool min_inclusive = true) {
@@ -180,7 +181,8 @@ void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string
   try {
     MakeIntrinsics(camera);
   } catch (const std::invalid_argument& error) {
-    throw ScenarioError(source + ": " + reader.Path("") + " " + error.what());
+    // "cameras.wide: camera 'wide': focal_length and pixel_pitch go together"
+    throw ScenarioError(source + ": " + reader.path() + ": " + error.what());
   }
 }
 
@@ -216,8 +218,13 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& error) {
+    // The parser quotes the offending byte: of a binary file, keep the message printable.
+    std::string why = error.msg;
+    for (char& c : why) {
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    }
     throw ScenarioError(source + ":" + std::to_string(error.mark.line + 1) +
-                        ": not valid YAML: " + error.msg);
+                        ": not valid YAML: " + why);
   }
   if (!root || root.IsNull()) throw ScenarioError(source + ": empty scenario");
   Scenario scenario;
