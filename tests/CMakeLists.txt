@@ -117,7 +117,7 @@ set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
 
 # ---------------------------------------------------------------- services
 add_executable(services_test services/services_test.cpp)
-target_link_libraries(services_test PRIVATE viewplan::services GTest::gtest_main)
+target_link_libraries(services_test PRIVATE viewplan::services GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(services_test)
 add_test(NAME services_inproc COMMAND services_test)
 set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
@@ -174,6 +174,16 @@ add_test(NAME robustness_bad_scenarios
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/bad_scenarios.py"
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
+
+# A rogue participant writes bad samples on every topic during a lockstep run over DDS.
+add_executable(rogue_participant services/rogue_participant.cpp)
+target_link_libraries(rogue_participant PRIVATE viewplan::services CLI11::CLI11)
+viewplan_set_warnings(rogue_participant)
+viewplan_test_domain(domain)
+add_test(NAME robustness_rogue_participant
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/rogue_participant.sh"
+          "${viewplan_exe}" "$<TARGET_FILE:rogue_participant>" "${paper_dynamic}" ${domain})
+set_tests_properties(robustness_rogue_participant PROPERTIES LABELS robustness TIMEOUT 240)
 
 # The latency benchmark's short run: it must produce its report (label bench; speed is
 # measured in docs/benchmarks.md, never judged by a test).

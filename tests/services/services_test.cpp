@@ -1,11 +1,13 @@
 // The services over the in-memory transport: lossless wire conversions, an in-process run
 // that gives exactly what core::Simulate gives, structural isolation of S3's planners,
 // and the lockstep timeout that names what is missing.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -255,8 +257,11 @@ TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
       topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}));
   const core::Estimator estimator(settings.scenario, settings.strategy);
   const auto estimate = [&](int instant, bool prior) {
-    return ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION,
-                      instant, prior, std::nullopt);
+    msg::Estimate sample =
+        ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,
+                   prior, std::nullopt);
+    sample.header.stamp = StampFor(settings, instant);  // as the estimator stamps it
+    return sample;
   };
   for (auto [instant, prior] : {std::pair{1, false}, {0, false}, {0, true}, {2, false}}) {
     msg::Estimate sample = estimate(instant, prior);
@@ -271,6 +276,179 @@ TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
   EXPECT_EQ(commanded, (std::vector<std::uint32_t>{0, 1, 2, 3}));
   EXPECT_EQ(planner.last_instant(), 2);
   EXPECT_EQ(planner.rejected_samples(), 1u);  // the repeat
+}
+
+// Every kind of bad sample is rejected, saying why; the run's own samples pass.
+class SampleChecksTest : public ::testing::Test {
+ protected:
+  SampleChecksTest() : settings_(PaperSettings(core::Strategy::kS3, 1)), checks_(settings_) {
+    core::World world(settings_.scenario, 1);
+    world.Advance();
+    world.Advance();  // instant 1
+    truth_ = ToGroundTruth(world.truth());
+    truth_.header.stamp = StampFor(settings_, 1);
+    tick_ = ToTick(world.schedule()[1], false);
+    tick_.header.stamp = truth_.header.stamp;
+    const core::StereoIntrinsics camera = core::MakeIntrinsics(settings_.scenario.wide);
+    measurement_ = ToMeasurement(core::CameraRole::kWide, camera, 1, {0.0, 0.0}, 1, world.truth(),
+                                 {{1, {0.1, 0.2, 3.0}}});
+    measurement_.header.stamp = truth_.header.stamp;
+    command_ = ToCommand(core::CameraRole::kWide, 1, {0.2, -0.1}, std::nullopt, std::nullopt, 0.0,
+                         0.5, 3, 0.001);
+    command_.header.stamp = truth_.header.stamp;
+    const core::Estimator estimator(settings_.scenario, settings_.strategy);
+    estimate_ = ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION,
+                           1, false, std::nullopt);
+    estimate_.header.stamp = truth_.header.stamp;
+  }
+
+  /// The reason `check` gives for `sample` with `defect` applied; fails if it passes.
+  template <class T, class Check, class Defect>
+  std::string Why(T sample, Check check, Defect defect) {
+    defect(sample);
+    const Rejection why = check(sample);
+    EXPECT_TRUE(why.has_value());
+    return why.value_or("(accepted)");
+  }
+
+  RunSettings settings_;
+  SampleChecks checks_;
+  msg::GroundTruth truth_;
+  msg::Tick tick_;
+  msg::StereoMeasurement measurement_;
+  msg::ViewCommand command_;
+  msg::Estimate estimate_;
+};
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST_F(SampleChecksTest, TheRunsOwnSamplesPass) {
+  EXPECT_EQ(checks_.Tick(tick_), std::nullopt);
+  EXPECT_EQ(checks_.Truth(truth_), std::nullopt);
+  EXPECT_EQ(checks_.Measurement(measurement_, core::CameraRole::kWide), std::nullopt);
+  EXPECT_EQ(checks_.Command(command_, core::CameraRole::kWide), std::nullopt);
+  EXPECT_EQ(checks_.Estimate(estimate_, msg::Estimate_Constants::FILTER_LOCALIZATION),
+            std::nullopt);
+}
+
+TEST_F(SampleChecksTest, EachDefectIsRejectedWithItsReason) {
+  const auto tick = [this](const msg::Tick& t) { return checks_.Tick(t); };
+  EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.control[2] = kNaN; }),
+              ::testing::HasSubstr("is not a step"));
+  EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.header.stamp.sec += 3600; }),
+              ::testing::HasSubstr("is not instant 1's"));
+  EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.instant = 5000; }),
+              ::testing::HasSubstr("past the run's last"));
+  EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.support_foot = 9; }),
+              ::testing::HasSubstr("neither foot"));
+
+  const auto truth = [this](const msg::GroundTruth& t) { return checks_.Truth(t); };
+  EXPECT_THAT(Why(truth_, truth, [](msg::GroundTruth& t) { t.head_pose.position.z = kInf; }),
+              ::testing::HasSubstr("not finite"));
+  EXPECT_THAT(Why(truth_, truth, [](msg::GroundTruth& t) { t.features[0].id = 999; }),
+              ::testing::HasSubstr("feature id 999 is not in the scenario"));
+  EXPECT_THAT(Why(truth_, truth, [](msg::GroundTruth& t) { t.features.resize(20000); }),
+              ::testing::HasSubstr("20000 features, the scenario has 5"));
+
+  const auto seen = [this](const msg::StereoMeasurement& m) {
+    return checks_.Measurement(m, core::CameraRole::kWide);
+  };
+  EXPECT_THAT(Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.camera = "tele"; }),
+              ::testing::HasSubstr("camera 'tele' on camera wide's topic"));
+  EXPECT_THAT(Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.tilt = 1.2; }),
+              ::testing::HasSubstr("outside the head's limits"));
+  EXPECT_THAT(
+      Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.observations[0].feature_id = 77; }),
+      ::testing::HasSubstr("feature id 77 is not in the scenario"));
+  EXPECT_THAT(Why(measurement_, seen,
+                  [](msg::StereoMeasurement& m) { m.observations.push_back(m.observations[0]); }),
+              ::testing::HasSubstr("observed twice"));
+  EXPECT_THAT(Why(measurement_, seen,
+                  [](msg::StereoMeasurement& m) { m.observations[0].position_camera.z = -1.0; }),
+              ::testing::HasSubstr("not in front of the camera"));
+  EXPECT_THAT(
+      Why(measurement_, seen,
+          [](msg::StereoMeasurement& m) { m.observations[0].position_covariance[4] = kNaN; }),
+      ::testing::HasSubstr("covariance that is not finite"));
+  EXPECT_THAT(
+      Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.observations.resize(100000); }),
+      ::testing::HasSubstr("100000 observations"));
+
+  const auto command = [this](const msg::ViewCommand& c) {
+    return checks_.Command(c, core::CameraRole::kWide);
+  };
+  EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.pan = -2.7; }),
+              ::testing::HasSubstr("outside the head's limits"));
+  EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.pan = kNaN; }),
+              ::testing::HasSubstr("not finite"));
+  EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.header.stamp.sec -= 1; }),
+              ::testing::HasSubstr("is not instant 1's"));
+  EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.task = 4; }),
+              ::testing::HasSubstr("task code 4"));
+  EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.predicted_gain = kInf; }),
+              ::testing::HasSubstr("not finite"));
+
+  const auto estimate = [this](const msg::Estimate& e) {
+    return checks_.Estimate(e, msg::Estimate_Constants::FILTER_LOCALIZATION);
+  };
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.covariance[7] = kNaN; }),
+              ::testing::HasSubstr("covariance is not finite"));
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.features[0].position.x = kNaN; }),
+              ::testing::HasSubstr("mean is not finite"));
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.filter = 2; }),
+              ::testing::HasSubstr("filter code 2"));
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.dimension = 4000; }),
+              ::testing::HasSubstr("a state of 4000 entries"));
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.dimension += 3; }),
+              ::testing::HasSubstr("covariance entries"));
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.features[0].id = 4242; }),
+              ::testing::HasSubstr("feature id 4242"));
+
+  msg::RunControl control;
+  control.command = msg::RunControl_Constants::STOP;
+  control.strategy = "S3";
+  control.seed = 1;
+  EXPECT_EQ(checks_.Control(control), std::nullopt);
+  const auto run_control = [this](const msg::RunControl& c) { return checks_.Control(c); };
+  EXPECT_THAT(Why(control, run_control, [](msg::RunControl& c) { c.seed = 2; }),
+              ::testing::HasSubstr("S3 seed 2, this service runs S3 seed 1"));
+  EXPECT_THAT(Why(control, run_control, [](msg::RunControl& c) { c.command = 0; }),
+              ::testing::HasSubstr("command code 0"));
+}
+
+TEST_F(SampleChecksTest, RealTimeStampsMayBeOffOnlyByTheClockTolerance) {
+  settings_.mode = Mode::kRealtime;
+  const SampleChecks checks(settings_);
+  msg::ViewCommand command = command_;
+  command.header.stamp = transport::detail::WallClockNow();
+  EXPECT_EQ(checks.Command(command, core::CameraRole::kWide), std::nullopt);
+  command.header.stamp.sec += 60;
+  EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
+              ::testing::HasSubstr("s in the future"));
+  command.header.stamp.sec -= 120;
+  EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
+              ::testing::HasSubstr("s in the past"));
+}
+
+// A flood of bad samples is counted in full but logged at most once a second per topic.
+TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
+  auto network = transport::CreateInProcessNetwork();
+  auto participant = transport::CreateInProcessParticipant(network, {0, "planner/sl"});
+  PlannerService planner(*participant, PaperSettings(core::Strategy::kS3, 1),
+                         PlannerTask::kSelfLocalization);
+  planner.set_name("planner/sl");
+  ::testing::internal::CaptureStderr();
+  for (int i = 0; i < 1000; ++i) planner.Accept("rt/a", "bad " + std::to_string(i));
+  planner.Accept("rt/b", std::string("worse"));
+  EXPECT_TRUE(planner.Accept("rt/a", std::nullopt));
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(planner.rejected_samples(), 1001u);
+  EXPECT_EQ(planner.rejected_by_topic(),
+            (std::map<std::string, std::uint64_t>{{"rt/a", 1000}, {"rt/b", 1}}));
+  EXPECT_EQ(log,
+            "planner/sl: rejected a sample on rt/a: bad 0; 1 rejected on this topic\n"
+            "planner/sl: rejected a sample on rt/b: worse; 1 rejected on this topic\n");
 }
 
 TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {

@@ -22,6 +22,7 @@ constexpr std::uint32_t kNoCommand = std::numeric_limits<std::uint32_t>::max();
 CameraService::CameraService(transport::Participant& participant, const RunSettings& settings,
                              core::CameraRole role)
     : settings_(settings),
+      checks_(settings),
       role_(role),
       intrinsics_(core::MakeIntrinsics(ConfigOf(settings.scenario, role))),
       rng_(core::StreamSeed(settings.seed, role == core::CameraRole::kWide
@@ -87,7 +88,9 @@ void CameraService::OnExternalCommand(const ros::JointState& command) {
   };
   if (!inside(pan, grid.pan_min_deg, grid.pan_max_deg) ||
       !inside(tilt, grid.tilt_min_deg, grid.tilt_max_deg)) {
-    ++rejected_;
+    Accept(ros::Topic(settings_.ros_namespace, "camera/" + camera + "/external_command"),
+           "no " + camera + "_pan and " + camera +
+               "_tilt inside the head's limits (finite, in radians)");
     return;
   }
   external_ = core::ViewDirection{*pan, *tilt};
@@ -95,9 +98,11 @@ void CameraService::OnExternalCommand(const ros::JointState& command) {
 
 void CameraService::OnCommand(const msg::ViewCommand& command) {
   RecordReceived(TimingEvent::kCommand, command);
-  if (command.instant >= static_cast<std::uint32_t>(instants_) ||
-      command.camera != topics::CameraName(role_)) {
-    ++rejected_;
+  const std::string topic = topics::CameraCommand(role_);
+  if (!Accept(topic, checks_.Command(command, role_))) return;
+  if (commands_.count(command.instant) > 0) {
+    Accept(topic, "a second command for instant " + std::to_string(command.instant) +
+                      " (the first is kept)");
     return;
   }
   if (!latest_command_ || command.instant >= latest_command_->instant) latest_command_ = command;
@@ -107,12 +112,13 @@ void CameraService::OnCommand(const msg::ViewCommand& command) {
 
 void CameraService::OnTruth(const msg::GroundTruth& truth) {
   RecordReceived(TimingEvent::kTruth, truth);
-  try {
-    pending_truth_[truth.instant] = FromGroundTruth(truth);
-  } catch (const std::invalid_argument&) {
-    ++rejected_;
+  if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
+  if (static_cast<int>(truth.instant) <= last_instant_ || pending_truth_.count(truth.instant) > 0) {
+    Accept(topics::kTruth,
+           "a second truth of instant " + std::to_string(truth.instant) + " (the first is kept)");
     return;
   }
+  pending_truth_[truth.instant] = FromGroundTruth(truth);
   MeasurePending();
 }
 

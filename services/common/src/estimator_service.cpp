@@ -8,26 +8,20 @@ namespace viewplan::services {
 
 EstimatorService::EstimatorService(transport::Participant& participant, const RunSettings& settings)
     : settings_(settings),
+      checks_(settings),
       estimator_(settings.scenario, settings.strategy),
       instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
-      tick_reader_(participant.CreateReader<msg::Tick>(topics::kTick, topics::LockstepQos(),
-                                                       [this](const msg::Tick& tick) {
-                                                         ticks_[tick.instant] = tick;
-                                                         EstimatePending();
-                                                       })),
+      tick_reader_(participant.CreateReader<msg::Tick>(
+          topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); })),
       wide_reader_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
-            RecordReceived(TimingEvent::kMeasurement, measurement);
-            measurements_[0][measurement.instant] = measurement;
-            EstimatePending();
+            OnMeasurement(core::CameraRole::kWide, measurement);
           })),
       tele_reader_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
-            RecordReceived(TimingEvent::kMeasurement, measurement);
-            measurements_[1][measurement.instant] = measurement;
-            EstimatePending();
+            OnMeasurement(core::CameraRole::kTele, measurement);
           })),
       ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
           ros::Topic(settings.ros_namespace, "robot/pose"), ros::DefaultQos())),
@@ -49,6 +43,32 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
 }
 
 void EstimatorService::Start() { Publish(0, /*prior=*/true, 0.0); }
+
+template <class Message>
+bool EstimatorService::IsNew(const std::string& topic, std::uint32_t instant,
+                             const std::map<std::uint32_t, Message>& pending) {
+  if (static_cast<int>(instant) >= next_instant_ && pending.count(instant) == 0) return true;
+  Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
+  return false;
+}
+
+void EstimatorService::OnTick(const msg::Tick& tick) {
+  if (!Accept(topics::kTick, checks_.Tick(tick))) return;
+  if (!IsNew(topics::kTick, tick.instant, ticks_)) return;
+  ticks_[tick.instant] = tick;
+  EstimatePending();
+}
+
+void EstimatorService::OnMeasurement(core::CameraRole role,
+                                     const msg::StereoMeasurement& measurement) {
+  RecordReceived(TimingEvent::kMeasurement, measurement);
+  const std::string topic = topics::CameraMeasurement(role);
+  auto& pending = measurements_[role == core::CameraRole::kWide ? 0 : 1];
+  if (!Accept(topic, checks_.Measurement(measurement, role))) return;
+  if (!IsNew(topic, measurement.instant, pending)) return;
+  pending[measurement.instant] = measurement;
+  EstimatePending();
+}
 
 void EstimatorService::EstimatePending() {
   // Instant k: the prediction of its tick, then the wide camera's and the tele camera's

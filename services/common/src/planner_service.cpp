@@ -49,6 +49,18 @@ const char* EstimateTopicOf(PlannerTask task) {
   return "";
 }
 
+std::uint8_t FilterOf(PlannerTask task) {
+  switch (task) {
+    case PlannerTask::kSelfLocalization:
+      return msg::Estimate_Constants::FILTER_LOCALIZATION;
+    case PlannerTask::kObjectTracking:
+      return msg::Estimate_Constants::FILTER_TRACKER;
+    case PlannerTask::kDecide:
+      return msg::Estimate_Constants::FILTER_COUPLED;
+  }
+  return msg::Estimate_Constants::FILTER_COUPLED;
+}
+
 std::vector<std::string> PartitionsOf(PlannerTask task) {
   switch (task) {
     case PlannerTask::kSelfLocalization:
@@ -66,6 +78,7 @@ std::vector<std::string> PartitionsOf(PlannerTask task) {
 PlannerService::PlannerService(transport::Participant& participant, const RunSettings& settings,
                                PlannerTask task)
     : settings_(settings),
+      checks_(settings),
       task_((CheckStrategy(task, settings.strategy), task)),
       planner_(settings.scenario, settings.strategy),
       schedule_(core::Schedule(settings.scenario.walk)),
@@ -87,9 +100,12 @@ void PlannerService::OnEstimate(const msg::Estimate& estimate) {
   // The prior first, then the estimate after each instant, in order.
   const int index = estimate.prior ? -1 : static_cast<int>(estimate.instant);
   if (!estimate.prior) RecordReceived(TimingEvent::kEstimate, estimate);
-  if (index < next_estimate_ || index >= static_cast<int>(schedule_.size()) ||
-      early_estimates_.count(index) > 0) {
-    ++rejected_;  // a repeat, or not of this run
+  if (!Accept(estimate_topic_, checks_.Estimate(estimate, FilterOf(task_)))) return;
+  if (index < next_estimate_ || early_estimates_.count(index) > 0) {
+    Accept(estimate_topic_,
+           "a second estimate of " +
+               (estimate.prior ? std::string("the prior") : "instant " + std::to_string(index)) +
+               " (the first is kept)");
     return;
   }
   if (index > next_estimate_) {

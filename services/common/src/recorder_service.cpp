@@ -9,59 +9,90 @@ namespace viewplan::services {
 RecorderService::RecorderService(transport::Participant& participant, const RunSettings& settings,
                                  std::string out_dir)
     : settings_(settings),
+      checks_(settings),
       out_dir_(std::move(out_dir)),
       schedule_(core::Schedule(settings.scenario.walk)),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) {
-            inputs_[truth.instant].truth = FromGroundTruth(truth);
-            RecordPending();
+            if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
+            if (Keep(topics::kTruth, truth.instant, inputs_[truth.instant].truth)) {
+              inputs_[truth.instant].truth = FromGroundTruth(truth);
+              RecordPending();
+            }
           })),
       wide_commands_(participant.CreateReader<msg::ViewCommand>(
           topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
           [this](const msg::ViewCommand& command) {
-            inputs_[command.instant].command[0] = command;
-            RecordPending();
+            OnCommand(core::CameraRole::kWide, command);
           })),
       tele_commands_(participant.CreateReader<msg::ViewCommand>(
           topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
           [this](const msg::ViewCommand& command) {
-            inputs_[command.instant].command[1] = command;
-            RecordPending();
+            OnCommand(core::CameraRole::kTele, command);
           })),
       wide_measurements_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
-            inputs_[measurement.instant].measurement[0] = measurement;
-            RecordPending();
+            OnMeasurement(core::CameraRole::kWide, measurement);
           })),
       tele_measurements_(participant.CreateReader<msg::StereoMeasurement>(
           topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
           [this](const msg::StereoMeasurement& measurement) {
-            inputs_[measurement.instant].measurement[1] = measurement;
-            RecordPending();
+            OnMeasurement(core::CameraRole::kTele, measurement);
           })) {
-  const auto on_estimate = [this](const msg::Estimate& estimate) {
-    if (estimate.prior) return;  // the records are of the estimates after each instant
-    InstantInputs& inputs = inputs_[estimate.instant];
-    if (estimate.filter == msg::Estimate_Constants::FILTER_TRACKER) {
-      inputs.tracker = estimate;
-    } else {
-      inputs.localization = estimate;
-    }
-    RecordPending();
+  const auto on_estimate = [this](const std::string& topic, std::uint8_t filter) {
+    return [this, topic, filter](const msg::Estimate& estimate) {
+      if (!Accept(topic, checks_.Estimate(estimate, filter))) return;
+      if (estimate.prior) return;  // the records are of the estimates after each instant
+      InstantInputs& inputs = inputs_[estimate.instant];
+      auto& slot =
+          filter == msg::Estimate_Constants::FILTER_TRACKER ? inputs.tracker : inputs.localization;
+      if (Keep(topic, estimate.instant, slot)) {
+        slot = estimate;
+        RecordPending();
+      }
+    };
   };
   if (settings.strategy == core::Strategy::kS3) {
     localization_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
-        on_estimate));
+        on_estimate(topics::kLocalizationEstimate, msg::Estimate_Constants::FILTER_LOCALIZATION)));
     tracker_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
-        on_estimate));
+        on_estimate(topics::kTrackerEstimate, msg::Estimate_Constants::FILTER_TRACKER)));
   } else {
     coupled_reader_.emplace(participant.CreateReader<msg::Estimate>(
-        topics::kCoupledEstimate, topics::LockstepQos(), on_estimate));
+        topics::kCoupledEstimate, topics::LockstepQos(),
+        on_estimate(topics::kCoupledEstimate, msg::Estimate_Constants::FILTER_COUPLED)));
   }
+}
+
+template <class Slot>
+bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
+                           const std::optional<Slot>& slot) {
+  if (instant >= result_.instants.size() && !slot) return true;
+  Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
+  return false;
+}
+
+void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
+  const std::string topic = topics::CameraCommand(role);
+  if (!Accept(topic, checks_.Command(command, role))) return;
+  auto& slot = inputs_[command.instant].command[role == core::CameraRole::kWide ? 0 : 1];
+  if (!Keep(topic, command.instant, slot)) return;
+  slot = command;
+  RecordPending();
+}
+
+void RecorderService::OnMeasurement(core::CameraRole role,
+                                    const msg::StereoMeasurement& measurement) {
+  const std::string topic = topics::CameraMeasurement(role);
+  if (!Accept(topic, checks_.Measurement(measurement, role))) return;
+  auto& slot = inputs_[measurement.instant].measurement[role == core::CameraRole::kWide ? 0 : 1];
+  if (!Keep(topic, measurement.instant, slot)) return;
+  slot = measurement;
+  RecordPending();
 }
 
 bool RecorderService::Complete(const InstantInputs& inputs) const {
@@ -191,6 +222,7 @@ std::unique_ptr<Service> MakeServiceNamed(const std::string& name,
 std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
                                      const RunSettings& settings, const std::string& out_dir) {
   std::unique_ptr<Service> service = MakeServiceNamed(name, participant, settings, out_dir);
+  service->set_name(name);
   if (!settings.timing_dir.empty()) {
     service->EnableTiming(core::Schedule(settings.scenario.walk).size());
   }

@@ -45,6 +45,32 @@ class StatusReporter {
 
 }  // namespace
 
+std::map<std::string, std::uint64_t> Service::rejected_by_topic() const {
+  std::map<std::string, std::uint64_t> counts;
+  for (const auto& [topic, rejections] : rejections_) counts[topic] = rejections.count;
+  return counts;
+}
+
+bool Service::Accept(const std::string& topic, const Rejection& why) {
+  if (!why) return true;
+  ++rejected_;
+  TopicRejections& rejections = rejections_[topic];
+  ++rejections.count;
+  const auto now = Clock::now();
+  if (rejections.count > 1 && now - rejections.last_line < std::chrono::seconds(1)) {
+    ++rejections.unlogged;
+    return false;
+  }
+  std::cerr << name_ << ": rejected a sample on " << topic << ": " << *why;
+  if (rejections.unlogged > 0) {
+    std::cerr << " (and " << rejections.unlogged << " more since the last line)";
+  }
+  std::cerr << "; " << rejections.count << " rejected on this topic\n";
+  rejections.unlogged = 0;
+  rejections.last_line = now;
+  return false;
+}
+
 std::int32_t Service::fewest_ros_subscribers() const {
   std::int32_t fewest = std::numeric_limits<std::int32_t>::max();
   for (const auto& status : ros_writers_) fewest = std::min(fewest, status().matched);
@@ -55,9 +81,14 @@ int RunService(transport::Participant& participant, Service& service, const Loop
                const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
   StatusReporter status(participant, options.name, service);
   std::optional<msg::RunControl> control;
+  std::optional<SampleChecks> checks;
+  if (options.settings != nullptr) checks.emplace(*options.settings);
   auto control_reader = participant.CreateReader<msg::RunControl>(
-      topics::kRunControl, topics::ControlQos(),
-      [&control](const msg::RunControl& command) { control = command; });
+      topics::kRunControl, topics::ControlQos(), [&](const msg::RunControl& command) {
+        if (!checks || service.Accept(topics::kRunControl, checks->Control(command))) {
+          control = command;
+        }
+      });
   const auto fail = [&](int code, const std::string& message) {
     std::cerr << options.name << ": " << message << "\n";
     status.Report(msg::ServiceStatus_Constants::FAILED, message);

@@ -82,6 +82,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     loop.mode = settings.mode;
     loop.timeout = settings.timeout;
     loop.rate_hz = settings.rate_hz;
+    loop.settings = &settings;
     loop.ros_subscribers = settings.ros_subscribers;
     loop.timing_path = TimingPath(settings, name);
     return RunService(*participant, *service, loop, g_stop, g_signal);

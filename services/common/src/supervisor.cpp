@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -246,6 +247,7 @@ class ThreadLauncher final : public Launcher {
         loop.mode = options_.settings.mode;
         loop.timeout = options_.settings.timeout;
         loop.rate_hz = options_.settings.rate_hz;
+        loop.settings = &options_.settings;
         loop.ros_subscribers = options_.settings.ros_subscribers;
         loop.timing_path = TimingPath(options_.settings, raw->name);
         code = RunService(*participant, *service, loop, stop_, signal_);
@@ -384,9 +386,23 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   }
 
   std::map<std::string, Status> states;
+  std::uint64_t ignored_statuses = 0;
   std::string failure;
   auto status_reader = participant->CreateReader<Status>(
       topics::kRunStatus, topics::StatusReaderQos(), [&](const Status& status) {
+        // Only this run's services, in a state they can be in: a stray or hostile writer
+        // must not start, stop or fail the run with a made-up status.
+        const bool ours =
+            std::any_of(services.begin(), services.end(),
+                        [&](const ServiceSpec& spec) { return spec.name == status.service; });
+        if (!ours || status.state > StatusCode::FAILED) {
+          if (++ignored_statuses == 1 || ignored_statuses % 1000 == 0) {
+            std::cerr << "viewplan run: ignored " << ignored_statuses << " status sample(s) on "
+                      << topics::kRunStatus << " (service '" << status.service << "', state "
+                      << static_cast<int>(status.state) << ") not of this run's services\n";
+          }
+          return;
+        }
         states[status.service] = status;
         if (status.state == StatusCode::FAILED && failure.empty()) {
           failure = launcher->Describe(status.service) + " failed: " + status.message;

@@ -8,6 +8,7 @@ namespace viewplan::services {
 
 WorldService::WorldService(transport::Participant& participant, const RunSettings& settings)
     : settings_(settings),
+      checks_(settings),
       world_(settings.scenario, settings.seed),
       tick_writer_(participant.CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos())),
       truth_writer_(
@@ -37,11 +38,7 @@ void WorldService::Start() {
 }
 
 void WorldService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
-  const auto count = static_cast<std::uint32_t>(world_.schedule().size());
-  if (command.instant >= count) {
-    ++rejected_;
-    return;
-  }
+  if (!Accept(topics::CameraCommand(role), checks_.Command(command, role))) return;
   ++commands_[static_cast<int>(role)][command.instant];
   AdvanceLockstep();
 }

@@ -12,11 +12,13 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/sample_checks.hpp"
 #include "viewplan/services/timing_log.hpp"
 #include "viewplan/transport/cdr_size.hpp"
 #include "viewplan/transport/transport.hpp"
@@ -43,6 +45,14 @@ class Service {
   virtual int last_instant() const = 0;
   /// Samples it rejected (malformed, from another run, out of order).
   std::uint64_t rejected_samples() const { return rejected_; }
+  /// The same, per topic.
+  std::map<std::string, std::uint64_t> rejected_by_topic() const;
+  /// Whether a sample that came on `topic` may be used. When `why` says it may not, counts
+  /// it and logs "<service>: rejected a sample on <topic>: <why>" to stderr, at most once a
+  /// second per topic (a flood of bad samples must not become a flood of log lines).
+  bool Accept(const std::string& topic, const Rejection& why);
+  /// The name its log lines start with, e.g. "camera/wide".
+  void set_name(std::string name) { name_ = std::move(name); }
   std::uint64_t deadline_misses() const { return deadline_misses_; }
   /// The fewest readers matched by any of its ROS 2 writers (INT32_MAX without any).
   std::int32_t fewest_ros_subscribers() const;
@@ -71,6 +81,13 @@ class Service {
   TimingLog timing_;
 
  private:
+  struct TopicRejections {
+    std::uint64_t count = 0;
+    std::uint64_t unlogged = 0;  // since the last line
+    std::chrono::steady_clock::time_point last_line;
+  };
+  std::string name_ = "service";
+  std::map<std::string, TopicRejections> rejections_;
   std::vector<std::function<transport::EndpointStatus()>> ros_writers_;
 };
 
@@ -96,6 +113,8 @@ struct LoopOptions {
   /// Report READY only once every ROS 2 writer has matched this many readers (an RViz, a
   /// bag recorder, a test), so that they see the run from its first instant.
   int ros_subscribers = 0;
+  /// The run it belongs to: run control for another strategy or seed is rejected.
+  const RunSettings* settings = nullptr;
 };
 
 /// Runs `service` on `participant` until STOP (exit 0), ABORT, a failure, a timeout, or

@@ -16,6 +16,7 @@
 #include "viewplan/core/simulation.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/sample_checks.hpp"
 #include "viewplan/services/service.hpp"
 #include "viewplan/services/wire_convert.hpp"
 #include "viewplan/transport/transport.hpp"
@@ -40,6 +41,7 @@ class WorldService final : public Service {
   void Advance();
 
   RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
   core::World world_;
   std::map<std::uint32_t, int> commands_[2];  // per camera: instants commanded
   bool started_ = false;
@@ -71,6 +73,7 @@ class CameraService final : public Service {
   void OnExternalCommand(const ros::JointState& command);
 
   RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
   core::CameraRole role_;
   core::StereoIntrinsics intrinsics_;
   std::mt19937_64 rng_;
@@ -104,10 +107,17 @@ class EstimatorService final : public Service {
   int last_instant() const override { return next_instant_ - 1; }
 
  private:
+  void OnTick(const msg::Tick& tick);
+  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  /// Whether a sample of `instant` is not one it has (or has used) already; counts it if not.
+  template <class Message>
+  bool IsNew(const std::string& topic, std::uint32_t instant,
+             const std::map<std::uint32_t, Message>& pending);
   void EstimatePending();
   void Publish(int instant, bool prior, double compute_time);
 
   RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
   core::Estimator estimator_;
   int instants_ = 0;
   int next_instant_ = 0;
@@ -145,6 +155,7 @@ class PlannerService final : public Service {
   void PlanFrom(const msg::Estimate& estimate);
 
   RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
   PlannerTask task_;
   core::ViewPlanner planner_;
   std::vector<core::Instant> schedule_;
@@ -178,10 +189,16 @@ class RecorderService final : public Service {
     std::optional<msg::ViewCommand> command[2];
     std::optional<msg::StereoMeasurement> measurement[2];
   };
+  void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
+  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  /// Whether a sample of `instant` fills a slot that is still empty; counts it if not.
+  template <class Slot>
+  bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
   void RecordPending();
   bool Complete(const InstantInputs& inputs) const;
 
   RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
   std::string out_dir_;
   std::vector<core::Instant> schedule_;
   std::map<std::uint32_t, InstantInputs> inputs_;
