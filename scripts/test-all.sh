@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # README command 2 (and .ci/run): installs what is missing, builds both DDS vendors with
 # warnings as errors and an ASan+UBSan tree, and runs every test:
-#   build/ci-fastdds    Fast DDS: unit and dds tests
-#   build/ci-cyclonedds Cyclone DDS: unit, statistical, dds, lint, and the cross-vendor
-#                       tests against the Fast DDS tree
+#   build/ci-fastdds    Fast DDS: every label but lint, statistical and known_failure
+#   build/ci-cyclonedds Cyclone DDS: every test, with the cross-vendor tests against the
+#                       Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
-#                       unit and dds tests
+#                       unit, dds and robustness tests
 # and then the compose smoke test with Podman for both vendors (tests/compose/).
 # Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
 set -uo pipefail
@@ -51,11 +51,14 @@ run_ctest() {  # run_ctest DIR CTEST_ARGS...
   rm -f "$log"
 }
 
-run_ctest build/ci-fastdds -LE "lint|statistical"
+run_ctest build/ci-fastdds -LE "lint|statistical|known_failure"
+known=$(cd build/ci-fastdds && ctest -N -L known_failure | grep -E "^ +Test +#" | sed 's/.*: //' | tr '\n' ' ')
+[ -z "$known" ] || echo "test-all: known failures, not run (docs/reliability.md): $known"
 run_ctest build/ci-cyclonedds
 # LeakSanitizer is off for the DDS tests: the vendors' libraries are not instrumented and
-# keep process-wide state alive until exit. Memory errors in our code still abort.
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L dds
+# keep process-wide state alive until exit. Memory errors in our code still abort. The
+# robustness tests feed bad input to every service: under the sanitizers too.
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L "dds|robustness"
 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L unit
 
 # The compose stack for real, with Podman: each vendor's image built from docker/Dockerfile,

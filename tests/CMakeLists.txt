@@ -185,6 +185,23 @@ add_test(NAME robustness_rogue_participant
           "${viewplan_exe}" "$<TARGET_FILE:rogue_participant>" "${paper_dynamic}" ${domain})
 set_tests_properties(robustness_rogue_participant PROPERTIES LABELS robustness TIMEOUT 240)
 
+# DDS Security: the same numbers as an open run; strangers and unpermitted writers kept out.
+add_executable(security_probe services/security_probe.cpp)
+target_link_libraries(security_probe PRIVATE viewplan::services CLI11::CLI11)
+viewplan_set_warnings(security_probe)
+viewplan_test_domain(domain)
+add_test(NAME security_profile
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/security.sh"
+          "${viewplan_exe}" "$<TARGET_FILE:security_probe>" "${paper_dynamic}" ${domain})
+if(VIEWPLAN_DDS STREQUAL "fastdds")
+  # Fast DDS 2.9.1: in 3 to 4 of 8 secure runs some pair of participants never gets the
+  # other's key material ("No key material yet") and the run stalls (docs/reliability.md).
+  # Run by hand; CI leaves the label known_failure out and says so.
+  set_tests_properties(security_profile PROPERTIES LABELS "security;known_failure" TIMEOUT 240)
+else()
+  set_tests_properties(security_profile PROPERTIES LABELS security TIMEOUT 240)
+endif()
+
 # The latency benchmark's short run: it must produce its report (label bench; speed is
 # measured in docs/benchmarks.md, never judged by a test).
 viewplan_test_domain(domain)

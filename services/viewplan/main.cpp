@@ -32,6 +32,7 @@
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/supervisor.hpp"
+#include "viewplan/services/topics.hpp"
 
 extern char** environ;
 
@@ -81,6 +82,7 @@ struct CommonOptions {
   bool no_figures = false;
   bool external_services = false;
   double start_timeout_s = 30.0;
+  std::string security_dir;
 };
 
 void AddCommon(CLI::App& app, CommonOptions& options) {
@@ -103,6 +105,10 @@ void AddCommon(CLI::App& app, CommonOptions& options) {
                  "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md")
       ->capture_default_str();
   app.add_flag("--no-figures", options.no_figures, "skip the PNG figures");
+  app.add_option("--security", options.security_dir,
+                 "DDS Security: every process authenticated, its topics access-controlled and "
+                 "encrypted, with the profile in DIR (made by deploy/security/make-security.sh; "
+                 "docs/reliability.md)");
 }
 
 int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
@@ -135,6 +141,22 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   }
   options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
                                                    : services::TransportKind::kDds;
+  if (!common.security_dir.empty()) {
+    if (options.transport != services::TransportKind::kDds) {
+      std::cerr << "viewplan run: --security is for DDS runs (--transport dds)\n";
+      return 2;
+    }
+    try {  // every identity of the run must be in the profile
+      services::SecurityEnvironment(common.security_dir, "supervisor");
+      for (const services::ServiceSpec& spec : services::ServicesOf(options.settings.strategy)) {
+        services::SecurityEnvironment(common.security_dir, services::SecurityIdentity(spec.name));
+      }
+    } catch (const std::exception& error) {
+      std::cerr << "viewplan run: " << error.what() << "\n";
+      return 2;
+    }
+    options.security_dir = fs::absolute(common.security_dir).string();
+  }
   options.out_dir = common.out_dir.empty() ? "results/" + options.settings.scenario.name + "-" +
                                                  strategy + "-seed" + std::to_string(seed)
                                            : common.out_dir;
@@ -168,7 +190,12 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
                       : std::string("in-process"))
               << "\n";
   }
-  const services::RunOutcome outcome = services::SuperviseRun(options, g_interrupted);
+  services::RunOutcome outcome;
+  try {
+    outcome = services::SuperviseRun(options, g_interrupted);
+  } catch (const std::exception& error) {  // e.g. its own participant (a bad DDS profile)
+    outcome = {1, error.what(), {}};
+  }
   if (outcome.exit_code != 0) {
     std::cerr << "viewplan run: FAILED: " << outcome.message << "\n";
     return outcome.exit_code;
@@ -245,7 +272,9 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
                              "--out",
                              out_dir,
                              "--no-report",
-                             "--quiet"},
+                             "--quiet",
+                             "--security",
+                             common.security_dir},
                             true);
       if (pid < 0) {
         failures.push_back(job.strategy + " seed " + std::to_string(job.seed) + ": cannot start");

@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <thread>
 #include <vector>
@@ -63,6 +65,13 @@ class Launcher {
   virtual std::map<std::string, double> CpuSeconds() const { return {}; }
 };
 
+std::vector<char*> EnvironmentPointers(std::vector<std::string>& variables) {
+  std::vector<char*> pointers;
+  for (std::string& variable : variables) pointers.push_back(variable.data());
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
 std::string LogName(const std::string& service) {
   std::string name = service;
   for (char& c : name) {
@@ -108,9 +117,24 @@ class ProcessLauncher final : public Launcher {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    // Its environment: this one's, with its own DDS Security identity when secure.
+    std::vector<std::string> environment;
+    std::vector<std::string> secure;
+    if (!options_.security_dir.empty()) {
+      secure = SecurityEnvironment(options_.security_dir, SecurityIdentity(spec.name));
+    }
+    for (char** variable = environ; *variable != nullptr; ++variable) {
+      const std::string entry = *variable;
+      const bool replaced = std::any_of(secure.begin(), secure.end(), [&](const std::string& s) {
+        return entry.compare(0, s.find('=') + 1, s, 0, s.find('=') + 1) == 0;
+      });
+      if (!replaced) environment.push_back(entry);
+    }
+    environment.insert(environment.end(), secure.begin(), secure.end());
+    std::vector<char*> envp = EnvironmentPointers(environment);
     pid_t pid = 0;
     const int error =
-        posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (error != 0) {
       throw std::runtime_error("cannot start " + spec.name + " (" + executable +
@@ -354,7 +378,25 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     participant = transport::CreateInProcessParticipant(network, {options.domain, "supervisor"});
     launcher = std::make_unique<ThreadLauncher>(options, network);
   } else {
+    // Its own identity, read by the vendor when this process creates its participant;
+    // then the environment is as it was, for the services it starts.
+    std::vector<std::pair<std::string, std::optional<std::string>>> saved;
+    if (!options.security_dir.empty()) {
+      for (const std::string& variable : SecurityEnvironment(options.security_dir, "supervisor")) {
+        const std::string name = variable.substr(0, variable.find('='));
+        const char* before = std::getenv(name.c_str());
+        saved.emplace_back(name, before ? std::optional<std::string>(before) : std::nullopt);
+        setenv(name.c_str(), variable.substr(name.size() + 1).c_str(), 1);
+      }
+    }
     participant = transport::CreateDdsParticipant({options.domain, "supervisor"});
+    for (const auto& [name, before] : saved) {
+      if (before) {
+        setenv(name.c_str(), before->c_str(), 1);
+      } else {
+        unsetenv(name.c_str());
+      }
+    }
     char timeout[32];
     std::snprintf(timeout, sizeof timeout, "%g",
                   static_cast<double>(settings.timeout.count()) / 1e3);
@@ -523,6 +565,29 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
     }
   }
   return {0, message, cpu_seconds};
+}
+
+std::string SecurityIdentity(const std::string& service) {
+  const std::string log = LogName(service);
+  return log.substr(0, log.size() - 4);
+}
+
+std::vector<std::string> SecurityEnvironment(const std::string& security_dir,
+                                             const std::string& identity) {
+  const fs::path dir = fs::absolute(security_dir);
+  const fs::path cyclone = dir / "cyclonedds" / (identity + ".xml");
+  const fs::path fast = dir / "fastdds" / (identity + ".xml");
+  for (const fs::path& file : {cyclone, fast}) {
+    if (!fs::is_regular_file(file)) {
+      throw std::invalid_argument("--security " + security_dir + ": no " + file.string() +
+                                  " (make the profile with deploy/security/make-security.sh)");
+    }
+  }
+  std::string uri = "file://" + cyclone.string();
+  if (const char* existing = std::getenv("CYCLONEDDS_URI"); existing && *existing) {
+    uri = std::string(existing) + "," + uri;  // Cyclone reads both, in this order
+  }
+  return {"CYCLONEDDS_URI=" + uri, "FASTRTPS_DEFAULT_PROFILES_FILE=" + fast.string()};
 }
 
 DomainLease::~DomainLease() {

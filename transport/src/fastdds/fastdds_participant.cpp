@@ -1,5 +1,6 @@
 // The transport on eProsima Fast DDS 2.9. The only file besides type_support.hpp and the
 // generated conversions that includes a Fast DDS header.
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
@@ -130,10 +131,22 @@ class Core {
                            " (its RTPS ports would exceed 65535)");
     }
     LastErrorLog::Instance();
-    dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+    // VIEWPLAN_FASTDDS_LOG=warning or info: Fast DDS's own log, that verbose (to find out
+    // why two participants do not match, e.g. a failed DDS Security handshake).
+    if (const char* level = std::getenv("VIEWPLAN_FASTDDS_LOG")) {
+      const std::string name = level;
+      if (name == "warning") dds::Log::SetVerbosity(dds::Log::Warning);
+      if (name == "info") dds::Log::SetVerbosity(dds::Log::Info);
+    }
+    // The factory's default QoS, which is the default profile of the XML file named by
+    // FASTRTPS_DEFAULT_PROFILES_FILE (UDP-only transport in containers, DDS Security
+    // properties: deploy/). A copy of PARTICIPANT_QOS_DEFAULT would not be: only that
+    // object itself stands for the factory's default.
+    dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
+    factory->load_profiles();
+    dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
-    participant_ =
-        dds::DomainParticipantFactory::get_instance()->create_participant(options.domain_id, qos);
+    participant_ = factory->create_participant(options.domain_id, qos);
     if (participant_ == nullptr) {
       Fail("create_participant on domain " + std::to_string(options.domain_id));
     }

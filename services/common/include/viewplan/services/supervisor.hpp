@@ -33,7 +33,19 @@ struct SupervisorOptions {
   bool launch_services = true;
   /// Print a progress line (instants done) to stderr.
   bool progress = false;
+  /// DDS Security (DDS only): a folder made by deploy/security/make-security.sh. Every
+  /// process then gets its own identity's configuration (SecurityEnvironment).
+  std::string security_dir;
 };
+
+/// The identity of a service in a DDS Security profile: "camera/wide" -> "camera-wide".
+std::string SecurityIdentity(const std::string& service);
+/// The environment that gives a process `identity`'s DDS Security configuration, for
+/// either vendor: CYCLONEDDS_URI (after the configuration already there, if any) and
+/// FASTRTPS_DEFAULT_PROFILES_FILE. Throws std::invalid_argument naming the file when the
+/// profile has no such identity.
+std::vector<std::string> SecurityEnvironment(const std::string& security_dir,
+                                             const std::string& identity);
 
 struct RunOutcome {
   int exit_code = 0;    ///< 0: the run's files are complete
