@@ -6,6 +6,7 @@ add_library(viewplan_services STATIC
   common/src/run_settings.cpp
   common/src/topics.cpp
   common/src/wire_convert.cpp
+  common/src/checkpoint.cpp
   common/src/sample_checks.cpp
   common/src/service.cpp
   common/src/service_main.cpp

@@ -175,6 +175,13 @@ add_test(NAME robustness_bad_scenarios
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
 
+# Real time: camera, planner and estimator killed in turn and restarted (--restarts).
+viewplan_test_domain(domain)
+add_test(NAME robustness_restart_services
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/faults.sh"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_6.yaml" ${domain})
+set_tests_properties(robustness_restart_services PROPERTIES LABELS robustness TIMEOUT 120)
+
 # A rogue participant writes bad samples on every topic during a lockstep run over DDS.
 add_executable(rogue_participant services/rogue_participant.cpp)
 target_link_libraries(rogue_participant PRIVATE viewplan::services CLI11::CLI11)

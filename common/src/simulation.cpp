@@ -141,6 +141,15 @@ void Estimator::Correct(CameraRole role, const ViewDirection& direction,
   }
 }
 
+void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {
+  if (tracker.has_value() != tracker_.has_value()) {
+    throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
+                                        : "no tracker to restore, but the strategy is decoupled");
+  }
+  localization_ = std::move(localization);
+  tracker_ = std::move(tracker);
+}
+
 RobotPrior Estimator::robot() const {
   return {localization_.robot(), localization_.support, localization_.robot_covariance()};
 }

@@ -83,6 +83,8 @@ struct CommonOptions {
   bool external_services = false;
   double start_timeout_s = 30.0;
   std::string security_dir;
+  int restarts = 0;
+  double restart_delay_s = 0.5;
 };
 
 void AddCommon(CLI::App& app, CommonOptions& options) {
@@ -163,6 +165,14 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   options.bin_dir = SelfDirectory().string();
   options.progress = !quiet && isatty(STDERR_FILENO);
   options.launch_services = !common.external_services;
+  options.restarts = common.restarts;
+  options.restart_delay =
+      std::chrono::milliseconds(static_cast<long>(common.restart_delay_s * 1000.0));
+  if (common.restarts > 0 && options.settings.mode != services::Mode::kRealtime) {
+    std::cerr << "viewplan run: --restarts is for real-time runs (--mode realtime): in "
+                 "lockstep every message is needed, so a death ends the run\n";
+    return 2;
+  }
   options.start_timeout =
       std::chrono::milliseconds(static_cast<long>(common.start_timeout_s * 1000.0));
   if (common.external_services && (!domain || options.transport != services::TransportKind::kDds)) {
@@ -369,6 +379,16 @@ int main(int argc, char** argv) {
   run->add_option("--start-timeout", run_common.start_timeout_s,
                   "seconds to wait for every service to report READY")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run->add_option("--restarts", run_common.restarts,
+                  "real time: start a service that dies up to N times again; it joins at the "
+                  "present instant, and the run's results count what it missed "
+                  "(docs/reliability.md)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  run->add_option("--restart-delay", run_common.restart_delay_s,
+                  "seconds a dead service stays down before it is started again")
+      ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   run->add_flag("--no-report", no_report, "write only the run's files (used by compare)");
   run->add_flag("--quiet", quiet, "no progress or table");

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "viewplan/core/scenario.hpp"
+#include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/services.hpp"
@@ -426,9 +427,11 @@ TEST_F(SampleChecksTest, RealTimeStampsMayBeOffOnlyByTheClockTolerance) {
   command.header.stamp.sec += 60;
   EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
               ::testing::HasSubstr("s in the future"));
-  command.header.stamp.sec -= 120;
+  command.header.stamp.sec -= 60 + 10;  // the run lasts 0.71 s; then the clock tolerance
   EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
-              ::testing::HasSubstr("s in the past"));
+              ::testing::HasSubstr("s in the past, before this run"));
+  command.header.stamp.sec += 6;  // a backlog: from this run
+  EXPECT_EQ(checks.Command(command, core::CameraRole::kWide), std::nullopt);
 }
 
 // A flood of bad samples is counted in full but logged at most once a second per topic.
@@ -449,6 +452,37 @@ TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
   EXPECT_EQ(log,
             "planner/sl: rejected a sample on rt/a: bad 0; 1 rejected on this topic\n"
             "planner/sl: rejected a sample on rt/b: worse; 1 rejected on this topic\n");
+}
+
+// A restarted estimator resumes from its checkpoint: the same filters, bit for bit.
+TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 4);
+  core::Estimator estimator(settings.scenario, settings.strategy);
+  core::World world(settings.scenario, 4);
+  world.Advance();
+  estimator.Predict(world.schedule()[0]);
+  std::mt19937_64 rng(1);
+  const core::StereoIntrinsics tele = core::MakeIntrinsics(settings.scenario.tele);
+  estimator.Correct(core::CameraRole::kTele, {0.6, 0.0},
+                    core::Observe(world.truth(), tele, {0.6, 0.0}, rng));
+  const fs::path path = TemporaryDirectory("checkpoint");
+  fs::create_directories(path);
+  const std::string file = (path / "estimator.checkpoint").string();
+  EXPECT_EQ(ReadCheckpoint(file, settings), std::nullopt);  // none yet
+  WriteCheckpoint(file, settings, {0, estimator.localization(), *estimator.tracker()});
+  const std::optional<EstimatorCheckpoint> read = ReadCheckpoint(file, settings);
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->instant, 0);
+  for (const auto& [a, b] : {std::pair{&read->localization, &estimator.localization()},
+                             std::pair{&*read->tracker, estimator.tracker()}}) {
+    EXPECT_EQ(a->has_robot, b->has_robot);
+    EXPECT_EQ(a->features.size(), b->features.size());
+    EXPECT_TRUE(a->mean == b->mean);  // exact equality
+    EXPECT_TRUE(a->covariance == b->covariance);
+  }
+  settings.seed = 5;  // another run's checkpoint is refused, not resumed from
+  EXPECT_THROW(ReadCheckpoint(file, settings), std::runtime_error);
+  fs::remove_all(path);
 }
 
 TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {

@@ -101,6 +101,8 @@ void CameraService::OnCommand(const msg::ViewCommand& command) {
   const std::string topic = topics::CameraCommand(role_);
   if (!Accept(topic, checks_.Command(command, role_))) return;
   if (commands_.count(command.instant) > 0) {
+    // Real time: a restarted planner may plan an instant its first life had planned.
+    if (settings_.mode == Mode::kRealtime) return;
     Accept(topic, "a second command for instant " + std::to_string(command.instant) +
                       " (the first is kept)");
     return;
@@ -113,6 +115,11 @@ void CameraService::OnCommand(const msg::ViewCommand& command) {
 void CameraService::OnTruth(const msg::GroundTruth& truth) {
   RecordReceived(TimingEvent::kTruth, truth);
   if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
+  if (settings_.mode == Mode::kRealtime && AgeOf(truth.header.stamp) > StaleAfter(settings_)) {
+    // A restarted camera gets the world's backlog: it looks at the present only.
+    ++stale_truths_;
+    return;
+  }
   if (static_cast<int>(truth.instant) <= last_instant_ || pending_truth_.count(truth.instant) > 0) {
     Accept(topics::kTruth,
            "a second truth of instant " + std::to_string(truth.instant) + " (the first is kept)");
@@ -126,7 +133,11 @@ void CameraService::MeasurePending() {
   // Instants in order: the noise stream is drawn in the same order in every run.
   while (!pending_truth_.empty()) {
     const auto [instant, truth] = *pending_truth_.begin();
-    if (static_cast<int>(instant) != last_instant_ + 1) return;
+    // Lockstep: every instant in turn. Real time: the next that came (a restarted camera
+    // joins at the present one).
+    if (settings_.mode == Mode::kLockstep && static_cast<int>(instant) != last_instant_ + 1) {
+      return;
+    }
     core::ViewDirection direction;
     std::uint32_t command_instant = kNoCommand;
     if (settings_.mode == Mode::kLockstep) {

@@ -1,6 +1,8 @@
 #include <chrono>
+#include <iostream>
 #include <string>
 
+#include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/services.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -31,6 +33,16 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
   WatchRosWriter(ros_pose_);
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_markers_);
+  if (!settings.checkpoint_path.empty()) {
+    if (const auto checkpoint = ReadCheckpoint(settings.checkpoint_path, settings)) {
+      // Started again: the filters as its last life published them, then the backlog.
+      estimator_.Restore(checkpoint->localization, checkpoint->tracker);
+      next_instant_ = checkpoint->instant + 1;
+      resumed_ = true;
+      std::cerr << "estimator: resumed from " << settings.checkpoint_path << " after instant "
+                << checkpoint->instant << "\n";
+    }
+  }
   if (estimator_.decoupled()) {
     localization_writer_.emplace(participant.CreateWriter<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition})));
@@ -42,12 +54,47 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
   }
 }
 
-void EstimatorService::Start() { Publish(0, /*prior=*/true, 0.0); }
+void EstimatorService::Start() {
+  started_ = std::chrono::steady_clock::now();
+  if (resumed_) {
+    Publish(next_instant_ - 1, /*prior=*/next_instant_ == 0, 0.0);  // where it resumes
+  } else {
+    Publish(0, /*prior=*/true, 0.0);
+  }
+}
+
+void EstimatorService::WriteCheckpointOf(int instant) {
+  EstimatorCheckpoint checkpoint;
+  checkpoint.instant = instant;
+  checkpoint.localization = estimator_.localization();
+  if (estimator_.tracker()) checkpoint.tracker = *estimator_.tracker();
+  WriteCheckpoint(settings_.checkpoint_path, settings_, checkpoint);
+}
+
+std::optional<std::chrono::steady_clock::time_point> EstimatorService::NextDue() const {
+  if (settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
+  const auto tick = ticks_.find(static_cast<std::uint32_t>(next_instant_));
+  if (tick == ticks_.end()) return std::nullopt;
+  // When the tick's instant goes stale; and never within StaleAfter of its own start: a
+  // restarted estimator first gets the world's and the cameras' backlogs, all of them.
+  const auto now = std::chrono::steady_clock::now();
+  const auto stale = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               StaleAfter(settings_) - AgeOf(tick->second.header.stamp));
+  return std::max(stale, started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        StaleAfter(settings_)));
+}
+
+void EstimatorService::Poll(std::chrono::steady_clock::time_point now) {
+  for (auto due = NextDue(); due && now >= *due; due = NextDue()) EstimatePending(true);
+}
 
 template <class Message>
 bool EstimatorService::IsNew(const std::string& topic, std::uint32_t instant,
                              const std::map<std::uint32_t, Message>& pending) {
   if (static_cast<int>(instant) >= next_instant_ && pending.count(instant) == 0) return true;
+  if (settings_.mode == Mode::kRealtime && static_cast<int>(instant) < next_instant_) {
+    return false;  // late: its instant was estimated without it (or it is a backlog's)
+  }
   Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
   return false;
 }
@@ -70,31 +117,41 @@ void EstimatorService::OnMeasurement(core::CameraRole role,
   EstimatePending();
 }
 
-void EstimatorService::EstimatePending() {
+void EstimatorService::EstimatePending(bool overdue) {
   // Instant k: the prediction of its tick, then the wide camera's and the tele camera's
   // measurements, always in this order (as Simulate does).
   while (next_instant_ < instants_) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
+    if (tick == ticks_.end()) return;
     const auto wide = measurements_[0].find(k);
     const auto tele = measurements_[1].find(k);
-    if (tick == ticks_.end() || wide == measurements_[0].end() || tele == measurements_[1].end()) {
-      return;
-    }
+    const bool have[2] = {wide != measurements_[0].end(), tele != measurements_[1].end()};
+    if (!(have[0] && have[1]) && !overdue) return;
+    overdue = false;  // only the instant that was due goes without
     const auto started = std::chrono::steady_clock::now();
     estimator_.Predict(FromTick(tick->second));
-    estimator_.Correct(core::CameraRole::kWide, {wide->second.pan, wide->second.tilt},
-                       ObservationsOf(wide->second));
-    estimator_.Correct(core::CameraRole::kTele, {tele->second.pan, tele->second.tilt},
-                       ObservationsOf(tele->second));
+    if (have[0]) {
+      estimator_.Correct(core::CameraRole::kWide, {wide->second.pan, wide->second.tilt},
+                         ObservationsOf(wide->second));
+      measurements_[0].erase(wide);
+    } else {
+      ++estimated_without_[0];
+    }
+    if (have[1]) {
+      estimator_.Correct(core::CameraRole::kTele, {tele->second.pan, tele->second.tilt},
+                         ObservationsOf(tele->second));
+      measurements_[1].erase(tele);
+    } else {
+      ++estimated_without_[1];
+    }
     const double compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     ticks_.erase(tick);
-    measurements_[0].erase(wide);
-    measurements_[1].erase(tele);
     ++next_instant_;
     timing_.Computed(k, compute_time);
     Publish(static_cast<int>(k), /*prior=*/false, compute_time);
+    if (!settings_.checkpoint_path.empty()) WriteCheckpointOf(static_cast<int>(k));
   }
 }
 

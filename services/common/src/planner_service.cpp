@@ -101,6 +101,14 @@ void PlannerService::OnEstimate(const msg::Estimate& estimate) {
   const int index = estimate.prior ? -1 : static_cast<int>(estimate.instant);
   if (!estimate.prior) RecordReceived(TimingEvent::kEstimate, estimate);
   if (!Accept(estimate_topic_, checks_.Estimate(estimate, FilterOf(task_)))) return;
+  if (settings_.mode == Mode::kRealtime) {
+    // Only the newest counts; an older one (a restarted estimator's backlog) is dropped.
+    const auto newest = [](const msg::Estimate& e) {
+      return e.prior ? -1 : static_cast<int>(e.instant);
+    };
+    if (index >= next_estimate_ && (!newest_ || index > newest(*newest_))) newest_ = estimate;
+    return;
+  }
   if (index < next_estimate_ || early_estimates_.count(index) > 0) {
     Accept(estimate_topic_,
            "a second estimate of " +
@@ -171,6 +179,14 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
     }
   }
   timing_.Computed(static_cast<std::uint32_t>(instant.index), elapsed());
+}
+
+void PlannerService::Poll(std::chrono::steady_clock::time_point /*now*/) {
+  if (!newest_) return;
+  const msg::Estimate estimate = std::move(*newest_);
+  newest_.reset();
+  next_estimate_ = estimate.prior ? -1 : static_cast<int>(estimate.instant);  // skips the gap
+  PlanFrom(estimate);
 }
 
 bool PlannerService::Finished() const {

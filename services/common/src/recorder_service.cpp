@@ -50,6 +50,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
           filter == msg::Estimate_Constants::FILTER_TRACKER ? inputs.tracker : inputs.localization;
       if (Keep(topic, estimate.instant, slot)) {
         slot = estimate;
+        if (!inputs.estimated_at) inputs.estimated_at = std::chrono::steady_clock::now();
         RecordPending();
       }
     };
@@ -72,6 +73,8 @@ template <class Slot>
 bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
                            const std::optional<Slot>& slot) {
   if (instant >= result_.instants.size() && !slot) return true;
+  // Real time: a restarted service's backlog, or what came after its instant was recorded.
+  if (settings_.mode == Mode::kRealtime) return false;
   Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
   return false;
 }
@@ -95,28 +98,54 @@ void RecorderService::OnMeasurement(core::CameraRole role,
   RecordPending();
 }
 
-bool RecorderService::Complete(const InstantInputs& inputs) const {
+bool RecorderService::Estimated(const InstantInputs& inputs) const {
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
-  return inputs.truth && inputs.localization && (!decoupled || inputs.tracker) &&
-         inputs.command[0] && inputs.command[1] && inputs.measurement[0] && inputs.measurement[1];
+  return inputs.truth && inputs.localization && (!decoupled || inputs.tracker);
 }
 
-void RecorderService::RecordPending() {
+bool RecorderService::Complete(const InstantInputs& inputs) const {
+  return Estimated(inputs) && inputs.command[0] && inputs.command[1] && inputs.measurement[0] &&
+         inputs.measurement[1];
+}
+
+void RecorderService::Poll(std::chrono::steady_clock::time_point now) {
+  if (settings_.mode == Mode::kRealtime) RecordPending(now);
+}
+
+void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::time_point> now) {
   while (!written_) {
     const auto k = static_cast<std::uint32_t>(result_.instants.size());
     const auto found = inputs_.find(k);
-    if (found == inputs_.end() || !Complete(found->second)) return;
-    const InstantInputs& in = found->second;
+    if (found == inputs_.end()) return;
+    InstantInputs& in = found->second;
+    if (!Complete(in)) {
+      // Real time: what has not come within StaleAfter of the estimate is not coming.
+      const bool overdue = now && Estimated(in) && *in.estimated_at + StaleAfter(settings_) <= *now;
+      if (!overdue) return;
+    }
     const core::FilterState localization = FromEstimate(*in.localization);
     const core::FilterState tracker = in.tracker ? FromEstimate(*in.tracker) : core::FilterState{};
     const core::FilterState& objects = in.tracker ? tracker : localization;
 
-    // The plan the views of instant k came from, as the commands tell it.
-    const msg::ViewCommand& wide = *in.command[0];
-    const msg::ViewCommand& tele = *in.command[1];
+    // The plan the views of instant k came from, as the commands tell it; a missing one
+    // (real time, its planner down) as the camera kept it.
+    int seen[2] = {0, 0};
+    for (int c = 0; c < 2; ++c) {
+      if (in.measurement[c]) {
+        last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
+        seen[c] = static_cast<int>(in.measurement[c]->observations.size());
+      } else {
+        ++gaps_.without_measurement[c];
+        if (in.command[c]) last_applied_[c] = DirectionOf(*in.command[c]);
+      }
+      if (!in.command[c]) ++gaps_.without_command[c];
+    }
+    const msg::ViewCommand none;
+    const msg::ViewCommand& wide = in.command[0] ? *in.command[0] : none;
+    const msg::ViewCommand& tele = in.command[1] ? *in.command[1] : none;
     core::Plan plan;
-    plan.wide = {in.measurement[0]->pan, in.measurement[0]->tilt};  // what was applied
-    plan.tele = {in.measurement[1]->pan, in.measurement[1]->tilt};
+    plan.wide = last_applied_[0];
+    plan.tele = last_applied_[1];
     const bool decoupled = settings_.strategy == core::Strategy::kS3;
     if (!decoupled) {
       plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
@@ -126,10 +155,8 @@ void RecorderService::RecordPending() {
     if (tracking.has_target) plan.target = tracking.target_id;
     plan.filter_updates = static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates
                                                      : wide.filter_updates);
-    result_.instants.push_back(
-        core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth, localization, objects,
-                            plan, static_cast<int>(in.measurement[0]->observations.size()),
-                            static_cast<int>(in.measurement[1]->observations.size())));
+    result_.instants.push_back(core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth,
+                                                   localization, objects, plan, seen[0], seen[1]));
 
     std::vector<core::TrueFeature> estimated;
     for (const core::FilterState* state : {&localization, &tracker}) {
@@ -142,9 +169,9 @@ void RecorderService::RecordPending() {
     times_.planning.push_back(decoupled ? wide.planning_time + tele.planning_time
                                         : wide.planning_time);
     times_.estimation.push_back(in.localization->compute_time);
-    times_.measurement.push_back(in.measurement[0]->compute_time);
-    times_.measurement.push_back(in.measurement[1]->compute_time);
     for (const auto& measurement : in.measurement) {
+      if (!measurement) continue;
+      times_.measurement.push_back(measurement->compute_time);
       if (measurement->command_instant != measurement->instant) ++deadline_misses_;
     }
     inputs_.erase(found);
@@ -157,6 +184,7 @@ void RecorderService::RecordPending() {
       report.true_features = &true_features_;
       report.estimated_features = &estimated_features_;
       report.deadline_misses = deadline_misses_;
+      report.gaps = gaps_;
       report.planning = Describe(times_.planning);
       report.estimation = Describe(times_.estimation);
       report.measurement = Describe(times_.measurement);

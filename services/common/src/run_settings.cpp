@@ -16,6 +16,11 @@ core::Scenario LoadScenarioFile(const std::string& path) {
   return core::ParseScenario(text.str(), path);
 }
 
+std::chrono::nanoseconds StaleAfter(const RunSettings& settings) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(3e9 / settings.rate_hz)) +
+         std::chrono::milliseconds(20);
+}
+
 std::string TimingPath(const RunSettings& settings, const std::string& service) {
   if (settings.timing_dir.empty()) return "";
   std::string file = service;

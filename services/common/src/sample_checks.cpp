@@ -80,10 +80,18 @@ Rejection SampleChecks::InstantAndStamp(std::uint32_t instant, const Time& stamp
     }
     return std::nullopt;
   }
+  // Real time: not from the future, and not from before the run could have started (a
+  // restarted service gets its peers' backlogs, from the start of the run).
   const double off = Seconds(stamp) - Seconds(transport::detail::WallClockNow());
-  if (std::abs(off) > static_cast<double>(kClockTolerance.count())) {
-    return "stamp is " + Describe(std::abs(off)) + " s in the " + (off > 0 ? "future" : "past") +
-           " (more than " + std::to_string(kClockTolerance.count()) + " s from this clock)";
+  const double tolerance = static_cast<double>(kClockTolerance.count());
+  const double run_length = static_cast<double>(instants_) / settings_.rate_hz;
+  if (off > tolerance) {
+    return "stamp is " + Describe(off) + " s in the future (more than " + Describe(tolerance) +
+           " s from this clock)";
+  }
+  if (-off > run_length + tolerance) {
+    return "stamp is " + Describe(-off) + " s in the past, before this run of " +
+           Describe(run_length) + " s began";
   }
   return std::nullopt;
 }

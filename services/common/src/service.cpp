@@ -84,7 +84,7 @@ int RunService(transport::Participant& participant, Service& service, const Loop
   std::optional<SampleChecks> checks;
   if (options.settings != nullptr) checks.emplace(*options.settings);
   auto control_reader = participant.CreateReader<msg::RunControl>(
-      topics::kRunControl, topics::ControlQos(), [&](const msg::RunControl& command) {
+      topics::kRunControl, topics::ControlReaderQos(), [&](const msg::RunControl& command) {
         if (!checks || service.Accept(topics::kRunControl, checks->Control(command))) {
           control = command;
         }

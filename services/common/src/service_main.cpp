@@ -51,6 +51,9 @@ void AddRunOptions(CLI::App& app, ProcessOptions& options) {
   app.add_option("--timing-dir", options.timing_dir,
                  "write this service's receive and compute times to DIR/<service>.csv when "
                  "the run stops (viewplan bench latency)");
+  app.add_option("--checkpoint", options.checkpoint_path,
+                 "estimator: keep its filters in FILE after every instant and resume from it "
+                 "when started again (real time; `viewplan run --restarts` gives it one)");
 }
 
 int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
@@ -68,6 +71,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     settings.accept_external_commands = options.accept_external_commands;
     settings.ros_subscribers = options.ros_subscribers;
     settings.timing_dir = options.timing_dir;
+    settings.checkpoint_path = options.checkpoint_path;
   } catch (const std::exception& error) {
     std::cerr << name << ": " << error.what() << "\n";
     return kExitUsage;

@@ -88,6 +88,11 @@ class ProcessLauncher final : public Launcher {
         log_dir_(fs::path(options.out_dir) / "logs" /
                  RunName(options.settings.strategy, options.settings.seed)) {
     fs::create_directories(log_dir_);
+    if (options.restarts > 0 && options.settings.mode == Mode::kRealtime) {
+      // A restarted estimator resumes from its checkpoint; a new run starts without one.
+      checkpoint_ = (log_dir_ / "estimator.checkpoint").string();
+      fs::remove(checkpoint_);
+    }
   }
 
   void Start(const ServiceSpec& spec) override {
@@ -107,15 +112,22 @@ class ProcessLauncher final : public Launcher {
       arguments.push_back("--out");
       arguments.push_back(options_.out_dir);
     }
+    if (spec.name == "estimator" && !checkpoint_.empty()) {
+      arguments.push_back("--checkpoint");
+      arguments.push_back(checkpoint_);
+    }
     std::vector<char*> argv;
     for (std::string& argument : arguments) argv.push_back(argument.data());
     argv.push_back(nullptr);
 
     const std::string log = (log_dir_ / LogName(spec.name)).string();
+    // A restarted service goes on with the log of its first life.
+    const bool restart = std::any_of(children_.begin(), children_.end(),
+                                     [&](const Child& child) { return child.name == spec.name; });
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                                     O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     // Its environment: this one's, with its own DDS Security identity when secure.
     std::vector<std::string> environment;
@@ -191,10 +203,10 @@ class ProcessLauncher final : public Launcher {
   }
 
   std::string Describe(const std::string& name) const override {
-    for (const Child& child : children_) {
-      if (child.name == name) {
-        return name + " (" + fs::path(child.executable).filename().string() + ", pid " +
-               std::to_string(child.pid) + ", log " + child.log + ")";
+    for (auto child = children_.rbegin(); child != children_.rend(); ++child) {  // its last life
+      if (child->name == name) {
+        return name + " (" + fs::path(child->executable).filename().string() + ", pid " +
+               std::to_string(child->pid) + ", log " + child->log + ")";
       }
     }
     return name;
@@ -203,7 +215,7 @@ class ProcessLauncher final : public Launcher {
   std::map<std::string, double> CpuSeconds() const override {
     std::map<std::string, double> seconds;
     for (const Child& child : children_) {
-      if (!child.running) seconds[child.name] = child.cpu_seconds;
+      if (!child.running) seconds[child.name] += child.cpu_seconds;  // every life
     }
     return seconds;
   }
@@ -211,6 +223,7 @@ class ProcessLauncher final : public Launcher {
   ~ProcessLauncher() override { KillAll(); }
 
  private:
+  std::string checkpoint_;  // the estimator's, when it may be restarted
   struct Child {
     std::string name, executable, log;
     pid_t pid;
@@ -491,6 +504,10 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   const auto started = Clock::now();
   auto last_print = Clock::now();
   std::vector<std::string> ended_ok;
+  std::map<std::string, int> restarted;
+  std::map<std::string, Clock::time_point> restart_due;  // dead, to be started again
+  const bool may_restart = options.restarts > 0 && settings.mode == Mode::kRealtime &&
+                           options.transport == TransportKind::kDds && options.launch_services;
   const int instants = static_cast<int>(core::Schedule(settings.scenario.walk).size());
   while (true) {
     participant->Dispatch(std::chrono::milliseconds(20));
@@ -503,6 +520,18 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
       }
       const auto state = states.find(ended.name);
       std::string message = launcher->Describe(ended.name) + " " + ended.how;
+      if (may_restart && phase == Phase::kRunning && restarted[ended.name] < options.restarts) {
+        // Real time goes on without it; it comes back and joins at the present instant.
+        ++restarted[ended.name];
+        std::cerr << "viewplan run: " << message
+                  << (state != states.end()
+                          ? " at instant " + std::to_string(state->second.last_instant)
+                          : std::string())
+                  << "; restarting it in " << options.restart_delay.count() << " ms ("
+                  << restarted[ended.name] << " of " << options.restarts << ")\n";
+        restart_due[ended.name] = Clock::now() + options.restart_delay;
+        continue;
+      }
       if (state != states.end() && state->second.state == StatusCode::FAILED) {
         message += ": " + state->second.message;
       } else if (state != states.end()) {
@@ -513,6 +542,20 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
       return abort_run(message + "; stopped the other services");
     }
     const auto now = Clock::now();
+    for (auto due = restart_due.begin(); due != restart_due.end();) {
+      if (due->second > now) {
+        ++due;
+        continue;
+      }
+      const auto spec = std::find_if(services.begin(), services.end(),
+                                     [&](const ServiceSpec& s) { return s.name == due->first; });
+      try {
+        launcher->Start(*spec);
+      } catch (const std::exception& error) {
+        return abort_run(due->first + " could not be restarted: " + error.what());
+      }
+      due = restart_due.erase(due);
+    }
     if (phase == Phase::kStarting) {
       std::string missing;
       for (const ServiceSpec& spec : services) {
@@ -558,6 +601,9 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   std::string message = run_name + " complete";
   const std::map<std::string, double> cpu_seconds = launcher->CpuSeconds();
   if (hung_at_stop) message += "; some services did not exit within 10 s of STOP and were killed";
+  for (const auto& [name, count] : restarted) {
+    message += "; " + name + " was restarted " + std::to_string(count) + " time(s)";
+  }
   for (const auto& [name, status] : states) {
     if (status.rejected_samples > 0) {
       message +=

@@ -27,6 +27,12 @@ transport::Qos LockstepQos(std::vector<std::string> partitions) {
 
 transport::Qos ControlQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
+transport::Qos ControlReaderQos() {
+  transport::Qos qos = ControlQos();
+  qos.depth = 64;  // other writers' samples (a stray or hostile one) must not push START out
+  return qos;
+}
+
 transport::Qos StatusWriterQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
 transport::Qos StatusReaderQos() {

@@ -61,6 +61,13 @@ wire::builtin_interfaces::msg::Time StampFor(const RunSettings& settings, int in
                                           : transport::detail::WallClockNow();
 }
 
+std::chrono::nanoseconds AgeOf(const wire::builtin_interfaces::msg::Time& stamp) {
+  const auto now = transport::detail::WallClockNow();
+  return std::chrono::seconds(static_cast<std::int64_t>(now.sec) - stamp.sec) +
+         std::chrono::nanoseconds(static_cast<std::int64_t>(now.nanosec) -
+                                  static_cast<std::int64_t>(stamp.nanosec));
+}
+
 msg::Tick ToTick(const core::Instant& instant, bool last_instant) {
   msg::Tick tick;
   tick.header.frame_id = "world";

@@ -96,6 +96,9 @@ class Estimator {
   /// The state that holds the objects.
   const FilterState& objects() const { return tracker_ ? *tracker_ : localization_; }
   RobotPrior robot() const;
+  /// Takes up the filters where an earlier estimator of the same run left them (its
+  /// checkpoint). The tracker must be given exactly when the strategy is decoupled.
+  void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:
   Scenario scenario_;

@@ -36,6 +36,13 @@ struct StageTime {
 };
 StageTime Describe(std::vector<double> seconds);
 
+/// Real time: instants recorded without a camera's measurement or a planner's command
+/// ([0] wide, [1] tele), because the service was down or late.
+struct GapCounts {
+  std::uint64_t without_measurement[2] = {0, 0};
+  std::uint64_t without_command[2] = {0, 0};
+};
+
 struct RunReport {
   const RunSettings* settings = nullptr;
   const core::RunResult* result = nullptr;
@@ -43,6 +50,7 @@ struct RunReport {
   const std::vector<std::vector<core::TrueFeature>>* true_features = nullptr;
   const std::vector<std::vector<core::TrueFeature>>* estimated_features = nullptr;
   std::uint64_t deadline_misses = 0;
+  GapCounts gaps;
   StageTime planning, estimation, measurement;
 };
 

@@ -38,7 +38,14 @@ struct RunSettings {
   /// Every service records its receive and compute times and writes them to
   /// <timing_dir>/<service>.csv when the run stops (`viewplan bench latency`); empty: off.
   std::string timing_dir;
+  /// The estimator's checkpoint file (real time with restarts, checkpoint.hpp); empty: none.
+  std::string checkpoint_path;
 };
+
+/// Real time: how long after the data of an instant may still be used; older data (a
+/// restarted service's backlog, a sample that was held up) is skipped: three instants,
+/// and 20 ms for the scheduling of a loaded host.
+std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
 
 /// <timing_dir>/<service>.csv, "camera/wide" -> "camera-wide.csv"; empty without a dir.
 std::string TimingPath(const RunSettings& settings, const std::string& service);

@@ -23,6 +23,7 @@ struct ProcessOptions {
   int ros_subscribers = 0;
   std::string out_dir = "results";  // the recorder's
   std::string timing_dir;           // RunSettings::timing_dir
+  std::string checkpoint_path;      // RunSettings::checkpoint_path
 };
 
 /// Adds --scenario, --strategy, --seed, --domain, --mode, --rate, --timeout to `app`.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "viewplan/core/simulation.hpp"
+#include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/sample_checks.hpp"
@@ -83,6 +84,7 @@ class CameraService final : public Service {
   std::optional<msg::ViewCommand> latest_command_;  // real time: the direction it keeps
   std::optional<core::ViewDirection> external_;     // from ROS 2, when accepted
   std::map<std::uint32_t, core::Truth> pending_truth_;
+  std::uint64_t stale_truths_ = 0;  // real time: truths too old to measure
   transport::Reader<msg::ViewCommand> command_reader_;
   transport::Writer<msg::StereoMeasurement> measurement_writer_;
   transport::Reader<msg::GroundTruth> truth_reader_;
@@ -102,6 +104,10 @@ class EstimatorService final : public Service {
  public:
   EstimatorService(transport::Participant& participant, const RunSettings& settings);
   void Start() override;
+  /// Real time: an instant whose measurements have not all come within StaleAfter of its
+  /// tick is estimated without them (prediction only, for a camera that is down).
+  void Poll(std::chrono::steady_clock::time_point now) override;
+  std::optional<std::chrono::steady_clock::time_point> NextDue() const override;
   bool Finished() const override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return next_instant_ - 1; }
@@ -113,7 +119,9 @@ class EstimatorService final : public Service {
   template <class Message>
   bool IsNew(const std::string& topic, std::uint32_t instant,
              const std::map<std::uint32_t, Message>& pending);
-  void EstimatePending();
+  void WriteCheckpointOf(int instant);
+  /// Estimates every instant it can; `overdue`: also the next one, with whatever came.
+  void EstimatePending(bool overdue = false);
   void Publish(int instant, bool prior, double compute_time);
 
   RunSettings settings_;
@@ -122,6 +130,9 @@ class EstimatorService final : public Service {
   int instants_ = 0;
   int next_instant_ = 0;
   std::map<std::uint32_t, msg::Tick> ticks_;
+  std::chrono::steady_clock::time_point started_;
+  bool resumed_ = false;                         // from its checkpoint: a restart
+  std::uint64_t estimated_without_[2] = {0, 0};  // real time: instants without a camera
   std::map<std::uint32_t, msg::StereoMeasurement> measurements_[2];
   std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
   std::optional<transport::Writer<msg::Estimate>> localization_writer_;
@@ -145,6 +156,9 @@ class PlannerService final : public Service {
  public:
   PlannerService(transport::Participant& participant, const RunSettings& settings,
                  PlannerTask task);
+  /// Real time: plans from the newest estimate that came since the last round (a backlog,
+  /// after a restart of its own or of the estimator's, is skipped).
+  void Poll(std::chrono::steady_clock::time_point now) override;
   bool Finished() const override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return next_estimate_ - 1; }
@@ -164,6 +178,7 @@ class PlannerService final : public Service {
   /// Estimates that came before the one they follow (a reader that matched late gets the
   /// writer's history, and the vendor may hand over newer samples first).
   std::map<int, msg::Estimate> early_estimates_;
+  std::optional<msg::Estimate> newest_;  // real time: the one to plan from next
   std::optional<transport::Writer<msg::ViewCommand>> wide_writer_;
   std::optional<transport::Writer<msg::ViewCommand>> tele_writer_;
   std::string estimate_topic_;
@@ -177,6 +192,10 @@ class RecorderService final : public Service {
   RecorderService(transport::Participant& participant, const RunSettings& settings,
                   std::string out_dir);
   bool Finished() const override { return written_; }
+  /// Real time: an instant is recorded StaleAfter after its estimate even if a camera's
+  /// measurement or a planner's command never came (a service that was down); the run's
+  /// files count such instants.
+  void Poll(std::chrono::steady_clock::time_point now) override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return static_cast<int>(result_.instants.size()) - 1; }
   const core::RunResult& result() const { return result_; }
@@ -188,14 +207,17 @@ class RecorderService final : public Service {
     std::optional<msg::Estimate> tracker;
     std::optional<msg::ViewCommand> command[2];
     std::optional<msg::StereoMeasurement> measurement[2];
+    std::optional<std::chrono::steady_clock::time_point> estimated_at;
   };
   void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
   void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
   /// Whether a sample of `instant` fills a slot that is still empty; counts it if not.
   template <class Slot>
   bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
-  void RecordPending();
+  /// Records every instant it can; `now`: also those overdue at that time (real time).
+  void RecordPending(std::optional<std::chrono::steady_clock::time_point> now = std::nullopt);
   bool Complete(const InstantInputs& inputs) const;
+  bool Estimated(const InstantInputs& inputs) const;
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
@@ -209,6 +231,8 @@ class RecorderService final : public Service {
     std::vector<double> planning, estimation, measurement;
   } times_;
   bool written_ = false;
+  GapCounts gaps_;
+  core::ViewDirection last_applied_[2];
   transport::Reader<msg::GroundTruth> truth_reader_;
   std::optional<transport::Reader<msg::Estimate>> coupled_reader_;
   std::optional<transport::Reader<msg::Estimate>> localization_reader_;

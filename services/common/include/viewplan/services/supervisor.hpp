@@ -33,6 +33,12 @@ struct SupervisorOptions {
   bool launch_services = true;
   /// Print a progress line (instants done) to stderr.
   bool progress = false;
+  /// Real time, services as processes: how many times a service that dies before the run
+  /// is over is started again (each restart said on stderr and counted in the run's
+  /// message); 0: a death ends the run, as it always does in lockstep.
+  int restarts = 0;
+  /// How long a dead service stays down before it is started again.
+  std::chrono::milliseconds restart_delay{500};
   /// DDS Security (DDS only): a folder made by deploy/security/make-security.sh. Every
   /// process then gets its own identity's configuration (SecurityEnvironment).
   std::string security_dir;

@@ -40,6 +40,8 @@ std::string CameraMeasurement(core::CameraRole role);
 transport::Qos LockstepQos(std::vector<std::string> partitions = {});
 /// Run control (latched: a late joiner sees the last command).
 transport::Qos ControlQos();
+/// A service's reader of run control: room for other writers' samples beside START.
+transport::Qos ControlReaderQos();
 /// Service status: each writer keeps its last state for late joiners; readers keep many.
 transport::Qos StatusWriterQos();
 transport::Qos StatusReaderQos();

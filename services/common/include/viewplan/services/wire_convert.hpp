@@ -3,6 +3,7 @@
 // the estimator holds: a distributed lockstep run gives the same numbers as Simulate().
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,6 +26,9 @@ wire::builtin_interfaces::msg::Time InstantStamp(int instant, double rate_hz);
 /// The header stamp of data of `instant`: simulation time in lockstep, wall-clock time in
 /// real-time mode (docs/ros2.md).
 wire::builtin_interfaces::msg::Time StampFor(const RunSettings& settings, int instant);
+
+/// How long ago a wall-clock stamp was (real time), by this host's clock.
+std::chrono::nanoseconds AgeOf(const wire::builtin_interfaces::msg::Time& stamp);
 
 msg::Tick ToTick(const core::Instant& instant, bool last_instant);
 core::Instant FromTick(const msg::Tick& tick);

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# A service dies and comes back (docs/reliability.md): during a real-time S3 run with
+# --restarts, kill -9 camera/tele, then planner/sl, then the estimator. The supervisor
+# starts each again; the run goes on and ends with complete results that count the gap
+# (instants without the tele camera's measurement, without the sl planner's command), the
+# estimator's uncertainty about the object grows while the tele camera is down, and the
+# restarted estimator carries on from its checkpoint (its head error stays small: had it
+# restarted from the prior, the robot would be metres from where it thinks).
+# In lockstep the same kill ends the run (run_kill_one_service).
+#   faults.sh VIEWPLAN SCENARIO DOMAIN
+set -uo pipefail
+viewplan=$1 scenario=$2 domain=$3
+work=$(mktemp -d)
+trap 'pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
+
+# 143 instants at 10 per second: about 14 s.
+"$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 10 --restarts 3 --restart-delay 1 \
+  --domain "$domain" --out "$work/out" --no-figures --quiet >"$work/stdout" 2>"$work/stderr" &
+run=$!
+pid_of() { pgrep -f -- "$1 .*--domain $domain( |$)" | head -1; }
+for _ in $(seq 100); do [ -n "$(pid_of "viewplan_recorder")" ] && break; sleep 0.1; done
+kill_at() {  # SECONDS PATTERN NAME
+  sleep "$1"
+  local pid; pid=$(pid_of "$2")
+  [ -n "$pid" ] || { echo "FAIL: no $3 to kill"; return 1; }
+  kill -KILL "$pid" && echo "killed $3 (pid $pid) at $(date +%T.%N | cut -c1-12)"
+}
+kill_at 3 "viewplan_camera --name tele" camera/tele
+kill_at 3 "viewplan_planner --task sl" planner/sl
+kill_at 3 "viewplan_estimator" estimator
+wait "$run"; code=$?
+cat "$work/stderr"
+grep -h "resumed from" "$work"/out/logs/*/estimator.log
+fail=0
+[ "$code" -eq 0 ] || { echo "FAIL: the run exited $code"; tail -n 5 "$work"/out/logs/*/*.log; exit 1; }
+for service in camera/tele planner/sl estimator; do
+  grep -q "$service .*killed by signal 9.*restarting it in 1000 ms (1 of 3)" "$work/stderr" ||
+    { echo "FAIL: the supervisor did not say it restarted $service"; fail=1; }
+  grep -q "$service was restarted 1 time(s)" "$work/stderr" ||
+    { echo "FAIL: the run's message does not count $service's restart"; fail=1; }
+done
+killed_at=$(sed -n 's/.*camera\/tele .*killed by signal 9 (Killed) at instant \([0-9]*\);.*/\1/p' "$work/stderr")
+python3 - "$work/out/runs" "${killed_at:-0}" <<'PY' || fail=1
+import csv, json, pathlib, sys
+runs = pathlib.Path(sys.argv[1])
+run = json.loads((runs / "S3-seed1.json").read_text())
+rows = list(csv.DictReader((runs / "S3-seed1.csv").open()))
+print("instants", run["instants"], "without measurement", run["instants_without_measurement"],
+      "without command", run["instants_without_command"], "deadline misses", run["deadline_misses"])
+problems = []
+if run["instants"] != 143 or len(rows) != 143:
+    problems.append(f"{len(rows)} instants recorded, not 143")
+if run["instants_without_measurement"]["tele"] < 1:
+    problems.append("no instant without the tele camera's measurement: the gap is not counted")
+if run["instants_without_command"]["wide"] < 1:
+    problems.append("no instant without the sl planner's command: the gap is not counted")
+# While the tele camera is down the tracker only predicts: v_ot rises over the instants
+# without its observations that follow its death (at the instant its last status gave,
+# which may lag by the 0.5 s between statuses).
+killed_at = int(sys.argv[2])
+v_ot = {int(r["instant"]): float(r["v_ot"]) for r in rows}
+unseen = {int(r["instant"]) for r in rows if int(r["tele_observations"]) == 0}
+start = next((k for k in range(killed_at, killed_at + 9) if k in unseen), None)
+if start is None:
+    problems.append(f"the tele camera saw something at every instant after {killed_at}")
+else:
+    end = start
+    while end + 1 in unseen: end += 1
+    print(f"tele camera down from instant {killed_at}: no tele observations {start}-{end}")
+    first = [v_ot[k] for k in range(start, min(end, start + 3) + 1)]
+    print("v_ot over its first instants:", " ".join(f"{v:.4f}" for v in first))
+    if len(first) < 3 or any(b <= a for a, b in zip(first, first[1:])):
+        problems.append("v_ot did not grow while the tele camera was down")
+worst = max(float(r["head_error"]) for r in rows)
+print(f"largest head error {worst:.4f} m, mean {run['mean_head_error']:.4f} m")
+# An estimator restarted from the prior would put the robot at its start, metres behind;
+# a camera left pointing where it was (its planner down) costs centimetres.
+if worst > 0.5:
+    problems.append(f"head error reached {worst:.3f} m: the estimator did not resume its state")
+for p in problems: print("FAIL:", p)
+sys.exit(1 if problems else 0)
+PY
+grep -q "estimator: resumed from .* after instant [0-9]" "$work"/out/logs/*/estimator.log ||
+  { echo "FAIL: the restarted estimator did not resume from its checkpoint"; fail=1; }
+[ "$fail" -eq 0 ] && echo "three services killed and restarted; the run completed and counted the gaps"
+exit "$fail"
