@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy                                # results figures
+  openssl iproute2 iptables     # DDS Security profiles; the network tests' namespaces and loss
 )
 
 missing=()

@@ -192,6 +192,16 @@ add_test(NAME robustness_rogue_participant
           "${viewplan_exe}" "$<TARGET_FILE:rogue_participant>" "${paper_dynamic}" ${domain})
 set_tests_properties(robustness_rogue_participant PROPERTIES LABELS robustness TIMEOUT 240)
 
+# The network (root: ip netns): each service in its own namespace; a link cut for 2 s in
+# real time, and 5 % packet loss at the estimator in lockstep.
+foreach(mode cut loss)
+  viewplan_test_domain(domain)
+  add_test(NAME network_${mode}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/lost_link.sh"
+            "${viewplan_exe}" "${paper_dynamic}" ${domain} ${domain} ${mode})
+  set_tests_properties(network_${mode} PROPERTIES LABELS network TIMEOUT 180)
+endforeach()
+
 # DDS Security: the same numbers as an open run; strangers and unpermitted writers kept out.
 add_executable(security_probe services/security_probe.cpp)
 target_link_libraries(security_probe PRIVATE viewplan::services CLI11::CLI11)

@@ -381,9 +381,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   run->add_option("--restarts", run_common.restarts,
-                  "real time: start a service that dies up to N times again; it joins at the "
-                  "present instant, and the run's results count what it missed "
-                  "(docs/reliability.md)")
+                  "real time: start a camera, planner or estimator that dies up to N times "
+                  "again; it joins at the present instant, and the run's results count what "
+                  "it missed (docs/reliability.md)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   run->add_option("--restart-delay", run_common.restart_delay_s,

@@ -520,7 +520,11 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
       }
       const auto state = states.find(ended.name);
       std::string message = launcher->Describe(ended.name) + " " + ended.how;
-      if (may_restart && phase == Phase::kRunning && restarted[ended.name] < options.restarts) {
+      // The world (the truth) and the recorder (the results) hold the run itself: they are
+      // not restarted; the cameras, planners and estimator can take up where it is.
+      const bool restartable = ended.name != "world" && ended.name != "recorder";
+      if (may_restart && restartable && phase == Phase::kRunning &&
+          restarted[ended.name] < options.restarts) {
         // Real time goes on without it; it comes back and joins at the present instant.
         ++restarted[ended.name];
         std::cerr << "viewplan run: " << message

@@ -33,9 +33,10 @@ struct SupervisorOptions {
   bool launch_services = true;
   /// Print a progress line (instants done) to stderr.
   bool progress = false;
-  /// Real time, services as processes: how many times a service that dies before the run
-  /// is over is started again (each restart said on stderr and counted in the run's
-  /// message); 0: a death ends the run, as it always does in lockstep.
+  /// Real time, services as processes: how many times a camera, planner or estimator that
+  /// dies before the run is over is started again (each restart said on stderr and counted
+  /// in the run's message); 0: a death ends the run, as it always does in lockstep, and as
+  /// the world's or the recorder's always does.
   int restarts = 0;
   /// How long a dead service stays down before it is started again.
   std::chrono::milliseconds restart_delay{500};
