@@ -7,6 +7,10 @@
 // statuses for another run.
 //
 //   rogue_participant --domain D --scenario FILE [--rate HZ] [--duration S]
+//
+// It prints "rogue: reaches every reader" once each topic's writer has matched the readers
+// an S3 run has on it (its services started, the supervisor not yet), so that a test can
+// start the run only when every service is sure to get the rogue's samples.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -104,6 +108,15 @@ int main(int argc, char** argv) {
         participant->CreateWriter<msg::ViewCommand>(topics::CameraCommand(role), RogueQos()));
   }
 
+  // The readers of an S3 run's services on each topic (the supervisor reads the status).
+  const auto reaches_every_reader = [&] {
+    return ticks.Status().matched >= 1 && truth_writer.Status().matched >= 3 &&
+           measurements[0].Status().matched >= 2 && measurements[1].Status().matched >= 2 &&
+           commands[0].Status().matched >= 3 && commands[1].Status().matched >= 3 &&
+           localization_estimates.Status().matched >= 2 &&
+           tracker_estimates.Status().matched >= 2 && control.Status().matched >= 7;
+  };
+  bool reported = false;
   std::uint64_t sent = 0;
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   const auto started = std::chrono::steady_clock::now();
@@ -235,6 +248,11 @@ int main(int argc, char** argv) {
       });
     }
     participant->Dispatch(std::chrono::milliseconds(0));
+    if (!reported && reaches_every_reader()) {
+      std::printf("rogue: reaches every reader\n");
+      std::fflush(stdout);
+      reported = true;
+    }
     std::this_thread::sleep_until(now +
                                   std::chrono::duration_cast<std::chrono::nanoseconds>(period));
   }

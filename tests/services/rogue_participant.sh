@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A rogue participant on the run's domain writes bad samples on every topic during a
-# lockstep S3 run over DDS (rogue_participant.cpp). No process crashes or hangs, the run
+# lockstep S3 run over DDS (rogue_participant.cpp), whose services are started here and
+# supervised with --external-services once the rogue reaches all of them. No process crashes or hangs, the run
 # gives the same bytes as the in-process run of the same seed, every service that reads
 # a topic says in its log that it rejected samples on it (naming topic and reason, at
 # most a line a second per topic), and the run's summary counts them.
@@ -8,34 +9,58 @@
 set -uo pipefail
 viewplan=$1 rogue=$2 scenario=$3 domain=$4
 work=$(mktemp -d)
-trap 'kill "$rogue_pid" 2>/dev/null; pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
+rogue_pid="" pids=()
+trap 'kill "$rogue_pid" "${pids[@]}" 2>/dev/null; pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
 run=S3-seed1
 
 "$viewplan" run --scenario "$scenario" --strategy S3 --transport inproc \
   --out "$work/inproc" --no-figures --quiet >/dev/null || { echo "the in-process run failed"; exit 1; }
 
-# The rogue first, so that its latched samples are there before the services start.
+# The services first (started here, as the compose stack's containers are), then the
+# rogue; the run only once the rogue reaches every service's readers, so that each of them
+# gets its samples whatever the host's load (a lockstep run takes about a second).
+bin=$(dirname "$viewplan")
+logs="$work/services"
+mkdir -p "$logs"
+common=(--scenario "$scenario" --strategy S3 --domain "$domain")
+start() {  # NAME EXECUTABLE ARGS...
+  local name=$1; shift
+  "$@" "${common[@]}" >"$logs/${name//\//-}.log" 2>&1 &
+  pids+=($!)
+}
+start world "$bin/viewplan_world"
+start camera/wide "$bin/viewplan_camera" --name wide
+start camera/tele "$bin/viewplan_camera" --name tele
+start estimator "$bin/viewplan_estimator"
+start planner/sl "$bin/viewplan_planner" --task sl
+start planner/ot "$bin/viewplan_planner" --task ot
+start recorder "$bin/viewplan_recorder" --out "$work/dds"
 "$rogue" --domain "$domain" --scenario "$scenario" --rate 50 --duration 300 >"$work/rogue.log" 2>&1 &
 rogue_pid=$!
-sleep 1
+for _ in $(seq 600); do grep -q "reaches every reader" "$work/rogue.log" && break; sleep 0.1; done
+grep -q "reaches every reader" "$work/rogue.log" ||
+  { echo "FAIL: the rogue did not reach every reader within 60 s"; cat "$work/rogue.log"; exit 1; }
 started=$(date +%s)
-"$viewplan" run --scenario "$scenario" --strategy S3 --transport dds --domain "$domain" \
-  --out "$work/dds" --no-figures >"$work/stdout" 2>"$work/stderr"
+"$viewplan" run --external-services "${common[@]}" --out "$work/dds" --no-figures \
+  >"$work/stdout" 2>"$work/stderr"
 code=$?
 seconds=$(( $(date +%s) - started ))
+services_ok=1
+for pid in "${pids[@]}"; do wait "$pid" || services_ok=0; done
+pids=()
 kill "$rogue_pid"; wait "$rogue_pid"; cat "$work/rogue.log"
 kill -0 "$rogue_pid" 2>/dev/null && { echo "FAIL: the rogue did not stop"; exit 1; }
 fail=0
+[ "$services_ok" -eq 1 ] || { echo "FAIL: a service exited non-zero"; fail=1; }
 if [ "$code" -ne 0 ]; then
   echo "FAIL: the run with the rogue exited $code:"; cat "$work/stderr"
-  tail -n 5 "$work"/dds/logs/*/*.log
+  tail -n 5 "$logs"/*.log
   exit 1
 fi
 cmp "$work/inproc/runs/$run.csv" "$work/dds/runs/$run.csv" || fail=1
 cmp "$work/inproc/runs/$run-features.csv" "$work/dds/runs/$run-features.csv" || fail=1
 [ "$fail" -eq 0 ] && echo "the run with the rogue ($seconds s) gives the same bytes as without"
 
-logs="$work/dds/logs/$run"
 expect() {  # SERVICE TOPIC: the service logged rejections on the topic, with a reason
   local log="$logs/${1//\//-}.log"
   if ! grep -q "^$1: rejected a sample on rt/viewplan/$2: .\+; [0-9]\+ rejected on this topic$" "$log"; then
