@@ -12,10 +12,12 @@
 #
 # `viewplan run --security OUT` gives each process its own identity's files.
 #
-#   deploy/security/make-security.sh OUT [--path-in-config DIR] [--ros-namespace NS]
+#   deploy/security/make-security.sh OUT [--path-in-config DIR] [--ros-namespace NS] [--owner UID]
 #
 # --path-in-config: where OUT will be seen by the processes (a container's mount point;
 # default: OUT itself). --ros-namespace: the ROS 2 namespace of the run (default /viewplan).
+# --owner: give the files to that user, who must read the keys (the compose stack's
+# containers run as uid 10001: deploy/docker-compose.secure.yml).
 # Keys are EC P-256; the CAs' keys stay in OUT/ca: keep them there only for a test setup.
 set -euo pipefail
 
@@ -23,11 +25,12 @@ usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 [ $# -ge 1 ] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 out=$1; shift
-in_config="" ns="/viewplan"
+in_config="" ns="/viewplan" owner=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --path-in-config) in_config=$2; shift 2 ;;
     --ros-namespace) ns=$2; shift 2 ;;
+    --owner) owner=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "make-security.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -218,4 +221,5 @@ EOF
   } >"$out/fastdds/$who.xml"
 done
 chmod 600 "$out"/identities/*.key "$out"/ca/*.key
+[ -z "$owner" ] || chown -R "$owner" "$out"
 echo "DDS Security profile in $out (${#rules[@]} identities; CAs in $out/ca)"
