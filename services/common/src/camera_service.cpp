@@ -116,9 +116,7 @@ void CameraService::OnTruth(const msg::GroundTruth& truth) {
   RecordReceived(TimingEvent::kTruth, truth);
   if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
   if (settings_.mode == Mode::kRealtime && AgeOf(truth.header.stamp) > StaleAfter(settings_)) {
-    // A restarted camera gets the world's backlog: it looks at the present only.
-    ++stale_truths_;
-    return;
+    return;  // a restarted camera gets the world's backlog: it looks at the present only
   }
   if (static_cast<int>(truth.instant) <= last_instant_ || pending_truth_.count(truth.instant) > 0) {
     Accept(topics::kTruth,

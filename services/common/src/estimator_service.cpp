@@ -77,11 +77,10 @@ std::optional<std::chrono::steady_clock::time_point> EstimatorService::NextDue()
   if (tick == ticks_.end()) return std::nullopt;
   // When the tick's instant goes stale; and never within StaleAfter of its own start: a
   // restarted estimator first gets the world's and the cameras' backlogs, all of them.
-  const auto now = std::chrono::steady_clock::now();
-  const auto stale = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                               StaleAfter(settings_) - AgeOf(tick->second.header.stamp));
-  return std::max(stale, started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        StaleAfter(settings_)));
+  using Duration = std::chrono::steady_clock::duration;
+  const auto stale_after = std::chrono::duration_cast<Duration>(StaleAfter(settings_));
+  const auto age = std::chrono::duration_cast<Duration>(AgeOf(tick->second.header.stamp));
+  return std::max(std::chrono::steady_clock::now() + stale_after - age, started_ + stale_after);
 }
 
 void EstimatorService::Poll(std::chrono::steady_clock::time_point now) {
@@ -110,7 +109,7 @@ void EstimatorService::OnMeasurement(core::CameraRole role,
                                      const msg::StereoMeasurement& measurement) {
   RecordReceived(TimingEvent::kMeasurement, measurement);
   const std::string topic = topics::CameraMeasurement(role);
-  auto& pending = measurements_[role == core::CameraRole::kWide ? 0 : 1];
+  auto& pending = measurements_[static_cast<int>(role)];
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
   if (!IsNew(topic, measurement.instant, pending)) return;
   pending[measurement.instant] = measurement;
@@ -124,26 +123,18 @@ void EstimatorService::EstimatePending(bool overdue) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
     if (tick == ticks_.end()) return;
-    const auto wide = measurements_[0].find(k);
-    const auto tele = measurements_[1].find(k);
-    const bool have[2] = {wide != measurements_[0].end(), tele != measurements_[1].end()};
-    if (!(have[0] && have[1]) && !overdue) return;
+    const bool complete = measurements_[0].count(k) > 0 && measurements_[1].count(k) > 0;
+    if (!complete && !overdue) return;
     overdue = false;  // only the instant that was due goes without
     const auto started = std::chrono::steady_clock::now();
     estimator_.Predict(FromTick(tick->second));
-    if (have[0]) {
-      estimator_.Correct(core::CameraRole::kWide, {wide->second.pan, wide->second.tilt},
-                         ObservationsOf(wide->second));
-      measurements_[0].erase(wide);
-    } else {
-      ++estimated_without_[0];
-    }
-    if (have[1]) {
-      estimator_.Correct(core::CameraRole::kTele, {tele->second.pan, tele->second.tilt},
-                         ObservationsOf(tele->second));
-      measurements_[1].erase(tele);
-    } else {
-      ++estimated_without_[1];
+    for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
+      auto& pending = measurements_[static_cast<int>(role)];
+      const auto measurement = pending.find(k);
+      if (measurement == pending.end()) continue;  // real time: that camera is down or late
+      estimator_.Correct(role, {measurement->second.pan, measurement->second.tilt},
+                         ObservationsOf(measurement->second));
+      pending.erase(measurement);
     }
     const double compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

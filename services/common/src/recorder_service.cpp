@@ -82,7 +82,7 @@ bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
 void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   const std::string topic = topics::CameraCommand(role);
   if (!Accept(topic, checks_.Command(command, role))) return;
-  auto& slot = inputs_[command.instant].command[role == core::CameraRole::kWide ? 0 : 1];
+  auto& slot = inputs_[command.instant].command[static_cast<int>(role)];
   if (!Keep(topic, command.instant, slot)) return;
   slot = command;
   RecordPending();
@@ -92,7 +92,7 @@ void RecorderService::OnMeasurement(core::CameraRole role,
                                     const msg::StereoMeasurement& measurement) {
   const std::string topic = topics::CameraMeasurement(role);
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
-  auto& slot = inputs_[measurement.instant].measurement[role == core::CameraRole::kWide ? 0 : 1];
+  auto& slot = inputs_[measurement.instant].measurement[static_cast<int>(role)];
   if (!Keep(topic, measurement.instant, slot)) return;
   slot = measurement;
   RecordPending();

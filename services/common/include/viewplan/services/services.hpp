@@ -84,7 +84,6 @@ class CameraService final : public Service {
   std::optional<msg::ViewCommand> latest_command_;  // real time: the direction it keeps
   std::optional<core::ViewDirection> external_;     // from ROS 2, when accepted
   std::map<std::uint32_t, core::Truth> pending_truth_;
-  std::uint64_t stale_truths_ = 0;  // real time: truths too old to measure
   transport::Reader<msg::ViewCommand> command_reader_;
   transport::Writer<msg::StereoMeasurement> measurement_writer_;
   transport::Reader<msg::GroundTruth> truth_reader_;
@@ -131,8 +130,7 @@ class EstimatorService final : public Service {
   int next_instant_ = 0;
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
-  bool resumed_ = false;                         // from its checkpoint: a restart
-  std::uint64_t estimated_without_[2] = {0, 0};  // real time: instants without a camera
+  bool resumed_ = false;  // from its checkpoint: a restart
   std::map<std::uint32_t, msg::StereoMeasurement> measurements_[2];
   std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
   std::optional<transport::Writer<msg::Estimate>> localization_writer_;
