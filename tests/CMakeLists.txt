@@ -180,7 +180,14 @@ viewplan_test_domain(domain)
 add_test(NAME robustness_restart_services
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/faults.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_6.yaml" ${domain})
-set_tests_properties(robustness_restart_services PROPERTIES LABELS robustness TIMEOUT 120)
+if(VIEWPLAN_DDS STREQUAL "fastdds")
+  # Fast DDS 2.9.1: in about 1 run in 4 a planner waits more than its 10 s stall limit for
+  # the restarted estimator's estimates, and the run fails (docs/reliability.md).
+  set_tests_properties(robustness_restart_services PROPERTIES
+    LABELS "robustness;known_failure" TIMEOUT 120)
+else()
+  set_tests_properties(robustness_restart_services PROPERTIES LABELS robustness TIMEOUT 120)
+endif()
 
 # A rogue participant writes bad samples on every topic during a lockstep run over DDS.
 add_executable(rogue_participant services/rogue_participant.cpp)
