@@ -33,7 +33,8 @@ run_ctest() {  # run_ctest DIR CTEST_ARGS...
   local dir=$1
   shift
   step "tests: $dir $*"
-  local log
+  local log smoke="$dir/bench_latency_smoke/report.md"
+  rm -f "$smoke"  # a report of an earlier run is not shown as this one's
   log=$(mktemp)
   (cd "$dir" && ctest -j2 --output-on-failure "$@") 2>&1 | tee "$log"
   local summary
@@ -49,6 +50,12 @@ run_ctest() {  # run_ctest DIR CTEST_ARGS...
     failed=$((failed + bad))
   fi
   rm -f "$log"
+  # The latency smoke asserts no speed; its deadline-miss line is shown so that a real-time
+  # regression is visible in the log (measured while other tests run: docs/benchmarks.md).
+  if [ -f "$smoke" ]; then
+    echo "test-all: $dir bench_latency_smoke (10 s at 100 Hz, other tests running):"
+    grep -E '^Deadline misses:|^\| \*\*end to end' "$smoke" | sed 's/^/  /'
+  fi
 }
 
 run_ctest build/ci-fastdds -LE "lint|statistical|known_failure"

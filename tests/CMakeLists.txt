@@ -6,6 +6,7 @@
 # 101: RTPS ports are 7400 + 250 * id + small offsets, and above that they fall inside
 # Linux's ephemeral range (32768-60999), where any socket may already hold them.
 find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BASE})
 # viewplan_test_domain(<var>): the next free test domain id.
@@ -117,7 +118,8 @@ set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
 
 # ---------------------------------------------------------------- services
 add_executable(services_test services/services_test.cpp)
-target_link_libraries(services_test PRIVATE viewplan::services GTest::gmock GTest::gtest_main)
+target_link_libraries(services_test PRIVATE viewplan::services nlohmann_json::nlohmann_json GTest::gmock
+                                            GTest::gtest_main)
 viewplan_set_warnings(services_test)
 add_test(NAME services_inproc COMMAND services_test)
 set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
@@ -230,7 +232,8 @@ endif()
 # measured in docs/benchmarks.md, never judged by a test).
 viewplan_test_domain(domain)
 add_test(NAME bench_latency_smoke
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench/latency_smoke.sh" "${viewplan_exe}" ${domain})
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench/latency_smoke.sh" "${viewplan_exe}" ${domain}
+          "${CMAKE_BINARY_DIR}/bench_latency_smoke")
 set_tests_properties(bench_latency_smoke PROPERTIES LABELS bench TIMEOUT 180)
 
 # The main job's claim, over DDS: 20 seeds of each strategy, every run its own processes

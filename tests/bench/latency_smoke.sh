@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # CI's short run of the latency benchmark (issue 7): it must produce its report, with every
 # hop measured and next to its baseline. Speed is not judged here (docs/benchmarks.md).
-#   latency_smoke.sh VIEWPLAN DOMAIN
+# Its report stays in REPORT_DIR, so that scripts/test-all.sh can print its deadline-miss
+# line into CI's log (a regression is then visible there, though no speed is asserted).
+#   latency_smoke.sh VIEWPLAN DOMAIN REPORT_DIR
 set -euo pipefail
-viewplan=$1 domain=$2
+viewplan=$1 domain=$2 report_dir=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+rm -rf "$report_dir"
 "$viewplan" bench latency --duration 10 --warmup 1 --baseline-duration 2 --domain "$domain" \
   --out "$work/bench" >"$work/stdout"
 cat "$work/stdout"
+mkdir -p "$report_dir"
+cp "$work/bench/report.md" "$work/bench/hops.csv" "$report_dir/"
 python3 - "$work/bench" <<'PY'
 import csv, pathlib, sys
 out = pathlib.Path(sys.argv[1])

@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/services/checkpoint.hpp"
@@ -40,6 +44,18 @@ RunSettings PaperSettings(core::Strategy strategy, std::uint64_t seed) {
   settings.strategy = strategy;
   settings.seed = seed;
   return settings;
+}
+
+/// The paper's dynamic scene with its four landmarks moved 60-80 m away, where the wide
+/// camera's measured depth is often negative (its noise is Gaussian along the ray).
+core::Scenario FarLandmarkScenario() {
+  core::Scenario scenario = core::PaperDynamicScenario();
+  const core::Vector3d far[] = {{70, 30, 0.5}, {75, -25, 0.5}, {-50, 45, 0.5}, {-50, -45, 0.5}};
+  int next = 0;
+  for (core::FeatureSpec& feature : scenario.features) {
+    if (feature.kind == core::FeatureKind::kLandmark && next < 4) feature.position = far[next++];
+  }
+  return scenario;
 }
 
 std::string ReadFile(const fs::path& path) {
@@ -132,6 +148,41 @@ INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
                          [](const auto& param_info) {
                            return core::StrategyName(param_info.param);
                          });
+
+// Real time, with services that take no time against the period: every instant's commands
+// reach the cameras before the instant is due, so no deadline is missed, no sample is
+// rejected, no instant goes without a measurement or a command, and the run is exactly the
+// lockstep one. The far scene makes the wide camera measure negative depths, which once
+// held the estimator back for StaleAfter at every such measurement (half the deadlines
+// missed at 100 Hz); see EveryMeasurementTheCameraModelMakesPasses.
+TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 3);
+  settings.scenario = FarLandmarkScenario();
+  settings.scenario.grid.resolution_deg = 3.0;
+  settings.scenario.walk.steps = 10;
+  settings.mode = Mode::kRealtime;
+  settings.rate_hz = 10.0;  // a 100 ms period: the services' work is about 1 % of it
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = TemporaryDirectory("realtime").string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+  EXPECT_EQ(outcome.message.find("rejected"), std::string::npos) << outcome.message;
+
+  const std::string run = RunName(settings.strategy, settings.seed);
+  const auto report =
+      nlohmann::json::parse(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".json")));
+  EXPECT_EQ(report.at("deadline_misses"), 0) << report.dump();
+  for (const char* gap : {"instants_without_measurement", "instants_without_command"}) {
+    EXPECT_EQ(report.at(gap).at("wide"), 0) << gap;
+    EXPECT_EQ(report.at(gap).at("tele"), 0) << gap;
+  }
+  const core::RunResult lockstep = core::Simulate(settings.scenario, settings.strategy, 3);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(lockstep));
+  fs::remove_all(options.out_dir);
+}
 
 std::map<std::string, int> CountEvents(const fs::path& csv, bool* receive_after_send) {
   std::map<std::string, int> counts;
@@ -333,6 +384,37 @@ TEST_F(SampleChecksTest, TheRunsOwnSamplesPass) {
             std::nullopt);
 }
 
+// The wide camera's triangulation noise grows with the square of the range (sigma_r about
+// 45 m at 70 m), so the measured depth of a far landmark is often negative: a sample of the
+// model, which the checks must pass. (They once rejected it, and every such rejection held
+// the real-time estimator back for StaleAfter: half the deadlines missed at 100 Hz.)
+TEST_F(SampleChecksTest, EveryMeasurementTheCameraModelMakesPasses) {
+  settings_.scenario = FarLandmarkScenario();
+  const SampleChecks checks(settings_);
+  const core::StereoIntrinsics camera = core::MakeIntrinsics(settings_.scenario.wide);
+  int behind = 0;
+  int measured = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    core::World world(settings_.scenario, seed);
+    std::mt19937_64 rng(seed);
+    const core::Truth& truth = world.truth();
+    for (const core::TrueFeature& feature : truth.features) {
+      const core::Vector3d offset = feature.position - truth.head;
+      const core::ViewDirection toward{std::atan2(offset.y(), offset.x()) - truth.X_WF.theta,
+                                       std::atan2(offset.z(), offset.head<2>().norm())};
+      const std::vector<core::Observation> seen = core::Observe(truth, camera, toward, rng);
+      for (const core::Observation& observation : seen) behind += observation.p_C.z() <= 0.0;
+      msg::StereoMeasurement measurement =
+          ToMeasurement(core::CameraRole::kWide, camera, 0, toward, 0, truth, seen);
+      measurement.header.stamp = StampFor(settings_, 0);
+      measured += !seen.empty();
+      EXPECT_EQ(checks.Measurement(measurement, core::CameraRole::kWide), std::nullopt);
+    }
+  }
+  EXPECT_GT(measured, 500);
+  EXPECT_GT(behind, 10) << "the scene no longer makes negative depths: the test tests nothing";
+}
+
 TEST_F(SampleChecksTest, EachDefectIsRejectedWithItsReason) {
   const auto tick = [this](const msg::Tick& t) { return checks_.Tick(t); };
   EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.control[2] = kNaN; }),
@@ -366,8 +448,8 @@ TEST_F(SampleChecksTest, EachDefectIsRejectedWithItsReason) {
                   [](msg::StereoMeasurement& m) { m.observations.push_back(m.observations[0]); }),
               ::testing::HasSubstr("observed twice"));
   EXPECT_THAT(Why(measurement_, seen,
-                  [](msg::StereoMeasurement& m) { m.observations[0].position_camera.z = -1.0; }),
-              ::testing::HasSubstr("not in front of the camera"));
+                  [](msg::StereoMeasurement& m) { m.observations[0].position_camera.z = kInf; }),
+              ::testing::HasSubstr("position is not finite"));
   EXPECT_THAT(
       Why(measurement_, seen,
           [](msg::StereoMeasurement& m) { m.observations[0].position_covariance[4] = kNaN; }),

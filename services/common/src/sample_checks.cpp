@@ -185,9 +185,10 @@ Rejection SampleChecks::Measurement(const msg::StereoMeasurement& measurement,
     const std::string which = "feature " + std::to_string(feature.feature_id);
     if (Rejection why = Feature(feature.feature_id, feature.kind)) return why;
     if (!seen.insert(feature.feature_id).second) return which + " is observed twice";
-    if (!FinitePoint(feature.position_camera) || feature.position_camera.z <= 0.0) {
-      return which + " is not in front of the camera";
-    }
+    // Finite, but not necessarily in front: the camera model draws the triangulated point
+    // with Gaussian noise along the ray (stereo_camera.hpp), so a far feature's measured
+    // depth may be negative. Such a sample is the model's own, not a malformed one.
+    if (!FinitePoint(feature.position_camera)) return which + " position is not finite";
     if (!AllFinite(feature.position_covariance) || !AllFinite(feature.left_pixel) ||
         !AllFinite(feature.right_pixel) || !Finite(feature.pixel_sigma) ||
         feature.pixel_sigma <= 0.0) {

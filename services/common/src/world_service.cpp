@@ -60,8 +60,10 @@ void WorldService::Poll(std::chrono::steady_clock::time_point now) {
 
 std::optional<std::chrono::steady_clock::time_point> WorldService::NextDue() const {
   if (!started_ || settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
-  // Instant k is due k / rate seconds after the start.
-  const double due = static_cast<double>(world_.truth().instant + 1) / settings_.rate_hz;
+  // Instant k is due (k + 1) / rate seconds after the start: each instant, the first one
+  // included, leaves one period to plan its commands (instant 0's from the prior, which the
+  // estimator publishes at START).
+  const double due = static_cast<double>(world_.truth().instant + 2) / settings_.rate_hz;
   return start_time_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double>(due));
 }
