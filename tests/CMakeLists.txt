@@ -7,6 +7,7 @@
 # Linux's ephemeral range (32768-60999), where any socket may already hold them.
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)  # test programs with options, with or without ../shared
 
 set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BASE})
 # viewplan_test_domain(<var>): the next free test domain id.
@@ -283,7 +284,6 @@ if(EXISTS "${ros2_interfaces}")
   viewplan_set_warnings(ros2ref_transport)
 
   find_package(Eigen3 REQUIRED NO_MODULE)
-  find_package(CLI11 REQUIRED)
   add_executable(ros2_listener ros2/ros2_listener.cpp)
   target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11)
   viewplan_set_warnings(ros2_listener)
