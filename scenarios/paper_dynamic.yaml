@@ -1,6 +1,15 @@
 # The paper's dynamic environment (§4.2.2, Figs. 6-13): the object walks 0.03 m per robot
-# step along -x. Every value is written out; "paper" marks the paper's own values,
-# "assumption" the ones DESIGN.md §2 fills in (docs/model.md gives the reasons).
+# step along -x, and the filters take it as static (random_walk_sigma 0), as the paper's
+# filter does. The paper does not state its filter's object model; the reasons for this
+# reading, from its own text (DESIGN.md §7): its static case "treats the object as a
+# landmark", i.e. with no motion model, and nothing says the model changes when the object
+# moves; and its explanation of S1/S2's failure, estimates "far away from the real path for
+# the reason that the object seen by the robot is also moving", only holds for a filter
+# that does not model the motion (with a matched model the gap closes: docs/results.md).
+# This is a reconstruction from the text, not a fit: no other value is tuned to the table.
+# Stronger baselines, not the paper's: dynamic_matched_model.yaml (the random walk matched to
+# the true motion) and dynamic_constant_velocity.yaml. Every value is written out; "paper"
+# marks the paper's own values, "assumption" the ones DESIGN.md §2 fills in (docs/model.md).
 name: paper_dynamic
 walk:
   steps: 24                      # paper: 24 steps (support phases)
@@ -39,8 +48,8 @@ filter:
   robot_heading_sigma_deg: 0.0   # assumption: the start heading is known
   landmark_sigma: 0.02           # assumption [m]
   object_sigma: 0.02             # paper: initial variance 0.02² m²
-  object_model: random_walk      # paper; constant_velocity is the fairer baseline
-  random_walk_sigma: 0.01        # assumption [m per instant]: the true motion per instant
+  object_model: random_walk      # the paper's filter
+  random_walk_sigma: 0.0         # the paper's filter: objects taken as static (see the top)
   acceleration_sigma: 0.002      # constant_velocity only [m per instant²]
   object_velocity_sigma: 0.01    # constant_velocity only [m per instant]
 planner:

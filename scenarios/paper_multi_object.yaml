@@ -42,8 +42,8 @@ filter:
   robot_heading_sigma_deg: 0.0   # assumption: the start heading is known
   landmark_sigma: 0.02           # assumption [m]
   object_sigma: 0.02             # paper: initial variance 0.02² m²
-  object_model: random_walk      # paper; constant_velocity is the fairer baseline
-  random_walk_sigma: 0.01        # assumption [m per instant]: the true motion per instant
+  object_model: random_walk      # the paper's filter (see paper_dynamic.yaml)
+  random_walk_sigma: 0.0         # the paper's filter: objects taken as static (paper_dynamic.yaml)
   acceleration_sigma: 0.002      # constant_velocity only [m per instant²]
   object_velocity_sigma: 0.01    # constant_velocity only [m per instant]
 planner:

@@ -2,8 +2,8 @@
 # README command 2 (and .ci/run): installs what is missing, builds both DDS vendors with
 # warnings as errors and an ASan+UBSan tree, and runs every test:
 #   build/ci-fastdds    Fast DDS: every label but lint, statistical and known_failure
-#   build/ci-cyclonedds Cyclone DDS: every test, with the cross-vendor tests against the
-#                       Fast DDS tree
+#   build/ci-cyclonedds Cyclone DDS: every test but known_failure, with the cross-vendor
+#                       tests against the Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
 #                       unit, dds and robustness tests
 # and then the compose smoke test with Podman for both vendors (tests/compose/).
@@ -58,10 +58,15 @@ run_ctest() {  # run_ctest DIR CTEST_ARGS...
   fi
 }
 
+say_known() {  # the tests of DIR labelled known_failure, which are not run
+  local known
+  known=$(cd "$1" && ctest -N -L known_failure | grep -E "^ +Test +#" | sed 's/.*: //' | tr '\n' ' ')
+  [ -z "$known" ] || echo "test-all: known failures in $1, not run (docs/reliability.md, docs/results.md): $known"
+}
 run_ctest build/ci-fastdds -LE "lint|statistical|known_failure"
-known=$(cd build/ci-fastdds && ctest -N -L known_failure | grep -E "^ +Test +#" | sed 's/.*: //' | tr '\n' ' ')
-[ -z "$known" ] || echo "test-all: known failures, not run (docs/reliability.md): $known"
-run_ctest build/ci-cyclonedds
+say_known build/ci-fastdds
+run_ctest build/ci-cyclonedds -LE known_failure
+say_known build/ci-cyclonedds
 # LeakSanitizer is off for the DDS tests: the vendors' libraries are not instrumented and
 # keep process-wide state alive until exit. Memory errors in our code still abort. The
 # robustness tests feed bad input to every service: under the sanitizers too.

@@ -37,8 +37,17 @@ foreach(service world camera estimator planner recorder)
   viewplan_set_warnings(viewplan_${service})
 endforeach()
 
-add_executable(viewplan viewplan/main.cpp viewplan/process.cpp viewplan/bench_latency.cpp)
-target_link_libraries(viewplan PRIVATE viewplan::services)
+# What `viewplan sweep` runs (pure, unit-tested: tests/services/sweep_test.cpp).
+add_library(viewplan_sweep_plan STATIC viewplan/sweep_plan.cpp)
+add_library(viewplan::sweep_plan ALIAS viewplan_sweep_plan)
+target_include_directories(viewplan_sweep_plan PUBLIC viewplan)
+target_link_libraries(viewplan_sweep_plan PUBLIC viewplan::core)
+viewplan_set_warnings(viewplan_sweep_plan)
+
+add_executable(viewplan viewplan/main.cpp viewplan/process.cpp viewplan/bench_latency.cpp
+                        viewplan/sweep.cpp)
+target_link_libraries(viewplan PRIVATE viewplan::services viewplan::sweep_plan
+                                       nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
 viewplan_set_warnings(viewplan)
 # The raw-DDS baseline of `viewplan bench latency`.
@@ -50,5 +59,7 @@ add_dependencies(viewplan viewplan_latency_probe)
 # The figures script, beside the executables, where `viewplan` looks for it.
 configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py
                ${VIEWPLAN_BIN_DIR}/viewplan_figures.py COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_sweep_figures.py
+               ${VIEWPLAN_BIN_DIR}/viewplan_sweep_figures.py COPYONLY)
 
 add_subdirectory(transport_demo)

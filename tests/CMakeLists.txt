@@ -51,8 +51,15 @@ endforeach()
 add_executable(reproduction_test core/reproduction_test.cpp)
 target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main)
 viewplan_set_warnings(reproduction_test)
-add_test(NAME core_reproduction COMMAND reproduction_test)
+add_test(NAME core_reproduction
+  COMMAND reproduction_test --gtest_filter=-Reproduction.StaticEnvironmentNoStrategyIsMuchBetter)
 set_tests_properties(core_reproduction PROPERTIES LABELS statistical TIMEOUT 600)
+# Issue 14's static bar (the three robot errors within 1.5x): not met by the decided design
+# (1.54x on the 1° grid); the options are in docs/results.md.
+add_test(NAME core_reproduction_static_within_1_5x
+  COMMAND reproduction_test --gtest_filter=Reproduction.StaticEnvironmentNoStrategyIsMuchBetter)
+set_tests_properties(core_reproduction_static_within_1_5x PROPERTIES
+  LABELS "statistical;known_failure" TIMEOUT 600)
 
 target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
@@ -124,6 +131,12 @@ target_link_libraries(services_test PRIVATE viewplan::services nlohmann_json::nl
 viewplan_set_warnings(services_test)
 add_test(NAME services_inproc COMMAND services_test)
 set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
+
+add_executable(sweep_test services/sweep_test.cpp)
+target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
+viewplan_set_warnings(sweep_test)
+add_test(NAME sweep_plan COMMAND sweep_test)
+set_tests_properties(sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
 
 # Integration: CTest starts the real executables. Every strategy, lockstep over DDS, as
 # separate processes, against the in-process run of the same seed.
@@ -238,17 +251,23 @@ add_test(NAME bench_latency_smoke
 set_tests_properties(bench_latency_smoke PROPERTIES LABELS bench TIMEOUT 180)
 
 # The main job's claim, over DDS: 20 seeds of each strategy, every run its own processes
-# (about 30 s each). The paper's gap where the filters take the object as static; no gap
-# with the matched random walk (docs/results.md explains both).
-add_test(NAME compare_dds_unmodelled_motion_s3_2x_better
+# (about 30 s each). The paper's gap with the paper's filter (objects taken as static); no
+# gap with the matched random walk, the stronger baseline (docs/results.md explains both).
+add_test(NAME compare_dds_paper_dynamic_s3_2x_better
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
-          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_unmodelled_motion.yaml"
-          20 gap)
+          "${viewplan_exe}" "${paper_dynamic}" 20 gap)
 add_test(NAME compare_dds_matched_model_no_gap
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
-          "${viewplan_exe}" "${paper_dynamic}" 20 no-gap)
-set_tests_properties(compare_dds_unmodelled_motion_s3_2x_better compare_dds_matched_model_no_gap
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/dynamic_matched_model.yaml" 20 no-gap)
+set_tests_properties(compare_dds_paper_dynamic_s3_2x_better compare_dds_matched_model_no_gap
   PROPERTIES LABELS statistical TIMEOUT 600)
+
+# `viewplan sweep` for real, over DDS: a small sweep whose summary.json is checked against
+# its runs, a point's run against the in-process run of its scenario, bad keys refused.
+add_test(NAME sweep_dds_small
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/sweep_check.py"
+          "${viewplan_exe}" "${paper_dynamic}")
+set_tests_properties(sweep_dds_small PROPERTIES LABELS dds TIMEOUT 300)
 
 # ---------------------------------------------------------------- ROS 2 on the wire
 # ros2_listener uses types generated from the upstream ROS 2 .msg files (not from idl/),

@@ -34,9 +34,9 @@ FilterState FilterState::WithoutRobot() {
   return state;
 }
 
-void FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
-                             const Matrix3d& position_covariance,
-                             const std::optional<Matrix3d>& velocity_covariance) {
+FeatureSlot& FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
+                                     const Matrix3d& position_covariance,
+                                     const std::optional<Matrix3d>& velocity_covariance) {
   if (Find(id) != nullptr) {
     throw std::invalid_argument("feature " + std::to_string(id) + " is already in the state");
   }
@@ -52,7 +52,7 @@ void FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d&
     grown.block<3, 3>(offset + 3, offset + 3) = *velocity_covariance;
   }
   covariance = std::move(grown);
-  features.push_back({id, kind, offset, size});
+  return features.emplace_back(FeatureSlot{id, kind, offset, size});
 }
 
 const FeatureSlot* FilterState::Find(std::uint32_t id) const {
@@ -92,7 +92,7 @@ void PredictFootChange(FilterState& state, const Pose2& control, const Matrix3d&
 
 void PredictObjects(FilterState& state, const ObjectMotionModel& model) {
   for (const FeatureSlot& feature : state.features) {
-    if (feature.kind != FeatureKind::kObject) continue;
+    if (feature.kind != FeatureKind::kObject || feature.still) continue;
     const int o = feature.offset;
     auto& P = state.covariance;
     if (feature.dimension == 3) {

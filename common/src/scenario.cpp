@@ -14,6 +14,10 @@ const char* StrategyName(Strategy strategy) {
   return "?";
 }
 
+bool ClassifiedStatic(const FeatureSpec& feature) {
+  return feature.kind == FeatureKind::kObject && feature.velocity_per_step.isZero(0.0);
+}
+
 namespace {
 
 constexpr double kFeatureHeight = 0.5;  // assumption: landmarks and objects at z = 0.5 m
@@ -22,10 +26,9 @@ Scenario PaperBase(const std::string& name, int measurements_per_step) {
   Scenario scenario;
   scenario.name = name;
   scenario.walk.measurements_per_step = measurements_per_step;
-  // Assumption: the filters' random walk spreads an object per instant by as much as the
-  // paper's object truly moves in an instant (0.03 m per step), so it is neither told
-  // the motion nor made overconfident about it.
-  scenario.filter.object_motion.random_walk_sigma = 0.03 / measurements_per_step;
+  // The paper's filter takes objects as static (DESIGN.md §7; scenarios/paper_dynamic.yaml
+  // gives the reasons): no random walk.
+  scenario.filter.object_motion.random_walk_sigma = 0.0;
   std::uint32_t id = 1;
   for (const auto& [x, y] : {std::pair{1.0, 4.0}, {2.0, -2.0}, {6.0, 4.0}, {7.0, -2.0}}) {
     scenario.features.push_back(
@@ -38,8 +41,8 @@ Scenario PaperBase(const std::string& name, int measurements_per_step) {
 
 Scenario PaperStaticScenario(int measurements_per_step) {
   Scenario scenario = PaperBase("paper_static", measurements_per_step);
-  // The object stands still; it is still an object to the filters (the paper: "also
-  // treated as a landmark", which it is for S1/S2's coupled filter).
+  // The object stands still: a landmark to every localization filter and still the
+  // tracking target (the paper: "this object is also treated as a landmark").
   scenario.features.push_back(
       {100, FeatureKind::kObject, {5.5, 4.0, kFeatureHeight}, Vector3d::Zero()});
   return scenario;

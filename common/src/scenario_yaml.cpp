@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -278,6 +279,14 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
         filter.Number("object_velocity_sigma", f.object_velocity_sigma, 0.0, 100.0);
     filter.RejectUnknownKeys();
   }
+  if (top.Has("perception")) {
+    MapReader perception(top.Child("perception"), "perception", source);
+    // Only the paper's assumption so far; an online detector is issue 14's open part.
+    if (perception.Choice("motion_classification", "truth", {"truth"}) == "truth") {
+      scenario.perception.motion_classification = MotionClassification::kTruth;
+    }
+    perception.RejectUnknownKeys();
+  }
   if (top.Has("planner")) {
     MapReader planner(top.Child("planner"), "planner", source);
     ViewGrid& grid = scenario.grid;
@@ -310,6 +319,44 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     }
   }
   return scenario;
+}
+
+std::string WithValue(const std::string& yaml_text, const std::string& dotted_key,
+                      const std::string& value, const std::string& source) {
+  YAML::Node root;
+  YAML::Node parsed_value;
+  try {
+    root = YAML::Load(yaml_text);
+    parsed_value = YAML::Load(value);
+  } catch (const YAML::Exception& error) {
+    throw ScenarioError(source + ": " + dotted_key + " = '" + value +
+                        "': not valid YAML: " + error.msg);
+  }
+  std::vector<std::string> path;
+  std::stringstream keys(dotted_key);
+  for (std::string key; std::getline(keys, key, '.');) path.push_back(key);
+  if (dotted_key.empty() || dotted_key.back() == '.' ||
+      std::any_of(path.begin(), path.end(), [](const std::string& k) { return k.empty(); })) {
+    throw ScenarioError(source + ": '" + dotted_key + "' is not a dotted key (like filter.x)");
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // yaml-cpp nodes are handles: `node` walks the tree that `root` owns.
+  YAML::Node node = root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    walked += (i ? "." : "") + path[i];
+    if (!node.IsMap()) throw ScenarioError(source + ": " + walked + " is not a mapping");
+    if (!node[path[i]]) node[path[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[path[i]]);
+  }
+  if (!node.IsMap()) {
+    throw ScenarioError(source + ": " + (walked.empty() ? "the document" : walked) +
+                        " is not a mapping");
+  }
+  node[path.back()] = parsed_value;
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace viewplan::core

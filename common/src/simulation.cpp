@@ -107,6 +107,7 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
   if (strategy == Strategy::kS3) tracker_ = FilterState::WithoutRobot();
   const bool constant_velocity =
       filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
+  const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
   for (const FeatureSpec& feature : scenario.features) {
     if (feature.kind == FeatureKind::kLandmark) {
       localization_.AddFeature(
@@ -114,13 +115,22 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
           filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity());
       continue;
     }
+    // A static object is a landmark to localization, with the object's prior and no
+    // motion model, and in S3 also the tracker's, which keeps it as a tracking target.
+    if (ClassifiedStatic(feature)) {
+      localization_.AddFeature(feature.id, feature.kind, feature.position, object_prior).still =
+          true;
+      if (tracker_) {
+        tracker_->AddFeature(feature.id, feature.kind, feature.position, object_prior).still = true;
+      }
+      continue;
+    }
     std::optional<Matrix3d> velocity;
     if (constant_velocity) {
       velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
     }
     FilterState& holder = tracker_ ? *tracker_ : localization_;
-    holder.AddFeature(feature.id, feature.kind, feature.position,
-                      filter.object_sigma * filter.object_sigma * Matrix3d::Identity(), velocity);
+    holder.AddFeature(feature.id, feature.kind, feature.position, object_prior, velocity);
   }
 }
 
@@ -135,10 +145,26 @@ void Estimator::Correct(CameraRole role, const ViewDirection& direction,
   if (!tracker_) {
     Update(localization_, scenario_.walk, view, observations);
   } else if (role == CameraRole::kWide) {
-    Update(localization_, scenario_.walk, view, observations);  // holds only landmarks
+    // Holds the landmarks and the static objects: what the wide camera sees of them.
+    Update(localization_, scenario_.walk, view, observations);
   } else {
+    // S3's tele camera serves the tracker, but a static object is a landmark to every
+    // localization filter from every camera that sees it (DESIGN.md §7); a moving object
+    // never reaches localization. The tracker then takes every object it sees, with the
+    // robot so corrected as its consider parameter.
+    Update(localization_, scenario_.walk, view, StaticObjectsOf(observations));
     Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
   }
+}
+
+std::vector<Observation> Estimator::StaticObjectsOf(
+    const std::vector<Observation>& observations) const {
+  std::vector<Observation> still;
+  for (const Observation& observation : observations) {
+    const FeatureSlot* slot = localization_.Find(observation.feature_id);
+    if (slot != nullptr && slot->still) still.push_back(observation);
+  }
+  return still;
 }
 
 void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {

@@ -3,6 +3,7 @@
 //   viewplan run      one strategy, one seed: every service as its own process over DDS
 //                     (or as threads in this process with --transport inproc)
 //   viewplan compare  S1, S2 and S3 over many seeds, with a progress display
+//   viewplan sweep    compares over the cross product of scenario values (sweep.hpp)
 //   viewplan bench latency
 //                     the system in real time: per-hop latency and jitter against a raw
 //                     DDS baseline, deadline misses, CPU per process (bench_latency.hpp)
@@ -28,6 +29,7 @@
 
 #include "bench_latency.hpp"
 #include "process.hpp"
+#include "sweep.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -41,32 +43,15 @@ namespace {
 namespace fs = std::filesystem;
 namespace services = viewplan::services;
 namespace core = viewplan::core;
+using viewplan::cli::SelfDirectory;
 using viewplan::cli::Spawn;
 using viewplan::cli::WaitFor;
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void OnSignal(int) { g_interrupted = true; }
 
-fs::path SelfDirectory() { return fs::read_symlink("/proc/self/exe").parent_path(); }
-
-// Where the figures script is: beside the executables (copied there by CMake).
-std::string FiguresScript() { return (SelfDirectory() / "viewplan_figures.py").string(); }
-
-std::string Python() {
-  if (const char* python = std::getenv("VIEWPLAN_PYTHON")) return python;
-  // Debian's python3-matplotlib is for Debian's interpreter, whatever else is on PATH.
-  return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-}
-
 int MakeFigures(const std::string& out_dir) {
-  std::cout.flush();
-  const int pid = Spawn({Python(), FiguresScript(), out_dir}, false);
-  const int code = pid < 0 ? 127 : WaitFor(pid);
-  if (code != 0) {
-    std::cerr << "viewplan: the figures were not made (" << FiguresScript() << " exited with "
-              << code << "); the tables and CSVs are complete\n";
-  }
-  return code;
+  return viewplan::cli::RunFiguresScript("viewplan_figures.py", out_dir);
 }
 
 struct CommonOptions {
@@ -162,7 +147,7 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   options.out_dir = common.out_dir.empty() ? "results/" + options.settings.scenario.name + "-" +
                                                  strategy + "-seed" + std::to_string(seed)
                                            : common.out_dir;
-  options.bin_dir = SelfDirectory().string();
+  options.bin_dir = SelfDirectory();
   options.progress = !quiet && isatty(STDERR_FILENO);
   options.launch_services = !common.external_services;
   options.restarts = common.restarts;
@@ -261,7 +246,7 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
     while (!g_interrupted && running.size() < static_cast<std::size_t>(jobs) &&
            next < queue.size()) {
       const Job& job = queue[next++];
-      const int pid = Spawn({(SelfDirectory() / "viewplan").string(),
+      const int pid = Spawn({(fs::path(SelfDirectory()) / "viewplan").string(),
                              "run",
                              "--scenario",
                              common.scenario,
@@ -414,6 +399,43 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_common.out_dir,
                       "results folder (default results/<scenario>-compare)");
 
+  viewplan::cli::SweepOptions sweep_options;
+  sweep_options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "S1, S2 and S3 over the cross product of scenario values, each point a compare over DDS; "
+      "sweep.csv, summary.json and an error-against-value figure (docs/results.md)");
+  sweep->add_option("--scenario", sweep_options.scenario, "base scenario YAML file")
+      ->capture_default_str();
+  sweep
+      ->add_option("--set", sweep_options.sets,
+                   "KEY=V1,V2,...: a scenario key by its dotted path (filter.random_walk_sigma, "
+                   "walk.measurements_per_step, cameras.wide.pixel_sigma, ...) and the values it "
+                   "takes; give --set again for a cross product")
+      ->required();
+  sweep->add_option("--also", sweep_options.references,
+                    "LABEL=FILE: another scenario run beside the sweep and drawn as a reference "
+                    "line (e.g. constant=scenarios/dynamic_constant_velocity.yaml)");
+  sweep->add_option("--seeds", sweep_options.seeds, "seeds per strategy and point")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sweep->add_option("--first-seed", sweep_options.first_seed, "first seed")->capture_default_str();
+  sweep->add_option("--jobs", sweep_options.jobs, "runs at a time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sweep->add_option("--strategies", sweep_options.strategies, "strategies to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  sweep
+      ->add_option("--transport", sweep_options.transport,
+                   "dds: every service its own process; inproc: threads in one process")
+      ->check(CLI::IsMember({"dds", "inproc"}))
+      ->capture_default_str();
+  sweep->add_option("--out", sweep_options.out_dir,
+                    "results folder (default results/<scenario>-sweep)");
+  sweep->add_flag("--no-figures", sweep_options.no_figures, "skip the PNG figures");
+
   viewplan::cli::LatencyBenchOptions bench_options;
   bench_options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
@@ -463,9 +485,10 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   if (*latency) {
-    bench_options.bin_dir = SelfDirectory().string();
+    bench_options.bin_dir = SelfDirectory();
     return viewplan::cli::BenchLatency(bench_options, g_interrupted);
   }
   if (*compare) return Compare(compare_common, strategies, seeds, first_seed, jobs);
+  if (*sweep) return viewplan::cli::Sweep(sweep_options, g_interrupted);
   return Run(run_common, strategy, seed, domain, bin_dir_for, no_report, quiet);
 }

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 
 extern char** environ;
 
@@ -37,6 +40,27 @@ int WaitFor(int pid) {
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string SelfDirectory() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+}
+
+std::string Python() {
+  if (const char* python = std::getenv("VIEWPLAN_PYTHON")) return python;
+  return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+}
+
+int RunFiguresScript(const std::string& script, const std::string& out_dir) {
+  const std::string path = (std::filesystem::path(SelfDirectory()) / script).string();
+  std::cout.flush();
+  const int pid = Spawn({Python(), path, out_dir}, false);
+  const int code = pid < 0 ? 127 : WaitFor(pid);
+  if (code != 0) {
+    std::cerr << "viewplan: the figures were not made (" << path << " exited with " << code
+              << "); the tables and CSV files are complete\n";
+  }
+  return code;
 }
 
 }  // namespace viewplan::cli

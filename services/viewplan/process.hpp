@@ -13,4 +13,16 @@ int Spawn(const std::vector<std::string>& arguments, bool quiet, const std::stri
 /// Waits for `pid`; its exit code, or 128 + the signal that ended it.
 int WaitFor(int pid);
 
+/// The folder of this executable, where its sibling executables and scripts are.
+std::string SelfDirectory();
+
+/// The Python for the figure scripts: $VIEWPLAN_PYTHON, else Debian's /usr/bin/python3
+/// (python3-matplotlib is installed for it, whatever else is on PATH), else python3.
+std::string Python();
+
+/// Runs the figures script `script` (a file beside the executables, copied there by CMake)
+/// on results folder `out_dir`; its exit code, which it also reports on stderr when not 0
+/// (the tables and CSV files are complete without the figures).
+int RunFiguresScript(const std::string& script, const std::string& out_dir);
+
 }  // namespace viewplan::cli

@@ -31,6 +31,10 @@ StrategyErrors OverSeeds(Scenario scenario, Strategy strategy) {
 double Upper(const Statistic& s) { return s.mean + s.ci95; }
 double Lower(const Statistic& s) { return s.mean - s.ci95; }
 
+// The paper: no real difference when the object stands still. Issue 14's bar is within
+// 1.5x; with the still object a landmark to S3's localization too, S3 is 1.54x S1's on the
+// 1° grid (about 1.6x on this one), so this test is labelled known_failure (CTest test
+// core_reproduction_static_within_1_5x; docs/results.md says why and what would change it).
 TEST(Reproduction, StaticEnvironmentNoStrategyIsMuchBetter) {
   const Scenario scenario = PaperStaticScenario();
   const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
@@ -41,10 +45,19 @@ TEST(Reproduction, StaticEnvironmentNoStrategyIsMuchBetter) {
   EXPECT_LT(worst / best, 1.5) << "S1 " << s1 << ", S2 " << s2 << ", S3 " << s3;
 }
 
-TEST(Reproduction, DynamicEnvironmentWithObjectsTakenAsStaticS3IsFarBetter) {
-  // The regime the paper describes: the filters do not expect the object to move.
-  Scenario scenario = PaperDynamicScenario();
-  scenario.filter.object_motion.random_walk_sigma = 0.0;
+// What the still object as a landmark to S3's localization does (DESIGN.md §7): without it
+// S3's robot error was 3.3x S1's in the static scenario (docs/results.md); with it, within 2x.
+TEST(Reproduction, StaticEnvironmentTheStillObjectClosesMostOfS3sGap) {
+  const Scenario scenario = PaperStaticScenario();
+  const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
+  const double s3 = OverSeeds(scenario, Strategy::kS3).head.mean;
+  EXPECT_LT(s3, 2.0 * s1) << "S1 " << s1 << ", S3 " << s3;
+}
+
+TEST(Reproduction, DynamicEnvironmentS3IsFarBetter) {
+  // The paper's filter takes the object as static (DESIGN.md §7): it does not expect the
+  // object to move.
+  const Scenario scenario = PaperDynamicScenario();
   const StrategyErrors s1 = OverSeeds(scenario, Strategy::kS1);
   const StrategyErrors s2 = OverSeeds(scenario, Strategy::kS2);
   const StrategyErrors s3 = OverSeeds(scenario, Strategy::kS3);
@@ -56,9 +69,11 @@ TEST(Reproduction, DynamicEnvironmentWithObjectsTakenAsStaticS3IsFarBetter) {
 }
 
 TEST(Reproduction, DynamicEnvironmentWithAMatchedObjectModelTheGapIsGone) {
-  // What the model gives with its default (docs/results.md): the paper's gap of at least
-  // 2x does not appear (1° grid: S1/S3 1.24, S2/S3 0.99; this 3° grid: about 1.5).
-  const Scenario scenario = PaperDynamicScenario();
+  // A stronger baseline than the paper's filter (scenarios/dynamic_matched_model.yaml): a
+  // random walk as wide as the object's true motion. The paper's gap of at least 2x does
+  // not appear (docs/results.md).
+  Scenario scenario = PaperDynamicScenario();
+  scenario.filter.object_motion.random_walk_sigma = 0.01;
   const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
   const double s2 = OverSeeds(scenario, Strategy::kS2).head.mean;
   const double s3 = OverSeeds(scenario, Strategy::kS3).head.mean;

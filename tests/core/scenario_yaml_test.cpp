@@ -56,6 +56,21 @@ TEST(ScenarioYaml, TheScenarioFilesAreThePapersScenarios) {
                      PaperMultiObjectScenario(3));
 }
 
+// The stronger baselines: the paper's dynamic world, another object model in its filters.
+TEST(ScenarioYaml, TheBaselineFilesAreThePapersWorldWithAnotherObjectModel) {
+  Scenario matched = PaperDynamicScenario(3);
+  matched.name = "dynamic_matched_model";
+  matched.filter.object_motion.random_walk_sigma = 0.01;
+  ExpectSameScenario(
+      ParseScenario(ReadFile("dynamic_matched_model.yaml"), "dynamic_matched_model.yaml"), matched);
+  const Scenario velocity =
+      ParseScenario(ReadFile("dynamic_constant_velocity.yaml"), "dynamic_constant_velocity.yaml");
+  EXPECT_EQ(velocity.filter.object_motion.kind, ObjectMotionModel::Kind::kConstantVelocity);
+  Scenario expected = PaperDynamicScenario(3);
+  expected.name = "dynamic_constant_velocity";
+  ExpectSameScenario(velocity, expected);
+}
+
 /// The error for `text`, or "" when it parses.
 std::string ErrorFor(const std::string& text) {
   try {
@@ -96,6 +111,9 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
       {"filter: {object_model: kalman}\n",
        {"filter.object_model", "random_walk, constant_velocity", "'kalman'"}},
       {"planner: {pan_deg: [30, -30]}\n", {"planner.pan_deg", "min <= max"}},
+      {"perception: {motion_classification: guess}\n",
+       {"perception.motion_classification", "truth", "'guess'"}},
+      {"perception: {classifier: truth}\n", {"perception.classifier", "unknown key"}},
       {"colour: red\n", {"colour", "unknown key"}},
       {"", {"bad.yaml", "empty"}},
       {"walk: [1, 2\n", {"bad.yaml", "not valid YAML"}},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "viewplan/core/evaluation.hpp"
 #include "viewplan/core/geometry.hpp"
@@ -58,14 +59,65 @@ TEST(Simulation, AnUnmodelledMovingObjectCorruptsOnlyTheCoupledFilter) {
   const double s1 = MeanHeadError(dynamic, Strategy::kS1, 4);
   const double s3 = MeanHeadError(dynamic, Strategy::kS3, 4);
   EXPECT_GT(s1, 2.0 * s3) << "S1 " << s1 << " m, S3 " << s3 << " m";
-  // With the object standing still the coupled filter is not corrupted; it even does
-  // better, the object being one more landmark to it (S3's localization ignores it).
+  // With the object standing still the coupled filter is not corrupted: the object is one
+  // more landmark to it, as it is to S3's localization (DESIGN.md §7).
   Scenario still = Coarse(PaperStaticScenario());
   still.filter.object_motion.random_walk_sigma = 0.0;
   const double s1_still = MeanHeadError(still, Strategy::kS1, 4);
   const double s3_still = MeanHeadError(still, Strategy::kS3, 4);
   EXPECT_LT(s1_still, 1.5 * s3_still) << "S1 " << s1_still << " m, S3 " << s3_still << " m";
   EXPECT_LT(s1_still, 0.5 * s1) << "the moving object is what corrupts S1";
+}
+
+/// A camera at the start, looking straight at feature `id`, and what it sees of it.
+struct Sight {
+  ViewDirection toward;
+  std::vector<Observation> seen;
+};
+Sight LookAt(const Scenario& scenario, std::uint32_t id, CameraRole role) {
+  const World world(scenario, 1);
+  const Truth& truth = world.truth();
+  Sight sight;
+  for (const TrueFeature& feature : truth.features) {
+    if (feature.id != id) continue;
+    const Vector3d offset = feature.position - truth.head;
+    sight.toward = {std::atan2(offset.y(), offset.x()) - truth.X_WF.theta,
+                    std::atan2(offset.z(), offset.head<2>().norm())};
+    std::mt19937_64 rng(7);
+    const StereoIntrinsics camera =
+        MakeIntrinsics(role == CameraRole::kWide ? scenario.wide : scenario.tele);
+    sight.seen = Observe(truth, camera, sight.toward, rng);
+  }
+  std::erase_if(sight.seen, [id](const Observation& seen) { return seen.feature_id != id; });
+  return sight;
+}
+
+// DESIGN.md §7: a static object is a landmark to S3's localization filter, from both
+// cameras, and stays the tracker's target; a moving object never reaches localization.
+TEST(Simulation, AStaticObjectIsALandmarkToS3LocalizationAndAMovingOneNeverReachesIt) {
+  for (const bool moving : {false, true}) {
+    SCOPED_TRACE(moving ? "moving object" : "static object");
+    const Scenario scenario = moving ? PaperDynamicScenario() : PaperStaticScenario();
+    Estimator estimator(scenario, Strategy::kS3);
+    const FeatureSlot* in_localization = estimator.localization().Find(100);
+    ASSERT_EQ(in_localization != nullptr, !moving);
+    if (in_localization) {
+      EXPECT_TRUE(in_localization->still);
+    }
+    ASSERT_NE(estimator.tracker()->Find(100), nullptr);  // the tracking target either way
+    EXPECT_EQ(estimator.tracker()->Find(100)->still, !moving);
+    for (const CameraRole role : {CameraRole::kWide, CameraRole::kTele}) {
+      SCOPED_TRACE(role == CameraRole::kWide ? "wide camera" : "tele camera");
+      const Sight sight = LookAt(scenario, 100, role);
+      ASSERT_EQ(sight.seen.size(), 1u) << "the camera must see the object";
+      const Eigen::VectorXd localization_before = estimator.localization().mean;
+      const Eigen::VectorXd tracker_before = estimator.tracker()->mean;
+      estimator.Correct(role, sight.toward, sight.seen);
+      EXPECT_EQ(estimator.localization().mean != localization_before, !moving);
+      // The tracker takes the tele camera's objects only (issue 20 would change that).
+      EXPECT_EQ(estimator.tracker()->mean != tracker_before, role == CameraRole::kTele);
+    }
+  }
 }
 
 TEST(Simulation, CamerasSeeWhatTheirTasksNeed) {

@@ -13,6 +13,13 @@ viewplan=$1 scenario=$2 domain=$3
 work=$(mktemp -d)
 trap 'pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
 
+# The filters must expect the object to move for its uncertainty to grow unseen: the
+# paper's files take it as static (random walk 0), so the run's copy matches the walk to
+# the object's true motion at 6 instants per step (0.03 / 6 m per instant).
+sed -E 's/^( *random_walk_sigma:) *[0-9.]+.*/\1 0.005/' "$scenario" >"$work/scenario.yaml"
+grep -q 'random_walk_sigma: 0.005' "$work/scenario.yaml" || { echo "FAIL: no random walk set"; exit 1; }
+scenario="$work/scenario.yaml"
+
 # 143 instants at 10 per second: about 14 s.
 "$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 10 --restarts 3 --restart-delay 1 \
   --domain "$domain" --out "$work/out" --no-figures --quiet >"$work/stdout" 2>"$work/stderr" &

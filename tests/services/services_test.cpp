@@ -73,8 +73,9 @@ fs::path TemporaryDirectory(const std::string& name) {
 }
 
 TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
-  core::Estimator estimator(core::PaperDynamicScenario(), core::Strategy::kS3);
-  core::World world(core::PaperDynamicScenario(), 3);
+  // The static scenario: S3's localization filter holds the still object too.
+  core::Estimator estimator(core::PaperStaticScenario(), core::Strategy::kS3);
+  core::World world(core::PaperStaticScenario(), 3);
   std::mt19937_64 rng(5);
   const core::StereoIntrinsics wide = core::MakeIntrinsics(core::PaperWideCamera());
   for (const core::Instant& instant : world.schedule()) {
@@ -91,6 +92,15 @@ TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
   EXPECT_EQ(back.covariance, estimator.localization().covariance);
   EXPECT_EQ(back.support, estimator.localization().support);
   ASSERT_EQ(back.features.size(), estimator.localization().features.size());
+  int still = 0;
+  for (std::size_t i = 0; i < back.features.size(); ++i) {
+    EXPECT_EQ(back.features[i].still, estimator.localization().features[i].still) << i;
+    still += back.features[i].still;
+  }
+  EXPECT_EQ(still, 1);  // the object at (5.5, 4)
+  msg::Estimate landmark_still = localization;
+  landmark_still.features.front().still = true;  // a landmark: refused
+  EXPECT_THROW(FromEstimate(landmark_still), std::invalid_argument);
 
   const msg::Estimate tracker = ToEstimate(
       *estimator.tracker(), msg::Estimate_Constants::FILTER_TRACKER, 7, false, estimator.robot());
@@ -539,6 +549,7 @@ TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
 // A restarted estimator resumes from its checkpoint: the same filters, bit for bit.
 TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   RunSettings settings = PaperSettings(core::Strategy::kS3, 4);
+  settings.scenario = core::PaperStaticScenario();  // a still object in both filters
   core::Estimator estimator(settings.scenario, settings.strategy);
   core::World world(settings.scenario, 4);
   world.Advance();
@@ -558,7 +569,11 @@ TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   for (const auto& [a, b] : {std::pair{&read->localization, &estimator.localization()},
                              std::pair{&*read->tracker, estimator.tracker()}}) {
     EXPECT_EQ(a->has_robot, b->has_robot);
-    EXPECT_EQ(a->features.size(), b->features.size());
+    ASSERT_EQ(a->features.size(), b->features.size());
+    for (std::size_t i = 0; i < a->features.size(); ++i) {
+      EXPECT_EQ(a->features[i].still, b->features[i].still);
+    }
+    EXPECT_TRUE(b->features.back().still);
     EXPECT_TRUE(a->mean == b->mean);  // exact equality
     EXPECT_TRUE(a->covariance == b->covariance);
   }

@@ -7,3 +7,4 @@ geometry_msgs/Point position
 geometry_msgs/Vector3 velocity
 uint32 state_offset
 uint8 state_dimension
+bool still

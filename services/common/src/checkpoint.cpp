@@ -22,7 +22,7 @@ void WriteState(std::ostream& out, const core::FilterState& state) {
       << ' ' << state.features.size() << '\n';
   for (const core::FeatureSlot& slot : state.features) {
     out << slot.id << ' ' << static_cast<int>(slot.kind) << ' ' << slot.offset << ' '
-        << slot.dimension << '\n';
+        << slot.dimension << ' ' << slot.still << '\n';
   }
   out << std::hexfloat;  // every double exactly
   for (int i = 0; i < state.dimension(); ++i) out << state.mean[i] << ' ';
@@ -55,7 +55,7 @@ core::FilterState ReadState(std::istream& in) {
   for (std::size_t i = 0; i < features; ++i) {
     core::FeatureSlot slot;
     int kind = 0;
-    if (!(in >> slot.id >> kind >> slot.offset >> slot.dimension)) {
+    if (!(in >> slot.id >> kind >> slot.offset >> slot.dimension >> slot.still)) {
       throw std::runtime_error("bad feature");
     }
     slot.kind = static_cast<core::FeatureKind>(kind);

@@ -159,7 +159,9 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
                                                    localization, objects, plan, seen[0], seen[1]));
 
     std::vector<core::TrueFeature> estimated;
-    for (const core::FilterState* state : {&localization, &tracker}) {
+    // The tracker first: a static object is in both of S3's filters, and its estimate as a
+    // tracking target is the tracker's (the features CSV takes the first).
+    for (const core::FilterState* state : {&tracker, &localization}) {
       for (const core::FeatureSlot& slot : state->features) {
         estimated.push_back({slot.id, slot.kind, state->position(slot)});
       }

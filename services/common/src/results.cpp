@@ -185,9 +185,6 @@ const std::map<std::string, std::map<std::string, PaperRow>>& PaperNumbers() {
   static const std::map<std::string, std::map<std::string, PaperRow>> kNumbers = {
       {"paper_dynamic",
        {{"S1", {0.3119, 0.1295}}, {"S2", {0.6841, 0.2300}}, {"S3", {0.0623, 0.0976}}}},
-      // The same world as paper_dynamic, with filters that take the object as static.
-      {"paper_dynamic_unmodelled_motion",
-       {{"S1", {0.3119, 0.1295}}, {"S2", {0.6841, 0.2300}}, {"S3", {0.0623, 0.0976}}}},
       {"paper_static",
        {{"S1", {0.0384, 0.0229}}, {"S2", {0.030, 0.0250}}, {"S3", {0.0285, 0.0214}}}},
   };

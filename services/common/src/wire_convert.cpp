@@ -155,6 +155,7 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
     }
     feature.state_offset = static_cast<std::uint32_t>(slot.offset);
     feature.state_dimension = static_cast<std::uint8_t>(slot.dimension);
+    feature.still = slot.still;
     estimate.features.push_back(feature);
   }
   const int n = state.dimension();
@@ -203,7 +204,12 @@ core::FilterState FromEstimate(const msg::Estimate& estimate) {
       state.mean.segment<3>(offset + 3) =
           core::Vector3d(feature.velocity.x, feature.velocity.y, feature.velocity.z);
     }
-    state.features.push_back({feature.id, KindOf(feature.kind), offset, dimension});
+    const core::FeatureKind kind = KindOf(feature.kind);
+    if (feature.still && (kind != core::FeatureKind::kObject || dimension != 3)) {
+      throw std::invalid_argument("estimate feature " + std::to_string(feature.id) +
+                                  " is still but not an object with a position state");
+    }
+    state.features.push_back({feature.id, kind, offset, dimension, feature.still});
     expected_offset += dimension;
   }
   if (expected_offset != n) {

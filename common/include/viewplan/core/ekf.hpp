@@ -31,6 +31,9 @@ struct FeatureSlot {
   FeatureKind kind = FeatureKind::kLandmark;
   int offset = 0;     ///< index of its x
   int dimension = 3;  ///< 3: position; 6: position and velocity [m per instant]
+  /// An object taken as static: no motion model moves it, and localization uses it as a
+  /// landmark (DESIGN.md §7). Always false for landmarks, which never move anyway.
+  bool still = false;
 };
 
 /// A Gaussian over [support foot (x, y, theta) when has_robot] + features.
@@ -48,11 +51,11 @@ struct FilterState {
   /// A state without the robot (the S3 object tracker).
   static FilterState WithoutRobot();
 
-  /// Appends a feature, uncorrelated with the rest. Velocity starts at zero with
-  /// `velocity_covariance` when given (constant-velocity objects).
-  void AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
-                  const Matrix3d& position_covariance,
-                  const std::optional<Matrix3d>& velocity_covariance = std::nullopt);
+  /// Appends a feature, uncorrelated with the rest, and returns its slot. Velocity starts
+  /// at zero with `velocity_covariance` when given (constant-velocity objects).
+  FeatureSlot& AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
+                          const Matrix3d& position_covariance,
+                          const std::optional<Matrix3d>& velocity_covariance = std::nullopt);
 
   /// The feature with this id, or nullptr.
   const FeatureSlot* Find(std::uint32_t id) const;
@@ -69,7 +72,8 @@ struct ObjectMotionModel {
   enum class Kind { kRandomWalk, kConstantVelocity };
   Kind kind = Kind::kRandomWalk;
   /// Random walk: standard deviation of an object's displacement per instant and axis [m].
-  double random_walk_sigma = 0.01;
+  /// 0 by default: the paper's filter takes objects as static (DESIGN.md §7).
+  double random_walk_sigma = 0.0;
   /// Constant velocity: standard deviation of the velocity change per instant and axis
   /// [m per instant per instant].
   double acceleration_sigma = 0.002;
@@ -80,7 +84,7 @@ struct ObjectMotionModel {
 void PredictFootChange(FilterState& state, const Pose2& control, const Matrix3d& step_noise,
                        Foot new_support);
 
-/// One instant of object motion (landmarks do not move).
+/// One instant of object motion (landmarks and still objects do not move).
 void PredictObjects(FilterState& state, const ObjectMotionModel& model);
 
 /// A stereo observation of one feature: its triangulated position in the camera's

@@ -44,6 +44,22 @@ enum class TaskPolicy {
   kAlternate,
 };
 
+/// How the filters tell a static object from a moving one (DESIGN.md §7). A static object
+/// is a landmark to every localization filter (S3's included) and stays an object-tracking
+/// target; a moving one never reaches S3's localization filter.
+enum class MotionClassification {
+  /// From the scenario: an object whose true velocity is zero is static (the paper, §3.1:
+  /// "we assume that the robot can distinguish between static and dynamic things").
+  kTruth,
+};
+
+struct PerceptionConfig {
+  MotionClassification motion_classification = MotionClassification::kTruth;
+};
+
+/// Whether the filters take `feature` as a static object (truth classification).
+bool ClassifiedStatic(const FeatureSpec& feature);
+
 struct Scenario {
   std::string name = "unnamed";
   WalkConfig walk;
@@ -51,6 +67,7 @@ struct Scenario {
   StereoCameraConfig tele = PaperTeleCamera();
   std::vector<FeatureSpec> features;
   FilterConfig filter;
+  PerceptionConfig perception;
   ViewGrid grid;
   double nearest_object_hysteresis = 0.5;  ///< [m] (assumption)
   TaskPolicy task_policy = TaskPolicy::kRelativeGain;

@@ -83,8 +83,10 @@ class Estimator {
   /// any, and one instant of object motion.
   void Predict(const Instant& instant);
   /// A camera's observations. Coupled: everything it saw corrects the joint state.
-  /// Decoupled: the wide camera's landmarks correct the localization filter, the tele
-  /// camera's objects the tracker (robot as a consider parameter); the rest is unused.
+  /// Decoupled: the wide camera's landmarks and static objects correct the localization
+  /// filter; the tele camera's static objects correct it too, then its objects the tracker
+  /// (robot as a consider parameter); the rest (moving objects seen by the wide camera,
+  /// landmarks seen by the tele camera) is unused.
   void Correct(CameraRole role, const ViewDirection& direction,
                const std::vector<Observation>& observations);
 
@@ -101,6 +103,9 @@ class Estimator {
   void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:
+  /// The observations of features the localization filter holds as static objects.
+  std::vector<Observation> StaticObjectsOf(const std::vector<Observation>& observations) const;
+
   Scenario scenario_;
   StereoIntrinsics wide_;
   StereoIntrinsics tele_;

@@ -1,12 +1,9 @@
-# The paper's dynamic environment (§4.2.2, Figs. 6-13), with filters that do not model the
-# object's motion: the same world as paper_dynamic.yaml (the object walks 0.03 m per robot
-# step along -x), but the filters' random walk allows the object no motion
-# (random_walk_sigma 0). This is the regime in which the paper's gap appears (S3's robot
-# error several times below S1's and S2's); with the matched random walk of
-# paper_dynamic.yaml it does not. docs/results.md shows the whole range and explains why;
-# the paper does not say how much motion its filters allowed. "paper" marks the paper's
-# own values, "assumption" the ones DESIGN.md §2 fills in (docs/model.md gives the reasons).
-name: paper_dynamic_unmodelled_motion
+# A stronger baseline than the paper's filter, in the paper's dynamic world (§4.2.2): the
+# filters model the object with constant velocity (DESIGN.md §2's "fairer baseline"), the
+# velocity starting at zero with the prior below and changed by white acceleration. Not the
+# paper's setting (paper_dynamic.yaml is). Every value is written out; "paper" marks the
+# paper's own values, "assumption" the ones DESIGN.md §2 fills in (docs/model.md).
+name: dynamic_constant_velocity
 walk:
   steps: 24                      # paper: 24 steps (support phases)
   step_length: 0.30              # paper [m]
@@ -44,8 +41,8 @@ filter:
   robot_heading_sigma_deg: 0.0   # assumption: the start heading is known
   landmark_sigma: 0.02           # assumption [m]
   object_sigma: 0.02             # paper: initial variance 0.02² m²
-  object_model: random_walk      # paper; constant_velocity is the fairer baseline
-  random_walk_sigma: 0.0         # the filters take the object as static (see the top)
+  object_model: constant_velocity  # the fairer baseline of DESIGN.md §2
+  random_walk_sigma: 0.0         # random_walk only
   acceleration_sigma: 0.002      # constant_velocity only [m per instant²]
   object_velocity_sigma: 0.01    # constant_velocity only [m per instant]
 planner:
