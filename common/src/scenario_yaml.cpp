@@ -212,6 +212,57 @@ void ReadFeatures(MapReader& parent, const std::string& key, FeatureKind kind,
   }
 }
 
+void ReadFilter(MapReader& filter, FilterConfig& f) {
+  f.robot_position_sigma =
+      filter.Number("robot_position_sigma", f.robot_position_sigma, 0.0, 100.0);
+  f.robot_heading_sigma = Radians(filter.Number(
+      "robot_heading_sigma_deg", f.robot_heading_sigma * 180.0 / std::numbers::pi, 0.0, 180.0));
+  f.landmark_sigma = filter.Number("landmark_sigma", f.landmark_sigma, 0.0, 100.0);
+  f.object_sigma = filter.Number("object_sigma", f.object_sigma, 0.0, 100.0);
+  const bool random_walk = f.object_motion.kind == ObjectMotionModel::Kind::kRandomWalk;
+  f.object_motion.kind =
+      filter.Choice("object_model", random_walk ? "random_walk" : "constant_velocity",
+                    {"random_walk", "constant_velocity"}) == "random_walk"
+          ? ObjectMotionModel::Kind::kRandomWalk
+          : ObjectMotionModel::Kind::kConstantVelocity;
+  f.object_motion.random_walk_sigma =
+      filter.Number("random_walk_sigma", f.object_motion.random_walk_sigma, 0.0, 100.0);
+  f.object_motion.acceleration_sigma =
+      filter.Number("acceleration_sigma", f.object_motion.acceleration_sigma, 0.0, 100.0);
+  f.object_velocity_sigma =
+      filter.Number("object_velocity_sigma", f.object_velocity_sigma, 0.0, 100.0);
+  filter.RejectUnknownKeys();
+}
+
+void ReadPerception(MapReader& reader, PerceptionConfig& perception) {
+  // Only the paper's assumption so far; an online detector is issue 14's open part.
+  if (reader.Choice("motion_classification", "truth", {"truth"}) == "truth") {
+    perception.motion_classification = MotionClassification::kTruth;
+  }
+  reader.RejectUnknownKeys();
+}
+
+void ReadPlanner(MapReader& planner, Scenario& scenario) {
+  ViewGrid& grid = scenario.grid;
+  std::tie(grid.pan_min_deg, grid.pan_max_deg) =
+      planner.Interval("pan_deg", {grid.pan_min_deg, grid.pan_max_deg}, -180.0, 180.0);
+  std::tie(grid.tilt_min_deg, grid.tilt_max_deg) =
+      planner.Interval("tilt_deg", {grid.tilt_min_deg, grid.tilt_max_deg}, -90.0, 90.0);
+  grid.resolution_deg = planner.Number("resolution_deg", grid.resolution_deg, 0.01, 90.0);
+  if (planner.Has("max_slew_deg")) {
+    grid.max_slew_deg = planner.Number("max_slew_deg", 0.0, 0.0, 360.0, false);
+  }
+  grid.visibility_margin_deg =
+      planner.Number("visibility_margin_deg", grid.visibility_margin_deg, 0.0, 45.0);
+  scenario.nearest_object_hysteresis =
+      planner.Number("nearest_object_hysteresis", scenario.nearest_object_hysteresis, 0.0, 1000.0);
+  scenario.task_policy =
+      planner.Choice("task_policy", "relative_gain", {"relative_gain", "alternate"}) == "alternate"
+          ? TaskPolicy::kAlternate
+          : TaskPolicy::kRelativeGain;
+  planner.RejectUnknownKeys();
+}
+
 }  // namespace
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
@@ -258,55 +309,15 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   ReadFeatures(top, "objects", FeatureKind::kObject, source, scenario.features, ids);
   if (top.Has("filter")) {
     MapReader filter(top.Child("filter"), "filter", source);
-    FilterConfig& f = scenario.filter;
-    f.robot_position_sigma =
-        filter.Number("robot_position_sigma", f.robot_position_sigma, 0.0, 100.0);
-    f.robot_heading_sigma = Radians(filter.Number(
-        "robot_heading_sigma_deg", f.robot_heading_sigma * 180.0 / std::numbers::pi, 0.0, 180.0));
-    f.landmark_sigma = filter.Number("landmark_sigma", f.landmark_sigma, 0.0, 100.0);
-    f.object_sigma = filter.Number("object_sigma", f.object_sigma, 0.0, 100.0);
-    const bool random_walk = f.object_motion.kind == ObjectMotionModel::Kind::kRandomWalk;
-    f.object_motion.kind =
-        filter.Choice("object_model", random_walk ? "random_walk" : "constant_velocity",
-                      {"random_walk", "constant_velocity"}) == "random_walk"
-            ? ObjectMotionModel::Kind::kRandomWalk
-            : ObjectMotionModel::Kind::kConstantVelocity;
-    f.object_motion.random_walk_sigma =
-        filter.Number("random_walk_sigma", f.object_motion.random_walk_sigma, 0.0, 100.0);
-    f.object_motion.acceleration_sigma =
-        filter.Number("acceleration_sigma", f.object_motion.acceleration_sigma, 0.0, 100.0);
-    f.object_velocity_sigma =
-        filter.Number("object_velocity_sigma", f.object_velocity_sigma, 0.0, 100.0);
-    filter.RejectUnknownKeys();
+    ReadFilter(filter, scenario.filter);
   }
   if (top.Has("perception")) {
     MapReader perception(top.Child("perception"), "perception", source);
-    // Only the paper's assumption so far; an online detector is issue 14's open part.
-    if (perception.Choice("motion_classification", "truth", {"truth"}) == "truth") {
-      scenario.perception.motion_classification = MotionClassification::kTruth;
-    }
-    perception.RejectUnknownKeys();
+    ReadPerception(perception, scenario.perception);
   }
   if (top.Has("planner")) {
     MapReader planner(top.Child("planner"), "planner", source);
-    ViewGrid& grid = scenario.grid;
-    std::tie(grid.pan_min_deg, grid.pan_max_deg) =
-        planner.Interval("pan_deg", {grid.pan_min_deg, grid.pan_max_deg}, -180.0, 180.0);
-    std::tie(grid.tilt_min_deg, grid.tilt_max_deg) =
-        planner.Interval("tilt_deg", {grid.tilt_min_deg, grid.tilt_max_deg}, -90.0, 90.0);
-    grid.resolution_deg = planner.Number("resolution_deg", grid.resolution_deg, 0.01, 90.0);
-    if (planner.Has("max_slew_deg")) {
-      grid.max_slew_deg = planner.Number("max_slew_deg", 0.0, 0.0, 360.0, false);
-    }
-    grid.visibility_margin_deg =
-        planner.Number("visibility_margin_deg", grid.visibility_margin_deg, 0.0, 45.0);
-    scenario.nearest_object_hysteresis = planner.Number(
-        "nearest_object_hysteresis", scenario.nearest_object_hysteresis, 0.0, 1000.0);
-    scenario.task_policy = planner.Choice("task_policy", "relative_gain",
-                                          {"relative_gain", "alternate"}) == "alternate"
-                               ? TaskPolicy::kAlternate
-                               : TaskPolicy::kRelativeGain;
-    planner.RejectUnknownKeys();
+    ReadPlanner(planner, scenario);
   }
   top.RejectUnknownKeys();
   // A feature at the start head would be "seen" from zero distance.

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -254,6 +255,53 @@ std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
 }
 
 }  // namespace
+
+CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options) {
+  options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
+  bench->require_subcommand(1);
+  CLI::App* latency = bench->add_subcommand(
+      "latency",
+      "the whole system in real time on this build's DDS vendor: per-hop and end-to-end "
+      "latency and jitter, each hop next to the vendor's raw one-way latency for the same "
+      "payload (measured in the same invocation), deadline misses, CPU per process");
+  latency
+      ->add_option("--scenario", options.scenario,
+                   "scenario YAML file (its walk is lengthened to fill --duration)")
+      ->capture_default_str();
+  latency->add_option("--strategy", options.strategy, "S1, S2 or S3")
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  latency->add_option("--rate", options.rate_hz, "instants per second")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  latency->add_option("--duration", options.duration_s, "seconds of the system run")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  latency
+      ->add_option("--baseline-duration", options.baseline_s,
+                   "seconds of the raw-DDS baseline (at --rate)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  latency
+      ->add_option("--warmup", options.warmup_s,
+                   "seconds at the start not counted (DDS discovery settling)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  latency->add_option("--cpus", options.cpus, "CPUs to pin everything to, as for taskset -c")
+      ->capture_default_str();
+  latency->add_flag("--load", options.load,
+                    "keep the last of --cpus busy with a spinning process during the run");
+  latency->add_flag("--fifo", options.fifo,
+                    "run the services under SCHED_FIFO (the report says if it was refused)");
+  latency
+      ->add_option("--domain", options.domain,
+                   "DDS domain id (0-232); default: a free one in 70-101")
+      ->check(CLI::Range(0, 232));
+  latency->add_option("--out", options.out_dir,
+                      "output folder (default results/bench-latency-<vendor>)");
+  return latency;
+}
 
 int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& interrupted) {
   const std::string vendor(transport::DdsVendorName());

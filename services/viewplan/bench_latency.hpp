@@ -10,6 +10,10 @@
 #include <optional>
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace viewplan::cli {
 
 struct LatencyBenchOptions {
@@ -26,6 +30,10 @@ struct LatencyBenchOptions {
   std::optional<std::uint32_t> domain;
   std::string bin_dir;  ///< where the service executables are
 };
+
+/// Adds `viewplan bench latency` and its options (filling `options`) to `app`; returns the
+/// `latency` subcommand.
+CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options);
 
 /// Runs the benchmark and writes report.md and hops.csv in `out_dir`; prints the report.
 /// Returns 0, 1 if the run or the baseline failed, 2 for bad options.

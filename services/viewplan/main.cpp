@@ -400,86 +400,10 @@ int main(int argc, char** argv) {
                       "results folder (default results/<scenario>-compare)");
 
   viewplan::cli::SweepOptions sweep_options;
-  sweep_options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
-  CLI::App* sweep = app.add_subcommand(
-      "sweep",
-      "S1, S2 and S3 over the cross product of scenario values, each point a compare over DDS; "
-      "sweep.csv, summary.json and an error-against-value figure (docs/results.md)");
-  sweep->add_option("--scenario", sweep_options.scenario, "base scenario YAML file")
-      ->capture_default_str();
-  sweep
-      ->add_option("--set", sweep_options.sets,
-                   "KEY=V1,V2,...: a scenario key by its dotted path (filter.random_walk_sigma, "
-                   "walk.measurements_per_step, cameras.wide.pixel_sigma, ...) and the values it "
-                   "takes; give --set again for a cross product")
-      ->required();
-  sweep->add_option("--also", sweep_options.references,
-                    "LABEL=FILE: another scenario run beside the sweep and drawn as a reference "
-                    "line (e.g. constant=scenarios/dynamic_constant_velocity.yaml)");
-  sweep->add_option("--seeds", sweep_options.seeds, "seeds per strategy and point")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  sweep->add_option("--first-seed", sweep_options.first_seed, "first seed")->capture_default_str();
-  sweep->add_option("--jobs", sweep_options.jobs, "runs at a time")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  sweep->add_option("--strategies", sweep_options.strategies, "strategies to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
-      ->capture_default_str();
-  sweep
-      ->add_option("--transport", sweep_options.transport,
-                   "dds: every service its own process; inproc: threads in one process")
-      ->check(CLI::IsMember({"dds", "inproc"}))
-      ->capture_default_str();
-  sweep->add_option("--out", sweep_options.out_dir,
-                    "results folder (default results/<scenario>-sweep)");
-  sweep->add_flag("--no-figures", sweep_options.no_figures, "skip the PNG figures");
+  CLI::App* sweep = viewplan::cli::AddSweepCommand(app, sweep_options);
 
   viewplan::cli::LatencyBenchOptions bench_options;
-  bench_options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
-  CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
-  bench->require_subcommand(1);
-  CLI::App* latency = bench->add_subcommand(
-      "latency",
-      "the whole system in real time on this build's DDS vendor: per-hop and end-to-end "
-      "latency and jitter, each hop next to the vendor's raw one-way latency for the same "
-      "payload (measured in the same invocation), deadline misses, CPU per process");
-  latency
-      ->add_option("--scenario", bench_options.scenario,
-                   "scenario YAML file (its walk is lengthened to fill --duration)")
-      ->capture_default_str();
-  latency->add_option("--strategy", bench_options.strategy, "S1, S2 or S3")
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
-      ->capture_default_str();
-  latency->add_option("--rate", bench_options.rate_hz, "instants per second")
-      ->check(CLI::Range(1.0, 10000.0))
-      ->capture_default_str();
-  latency->add_option("--duration", bench_options.duration_s, "seconds of the system run")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
-  latency
-      ->add_option("--baseline-duration", bench_options.baseline_s,
-                   "seconds of the raw-DDS baseline (at --rate)")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
-  latency
-      ->add_option("--warmup", bench_options.warmup_s,
-                   "seconds at the start not counted (DDS discovery settling)")
-      ->check(CLI::Range(0.0, 600.0))
-      ->capture_default_str();
-  latency->add_option("--cpus", bench_options.cpus, "CPUs to pin everything to, as for taskset -c")
-      ->capture_default_str();
-  latency->add_flag("--load", bench_options.load,
-                    "keep the last of --cpus busy with a spinning process during the run");
-  latency->add_flag("--fifo", bench_options.fifo,
-                    "run the services under SCHED_FIFO (the report says if it was refused)");
-  latency
-      ->add_option("--domain", bench_options.domain,
-                   "DDS domain id (0-232); default: a free one in 70-101")
-      ->check(CLI::Range(0, 232));
-  latency->add_option("--out", bench_options.out_dir,
-                      "output folder (default results/bench-latency-<vendor>)");
+  CLI::App* latency = viewplan::cli::AddBenchLatencyCommand(app, bench_options);
 
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);

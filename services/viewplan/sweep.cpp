@@ -1,5 +1,6 @@
 #include "sweep.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -193,6 +194,44 @@ json Summary(const SweepOptions& options, const SweepPlan& plan) {
 }
 
 }  // namespace
+
+CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
+  options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "S1, S2 and S3 over the cross product of scenario values, each point a compare over DDS; "
+      "sweep.csv, summary.json and an error-against-value figure (docs/results.md)");
+  sweep->add_option("--scenario", options.scenario, "base scenario YAML file")
+      ->capture_default_str();
+  sweep
+      ->add_option("--set", options.sets,
+                   "KEY=V1,V2,...: a scenario key by its dotted path (filter.random_walk_sigma, "
+                   "walk.measurements_per_step, cameras.wide.pixel_sigma, ...) and the values it "
+                   "takes; give --set again for a cross product")
+      ->required();
+  sweep->add_option("--also", options.references,
+                    "LABEL=FILE: another scenario run beside the sweep and drawn as a reference "
+                    "line (e.g. constant=scenarios/dynamic_constant_velocity.yaml)");
+  sweep->add_option("--seeds", options.seeds, "seeds per strategy and point")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sweep->add_option("--first-seed", options.first_seed, "first seed")->capture_default_str();
+  sweep->add_option("--jobs", options.jobs, "runs at a time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sweep->add_option("--strategies", options.strategies, "strategies to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  sweep
+      ->add_option("--transport", options.transport,
+                   "dds: every service its own process; inproc: threads in one process")
+      ->check(CLI::IsMember({"dds", "inproc"}))
+      ->capture_default_str();
+  sweep->add_option("--out", options.out_dir, "results folder (default results/<scenario>-sweep)");
+  sweep->add_flag("--no-figures", options.no_figures, "skip the PNG figures");
+  return sweep;
+}
 
 int Sweep(const SweepOptions& options, const std::atomic<bool>& interrupted) {
   fs::path out_dir;

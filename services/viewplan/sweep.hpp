@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace viewplan::cli {
 
 struct SweepOptions {
@@ -33,6 +37,9 @@ struct SweepOptions {
   std::string out_dir;  ///< default results/<scenario name>-sweep
   bool no_figures = false;
 };
+
+/// Adds `viewplan sweep` and its options (filling `options`) to `app`; returns it.
+CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options);
 
 /// Runs the sweep (the `viewplan` executable beside this one runs each compare). Returns 0,
 /// 1 if a point failed or the results could not be written, 2 for bad options or scenario
