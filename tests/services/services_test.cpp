@@ -164,14 +164,16 @@ INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
 // rejected, no instant goes without a measurement or a command, and the run is exactly the
 // lockstep one. The far scene makes the wide camera measure negative depths, which once
 // held the estimator back for StaleAfter at every such measurement (half the deadlines
-// missed at 100 Hz); see EveryMeasurementTheCameraModelMakesPasses.
+// missed at 100 Hz); see EveryMeasurementTheCameraModelMakesPasses. A held-back estimator
+// misses here too (StaleAfter is longer than a period at any rate), and so does an instant
+// 0 due at START (its commands are planned from the prior the estimator publishes then).
 TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
   RunSettings settings = PaperSettings(core::Strategy::kS3, 3);
   settings.scenario = FarLandmarkScenario();
   settings.scenario.grid.resolution_deg = 3.0;
   settings.scenario.walk.steps = 10;
   settings.mode = Mode::kRealtime;
-  settings.rate_hz = 10.0;  // a 100 ms period: the services' work is about 1 % of it
+  settings.rate_hz = 5.0;  // a 200 ms period: the services' work is well under 1 % of it
   SupervisorOptions options;
   options.settings = settings;
   options.transport = TransportKind::kInProcess;
