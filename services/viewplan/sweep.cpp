@@ -37,21 +37,13 @@ struct SweepPlan {
   std::vector<SweepJob> jobs;  ///< the points in order, then the references
 };
 
-std::string ReadText(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error("cannot read scenario file " + path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-/// Makes every point's scenario (throws naming the key or the file) and the jobs.
-SweepPlan MakePlan(const SweepOptions& options, const fs::path& out_dir) {
+/// Makes every point's scenario from the base file's text (throws naming the key or the
+/// file) and the jobs.
+SweepPlan MakePlan(const SweepOptions& options, const std::string& base, const fs::path& out_dir) {
   if (options.sets.empty()) throw std::invalid_argument("give at least one --set KEY=V1,V2,...");
   SweepPlan plan;
   for (const std::string& set : options.sets) plan.axes.push_back(ParseSweepAxis(set));
   plan.points = CrossProduct(plan.axes);
-  const std::string base = ReadText(options.scenario);
   std::vector<std::string> texts;
   for (const SweepPoint& point : plan.points) {
     texts.push_back(PointScenario(base, options.scenario, plan.axes, point));
@@ -237,12 +229,13 @@ int Sweep(const SweepOptions& options, const std::atomic<bool>& interrupted) {
   fs::path out_dir;
   SweepPlan plan;
   try {
-    const core::Scenario base = services::LoadScenarioFile(options.scenario);
-    out_dir = options.out_dir.empty() ? "results/" + base.name + "-sweep" : options.out_dir;
+    const std::string base = services::ReadScenarioText(options.scenario);
+    const std::string name = core::ParseScenario(base, options.scenario).name;
+    out_dir = options.out_dir.empty() ? "results/" + name + "-sweep" : options.out_dir;
     std::error_code ignored;  // an earlier sweep's points are not mixed with this one's
     fs::remove_all(out_dir / "points", ignored);
     fs::remove_all(out_dir / "references", ignored);
-    plan = MakePlan(options, out_dir);
+    plan = MakePlan(options, base, out_dir);
   } catch (const std::exception& error) {
     std::cerr << "viewplan sweep: " << error.what() << "\n";
     return 2;

@@ -8,12 +8,16 @@
 
 namespace viewplan::services {
 
-core::Scenario LoadScenarioFile(const std::string& path) {
+std::string ReadScenarioText(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error("cannot read scenario file " + path);
   std::ostringstream text;
   text << file.rdbuf();
-  return core::ParseScenario(text.str(), path);
+  return text.str();
+}
+
+core::Scenario LoadScenarioFile(const std::string& path) {
+  return core::ParseScenario(ReadScenarioText(path), path);
 }
 
 std::chrono::nanoseconds StaleAfter(const RunSettings& settings) {

@@ -50,6 +50,9 @@ std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
 /// <timing_dir>/<service>.csv, "camera/wide" -> "camera-wide.csv"; empty without a dir.
 std::string TimingPath(const RunSettings& settings, const std::string& service);
 
+/// The text of a scenario file; throws std::runtime_error if it cannot be read.
+std::string ReadScenarioText(const std::string& path);
+
 /// Reads and validates a scenario file (core::ParseScenario); throws core::ScenarioError
 /// naming the file, or std::runtime_error if it cannot be read.
 core::Scenario LoadScenarioFile(const std::string& path);
