@@ -9,3 +9,13 @@ add_test(NAME bench_compute_smoke
   COMMAND viewplan_compute_bench --benchmark_min_time=0.001
           "--benchmark_filter=BM_PlannerDecisionFast|BM_S3PlannersPerInstant/landmarks:4/objects:1/res_decideg:20|BM_EstimatorInstant/landmarks:4")
 set_tests_properties(bench_compute_smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# The scaling benchmark (issue 15): one case per invocation; bench/scaling.sh runs the table.
+find_package(CLI11 REQUIRED)
+add_executable(viewplan_scaling_bench scaling_bench.cpp)
+target_link_libraries(viewplan_scaling_bench PRIVATE viewplan::core CLI11::CLI11)
+viewplan_set_warnings(viewplan_scaling_bench)
+add_test(NAME bench_scaling_smoke
+  COMMAND viewplan_scaling_bench --landmarks 16 --objects 2 --part s3_planners --reps 1
+          --resolution 5)
+set_tests_properties(bench_scaling_smoke PROPERTIES LABELS bench TIMEOUT 120)

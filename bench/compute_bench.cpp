@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "scenes.hpp"
 #include "viewplan/core/information.hpp"
 #include "viewplan/core/planner.hpp"
 #include "viewplan/core/scenario.hpp"
@@ -17,37 +18,8 @@ namespace {
 
 using namespace viewplan::core;
 
-/// The paper's dynamic scene, with `landmarks` landmarks (the paper's four first, then
-/// more on a ring around the path) and `objects` objects (the paper's first), on a grid of
-/// `resolution_deg`.
 Scenario Scene(int landmarks, int objects, double resolution_deg) {
-  Scenario scenario = PaperDynamicScenario();
-  scenario.grid.resolution_deg = resolution_deg;
-  std::vector<FeatureSpec> features;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> x(-1.0, 9.0), side(2.5, 5.0), z(0.2, 1.2);
-  int added_landmarks = 0, added_objects = 0;
-  for (const FeatureSpec& feature : scenario.features) {
-    if (feature.kind == FeatureKind::kLandmark && added_landmarks < landmarks) {
-      features.push_back(feature);
-      ++added_landmarks;
-    }
-    if (feature.kind == FeatureKind::kObject && added_objects < objects) {
-      features.push_back(feature);
-      ++added_objects;
-    }
-  }
-  std::uint32_t id = 1000;
-  for (; added_landmarks < landmarks; ++added_landmarks) {
-    const double y = (added_landmarks % 2 == 0 ? 1.0 : -1.0) * side(rng) + 1.0;
-    features.push_back({id++, FeatureKind::kLandmark, {x(rng), y, z(rng)}, Vector3d::Zero()});
-  }
-  for (; added_objects < objects; ++added_objects) {
-    const double y = (added_objects % 2 == 0 ? 1.0 : -1.0) * side(rng) + 1.0;
-    features.push_back({id++, FeatureKind::kObject, {x(rng), y, 0.5}, Vector3d(-0.03, 0.0, 0.0)});
-  }
-  scenario.features = features;
-  return scenario;
+  return viewplan::bench::ScaledScene(landmarks, objects, resolution_deg);
 }
 
 /// One sl decision of the wide camera over the full default (1 deg) grid, fast planner
@@ -61,26 +33,29 @@ void PlannerDecision(benchmark::State& state, PlannerMode mode) {
   problem.predicted = &robot;
   problem.walk = &scenario.walk;
   problem.camera = &wide;
-  problem.measure = [&](const Eigen::MatrixXd& P) {
-    return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), scenario.walk, robot.robot(),
-                                   robot.support);
+  problem.measure = [&](const Matrix3d& P) {
+    return SelfLocalizationMeasure(P, scenario.walk, robot.robot(), robot.support);
   };
   int updates = 0;
   for (auto _ : state) {
     const PlanResult result = PlanView(problem, scenario.grid, {}, mode);
-    updates = result.distinct_visible_sets;
+    updates = result.covariance_updates;
     benchmark::DoNotOptimize(result.gain);
   }
   state.counters["covariance_updates"] = updates;
   state.counters["directions"] = static_cast<double>(GridDirections(scenario.grid).size());
 }
 void BM_PlannerDecisionFast(benchmark::State& state) {
+  PlannerDecision(state, PlannerMode::kBranchAndBound);
+}
+void BM_PlannerDecisionEverySet(benchmark::State& state) {
   PlannerDecision(state, PlannerMode::kGroupByVisibleSet);
 }
 void BM_PlannerDecisionNaive(benchmark::State& state) {
   PlannerDecision(state, PlannerMode::kNaivePerCell);
 }
 BENCHMARK(BM_PlannerDecisionFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlannerDecisionEverySet)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlannerDecisionNaive)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 /// Both S3 planners for one instant (what planner/sl and planner/ot compute), by

@@ -7,6 +7,8 @@ add_library(viewplan_core STATIC
   src/stereo_camera.cpp
   src/ekf.cpp
   src/information.cpp
+  src/block_posterior.cpp
+  src/view_grid_geometry.cpp
   src/planner.cpp
   src/scenario.cpp
   src/simulation.cpp

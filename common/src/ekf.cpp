@@ -102,18 +102,16 @@ void PredictObjects(FilterState& state, const ObjectMotionModel& model) {
       continue;
     }
     // Constant velocity: p <- p + v, v <- v + a, a ~ N(0, sigma² I) (white acceleration,
-    // entering p by half).
+    // entering p by half). F = I except F[p, v] = I, applied by rows then by columns
+    // (O(n) per object, not the O(n^3) of F P F^T).
     state.mean.segment<3>(o) += state.mean.segment<3>(o + 3);
-    const int n = state.dimension();
-    Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
-    F.block<3, 3>(o, o + 3) = Matrix3d::Identity();
+    P.middleRows<3>(o) += P.middleRows<3>(o + 3);
+    P.middleCols<3>(o) += P.middleCols<3>(o + 3);
     const double q = model.acceleration_sigma * model.acceleration_sigma;
-    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
-    Q.block<3, 3>(o, o) = 0.25 * q * Matrix3d::Identity();
-    Q.block<3, 3>(o, o + 3) = 0.5 * q * Matrix3d::Identity();
-    Q.block<3, 3>(o + 3, o) = 0.5 * q * Matrix3d::Identity();
-    Q.block<3, 3>(o + 3, o + 3) = q * Matrix3d::Identity();
-    P = F * P * F.transpose() + Q;
+    P.block<3, 3>(o, o) += 0.25 * q * Matrix3d::Identity();
+    P.block<3, 3>(o, o + 3) += 0.5 * q * Matrix3d::Identity();
+    P.block<3, 3>(o + 3, o) += 0.5 * q * Matrix3d::Identity();
+    P.block<3, 3>(o + 3, o + 3) += q * Matrix3d::Identity();
   }
   Symmetrize(state.covariance);
 }
@@ -198,6 +196,34 @@ Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::Matri
   return JosephPosterior(P, H, noise, KalmanGain(P, H, noise));
 }
 
+namespace {
+
+/// The filter's correction, at O(n^2 q) for q measurement rows: with S = H P H^T + R = L L^T
+/// and W = P H^T L^-T, the gain is K = W L^-1 and the posterior P - K S K^T = P - W W^T,
+/// formed on one triangle and mirrored, so it stays exactly symmetric. (The Joseph form
+/// the planner's reference uses costs O(n^3); the two agree to rounding, and
+/// ekf_test.cpp checks that this one stays positive definite over 10 000 instants.)
+void Correct(FilterState& state, const StackedMeasurement& stacked,
+             const Eigen::VectorXd& measured) {
+  Eigen::MatrixXd& P = state.covariance;
+  const Eigen::MatrixXd PHt = P * stacked.H.transpose();
+  Eigen::MatrixXd S = stacked.H * PHt + stacked.noise;
+  Symmetrize(S);
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(S);
+  if (cholesky.info() != Eigen::Success) {
+    throw std::runtime_error("EKF update: the innovation covariance is not positive definite");
+  }
+  // W^T = L^-1 (P H^T)^T.
+  const Eigen::MatrixXd Wt = cholesky.matrixL().solve(PHt.transpose());
+  state.mean += Wt.transpose() * cholesky.matrixL().solve(measured - stacked.predicted);
+  P.selfadjointView<Eigen::Lower>().rankUpdate(Wt.transpose(), -1.0);
+  for (int j = 1; j < P.cols(); ++j) {  // mirror the lower triangle, without a temporary
+    P.col(j).head(j) = P.row(j).head(j).transpose();
+  }
+}
+
+}  // namespace
+
 int Update(FilterState& state, const WalkConfig& walk, const View& view,
            const std::vector<Observation>& observations, const std::optional<RobotPrior>& robot) {
   std::vector<int> indices;
@@ -217,10 +243,8 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
   for (std::size_t i = 0; i < used.size(); ++i) {
     measured.segment<3>(3 * static_cast<int>(i)) = used[i]->p_C;
   }
-  const Eigen::MatrixXd K = KalmanGain(state.covariance, stacked.H, stacked.noise);
-  state.mean += K * (measured - stacked.predicted);
+  Correct(state, stacked, measured);
   if (state.has_robot) state.mean(2) = WrapAngle(state.mean(2));
-  state.covariance = JosephPosterior(state.covariance, stacked.H, stacked.noise, K);
   return static_cast<int>(indices.size());
 }
 

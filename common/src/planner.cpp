@@ -1,10 +1,16 @@
 #include "viewplan/core/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+
+#include "viewplan/core/block_posterior.hpp"
+#include "viewplan/core/view_grid_geometry.hpp"
 
 namespace viewplan::core {
 
@@ -16,108 +22,311 @@ int GridCount(double min, double max, double resolution) {
   return static_cast<int>(std::floor((max - min) / resolution + 1e-9)) + 1;
 }
 
-/// The grid's directions and their camera orientations in the body frame (heading
-/// removed), computed once per grid: R_BC = R_z(pan) R_y(-tilt) R_BO.
-struct GridGeometry {
-  std::vector<ViewDirection> directions;
-  std::vector<Matrix3d> R_CB;  // transposed, to map body-frame offsets into the camera
-};
-
-const GridGeometry& GeometryFor(const ViewGrid& grid) {
-  thread_local ViewGrid cached_grid{};
-  thread_local std::optional<GridGeometry> cached;
-  const auto same = [](const ViewGrid& a, const ViewGrid& b) {
-    return a.pan_min_deg == b.pan_min_deg && a.pan_max_deg == b.pan_max_deg &&
-           a.tilt_min_deg == b.tilt_min_deg && a.tilt_max_deg == b.tilt_max_deg &&
-           a.resolution_deg == b.resolution_deg;
-  };
-  if (!cached || !same(cached_grid, grid)) {
-    GridGeometry geometry;
-    geometry.directions = GridDirections(grid);
-    geometry.R_CB.reserve(geometry.directions.size());
-    for (const ViewDirection& direction : geometry.directions) {
-      geometry.R_CB.push_back(
-          CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose());
-    }
-    cached = std::move(geometry);
-    cached_grid = grid;
-  }
-  return *cached;
-}
-
-/// The usable features' offsets from the head, in the body frame (heading removed).
-struct BodyFrameFeatures {
-  std::vector<int> indices;  // into predicted.features
-  std::vector<Vector3d> p_BF;
-};
-
-BodyFrameFeatures FeaturesInBody(const PlanningProblem& problem) {
-  const FilterState& state = *problem.predicted;
-  const Pose2 X_WF = state.has_robot ? state.robot() : problem.consider->X_WF;
-  const Foot support = state.has_robot ? state.support : problem.consider->support;
-  const Vector3d p_WH = HeadInWorld(*problem.walk, X_WF, support);
-  const Matrix3d R_BW = RotationZ(X_WF.theta).transpose();
-  BodyFrameFeatures body;
-  for (std::size_t i = 0; i < state.features.size(); ++i) {
-    const FeatureSlot& feature = state.features[i];
-    if (problem.usable && !problem.usable(feature)) continue;
-    body.indices.push_back(static_cast<int>(i));
-    body.p_BF.push_back(R_BW * (state.position(feature) - p_WH));
-  }
-  return body;
-}
-
 /// The planning margin in `camera`'s pixels.
 double MarginPx(const StereoIntrinsics& camera, double margin_deg) {
   return camera.focal_px * std::tan(Radians(margin_deg));
 }
 
-/// Appends to `key` one bit per usable feature: is it in `camera`'s field of view, at
-/// least `margin_px` inside the border?
-void AppendVisibility(const StereoIntrinsics& camera, double margin_px, const Matrix3d& R_CB,
-                      const BodyFrameFeatures& body, std::string& key) {
-  char bits = 0;
-  for (std::size_t i = 0; i < body.p_BF.size(); ++i) {
-    if (InFieldOfView(camera, R_CB * body.p_BF[i], margin_px)) {
-      bits = static_cast<char>(bits | (1 << (i % 8)));
-    }
-    if (i % 8 == 7 || i + 1 == body.p_BF.size()) {
-      key.push_back(bits);
-      bits = 0;
+/// What a view of the problem could observe: each usable feature by each of its cameras
+/// (the first camera's items, then the coupled camera's), with the feature's offset from
+/// the head in the body frame (heading removed).
+struct PlanItems {
+  std::vector<SeenFeature> seen;
+  std::vector<Vector3d> p_BF;
+  std::vector<double> margin_px;
+};
+
+PlanItems ItemsOf(const PlanningProblem& problem, double margin_deg) {
+  const FilterState& state = *problem.predicted;
+  const Pose2 X_WF = state.has_robot ? state.robot() : problem.consider->X_WF;
+  const Foot support = state.has_robot ? state.support : problem.consider->support;
+  const Vector3d p_WH = HeadInWorld(*problem.walk, X_WF, support);
+  const Matrix3d R_BW = RotationZ(X_WF.theta).transpose();
+  PlanItems items;
+  for (const StereoIntrinsics* camera : {problem.camera, problem.coupled_camera}) {
+    if (camera == nullptr) continue;
+    for (std::size_t i = 0; i < state.features.size(); ++i) {
+      const FeatureSlot& feature = state.features[i];
+      if (problem.usable && !problem.usable(feature)) continue;
+      items.seen.push_back({static_cast<int>(i), camera});
+      items.p_BF.push_back(R_BW * (state.position(feature) - p_WH));
+      items.margin_px.push_back(MarginPx(*camera, margin_deg));
     }
   }
+  return items;
 }
 
-/// The feature indices whose bits are set in `key`, starting at byte `from`.
-std::vector<int> FromKey(const std::string& key, std::size_t from, const BodyFrameFeatures& body) {
+/// Which of `candidates` (item indices) the cameras of `cell` see: the filter's own
+/// visibility test, the same in every mode.
+std::vector<int> VisibleAt(const PlanItems& items, const GridGeometry& geometry, int cell,
+                           const std::vector<int>& candidates) {
   std::vector<int> visible;
-  for (std::size_t i = 0; i < body.indices.size(); ++i) {
-    if ((key[from + i / 8] >> (i % 8)) & 1) visible.push_back(body.indices[i]);
+  const Matrix3d& R_CB = geometry.R_CB[static_cast<std::size_t>(cell)];
+  for (const int item : candidates) {
+    const auto at = static_cast<std::size_t>(item);
+    if (InFieldOfView(*items.seen[at].camera, R_CB * items.p_BF[at], items.margin_px[at])) {
+      visible.push_back(item);
+    }
   }
   return visible;
 }
 
-/// Indices (into predicted.features) of the usable features `camera` would see.
-std::vector<int> VisibleFeatures(const PlanningProblem& problem, const StereoIntrinsics& camera,
-                                 const ViewDirection& direction, double margin_deg) {
-  const BodyFrameFeatures body = FeaturesInBody(problem);
-  const Matrix3d R_CB =
-      CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose();
-  std::string key;
-  AppendVisibility(camera, MarginPx(camera, margin_deg), R_CB, body, key);
-  return FromKey(key, 0, body);
+/// The predicted measure after observing a set of items, computed once per set.
+class MeasureAfterSet {
+ public:
+  MeasureAfterSet(const PlanningProblem& problem, const PlanItems& items)
+      : posterior_(*problem.predicted, *problem.walk, problem.consider, problem.measured_offset,
+                   items.seen),
+        measure_(problem.measure),
+        before_(measure_(posterior_.Before())) {}
+
+  double before() const { return before_; }
+  int updates() const { return updates_; }
+
+  double operator()(const std::vector<int>& chosen) {
+    if (chosen.empty()) return before_;
+    key_.assign((static_cast<std::size_t>(posterior_.items()) + 7) / 8, '\0');
+    for (const int item : chosen)
+      key_[static_cast<std::size_t>(item / 8)] |= static_cast<char>(1 << (item % 8));
+    auto found = after_by_set_.find(key_);
+    if (found == after_by_set_.end()) {
+      ++updates_;
+      found = after_by_set_.emplace(key_, measure_(posterior_.After(chosen))).first;
+    }
+    return found->second;
+  }
+
+ private:
+  BlockPosterior posterior_;
+  std::function<double(const Matrix3d&)> measure_;
+  double before_;
+  std::unordered_map<std::string, double> after_by_set_;
+  std::string key_;
+  int updates_ = 0;
+};
+
+/// Directions and what each would leave of the task's measure: every searched cell, and
+/// rectangles in which nothing can be seen (the measure stays as it is).
+struct Scores {
+  std::vector<std::pair<int, double>> cells;  ///< (cell, measure after)
+  std::vector<CellRange> unseeing;
+};
+
+/// The cells within the slew limit of `current` (all of them without a limit).
+CellRange SlewRange(const GridGeometry& geometry, const ViewGrid& grid,
+                    const ViewDirection& current) {
+  CellRange range{0, geometry.pans - 1, 0, geometry.tilts - 1};
+  if (!grid.max_slew_deg) return range;
+  const double limit = Radians(*grid.max_slew_deg) + 1e-12;
+  const auto within = [limit](double angle, double from) {
+    return std::abs(angle - from) <= limit;
+  };
+  range = {geometry.pans, -1, geometry.tilts, -1};
+  for (int i = 0; i < geometry.pans; ++i) {
+    if (!within(geometry.directions[static_cast<std::size_t>(geometry.Cell(i, 0))].pan,
+                current.pan))
+      continue;
+    range.pan_first = std::min(range.pan_first, i);
+    range.pan_last = std::max(range.pan_last, i);
+  }
+  for (int j = 0; j < geometry.tilts; ++j) {
+    if (!within(geometry.directions[static_cast<std::size_t>(j)].tilt, current.tilt)) continue;
+    range.tilt_first = std::min(range.tilt_first, j);
+    range.tilt_last = std::max(range.tilt_last, j);
+  }
+  return range;
 }
 
-double MeasureAfter(const PlanningProblem& problem, const ViewDirection& direction,
-                    const std::vector<int>& first, const std::vector<int>& coupled) {
-  std::vector<ViewedFeatures> parts{{{problem.camera, direction.pan, direction.tilt}, first}};
-  if (problem.coupled_camera != nullptr) {
-    parts.push_back({{problem.coupled_camera, direction.pan, direction.tilt}, coupled});
+template <class Visit>
+void ForEachCell(const GridGeometry& geometry, const CellRange& range, Visit visit) {
+  for (int i = range.pan_first; i <= range.pan_last; ++i) {
+    for (int j = range.tilt_first; j <= range.tilt_last; ++j) visit(geometry.Cell(i, j));
   }
-  const StackedMeasurement stacked =
-      StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
-  return problem.measure(
-      PosteriorCovariance(problem.predicted->covariance, stacked.H, stacked.noise));
+}
+
+/// The reference: the whole covariance updated for every direction (Joseph form, in the
+/// camera frame, as the filter does it).
+Scores NaivePerCell(const PlanningProblem& problem, const PlanItems& items,
+                    const GridGeometry& geometry, const CellRange& range) {
+  std::vector<int> all(items.seen.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  Scores scores;
+  ForEachCell(geometry, range, [&](int cell) {
+    const ViewDirection& direction = geometry.directions[static_cast<std::size_t>(cell)];
+    std::vector<ViewedFeatures> parts;
+    for (const int item : VisibleAt(items, geometry, cell, all)) {
+      const SeenFeature& seen = items.seen[static_cast<std::size_t>(item)];
+      if (parts.empty() || parts.back().view.camera != seen.camera) {
+        parts.push_back({{seen.camera, direction.pan, direction.tilt}, {}});
+      }
+      parts.back().feature_indices.push_back(seen.feature_index);
+    }
+    const StackedMeasurement stacked =
+        StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
+    const Eigen::MatrixXd after =
+        PosteriorCovariance(problem.predicted->covariance, stacked.H, stacked.noise);
+    const int o = problem.measured_offset;
+    scores.cells.emplace_back(cell, problem.measure(after.block<3, 3>(o, o)));
+  });
+  return scores;
+}
+
+/// Every direction's visible set, one block update per distinct set.
+Scores EveryVisibleSet(const PlanItems& items, const GridGeometry& geometry, const CellRange& range,
+                       MeasureAfterSet& after) {
+  std::vector<int> all(items.seen.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  Scores scores;
+  ForEachCell(geometry, range, [&](int cell) {
+    scores.cells.emplace_back(cell, after(VisibleAt(items, geometry, cell, all)));
+  });
+  return scores;
+}
+
+}  // namespace
+
+// Branch and bound. A rectangle's cameras see only features inside its visibility cone
+// (ConeOf), so each of its directions sees a subset of the cone's set C. More features
+// never lower the gain: observing V then W leaves P(V u W) = P(V) - X^T S^-1 X <= P(V) in
+// the Loewner order; a principal block keeps that order, and so does J P J^T; by
+// Courant-Fischer every eigenvalue of the smaller matrix is no larger, and both measures
+// (eqs. 1 and 3) are sums of square roots of eigenvalues. So gain(V) <= gain(C) for every
+// direction of the rectangle: a rectangle whose bound is below the tie threshold of the
+// best direction found so far holds no direction that could win or tie, and is dropped.
+// Rectangles are searched best bound first and halved until they are small enough to
+// score cell by cell; every direction that can tie is scored exactly, so the tie rule
+// sees the same candidates as in the other modes.
+
+namespace {
+
+constexpr int kRootSide = 8;     // cells per side of the first rectangles
+constexpr int kScoredCells = 4;  // rectangles this small are scored cell by cell
+
+/// Below this bound no direction can be within the tie tolerance of `best` (with room for
+/// the rounding of two different computations of nearly equal gains).
+double PruneBelow(double best) {
+  if (!std::isfinite(best)) return -std::numeric_limits<double>::infinity();
+  return best - (1e-9 + 1e-12) * std::abs(best) - 2e-15;
+}
+
+struct SearchRectangle {
+  CellRange range;
+  std::vector<int> items;  ///< inside the rectangle's visibility cone
+  double bound = 0.0;      ///< the gain of seeing all of them
+  bool operator<(const SearchRectangle& other) const { return bound < other.bound; }
+};
+
+class BranchAndBound {
+ public:
+  BranchAndBound(const PlanItems& items, const GridGeometry& geometry, MeasureAfterSet& after)
+      : items_(items), geometry_(geometry), after_(after) {}
+
+  Scores Search(const CellRange& range) {
+    std::vector<int> all(items_.seen.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+    for (int i = range.pan_first; i <= range.pan_last; i += kRootSide) {
+      for (int j = range.tilt_first; j <= range.tilt_last; j += kRootSide) {
+        Consider({i, std::min(i + kRootSide - 1, range.pan_last), j,
+                  std::min(j + kRootSide - 1, range.tilt_last)},
+                 all);
+      }
+    }
+    while (!queue_.empty() && queue_.top().bound >= PruneBelow(best_)) {
+      const SearchRectangle rectangle = queue_.top();
+      queue_.pop();
+      if (rectangle.range.Cells() <= kScoredCells) {
+        ScoreCells(rectangle);
+      } else {
+        for (const CellRange& half : Halves(rectangle.range)) Consider(half, rectangle.items);
+      }
+    }
+    return std::move(scores_);
+  }
+
+ private:
+  /// Narrows `parent_items` to the rectangle's cone and queues it, unless it cannot win.
+  void Consider(const CellRange& range, const std::vector<int>& parent_items) {
+    SearchRectangle rectangle{range, {}, 0.0};
+    const VisibilityCone* cone[2] = {nullptr, nullptr};
+    VisibilityCone cones[2];
+    for (const int item : parent_items) {
+      const auto at = static_cast<std::size_t>(item);
+      const int c = items_.seen[at].camera == items_.seen.front().camera ? 0 : 1;
+      if (cone[c] == nullptr) {
+        cones[c] = ConeOf(geometry_, range, *items_.seen[at].camera, items_.margin_px[at]);
+        cone[c] = &cones[c];
+      }
+      if (cone[c]->MayContain(items_.p_BF[at])) rectangle.items.push_back(item);
+    }
+    if (rectangle.items.empty()) {  // nothing to see: every direction gains exactly 0
+      scores_.unseeing.push_back(range);
+      best_ = std::max(best_, 0.0);
+      return;
+    }
+    rectangle.bound = after_.before() - after_(rectangle.items);
+    if (rectangle.bound >= PruneBelow(best_)) queue_.push(std::move(rectangle));
+  }
+
+  void ScoreCells(const SearchRectangle& rectangle) {
+    ForEachCell(geometry_, rectangle.range, [&](int cell) {
+      const double after = after_(VisibleAt(items_, geometry_, cell, rectangle.items));
+      scores_.cells.emplace_back(cell, after);
+      best_ = std::max(best_, after_.before() - after);
+    });
+  }
+
+  static std::vector<CellRange> Halves(const CellRange& range) {
+    CellRange first = range, second = range;
+    if (range.pan_last - range.pan_first >= range.tilt_last - range.tilt_first) {
+      first.pan_last = (range.pan_first + range.pan_last) / 2;
+      second.pan_first = first.pan_last + 1;
+    } else {
+      first.tilt_last = (range.tilt_first + range.tilt_last) / 2;
+      second.tilt_first = first.tilt_last + 1;
+    }
+    return {first, second};
+  }
+
+  const PlanItems& items_;
+  const GridGeometry& geometry_;
+  MeasureAfterSet& after_;
+  std::priority_queue<SearchRectangle> queue_;
+  Scores scores_;
+  double best_ = -std::numeric_limits<double>::infinity();
+};
+
+/// The tie rule (planner.hpp): among the directions within 1e-9 of the best gain, the
+/// smallest head motion, then the smallest pan, then the smallest tilt.
+void Choose(const Scores& scores, const GridGeometry& geometry, const ViewDirection& current,
+            PlanResult& result) {
+  double best_gain = -std::numeric_limits<double>::infinity();
+  for (const auto& [cell, after] : scores.cells)
+    best_gain = std::max(best_gain, result.information_before - after);
+  if (!scores.unseeing.empty()) best_gain = std::max(best_gain, 0.0);
+  if (!std::isfinite(best_gain)) return;  // no candidate direction
+  const double tie_from = best_gain - 1e-9 * std::abs(best_gain) - 1e-15;
+  int chosen = -1;
+  double chosen_motion = 0.0, chosen_after = 0.0;
+  const auto offer = [&](int cell, double after) {
+    if (result.information_before - after < tie_from) return;
+    const ViewDirection& direction = geometry.directions[static_cast<std::size_t>(cell)];
+    const double motion = std::hypot(direction.pan - current.pan, direction.tilt - current.tilt);
+    // Cells are numbered pan-major, so the smaller cell has the smaller pan, then tilt.
+    const bool nearer = motion < chosen_motion - 1e-12;
+    const bool as_near = std::abs(motion - chosen_motion) <= 1e-12;
+    if (chosen < 0 || nearer || (as_near && cell < chosen)) {
+      chosen = cell;
+      chosen_motion = motion;
+      chosen_after = after;
+    }
+  };
+  for (const auto& [cell, after] : scores.cells) offer(cell, after);
+  for (const CellRange& range : scores.unseeing) {
+    ForEachCell(geometry, range, [&](int cell) { offer(cell, result.information_before); });
+  }
+  result.direction = geometry.directions[static_cast<std::size_t>(chosen)];
+  result.information_after = chosen_after;
+  result.gain = result.information_before - chosen_after;
 }
 
 }  // namespace
@@ -142,16 +351,26 @@ std::vector<ViewDirection> GridDirections(const ViewGrid& grid) {
 
 double MeasureAfterViews(const PlanningProblem& problem, const std::vector<CameraView>& views,
                          double visibility_margin_deg) {
-  std::vector<ViewedFeatures> parts;
+  PlanningProblem each = problem;
+  each.coupled_camera = nullptr;
+  PlanItems items;
+  std::vector<int> visible;
   for (const CameraView& view : views) {
-    parts.push_back(
-        {{view.camera, view.direction.pan, view.direction.tilt},
-         VisibleFeatures(problem, *view.camera, view.direction, visibility_margin_deg)});
+    each.camera = view.camera;
+    const PlanItems seen = ItemsOf(each, visibility_margin_deg);
+    const Matrix3d R_CB =
+        CameraPoseInWorld(Vector3d::Zero(), 0.0, view.direction.pan, view.direction.tilt)
+            .R_WC.transpose();
+    for (std::size_t k = 0; k < seen.seen.size(); ++k) {
+      if (!InFieldOfView(*view.camera, R_CB * seen.p_BF[k], seen.margin_px[k])) continue;
+      visible.push_back(static_cast<int>(items.seen.size()));
+      items.seen.push_back(seen.seen[k]);
+      items.p_BF.push_back(seen.p_BF[k]);
+      items.margin_px.push_back(seen.margin_px[k]);
+    }
   }
-  const StackedMeasurement stacked =
-      StackMeasurement(*problem.predicted, *problem.walk, parts, problem.consider);
-  return problem.measure(
-      PosteriorCovariance(problem.predicted->covariance, stacked.H, stacked.noise));
+  MeasureAfterSet after(problem, items);
+  return after(visible);
 }
 
 PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
@@ -163,64 +382,30 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
   if (!problem.predicted->has_robot && !problem.consider) {
     throw std::invalid_argument("PlanView: a state without the robot needs `consider`");
   }
-  PlanResult result;
-  result.information_before = problem.measure(problem.predicted->covariance);
   const GridGeometry& geometry = GeometryFor(grid);
-  const BodyFrameFeatures body = FeaturesInBody(problem);
-  const std::size_t bytes = (body.indices.size() + 7) / 8;
-  std::unordered_map<std::string, double> after_by_visible_set;
-  const double margin_first = MarginPx(*problem.camera, grid.visibility_margin_deg);
-  const double margin_coupled =
-      problem.coupled_camera ? MarginPx(*problem.coupled_camera, grid.visibility_margin_deg) : 0.0;
-  std::string key;  // the visible sets of this direction: first camera, then coupled one
-  bool have_best = false;
-  double best_motion = 0.0;
-
-  for (std::size_t cell = 0; cell < geometry.directions.size(); ++cell) {
-    const ViewDirection& direction = geometry.directions[cell];
-    const double pan_change = std::abs(direction.pan - current.pan);
-    const double tilt_change = std::abs(direction.tilt - current.tilt);
-    if (grid.max_slew_deg) {
-      const double limit = Radians(*grid.max_slew_deg) + 1e-12;
-      if (pan_change > limit || tilt_change > limit) continue;
-    }
-    ++result.candidates;
-    key.clear();
-    AppendVisibility(*problem.camera, margin_first, geometry.R_CB[cell], body, key);
-    if (problem.coupled_camera != nullptr) {
-      AppendVisibility(*problem.coupled_camera, margin_coupled, geometry.R_CB[cell], body, key);
-    }
-    const auto compute = [&] {
-      return MeasureAfter(problem, direction, FromKey(key, 0, body),
-                          problem.coupled_camera ? FromKey(key, bytes, body) : std::vector<int>{});
-    };
-    double after = 0.0;
-    if (mode == PlannerMode::kNaivePerCell) {
-      after = compute();
-    } else {
-      auto found = after_by_visible_set.find(key);
-      if (found == after_by_visible_set.end())
-        found = after_by_visible_set.emplace(key, compute()).first;
-      after = found->second;
-    }
-    const double gain = result.information_before - after;
-    const double motion = std::hypot(pan_change, tilt_change);
-    const double tolerance = 1e-9 * std::max(std::abs(result.gain), std::abs(gain)) + 1e-15;
-    const bool better = !have_best || gain > result.gain + tolerance;
-    const bool tie = have_best && std::abs(gain - result.gain) <= tolerance;
-    // Directions come pan-major in increasing order, so among equal motions the first one
-    // seen has the smaller pan, then the smaller tilt.
-    if (better || (tie && motion < best_motion - 1e-12)) {
-      result.direction = direction;
-      result.gain = gain;
-      result.information_after = after;
-      best_motion = motion;
-      have_best = true;
-    }
+  const PlanItems items = ItemsOf(problem, grid.visibility_margin_deg);
+  MeasureAfterSet after(problem, items);
+  const CellRange range = SlewRange(geometry, grid, current);
+  PlanResult result;
+  result.information_before = after.before();
+  result.candidates =
+      range.pan_last < range.pan_first || range.tilt_last < range.tilt_first ? 0 : range.Cells();
+  if (result.candidates == 0) return result;
+  Scores scores;
+  switch (mode) {
+    case PlannerMode::kNaivePerCell:
+      scores = NaivePerCell(problem, items, geometry, range);
+      break;
+    case PlannerMode::kGroupByVisibleSet:
+      scores = EveryVisibleSet(items, geometry, range, after);
+      break;
+    case PlannerMode::kBranchAndBound:
+      scores = BranchAndBound(items, geometry, after).Search(range);
+      break;
   }
-  result.distinct_visible_sets = mode == PlannerMode::kNaivePerCell
-                                     ? result.candidates
-                                     : static_cast<int>(after_by_visible_set.size());
+  Choose(scores, geometry, current, result);
+  result.covariance_updates =
+      mode == PlannerMode::kNaivePerCell ? result.candidates : after.updates();
   return result;
 }
 

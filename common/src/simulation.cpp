@@ -203,29 +203,27 @@ PlanningProblem SelfLocalizationProblem(const FilterState& predicted, const Walk
   PlanningProblem sl;
   sl.predicted = &predicted;
   sl.walk = &walk;
-  sl.measure = [&walk, X_WF = predicted.robot(),
-                support = predicted.support](const Eigen::MatrixXd& P) {
-    return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), walk, X_WF, support);
+  sl.measured_offset = 0;
+  sl.measure = [&walk, X_WF = predicted.robot(), support = predicted.support](const Matrix3d& P) {
+    return SelfLocalizationMeasure(P, walk, X_WF, support);
   };
   return sl;
 }
 
 PlanningProblem ObjectTrackingProblem(const FilterState& predicted, const WalkConfig& walk,
                                       std::uint32_t target, std::optional<RobotPrior> consider) {
-  const int offset = predicted.Find(target)->offset;
   PlanningProblem ot;
   ot.predicted = &predicted;
   ot.walk = &walk;
   ot.consider = std::move(consider);
-  ot.measure = [offset](const Eigen::MatrixXd& P) {
-    return ObjectTrackingMeasure(P.block<3, 3>(offset, offset));
-  };
+  ot.measured_offset = predicted.Find(target)->offset;
+  ot.measure = [](const Matrix3d& P) { return ObjectTrackingMeasure(P); };
   return ot;
 }
 
 CameraPlan CameraPlanOf(const PlanResult& result) {
   return {result.direction, result.information_before, result.gain, std::nullopt,
-          result.distinct_visible_sets};
+          result.covariance_updates};
 }
 
 }  // namespace
@@ -272,7 +270,7 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
     problem.camera = &camera;
     problem.coupled_camera = coupled;
     const PlanResult result = PlanView(problem, grid, from);
-    plan.filter_updates += result.distinct_visible_sets;
+    plan.filter_updates += result.covariance_updates;
     return result;
   };
   // One task for both cameras, by the task-decision policy.

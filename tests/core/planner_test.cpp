@@ -22,8 +22,8 @@ PlanningProblem SelfLocalization(const FilterState& state, const WalkConfig& wal
   problem.predicted = &state;
   problem.walk = &walk;
   problem.camera = &camera;
-  problem.measure = [&state, &walk](const Eigen::MatrixXd& P) {
-    return SelfLocalizationMeasure(P.topLeftCorner<3, 3>(), walk, state.robot(), state.support);
+  problem.measure = [&state, &walk](const Matrix3d& P) {
+    return SelfLocalizationMeasure(P, walk, state.robot(), state.support);
   };
   return problem;
 }
@@ -32,10 +32,8 @@ PlanningProblem SelfLocalization(const FilterState& state, const WalkConfig& wal
 PlanningProblem ObjectTracking(const FilterState& state, const WalkConfig& walk,
                                const StereoIntrinsics& camera, const FeatureSlot& object) {
   PlanningProblem problem = SelfLocalization(state, walk, camera);
-  const int offset = object.offset;
-  problem.measure = [offset](const Eigen::MatrixXd& P) {
-    return ObjectTrackingMeasure(P.block<3, 3>(offset, offset));
-  };
+  problem.measured_offset = object.offset;
+  problem.measure = [](const Matrix3d& P) { return ObjectTrackingMeasure(P); };
   return problem;
 }
 
@@ -65,7 +63,7 @@ TEST(Planner, FastPlannerMatchesNaivePerCellUpdatesOnRandomScenes) {
       EXPECT_DOUBLE_EQ(fast.direction.pan, naive.direction.pan) << "trial " << trial;
       EXPECT_DOUBLE_EQ(fast.direction.tilt, naive.direction.tilt) << "trial " << trial;
       EXPECT_NEAR(fast.gain, naive.gain, 1e-9) << "trial " << trial;
-      EXPECT_LT(fast.distinct_visible_sets, naive.distinct_visible_sets);
+      EXPECT_LT(fast.covariance_updates, naive.covariance_updates);
     }
   }
 }
@@ -81,7 +79,7 @@ TEST(Planner, FastPlannerMatchesNaiveOnThePaperSceneAtFullResolution) {
   EXPECT_EQ(fast.direction.tilt, naive.direction.tilt);
   EXPECT_NEAR(fast.gain, naive.gain, 1e-9);
   EXPECT_GT(fast.gain, 0.0);
-  EXPECT_LT(fast.distinct_visible_sets, 100);  // against 27391 updates
+  EXPECT_LT(fast.covariance_updates, 100);  // against 27391 updates
 }
 
 TEST(Planner, GainIsNeverNegativeAndUnseenFeaturesChangeNothing) {
@@ -97,7 +95,7 @@ TEST(Planner, GainIsNeverNegativeAndUnseenFeaturesChangeNothing) {
       one.tilt_min_deg = one.tilt_max_deg = Degrees(direction.tilt);
       const PlanResult result = PlanView(sl, one, direction);
       ASSERT_GE(result.gain, -1e-15);
-      if (result.distinct_visible_sets == 1 && result.gain == 0.0) {
+      if (result.covariance_updates == 1 && result.gain == 0.0) {
         EXPECT_EQ(result.information_after, result.information_before);
       }
     }

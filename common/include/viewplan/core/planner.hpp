@@ -44,8 +44,10 @@ struct PlanningProblem {
   std::optional<RobotPrior> consider;
   /// Which features this camera's observations would feed to the filter.
   std::function<bool(const FeatureSlot&)> usable;
-  /// The task's measure v on a covariance of `predicted`'s state (eq. 1 or 3).
-  std::function<double(const Eigen::MatrixXd& covariance)> measure;
+  /// The task's measure v (eq. 1 or 3) reads one 3x3 block of `predicted`'s covariance,
+  /// the one at this offset: the robot's (0) or an object's position.
+  int measured_offset = 0;
+  std::function<double(const Matrix3d& block)> measure;
 };
 
 struct PlanResult {
@@ -53,25 +55,31 @@ struct PlanResult {
   double information_before = 0.0;  ///< v^s: the measure of the prior
   double information_after = 0.0;   ///< v^{s+1|s} at the chosen direction
   double gain = 0.0;                ///< v^s - v^{s+1|s} >= 0
-  int candidates = 0;               ///< directions evaluated (within the slew limit)
-  int distinct_visible_sets = 0;    ///< filter updates actually computed
+  int candidates = 0;               ///< directions within the slew limit
+  int covariance_updates = 0;       ///< predicted updates actually computed
 };
 
 enum class PlannerMode {
+  /// Exact, by branch and bound over rectangles of the grid: a rectangle's cameras see no
+  /// more than the features in its visibility cone, and more features never lower the
+  /// gain (see planner.cpp), so the gain of that set bounds every direction inside; a
+  /// rectangle whose bound is below the best direction found so far is not searched.
+  kBranchAndBound,
   /// A feature's information does not depend on where in the image it falls (the camera's
   /// line-of-sight noise model), so the predicted covariance depends only on which
-  /// features are visible: one update per distinct visible set.
+  /// features are visible: one block update per distinct visible set of the grid.
   kGroupByVisibleSet,
-  /// One covariance update per direction: the reference the fast mode is tested against.
+  /// One update of the whole covariance per direction (Joseph form, camera frame): the
+  /// reference the other modes are tested against.
   kNaivePerCell,
 };
 
-/// Eqs. (2) and (4): argmax over the grid of v^s - v^{s+1|s}. Gains within 1e-9 (relative)
-/// of the best tie; ties go to the smallest head motion from `current`, then to the
-/// smaller pan, then the smaller tilt, so the result is deterministic.
+/// Eqs. (2) and (4): argmax over the grid of v^s - v^{s+1|s}. Every direction whose gain
+/// is within 1e-9 (relative) of the best one ties with it; among the ties the head takes
+/// the smallest motion from `current` (within 1e-12 rad), then the smallest pan, then the
+/// smallest tilt, so the result is deterministic and the same in every mode.
 PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
-                    const ViewDirection& current,
-                    PlannerMode mode = PlannerMode::kGroupByVisibleSet);
+                    const ViewDirection& current, PlannerMode mode = PlannerMode::kBranchAndBound);
 
 /// The task's measure after each camera looks in its own direction (strategy S2's joint
 /// prediction); `problem.camera` and `coupled_camera` are ignored.

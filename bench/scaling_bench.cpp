@@ -1,0 +1,159 @@
+// The scaling benchmark (issue 15): per-instant time of each part of the science core on
+// scenes of 4 to 1 000 landmarks, one case per invocation so that a case too slow to finish
+// can be cut off from outside (bench/scaling.sh runs them all under `timeout`).
+//
+//   viewplan_scaling_bench --landmarks 256 --objects 16 --part s3_planners
+//
+// Prints one CSV line: landmarks,objects,part,reps,median_ms,p90_ms,min_ms. The state is
+// that of a run after `--warm` instants (the map is correlated with the robot by then);
+// each repetition plans, or filters, the next instant from that same state.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenes.hpp"
+#include "viewplan/core/simulation.hpp"
+
+namespace {
+
+using namespace viewplan::core;
+
+/// The run's state after `warm` instants, the cameras swept over fixed directions (not
+/// planned: the warm-up must not depend on the planner being measured).
+struct WarmState {
+  World world;
+  Estimator decoupled;
+  Estimator coupled;
+  Instant next;
+};
+
+ViewDirection SweepDirection(int instant, double phase) {
+  return {0.9 * std::sin(0.7 * instant + phase), -0.25 + 0.15 * std::cos(0.5 * instant)};
+}
+
+WarmState Warm(const Scenario& scenario, int warm) {
+  WarmState state{World(scenario, 11),
+                  Estimator(scenario, Strategy::kS3),
+                  Estimator(scenario, Strategy::kS1),
+                  {}};
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+  std::mt19937_64 rng(5);
+  const std::vector<Instant>& schedule = state.world.schedule();
+  warm = std::min(warm, static_cast<int>(schedule.size()) - 2);
+  for (int k = 0; k < warm; ++k) {
+    const Instant& instant = schedule[static_cast<std::size_t>(k)];
+    state.world.Advance();
+    const ViewDirection wide_view = SweepDirection(k, 0.0), tele_view = SweepDirection(k, 2.0);
+    const std::vector<Observation> seen_wide = state.world.Observe(wide, wide_view, rng);
+    const std::vector<Observation> seen_tele = state.world.Observe(tele, tele_view, rng);
+    for (Estimator* estimator : {&state.decoupled, &state.coupled}) {
+      estimator->Predict(instant);
+      estimator->Correct(CameraRole::kWide, wide_view, seen_wide);
+      estimator->Correct(CameraRole::kTele, tele_view, seen_tele);
+    }
+  }
+  state.next = schedule[static_cast<std::size_t>(warm)];
+  return state;
+}
+
+/// Prints what the first repetition did (gains, filter updates) to stderr.
+template <class... Args>
+void Diagnose(const char* format, Args... args) {
+  static int printed = 0;
+  if (printed++ < 2) std::fprintf(stderr, format, args...);
+}
+
+/// One repetition of each part, from the warm state (which it does not change).
+std::function<void()> Part(const std::string& part, const Scenario& scenario, WarmState& state) {
+  const Instant next = state.next;
+  if (part == "s3_planners") {
+    return [&scenario, &state, next] {
+      ViewPlanner planner(scenario, Strategy::kS3);
+      const CameraPlan wide =
+          planner.PlanSelfLocalization(state.decoupled.localization(), next, {});
+      const CameraPlan tele =
+          planner.PlanObjectTracking(*state.decoupled.tracker(), state.decoupled.robot(), next, {});
+      Diagnose("sl gain %.6g (%d updates), ot gain %.6g (%d updates)\n", wide.gain,
+               wide.filter_updates, tele.gain, tele.filter_updates);
+    };
+  }
+  if (part == "s1_coordinator" || part == "s2_coordinator") {
+    const Strategy strategy = part == "s1_coordinator" ? Strategy::kS1 : Strategy::kS2;
+    return [&scenario, &state, next, strategy] {
+      ViewPlanner planner(scenario, strategy);
+      const Plan plan = planner.PlanFor(state.coupled, next, Plan{});
+      Diagnose("sl gain %.6g, ot gain %.6g (%d updates)\n", plan.sl_gain, plan.ot_gain,
+               plan.filter_updates);
+    };
+  }
+  if (part == "s3_estimator") {
+    const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
+    const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+    std::mt19937_64 rng(6);
+    const ViewDirection wide_view{0.4, -0.3}, tele_view{-0.3, -0.1};
+    World world = state.world;
+    world.Advance();
+    const std::vector<Observation> seen_wide = world.Observe(wide, wide_view, rng);
+    const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
+    Diagnose("%zu wide and %zu tele observations\n", seen_wide.size(), seen_tele.size());
+    return [&state, next, seen_wide, seen_tele, wide_view, tele_view] {
+      Estimator estimator = state.decoupled;  // the copy is timed too: see docs/benchmarks.md
+      estimator.Predict(next);
+      estimator.Correct(CameraRole::kWide, wide_view, seen_wide);
+      estimator.Correct(CameraRole::kTele, tele_view, seen_tele);
+    };
+  }
+  throw CLI::ValidationError("--part", "unknown part '" + part + "'");
+}
+
+double Percentile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const std::size_t at =
+      static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
+  return values[std::min(at, values.size() - 1)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Per-instant time of one part of the science core on a scaled scene (issue 15)"};
+  int landmarks = 4, objects = 1, warm = 12, reps = 9;
+  double resolution = 1.0, max_seconds = 30.0;
+  std::string part = "s3_planners";
+  app.add_option("--landmarks", landmarks, "landmarks in the scene")->check(CLI::Range(1, 100000));
+  app.add_option("--objects", objects, "objects in the scene")->check(CLI::Range(0, 10000));
+  app.add_option("--part", part, "s3_planners, s3_estimator, s1_coordinator or s2_coordinator")
+      ->check(CLI::IsMember({"s3_planners", "s3_estimator", "s1_coordinator", "s2_coordinator"}));
+  app.add_option("--resolution", resolution, "grid step [deg]")->check(CLI::PositiveNumber);
+  app.add_option("--warm", warm, "instants run before the measured one")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--reps", reps, "repetitions (fewer if --max-seconds runs out)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--max-seconds", max_seconds, "stop repeating after this long")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  const Scenario scenario = viewplan::bench::ScaledScene(landmarks, objects, resolution);
+  WarmState state = Warm(scenario, warm);
+  const std::function<void()> run = Part(part, scenario, state);
+  std::vector<double> times_ms;
+  const auto start = std::chrono::steady_clock::now();
+  for (int rep = 0; rep < reps; ++rep) {
+    const auto begin = std::chrono::steady_clock::now();
+    run();
+    const auto end = std::chrono::steady_clock::now();
+    times_ms.push_back(std::chrono::duration<double, std::milli>(end - begin).count());
+    if (std::chrono::duration<double>(end - start).count() > max_seconds) break;
+  }
+  std::printf("%d,%d,%s,%zu,%.6g,%.6g,%.6g\n", landmarks, objects, part.c_str(), times_ms.size(),
+              Percentile(times_ms, 0.5), Percentile(times_ms, 0.9),
+              *std::min_element(times_ms.begin(), times_ms.end()));
+  return 0;
+}

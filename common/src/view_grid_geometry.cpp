@@ -1,0 +1,71 @@
+#include "viewplan/core/view_grid_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace viewplan::core {
+
+namespace {
+
+/// The optical axis of a camera looking at (pan, tilt), in the body frame.
+Vector3d AxisOf(double pan, double tilt) {
+  return {std::cos(tilt) * std::cos(pan), std::cos(tilt) * std::sin(pan), std::sin(tilt)};
+}
+
+}  // namespace
+
+const GridGeometry& GeometryFor(const ViewGrid& grid) {
+  thread_local ViewGrid cached_grid{};
+  thread_local std::optional<GridGeometry> cached;
+  const auto same = [](const ViewGrid& a, const ViewGrid& b) {
+    return a.pan_min_deg == b.pan_min_deg && a.pan_max_deg == b.pan_max_deg &&
+           a.tilt_min_deg == b.tilt_min_deg && a.tilt_max_deg == b.tilt_max_deg &&
+           a.resolution_deg == b.resolution_deg;
+  };
+  if (!cached || !same(cached_grid, grid)) {
+    GridGeometry geometry;
+    geometry.directions = GridDirections(grid);
+    geometry.tilts = static_cast<int>(
+        std::floor((grid.tilt_max_deg - grid.tilt_min_deg) / grid.resolution_deg + 1e-9) + 1);
+    geometry.pans = static_cast<int>(geometry.directions.size()) / geometry.tilts;
+    geometry.R_CB.reserve(geometry.directions.size());
+    for (const ViewDirection& direction : geometry.directions) {
+      geometry.R_CB.push_back(
+          CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose());
+    }
+    cached = std::move(geometry);
+    cached_grid = grid;
+  }
+  return *cached;
+}
+
+VisibilityCone ConeOf(const GridGeometry& geometry, const CellRange& range,
+                      const StereoIntrinsics& camera, double margin_px) {
+  // Seen in both images at least margin_px inside: |(x ± b/2)/z| <= t and |y/z| <= t with
+  // t = (size/2 - margin)/f, so |x/z| <= t too, and the point is within atan(sqrt(2) t)
+  // of the optical axis.
+  const double t = (camera.image_size / 2.0 - margin_px) / camera.focal_px;
+  if (t < 0.0) return {Vector3d::UnitX(), 2.0};  // nothing is ever seen
+  const double camera_half_angle = std::atan(std::numbers::sqrt2 * t);
+  // The range's cameras are within `spread` of the centre direction: over a pan/tilt
+  // rectangle (tilts within ±90°, pans within 180° of the centre) the angle to the centre
+  // is largest at a corner.
+  const ViewDirection& first =
+      geometry
+          .directions[static_cast<std::size_t>(geometry.Cell(range.pan_first, range.tilt_first))];
+  const ViewDirection& last =
+      geometry.directions[static_cast<std::size_t>(geometry.Cell(range.pan_last, range.tilt_last))];
+  const Vector3d axis = AxisOf(0.5 * (first.pan + last.pan), 0.5 * (first.tilt + last.tilt));
+  double spread = 0.0;
+  for (const double pan : {first.pan, last.pan}) {
+    for (const double tilt : {first.tilt, last.tilt}) {
+      spread = std::max(spread, std::acos(std::clamp(axis.dot(AxisOf(pan, tilt)), -1.0, 1.0)));
+    }
+  }
+  const double half_angle = camera_half_angle + spread + 1e-9;
+  return {axis, half_angle >= std::numbers::pi ? -2.0 : std::cos(half_angle)};
+}
+
+}  // namespace viewplan::core
