@@ -48,6 +48,13 @@ foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_
   add_test(NAME core_${name} COMMAND ${name}_test)
   set_tests_properties(core_${name} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+# The estimator at 1 000 landmarks over 10 000 instants: minutes, so not in the sanitizer
+# tree either.
+add_executable(ekf_large_test core/ekf_large_test.cpp)
+target_link_libraries(ekf_large_test PRIVATE viewplan::core GTest::gtest_main)
+viewplan_set_warnings(ekf_large_test)
+add_test(NAME core_ekf_large COMMAND ekf_large_test)
+set_tests_properties(core_ekf_large PROPERTIES LABELS statistical TIMEOUT 900)
 # The paper's findings over 50 seeds: seconds in a normal build, so not in the sanitizer tree.
 add_executable(reproduction_test core/reproduction_test.cpp)
 target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main)

@@ -1,7 +1,9 @@
 #include "viewplan/core/block_posterior.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace viewplan::core {
 
@@ -53,19 +55,38 @@ Matrix3d BlockPosterior::Before() const {
   return state_.covariance.block<3, 3>(measured_offset_, measured_offset_);
 }
 
+std::vector<BlockPosterior::Observed> BlockPosterior::Merge(std::span<const int> chosen) const {
+  // Two cameras seeing one feature (S1, S2) measure the same y = p + A r with independent
+  // noises: together they are one measurement with the fused noise (sum N_i^-1)^-1.
+  std::vector<Observed> observed;
+  std::unordered_map<int, std::size_t> by_offset;
+  for (const int index : chosen) {
+    const Item& item = items_[static_cast<std::size_t>(index)];
+    const auto [at, first] = by_offset.emplace(item.offset, observed.size());
+    if (first) {
+      observed.push_back({&item, item.N});
+    } else {
+      Matrix3d& noise = observed[at->second].noise;
+      noise = (noise.inverse() + item.N.inverse()).inverse();
+    }
+  }
+  return observed;
+}
+
 Matrix3d BlockPosterior::After(std::span<const int> chosen) const {
-  const int q = static_cast<int>(chosen.size());
-  if (q == 0) return Before();
+  if (chosen.empty()) return Before();
+  const std::vector<Observed> observed = Merge(chosen);
+  const int q = static_cast<int>(observed.size());
   Eigen::MatrixXd S(3 * q, 3 * q);
   Eigen::MatrixXd B(3 * q, 3);
   for (int k = 0; k < q; ++k) {
-    const Item& yk = items_[static_cast<std::size_t>(chosen[static_cast<std::size_t>(k)])];
+    const Item& yk = *observed[static_cast<std::size_t>(k)].item;
     B.middleRows<3>(3 * k) = yk.cov_y_block;
     for (int l = 0; l <= k; ++l) {  // the lower triangle is all the Cholesky factor reads
-      const Item& yl = items_[static_cast<std::size_t>(chosen[static_cast<std::size_t>(l)])];
+      const Item& yl = *observed[static_cast<std::size_t>(l)].item;
       Matrix3d block = FeatureCovariance(yk.offset, yl.offset) +
                        yk.A * RobotFeatureCovariance(yl.offset) + yk.cov_y_robot * yl.A.transpose();
-      if (k == l) block += yk.N;
+      if (k == l) block += observed[static_cast<std::size_t>(k)].noise;
       S.block<3, 3>(3 * k, 3 * l) = block;
     }
   }

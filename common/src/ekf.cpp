@@ -2,7 +2,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace viewplan::core {
 
@@ -37,22 +39,38 @@ FilterState FilterState::WithoutRobot() {
 FeatureSlot& FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const Vector3d& p_W,
                                      const Matrix3d& position_covariance,
                                      const std::optional<Matrix3d>& velocity_covariance) {
-  if (Find(id) != nullptr) {
-    throw std::invalid_argument("feature " + std::to_string(id) + " is already in the state");
+  AddFeatures({{id, kind, p_W, position_covariance, velocity_covariance, false}});
+  return features.back();
+}
+
+void FilterState::AddFeatures(const std::vector<NewFeature>& added) {
+  int grown_dimension = dimension();
+  std::unordered_set<std::uint32_t> ids;
+  for (const FeatureSlot& feature : features) ids.insert(feature.id);
+  for (const NewFeature& feature : added) {
+    if (!ids.insert(feature.id).second) {
+      throw std::invalid_argument("feature " + std::to_string(feature.id) +
+                                  " is already in the state");
+    }
+    grown_dimension += feature.velocity_covariance ? 6 : 3;
   }
-  const int offset = dimension();
-  const int size = velocity_covariance ? 6 : 3;
-  mean.conservativeResize(offset + size);
-  mean.segment<3>(offset) = p_W;
-  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(offset + size, offset + size);
-  grown.topLeftCorner(offset, offset) = covariance;
-  grown.block<3, 3>(offset, offset) = position_covariance;
-  if (velocity_covariance) {
-    mean.segment<3>(offset + 3).setZero();
-    grown.block<3, 3>(offset + 3, offset + 3) = *velocity_covariance;
+  const int old_dimension = dimension();
+  mean.conservativeResize(grown_dimension);
+  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(grown_dimension, grown_dimension);
+  grown.topLeftCorner(old_dimension, old_dimension) = covariance;
+  for (const NewFeature& feature : added) {
+    const int offset = features.empty() ? (has_robot ? kRobotDimension : 0)
+                                        : features.back().offset + features.back().dimension;
+    const int size = feature.velocity_covariance ? 6 : 3;
+    mean.segment<3>(offset) = feature.p_W;
+    grown.block<3, 3>(offset, offset) = feature.position_covariance;
+    if (feature.velocity_covariance) {
+      mean.segment<3>(offset + 3).setZero();
+      grown.block<3, 3>(offset + 3, offset + 3) = *feature.velocity_covariance;
+    }
+    features.push_back(FeatureSlot{feature.id, feature.kind, offset, size, feature.still});
   }
   covariance = std::move(grown);
-  return features.emplace_back(FeatureSlot{id, kind, offset, size});
 }
 
 const FeatureSlot* FilterState::Find(std::uint32_t id) const {
@@ -112,8 +130,11 @@ void PredictObjects(FilterState& state, const ObjectMotionModel& model) {
     P.block<3, 3>(o, o + 3) += 0.5 * q * Matrix3d::Identity();
     P.block<3, 3>(o + 3, o) += 0.5 * q * Matrix3d::Identity();
     P.block<3, 3>(o + 3, o + 3) += q * Matrix3d::Identity();
+    // Rows then columns add the same terms in another order: make the object's rows the
+    // transpose of its columns again (O(n); the random walk keeps symmetry by itself).
+    P.middleRows<6>(o) = P.middleCols<6>(o).transpose().eval();
+    P.block<6, 6>(o, o) = 0.5 * (P.block<6, 6>(o, o) + P.block<6, 6>(o, o).transpose()).eval();
   }
-  Symmetrize(state.covariance);
 }
 
 Linearization Linearize(const WalkConfig& walk, const View& view, const Pose2& X_WF, Foot support,
@@ -198,15 +219,52 @@ Eigen::MatrixXd PosteriorCovariance(const Eigen::MatrixXd& P, const Eigen::Matri
 
 namespace {
 
+/// P H^T from the non-zero blocks of H: each observation's rows read the robot's columns
+/// (if in the state) and its feature's. O(n q) rather than O(n^2 q).
+Eigen::MatrixXd CovarianceTimesHt(const FilterState& state, const StackedMeasurement& stacked,
+                                  const std::vector<int>& feature_offsets) {
+  const Eigen::MatrixXd& P = state.covariance;
+  Eigen::MatrixXd PHt(P.rows(), stacked.H.rows());
+  for (std::size_t i = 0; i < feature_offsets.size(); ++i) {
+    const int row = 3 * static_cast<int>(i);
+    const int offset = feature_offsets[i];
+    PHt.middleCols<3>(row).noalias() =
+        P.middleCols<3>(offset) * stacked.H.block<3, 3>(row, offset).transpose();
+    if (state.has_robot) {
+      PHt.middleCols<3>(row).noalias() +=
+          P.middleCols<3>(0) * stacked.H.block<3, 3>(row, 0).transpose();
+    }
+  }
+  return PHt;
+}
+
+/// Copies the lower triangle onto the upper one, tile by tile (a plain transposed copy of
+/// a large matrix spends its time in cache misses).
+void MirrorLowerTriangle(Eigen::MatrixXd& P) {
+  constexpr int kTile = 64;
+  const int n = static_cast<int>(P.rows());
+  for (int j0 = 0; j0 < n; j0 += kTile) {
+    const int width = std::min(kTile, n - j0);
+    for (int i0 = j0 + kTile; i0 < n; i0 += kTile) {  // below the diagonal tiles
+      const int height = std::min(kTile, n - i0);
+      P.block(j0, i0, width, height) = P.block(i0, j0, height, width).transpose();
+    }
+    for (int j = j0; j < j0 + width; ++j) {  // the diagonal tile itself
+      for (int i = j + 1; i < j0 + width; ++i) P(j, i) = P(i, j);
+    }
+  }
+}
+
 /// The filter's correction, at O(n^2 q) for q measurement rows: with S = H P H^T + R = L L^T
 /// and W = P H^T L^-T, the gain is K = W L^-1 and the posterior P - K S K^T = P - W W^T,
 /// formed on one triangle and mirrored, so it stays exactly symmetric. (The Joseph form
 /// the planner's reference uses costs O(n^3); the two agree to rounding, and
-/// ekf_test.cpp checks that this one stays positive definite over 10 000 instants.)
+/// ekf_large_test.cpp checks that this one stays positive definite over 10 000 instants
+/// at 1 000 landmarks.)
 void Correct(FilterState& state, const StackedMeasurement& stacked,
-             const Eigen::VectorXd& measured) {
+             const std::vector<int>& feature_offsets, const Eigen::VectorXd& measured) {
   Eigen::MatrixXd& P = state.covariance;
-  const Eigen::MatrixXd PHt = P * stacked.H.transpose();
+  const Eigen::MatrixXd PHt = CovarianceTimesHt(state, stacked, feature_offsets);
   Eigen::MatrixXd S = stacked.H * PHt + stacked.noise;
   Symmetrize(S);
   const Eigen::LLT<Eigen::MatrixXd> cholesky(S);
@@ -217,9 +275,7 @@ void Correct(FilterState& state, const StackedMeasurement& stacked,
   const Eigen::MatrixXd Wt = cholesky.matrixL().solve(PHt.transpose());
   state.mean += Wt.transpose() * cholesky.matrixL().solve(measured - stacked.predicted);
   P.selfadjointView<Eigen::Lower>().rankUpdate(Wt.transpose(), -1.0);
-  for (int j = 1; j < P.cols(); ++j) {  // mirror the lower triangle, without a temporary
-    P.col(j).head(j) = P.row(j).head(j).transpose();
-  }
+  MirrorLowerTriangle(P);
 }
 
 }  // namespace
@@ -243,7 +299,10 @@ int Update(FilterState& state, const WalkConfig& walk, const View& view,
   for (std::size_t i = 0; i < used.size(); ++i) {
     measured.segment<3>(3 * static_cast<int>(i)) = used[i]->p_C;
   }
-  Correct(state, stacked, measured);
+  std::vector<int> offsets;
+  for (const int index : indices)
+    offsets.push_back(state.features[static_cast<std::size_t>(index)].offset);
+  Correct(state, stacked, offsets, measured);
   if (state.has_robot) state.mean(2) = WrapAngle(state.mean(2));
   return static_cast<int>(indices.size());
 }

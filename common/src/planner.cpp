@@ -199,7 +199,7 @@ Scores EveryVisibleSet(const PlanItems& items, const GridGeometry& geometry, con
 
 namespace {
 
-constexpr int kRootSide = 8;     // cells per side of the first rectangles
+constexpr int kRootSide = 16;    // cells per side of the first rectangles
 constexpr int kScoredCells = 4;  // rectangles this small are scored cell by cell
 
 /// Below this bound no direction can be within the tie tolerance of `best` (with room for
@@ -253,7 +253,7 @@ class BranchAndBound {
       const auto at = static_cast<std::size_t>(item);
       const int c = items_.seen[at].camera == items_.seen.front().camera ? 0 : 1;
       if (cone[c] == nullptr) {
-        cones[c] = ConeOf(geometry_, range, *items_.seen[at].camera, items_.margin_px[at]);
+        cones[c] = CachedConeOf(geometry_, range, *items_.seen[at].camera, items_.margin_px[at]);
         cone[c] = &cones[c];
       }
       if (cone[c]->MayContain(items_.p_BF[at])) rectangle.items.push_back(item);

@@ -108,30 +108,33 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
   const bool constant_velocity =
       filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
   const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
+  const Matrix3d landmark_prior =
+      filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity();
+  std::vector<FilterState::NewFeature> to_localization, to_tracker;
   for (const FeatureSpec& feature : scenario.features) {
     if (feature.kind == FeatureKind::kLandmark) {
-      localization_.AddFeature(
-          feature.id, feature.kind, feature.position,
-          filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity());
+      to_localization.push_back(
+          {feature.id, feature.kind, feature.position, landmark_prior, std::nullopt, false});
       continue;
     }
     // A static object is a landmark to localization, with the object's prior and no
     // motion model, and in S3 also the tracker's, which keeps it as a tracking target.
     if (ClassifiedStatic(feature)) {
-      localization_.AddFeature(feature.id, feature.kind, feature.position, object_prior).still =
-          true;
-      if (tracker_) {
-        tracker_->AddFeature(feature.id, feature.kind, feature.position, object_prior).still = true;
-      }
+      const FilterState::NewFeature still{feature.id,   feature.kind, feature.position,
+                                          object_prior, std::nullopt, true};
+      to_localization.push_back(still);
+      if (tracker_) to_tracker.push_back(still);
       continue;
     }
     std::optional<Matrix3d> velocity;
     if (constant_velocity) {
       velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
     }
-    FilterState& holder = tracker_ ? *tracker_ : localization_;
-    holder.AddFeature(feature.id, feature.kind, feature.position, object_prior, velocity);
+    (tracker_ ? to_tracker : to_localization)
+        .push_back({feature.id, feature.kind, feature.position, object_prior, velocity});
   }
+  localization_.AddFeatures(to_localization);
+  if (tracker_) tracker_->AddFeatures(to_tracker);
 }
 
 void Estimator::Predict(const Instant& instant) {

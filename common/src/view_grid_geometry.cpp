@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <tuple>
+#include <unordered_map>
 
 namespace viewplan::core {
 
@@ -25,7 +27,9 @@ const GridGeometry& GeometryFor(const ViewGrid& grid) {
            a.resolution_deg == b.resolution_deg;
   };
   if (!cached || !same(cached_grid, grid)) {
+    static int generations = 0;
     GridGeometry geometry;
+    geometry.generation = ++generations;
     geometry.directions = GridDirections(grid);
     geometry.tilts = static_cast<int>(
         std::floor((grid.tilt_max_deg - grid.tilt_min_deg) / grid.resolution_deg + 1e-9) + 1);
@@ -66,6 +70,29 @@ VisibilityCone ConeOf(const GridGeometry& geometry, const CellRange& range,
   }
   const double half_angle = camera_half_angle + spread + 1e-9;
   return {axis, half_angle >= std::numbers::pi ? -2.0 : std::cos(half_angle)};
+}
+
+VisibilityCone CachedConeOf(const GridGeometry& geometry, const CellRange& range,
+                            const StereoIntrinsics& camera, double margin_px) {
+  using Key = std::tuple<int, int, int, int, int, double, double>;
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const {
+      const auto& [generation, pan_first, pan_last, tilt_first, tilt_last, size, focal] = key;
+      std::size_t hash = std::hash<double>{}(size) ^ (std::hash<double>{}(focal) << 1);
+      for (const int part : {generation, pan_first, pan_last, tilt_first, tilt_last}) {
+        hash = hash * 1000003u ^ static_cast<std::size_t>(part);
+      }
+      return hash;
+    }
+  };
+  thread_local std::unordered_map<Key, VisibilityCone, KeyHash> cache;
+  if (cache.size() > 200000) cache.clear();  // slew-limited ranges start anywhere
+  const Key key{geometry.generation, range.pan_first, range.pan_last,
+                range.tilt_first,    range.tilt_last, camera.image_size / 2.0 - margin_px,
+                camera.focal_px};
+  const auto found = cache.find(key);
+  if (found != cache.end()) return found->second;
+  return cache.emplace(key, ConeOf(geometry, range, camera, margin_px)).first->second;
 }
 
 }  // namespace viewplan::core

@@ -69,6 +69,17 @@ void ExpectSamePlan(const PlanResult& exact, const PlanResult& reference,
   EXPECT_EQ(exact.candidates, reference.candidates) << label;
 }
 
+/// Plans `made` exactly and with `reference`, expects the same plan, and returns the
+/// reference's gain.
+double CompareWith(PlannerMode reference, RandomProblem& made, int scene) {
+  made.problem.predicted = &made.state;
+  const PlanResult exact =
+      PlanView(made.problem, made.grid, made.current, PlannerMode::kBranchAndBound);
+  const PlanResult expected = PlanView(made.problem, made.grid, made.current, reference);
+  ExpectSamePlan(exact, expected, "scene " + std::to_string(scene) + ": " + made.label);
+  return expected.gain;
+}
+
 TEST(PlannerExactness, BranchAndBoundEqualsEveryDirectionOn200RandomScenes) {
   // 1-300 landmarks and 0-20 objects on a 6° grid (816 directions), against one block
   // update per distinct visible set, itself checked against the full update
@@ -81,13 +92,7 @@ TEST(PlannerExactness, BranchAndBoundEqualsEveryDirectionOn200RandomScenes) {
     const int landmarks = 1 + static_cast<int>(rng() % 300);
     const int objects = static_cast<int>(rng() % 21);
     RandomProblem made = MakeProblem(rng, cameras, walk, landmarks, objects, 6.0);
-    made.problem.predicted = &made.state;
-    const PlanResult exact =
-        PlanView(made.problem, made.grid, made.current, PlannerMode::kBranchAndBound);
-    const PlanResult reference =
-        PlanView(made.problem, made.grid, made.current, PlannerMode::kGroupByVisibleSet);
-    ExpectSamePlan(exact, reference, "scene " + std::to_string(scene) + ": " + made.label);
-    with_gain += reference.gain > 0.0;
+    with_gain += CompareWith(PlannerMode::kGroupByVisibleSet, made, scene) > 0.0;
   }
   EXPECT_GE(with_gain, 150);  // the scenes are not empty of things to see
 }
@@ -103,12 +108,7 @@ TEST(PlannerExactness, BranchAndBoundEqualsTheFullPerDirectionUpdate) {
     const int landmarks = 1 + static_cast<int>(rng() % (fine ? 6 : 25));
     const int objects = static_cast<int>(rng() % 4);
     RandomProblem made = MakeProblem(rng, cameras, walk, landmarks, objects, fine ? 1.0 : 4.0);
-    made.problem.predicted = &made.state;
-    const PlanResult exact =
-        PlanView(made.problem, made.grid, made.current, PlannerMode::kBranchAndBound);
-    const PlanResult naive =
-        PlanView(made.problem, made.grid, made.current, PlannerMode::kNaivePerCell);
-    ExpectSamePlan(exact, naive, "scene " + std::to_string(scene) + ": " + made.label);
+    CompareWith(PlannerMode::kNaivePerCell, made, scene);
   }
 }
 

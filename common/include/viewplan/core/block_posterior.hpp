@@ -14,7 +14,7 @@
 //   P+[E,E]       = P[E,E] - Cov(y, E)^T Cov(y)^-1 Cov(y, E),
 //
 // the Kalman update of the block, exact (the same value as the full update's block, up
-// to rounding), at O(q^3) for q observations instead of O(n^3) for the whole state.
+// to rounding), at O(q^3) for q observed features instead of O(n^3) for the whole state.
 #pragma once
 
 #include <Eigen/Core>
@@ -56,6 +56,13 @@ class BlockPosterior {
     Matrix3d cov_y_robot;  ///< P[k,r] + A P[r,r]
     Matrix3d cov_y_block;  ///< P[k,E] + A P[r,E]
   };
+  /// The chosen items, one per feature: a feature seen by two cameras once, with the
+  /// fused noise.
+  struct Observed {
+    const Item* item;
+    Matrix3d noise;
+  };
+  std::vector<Observed> Merge(std::span<const int> chosen) const;
   /// P[a, b] for two feature offsets, zero where the robot is a consider parameter.
   Matrix3d FeatureCovariance(int a, int b) const;
   Matrix3d RobotFeatureCovariance(int feature_offset) const;

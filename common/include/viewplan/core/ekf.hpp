@@ -57,6 +57,18 @@ struct FilterState {
                           const Matrix3d& position_covariance,
                           const std::optional<Matrix3d>& velocity_covariance = std::nullopt);
 
+  struct NewFeature {
+    std::uint32_t id = 0;
+    FeatureKind kind = FeatureKind::kLandmark;
+    Vector3d p_W = Vector3d::Zero();
+    Matrix3d position_covariance = Matrix3d::Zero();
+    std::optional<Matrix3d> velocity_covariance;
+    bool still = false;
+  };
+  /// Appends features as AddFeature does, growing the covariance once (AddFeature one by
+  /// one copies it every time: O(n^3) for a map of n).
+  void AddFeatures(const std::vector<NewFeature>& added);
+
   /// The feature with this id, or nullptr.
   const FeatureSlot* Find(std::uint32_t id) const;
 

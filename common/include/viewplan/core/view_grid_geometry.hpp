@@ -14,6 +14,7 @@ namespace viewplan::core {
 struct GridGeometry {
   int pans = 0;
   int tilts = 0;
+  int generation = 0;  ///< a new number for every grid built (the cone cache's key)
   std::vector<ViewDirection> directions;
   std::vector<Matrix3d> R_CB;  ///< body frame to the camera's optical frame, per cell
 
@@ -41,5 +42,8 @@ struct VisibilityCone {
 };
 VisibilityCone ConeOf(const GridGeometry& geometry, const CellRange& range,
                       const StereoIntrinsics& camera, double margin_px);
+/// ConeOf, remembered per thread: the planner asks for the same rectangles every instant.
+VisibilityCone CachedConeOf(const GridGeometry& geometry, const CellRange& range,
+                            const StereoIntrinsics& camera, double margin_px);
 
 }  // namespace viewplan::core
