@@ -48,6 +48,10 @@ foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_
   add_test(NAME core_${name} COMMAND ${name}_test)
   set_tests_properties(core_${name} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+# The exact planner against the per-direction references on 200 random scenes: 30 s in a
+# normal build, many minutes under ASan, so labelled exactness (not unit) and left out of
+# the sanitizer tree, which runs -L unit.
+set_tests_properties(core_planner_exactness PROPERTIES LABELS exactness TIMEOUT 300)
 # The estimator at 1 000 landmarks over 10 000 instants: minutes, so not in the sanitizer
 # tree either.
 add_executable(ekf_large_test core/ekf_large_test.cpp)

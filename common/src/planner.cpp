@@ -218,8 +218,9 @@ struct SearchRectangle {
 
 class BranchAndBound {
  public:
-  BranchAndBound(const PlanItems& items, const GridGeometry& geometry, MeasureAfterSet& after)
-      : items_(items), geometry_(geometry), after_(after) {}
+  BranchAndBound(const PlanItems& items, const GridGeometry& geometry, MeasureAfterSet& after,
+                 const ViewDirection& current)
+      : items_(items), geometry_(geometry), after_(after), current_(current) {}
 
   Scores Search(const CellRange& range) {
     std::vector<int> all(items_.seen.size());
@@ -234,6 +235,7 @@ class BranchAndBound {
     while (!queue_.empty() && queue_.top().bound >= PruneBelow(best_)) {
       const SearchRectangle rectangle = queue_.top();
       queue_.pop();
+      if (OnlyFartherTies(rectangle.bound, MinMotion(rectangle.range))) continue;
       if (rectangle.range.Cells() <= kScoredCells) {
         ScoreCells(rectangle);
       } else {
@@ -269,10 +271,43 @@ class BranchAndBound {
 
   void ScoreCells(const SearchRectangle& rectangle) {
     ForEachCell(geometry_, rectangle.range, [&](int cell) {
+      const double motion = Motion(cell);
+      if (OnlyFartherTies(rectangle.bound, motion)) return;
       const double after = after_(VisibleAt(items_, geometry_, cell, rectangle.items));
       scores_.cells.emplace_back(cell, after);
-      best_ = std::max(best_, after_.before() - after);
+      const double gain = after_.before() - after;
+      if (gain > best_) nearest_best_ = motion;
+      if (gain >= best_) nearest_best_ = std::min(nearest_best_, motion);
+      best_ = std::max(best_, gain);
     });
+  }
+
+  // Directions that can at best tie, farther than a direction already scored. A scored
+  // cell c gains best_ and lies nearest_best_ from the head; a direction x gaining no more
+  // than best_ is in the final tie set only if c is too, and then c, nearer by more than the
+  // tie rule's 1e-12, is chosen before x: x can be left out, and it cannot raise the best.
+  bool OnlyFartherTies(double bound, double min_motion) const {
+    return bound <= best_ && min_motion > nearest_best_ + 1e-12;
+  }
+
+  double Motion(int cell) const {
+    const ViewDirection& direction = geometry_.directions[static_cast<std::size_t>(cell)];
+    return std::hypot(direction.pan - current_.pan, direction.tilt - current_.tilt);
+  }
+
+  /// The smallest head motion to any direction of `range` (pan and tilt apart).
+  double MinMotion(const CellRange& range) const {
+    double pan = std::numeric_limits<double>::infinity();
+    double tilt = pan;
+    for (int i = range.pan_first; i <= range.pan_last; ++i) {
+      const auto cell = static_cast<std::size_t>(geometry_.Cell(i, range.tilt_first));
+      pan = std::min(pan, std::abs(geometry_.directions[cell].pan - current_.pan));
+    }
+    for (int j = range.tilt_first; j <= range.tilt_last; ++j) {
+      const auto cell = static_cast<std::size_t>(geometry_.Cell(range.pan_first, j));
+      tilt = std::min(tilt, std::abs(geometry_.directions[cell].tilt - current_.tilt));
+    }
+    return std::hypot(pan, tilt);
   }
 
   static std::vector<CellRange> Halves(const CellRange& range) {
@@ -290,9 +325,11 @@ class BranchAndBound {
   const PlanItems& items_;
   const GridGeometry& geometry_;
   MeasureAfterSet& after_;
+  ViewDirection current_;
   std::priority_queue<SearchRectangle> queue_;
   Scores scores_;
   double best_ = -std::numeric_limits<double>::infinity();
+  double nearest_best_ = std::numeric_limits<double>::infinity();  ///< see OnlyFartherTies
 };
 
 /// The tie rule (planner.hpp): among the directions within 1e-9 of the best gain, the
@@ -400,7 +437,7 @@ PlanResult PlanView(const PlanningProblem& problem, const ViewGrid& grid,
       scores = EveryVisibleSet(items, geometry, range, after);
       break;
     case PlannerMode::kBranchAndBound:
-      scores = BranchAndBound(items, geometry, after).Search(range);
+      scores = BranchAndBound(items, geometry, after, current).Search(range);
       break;
   }
   Choose(scores, geometry, current, result);
