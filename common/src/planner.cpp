@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,13 @@ PlanItems ItemsOf(const PlanningProblem& problem, double margin_deg) {
     }
   }
   return items;
+}
+
+/// Every item's index: the candidates before any cone narrows them.
+std::vector<int> AllItems(const PlanItems& items) {
+  std::vector<int> all(items.seen.size());
+  std::iota(all.begin(), all.end(), 0);
+  return all;
 }
 
 /// Which of `candidates` (item indices) the cameras of `cell` see: the filter's own
@@ -148,8 +156,7 @@ void ForEachCell(const GridGeometry& geometry, const CellRange& range, Visit vis
 /// camera frame, as the filter does it).
 Scores NaivePerCell(const PlanningProblem& problem, const PlanItems& items,
                     const GridGeometry& geometry, const CellRange& range) {
-  std::vector<int> all(items.seen.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  const std::vector<int> all = AllItems(items);
   Scores scores;
   ForEachCell(geometry, range, [&](int cell) {
     const ViewDirection& direction = geometry.directions[static_cast<std::size_t>(cell)];
@@ -174,8 +181,7 @@ Scores NaivePerCell(const PlanningProblem& problem, const PlanItems& items,
 /// Every direction's visible set, one block update per distinct set.
 Scores EveryVisibleSet(const PlanItems& items, const GridGeometry& geometry, const CellRange& range,
                        MeasureAfterSet& after) {
-  std::vector<int> all(items.seen.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  const std::vector<int> all = AllItems(items);
   Scores scores;
   ForEachCell(geometry, range, [&](int cell) {
     scores.cells.emplace_back(cell, after(VisibleAt(items, geometry, cell, all)));
@@ -223,8 +229,7 @@ class BranchAndBound {
       : items_(items), geometry_(geometry), after_(after), current_(current) {}
 
   Scores Search(const CellRange& range) {
-    std::vector<int> all(items_.seen.size());
-    for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+    const std::vector<int> all = AllItems(items_);
     for (int i = range.pan_first; i <= range.pan_last; i += kRootSide) {
       for (int j = range.tilt_first; j <= range.tilt_last; j += kRootSide) {
         Consider({i, std::min(i + kRootSide - 1, range.pan_last), j,
