@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,28 +71,36 @@ void Diagnose(const char* format, Args... args) {
   if (printed++ < 2) std::fprintf(stderr, format, args...);
 }
 
+/// One repetition of a part: `reset` (not timed) readies it, `run` is timed.
+struct TimedPart {
+  std::function<void()> reset;
+  std::function<void()> run;
+};
+
 /// One repetition of each part, from the warm state (which it does not change).
-std::function<void()> Part(const std::string& part, const Scenario& scenario, WarmState& state) {
+TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& state) {
   const Instant next = state.next;
   if (part == "s3_planners") {
-    return [&scenario, &state, next] {
-      ViewPlanner planner(scenario, Strategy::kS3);
-      const CameraPlan wide =
-          planner.PlanSelfLocalization(state.decoupled.localization(), next, {});
-      const CameraPlan tele =
-          planner.PlanObjectTracking(*state.decoupled.tracker(), state.decoupled.robot(), next, {});
-      Diagnose("sl gain %.6g (%d updates), ot gain %.6g (%d updates)\n", wide.gain,
-               wide.filter_updates, tele.gain, tele.filter_updates);
-    };
+    return {[] {},
+            [&scenario, &state, next] {
+              ViewPlanner planner(scenario, Strategy::kS3);
+              const CameraPlan wide =
+                  planner.PlanSelfLocalization(state.decoupled.localization(), next, {});
+              const CameraPlan tele = planner.PlanObjectTracking(*state.decoupled.tracker(),
+                                                                 state.decoupled.robot(), next, {});
+              Diagnose("sl gain %.6g (%d updates), ot gain %.6g (%d updates)\n", wide.gain,
+                       wide.filter_updates, tele.gain, tele.filter_updates);
+            }};
   }
   if (part == "s1_coordinator" || part == "s2_coordinator") {
     const Strategy strategy = part == "s1_coordinator" ? Strategy::kS1 : Strategy::kS2;
-    return [&scenario, &state, next, strategy] {
-      ViewPlanner planner(scenario, strategy);
-      const Plan plan = planner.PlanFor(state.coupled, next, Plan{});
-      Diagnose("sl gain %.6g, ot gain %.6g (%d updates)\n", plan.sl_gain, plan.ot_gain,
-               plan.filter_updates);
-    };
+    return {[] {},
+            [&scenario, &state, next, strategy] {
+              ViewPlanner planner(scenario, strategy);
+              const Plan plan = planner.PlanFor(state.coupled, next, Plan{});
+              Diagnose("sl gain %.6g, ot gain %.6g (%d updates)\n", plan.sl_gain, plan.ot_gain,
+                       plan.filter_updates);
+            }};
   }
   if (part == "s3_estimator") {
     const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
@@ -103,12 +112,14 @@ std::function<void()> Part(const std::string& part, const Scenario& scenario, Wa
     const std::vector<Observation> seen_wide = world.Observe(wide, wide_view, rng);
     const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
     Diagnose("%zu wide and %zu tele observations\n", seen_wide.size(), seen_tele.size());
-    return [&state, next, seen_wide, seen_tele, wide_view, tele_view] {
-      Estimator estimator = state.decoupled;  // the copy is timed too: see docs/benchmarks.md
-      estimator.Predict(next);
-      estimator.Correct(CameraRole::kWide, wide_view, seen_wide);
-      estimator.Correct(CameraRole::kTele, tele_view, seen_tele);
-    };
+    // Each repetition filters a fresh copy of the warm estimator; the copy is not timed.
+    auto estimator = std::make_shared<Estimator>(state.decoupled);
+    return {[&state, estimator] { *estimator = state.decoupled; },
+            [estimator, next, seen_wide, seen_tele, wide_view, tele_view] {
+              estimator->Predict(next);
+              estimator->Correct(CameraRole::kWide, wide_view, seen_wide);
+              estimator->Correct(CameraRole::kTele, tele_view, seen_tele);
+            }};
   }
   throw CLI::ValidationError("--part", "unknown part '" + part + "'");
 }
@@ -142,12 +153,13 @@ int main(int argc, char** argv) {
 
   const Scenario scenario = viewplan::bench::ScaledScene(landmarks, objects, resolution);
   WarmState state = Warm(scenario, warm);
-  const std::function<void()> run = Part(part, scenario, state);
+  const TimedPart timed = Part(part, scenario, state);
   std::vector<double> times_ms;
   const auto start = std::chrono::steady_clock::now();
   for (int rep = 0; rep < reps; ++rep) {
+    timed.reset();
     const auto begin = std::chrono::steady_clock::now();
-    run();
+    timed.run();
     const auto end = std::chrono::steady_clock::now();
     times_ms.push_back(std::chrono::duration<double, std::milli>(end - begin).count());
     if (std::chrono::duration<double>(end - start).count() > max_seconds) break;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <unordered_set>
+#include <utility>
 
 namespace viewplan::core {
 
@@ -238,6 +239,25 @@ Eigen::MatrixXd CovarianceTimesHt(const FilterState& state, const StackedMeasure
   return PHt;
 }
 
+/// S = H P H^T + R from P H^T and H's blocks: each observation's rows of H touch its
+/// feature's columns and the robot's. O(q^2) rather than the O(n q^2) of the dense product.
+Eigen::MatrixXd InnovationCovariance(const FilterState& state, const StackedMeasurement& stacked,
+                                     const std::vector<int>& feature_offsets,
+                                     const Eigen::MatrixXd& PHt) {
+  Eigen::MatrixXd S = stacked.noise;
+  for (std::size_t i = 0; i < feature_offsets.size(); ++i) {
+    const int row = 3 * static_cast<int>(i);
+    const int offset = feature_offsets[i];
+    S.middleRows<3>(row).noalias() +=
+        stacked.H.block<3, 3>(row, offset) * PHt.middleRows<3>(offset);
+    if (state.has_robot) {
+      S.middleRows<3>(row).noalias() += stacked.H.block<3, 3>(row, 0) * PHt.topRows<3>();
+    }
+  }
+  Symmetrize(S);
+  return S;
+}
+
 /// Copies the lower triangle onto the upper one, tile by tile (a plain transposed copy of
 /// a large matrix spends its time in cache misses).
 void MirrorLowerTriangle(Eigen::MatrixXd& P) {
@@ -264,17 +284,17 @@ void MirrorLowerTriangle(Eigen::MatrixXd& P) {
 void Correct(FilterState& state, const StackedMeasurement& stacked,
              const std::vector<int>& feature_offsets, const Eigen::VectorXd& measured) {
   Eigen::MatrixXd& P = state.covariance;
-  const Eigen::MatrixXd PHt = CovarianceTimesHt(state, stacked, feature_offsets);
-  Eigen::MatrixXd S = stacked.H * PHt + stacked.noise;
-  Symmetrize(S);
+  Eigen::MatrixXd PHt = CovarianceTimesHt(state, stacked, feature_offsets);
+  const Eigen::MatrixXd S = InnovationCovariance(state, stacked, feature_offsets, PHt);
   const Eigen::LLT<Eigen::MatrixXd> cholesky(S);
   if (cholesky.info() != Eigen::Success) {
     throw std::runtime_error("EKF update: the innovation covariance is not positive definite");
   }
-  // W^T = L^-1 (P H^T)^T.
-  const Eigen::MatrixXd Wt = cholesky.matrixL().solve(PHt.transpose());
-  state.mean += Wt.transpose() * cholesky.matrixL().solve(measured - stacked.predicted);
-  P.selfadjointView<Eigen::Lower>().rankUpdate(Wt.transpose(), -1.0);
+  // W = P H^T L^-T, solved in place from the right (W L^T = P H^T): no transposed copy.
+  Eigen::MatrixXd W = std::move(PHt);
+  cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(W);
+  state.mean.noalias() += W * cholesky.matrixL().solve(measured - stacked.predicted);
+  P.selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
   MirrorLowerTriangle(P);
 }
 
