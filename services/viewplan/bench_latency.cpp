@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -104,25 +105,37 @@ std::string TryFifo() {
 
 // ---------------------------------------------------------------- the scenario
 
-/// The scenario's text with walk.steps set to `steps`, checked by parsing it back.
+/// The scenario's text with walk.steps set to `steps`, checked by parsing it back: the key
+/// replaced where the file sets it, added to its walk section, or a walk section added.
 std::string WithSteps(const std::string& path, int steps) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error("cannot read scenario file " + path);
   std::vector<std::string> lines;
   for (std::string line; std::getline(file, line);) lines.push_back(line);
+  const std::string setting = "steps: " + std::to_string(steps) + "  # set by viewplan bench latency";
   bool in_walk = false, replaced = false;
-  for (std::string& line : lines) {
-    if (!line.empty() && line[0] != ' ' && line[0] != '#') in_walk = line.rfind("walk:", 0) == 0;
+  std::optional<std::size_t> walk_line;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string& line = lines[i];
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') {
+      in_walk = line.rfind("walk:", 0) == 0;
+      if (in_walk) walk_line = i;
+    }
     const auto key = line.find("steps:");
     if (in_walk && !replaced && key != std::string::npos && line.find_first_not_of(' ') == key) {
-      line = line.substr(0, key) + "steps: " + std::to_string(steps) +
-             "  # set by viewplan bench latency";
+      line = line.substr(0, key) + setting;
       replaced = true;
     }
   }
+  if (!replaced && walk_line) {
+    lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(*walk_line) + 1, "  " + setting);
+  } else if (!replaced) {
+    lines.push_back("walk:");
+    lines.push_back("  " + setting);
+  }
   std::string text;
   for (const std::string& line : lines) text += line + "\n";
-  if (!replaced || core::ParseScenario(text, path).walk.steps != steps) {
+  if (core::ParseScenario(text, path).walk.steps != steps) {
     throw std::runtime_error("cannot set walk.steps in " + path +
                              " (the benchmark lengthens the walk to fill --duration)");
   }
