@@ -88,10 +88,16 @@ function(viewplan_add_wire_types)
         list(APPEND outputs "${out}/${name}.cxx" "${out}/${name}PubSubTypes.cxx")
         list(APPEND inputs "${ARG_IDL_ROOT}/${rel}")
       endforeach()
+      # Its own temporary folder (-t): fastddsgen preprocesses each IDL into
+      # <temp>/<file name>.cc (strace: /tmp/Header.idl.cc by default), so two runs at once
+      # that both read, say, Header.idl (the project's types and the tests' ROS 2
+      # reference types) overwrite each other's copy, and one parses an empty file
+      # ("Header.idl:1:0: error: mismatched input '<EOF>'", seen in a -j2 build).
       add_custom_command(
         OUTPUT ${outputs}
-        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
-        COMMAND "${VIEWPLAN_FASTDDSGEN}" -I "${ARG_IDL_ROOT}" -d "${out}" -replace ${inputs}
+        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}" "${out}.tmp"
+        COMMAND "${VIEWPLAN_FASTDDSGEN}" -I "${ARG_IDL_ROOT}" -d "${out}" -t "${out}.tmp" -replace
+                ${inputs}
         DEPENDS ${idl_paths}
         COMMENT "fastddsgen ${dir}"
         VERBATIM)
