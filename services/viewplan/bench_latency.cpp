@@ -112,7 +112,8 @@ std::string WithSteps(const std::string& path, int steps) {
   if (!file) throw std::runtime_error("cannot read scenario file " + path);
   std::vector<std::string> lines;
   for (std::string line; std::getline(file, line);) lines.push_back(line);
-  const std::string setting = "steps: " + std::to_string(steps) + "  # set by viewplan bench latency";
+  const std::string setting =
+      "steps: " + std::to_string(steps) + "  # set by viewplan bench latency";
   bool in_walk = false, replaced = false;
   std::optional<std::size_t> walk_line;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -392,7 +393,9 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
   // ---- the hops, from the services' timing files
   Hop world_camera{"world → camera (truth)", {}, {}};
   Hop camera_estimator{"camera → estimator (measurement)", {}, {}};
-  Hop estimator_planner{"estimator → planner (estimate)", {}, {}};
+  // One estimate hop per receiver: S3's two filters' estimates differ in size by orders
+  // of magnitude on a large map (4.8 MB against 3 kB at 256 landmarks).
+  std::map<std::string, Hop> estimator_planner;
   Hop planner_camera{"planner → camera (command)", {}, {}};
   std::vector<double> end_to_end_us;
   std::map<std::uint32_t, double> compute_s;  // estimator + planners, per instant
@@ -421,7 +424,9 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
         } else if (row.event == "measurement") {
           camera_estimator.Add(row);
         } else if (row.event == "estimate") {
-          estimator_planner.Add(row);
+          Hop& hop = estimator_planner[name];
+          hop.name = "estimator → " + name + " (estimate)";
+          hop.Add(row);
         } else if (row.event == "deadline_miss") {
           ++misses;
         } else if (row.event == "compute" && name.rfind("camera", 0) != 0) {
@@ -442,7 +447,9 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
   }
 
   // ---- the baseline, with each hop's median payload
-  std::vector<Hop*> hops = {&world_camera, &camera_estimator, &estimator_planner, &planner_camera};
+  std::vector<Hop*> hops = {&world_camera, &camera_estimator};
+  for (auto& [receiver, hop] : estimator_planner) hops.push_back(&hop);
+  hops.push_back(&planner_camera);
   std::vector<std::uint32_t> sizes;
   for (const Hop* hop : hops) sizes.push_back(static_cast<std::uint32_t>(Median(hop->bytes)));
   std::map<std::uint32_t, std::vector<double>> baseline;
