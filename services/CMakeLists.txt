@@ -45,7 +45,7 @@ target_link_libraries(viewplan_sweep_plan PUBLIC viewplan::core)
 viewplan_set_warnings(viewplan_sweep_plan)
 
 add_executable(viewplan viewplan/main.cpp viewplan/process.cpp viewplan/bench_latency.cpp
-                        viewplan/sweep.cpp)
+                        viewplan/sweep.cpp viewplan/bin_dirs.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::services viewplan::sweep_plan
                                        nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})

@@ -203,6 +203,14 @@ add_test(NAME robustness_bad_scenarios
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
 
+# Bad command lines: exit code 2 and a line saying what was wrong; --bin-dir-for by service
+# or kind, nothing else.
+viewplan_test_domain(domain)
+add_test(NAME robustness_bad_arguments
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/bad_arguments.py"
+          "${VIEWPLAN_BIN_DIR}" ${domain})
+set_tests_properties(robustness_bad_arguments PROPERTIES LABELS robustness TIMEOUT 300)
+
 # Real time: camera, planner and estimator killed in turn and restarted (--restarts).
 viewplan_test_domain(domain)
 add_test(NAME robustness_restart_services

@@ -10,6 +10,6 @@ int main(int argc, char** argv) {
   app.add_option("--name", name, "which camera")
       ->required()
       ->check(CLI::IsMember({"wide", "tele"}));
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   return viewplan::services::RunServiceProcess("camera/" + name, options);
 }

@@ -6,6 +6,6 @@ int main(int argc, char** argv) {
   CLI::App app{"viewplan_estimator: the hybrid EKF(s) of a viewplan run"};
   viewplan::services::ProcessOptions options;
   viewplan::services::AddRunOptions(app, options);
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   return viewplan::services::RunServiceProcess("estimator", options);
 }

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/timing_log.hpp"
 #include "viewplan/services/topics.hpp"
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--out", out, "receiver: CSV file to write");
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   if (role == "receive" && out.empty()) {
     std::cerr << "viewplan_latency_probe: --role receive needs --out FILE\n";
     return 2;

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("--task", task, "sl, ot (S3), decide (S1/S2), or none (an unused slot)")
       ->required()
       ->check(CLI::IsMember({"sl", "ot", "decide", "none"}));
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   if (task == "none") {
     std::cout << "viewplan_planner: --task none: this strategy (" << options.strategy
               << ") needs no planner here\n";

@@ -7,6 +7,6 @@ int main(int argc, char** argv) {
   viewplan::services::ProcessOptions options;
   viewplan::services::AddRunOptions(app, options);
   app.add_option("--out", options.out_dir, "results folder")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   return viewplan::services::RunServiceProcess("recorder", options);
 }

@@ -20,6 +20,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -28,9 +29,11 @@
 #include <vector>
 
 #include "bench_latency.hpp"
+#include "bin_dirs.hpp"
 #include "process.hpp"
 #include "sweep.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/supervisor.hpp"
@@ -98,6 +101,22 @@ void AddCommon(CLI::App& app, CommonOptions& options) {
                  "docs/reliability.md)");
 }
 
+/// Creates the results folder and checks that files can be made in it, before anything
+/// runs (a folder that cannot be written was found only by the recorder, after the
+/// services had started). Says why not, or nothing.
+std::optional<std::string> CannotWriteInto(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) return "cannot create the results folder " + dir + ": " + error.message();
+  const fs::path probe = fs::path(dir) / ".viewplan-write-test";
+  if (std::FILE* file = std::fopen(probe.c_str(), "w")) {
+    std::fclose(file);
+    fs::remove(probe, error);
+    return std::nullopt;
+  }
+  return "cannot write into the results folder " + dir + ": " + std::strerror(errno);
+}
+
 int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
         std::optional<std::uint32_t> domain, const std::vector<std::string>& bin_dir_for,
         bool no_report, bool quiet) {
@@ -115,19 +134,19 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
     options.settings.accept_external_commands = common.external_commands;
     options.settings.ros_subscribers = common.ros_subscribers;
     options.settings.ros_namespace = common.ros_namespace;
-    for (const std::string& entry : bin_dir_for) {
-      const auto equals = entry.find('=');
-      if (equals == std::string::npos) {
-        throw std::invalid_argument("--bin-dir-for wants SERVICE=DIR, got '" + entry + "'");
-      }
-      options.bin_dir_for[entry.substr(0, equals)] = entry.substr(equals + 1);
-    }
+    options.bin_dir_for = viewplan::cli::BinDirsFor(options.settings.strategy, bin_dir_for);
   } catch (const std::exception& error) {
     std::cerr << "viewplan run: " << error.what() << "\n";
     return 2;
   }
   options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
                                                    : services::TransportKind::kDds;
+  if (!bin_dir_for.empty() &&
+      (options.transport != services::TransportKind::kDds || common.external_services)) {
+    std::cerr << "viewplan run: --bin-dir-for is for runs that start their services as "
+                 "processes (--transport dds, without --external-services)\n";
+    return 2;
+  }
   if (!common.security_dir.empty()) {
     if (options.transport != services::TransportKind::kDds) {
       std::cerr << "viewplan run: --security is for DDS runs (--transport dds)\n";
@@ -163,6 +182,10 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   if (common.external_services && (!domain || options.transport != services::TransportKind::kDds)) {
     std::cerr << "viewplan run: --external-services needs --domain (the services' domain) and "
                  "--transport dds\n";
+    return 2;
+  }
+  if (const auto why_not = CannotWriteInto(options.out_dir)) {
+    std::cerr << "viewplan run: " << *why_not << "\n";
     return 2;
   }
   std::optional<services::DomainLease> lease;
@@ -223,6 +246,10 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
   }
   const std::string out_dir =
       common.out_dir.empty() ? "results/" + scenario.name + "-compare" : common.out_dir;
+  if (const auto why_not = CannotWriteInto(out_dir)) {
+    std::cerr << "viewplan compare: " << *why_not << "\n";
+    return 2;
+  }
   std::error_code ignored;
   fs::remove_all(fs::path(out_dir) / "runs", ignored);
   struct Job {
@@ -343,14 +370,17 @@ int main(int argc, char** argv) {
   run->add_option("--strategy", strategy, "S1, S2 or S3")
       ->check(CLI::IsMember({"S1", "S2", "S3"}))
       ->capture_default_str();
-  run->add_option("--seed", seed, "run seed")->capture_default_str();
+  run->add_option("--seed", seed, "run seed")
+      ->check(services::NotNegative())
+      ->capture_default_str();
   run->add_option("--domain", domain,
                   "DDS domain id (0-232); default: a free one in 70-101, held while running")
       ->check(CLI::Range(0, 232));
   run->add_option("--out", run_common.out_dir,
                   "results folder (default results/<scenario>-<strategy>-seed<N>)");
   run->add_option("--bin-dir-for", bin_dir_for,
-                  "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs)");
+                  "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs); "
+                  "SERVICE is a service of the run (camera/wide) or a kind (camera: all of them)");
   run->add_flag("--external-commands", run_common.external_commands,
                 "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
                 "sensor_msgs/JointState) once one has come; see docs/ros2.md");
@@ -388,7 +418,9 @@ int main(int argc, char** argv) {
   compare->add_option("--seeds", seeds, "seeds per strategy")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  compare->add_option("--first-seed", first_seed, "first seed")->capture_default_str();
+  compare->add_option("--first-seed", first_seed, "first seed")
+      ->check(services::NotNegative())
+      ->capture_default_str();
   compare->add_option("--jobs", jobs, "runs at a time")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -405,7 +437,7 @@ int main(int argc, char** argv) {
   viewplan::cli::LatencyBenchOptions bench_options;
   CLI::App* latency = viewplan::cli::AddBenchLatencyCommand(app, bench_options);
 
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   if (*latency) {

@@ -12,6 +12,7 @@
 #include "process.hpp"
 #include "sweep_plan.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/run_settings.hpp"
 
@@ -207,7 +208,9 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
   sweep->add_option("--seeds", options.seeds, "seeds per strategy and point")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  sweep->add_option("--first-seed", options.first_seed, "first seed")->capture_default_str();
+  sweep->add_option("--first-seed", options.first_seed, "first seed")
+      ->check(viewplan::services::NotNegative())
+      ->capture_default_str();
   sweep->add_option("--jobs", options.jobs, "runs at a time")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

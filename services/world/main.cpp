@@ -7,6 +7,6 @@ int main(int argc, char** argv) {
   CLI::App app{"viewplan_world: the simulated world of a viewplan run (ticks, ground truth)"};
   viewplan::services::ProcessOptions options;
   viewplan::services::AddRunOptions(app, options);
-  CLI11_PARSE(app, argc, argv);
+  VIEWPLAN_CLI_PARSE(app, argc, argv);
   return viewplan::services::RunServiceProcess("world", options);
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/run_settings.hpp"
 
 namespace viewplan::services {
