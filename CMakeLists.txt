@@ -41,6 +41,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ViewplanWarnings)
 include(ViewplanIdl)
+include(ViewplanTransport)
 
 message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 

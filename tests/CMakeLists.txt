@@ -310,17 +310,7 @@ if(EXISTS "${ros2_interfaces}")
   endif()
   viewplan_add_wire_types(PREFIX ros2ref_wire IDL_ROOT "${ros2_reference_idl}"
                           FILES ${ros2_reference_files})
-  add_library(ros2ref_transport STATIC
-    ${PROJECT_SOURCE_DIR}/transport/src/transport.cpp
-    ${PROJECT_SOURCE_DIR}/transport/src/inproc/inproc_participant.cpp
-    ${PROJECT_SOURCE_DIR}/transport/src/${VIEWPLAN_DDS}/${VIEWPLAN_DDS}_participant.cpp
-    ${VIEWPLAN_WIRE_CONVERSIONS})
-  target_include_directories(ros2ref_transport
-    PUBLIC ${PROJECT_SOURCE_DIR}/transport/include
-    PRIVATE ${PROJECT_SOURCE_DIR}/transport/src)
-  target_link_libraries(ros2ref_transport PUBLIC ros2ref_wire PRIVATE ros2ref_wire_vendor_generated)
-  target_compile_features(ros2ref_transport PUBLIC cxx_std_20)
-  viewplan_set_warnings(ros2ref_transport)
+  viewplan_add_transport(ros2ref_transport WIRE ros2ref_wire)
 
   find_package(Eigen3 REQUIRED NO_MODULE)
   add_executable(ros2_listener ros2/ros2_listener.cpp)

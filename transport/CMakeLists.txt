@@ -7,17 +7,5 @@ file(GLOB_RECURSE idl_files RELATIVE "${PROJECT_SOURCE_DIR}/idl" CONFIGURE_DEPEN
 list(SORT idl_files)
 viewplan_add_wire_types(IDL_ROOT "${PROJECT_SOURCE_DIR}/idl" FILES ${idl_files})
 
-add_library(viewplan_transport STATIC
-  src/transport.cpp
-  src/inproc/inproc_participant.cpp
-  src/${VIEWPLAN_DDS}/${VIEWPLAN_DDS}_participant.cpp
-  ${VIEWPLAN_WIRE_CONVERSIONS})
+viewplan_add_transport(viewplan_transport WIRE viewplan_wire)
 add_library(viewplan::transport ALIAS viewplan_transport)
-target_include_directories(viewplan_transport
-  PUBLIC include
-  PRIVATE src)
-target_link_libraries(viewplan_transport
-  PUBLIC viewplan::wire
-  PRIVATE viewplan_wire_vendor_generated)
-target_compile_features(viewplan_transport PUBLIC cxx_std_20)
-viewplan_set_warnings(viewplan_transport)

@@ -1,5 +1,7 @@
 #include "viewplan/core/scenario.hpp"
 
+#include <stdexcept>
+
 namespace viewplan::core {
 
 const char* StrategyName(Strategy strategy) {
@@ -12,6 +14,13 @@ const char* StrategyName(Strategy strategy) {
       return "S3";
   }
   return "?";
+}
+
+Strategy ParseStrategy(const std::string& name) {
+  if (name == "S1") return Strategy::kS1;
+  if (name == "S2") return Strategy::kS2;
+  if (name == "S3") return Strategy::kS3;
+  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2 or S3)");
 }
 
 bool ClassifiedStatic(const FeatureSpec& feature) {

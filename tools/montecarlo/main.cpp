@@ -25,13 +25,6 @@ std::string ReadFile(const std::string& path) {
   return text.str();
 }
 
-Strategy ParseStrategy(const std::string& name) {
-  if (name == "S1") return Strategy::kS1;
-  if (name == "S2") return Strategy::kS2;
-  if (name == "S3") return Strategy::kS3;
-  throw CLI::ValidationError("--strategies", "unknown strategy '" + name + "' (S1, S2, S3)");
-}
-
 struct Outcome {
   double head = 0, foot = 0, object = 0, nees = 0, object_nees = 0, seconds = 0;
 };
@@ -52,7 +45,9 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "runs per strategy")->check(CLI::Range(1, 100000));
   app.add_option("--first-seed", first_seed, "seed of the first run")
       ->check(CLI::Range(0, 1 << 30));
-  app.add_option("--strategies", strategy_names, "strategies to run")->delimiter(',');
+  app.add_option("--strategies", strategy_names, "strategies to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"S1", "S2", "S3"}));
   app.add_option("--object-model", object_model, "override filter.object_model")
       ->check(CLI::IsMember({"random_walk", "constant_velocity"}));
   app.add_option("--random-walk-sigma", random_walk_sigma, "override filter.random_walk_sigma [m]")

@@ -34,13 +34,6 @@ std::string TimingPath(const RunSettings& settings, const std::string& service) 
   return settings.timing_dir + "/" + file + ".csv";
 }
 
-core::Strategy ParseStrategy(const std::string& name) {
-  if (name == "S1") return core::Strategy::kS1;
-  if (name == "S2") return core::Strategy::kS2;
-  if (name == "S3") return core::Strategy::kS3;
-  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2 or S3)");
-}
-
 Mode ParseMode(const std::string& name) {
   if (name == "lockstep") return Mode::kLockstep;
   if (name == "realtime") return Mode::kRealtime;

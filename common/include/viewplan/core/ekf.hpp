@@ -3,7 +3,7 @@
 // and is carried over to the new foot at a foot change. Landmarks and objects are in the
 // state as world positions (objects with a velocity under the constant-velocity model).
 //
-// Two architectures are built from these pieces (strategy.hpp):
+// Two architectures are built from these pieces (the Estimator in simulation.hpp):
 //  - coupled (S1/S2): one state with the robot, landmarks and objects; every observed
 //    feature corrects everything;
 //  - decoupled (S3): a localization state (robot + landmarks) fed by the wide camera's

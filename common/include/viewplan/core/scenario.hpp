@@ -75,6 +75,8 @@ struct Scenario {
 
 enum class Strategy { kS1, kS2, kS3 };
 const char* StrategyName(Strategy strategy);
+/// "S1", "S2", "S3" -> the strategy; throws std::invalid_argument otherwise.
+Strategy ParseStrategy(const std::string& name);
 
 /// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.
 Scenario PaperStaticScenario(int measurements_per_step = 3);

@@ -57,8 +57,7 @@ std::string ReadScenarioText(const std::string& path);
 /// naming the file, or std::runtime_error if it cannot be read.
 core::Scenario LoadScenarioFile(const std::string& path);
 
-/// "S1", "S2", "S3" -> the strategy; throws std::invalid_argument otherwise.
-core::Strategy ParseStrategy(const std::string& name);
+using core::ParseStrategy;  // "S1", "S2", "S3" (scenario.hpp)
 /// "lockstep", "realtime" -> the mode; throws std::invalid_argument otherwise.
 Mode ParseMode(const std::string& name);
 const char* ModeName(Mode mode);
