@@ -31,10 +31,10 @@ template <class T>
 struct Echo final : EchoBase {
   Echo(transport::Participant& participant, const std::string& prefix)
       : writer(participant.CreateWriter<T>(prefix + "/out/" + viewplan::testing::TypeLabel<T>(),
-                                           transport::QosFor(transport::QosProfile::kLockstep))),
+                                           transport::QosFor(transport::QosProfile::kRosDefault))),
         reader(
             participant.CreateReader<T>(prefix + "/in/" + viewplan::testing::TypeLabel<T>(),
-                                        transport::QosFor(transport::QosProfile::kLockstep),
+                                        transport::QosFor(transport::QosProfile::kRosDefault),
                                         [this](const T& sample) { pending.push_back(sample); })) {}
 
   void Flush() override {

@@ -221,6 +221,26 @@ TEST_P(TransportContract, LateTransientLocalReaderGetsTheWritersWholeHistory) {
   EXPECT_FALSE(late.Take().has_value());
 }
 
+// The lockstep profile, exactly as the services use it (topics::LockstepQos is QosFor of
+// it): a reader that matches after a whole run was written still gets all of it, in order
+// (the longest run, 6 instants a step, has 143 instants and the prior).
+TEST_P(TransportContract, LateLockstepReaderGetsAWholeRun) {
+  const Qos qos = QosFor(QosProfile::kLockstep);
+  auto sender = MakeParticipant("sender");
+  auto writer = sender->CreateWriter<Tick>(TopicPrefix(), qos);
+  constexpr std::uint32_t kRun = 144;
+  for (std::uint32_t instant = 0; instant < kRun; ++instant) {
+    Tick tick;
+    tick.instant = instant;
+    writer.WriteAsIs(tick);
+  }
+  auto receiver = MakeParticipant("receiver");
+  auto late = receiver->CreateReader<Tick>(TopicPrefix(), qos);
+  const auto received = TakeUntil(late, kRun);
+  ASSERT_EQ(received.size(), kRun);
+  for (std::uint32_t i = 0; i < kRun; ++i) EXPECT_EQ(received[i].instant, i);
+}
+
 TEST_P(TransportContract, DispatchRunsHandlersOnTheCallingThreadInOrder) {
   auto sender = MakeParticipant("sender");
   auto receiver = MakeParticipant("receiver");

@@ -76,7 +76,7 @@ class EchoPeerTest : public ::testing::Test {
   template <class T>
   void ExpectEchoed() {
     SCOPED_TRACE(TypeLabel<T>());
-    const Qos qos = QosFor(QosProfile::kLockstep);
+    const Qos qos = QosFor(QosProfile::kRosDefault);  // the peer's: reliable, volatile
     ASSERT_TRUE(PeerRunning());
     auto reader = participant_->CreateReader<T>(prefix_ + "/out/" + TypeLabel<T>(), qos);
     auto writer = participant_->CreateWriter<T>(prefix_ + "/in/" + TypeLabel<T>(), qos);

@@ -20,7 +20,8 @@ Qos QosFor(QosProfile profile, std::vector<std::string> partitions) {
       qos = {Reliability::kReliable, Durability::kTransientLocal, 1, {}};
       break;
     case QosProfile::kLockstep:
-      qos = {Reliability::kReliable, Durability::kVolatile, 64, {}};
+    case QosProfile::kSharedLatched:
+      qos = {Reliability::kReliable, Durability::kTransientLocal, 256, {}};
       break;
   }
   qos.partitions = std::move(partitions);

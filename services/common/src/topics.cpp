@@ -14,31 +14,21 @@ std::string CameraMeasurement(core::CameraRole role) {
   return std::string("rt/viewplan/camera/") + CameraName(role) + "/measurement";
 }
 
+// The QoS values are transport's table (QosFor); here only which topic takes which.
 transport::Qos LockstepQos(std::vector<std::string> partitions) {
-  transport::Qos qos;
-  qos.reliability = transport::Reliability::kReliable;
-  qos.durability = transport::Durability::kTransientLocal;
-  // A run has 71 instants (143 with 6 per step) plus the prior; Fast DDS 2.9 refuses a
-  // keep-last depth above its default 400 samples per instance.
-  qos.depth = 256;
-  qos.partitions = std::move(partitions);
-  return qos;
+  return transport::QosFor(transport::QosProfile::kLockstep, std::move(partitions));
 }
 
 transport::Qos ControlQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
 transport::Qos ControlReaderQos() {
-  transport::Qos qos = ControlQos();
-  qos.depth = 64;  // other writers' samples (a stray or hostile one) must not push START out
-  return qos;
+  return transport::QosFor(transport::QosProfile::kSharedLatched);
 }
 
 transport::Qos StatusWriterQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
 transport::Qos StatusReaderQos() {
-  transport::Qos qos = transport::QosFor(transport::QosProfile::kLatched);
-  qos.depth = 256;  // several services write; none of their states may be overwritten
-  return qos;
+  return transport::QosFor(transport::QosProfile::kSharedLatched);
 }
 
 }  // namespace viewplan::services::topics

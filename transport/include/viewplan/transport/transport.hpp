@@ -60,7 +60,15 @@ enum class QosProfile {
   kRosDefault,  ///< ROS 2 default: reliable, volatile, keep-last 10.
   kSensorData,  ///< ROS 2 sensor data: best effort, volatile, keep-last 5.
   kLatched,     ///< Reliable, transient-local, keep-last 1 (like ROS 2 /tf_static).
-  kLockstep,    ///< Reliable, volatile, keep-last 64: nothing of an instant is lost.
+  /// Reliable, transient-local, keep-last 256: nothing of an instant is lost, and a reader
+  /// that comes late (a service started again) gets the recent history. A run has 71
+  /// instants (143 with 6 per step) and the prior; Fast DDS 2.9 refuses a keep-last depth
+  /// above its default 400 samples per instance.
+  kLockstep,
+  /// Reliable, transient-local, keep-last 256, for the readers of a topic that several
+  /// writers share (run control, run status): no writer's last state pushes out another's,
+  /// nor a stray writer's samples the START that matters.
+  kSharedLatched,
 };
 
 /// The QoS of a profile, optionally restricted to DDS partitions.
