@@ -11,6 +11,10 @@ add_library(viewplan_core STATIC
   src/view_grid_geometry.cpp
   src/planner.cpp
   src/scenario.cpp
+  src/world.cpp
+  src/estimator.cpp
+  src/view_planner.cpp
+  src/run_record.cpp
   src/simulation.cpp
   src/evaluation.cpp)
 add_library(viewplan::core ALIAS viewplan_core)

@@ -21,6 +21,7 @@
 #include <random>
 #include <thread>
 
+#include "viewplan/core/estimator.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/services/wire_convert.hpp"

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "viewplan/core/scenario.hpp"
+#include "viewplan/core/simulation.hpp"
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"

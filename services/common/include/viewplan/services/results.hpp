@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "viewplan/core/simulation.hpp"
+#include "viewplan/core/run_record.hpp"
+#include "viewplan/core/world.hpp"
 #include "viewplan/services/run_settings.hpp"
 
 namespace viewplan::services {

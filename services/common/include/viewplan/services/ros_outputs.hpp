@@ -11,7 +11,8 @@
 
 #include <string>
 
-#include "viewplan/core/simulation.hpp"
+#include "viewplan/core/roles.hpp"
+#include "viewplan/core/world.hpp"
 #include "viewplan/transport/transport.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"

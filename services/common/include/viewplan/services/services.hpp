@@ -13,7 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "viewplan/core/simulation.hpp"
+#include "viewplan/core/estimator.hpp"
+#include "viewplan/core/run_record.hpp"
+#include "viewplan/core/view_planner.hpp"
+#include "viewplan/core/world.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"

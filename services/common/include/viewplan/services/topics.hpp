@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/scenario.hpp"
-#include "viewplan/core/simulation.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services::topics {

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "viewplan/core/simulation.hpp"
+#include "viewplan/core/roles.hpp"
+#include "viewplan/core/world.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/Estimate.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/GroundTruth.hpp"

@@ -1,0 +1,61 @@
+// The estimator of a run: coupled (one joint filter, S1/S2) or decoupled (localization
+// filter and object tracker, S3), and the prediction every filter shares (eq. 5).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/planner.hpp"
+#include "viewplan/core/roles.hpp"
+#include "viewplan/core/scenario.hpp"
+
+namespace viewplan::core {
+
+/// The prediction of eq. (5) for `instant`, of one filter: the foot change with the
+/// nominal step if the state holds the robot, and one instant of object motion if it
+/// holds objects. The estimator and the planners predict with this same function.
+void PredictState(FilterState& state, const Scenario& scenario, const Instant& instant);
+
+/// The robot pose of a consider parameter, predicted to `instant` (a foot change moves it).
+RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const Instant& instant);
+
+class Estimator {
+ public:
+  Estimator(const Scenario& scenario, Strategy strategy);
+
+  /// The prediction of eq. (5) for `instant`: the foot change with the nominal step, if
+  /// any, and one instant of object motion.
+  void Predict(const Instant& instant);
+  /// A camera's observations. Coupled: everything it saw corrects the joint state.
+  /// Decoupled: the wide camera's landmarks and static objects correct the localization
+  /// filter; the tele camera's static objects correct it too, then its objects the tracker
+  /// (robot as a consider parameter); the rest (moving objects seen by the wide camera,
+  /// landmarks seen by the tele camera) is unused.
+  void Correct(CameraRole role, const ViewDirection& direction,
+               const std::vector<Observation>& observations);
+
+  bool decoupled() const { return tracker_.has_value(); }
+  /// The state with the robot: the joint state (coupled) or the localization filter.
+  const FilterState& localization() const { return localization_; }
+  /// The object tracker (decoupled only).
+  const FilterState* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
+  /// The state that holds the objects.
+  const FilterState& objects() const { return tracker_ ? *tracker_ : localization_; }
+  RobotPrior robot() const;
+  /// Takes up the filters where an earlier estimator of the same run left them (its
+  /// checkpoint). The tracker must be given exactly when the strategy is decoupled.
+  void Restore(FilterState localization, std::optional<FilterState> tracker);
+
+ private:
+  /// The observations of features the localization filter holds as static objects.
+  std::vector<Observation> StaticObjectsOf(const std::vector<Observation>& observations) const;
+
+  Scenario scenario_;
+  StereoIntrinsics wide_;
+  StereoIntrinsics tele_;
+  FilterState localization_;
+  std::optional<FilterState> tracker_;
+};
+
+}  // namespace viewplan::core

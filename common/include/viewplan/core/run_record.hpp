@@ -1,0 +1,53 @@
+// What a run leaves: one record per instant (errors, measures, views) and the run's means.
+// The recorder service and Simulate() make them the same way.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/view_planner.hpp"
+#include "viewplan/core/world.hpp"
+
+namespace viewplan::core {
+
+/// One instant's outcome.
+struct InstantRecord {
+  int instant = 0;
+  int step = 0;
+  bool foot_change = false;
+  Vector3d true_head, estimated_head;
+  Pose2 true_foot, estimated_foot;
+  double head_error = 0.0;    ///< |estimated - true| head position [m]
+  double foot_error = 0.0;    ///< support foot position [m]
+  double object_error = 0.0;  ///< mean over moving-or-not objects [m]; 0 without objects
+  double v_sl = 0.0;          ///< eq. (1) after the update
+  double v_ot = 0.0;          ///< eq. (3) of the tracked object after the update
+  double foot_nees = 0.0;     ///< e^T P^-1 e of the foot position (2 dof)
+  double object_nees = 0.0;   ///< e^T P^-1 e of each object's position (3 dof), mean
+  ViewDirection wide, tele;
+  std::optional<Task> task;
+  int wide_observations = 0;
+  int tele_observations = 0;
+  int planner_updates = 0;
+};
+
+struct RunResult {
+  std::vector<InstantRecord> instants;
+  double mean_head_error = 0.0;
+  double mean_foot_error = 0.0;
+  double mean_object_error = 0.0;
+  double mean_foot_nees = 0.0;
+  double mean_object_nees = 0.0;
+};
+
+/// The outcome of `instant`, from the truth and the filters after its measurements, and
+/// the plan its views came from. The recorder service calls this with what it received.
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization, const FilterState& objects,
+                            const Plan& plan, int wide_observations, int tele_observations);
+
+/// Fills the run's means from its instants.
+void SummarizeRun(RunResult& result);
+
+}  // namespace viewplan::core

@@ -1,0 +1,63 @@
+// The simulated world of a run: the true walk and objects (World) and what a camera sees
+// of them (Observe). The world service owns one; the camera services call Observe.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/scenario.hpp"
+#include "viewplan/core/walking.hpp"
+
+namespace viewplan::core {
+
+/// The independent random streams of a run, derived from its seed: the walk's and each
+/// camera's, so that a camera in its own process draws the same noise.
+std::uint64_t StreamSeed(std::uint64_t run_seed, std::uint64_t stream);
+inline constexpr std::uint64_t kWalkStream = 1;
+inline constexpr std::uint64_t kWideCameraStream = 2;
+inline constexpr std::uint64_t kTeleCameraStream = 3;
+
+struct TrueFeature {
+  std::uint32_t id;
+  FeatureKind kind;
+  Vector3d position;
+};
+
+struct Truth {
+  int instant = -1;  ///< -1: the start, before the first instant
+  Pose2 X_WF;
+  Foot support = Foot::kRight;
+  Vector3d head = Vector3d::Zero();
+  std::vector<TrueFeature> features;
+};
+
+class World {
+ public:
+  World(const Scenario& scenario, std::uint64_t seed);
+
+  const std::vector<Instant>& schedule() const { return schedule_; }
+  /// Moves the truth to the next instant (foot change, object motion).
+  void Advance();
+  const Truth& truth() const { return truth_; }
+
+  /// What `camera` sees now from `direction`; see core::Observe.
+  std::vector<Observation> Observe(const StereoIntrinsics& camera, const ViewDirection& direction,
+                                   std::mt19937_64& rng) const;
+
+ private:
+  Scenario scenario_;
+  std::vector<Instant> schedule_;
+  TrueWalk walk_;
+  std::mt19937_64 rng_;
+  Truth truth_;
+};
+
+/// What `camera` sees of `truth` from `direction` (relative to the true body heading),
+/// with the line-of-sight noise drawn from `rng`. A camera service calls this with the
+/// truth it received; the in-process World with its own.
+std::vector<Observation> Observe(const Truth& truth, const StereoIntrinsics& camera,
+                                 const ViewDirection& direction, std::mt19937_64& rng);
+
+}  // namespace viewplan::core

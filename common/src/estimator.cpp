@@ -1,0 +1,120 @@
+#include "viewplan/core/estimator.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+
+namespace viewplan::core {
+
+void PredictState(FilterState& state, const Scenario& scenario, const Instant& instant) {
+  if (state.has_robot && instant.foot_change) {
+    PredictFootChange(state, instant.control, StepNoiseCovariance(scenario.walk), instant.support);
+  }
+  const bool has_objects =
+      std::any_of(state.features.begin(), state.features.end(),
+                  [](const FeatureSlot& feature) { return feature.kind == FeatureKind::kObject; });
+  if (has_objects) PredictObjects(state, scenario.filter.object_motion);
+}
+
+RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const Instant& instant) {
+  // The robot block of a foot change depends on the robot block alone (eq. 5), so a
+  // robot-only state predicts it exactly as the full localization filter does.
+  FilterState alone = FilterState::WithRobot(robot.X_WF, robot.support, robot.covariance);
+  PredictState(alone, scenario, instant);
+  return {alone.robot(), alone.support, alone.robot_covariance()};
+}
+
+// ----------------------------------------------------------------------------- Estimator
+
+Estimator::Estimator(const Scenario& scenario, Strategy strategy)
+    : scenario_(scenario),
+      wide_(MakeIntrinsics(scenario.wide)),
+      tele_(MakeIntrinsics(scenario.tele)) {
+  const FilterConfig& filter = scenario.filter;
+  Matrix3d robot = Matrix3d::Zero();
+  robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,
+      filter.robot_position_sigma * filter.robot_position_sigma,
+      filter.robot_heading_sigma * filter.robot_heading_sigma;
+  // The estimate starts at the true start (as the paper's figures do), with the priors'
+  // uncertainty.
+  localization_ = FilterState::WithRobot(scenario.walk.start_foot, scenario.walk.start_side, robot);
+  if (strategy == Strategy::kS3) tracker_ = FilterState::WithoutRobot();
+  const bool constant_velocity =
+      filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
+  const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
+  const Matrix3d landmark_prior =
+      filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity();
+  std::vector<FilterState::NewFeature> to_localization, to_tracker;
+  for (const FeatureSpec& feature : scenario.features) {
+    if (feature.kind == FeatureKind::kLandmark) {
+      to_localization.push_back(
+          {feature.id, feature.kind, feature.position, landmark_prior, std::nullopt, false});
+      continue;
+    }
+    // A static object is a landmark to localization, with the object's prior and no
+    // motion model, and in S3 also the tracker's, which keeps it as a tracking target.
+    if (ClassifiedStatic(feature)) {
+      const FilterState::NewFeature still{feature.id,   feature.kind, feature.position,
+                                          object_prior, std::nullopt, true};
+      to_localization.push_back(still);
+      if (tracker_) to_tracker.push_back(still);
+      continue;
+    }
+    std::optional<Matrix3d> velocity;
+    if (constant_velocity) {
+      velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
+    }
+    (tracker_ ? to_tracker : to_localization)
+        .push_back({feature.id, feature.kind, feature.position, object_prior, velocity});
+  }
+  localization_.AddFeatures(to_localization);
+  if (tracker_) tracker_->AddFeatures(to_tracker);
+}
+
+void Estimator::Predict(const Instant& instant) {
+  PredictState(localization_, scenario_, instant);
+  if (tracker_) PredictState(*tracker_, scenario_, instant);
+}
+
+void Estimator::Correct(CameraRole role, const ViewDirection& direction,
+                        const std::vector<Observation>& observations) {
+  const View view{role == CameraRole::kWide ? &wide_ : &tele_, direction.pan, direction.tilt};
+  if (!tracker_) {
+    Update(localization_, scenario_.walk, view, observations);
+  } else if (role == CameraRole::kWide) {
+    // Holds the landmarks and the static objects: what the wide camera sees of them.
+    Update(localization_, scenario_.walk, view, observations);
+  } else {
+    // S3's tele camera serves the tracker, but a static object is a landmark to every
+    // localization filter from every camera that sees it (DESIGN.md §7); a moving object
+    // never reaches localization. The tracker then takes every object it sees, with the
+    // robot so corrected as its consider parameter.
+    Update(localization_, scenario_.walk, view, StaticObjectsOf(observations));
+    Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
+  }
+}
+
+std::vector<Observation> Estimator::StaticObjectsOf(
+    const std::vector<Observation>& observations) const {
+  std::vector<Observation> still;
+  for (const Observation& observation : observations) {
+    const FeatureSlot* slot = localization_.Find(observation.feature_id);
+    if (slot != nullptr && slot->still) still.push_back(observation);
+  }
+  return still;
+}
+
+void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {
+  if (tracker.has_value() != tracker_.has_value()) {
+    throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
+                                        : "no tracker to restore, but the strategy is decoupled");
+  }
+  localization_ = std::move(localization);
+  tracker_ = std::move(tracker);
+}
+
+RobotPrior Estimator::robot() const {
+  return {localization_.robot(), localization_.support, localization_.robot_covariance()};
+}
+
+}  // namespace viewplan::core

@@ -1,0 +1,73 @@
+#include "viewplan/core/run_record.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace viewplan::core {
+
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization, const FilterState& objects,
+                            const Plan& plan, int wide_observations, int tele_observations) {
+  InstantRecord record;
+  record.instant = instant.index;
+  record.step = instant.step;
+  record.foot_change = instant.foot_change;
+  record.true_foot = truth.X_WF;
+  record.true_head = truth.head;
+  record.estimated_foot = localization.robot();
+  record.estimated_head = HeadInWorld(walk, record.estimated_foot, localization.support);
+  record.head_error = (record.estimated_head - record.true_head).norm();
+  const Vector2d foot_error(record.estimated_foot.x - truth.X_WF.x,
+                            record.estimated_foot.y - truth.X_WF.y);
+  record.foot_error = foot_error.norm();
+  record.foot_nees =
+      foot_error.dot(localization.covariance.topLeftCorner<2, 2>().ldlt().solve(foot_error));
+  record.v_sl = SelfLocalizationMeasure(localization.robot_covariance(), walk,
+                                        record.estimated_foot, localization.support);
+  int counted = 0;
+  for (const TrueFeature& feature : truth.features) {
+    if (feature.kind != FeatureKind::kObject) continue;
+    const FeatureSlot* slot = objects.Find(feature.id);
+    if (slot == nullptr) continue;
+    const Vector3d error = objects.position(*slot) - feature.position;
+    record.object_error += error.norm();
+    record.object_nees += error.dot(objects.position_covariance(*slot).ldlt().solve(error));
+    ++counted;
+  }
+  if (counted > 0) {
+    record.object_error /= counted;
+    record.object_nees /= counted;
+  }
+  if (plan.target) {
+    if (const FeatureSlot* slot = objects.Find(*plan.target)) {
+      record.v_ot = ObjectTrackingMeasure(objects.position_covariance(*slot));
+    }
+  }
+  record.wide = plan.wide;
+  record.tele = plan.tele;
+  record.task = plan.task;
+  record.wide_observations = wide_observations;
+  record.tele_observations = tele_observations;
+  record.planner_updates = plan.filter_updates;
+  return record;
+}
+
+void SummarizeRun(RunResult& result) {
+  result.mean_head_error = result.mean_foot_error = result.mean_object_error = 0.0;
+  result.mean_foot_nees = result.mean_object_nees = 0.0;
+  for (const InstantRecord& record : result.instants) {
+    result.mean_head_error += record.head_error;
+    result.mean_foot_error += record.foot_error;
+    result.mean_object_error += record.object_error;
+    result.mean_foot_nees += record.foot_nees;
+    result.mean_object_nees += record.object_nees;
+  }
+  if (result.instants.empty()) return;
+  const double count = static_cast<double>(result.instants.size());
+  result.mean_head_error /= count;
+  result.mean_foot_error /= count;
+  result.mean_object_error /= count;
+  result.mean_foot_nees /= count;
+  result.mean_object_nees /= count;
+}
+
+}  // namespace viewplan::core

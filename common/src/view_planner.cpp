@@ -1,0 +1,160 @@
+#include "viewplan/core/view_planner.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+
+namespace viewplan::core {
+
+namespace {
+
+double RelativeGain(const PlanResult& plan) {
+  return plan.information_before > 0.0 ? plan.gain / plan.information_before : 0.0;
+}
+
+}  // namespace
+
+ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
+    : scenario_(scenario),
+      strategy_(strategy),
+      wide_(MakeIntrinsics(scenario.wide)),
+      tele_(MakeIntrinsics(scenario.tele)),
+      selector_(scenario.nearest_object_hysteresis) {}
+
+namespace {
+
+PlanningProblem SelfLocalizationProblem(const FilterState& predicted, const WalkConfig& walk) {
+  PlanningProblem sl;
+  sl.predicted = &predicted;
+  sl.walk = &walk;
+  sl.measured_offset = 0;
+  sl.measure = [&walk, X_WF = predicted.robot(), support = predicted.support](const Matrix3d& P) {
+    return SelfLocalizationMeasure(P, walk, X_WF, support);
+  };
+  return sl;
+}
+
+PlanningProblem ObjectTrackingProblem(const FilterState& predicted, const WalkConfig& walk,
+                                      std::uint32_t target, std::optional<RobotPrior> consider) {
+  PlanningProblem ot;
+  ot.predicted = &predicted;
+  ot.walk = &walk;
+  ot.consider = std::move(consider);
+  ot.measured_offset = predicted.Find(target)->offset;
+  ot.measure = [](const Matrix3d& P) { return ObjectTrackingMeasure(P); };
+  return ot;
+}
+
+CameraPlan CameraPlanOf(const PlanResult& result) {
+  return {result.direction, result.information_before, result.gain, std::nullopt,
+          result.covariance_updates};
+}
+
+}  // namespace
+
+CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, const Instant& next,
+                                             const ViewDirection& current) const {
+  FilterState predicted = localization;
+  PredictState(predicted, scenario_, next);
+  PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
+  sl.camera = &wide_;
+  return CameraPlanOf(PlanView(sl, scenario_.grid, current));
+}
+
+CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const RobotPrior& robot,
+                                           const Instant& next, const ViewDirection& current) {
+  FilterState predicted = tracker;
+  PredictState(predicted, scenario_, next);
+  const RobotPrior predicted_robot = PredictRobot(robot, scenario_, next);
+  const std::optional<std::uint32_t> target = selector_.Select(
+      predicted,
+      HeadInWorld(scenario_.walk, predicted_robot.X_WF, predicted_robot.support).head<2>());
+  if (!target) return {current, 0.0, 0.0, std::nullopt, 0};
+  PlanningProblem ot = ObjectTrackingProblem(predicted, scenario_.walk, *target, predicted_robot);
+  ot.camera = &tele_;
+  CameraPlan plan = CameraPlanOf(PlanView(ot, scenario_.grid, current));
+  plan.target = target;
+  return plan;
+}
+
+Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current) {
+  FilterState predicted = joint;
+  PredictState(predicted, scenario_, next);
+  const WalkConfig& walk = scenario_.walk;
+  const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);
+
+  Plan plan;
+  plan.target = selector_.Select(predicted,
+                                 HeadInWorld(walk, predicted.robot(), predicted.support).head<2>());
+  std::optional<PlanningProblem> ot;
+  if (plan.target) ot = ObjectTrackingProblem(predicted, walk, *plan.target, std::nullopt);
+  const ViewGrid& grid = scenario_.grid;
+  const auto plan_with = [&](PlanningProblem problem, const StereoIntrinsics& camera,
+                             const StereoIntrinsics* coupled, const ViewDirection& from) {
+    problem.camera = &camera;
+    problem.coupled_camera = coupled;
+    const PlanResult result = PlanView(problem, grid, from);
+    plan.filter_updates += result.covariance_updates;
+    return result;
+  };
+  // One task for both cameras, by the task-decision policy.
+  const auto decide = [&](double sl_relative, double ot_relative) {
+    if (!ot) return Task::kSelfLocalization;
+    if (scenario_.task_policy == TaskPolicy::kAlternate) {
+      return decisions_ % 2 == 0 ? Task::kSelfLocalization : Task::kObjectTracking;
+    }
+    return ot_relative > sl_relative ? Task::kObjectTracking : Task::kSelfLocalization;
+  };
+  if (strategy_ == Strategy::kS1) {
+    // Rigidly coupled: one direction, planned with both cameras' measurements.
+    const PlanResult for_sl = plan_with(sl, wide_, &tele_, current.wide);
+    std::optional<PlanResult> for_ot;
+    if (ot) for_ot = plan_with(*ot, wide_, &tele_, current.wide);
+    plan.sl_gain = for_sl.gain;
+    plan.ot_gain = for_ot ? for_ot->gain : 0.0;
+    plan.task = decide(RelativeGain(for_sl), for_ot ? RelativeGain(*for_ot) : 0.0);
+    plan.wide = plan.task == Task::kObjectTracking ? for_ot->direction : for_sl.direction;
+    plan.tele = plan.wide;
+  } else {
+    // S2: each camera plans its own direction for the task of the instant.
+    const auto both_for = [&](const PlanningProblem& problem) {
+      const PlanResult wide = plan_with(problem, wide_, nullptr, current.wide);
+      const PlanResult tele = plan_with(problem, tele_, nullptr, current.tele);
+      const double after =
+          MeasureAfterViews(problem, {{&wide_, wide.direction}, {&tele_, tele.direction}},
+                            grid.visibility_margin_deg);
+      const double before = wide.information_before;
+      return std::tuple{wide.direction, tele.direction, before - after,
+                        before > 0.0 ? (before - after) / before : 0.0};
+    };
+    const auto [sl_wide, sl_tele, sl_gain, sl_relative] = both_for(sl);
+    plan.sl_gain = sl_gain;
+    ViewDirection ot_wide, ot_tele;
+    double ot_relative = 0.0;
+    if (ot) std::tie(ot_wide, ot_tele, plan.ot_gain, ot_relative) = both_for(*ot);
+    plan.task = decide(sl_relative, ot_relative);
+    const bool tracking = plan.task == Task::kObjectTracking;
+    plan.wide = tracking ? ot_wide : sl_wide;
+    plan.tele = tracking ? ot_tele : sl_tele;
+  }
+  ++decisions_;
+  return plan;
+}
+
+Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
+  if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
+  // Each planner alone, with its own criterion (eqs. 2 and 4).
+  const CameraPlan wide = PlanSelfLocalization(estimator.localization(), next, current.wide);
+  const CameraPlan tele =
+      PlanObjectTracking(*estimator.tracker(), estimator.robot(), next, current.tele);
+  Plan plan;
+  plan.wide = wide.direction;
+  plan.sl_gain = wide.gain;
+  plan.tele = tele.direction;
+  plan.ot_gain = tele.gain;
+  plan.target = tele.target;
+  plan.filter_updates = wide.filter_updates + tele.filter_updates;
+  return plan;
+}
+
+}  // namespace viewplan::core

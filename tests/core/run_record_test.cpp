@@ -1,0 +1,72 @@
+// What a run leaves per instant and overall (run_record.hpp), from states whose errors
+// are known by construction.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "viewplan/core/run_record.hpp"
+
+namespace viewplan::core {
+namespace {
+
+TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
+  const Scenario scenario = PaperDynamicScenario();
+  const WalkConfig& walk = scenario.walk;
+  Truth truth;
+  truth.instant = 4;
+  truth.X_WF = {0.3, -0.1, 0.05};
+  truth.support = Foot::kLeft;
+  truth.head = HeadInWorld(walk, truth.X_WF, truth.support);
+  truth.features = {{100, FeatureKind::kObject, Vector3d(2.0, 1.0, 0.8)},
+                    {1, FeatureKind::kLandmark, Vector3d(1.0, 4.0, 0.5)}};
+  // The foot estimated 0.03 m off in x with variance 0.0004: NEES 0.03² / 0.0004 = 2.25.
+  const Matrix3d foot_covariance = Vector3d(4e-4, 9e-4, 1e-4).asDiagonal();
+  const FilterState localization = FilterState::WithRobot(
+      {truth.X_WF.x + 0.03, truth.X_WF.y, truth.X_WF.theta}, truth.support, foot_covariance);
+  FilterState objects = FilterState::WithoutRobot();
+  objects.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.2, 0.8),
+                     Matrix3d::Identity() * 0.01);  // 0.2 m off in y: NEES 0.04 / 0.01 = 4
+  Plan plan;
+  plan.target = 100;
+  plan.wide = {0.1, -0.2};
+  plan.filter_updates = 17;
+  Instant instant;
+  instant.index = 4;
+  instant.step = 1;
+
+  const InstantRecord record =
+      RecordInstant(walk, instant, truth, localization, objects, plan, 5, 1);
+  EXPECT_EQ(record.instant, 4);
+  EXPECT_NEAR(record.foot_error, 0.03, 1e-12);
+  EXPECT_NEAR(record.foot_nees, 2.25, 1e-9);
+  EXPECT_NEAR(record.object_error, 0.2, 1e-12);  // the landmark is not an object
+  EXPECT_NEAR(record.object_nees, 4.0, 1e-9);
+  // The same foot offset moves the head by the same 0.03 m (a translation).
+  EXPECT_NEAR(record.head_error, 0.03, 1e-12);
+  EXPECT_NEAR(record.v_ot, 3 * std::sqrt(0.01), 1e-12);  // eq. (3): sum of sqrt(e_j)
+  EXPECT_EQ(record.wide.pan, 0.1);
+  EXPECT_EQ(record.wide_observations, 5);
+  EXPECT_EQ(record.tele_observations, 1);
+  EXPECT_EQ(record.planner_updates, 17);
+}
+
+TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {
+  RunResult run;
+  for (const double error : {0.1, 0.2, 0.6}) {
+    InstantRecord record;
+    record.head_error = error;
+    record.foot_error = 2 * error;
+    record.object_nees = 10 * error;
+    run.instants.push_back(record);
+  }
+  SummarizeRun(run);
+  EXPECT_NEAR(run.mean_head_error, 0.3, 1e-12);
+  EXPECT_NEAR(run.mean_foot_error, 0.6, 1e-12);
+  EXPECT_NEAR(run.mean_object_nees, 3.0, 1e-12);
+  RunResult empty;
+  SummarizeRun(empty);
+  EXPECT_EQ(empty.mean_head_error, 0.0);
+}
+
+}  // namespace
+}  // namespace viewplan::core
