@@ -16,7 +16,7 @@ struct InstantRecord {
   int instant = 0;
   int step = 0;
   bool foot_change = false;
-  Vector3d true_head, estimated_head;
+  Vector3d true_head = Vector3d::Zero(), estimated_head = Vector3d::Zero();
   Pose2 true_foot, estimated_foot;
   double head_error = 0.0;    ///< |estimated - true| head position [m]
   double foot_error = 0.0;    ///< support foot position [m]
