@@ -19,10 +19,15 @@ import csv, pathlib, sys
 out = pathlib.Path(sys.argv[1])
 rows = list(csv.DictReader(open(out / "hops.csv")))
 names = [r["hop"] for r in rows]
-assert len(rows) == 5, f"5 rows (4 hops and end to end) expected, got {names}"
+# S3 (the default): one estimate hop per receiver, since its two filters' estimates differ
+# in size (docs/benchmarks.md).
+expected = ["world → camera (truth)", "camera → estimator (measurement)",
+            "estimator → planner-ot (estimate)", "estimator → planner-sl (estimate)",
+            "planner → camera (command)", "end to end"]
+assert names == expected, f"hops {expected} expected, got {names}"
 for r in rows:
     assert int(r["count"]) > 0 and float(r["p50_us"]) > 0, f"nothing measured for {r['hop']}"
-for r in rows[:4]:
+for r in rows[:-1]:
     assert int(r["bytes"]) > 0 and float(r["baseline_p50_us"]) > 0, f"no baseline for {r['hop']}"
 report = (out / "report.md").read_text()
 for needed in ("Deadline misses:", "Compute per instant", "| world |", "| estimator |"):
