@@ -168,16 +168,22 @@ add_test(NAME run_kill_one_service
 set_tests_properties(run_kill_one_service PROPERTIES LABELS dds TIMEOUT 120)
 
 if(VIEWPLAN_PEER_BUILD)
-  # Mixed vendors: the cameras and the ot planner from the other vendor's tree.
+  # Mixed vendors: the cameras, the estimator and one planner (S3's ot planner, S1's
+  # coordinator) from the other vendor's tree. --bin-dir-for takes only services of the
+  # run (or a kind: "camera" is both cameras).
   set(peer_bin "${VIEWPLAN_PEER_BUILD}/bin")
   foreach(strategy S1 S3)
+    if(strategy STREQUAL "S3")
+      set(peer_planner "planner/ot")
+    else()
+      set(peer_planner "planner/decide")
+    endif()
     viewplan_test_domain(domain)
     add_test(NAME run_${strategy}_mixed_vendors_matches_inproc
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/run_dds_matches_inproc.sh"
               "${viewplan_exe}" "${paper_dynamic}" ${strategy} 3 ${domain}
-              --bin-dir-for "camera/wide=${peer_bin}" --bin-dir-for "camera/tele=${peer_bin}"
-              --bin-dir-for "estimator=${peer_bin}" --bin-dir-for "planner/ot=${peer_bin}"
-              --bin-dir-for "planner/decide=${peer_bin}")
+              --bin-dir-for "camera=${peer_bin}" --bin-dir-for "estimator=${peer_bin}"
+              --bin-dir-for "${peer_planner}=${peer_bin}")
     set_tests_properties(run_${strategy}_mixed_vendors_matches_inproc PROPERTIES
       LABELS cross_vendor TIMEOUT 240)
   endforeach()
