@@ -1,5 +1,6 @@
 #include "bin_dirs.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "viewplan/services/topics.hpp"
@@ -11,16 +12,28 @@ namespace {
 /// "camera/wide" -> "camera"; a service without an instance is its own kind.
 std::string KindOf(const std::string& service) { return service.substr(0, service.find('/')); }
 
-std::string ValidNames(const std::vector<services::ServiceSpec>& services) {
-  std::string names, kinds;
+/// The kinds that have instances ("camera", "planner"), in the run's order.
+std::vector<std::string> KindsOf(const std::vector<services::ServiceSpec>& services) {
+  std::vector<std::string> kinds;
   for (const services::ServiceSpec& spec : services) {
-    names += (names.empty() ? "" : ", ") + spec.name;
     const std::string kind = KindOf(spec.name);
-    if (kind != spec.name && kinds.find(kind) == std::string::npos) {
-      kinds += (kinds.empty() ? "" : ", ") + kind;
+    if (kind != spec.name && std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+      kinds.push_back(kind);
     }
   }
-  return names + " (or a kind: " + kinds + ")";
+  return kinds;
+}
+
+std::string Joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+  return text;
+}
+
+std::string ValidNames(const std::vector<services::ServiceSpec>& services) {
+  std::vector<std::string> names;
+  for (const services::ServiceSpec& spec : services) names.push_back(spec.name);
+  return Joined(names) + " (or a kind: " + Joined(KindsOf(services)) + ")";
 }
 
 }  // namespace
@@ -28,6 +41,7 @@ std::string ValidNames(const std::vector<services::ServiceSpec>& services) {
 std::map<std::string, std::string> BinDirsFor(core::Strategy strategy,
                                               const std::vector<std::string>& entries) {
   const std::vector<services::ServiceSpec> services = services::ServicesOf(strategy);
+  const std::vector<std::string> kinds = KindsOf(services);
   std::map<std::string, std::string> by_kind, by_service;
   for (const std::string& entry : entries) {
     const auto equals = entry.find('=');
@@ -35,12 +49,12 @@ std::map<std::string, std::string> BinDirsFor(core::Strategy strategy,
       throw std::invalid_argument("--bin-dir-for wants SERVICE=DIR, got '" + entry + "'");
     }
     const std::string name = entry.substr(0, equals), dir = entry.substr(equals + 1);
-    bool known = false;
-    for (const services::ServiceSpec& spec : services) {
-      if (spec.name == name) by_service[name] = dir, known = true;
-      if (KindOf(spec.name) == name && spec.name != name) by_kind[name] = dir, known = true;
-    }
-    if (!known) {
+    if (std::find(kinds.begin(), kinds.end(), name) != kinds.end()) {
+      by_kind[name] = dir;
+    } else if (std::any_of(services.begin(), services.end(),
+                           [&](const services::ServiceSpec& spec) { return spec.name == name; })) {
+      by_service[name] = dir;
+    } else {
       throw std::invalid_argument("--bin-dir-for " + entry + ": no service '" + name +
                                   "' in this run; its services are " + ValidNames(services));
     }

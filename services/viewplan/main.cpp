@@ -25,6 +25,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -117,50 +118,45 @@ std::optional<std::string> CannotWriteInto(const std::string& dir) {
   return "cannot write into the results folder " + dir + ": " + std::strerror(errno);
 }
 
-int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
-        std::optional<std::uint32_t> domain, const std::vector<std::string>& bin_dir_for,
-        bool no_report, bool quiet) {
-  services::SupervisorOptions options;
-  try {
-    options.settings.scenario_path = common.scenario;
-    options.settings.scenario = services::LoadScenarioFile(common.scenario);
-    options.settings.strategy = services::ParseStrategy(strategy);
-    options.settings.seed = seed;
-    options.settings.mode = services::ParseMode(common.mode);
-    options.settings.rate_hz = common.rate_hz;
-    options.settings.timeout =
-        std::chrono::milliseconds(static_cast<long>(common.timeout_s * 1000.0));
-    services::ros::CheckNamespace(common.ros_namespace);
-    options.settings.accept_external_commands = common.external_commands;
-    options.settings.ros_subscribers = common.ros_subscribers;
-    options.settings.ros_namespace = common.ros_namespace;
-    options.bin_dir_for = viewplan::cli::BinDirsFor(options.settings.strategy, bin_dir_for);
-  } catch (const std::exception& error) {
-    std::cerr << "viewplan run: " << error.what() << "\n";
-    return 2;
+/// Every identity of the run must be in the DDS Security profile in `dir`.
+void CheckSecurityProfile(const std::string& dir, core::Strategy strategy) {
+  services::SecurityEnvironment(dir, "supervisor");
+  for (const services::ServiceSpec& spec : services::ServicesOf(strategy)) {
+    services::SecurityEnvironment(dir, services::SecurityIdentity(spec.name));
   }
+}
+
+/// The supervisor's options for `viewplan run`, checked before anything runs. Throws for
+/// a usage error (a bad scenario, option or combination), which ends the run with 2.
+services::SupervisorOptions RunOptionsFrom(const CommonOptions& common, const std::string& strategy,
+                                           std::uint64_t seed, std::optional<std::uint32_t> domain,
+                                           const std::vector<std::string>& bin_dir_for,
+                                           bool quiet) {
+  services::SupervisorOptions options;
+  options.settings.scenario_path = common.scenario;
+  options.settings.scenario = services::LoadScenarioFile(common.scenario);
+  options.settings.strategy = services::ParseStrategy(strategy);
+  options.settings.seed = seed;
+  options.settings.mode = services::ParseMode(common.mode);
+  options.settings.rate_hz = common.rate_hz;
+  options.settings.timeout =
+      std::chrono::milliseconds(static_cast<long>(common.timeout_s * 1000.0));
+  services::ros::CheckNamespace(common.ros_namespace);
+  options.settings.accept_external_commands = common.external_commands;
+  options.settings.ros_subscribers = common.ros_subscribers;
+  options.settings.ros_namespace = common.ros_namespace;
+  options.bin_dir_for = viewplan::cli::BinDirsFor(options.settings.strategy, bin_dir_for);
   options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
                                                    : services::TransportKind::kDds;
-  if (!bin_dir_for.empty() &&
-      (options.transport != services::TransportKind::kDds || common.external_services)) {
-    std::cerr << "viewplan run: --bin-dir-for is for runs that start their services as "
-                 "processes (--transport dds, without --external-services)\n";
-    return 2;
+  const bool dds = options.transport == services::TransportKind::kDds;
+  if (!bin_dir_for.empty() && (!dds || common.external_services)) {
+    throw std::invalid_argument(
+        "--bin-dir-for is for runs that start their services as processes (--transport dds, "
+        "without --external-services)");
   }
   if (!common.security_dir.empty()) {
-    if (options.transport != services::TransportKind::kDds) {
-      std::cerr << "viewplan run: --security is for DDS runs (--transport dds)\n";
-      return 2;
-    }
-    try {  // every identity of the run must be in the profile
-      services::SecurityEnvironment(common.security_dir, "supervisor");
-      for (const services::ServiceSpec& spec : services::ServicesOf(options.settings.strategy)) {
-        services::SecurityEnvironment(common.security_dir, services::SecurityIdentity(spec.name));
-      }
-    } catch (const std::exception& error) {
-      std::cerr << "viewplan run: " << error.what() << "\n";
-      return 2;
-    }
+    if (!dds) throw std::invalid_argument("--security is for DDS runs (--transport dds)");
+    CheckSecurityProfile(common.security_dir, options.settings.strategy);
     options.security_dir = fs::absolute(common.security_dir).string();
   }
   options.out_dir = common.out_dir.empty() ? "results/" + options.settings.scenario.name + "-" +
@@ -173,19 +169,28 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   options.restart_delay =
       std::chrono::milliseconds(static_cast<long>(common.restart_delay_s * 1000.0));
   if (common.restarts > 0 && options.settings.mode != services::Mode::kRealtime) {
-    std::cerr << "viewplan run: --restarts is for real-time runs (--mode realtime): in "
-                 "lockstep every message is needed, so a death ends the run\n";
-    return 2;
+    throw std::invalid_argument(
+        "--restarts is for real-time runs (--mode realtime): in lockstep every message is "
+        "needed, so a death ends the run");
   }
   options.start_timeout =
       std::chrono::milliseconds(static_cast<long>(common.start_timeout_s * 1000.0));
-  if (common.external_services && (!domain || options.transport != services::TransportKind::kDds)) {
-    std::cerr << "viewplan run: --external-services needs --domain (the services' domain) and "
-                 "--transport dds\n";
-    return 2;
+  if (common.external_services && (!domain || !dds)) {
+    throw std::invalid_argument(
+        "--external-services needs --domain (the services' domain) and --transport dds");
   }
-  if (const auto why_not = CannotWriteInto(options.out_dir)) {
-    std::cerr << "viewplan run: " << *why_not << "\n";
+  if (const auto why_not = CannotWriteInto(options.out_dir)) throw std::invalid_argument(*why_not);
+  return options;
+}
+
+int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
+        std::optional<std::uint32_t> domain, const std::vector<std::string>& bin_dir_for,
+        bool no_report, bool quiet) {
+  services::SupervisorOptions options;
+  try {
+    options = RunOptionsFrom(common, strategy, seed, domain, bin_dir_for, quiet);
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan run: " << error.what() << "\n";
     return 2;
   }
   std::optional<services::DomainLease> lease;
