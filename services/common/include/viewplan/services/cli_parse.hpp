@@ -24,11 +24,9 @@ inline int ExitCodeFor(const CLI::App& app, const CLI::ParseError& error) {
 inline CLI::Validator NotNegative() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        if (text.find_first_not_of(" \t") == text.find('-') &&
-            text.find('-') != std::string::npos) {
-          return "must be 0 or more, got " + text;
-        }
-        return "";
+        const auto first = text.find_first_not_of(" \t");
+        return first != std::string::npos && text[first] == '-' ? "must be 0 or more, got " + text
+                                                                : "";
       },
       "NUMBER >= 0");
 }
