@@ -138,8 +138,8 @@ set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
 
 # ---------------------------------------------------------------- services
 add_executable(services_test services/services_test.cpp)
-target_link_libraries(services_test PRIVATE viewplan::services nlohmann_json::nlohmann_json GTest::gmock
-                                            GTest::gtest_main)
+target_link_libraries(services_test PRIVATE viewplan::supervisor ${VIEWPLAN_SERVICE_LIBRARIES}
+                                            nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(services_test)
 add_test(NAME services_inproc COMMAND services_test)
 set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
@@ -233,7 +233,7 @@ endif()
 
 # A rogue participant writes bad samples on every topic during a lockstep run over DDS.
 add_executable(rogue_participant services/rogue_participant.cpp)
-target_link_libraries(rogue_participant PRIVATE viewplan::services CLI11::CLI11)
+target_link_libraries(rogue_participant PRIVATE viewplan::runtime CLI11::CLI11)
 viewplan_set_warnings(rogue_participant)
 viewplan_test_domain(domain)
 add_test(NAME robustness_rogue_participant
@@ -253,7 +253,7 @@ endforeach()
 
 # DDS Security: the same numbers as an open run; strangers and unpermitted writers kept out.
 add_executable(security_probe services/security_probe.cpp)
-target_link_libraries(security_probe PRIVATE viewplan::services CLI11::CLI11)
+target_link_libraries(security_probe PRIVATE viewplan::runtime CLI11::CLI11)
 viewplan_set_warnings(security_probe)
 viewplan_test_domain(domain)
 add_test(NAME security_profile

@@ -21,10 +21,10 @@
 #include <vector>
 
 #include "process.hpp"
+#include "supervisor.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/core/walking.hpp"
 #include "viewplan/services/results.hpp"
-#include "viewplan/services/supervisor.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::cli {

@@ -8,7 +8,7 @@
 //                     the system in real time: per-hop latency and jitter against a raw
 //                     DDS baseline, deadline misses, CPU per process (bench_latency.hpp)
 //
-// Both write a results folder (services/common/include/viewplan/services/results.hpp).
+// Both write a results folder (services/runtime/include/viewplan/services/results.hpp).
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -32,12 +32,12 @@
 #include "bench_latency.hpp"
 #include "bin_dirs.hpp"
 #include "process.hpp"
+#include "supervisor.hpp"
 #include "sweep.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
-#include "viewplan/services/supervisor.hpp"
 #include "viewplan/services/topics.hpp"
 
 extern char** environ;

@@ -16,13 +16,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "camera_service.hpp"
+#include "estimator_service.hpp"
+#include "planner_service.hpp"
+#include "recorder_service.hpp"
+#include "supervisor.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
-#include "viewplan/services/services.hpp"
-#include "viewplan/services/supervisor.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/timing_log.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/services/wire_convert.hpp"
@@ -547,6 +551,26 @@ TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
   EXPECT_EQ(log,
             "planner/sl: rejected a sample on rt/a: bad 0; 1 rejected on this topic\n"
             "planner/sl: rejected a sample on rt/b: worse; 1 rejected on this topic\n");
+}
+
+// Each service registers itself from its own folder; this test links them all.
+TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
+  EXPECT_THAT(RegisteredServices(), ::testing::UnorderedElementsAre(
+                                        "world", "camera/wide", "camera/tele", "estimator",
+                                        "planner/sl", "planner/ot", "planner/decide", "recorder"));
+  auto network = transport::CreateInProcessNetwork();
+  auto participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  EXPECT_EQ(MakeService("camera/tele", *participant, settings, "")->name(), "camera/tele");
+  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus"}) {
+    try {
+      MakeService(bad, *participant, settings, "");
+      ADD_FAILURE() << bad << " was made";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_THAT(error.what(), ::testing::HasSubstr(std::string("unknown service '") + bad));
+      EXPECT_THAT(error.what(), ::testing::HasSubstr("camera/wide, camera/tele"));
+    }
+  }
 }
 
 // A restarted estimator resumes from its checkpoint: the same filters, bit for bit.

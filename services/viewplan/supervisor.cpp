@@ -1,4 +1,4 @@
-#include "viewplan/services/supervisor.hpp"
+#include "supervisor.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "viewplan/services/results.hpp"
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"

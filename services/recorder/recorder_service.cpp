@@ -1,7 +1,9 @@
+#include "recorder_service.hpp"
+
 #include <string>
 
 #include "viewplan/services/results.hpp"
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -228,35 +230,13 @@ std::optional<std::string> RecorderService::WaitingFor() const {
 
 namespace {
 
-std::unique_ptr<Service> MakeServiceNamed(const std::string& name,
-                                          transport::Participant& participant,
-                                          const RunSettings& settings, const std::string& out_dir) {
-  if (name == "world") return std::make_unique<WorldService>(participant, settings);
-  if (name == "camera/wide") {
-    return std::make_unique<CameraService>(participant, settings, core::CameraRole::kWide);
-  }
-  if (name == "camera/tele") {
-    return std::make_unique<CameraService>(participant, settings, core::CameraRole::kTele);
-  }
-  if (name == "estimator") return std::make_unique<EstimatorService>(participant, settings);
-  if (name.rfind("planner/", 0) == 0) {
-    return std::make_unique<PlannerService>(participant, settings,
-                                            ParsePlannerTask(name.substr(8)));
-  }
-  if (name == "recorder") return std::make_unique<RecorderService>(participant, settings, out_dir);
-  throw std::invalid_argument("unknown service '" + name + "'");
+std::unique_ptr<Service> MakeRecorder(const ServiceContext& context) {
+  return std::make_unique<RecorderService>(context.participant, context.settings, context.out_dir);
 }
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"recorder", {}, MakeRecorder};
 
 }  // namespace
-
-std::unique_ptr<Service> MakeService(const std::string& name, transport::Participant& participant,
-                                     const RunSettings& settings, const std::string& out_dir) {
-  std::unique_ptr<Service> service = MakeServiceNamed(name, participant, settings, out_dir);
-  service->set_name(name);
-  if (!settings.timing_dir.empty()) {
-    service->EnableTiming(core::Schedule(settings.scenario.walk).size());
-  }
-  return service;
-}
 
 }  // namespace viewplan::services

@@ -1,9 +1,11 @@
+#include "estimator_service.hpp"
+
 #include <chrono>
 #include <iostream>
 #include <string>
 
 #include "viewplan/services/checkpoint.hpp"
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -194,5 +196,16 @@ std::optional<std::string> EstimatorService::WaitingFor() const {
   }
   return missing + " of instant " + std::to_string(k);
 }
+
+namespace {
+
+std::unique_ptr<Service> MakeEstimator(const ServiceContext& context) {
+  return std::make_unique<EstimatorService>(context.participant, context.settings);
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"estimator", {}, MakeEstimator};
+
+}  // namespace
 
 }  // namespace viewplan::services

@@ -6,7 +6,7 @@
 
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/ros_outputs.hpp"
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 
 namespace viewplan::services {
 

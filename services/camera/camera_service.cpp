@@ -1,9 +1,11 @@
+#include "camera_service.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -194,5 +196,18 @@ std::optional<std::string> CameraService::WaitingFor() const {
   return topics::CameraCommand(role_) + " for instant " + std::to_string(next) +
          " (from its planner)";
 }
+
+namespace {
+
+std::unique_ptr<Service> MakeCamera(const ServiceContext& context) {
+  return std::make_unique<CameraService>(
+      context.participant, context.settings,
+      context.instance == "wide" ? core::CameraRole::kWide : core::CameraRole::kTele);
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"camera", {"wide", "tele"}, MakeCamera};
+
+}  // namespace
 
 }  // namespace viewplan::services

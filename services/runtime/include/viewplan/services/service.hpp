@@ -53,6 +53,7 @@ class Service {
   bool Accept(const std::string& topic, const Rejection& why);
   /// The name its log lines start with, e.g. "camera/wide".
   void set_name(std::string name) { name_ = std::move(name); }
+  const std::string& name() const { return name_; }
   std::uint64_t deadline_misses() const { return deadline_misses_; }
   /// The fewest readers matched by any of its ROS 2 writers (INT32_MAX without any).
   std::int32_t fewest_ros_subscribers() const;

@@ -1,7 +1,9 @@
+#include "world_service.hpp"
+
 #include <chrono>
 #include <string>
 
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -101,5 +103,16 @@ std::optional<std::string> WorldService::WaitingFor() const {
   }
   return missing + " for instant " + std::to_string(next) + " (from the planners)";
 }
+
+namespace {
+
+std::unique_ptr<Service> MakeWorld(const ServiceContext& context) {
+  return std::make_unique<WorldService>(context.participant, context.settings);
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"world", {}, MakeWorld};
+
+}  // namespace
 
 }  // namespace viewplan::services

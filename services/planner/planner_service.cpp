@@ -1,8 +1,10 @@
+#include "planner_service.hpp"
+
 #include <chrono>
 #include <stdexcept>
 #include <string>
 
-#include "viewplan/services/services.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -199,5 +201,17 @@ std::optional<std::string> PlannerService::WaitingFor() const {
       next_estimate_ < 0 ? std::string("the prior") : "instant " + std::to_string(next_estimate_);
   return estimate_topic_ + " of " + which + " (from estimator)";
 }
+
+namespace {
+
+std::unique_ptr<Service> MakePlanner(const ServiceContext& context) {
+  return std::make_unique<PlannerService>(context.participant, context.settings,
+                                          ParsePlannerTask(context.instance));
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"planner", {"sl", "ot", "decide"}, MakePlanner};
+
+}  // namespace
 
 }  // namespace viewplan::services

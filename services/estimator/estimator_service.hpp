@@ -1,0 +1,68 @@
+// The estimator process: the strategy's hybrid EKF(s).
+// Registered as a service of its kind (service_registry.hpp) by estimator_service.cpp.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "viewplan/core/estimator.hpp"
+#include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/sample_checks.hpp"
+#include "viewplan/services/service.hpp"
+#include "viewplan/services/wire_convert.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::services {
+
+/// The estimator of the strategy: one coupled filter (S1/S2) or the decoupled pair (S3).
+/// Publishes the prior at the start and the estimate after each instant's measurements.
+class EstimatorService final : public Service {
+ public:
+  EstimatorService(transport::Participant& participant, const RunSettings& settings);
+  void Start() override;
+  /// Real time: an instant whose measurements have not all come within StaleAfter of its
+  /// tick is estimated without them (prediction only, for a camera that is down).
+  void Poll(std::chrono::steady_clock::time_point now) override;
+  std::optional<std::chrono::steady_clock::time_point> NextDue() const override;
+  bool Finished() const override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return next_instant_ - 1; }
+
+ private:
+  void OnTick(const msg::Tick& tick);
+  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  /// Whether a sample of `instant` is not one it has (or has used) already; counts it if not.
+  template <class Message>
+  bool IsNew(const std::string& topic, std::uint32_t instant,
+             const std::map<std::uint32_t, Message>& pending);
+  void WriteCheckpointOf(int instant);
+  /// Estimates every instant it can; `overdue`: also the next one, with whatever came.
+  void EstimatePending(bool overdue = false);
+  void Publish(int instant, bool prior, double compute_time);
+
+  RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
+  core::Estimator estimator_;
+  int instants_ = 0;
+  int next_instant_ = 0;
+  std::map<std::uint32_t, msg::Tick> ticks_;
+  std::chrono::steady_clock::time_point started_;
+  bool resumed_ = false;  // from its checkpoint: a restart
+  std::map<std::uint32_t, msg::StereoMeasurement> measurements_[2];
+  std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
+  std::optional<transport::Writer<msg::Estimate>> localization_writer_;
+  std::optional<transport::Writer<msg::Estimate>> tracker_writer_;
+  transport::Reader<msg::Tick> tick_reader_;
+  transport::Reader<msg::StereoMeasurement> wide_reader_;
+  transport::Reader<msg::StereoMeasurement> tele_reader_;
+  // ROS 2: the estimated robot (pose with covariance, tf) and features (ellipsoids).
+  transport::Writer<ros::PoseWithCovarianceStamped> ros_pose_;
+  transport::Writer<ros::TFMessage> ros_tf_;
+  transport::Writer<ros::MarkerArray> ros_markers_;
+};
+
+}  // namespace viewplan::services

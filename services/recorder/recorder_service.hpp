@@ -1,0 +1,82 @@
+// The recorder process: turns the run's samples into its result files.
+// Registered as a service of its kind (service_registry.hpp) by recorder_service.cpp.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/run_record.hpp"
+#include "viewplan/core/world.hpp"
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/sample_checks.hpp"
+#include "viewplan/services/service.hpp"
+#include "viewplan/services/wire_convert.hpp"
+#include "viewplan/transport/transport.hpp"
+
+namespace viewplan::services {
+
+/// Collects truth, estimates, commands and measurements, turns each complete instant into
+/// a core::InstantRecord, and when the run is over writes its files (results.hpp).
+class RecorderService final : public Service {
+ public:
+  RecorderService(transport::Participant& participant, const RunSettings& settings,
+                  std::string out_dir);
+  bool Finished() const override { return written_; }
+  /// Real time: an instant is recorded StaleAfter after its estimate even if a camera's
+  /// measurement or a planner's command never came (a service that was down); the run's
+  /// files count such instants.
+  void Poll(std::chrono::steady_clock::time_point now) override;
+  std::optional<std::string> WaitingFor() const override;
+  int last_instant() const override { return static_cast<int>(result_.instants.size()) - 1; }
+  const core::RunResult& result() const { return result_; }
+
+ private:
+  struct InstantInputs {
+    std::optional<core::Truth> truth;
+    std::optional<msg::Estimate> localization;  // coupled or localization filter
+    std::optional<msg::Estimate> tracker;
+    std::optional<msg::ViewCommand> command[2];
+    std::optional<msg::StereoMeasurement> measurement[2];
+    std::optional<std::chrono::steady_clock::time_point> estimated_at;
+  };
+  void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
+  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  /// Whether a sample of `instant` fills a slot that is still empty; counts it if not.
+  template <class Slot>
+  bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
+  /// Records every instant it can; `now`: also those overdue at that time (real time).
+  void RecordPending(std::optional<std::chrono::steady_clock::time_point> now = std::nullopt);
+  bool Complete(const InstantInputs& inputs) const;
+  bool Estimated(const InstantInputs& inputs) const;
+
+  RunSettings settings_;
+  SampleChecks checks_;  // of every sample it takes in
+  std::string out_dir_;
+  std::vector<core::Instant> schedule_;
+  std::map<std::uint32_t, InstantInputs> inputs_;
+  core::RunResult result_;
+  std::vector<std::vector<core::TrueFeature>> true_features_;
+  std::vector<std::vector<core::TrueFeature>> estimated_features_;
+  struct StageTimes {
+    std::vector<double> planning, estimation, measurement;
+  } times_;
+  bool written_ = false;
+  GapCounts gaps_;
+  core::ViewDirection last_applied_[2];
+  transport::Reader<msg::GroundTruth> truth_reader_;
+  std::optional<transport::Reader<msg::Estimate>> coupled_reader_;
+  std::optional<transport::Reader<msg::Estimate>> localization_reader_;
+  std::optional<transport::Reader<msg::Estimate>> tracker_reader_;
+  transport::Reader<msg::ViewCommand> wide_commands_;
+  transport::Reader<msg::ViewCommand> tele_commands_;
+  transport::Reader<msg::StereoMeasurement> wide_measurements_;
+  transport::Reader<msg::StereoMeasurement> tele_measurements_;
+};
+
+}  // namespace viewplan::services

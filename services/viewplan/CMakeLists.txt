@@ -1,0 +1,26 @@
+# What `viewplan sweep` runs (pure, unit-tested: tests/services/sweep_test.cpp).
+add_library(viewplan_sweep_plan STATIC sweep_plan.cpp)
+add_library(viewplan::sweep_plan ALIAS viewplan_sweep_plan)
+target_include_directories(viewplan_sweep_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(viewplan_sweep_plan PUBLIC viewplan::core)
+viewplan_set_warnings(viewplan_sweep_plan)
+
+# The supervisor of a run: starts the services (processes, or threads over the in-memory
+# transport, for which the executable must link ${VIEWPLAN_SERVICE_LIBRARIES}), watches
+# them, stops them.
+add_library(viewplan_supervisor STATIC supervisor.cpp)
+add_library(viewplan::supervisor ALIAS viewplan_supervisor)
+target_include_directories(viewplan_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(viewplan_supervisor PUBLIC viewplan::runtime)
+viewplan_set_warnings(viewplan_supervisor)
+
+add_executable(viewplan main.cpp process.cpp bench_latency.cpp sweep.cpp bin_dirs.cpp)
+target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan
+                                       ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
+set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+viewplan_set_warnings(viewplan)
+# The figures scripts, beside the executables, where `viewplan` looks for them.
+configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py
+               ${VIEWPLAN_BIN_DIR}/viewplan_figures.py COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_sweep_figures.py
+               ${VIEWPLAN_BIN_DIR}/viewplan_sweep_figures.py COPYONLY)
