@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "viewplan/services/camera_readers.hpp"
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
@@ -17,15 +18,10 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
       tick_reader_(participant.CreateReader<msg::Tick>(
           topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); })),
-      wide_reader_(participant.CreateReader<msg::StereoMeasurement>(
-          topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
-          [this](const msg::StereoMeasurement& measurement) {
-            OnMeasurement(core::CameraRole::kWide, measurement);
-          })),
-      tele_reader_(participant.CreateReader<msg::StereoMeasurement>(
-          topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
-          [this](const msg::StereoMeasurement& measurement) {
-            OnMeasurement(core::CameraRole::kTele, measurement);
+      measurement_readers_(CameraReaders<msg::StereoMeasurement>(
+          participant, topics::CameraMeasurement, topics::LockstepQos(),
+          [this](core::CameraRole role, const msg::StereoMeasurement& measurement) {
+            OnMeasurement(role, measurement);
           })),
       ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
           ros::Topic(settings.ros_namespace, "robot/pose"), ros::DefaultQos())),
@@ -111,7 +107,7 @@ void EstimatorService::OnMeasurement(core::CameraRole role,
                                      const msg::StereoMeasurement& measurement) {
   RecordReceived(TimingEvent::kMeasurement, measurement);
   const std::string topic = topics::CameraMeasurement(role);
-  auto& pending = measurements_[static_cast<int>(role)];
+  auto& pending = measurements_[role];
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
   if (!IsNew(topic, measurement.instant, pending)) return;
   pending[measurement.instant] = measurement;
@@ -125,13 +121,14 @@ void EstimatorService::EstimatePending(bool overdue) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
     if (tick == ticks_.end()) return;
-    const bool complete = measurements_[0].count(k) > 0 && measurements_[1].count(k) > 0;
+    const bool complete =
+        measurements_.All([k](const auto& pending) { return pending.count(k) > 0; });
     if (!complete && !overdue) return;
     overdue = false;  // only the instant that was due goes without
     const auto started = std::chrono::steady_clock::now();
     estimator_.Predict(FromTick(tick->second));
-    for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
-      auto& pending = measurements_[static_cast<int>(role)];
+    for (const core::CameraRole role : core::kCameraRoles) {
+      auto& pending = measurements_[role];
       const auto measurement = pending.find(k);
       if (measurement == pending.end()) continue;  // real time: that camera is down or late
       estimator_.Correct(role, {measurement->second.pan, measurement->second.tilt},
@@ -188,11 +185,10 @@ std::optional<std::string> EstimatorService::WaitingFor() const {
     missing += what;
   };
   if (ticks_.count(k) == 0) add(std::string(topics::kTick) + " (from world)");
-  if (measurements_[0].count(k) == 0) {
-    add(topics::CameraMeasurement(core::CameraRole::kWide) + " (from camera/wide)");
-  }
-  if (measurements_[1].count(k) == 0) {
-    add(topics::CameraMeasurement(core::CameraRole::kTele) + " (from camera/tele)");
+  for (const core::CameraRole role : core::kCameraRoles) {
+    if (measurements_[role].count(k) == 0) {
+      add(topics::CameraMeasurement(role) + " (from camera/" + topics::CameraName(role) + ")");
+    }
   }
   return missing + " of instant " + std::to_string(k);
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "viewplan/core/estimator.hpp"
+#include "viewplan/core/roles.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/sample_checks.hpp"
@@ -52,13 +53,12 @@ class EstimatorService final : public Service {
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
   bool resumed_ = false;  // from its checkpoint: a restart
-  std::map<std::uint32_t, msg::StereoMeasurement> measurements_[2];
+  core::PerCamera<std::map<std::uint32_t, msg::StereoMeasurement>> measurements_;
   std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
   std::optional<transport::Writer<msg::Estimate>> localization_writer_;
   std::optional<transport::Writer<msg::Estimate>> tracker_writer_;
   transport::Reader<msg::Tick> tick_reader_;
-  transport::Reader<msg::StereoMeasurement> wide_reader_;
-  transport::Reader<msg::StereoMeasurement> tele_reader_;
+  core::PerCamera<transport::Reader<msg::StereoMeasurement>> measurement_readers_;
   // ROS 2: the estimated robot (pose with covariance, tf) and features (ellipsoids).
   transport::Writer<ros::PoseWithCovarianceStamped> ros_pose_;
   transport::Writer<ros::TFMessage> ros_tf_;

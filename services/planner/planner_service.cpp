@@ -88,13 +88,13 @@ PlannerService::PlannerService(transport::Participant& participant, const RunSet
       estimate_reader_(participant.CreateReader<msg::Estimate>(
           estimate_topic_, topics::LockstepQos(PartitionsOf(task)),
           [this](const msg::Estimate& estimate) { OnEstimate(estimate); })) {
-  if (task != PlannerTask::kObjectTracking) {
-    wide_writer_.emplace(participant.CreateWriter<msg::ViewCommand>(
-        topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos()));
-  }
-  if (task != PlannerTask::kSelfLocalization) {
-    tele_writer_.emplace(participant.CreateWriter<msg::ViewCommand>(
-        topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos()));
+  for (const core::CameraRole role : core::kCameraRoles) {
+    const bool commands = role == core::CameraRole::kWide ? task != PlannerTask::kObjectTracking
+                                                          : task != PlannerTask::kSelfLocalization;
+    if (commands) {
+      command_writers_[role].emplace(participant.CreateWriter<msg::ViewCommand>(
+          topics::CameraCommand(role), topics::LockstepQos()));
+    }
   }
 }
 
@@ -144,26 +144,28 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   const auto stamp = StampFor(settings_, instant.index);
-  const auto send = [&](transport::Writer<msg::ViewCommand>& writer, msg::ViewCommand command) {
+  const auto send = [&](core::CameraRole role, msg::ViewCommand command) {
     command.header.stamp = stamp;
-    writer.Write(command);
+    command_writers_[role]->Write(command);
   };
   switch (task_) {
     case PlannerTask::kSelfLocalization: {
       const core::CameraPlan plan = planner_.PlanSelfLocalization(state, instant, current_.wide);
       current_.wide = plan.direction;
-      send(*wide_writer_, ToCommand(core::CameraRole::kWide, instant.index, plan.direction,
-                                    std::nullopt, std::nullopt, plan.information_before, plan.gain,
-                                    plan.filter_updates, elapsed()));
+      send(core::CameraRole::kWide,
+           ToCommand(core::CameraRole::kWide, instant.index, plan.direction, std::nullopt,
+                     std::nullopt, plan.information_before, plan.gain, plan.filter_updates,
+                     elapsed()));
       break;
     }
     case PlannerTask::kObjectTracking: {
       const core::CameraPlan plan =
           planner_.PlanObjectTracking(state, RobotOf(estimate), instant, current_.tele);
       current_.tele = plan.direction;
-      send(*tele_writer_, ToCommand(core::CameraRole::kTele, instant.index, plan.direction,
-                                    std::nullopt, plan.target, plan.information_before, plan.gain,
-                                    plan.filter_updates, elapsed()));
+      send(core::CameraRole::kTele,
+           ToCommand(core::CameraRole::kTele, instant.index, plan.direction, std::nullopt,
+                     plan.target, plan.information_before, plan.gain, plan.filter_updates,
+                     elapsed()));
       break;
     }
     case PlannerTask::kDecide: {
@@ -173,10 +175,12 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
       const bool tracking = plan.task == core::Task::kObjectTracking;
       const double gain = tracking ? plan.ot_gain : plan.sl_gain;
       // Both commands carry the one decision's cost (the recorder counts it once).
-      send(*wide_writer_, ToCommand(core::CameraRole::kWide, instant.index, plan.wide, plan.task,
-                                    plan.target, 0.0, gain, plan.filter_updates, time));
-      send(*tele_writer_, ToCommand(core::CameraRole::kTele, instant.index, plan.tele, plan.task,
-                                    plan.target, 0.0, gain, plan.filter_updates, time));
+      for (const core::CameraRole role : core::kCameraRoles) {
+        const core::ViewDirection& direction =
+            role == core::CameraRole::kWide ? plan.wide : plan.tele;
+        send(role, ToCommand(role, instant.index, direction, plan.task, plan.target, 0.0, gain,
+                             plan.filter_updates, time));
+      }
       break;
     }
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/view_planner.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -53,8 +54,8 @@ class PlannerService final : public Service {
   /// writer's history, and the vendor may hand over newer samples first).
   std::map<int, msg::Estimate> early_estimates_;
   std::optional<msg::Estimate> newest_;  // real time: the one to plan from next
-  std::optional<transport::Writer<msg::ViewCommand>> wide_writer_;
-  std::optional<transport::Writer<msg::ViewCommand>> tele_writer_;
+  /// The cameras it commands: sl the wide, ot the tele, decide both.
+  core::PerCamera<std::optional<transport::Writer<msg::ViewCommand>>> command_writers_;
   std::string estimate_topic_;
   transport::Reader<msg::Estimate> estimate_reader_;
 };

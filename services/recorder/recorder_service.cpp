@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "viewplan/services/camera_readers.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
@@ -23,25 +24,15 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
               RecordPending();
             }
           })),
-      wide_commands_(participant.CreateReader<msg::ViewCommand>(
-          topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
-          [this](const msg::ViewCommand& command) {
-            OnCommand(core::CameraRole::kWide, command);
+      command_readers_(CameraReaders<msg::ViewCommand>(
+          participant, topics::CameraCommand, topics::LockstepQos(),
+          [this](core::CameraRole role, const msg::ViewCommand& command) {
+            OnCommand(role, command);
           })),
-      tele_commands_(participant.CreateReader<msg::ViewCommand>(
-          topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
-          [this](const msg::ViewCommand& command) {
-            OnCommand(core::CameraRole::kTele, command);
-          })),
-      wide_measurements_(participant.CreateReader<msg::StereoMeasurement>(
-          topics::CameraMeasurement(core::CameraRole::kWide), topics::LockstepQos(),
-          [this](const msg::StereoMeasurement& measurement) {
-            OnMeasurement(core::CameraRole::kWide, measurement);
-          })),
-      tele_measurements_(participant.CreateReader<msg::StereoMeasurement>(
-          topics::CameraMeasurement(core::CameraRole::kTele), topics::LockstepQos(),
-          [this](const msg::StereoMeasurement& measurement) {
-            OnMeasurement(core::CameraRole::kTele, measurement);
+      measurement_readers_(CameraReaders<msg::StereoMeasurement>(
+          participant, topics::CameraMeasurement, topics::LockstepQos(),
+          [this](core::CameraRole role, const msg::StereoMeasurement& measurement) {
+            OnMeasurement(role, measurement);
           })) {
   const auto on_estimate = [this](const std::string& topic, std::uint8_t filter) {
     return [this, topic, filter](const msg::Estimate& estimate) {
@@ -84,7 +75,7 @@ bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
 void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   const std::string topic = topics::CameraCommand(role);
   if (!Accept(topic, checks_.Command(command, role))) return;
-  auto& slot = inputs_[command.instant].command[static_cast<int>(role)];
+  auto& slot = inputs_[command.instant].command[role];
   if (!Keep(topic, command.instant, slot)) return;
   slot = command;
   RecordPending();
@@ -94,7 +85,7 @@ void RecorderService::OnMeasurement(core::CameraRole role,
                                     const msg::StereoMeasurement& measurement) {
   const std::string topic = topics::CameraMeasurement(role);
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
-  auto& slot = inputs_[measurement.instant].measurement[static_cast<int>(role)];
+  auto& slot = inputs_[measurement.instant].measurement[role];
   if (!Keep(topic, measurement.instant, slot)) return;
   slot = measurement;
   RecordPending();
@@ -106,8 +97,8 @@ bool RecorderService::Estimated(const InstantInputs& inputs) const {
 }
 
 bool RecorderService::Complete(const InstantInputs& inputs) const {
-  return Estimated(inputs) && inputs.command[0] && inputs.command[1] && inputs.measurement[0] &&
-         inputs.measurement[1];
+  const auto here = [](const auto& slot) { return slot.has_value(); };
+  return Estimated(inputs) && inputs.command.All(here) && inputs.measurement.All(here);
 }
 
 void RecorderService::Poll(std::chrono::steady_clock::time_point now) {
@@ -131,8 +122,8 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
 
     // The plan the views of instant k came from, as the commands tell it; a missing one
     // (real time, its planner down) as the camera kept it.
-    int seen[2] = {0, 0};
-    for (int c = 0; c < 2; ++c) {
+    core::PerCamera<int> seen;
+    for (const core::CameraRole c : core::kCameraRoles) {
       if (in.measurement[c]) {
         last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
         seen[c] = static_cast<int>(in.measurement[c]->observations.size());
@@ -143,11 +134,13 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
       if (!in.command[c]) ++gaps_.without_command[c];
     }
     const msg::ViewCommand none;
-    const msg::ViewCommand& wide = in.command[0] ? *in.command[0] : none;
-    const msg::ViewCommand& tele = in.command[1] ? *in.command[1] : none;
+    const auto& wide_command = in.command[core::CameraRole::kWide];
+    const auto& tele_command = in.command[core::CameraRole::kTele];
+    const msg::ViewCommand& wide = wide_command ? *wide_command : none;
+    const msg::ViewCommand& tele = tele_command ? *tele_command : none;
     core::Plan plan;
-    plan.wide = last_applied_[0];
-    plan.tele = last_applied_[1];
+    plan.wide = last_applied_[core::CameraRole::kWide];
+    plan.tele = last_applied_[core::CameraRole::kTele];
     const bool decoupled = settings_.strategy == core::Strategy::kS3;
     if (!decoupled) {
       plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
@@ -157,8 +150,9 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
     if (tracking.has_target) plan.target = tracking.target_id;
     plan.filter_updates = static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates
                                                      : wide.filter_updates);
-    result_.instants.push_back(core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth,
-                                                   localization, objects, plan, seen[0], seen[1]));
+    result_.instants.push_back(
+        core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth, localization, objects,
+                            plan, seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]));
 
     std::vector<core::TrueFeature> estimated;
     // The tracker first: a static object is in both of S3's filters, and its estimate as a
@@ -217,14 +211,13 @@ std::optional<std::string> RecorderService::WaitingFor() const {
           " (from estimator)");
   if (decoupled)
     add(in.tracker.has_value(), std::string(topics::kTrackerEstimate) + " (from estimator)");
-  add(in.command[0].has_value(),
-      topics::CameraCommand(core::CameraRole::kWide) + " (from its planner)");
-  add(in.command[1].has_value(),
-      topics::CameraCommand(core::CameraRole::kTele) + " (from its planner)");
-  add(in.measurement[0].has_value(),
-      topics::CameraMeasurement(core::CameraRole::kWide) + " (from camera/wide)");
-  add(in.measurement[1].has_value(),
-      topics::CameraMeasurement(core::CameraRole::kTele) + " (from camera/tele)");
+  for (const core::CameraRole role : core::kCameraRoles) {
+    add(in.command[role].has_value(), topics::CameraCommand(role) + " (from its planner)");
+  }
+  for (const core::CameraRole role : core::kCameraRoles) {
+    add(in.measurement[role].has_value(),
+        topics::CameraMeasurement(role) + " (from camera/" + topics::CameraName(role) + ")");
+  }
   return missing + " of instant " + std::to_string(k);
 }
 

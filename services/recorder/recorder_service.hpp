@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/results.hpp"
@@ -41,8 +42,8 @@ class RecorderService final : public Service {
     std::optional<core::Truth> truth;
     std::optional<msg::Estimate> localization;  // coupled or localization filter
     std::optional<msg::Estimate> tracker;
-    std::optional<msg::ViewCommand> command[2];
-    std::optional<msg::StereoMeasurement> measurement[2];
+    core::PerCamera<std::optional<msg::ViewCommand>> command;
+    core::PerCamera<std::optional<msg::StereoMeasurement>> measurement;
     std::optional<std::chrono::steady_clock::time_point> estimated_at;
   };
   void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
@@ -68,15 +69,13 @@ class RecorderService final : public Service {
   } times_;
   bool written_ = false;
   GapCounts gaps_;
-  core::ViewDirection last_applied_[2];
+  core::PerCamera<core::ViewDirection> last_applied_;
   transport::Reader<msg::GroundTruth> truth_reader_;
   std::optional<transport::Reader<msg::Estimate>> coupled_reader_;
   std::optional<transport::Reader<msg::Estimate>> localization_reader_;
   std::optional<transport::Reader<msg::Estimate>> tracker_reader_;
-  transport::Reader<msg::ViewCommand> wide_commands_;
-  transport::Reader<msg::ViewCommand> tele_commands_;
-  transport::Reader<msg::StereoMeasurement> wide_measurements_;
-  transport::Reader<msg::StereoMeasurement> tele_measurements_;
+  core::PerCamera<transport::Reader<msg::ViewCommand>> command_readers_;
+  core::PerCamera<transport::Reader<msg::StereoMeasurement>> measurement_readers_;
 };
 
 }  // namespace viewplan::services

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <string>
 
+#include "viewplan/services/camera_readers.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -15,15 +16,10 @@ WorldService::WorldService(transport::Participant& participant, const RunSetting
       tick_writer_(participant.CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos())),
       truth_writer_(
           participant.CreateWriter<msg::GroundTruth>(topics::kTruth, topics::LockstepQos())),
-      wide_commands_(participant.CreateReader<msg::ViewCommand>(
-          topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
-          [this](const msg::ViewCommand& command) {
-            OnCommand(core::CameraRole::kWide, command);
-          })),
-      tele_commands_(participant.CreateReader<msg::ViewCommand>(
-          topics::CameraCommand(core::CameraRole::kTele), topics::LockstepQos(),
-          [this](const msg::ViewCommand& command) {
-            OnCommand(core::CameraRole::kTele, command);
+      command_readers_(CameraReaders<msg::ViewCommand>(
+          participant, topics::CameraCommand, topics::LockstepQos(),
+          [this](core::CameraRole role, const msg::ViewCommand& command) {
+            OnCommand(role, command);
           })),
       ros_true_pose_(participant.CreateWriter<ros::PoseStamped>(
           ros::Topic(settings.ros_namespace, "robot/true_pose"), ros::DefaultQos())),
@@ -41,7 +37,7 @@ void WorldService::Start() {
 
 void WorldService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   if (!Accept(topics::CameraCommand(role), checks_.Command(command, role))) return;
-  ++commands_[static_cast<int>(role)][command.instant];
+  ++commands_[role][command.instant];
   AdvanceLockstep();
 }
 
@@ -50,7 +46,9 @@ void WorldService::AdvanceLockstep() {
   // Instant k starts when both cameras know where to look at k.
   while (!Finished()) {
     const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
-    if (commands_[0].count(next) == 0 || commands_[1].count(next) == 0) return;
+    if (!commands_.All([next](const auto& commanded) { return commanded.count(next) > 0; })) {
+      return;
+    }
     Advance();
   }
 }
@@ -95,8 +93,8 @@ std::optional<std::string> WorldService::WaitingFor() const {
   if (Finished() || settings_.mode != Mode::kLockstep) return std::nullopt;
   const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
   std::string missing;
-  for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
-    if (commands_[static_cast<int>(role)].count(next) == 0) {
+  for (const core::CameraRole role : core::kCameraRoles) {
+    if (commands_[role].count(next) == 0) {
       if (!missing.empty()) missing += " and ";
       missing += topics::CameraCommand(role);
     }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
@@ -38,13 +39,12 @@ class WorldService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::World world_;
-  std::map<std::uint32_t, int> commands_[2];  // per camera: instants commanded
+  core::PerCamera<std::map<std::uint32_t, int>> commands_;  // instants commanded
   bool started_ = false;
   std::chrono::steady_clock::time_point start_time_;
   transport::Writer<msg::Tick> tick_writer_;
   transport::Writer<msg::GroundTruth> truth_writer_;
-  transport::Reader<msg::ViewCommand> wide_commands_;
-  transport::Reader<msg::ViewCommand> tele_commands_;
+  core::PerCamera<transport::Reader<msg::ViewCommand>> command_readers_;
   // ROS 2 (simulation only): the true head pose, landmarks and objects.
   transport::Writer<ros::PoseStamped> ros_true_pose_;
   transport::Writer<ros::MarkerArray> ros_truth_markers_;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "viewplan/core/evaluation.hpp"
+#include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
 
@@ -59,6 +60,14 @@ StageTime Describe(std::vector<double> seconds) {
 }
 
 namespace {
+
+// {"tele": n, "wide": n}: one count per camera, by the camera's name.
+nlohmann::json PerCameraJson(const core::PerCamera<std::uint64_t>& counts) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const core::CameraRole role : core::kCameraRoles)
+    json[topics::CameraName(role)] = counts[role];
+  return json;
+}
 
 // Round-trip precision: the CSV of a distributed run and of an in-process run are compared
 // byte for byte.
@@ -158,11 +167,8 @@ void WriteRunFiles(const std::string& out_dir, const RunReport& report) {
       {"mean_foot_nees", result.mean_foot_nees},
       {"mean_object_nees", result.mean_object_nees},
       {"deadline_misses", report.deadline_misses},
-      {"instants_without_measurement",
-       {{"wide", report.gaps.without_measurement[0]},
-        {"tele", report.gaps.without_measurement[1]}}},
-      {"instants_without_command",
-       {{"wide", report.gaps.without_command[0]}, {"tele", report.gaps.without_command[1]}}},
+      {"instants_without_measurement", PerCameraJson(report.gaps.without_measurement)},
+      {"instants_without_command", PerCameraJson(report.gaps.without_command)},
       {"compute",
        {{"planning", StageJson(report.planning)},
         {"estimation", StageJson(report.estimation)},

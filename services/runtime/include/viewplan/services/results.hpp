@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/run_settings.hpp"
@@ -38,10 +39,10 @@ struct StageTime {
 StageTime Describe(std::vector<double> seconds);
 
 /// Real time: instants recorded without a camera's measurement or a planner's command
-/// ([0] wide, [1] tele), because the service was down or late.
+/// (per camera), because the service was down or late.
 struct GapCounts {
-  std::uint64_t without_measurement[2] = {0, 0};
-  std::uint64_t without_command[2] = {0, 0};
+  core::PerCamera<std::uint64_t> without_measurement;
+  core::PerCamera<std::uint64_t> without_command;
 };
 
 struct RunReport {
