@@ -373,248 +373,326 @@ const char* StateName(std::uint8_t state) {
   return "?";
 }
 
-}  // namespace
+// The supervisor's own participant. With DDS Security it joins under its own identity,
+// which the vendor reads from the environment when the participant is created; then the
+// environment is as it was, for the services it starts.
+std::unique_ptr<transport::Participant> CreateSupervisorParticipant(
+    const SupervisorOptions& options) {
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved;
+  if (!options.security_dir.empty()) {
+    for (const std::string& variable : SecurityEnvironment(options.security_dir, "supervisor")) {
+      const std::string name = variable.substr(0, variable.find('='));
+      const char* before = std::getenv(name.c_str());
+      saved.emplace_back(name, before ? std::optional<std::string>(before) : std::nullopt);
+      setenv(name.c_str(), variable.substr(name.size() + 1).c_str(), 1);
+    }
+  }
+  auto participant = transport::CreateDdsParticipant({options.domain, "supervisor"});
+  for (const auto& [name, before] : saved) {
+    if (before) {
+      setenv(name.c_str(), before->c_str(), 1);
+    } else {
+      unsetenv(name.c_str());
+    }
+  }
+  return participant;
+}
 
-RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool>& interrupted) {
-  const RunSettings& settings = options.settings;
-  const std::vector<ServiceSpec> services = ServicesOf(settings.strategy);
-  const std::string run_name = RunName(settings.strategy, settings.seed);
-  RemoveRunFiles(options);
-  if (!settings.timing_dir.empty()) fs::create_directories(settings.timing_dir);
+// The run's settings as a service process takes them (AddRunOptions, service_main.cpp).
+std::vector<std::string> ServiceArguments(const RunSettings& settings, std::uint32_t domain) {
+  char timeout[32];
+  std::snprintf(timeout, sizeof timeout, "%g", static_cast<double>(settings.timeout.count()) / 1e3);
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", settings.rate_hz);
+  std::vector<std::string> arguments = {"--scenario",      settings.scenario_path,
+                                        "--strategy",      core::StrategyName(settings.strategy),
+                                        "--seed",          std::to_string(settings.seed),
+                                        "--domain",        std::to_string(domain),
+                                        "--mode",          ModeName(settings.mode),
+                                        "--rate",          rate,
+                                        "--timeout",       timeout,
+                                        "--ros-namespace", settings.ros_namespace};
+  if (settings.accept_external_commands) arguments.push_back("--accept-external-commands");
+  if (settings.ros_subscribers > 0) {
+    arguments.push_back("--ros-subscribers");
+    arguments.push_back(std::to_string(settings.ros_subscribers));
+  }
+  if (!settings.timing_dir.empty()) {
+    arguments.push_back("--timing-dir");
+    arguments.push_back(settings.timing_dir);
+  }
+  return arguments;
+}
 
-  std::shared_ptr<transport::InProcessNetwork> network;
-  std::unique_ptr<transport::Participant> participant;
-  std::unique_ptr<Launcher> launcher;
-  ExternalLauncher* external = nullptr;  // owned by `launcher`
-  if (options.transport == TransportKind::kInProcess) {
-    network = transport::CreateInProcessNetwork();
-    participant = transport::CreateInProcessParticipant(network, {options.domain, "supervisor"});
-    launcher = std::make_unique<ThreadLauncher>(options, network);
+/// One run from the supervisor's side of the run protocol (docs/architecture.md): start
+/// the services, START when all are READY, STOP when the recorder is DONE, wait for them
+/// to exit; restart a dead one if allowed, else stop them all and say why.
+class Supervision {
+ public:
+  Supervision(const SupervisorOptions& options, const std::atomic<bool>& interrupted);
+  RunOutcome Run();
+
+ private:
+  enum class Phase { kStarting, kRunning, kStopping };
+
+  void OnStatus(const Status& status);
+  void Send(std::uint8_t command, const std::string& reason);
+  /// Sends ABORT, stops every service (killing those still there after 3 s), and removes
+  /// the run's files.
+  RunOutcome Abort(const std::string& message);
+  /// A service that ended: restarted later if it may be, else what ends the run (except
+  /// a clean exit after STOP).
+  std::optional<std::string> OnEnded(const Ended& ended);
+  std::optional<std::string> StartDueRestarts(Clock::time_point now);
+  /// Starting: START once every service is READY (or fail after the start timeout).
+  std::optional<std::string> StartWhenReady(Clock::time_point now);
+  /// Running: STOP once the recorder is DONE, and the progress line.
+  void StopWhenRecorded(Clock::time_point now);
+  RunOutcome Completed() const;
+
+  const SupervisorOptions& options_;
+  const RunSettings& settings_;
+  const std::atomic<bool>& interrupted_;
+  const std::vector<ServiceSpec> services_;
+  const std::string run_name_;
+  const int instants_;
+  const bool may_restart_;
+  std::shared_ptr<transport::InProcessNetwork> network_;  // in-process runs only
+  std::unique_ptr<transport::Participant> participant_;
+  std::unique_ptr<Launcher> launcher_;
+  std::map<std::string, Status> states_;
+  std::uint64_t ignored_statuses_ = 0;
+  std::string failure_;  // a service said FAILED
+  std::optional<transport::Reader<Status>> status_reader_;
+  std::optional<transport::Writer<Control>> control_writer_;
+
+  Phase phase_ = Phase::kStarting;
+  Clock::time_point started_;
+  Clock::time_point stop_sent_;
+  Clock::time_point last_print_;
+  bool hung_at_stop_ = false;
+  std::map<std::string, int> restarted_;
+  std::map<std::string, Clock::time_point> restart_due_;  // dead, to be started again
+};
+
+Supervision::Supervision(const SupervisorOptions& options, const std::atomic<bool>& interrupted)
+    : options_(options),
+      settings_(options.settings),
+      interrupted_(interrupted),
+      services_(ServicesOf(settings_.strategy)),
+      run_name_(RunName(settings_.strategy, settings_.seed)),
+      instants_(static_cast<int>(core::Schedule(settings_.scenario.walk).size())),
+      may_restart_(options.restarts > 0 && settings_.mode == Mode::kRealtime &&
+                   options.transport == TransportKind::kDds && options.launch_services) {
+  RemoveRunFiles(options_);
+  if (!settings_.timing_dir.empty()) fs::create_directories(settings_.timing_dir);
+  ExternalLauncher* external = nullptr;  // owned by launcher_
+  if (options_.transport == TransportKind::kInProcess) {
+    network_ = transport::CreateInProcessNetwork();
+    participant_ = transport::CreateInProcessParticipant(network_, {options_.domain, "supervisor"});
+    launcher_ = std::make_unique<ThreadLauncher>(options_, network_);
   } else {
-    // Its own identity, read by the vendor when this process creates its participant;
-    // then the environment is as it was, for the services it starts.
-    std::vector<std::pair<std::string, std::optional<std::string>>> saved;
-    if (!options.security_dir.empty()) {
-      for (const std::string& variable : SecurityEnvironment(options.security_dir, "supervisor")) {
-        const std::string name = variable.substr(0, variable.find('='));
-        const char* before = std::getenv(name.c_str());
-        saved.emplace_back(name, before ? std::optional<std::string>(before) : std::nullopt);
-        setenv(name.c_str(), variable.substr(name.size() + 1).c_str(), 1);
-      }
-    }
-    participant = transport::CreateDdsParticipant({options.domain, "supervisor"});
-    for (const auto& [name, before] : saved) {
-      if (before) {
-        setenv(name.c_str(), before->c_str(), 1);
-      } else {
-        unsetenv(name.c_str());
-      }
-    }
-    char timeout[32];
-    std::snprintf(timeout, sizeof timeout, "%g",
-                  static_cast<double>(settings.timeout.count()) / 1e3);
-    char rate[32];
-    std::snprintf(rate, sizeof rate, "%g", settings.rate_hz);
-    std::vector<std::string> arguments = {"--scenario",      settings.scenario_path,
-                                          "--strategy",      core::StrategyName(settings.strategy),
-                                          "--seed",          std::to_string(settings.seed),
-                                          "--domain",        std::to_string(options.domain),
-                                          "--mode",          ModeName(settings.mode),
-                                          "--rate",          rate,
-                                          "--timeout",       timeout,
-                                          "--ros-namespace", settings.ros_namespace};
-    if (settings.accept_external_commands) arguments.push_back("--accept-external-commands");
-    if (settings.ros_subscribers > 0) {
-      arguments.push_back("--ros-subscribers");
-      arguments.push_back(std::to_string(settings.ros_subscribers));
-    }
-    if (!settings.timing_dir.empty()) {
-      arguments.push_back("--timing-dir");
-      arguments.push_back(settings.timing_dir);
-    }
-    if (options.launch_services) {
-      launcher = std::make_unique<ProcessLauncher>(options, std::move(arguments));
+    participant_ = CreateSupervisorParticipant(options_);
+    if (options_.launch_services) {
+      launcher_ =
+          std::make_unique<ProcessLauncher>(options_, ServiceArguments(settings_, options_.domain));
     } else {
       external = new ExternalLauncher();
-      launcher.reset(external);
+      launcher_.reset(external);
     }
   }
-
-  std::map<std::string, Status> states;
-  std::uint64_t ignored_statuses = 0;
-  std::string failure;
-  auto status_reader = participant->CreateReader<Status>(
-      topics::kRunStatus, topics::StatusReaderQos(), [&](const Status& status) {
-        // Only this run's services, in a state they can be in: a stray or hostile writer
-        // must not start, stop or fail the run with a made-up status.
-        const bool ours =
-            std::any_of(services.begin(), services.end(),
-                        [&](const ServiceSpec& spec) { return spec.name == status.service; });
-        if (!ours || status.state > StatusCode::FAILED) {
-          if (++ignored_statuses == 1 || ignored_statuses % 1000 == 0) {
-            std::cerr << "viewplan run: ignored " << ignored_statuses << " status sample(s) on "
-                      << topics::kRunStatus << " (service '" << status.service << "', state "
-                      << static_cast<int>(status.state) << ") not of this run's services\n";
-          }
-          return;
-        }
-        states[status.service] = status;
-        if (status.state == StatusCode::FAILED && failure.empty()) {
-          failure = launcher->Describe(status.service) + " failed: " + status.message;
-        }
-      });
+  status_reader_.emplace(
+      participant_->CreateReader<Status>(topics::kRunStatus, topics::StatusReaderQos(),
+                                         [this](const Status& status) { OnStatus(status); }));
   if (external) {
-    external->WatchStatusWriters([&status_reader] { return status_reader.Status().matched; });
+    external->WatchStatusWriters([this] { return status_reader_->Status().matched; });
   }
-  auto control_writer =
-      participant->CreateWriter<Control>(topics::kRunControl, topics::ControlQos());
-  const auto send = [&](std::uint8_t command, const std::string& reason) {
-    Control control;
-    control.command = command;
-    control.run_name = run_name;
-    control.scenario = settings.scenario_path;
-    control.strategy = core::StrategyName(settings.strategy);
-    control.seed = settings.seed;
-    control.reason = reason;
-    control_writer.Write(control);
-  };
+  control_writer_.emplace(
+      participant_->CreateWriter<Control>(topics::kRunControl, topics::ControlQos()));
+}
 
-  const auto abort_run = [&](const std::string& message) {
-    send(ControlCode::ABORT, message);
-    launcher->TerminateAll();
-    const auto deadline = Clock::now() + std::chrono::seconds(3);
-    while (launcher->AnyRunning() && Clock::now() < deadline) {
-      launcher->Reap();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+void Supervision::OnStatus(const Status& status) {
+  // Only this run's services, in a state they can be in: a stray or hostile writer must
+  // not start, stop or fail the run with a made-up status.
+  const bool ours = std::any_of(services_.begin(), services_.end(), [&](const ServiceSpec& spec) {
+    return spec.name == status.service;
+  });
+  if (!ours || status.state > StatusCode::FAILED) {
+    if (++ignored_statuses_ == 1 || ignored_statuses_ % 1000 == 0) {
+      std::cerr << "viewplan run: ignored " << ignored_statuses_ << " status sample(s) on "
+                << topics::kRunStatus << " (service '" << status.service << "', state "
+                << static_cast<int>(status.state) << ") not of this run's services\n";
     }
-    launcher->KillAll();
-    RemoveRunFiles(options);
-    return RunOutcome{1, message, {}};
-  };
-
-  try {
-    for (const ServiceSpec& spec : services) launcher->Start(spec);
-  } catch (const std::exception& error) {
-    return abort_run(error.what());
+    return;
   }
+  states_[status.service] = status;
+  if (status.state == StatusCode::FAILED && failure_.empty()) {
+    failure_ = launcher_->Describe(status.service) + " failed: " + status.message;
+  }
+}
 
-  enum class Phase { kStarting, kRunning, kStopping } phase = Phase::kStarting;
-  auto stop_sent = Clock::now();
-  bool hung_at_stop = false;
-  const auto started = Clock::now();
-  auto last_print = Clock::now();
-  std::vector<std::string> ended_ok;
-  std::map<std::string, int> restarted;
-  std::map<std::string, Clock::time_point> restart_due;  // dead, to be started again
-  const bool may_restart = options.restarts > 0 && settings.mode == Mode::kRealtime &&
-                           options.transport == TransportKind::kDds && options.launch_services;
-  const int instants = static_cast<int>(core::Schedule(settings.scenario.walk).size());
+void Supervision::Send(std::uint8_t command, const std::string& reason) {
+  Control control;
+  control.command = command;
+  control.run_name = run_name_;
+  control.scenario = settings_.scenario_path;
+  control.strategy = core::StrategyName(settings_.strategy);
+  control.seed = settings_.seed;
+  control.reason = reason;
+  control_writer_->Write(control);
+}
+
+RunOutcome Supervision::Abort(const std::string& message) {
+  Send(ControlCode::ABORT, message);
+  launcher_->TerminateAll();
+  const auto deadline = Clock::now() + std::chrono::seconds(3);
+  while (launcher_->AnyRunning() && Clock::now() < deadline) {
+    launcher_->Reap();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  launcher_->KillAll();
+  RemoveRunFiles(options_);
+  return RunOutcome{1, message, {}};
+}
+
+std::optional<std::string> Supervision::OnEnded(const Ended& ended) {
+  if (phase_ == Phase::kStopping && ended.exit_code == 0) return std::nullopt;
+  const auto state = states_.find(ended.name);
+  std::string message = launcher_->Describe(ended.name) + " " + ended.how;
+  // The world (the truth) and the recorder (the results) hold the run itself: they are
+  // not restarted; the cameras, planners and estimator can take up where it is.
+  const bool restartable = ended.name != "world" && ended.name != "recorder";
+  if (may_restart_ && restartable && phase_ == Phase::kRunning &&
+      restarted_[ended.name] < options_.restarts) {
+    // Real time goes on without it; it comes back and joins at the present instant.
+    ++restarted_[ended.name];
+    std::cerr << "viewplan run: " << message
+              << (state != states_.end()
+                      ? " at instant " + std::to_string(state->second.last_instant)
+                      : std::string())
+              << "; restarting it in " << options_.restart_delay.count() << " ms ("
+              << restarted_[ended.name] << " of " << options_.restarts << ")\n";
+    restart_due_[ended.name] = Clock::now() + options_.restart_delay;
+    return std::nullopt;
+  }
+  if (state != states_.end() && state->second.state == StatusCode::FAILED) {
+    message += ": " + state->second.message;
+  } else if (state != states_.end()) {
+    message += " at instant " + std::to_string(state->second.last_instant) + " (last state " +
+               StateName(state->second.state) + ")";
+  }
+  if (phase_ != Phase::kStopping) message += ", before the run was over";
+  return message + "; stopped the other services";
+}
+
+std::optional<std::string> Supervision::StartDueRestarts(Clock::time_point now) {
+  for (auto due = restart_due_.begin(); due != restart_due_.end();) {
+    if (due->second > now) {
+      ++due;
+      continue;
+    }
+    const auto spec = std::find_if(services_.begin(), services_.end(),
+                                   [&](const ServiceSpec& s) { return s.name == due->first; });
+    try {
+      launcher_->Start(*spec);
+    } catch (const std::exception& error) {
+      return due->first + " could not be restarted: " + error.what();
+    }
+    due = restart_due_.erase(due);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Supervision::StartWhenReady(Clock::time_point now) {
+  std::string missing;
+  for (const ServiceSpec& spec : services_) {
+    const auto state = states_.find(spec.name);
+    if (state == states_.end() || state->second.state == StatusCode::STARTING) {
+      missing += (missing.empty() ? "" : ", ") + spec.name;
+    }
+  }
+  if (missing.empty()) {
+    Send(ControlCode::START, "");
+    phase_ = Phase::kRunning;
+  } else if (now - started_ > options_.start_timeout) {
+    return "no READY within " + std::to_string(options_.start_timeout.count() / 1000) + " s from " +
+           missing;
+  }
+  return std::nullopt;
+}
+
+void Supervision::StopWhenRecorded(Clock::time_point now) {
+  const auto recorder = states_.find("recorder");
+  if (recorder != states_.end() && recorder->second.state == StatusCode::DONE) {
+    Send(ControlCode::STOP, "");
+    phase_ = Phase::kStopping;
+    stop_sent_ = now;
+  }
+  if (options_.progress && now - last_print_ > std::chrono::milliseconds(250)) {
+    const int done =
+        recorder == states_.end() ? 0 : static_cast<int>(recorder->second.last_instant) + 1;
+    std::fprintf(stderr, "\r%s: instant %d/%d", run_name_.c_str(),
+                 phase_ == Phase::kStopping ? instants_ : std::min(done, instants_), instants_);
+    last_print_ = now;
+  }
+}
+
+RunOutcome Supervision::Run() {
+  try {
+    for (const ServiceSpec& spec : services_) launcher_->Start(spec);
+  } catch (const std::exception& error) {
+    return Abort(error.what());
+  }
+  started_ = last_print_ = stop_sent_ = Clock::now();
   while (true) {
-    participant->Dispatch(std::chrono::milliseconds(20));
-    if (interrupted) return abort_run("interrupted");
-    if (!failure.empty()) return abort_run(failure);
-    for (const Ended& ended : launcher->Reap()) {
-      if (phase == Phase::kStopping && ended.exit_code == 0) {
-        ended_ok.push_back(ended.name);
-        continue;
-      }
-      const auto state = states.find(ended.name);
-      std::string message = launcher->Describe(ended.name) + " " + ended.how;
-      // The world (the truth) and the recorder (the results) hold the run itself: they are
-      // not restarted; the cameras, planners and estimator can take up where it is.
-      const bool restartable = ended.name != "world" && ended.name != "recorder";
-      if (may_restart && restartable && phase == Phase::kRunning &&
-          restarted[ended.name] < options.restarts) {
-        // Real time goes on without it; it comes back and joins at the present instant.
-        ++restarted[ended.name];
-        std::cerr << "viewplan run: " << message
-                  << (state != states.end()
-                          ? " at instant " + std::to_string(state->second.last_instant)
-                          : std::string())
-                  << "; restarting it in " << options.restart_delay.count() << " ms ("
-                  << restarted[ended.name] << " of " << options.restarts << ")\n";
-        restart_due[ended.name] = Clock::now() + options.restart_delay;
-        continue;
-      }
-      if (state != states.end() && state->second.state == StatusCode::FAILED) {
-        message += ": " + state->second.message;
-      } else if (state != states.end()) {
-        message += " at instant " + std::to_string(state->second.last_instant) + " (last state " +
-                   StateName(state->second.state) + ")";
-      }
-      if (phase != Phase::kStopping) message += ", before the run was over";
-      return abort_run(message + "; stopped the other services");
+    participant_->Dispatch(std::chrono::milliseconds(20));
+    if (interrupted_) return Abort("interrupted");
+    if (!failure_.empty()) return Abort(failure_);
+    for (const Ended& ended : launcher_->Reap()) {
+      if (const auto why = OnEnded(ended)) return Abort(*why);
     }
     const auto now = Clock::now();
-    for (auto due = restart_due.begin(); due != restart_due.end();) {
-      if (due->second > now) {
-        ++due;
-        continue;
+    if (const auto why = StartDueRestarts(now)) return Abort(*why);
+    if (phase_ == Phase::kStarting) {
+      if (const auto why = StartWhenReady(now)) return Abort(*why);
+    } else if (phase_ == Phase::kRunning) {
+      StopWhenRecorded(now);
+    } else if (!launcher_->AnyRunning()) {
+      if (options_.progress) {
+        std::fprintf(stderr, "\r%s: instant %d/%d\n", run_name_.c_str(), instants_, instants_);
       }
-      const auto spec = std::find_if(services.begin(), services.end(),
-                                     [&](const ServiceSpec& s) { return s.name == due->first; });
-      try {
-        launcher->Start(*spec);
-      } catch (const std::exception& error) {
-        return abort_run(due->first + " could not be restarted: " + error.what());
-      }
-      due = restart_due.erase(due);
-    }
-    if (phase == Phase::kStarting) {
-      std::string missing;
-      for (const ServiceSpec& spec : services) {
-        const auto state = states.find(spec.name);
-        if (state == states.end() || state->second.state == StatusCode::STARTING) {
-          missing += (missing.empty() ? "" : ", ") + spec.name;
-        }
-      }
-      if (missing.empty()) {
-        send(ControlCode::START, "");
-        phase = Phase::kRunning;
-      } else if (now - started > options.start_timeout) {
-        return abort_run("no READY within " + std::to_string(options.start_timeout.count() / 1000) +
-                         " s from " + missing);
-      }
-    } else if (phase == Phase::kRunning) {
-      const auto recorder = states.find("recorder");
-      if (recorder != states.end() && recorder->second.state == StatusCode::DONE) {
-        send(ControlCode::STOP, "");
-        phase = Phase::kStopping;
-        stop_sent = now;
-      }
-      if (options.progress && now - last_print > std::chrono::milliseconds(250)) {
-        const int done =
-            recorder == states.end() ? 0 : static_cast<int>(recorder->second.last_instant) + 1;
-        std::fprintf(stderr, "\r%s: instant %d/%d", run_name.c_str(),
-                     phase == Phase::kStopping ? instants : std::min(done, instants), instants);
-        last_print = now;
-      }
-    } else if (!launcher->AnyRunning()) {
-      if (options.progress)
-        std::fprintf(stderr, "\r%s: instant %d/%d\n", run_name.c_str(), instants, instants);
       break;
     }
-    if (phase == Phase::kStopping && now - stop_sent > std::chrono::seconds(10)) {
+    if (phase_ == Phase::kStopping && now - stop_sent_ > std::chrono::seconds(10)) {
       // The results are complete (the recorder is DONE); a service that hangs on its way
       // out is killed and reported, and the run still counts.
-      launcher->KillAll();
-      hung_at_stop = true;
+      launcher_->KillAll();
+      hung_at_stop_ = true;
       break;
     }
   }
-  std::string message = run_name + " complete";
-  const std::map<std::string, double> cpu_seconds = launcher->CpuSeconds();
-  if (hung_at_stop) message += "; some services did not exit within 10 s of STOP and were killed";
-  for (const auto& [name, count] : restarted) {
+  return Completed();
+}
+
+RunOutcome Supervision::Completed() const {
+  std::string message = run_name_ + " complete";
+  if (hung_at_stop_) message += "; some services did not exit within 10 s of STOP and were killed";
+  for (const auto& [name, count] : restarted_) {
     message += "; " + name + " was restarted " + std::to_string(count) + " time(s)";
   }
-  for (const auto& [name, status] : states) {
+  for (const auto& [name, status] : states_) {
     if (status.rejected_samples > 0) {
       message +=
           "; " + name + " rejected " + std::to_string(status.rejected_samples) + " sample(s)";
     }
   }
-  return {0, message, cpu_seconds};
+  return {0, message, launcher_->CpuSeconds()};
+}
+
+}  // namespace
+
+RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool>& interrupted) {
+  return Supervision(options, interrupted).Run();
 }
 
 std::string SecurityIdentity(const std::string& service) {
