@@ -24,6 +24,13 @@ x-viewplan: &viewplan
   environment:
     CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml
     FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/dds/fastdds.xml
+    # Every service reads its run settings from VIEWPLAN_<SETTING> when not given on its
+    # command line (the one field list, services/runtime/include/viewplan/services/
+    # run_settings.hpp). Inside the containers VIEWPLAN_SCENARIO is the file's path.
+    VIEWPLAN_SCENARIO: /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
+    VIEWPLAN_STRATEGY: ${VIEWPLAN_STRATEGY:-S3}
+    VIEWPLAN_SEED: ${VIEWPLAN_SEED:-1}
+    VIEWPLAN_DOMAIN: ${VIEWPLAN_DOMAIN:-7}
   volumes:
     - ${VIEWPLAN_SCENARIOS:-../scenarios}:/etc/viewplan/scenarios:ro
     - ./dds:/etc/viewplan/dds:ro
@@ -42,47 +49,26 @@ services:
       --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
   world:
     <<: *viewplan
-    command: >-
-      viewplan_world
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_world
   camera-wide:
     <<: *viewplan
-    command: >-
-      viewplan_camera --name wide
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_camera --name wide
   camera-tele:
     <<: *viewplan
-    command: >-
-      viewplan_camera --name tele
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_camera --name tele
   estimator:
     <<: *viewplan
-    command: >-
-      viewplan_estimator
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_estimator
   planner-1:
     <<: *viewplan
-    command: >-
-      viewplan_planner --task ${VIEWPLAN_PLANNER_1:-sl}
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_planner --task ${VIEWPLAN_PLANNER_1:-sl}
   planner-2:
     <<: *viewplan
-    command: >-
-      viewplan_planner --task ${VIEWPLAN_PLANNER_2:-ot}
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_planner --task ${VIEWPLAN_PLANNER_2:-ot}
   recorder:
     <<: *viewplan
     volumes:
       - ${VIEWPLAN_SCENARIOS:-../scenarios}:/etc/viewplan/scenarios:ro
       - ./dds:/etc/viewplan/dds:ro
       - ${VIEWPLAN_RESULTS:-../results/compose}:/results
-    command: >-
-      viewplan_recorder --out /results
-      --scenario /etc/viewplan/scenarios/${VIEWPLAN_SCENARIO:-paper_dynamic.yaml}
-      --strategy ${VIEWPLAN_STRATEGY:-S3} --seed ${VIEWPLAN_SEED:-1} --domain ${VIEWPLAN_DOMAIN:-7}
+    command: viewplan_recorder --out /results

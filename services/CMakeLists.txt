@@ -12,6 +12,7 @@ add_library(viewplan_runtime STATIC
   runtime/src/service.cpp
   runtime/src/service_main.cpp
   runtime/src/service_registry.cpp
+  runtime/src/setting_options.cpp
   runtime/src/results.cpp
   runtime/src/ros_outputs.cpp
   runtime/src/timing_log.cpp)

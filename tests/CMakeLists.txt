@@ -144,6 +144,13 @@ viewplan_set_warnings(services_test)
 add_test(NAME services_inproc COMMAND services_test)
 set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
 
+# The run settings' one field list (services/runtime/include/viewplan/services/setting_options.hpp).
+add_executable(setting_options_test runtime/setting_options_test.cpp)
+target_link_libraries(setting_options_test PRIVATE viewplan::runtime GTest::gmock GTest::gtest_main)
+viewplan_set_warnings(setting_options_test)
+add_test(NAME runtime_setting_options COMMAND setting_options_test)
+set_tests_properties(runtime_setting_options PROPERTIES LABELS unit TIMEOUT 60)
+
 add_executable(sweep_test services/sweep_test.cpp)
 target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(sweep_test)

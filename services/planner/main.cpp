@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sl", "ot", "decide", "none"}));
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   if (task == "none") {
-    std::cout << "viewplan_planner: --task none: this strategy (" << options.strategy
+    std::cout << "viewplan_planner: --task none: this strategy ("
+              << viewplan::core::StrategyName(options.settings.strategy)
               << ") needs no planner here\n";
     return 0;
   }

@@ -372,7 +372,7 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
   run.settings.rate_hz = options.rate_hz;
   run.settings.timing_dir = (out / "timing").string();
   run.transport = services::TransportKind::kDds;
-  run.domain = domain;
+  run.settings.domain = domain;
   run.out_dir = (out / "run").string();
   run.bin_dir = options.bin_dir;
   std::error_code ignored;

@@ -38,6 +38,7 @@
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
 
 extern char** environ;
@@ -58,15 +59,10 @@ int MakeFigures(const std::string& out_dir) {
   return viewplan::cli::RunFiguresScript("viewplan_figures.py", out_dir);
 }
 
+// What `viewplan run` and `viewplan compare` take besides the run settings themselves.
 struct CommonOptions {
-  std::string scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
-  std::string mode = "lockstep";
+  services::RunSettings settings;  // those of RunCommandSettings or CompareCommandSettings
   std::string transport = "dds";
-  double rate_hz = 100.0;
-  double timeout_s = 10.0;
-  std::string ros_namespace = "/viewplan";
-  bool external_commands = false;
-  int ros_subscribers = 0;
   std::string out_dir;
   bool no_figures = false;
   bool external_services = false;
@@ -76,24 +72,11 @@ struct CommonOptions {
   double restart_delay_s = 0.5;
 };
 
-void AddCommon(CLI::App& app, CommonOptions& options) {
-  app.add_option("--scenario", options.scenario, "scenario YAML file")->capture_default_str();
-  app.add_option("--mode", options.mode, "lockstep (deterministic) or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))
-      ->capture_default_str();
+void AddCommon(CLI::App& app, CommonOptions& options, const services::SettingNames& settings) {
+  services::AddSettingOptions(app, options.settings, settings, /*from_environment=*/false);
   app.add_option("--transport", options.transport,
                  "dds: every service its own process; inproc: threads in this process")
       ->check(CLI::IsMember({"dds", "inproc"}))
-      ->capture_default_str();
-  app.add_option("--rate", options.rate_hz, "real-time mode: instants per second")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--timeout", options.timeout_s,
-                 "lockstep: seconds a service waits for an expected message")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--ros-namespace", options.ros_namespace,
-                 "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md")
       ->capture_default_str();
   app.add_flag("--no-figures", options.no_figures, "skip the PNG figures");
   app.add_option("--security", options.security_dir,
@@ -128,23 +111,14 @@ void CheckSecurityProfile(const std::string& dir, core::Strategy strategy) {
 
 /// The supervisor's options for `viewplan run`, checked before anything runs. Throws for
 /// a usage error (a bad scenario, option or combination), which ends the run with 2.
-services::SupervisorOptions RunOptionsFrom(const CommonOptions& common, const std::string& strategy,
-                                           std::uint64_t seed, std::optional<std::uint32_t> domain,
+services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
+                                           std::optional<std::uint32_t> domain,
                                            const std::vector<std::string>& bin_dir_for,
                                            bool quiet) {
   services::SupervisorOptions options;
-  options.settings.scenario_path = common.scenario;
-  options.settings.scenario = services::LoadScenarioFile(common.scenario);
-  options.settings.strategy = services::ParseStrategy(strategy);
-  options.settings.seed = seed;
-  options.settings.mode = services::ParseMode(common.mode);
-  options.settings.rate_hz = common.rate_hz;
-  options.settings.timeout =
-      std::chrono::milliseconds(static_cast<long>(common.timeout_s * 1000.0));
-  services::ros::CheckNamespace(common.ros_namespace);
-  options.settings.accept_external_commands = common.external_commands;
-  options.settings.ros_subscribers = common.ros_subscribers;
-  options.settings.ros_namespace = common.ros_namespace;
+  options.settings = common.settings;
+  if (domain) options.settings.domain = *domain;
+  services::LoadAndCheckSettings(options.settings);
   options.bin_dir_for = viewplan::cli::BinDirsFor(options.settings.strategy, bin_dir_for);
   options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
                                                    : services::TransportKind::kDds;
@@ -159,9 +133,10 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common, const st
     CheckSecurityProfile(common.security_dir, options.settings.strategy);
     options.security_dir = fs::absolute(common.security_dir).string();
   }
-  options.out_dir = common.out_dir.empty() ? "results/" + options.settings.scenario.name + "-" +
-                                                 strategy + "-seed" + std::to_string(seed)
-                                           : common.out_dir;
+  options.out_dir = common.out_dir.empty()
+                        ? "results/" + options.settings.scenario.name + "-" +
+                              services::RunName(options.settings.strategy, options.settings.seed)
+                        : common.out_dir;
   options.bin_dir = SelfDirectory();
   options.progress = !quiet && isatty(STDERR_FILENO);
   options.launch_services = !common.external_services;
@@ -183,33 +158,32 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common, const st
   return options;
 }
 
-int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t seed,
-        std::optional<std::uint32_t> domain, const std::vector<std::string>& bin_dir_for,
-        bool no_report, bool quiet) {
+int Run(const CommonOptions& common, std::optional<std::uint32_t> domain,
+        const std::vector<std::string>& bin_dir_for, bool no_report, bool quiet) {
   services::SupervisorOptions options;
   try {
-    options = RunOptionsFrom(common, strategy, seed, domain, bin_dir_for, quiet);
+    options = RunOptionsFrom(common, domain, bin_dir_for, quiet);
   } catch (const std::exception& error) {
     std::cerr << "viewplan run: " << error.what() << "\n";
     return 2;
   }
   std::optional<services::DomainLease> lease;
-  if (domain) {
-    options.domain = *domain;
-  } else if (options.transport == services::TransportKind::kDds) {
+  if (!domain && options.transport == services::TransportKind::kDds) {
     try {
       lease.emplace(services::LeaseFreeDomain());
     } catch (const std::exception& error) {
       std::cerr << "viewplan run: " << error.what() << "\n";
       return 1;
     }
-    options.domain = lease->domain;
+    options.settings.domain = lease->domain;
   }
   if (!quiet) {
-    std::cerr << "viewplan run: " << options.settings.scenario.name << ", " << strategy << ", seed "
-              << seed << ", " << common.mode << ", "
+    const services::RunSettings& settings = options.settings;
+    std::cerr << "viewplan run: " << settings.scenario.name << ", "
+              << core::StrategyName(settings.strategy) << ", seed " << settings.seed << ", "
+              << services::ModeName(settings.mode) << ", "
               << (options.transport == services::TransportKind::kDds
-                      ? "DDS domain " + std::to_string(options.domain)
+                      ? "DDS domain " + std::to_string(settings.domain)
                       : std::string("in-process"))
               << "\n";
   }
@@ -240,11 +214,44 @@ int Run(const CommonOptions& common, const std::string& strategy, std::uint64_t 
   return 0;
 }
 
+// One `viewplan run` of a compare: "S3 seed 7" and its command line.
+struct CompareRun {
+  std::string name;
+  std::vector<std::string> command;
+};
+
+// Every run of a compare, seed by seed, each strategy in turn: compare's own settings
+// (CompareCommandSettings), the run's strategy and seed, one results folder.
+std::vector<CompareRun> CompareRuns(const CommonOptions& common, const std::string& out_dir,
+                                    const std::vector<std::string>& strategies, int seeds,
+                                    std::uint64_t first_seed) {
+  std::vector<std::string> shared =
+      services::SettingArguments(common.settings, services::CompareCommandSettings());
+  for (const std::string& argument :
+       {std::string("--transport"), common.transport, std::string("--out"), out_dir,
+        std::string("--no-report"), std::string("--quiet"), std::string("--security"),
+        common.security_dir}) {
+    shared.push_back(argument);
+  }
+  std::vector<CompareRun> runs;
+  for (int i = 0; i < seeds; ++i) {
+    const std::string seed = std::to_string(first_seed + static_cast<std::uint64_t>(i));
+    for (const std::string& strategy : strategies) {
+      CompareRun run{strategy + " seed " + seed,
+                     {(fs::path(SelfDirectory()) / "viewplan").string(), "run", "--strategy",
+                      strategy, "--seed", seed}};
+      run.command.insert(run.command.end(), shared.begin(), shared.end());
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
+}
+
 int Compare(const CommonOptions& common, const std::vector<std::string>& strategies, int seeds,
             std::uint64_t first_seed, int jobs) {
   core::Scenario scenario;
   try {
-    scenario = services::LoadScenarioFile(common.scenario);
+    scenario = services::LoadScenarioFile(common.settings.scenario_path);
   } catch (const std::exception& error) {
     std::cerr << "viewplan compare: " << error.what() << "\n";
     return 2;
@@ -257,83 +264,27 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
   }
   std::error_code ignored;
   fs::remove_all(fs::path(out_dir) / "runs", ignored);
-  struct Job {
-    std::string strategy;
-    std::uint64_t seed;
-  };
-  std::vector<Job> queue;
-  for (int i = 0; i < seeds; ++i) {
-    for (const std::string& strategy : strategies) {
-      queue.push_back({strategy, first_seed + static_cast<std::uint64_t>(i)});
-    }
-  }
-  char timeout[32], rate[32];
-  std::snprintf(timeout, sizeof timeout, "%g", common.timeout_s);
-  std::snprintf(rate, sizeof rate, "%g", common.rate_hz);
-  std::map<int, Job> running;
-  std::size_t next = 0, done = 0;
+  const std::vector<CompareRun> queue = CompareRuns(common, out_dir, strategies, seeds, first_seed);
+  std::vector<std::vector<std::string>> commands;
+  for (const CompareRun& run : queue) commands.push_back(run.command);
   std::vector<std::string> failures;
+  std::size_t done = 0;
   const bool tty = isatty(STDERR_FILENO);
-  while (done < queue.size()) {
-    while (!g_interrupted && running.size() < static_cast<std::size_t>(jobs) &&
-           next < queue.size()) {
-      const Job& job = queue[next++];
-      const int pid = Spawn({(fs::path(SelfDirectory()) / "viewplan").string(),
-                             "run",
-                             "--scenario",
-                             common.scenario,
-                             "--strategy",
-                             job.strategy,
-                             "--seed",
-                             std::to_string(job.seed),
-                             "--mode",
-                             common.mode,
-                             "--transport",
-                             common.transport,
-                             "--rate",
-                             rate,
-                             "--timeout",
-                             timeout,
-                             "--ros-namespace",
-                             common.ros_namespace,
-                             "--out",
-                             out_dir,
-                             "--no-report",
-                             "--quiet",
-                             "--security",
-                             common.security_dir},
-                            true);
-      if (pid < 0) {
-        failures.push_back(job.strategy + " seed " + std::to_string(job.seed) + ": cannot start");
+  const bool finished = viewplan::cli::RunAtMost(
+      jobs, commands, g_interrupted, [&](std::size_t index, int exit_code) {
         ++done;
-        continue;
-      }
-      running[pid] = job;
-    }
-    if (running.empty()) break;
-    int status = 0;
-    const int pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto found = running.find(pid);
-    if (found == running.end()) continue;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      failures.push_back(found->second.strategy + " seed " + std::to_string(found->second.seed) +
-                         " failed (see " + out_dir + "/logs/)");
-    }
-    running.erase(found);
-    ++done;
-    std::fprintf(stderr,
-                 tty ? "\rviewplan compare: %zu/%zu runs done, %zu failed"
-                     : "viewplan compare: %zu/%zu runs done, %zu failed\n",
-                 done, queue.size(), failures.size());
-  }
+        if (exit_code != 0) {
+          failures.push_back(queue[index].name + (exit_code < 0
+                                                      ? ": cannot start"
+                                                      : " failed (see " + out_dir + "/logs/)"));
+        }
+        std::fprintf(stderr,
+                     tty ? "\rviewplan compare: %zu/%zu runs done, %zu failed"
+                         : "viewplan compare: %zu/%zu runs done, %zu failed\n",
+                     done, queue.size(), failures.size());
+      });
   if (tty) std::fprintf(stderr, "\n");
-  if (g_interrupted) {
-    for (const auto& [pid, job] : running) kill(pid, SIGTERM);
-    for (const auto& [pid, job] : running) WaitFor(pid);
+  if (!finished) {
     std::cerr << "viewplan compare: interrupted; no summary written\n";
     return 130;
   }
@@ -364,20 +315,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   CommonOptions run_common;
-  std::string strategy = "S3";
-  std::uint64_t seed = 1;
   std::optional<std::uint32_t> domain;
   std::vector<std::string> bin_dir_for;
   bool no_report = false, quiet = false;
   CLI::App* run =
       app.add_subcommand("run", "run one strategy on one seed, every service a process");
-  AddCommon(*run, run_common);
-  run->add_option("--strategy", strategy, "S1, S2 or S3")
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
-      ->capture_default_str();
-  run->add_option("--seed", seed, "run seed")
-      ->check(services::NotNegative())
-      ->capture_default_str();
+  AddCommon(*run, run_common, services::RunCommandSettings());
   run->add_option("--domain", domain,
                   "DDS domain id (0-232); default: a free one in 70-101, held while running")
       ->check(CLI::Range(0, 232));
@@ -386,13 +329,6 @@ int main(int argc, char** argv) {
   run->add_option("--bin-dir-for", bin_dir_for,
                   "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs); "
                   "SERVICE is a service of the run (camera/wide) or a kind (camera: all of them)");
-  run->add_flag("--external-commands", run_common.external_commands,
-                "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
-                "sensor_msgs/JointState) once one has come; see docs/ros2.md");
-  run->add_option("--ros-subscribers", run_common.ros_subscribers,
-                  "start only when every ROS 2 topic has this many subscribers (a viewer, a "
-                  "recorder), so they see the whole run")
-      ->check(CLI::Range(0, 1000));
   run->add_flag("--external-services", run_common.external_services,
                 "start no service: supervise the ones started elsewhere on --domain (one "
                 "container each: deploy/docker-compose.yml, docs/deploy.md)");
@@ -419,7 +355,7 @@ int main(int argc, char** argv) {
   int jobs = 2;
   std::vector<std::string> strategies = {"S1", "S2", "S3"};
   CLI::App* compare = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
-  AddCommon(*compare, compare_common);
+  AddCommon(*compare, compare_common, services::CompareCommandSettings());
   compare->add_option("--seeds", seeds, "seeds per strategy")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -451,5 +387,5 @@ int main(int argc, char** argv) {
   }
   if (*compare) return Compare(compare_common, strategies, seeds, first_seed, jobs);
   if (*sweep) return viewplan::cli::Sweep(sweep_options, g_interrupted);
-  return Run(run_common, strategy, seed, domain, bin_dir_for, no_report, quiet);
+  return Run(run_common, domain, bin_dir_for, no_report, quiet);
 }

@@ -6,9 +6,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 extern char** environ;
 
@@ -40,6 +42,42 @@ int WaitFor(int pid) {
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+bool RunAtMost(int jobs, const std::vector<std::vector<std::string>>& commands,
+               const std::atomic<bool>& interrupted,
+               const std::function<void(std::size_t index, int exit_code)>& on_end) {
+  std::map<int, std::size_t> running;  // pid -> index
+  std::size_t next = 0;
+  while (next < commands.size() || !running.empty()) {
+    while (!interrupted && running.size() < static_cast<std::size_t>(jobs) &&
+           next < commands.size()) {
+      const std::size_t index = next++;
+      const int pid = Spawn(commands[index], /*quiet=*/true);
+      if (pid < 0) {
+        on_end(index, -1);
+      } else {
+        running[pid] = index;
+      }
+    }
+    if (interrupted) break;
+    if (running.empty()) continue;
+    int status = 0;
+    const int pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto found = running.find(pid);
+    if (found == running.end()) continue;
+    const std::size_t index = found->second;
+    running.erase(found);
+    on_end(index, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+  }
+  if (!interrupted) return true;
+  for (const auto& [pid, index] : running) kill(pid, SIGTERM);
+  for (const auto& [pid, index] : running) WaitFor(pid);
+  return false;
 }
 
 std::string SelfDirectory() {

@@ -1,6 +1,9 @@
 // Child processes of the `viewplan` command: the figures script, the latency probes.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,14 @@ int Spawn(const std::vector<std::string>& arguments, bool quiet, const std::stri
 
 /// Waits for `pid`; its exit code, or 128 + the signal that ended it.
 int WaitFor(int pid);
+
+/// Runs every command of `commands` (each as Spawn, quiet), at most `jobs` at a time, and
+/// calls `on_end(index, exit_code)` as each ends (exit code -1: it could not be started).
+/// Once `interrupted`, starts no more, sends SIGTERM to those running and waits for them
+/// (without calling on_end); returns false then, else true.
+bool RunAtMost(int jobs, const std::vector<std::vector<std::string>>& commands,
+               const std::atomic<bool>& interrupted,
+               const std::function<void(std::size_t index, int exit_code)>& on_end);
 
 /// The folder of this executable, where its sibling executables and scripts are.
 std::string SelfDirectory();

@@ -23,6 +23,7 @@
 
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
+#include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
@@ -276,18 +277,11 @@ class ThreadLauncher final : public Launcher {
       int code = kExitFailed;
       try {
         auto participant =
-            transport::CreateInProcessParticipant(network_, {options_.domain, raw->name});
+            transport::CreateInProcessParticipant(network_, {options_.settings.domain, raw->name});
         std::unique_ptr<Service> service =
             MakeService(raw->name, *participant, options_.settings, options_.out_dir);
-        LoopOptions loop;
-        loop.name = raw->name;
-        loop.mode = options_.settings.mode;
-        loop.timeout = options_.settings.timeout;
-        loop.rate_hz = options_.settings.rate_hz;
-        loop.settings = &options_.settings;
-        loop.ros_subscribers = options_.settings.ros_subscribers;
-        loop.timing_path = TimingPath(options_.settings, raw->name);
-        code = RunService(*participant, *service, loop, stop_, signal_);
+        code = RunService(*participant, *service, LoopOptionsFor(raw->name, options_.settings),
+                          stop_, signal_);
       } catch (const std::exception& error) {
         std::cerr << raw->name << ": " << error.what() << "\n";
       }
@@ -387,7 +381,7 @@ std::unique_ptr<transport::Participant> CreateSupervisorParticipant(
       setenv(name.c_str(), variable.substr(name.size() + 1).c_str(), 1);
     }
   }
-  auto participant = transport::CreateDdsParticipant({options.domain, "supervisor"});
+  auto participant = transport::CreateDdsParticipant({options.settings.domain, "supervisor"});
   for (const auto& [name, before] : saved) {
     if (before) {
       setenv(name.c_str(), before->c_str(), 1);
@@ -396,32 +390,6 @@ std::unique_ptr<transport::Participant> CreateSupervisorParticipant(
     }
   }
   return participant;
-}
-
-// The run's settings as a service process takes them (AddRunOptions, service_main.cpp).
-std::vector<std::string> ServiceArguments(const RunSettings& settings, std::uint32_t domain) {
-  char timeout[32];
-  std::snprintf(timeout, sizeof timeout, "%g", static_cast<double>(settings.timeout.count()) / 1e3);
-  char rate[32];
-  std::snprintf(rate, sizeof rate, "%g", settings.rate_hz);
-  std::vector<std::string> arguments = {"--scenario",      settings.scenario_path,
-                                        "--strategy",      core::StrategyName(settings.strategy),
-                                        "--seed",          std::to_string(settings.seed),
-                                        "--domain",        std::to_string(domain),
-                                        "--mode",          ModeName(settings.mode),
-                                        "--rate",          rate,
-                                        "--timeout",       timeout,
-                                        "--ros-namespace", settings.ros_namespace};
-  if (settings.accept_external_commands) arguments.push_back("--accept-external-commands");
-  if (settings.ros_subscribers > 0) {
-    arguments.push_back("--ros-subscribers");
-    arguments.push_back(std::to_string(settings.ros_subscribers));
-  }
-  if (!settings.timing_dir.empty()) {
-    arguments.push_back("--timing-dir");
-    arguments.push_back(settings.timing_dir);
-  }
-  return arguments;
 }
 
 /// One run from the supervisor's side of the run protocol (docs/architecture.md): start
@@ -489,13 +457,14 @@ Supervision::Supervision(const SupervisorOptions& options, const std::atomic<boo
   ExternalLauncher* external = nullptr;  // owned by launcher_
   if (options_.transport == TransportKind::kInProcess) {
     network_ = transport::CreateInProcessNetwork();
-    participant_ = transport::CreateInProcessParticipant(network_, {options_.domain, "supervisor"});
+    participant_ =
+        transport::CreateInProcessParticipant(network_, {options_.settings.domain, "supervisor"});
     launcher_ = std::make_unique<ThreadLauncher>(options_, network_);
   } else {
     participant_ = CreateSupervisorParticipant(options_);
     if (options_.launch_services) {
       launcher_ =
-          std::make_unique<ProcessLauncher>(options_, ServiceArguments(settings_, options_.domain));
+          std::make_unique<ProcessLauncher>(options_, SettingArguments(settings_, AllSettings()));
     } else {
       external = new ExternalLauncher();
       launcher_.reset(external);

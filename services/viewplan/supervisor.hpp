@@ -20,7 +20,6 @@ enum class TransportKind { kDds, kInProcess };
 struct SupervisorOptions {
   RunSettings settings;
   TransportKind transport = TransportKind::kDds;
-  std::uint32_t domain = 0;
   std::string out_dir;
   /// Where the service executables are (DDS runs): by default the supervisor's own folder.
   std::string bin_dir;
@@ -29,7 +28,7 @@ struct SupervisorOptions {
   std::map<std::string, std::string> bin_dir_for;
   std::chrono::milliseconds start_timeout{30000};
   /// false: start no service; supervise the ones started elsewhere (one container each,
-  /// deploy/docker-compose.yml) that report on `domain`. DDS only.
+  /// deploy/docker-compose.yml) that report on `settings.domain`. DDS only.
   bool launch_services = true;
   /// Print a progress line (instants done) to stderr.
   bool progress = false;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "viewplan/core/evaluation.hpp"
+#include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -160,6 +161,7 @@ void WriteRunFiles(const std::string& out_dir, const RunReport& report) {
       {"strategy", core::StrategyName(settings.strategy)},
       {"seed", settings.seed},
       {"mode", ModeName(settings.mode)},
+      {"settings", SettingValues(settings)},  // all of them, as their options take them
       {"instants", result.instants.size()},
       {"mean_head_error", result.mean_head_error},
       {"mean_foot_error", result.mean_foot_error},

@@ -77,6 +77,18 @@ std::int32_t Service::fewest_ros_subscribers() const {
   return fewest;
 }
 
+LoopOptions LoopOptionsFor(const std::string& name, const RunSettings& settings) {
+  LoopOptions loop;
+  loop.name = name;
+  loop.mode = settings.mode;
+  loop.timeout = settings.timeout;
+  loop.rate_hz = settings.rate_hz;
+  loop.settings = &settings;
+  loop.ros_subscribers = settings.ros_subscribers;
+  loop.timing_path = TimingPath(settings, name);
+  return loop;
+}
+
 int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
                const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
   StatusReporter status(participant, options.name, service);

@@ -2,7 +2,7 @@
 //
 //   DIR/runs/<strategy>-seed<N>.csv           one row per instant (deterministic)
 //   DIR/runs/<strategy>-seed<N>-features.csv  true and estimated feature positions
-//   DIR/runs/<strategy>-seed<N>.json          the run's means, deadline misses, compute
+//   DIR/runs/<strategy>-seed<N>.json          the run's settings, means, deadline misses, compute
 //   DIR/summary.json                          per strategy: means, 95 % intervals, counts
 //   DIR/report.md                             the table next to the paper's numbers
 //   DIR/figures/*.png                         made by tools/report/viewplan_figures.py

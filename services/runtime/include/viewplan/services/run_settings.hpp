@@ -17,11 +17,18 @@ enum class Mode {
   kRealtime,
 };
 
+/// The scenario a run uses when none is named: the paper's dynamic one.
+inline constexpr const char* kDefaultScenarioPath =
+    VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+
 struct RunSettings {
-  std::string scenario_path;
+  std::string scenario_path = kDefaultScenarioPath;
+  /// Loaded from scenario_path (LoadScenario); not a setting of its own.
   core::Scenario scenario;
   core::Strategy strategy = core::Strategy::kS3;
   std::uint64_t seed = 1;
+  /// The DDS domain of the run (0-232).
+  std::uint32_t domain = 0;
   Mode mode = Mode::kLockstep;
   /// Real-time mode: instants per second.
   double rate_hz = 100.0;
@@ -40,6 +47,46 @@ struct RunSettings {
   std::string timing_dir;
   /// The estimator's checkpoint file (real time with restarts, checkpoint.hpp); empty: none.
   std::string checkpoint_path;
+
+  /// The one list of the run's settings: each is named once here, with its help text, and
+  /// every reader and writer visits this list: the command lines of `viewplan run` and of
+  /// every service (AddSettingOptions), the environment of a service in a container
+  /// (VIEWPLAN_<NAME>, read by the same options), the arguments the supervisor gives the
+  /// processes it starts (SettingArguments), and the run's JSON (SettingsJson). After
+  /// Drake's Serialize(Archive*) with DRAKE_NVP. A new setting: a member, a line here, and
+  /// its use. `visit(name, member, help)`; the name is the option without its "--", then
+  /// any older names it is still known by, after commas.
+  template <class Visitor>
+  void VisitSettings(Visitor&& visit) {
+    visit("scenario", scenario_path, "scenario YAML file");
+    visit("strategy", strategy, "S1, S2 or S3");
+    visit("seed", seed, "run seed (walk and camera noise)");
+    visit("domain", domain, "DDS domain id of the run (0-232)");
+    visit("mode", mode, "lockstep (deterministic) or realtime");
+    visit("rate", rate_hz, "real-time mode: instants per second");
+    visit("timeout", timeout, "lockstep: seconds a service waits for an expected message");
+    visit("ros-namespace", ros_namespace,
+          "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md");
+    visit("accept-external-commands,external-commands", accept_external_commands,
+          "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
+          "sensor_msgs/JointState) once one has come; see docs/ros2.md");
+    visit("ros-subscribers", ros_subscribers,
+          "start only when every ROS 2 topic has this many subscribers (a viewer, a "
+          "recorder), so they see the whole run (0-1000)");
+    visit("timing-dir", timing_dir,
+          "write each service's receive and compute times to DIR/<service>.csv when the run "
+          "stops (viewplan bench latency)");
+    visit("checkpoint", checkpoint_path,
+          "estimator: keep its filters in FILE after every instant and resume from it when "
+          "started again (real time; `viewplan run --restarts` gives it one)");
+  }
+  template <class Visitor>
+  void VisitSettings(Visitor&& visit) const {
+    const_cast<RunSettings*>(this)->VisitSettings(
+        [&visit](const char* name, const auto& member, const char* help) {
+          visit(name, member, help);
+        });
+  }
 };
 
 /// Real time: how long after the data of an instant may still be used; older data (a

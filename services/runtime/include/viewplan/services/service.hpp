@@ -118,6 +118,9 @@ struct LoopOptions {
   const RunSettings* settings = nullptr;
 };
 
+/// The loop of service `name` ("camera/wide") of the run `settings` (which must outlive it).
+LoopOptions LoopOptionsFor(const std::string& name, const RunSettings& settings);
+
 /// Runs `service` on `participant` until STOP (exit 0), ABORT, a failure, a timeout, or
 /// `stop` becoming true (a signal: returns 128 + `signal_number`). Publishes the
 /// service's status on topics::kRunStatus as it goes. `service` must have created its

@@ -12,25 +12,15 @@
 namespace viewplan::services {
 
 struct ProcessOptions {
-  std::string scenario_path = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
-  std::string strategy = "S3";
-  std::uint64_t seed = 1;
-  std::uint32_t domain = 0;
-  std::string mode = "lockstep";
-  double rate_hz = 100.0;
-  double timeout_s = 10.0;
-  std::string ros_namespace = "/viewplan";
-  bool accept_external_commands = false;
-  int ros_subscribers = 0;
+  RunSettings settings;
   std::string out_dir = "results";  // the recorder's
-  std::string timing_dir;           // RunSettings::timing_dir
-  std::string checkpoint_path;      // RunSettings::checkpoint_path
 };
 
-/// Adds --scenario, --strategy, --seed, --domain, --mode, --rate, --timeout to `app`.
+/// Adds every run setting (setting_options.hpp) to `app`, each also read from
+/// VIEWPLAN_<NAME> when not on the command line.
 void AddRunOptions(CLI::App& app, ProcessOptions& options);
 
-/// Loads the settings, joins `options.domain` on the configured DDS vendor as `name`, runs
+/// Loads and checks the settings, joins their domain on the configured DDS vendor as `name`, runs
 /// the service `name` (MakeService) until the supervisor stops it or SIGINT/SIGTERM, and
 /// returns the process exit code (service.hpp's ExitCode, or 128 + signal).
 int RunServiceProcess(const std::string& name, const ProcessOptions& options);
