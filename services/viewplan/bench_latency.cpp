@@ -317,80 +317,37 @@ CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options) {
   return latency;
 }
 
-int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& interrupted) {
-  const std::string vendor(transport::DdsVendorName());
-  const fs::path out = options.out_dir.empty() ? fs::path("results") / ("bench-latency-" + vendor)
-                                               : fs::path(options.out_dir);
+namespace {
+
+// The run the benchmark measures: the scenario's walk lengthened to --warmup + --duration
+// at --rate, real time, every service timing its messages. Throws std::invalid_argument
+// for bad options.
+services::SupervisorOptions BenchRun(const LatencyBenchOptions& options, const fs::path& out) {
   services::SupervisorOptions run;
-  std::vector<int> cpus;
-  int instants = 0;
-  try {
-    cpus = ParseCpuList(options.cpus);
-    run.settings.scenario_path = (out / "scenario.yaml").string();
-    const core::Scenario original = services::LoadScenarioFile(options.scenario);
-    // Lengthen the walk so that the run lasts --duration at --rate.
-    const int wanted = std::max(
-        2,
-        static_cast<int>(std::lround(options.rate_hz * (options.warmup_s + options.duration_s))));
-    core::WalkConfig walk = original.walk;
-    walk.steps = (wanted + 1 + walk.measurements_per_step - 1) / walk.measurements_per_step;
-    instants = static_cast<int>(core::Schedule(walk).size());
-    fs::create_directories(out / "logs");
-    services::WriteFileAtomically(run.settings.scenario_path,
-                                  WithSteps(options.scenario, walk.steps));
-    run.settings.scenario = services::LoadScenarioFile(run.settings.scenario_path);
-    run.settings.strategy = services::ParseStrategy(options.strategy);
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "viewplan bench latency: " << error.what() << "\n";
-    return 2;
-  } catch (const std::exception& error) {
-    std::cerr << "viewplan bench latency: " << error.what() << "\n";
-    return 1;
-  }
-
-  std::string scheduling = "SCHED_OTHER";
-  std::optional<BusyLoop> load;
-  std::optional<services::DomainLease> lease;
-  std::uint32_t domain = 0;
-  try {
-    PinTo(cpus);
-    if (options.load) load.emplace(cpus.back());  // before SCHED_FIFO: the load stays normal
-    if (options.fifo) scheduling = TryFifo();
-    if (options.domain) {
-      domain = *options.domain;
-    } else {
-      lease.emplace(services::LeaseFreeDomain());
-      domain = lease->domain;
-    }
-  } catch (const std::exception& error) {
-    std::cerr << "viewplan bench latency: " << error.what() << "\n";
-    return 1;
-  }
-
+  run.settings.scenario_path = (out / "scenario.yaml").string();
+  const core::Scenario original = services::LoadScenarioFile(options.scenario);
+  const int wanted = std::max(
+      2, static_cast<int>(std::lround(options.rate_hz * (options.warmup_s + options.duration_s))));
+  const int per_step = original.walk.measurements_per_step;
+  const int steps = (wanted + 1 + per_step - 1) / per_step;
+  fs::create_directories(out / "logs");
+  services::WriteFileAtomically(run.settings.scenario_path, WithSteps(options.scenario, steps));
+  run.settings.scenario = services::LoadScenarioFile(run.settings.scenario_path);
+  run.settings.strategy = services::ParseStrategy(options.strategy);
   run.settings.seed = 1;
   run.settings.mode = services::Mode::kRealtime;
   run.settings.rate_hz = options.rate_hz;
   run.settings.timing_dir = (out / "timing").string();
   run.transport = services::TransportKind::kDds;
-  run.settings.domain = domain;
   run.out_dir = (out / "run").string();
   run.bin_dir = options.bin_dir;
   std::error_code ignored;
   fs::remove_all(run.settings.timing_dir, ignored);
-  std::cerr << "viewplan bench latency: " << vendor << ", " << options.strategy << ", " << instants
-            << " instants at " << options.rate_hz << " Hz, CPUs " << options.cpus
-            << (options.load ? " with a busy loop on CPU " + std::to_string(cpus.back()) : "")
-            << ", " << scheduling << ", DDS domain " << domain << "\n";
-  const auto started = std::chrono::steady_clock::now();
-  const services::RunOutcome outcome = services::SuperviseRun(run, interrupted);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (outcome.exit_code != 0) {
-    std::cerr << "viewplan bench latency: the run FAILED: " << outcome.message << "\n";
-    return 1;
-  }
+  return run;
+}
 
-  // ---- the hops, from the services' timing files
+// What the services' timing files say, from the first counted instant on.
+struct Measured {
   Hop world_camera{"world → camera (truth)", {}, {}};
   Hop camera_estimator{"camera → estimator (measurement)", {}, {}};
   // One estimate hop per receiver: S3's two filters' estimates differ in size by orders
@@ -400,83 +357,74 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
   std::vector<double> end_to_end_us;
   std::map<std::uint32_t, double> compute_s;  // estimator + planners, per instant
   std::size_t misses = 0, warmup_misses = 0;
-  // The first instants are not counted: while DDS discovery settles, samples written
-  // before a reader matched arrive late, as history.
-  const auto first_counted = static_cast<std::uint32_t>(
-      std::min<long>(instants - 1, std::lround(options.rate_hz * options.warmup_s)));
-  const int counted = instants - static_cast<int>(first_counted);
-  try {
-    std::map<std::uint32_t, std::int64_t> truth_sent;
-    std::map<std::uint32_t, std::vector<std::int64_t>> command_received;
-    for (const auto& entry : fs::directory_iterator(run.settings.timing_dir)) {
-      const std::string name = entry.path().stem().string();
-      for (const TimingRow& row : ReadTiming(entry.path())) {
-        if (row.instant < first_counted) {
-          if (row.event == "deadline_miss") ++warmup_misses;
-          continue;
-        }
-        if (row.event == "truth") {
-          world_camera.Add(row);
-          truth_sent[row.instant] = row.send_ns;
-        } else if (row.event == "command") {
-          planner_camera.Add(row);
-          command_received[row.instant].push_back(row.receive_ns);
-        } else if (row.event == "measurement") {
-          camera_estimator.Add(row);
-        } else if (row.event == "estimate") {
-          Hop& hop = estimator_planner[name];
-          hop.name = "estimator → " + name + " (estimate)";
-          hop.Add(row);
-        } else if (row.event == "deadline_miss") {
-          ++misses;
-        } else if (row.event == "compute" && name.rfind("camera", 0) != 0) {
-          compute_s[row.instant] += row.value;
-        }
+
+  std::vector<Hop*> Hops() {
+    std::vector<Hop*> hops = {&world_camera, &camera_estimator};
+    for (auto& [receiver, hop] : estimator_planner) hops.push_back(&hop);
+    hops.push_back(&planner_camera);
+    return hops;
+  }
+};
+
+Measured ReadTimingDir(const std::string& timing_dir, std::uint32_t first_counted) {
+  Measured m;
+  std::map<std::uint32_t, std::int64_t> truth_sent;
+  std::map<std::uint32_t, std::vector<std::int64_t>> command_received;
+  for (const auto& entry : fs::directory_iterator(timing_dir)) {
+    const std::string name = entry.path().stem().string();
+    for (const TimingRow& row : ReadTiming(entry.path())) {
+      if (row.instant < first_counted) {
+        if (row.event == "deadline_miss") ++m.warmup_misses;
+        continue;
+      }
+      if (row.event == "truth") {
+        m.world_camera.Add(row);
+        truth_sent[row.instant] = row.send_ns;
+      } else if (row.event == "command") {
+        m.planner_camera.Add(row);
+        command_received[row.instant].push_back(row.receive_ns);
+      } else if (row.event == "measurement") {
+        m.camera_estimator.Add(row);
+      } else if (row.event == "estimate") {
+        Hop& hop = m.estimator_planner[name];
+        hop.name = "estimator → " + name + " (estimate)";
+        hop.Add(row);
+      } else if (row.event == "deadline_miss") {
+        ++m.misses;
+      } else if (row.event == "compute" && name.rfind("camera", 0) != 0) {
+        m.compute_s[row.instant] += row.value;
       }
     }
-    // End to end: the world sends instant k; both cameras hold their commands for k + 1.
-    for (const auto& [instant, sent] : truth_sent) {
-      const auto commands = command_received.find(instant + 1);
-      if (commands == command_received.end() || commands->second.size() != 2) continue;
-      const std::int64_t last = std::max(commands->second[0], commands->second[1]);
-      end_to_end_us.push_back(static_cast<double>(last - sent) / 1e3);
-    }
-  } catch (const std::exception& error) {
-    std::cerr << "viewplan bench latency: " << error.what() << "\n";
-    return 1;
   }
-
-  // ---- the baseline, with each hop's median payload
-  std::vector<Hop*> hops = {&world_camera, &camera_estimator};
-  for (auto& [receiver, hop] : estimator_planner) hops.push_back(&hop);
-  hops.push_back(&planner_camera);
-  std::vector<std::uint32_t> sizes;
-  for (const Hop* hop : hops) sizes.push_back(static_cast<std::uint32_t>(Median(hop->bytes)));
-  std::map<std::uint32_t, std::vector<double>> baseline;
-  try {
-    baseline = MeasureBaseline(options, domain, sizes, out);
-  } catch (const std::exception& error) {
-    std::cerr << "viewplan bench latency: " << error.what() << "\n";
-    return 1;
+  // End to end: the world sends instant k; both cameras hold their commands for k + 1.
+  for (const auto& [instant, sent] : truth_sent) {
+    const auto commands = command_received.find(instant + 1);
+    if (commands == command_received.end() || commands->second.size() != 2) continue;
+    const std::int64_t last = std::max(commands->second[0], commands->second[1]);
+    m.end_to_end_us.push_back(static_cast<double>(last - sent) / 1e3);
   }
+  return m;
+}
 
-  // ---- the report
-  std::ostringstream report;
-  std::ostringstream csv;
+// How the host ran the benchmark, for the report.
+struct Conditions {
+  std::string vendor, cpus, scheduling;
+  std::optional<int> load_cpu;
+  int instants = 0, counted = 0;
+  std::uint32_t first_counted = 0;
+  double wall_s = 0.0;
+};
+
+// The table of hops against their baselines: report.md's rows, and hops.csv.
+void HopTable(Measured& m, const std::vector<std::uint32_t>& sizes,
+              std::map<std::uint32_t, std::vector<double>>& baseline, std::ostream& report,
+              std::ostream& csv) {
   csv << "hop,count,bytes,p50_us,p90_us,p99_us,p99_9_us,max_us,jitter_us,baseline_p50_us,"
          "baseline_p99_us\n";
-  report << "# Latency: " << vendor << ", " << options.strategy << ", " << options.rate_hz
-         << " Hz, " << counted << " instants counted after " << first_counted << " of warm-up\n\n"
-         << "CPUs " << options.cpus
-         << (options.load ? " (busy loop on CPU " + std::to_string(cpus.back()) + ")" : "") << ", "
-         << scheduling << ". Latencies in µs, from a message's send stamp to the "
-         << "receiving service's handler (wall clock, one machine). Baseline: the same vendor, "
-         << "QoS and payload between two otherwise idle probe processes, "
-         << std::lround(options.rate_hz * options.baseline_s) << " samples per size, measured "
-         << "right after the run.\n\n"
-         << "| hop | n | bytes | p50 | p90 | p99 | p99.9 | max | jitter (p99−p50) | "
+  report << "| hop | n | bytes | p50 | p90 | p99 | p99.9 | max | jitter (p99−p50) | "
             "baseline p50 | baseline p99 | p50 ratio | p99 ratio |\n"
          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const std::vector<Hop*> hops = m.Hops();
   for (std::size_t i = 0; i < hops.size(); ++i) {
     const Stats stats = Describe(hops[i]->latency_us);
     const Stats base = Describe(baseline[sizes[i]]);
@@ -489,17 +437,34 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
         << ',' << stats.p90 << ',' << stats.p99 << ',' << stats.p999 << ',' << stats.max << ','
         << stats.jitter() << ',' << base.p50 << ',' << base.p99 << "\n";
   }
-  const Stats e2e = Describe(end_to_end_us);
+  const Stats e2e = Describe(m.end_to_end_us);
   report << "| **end to end** (truth k sent → both commands for k+1 received) | " << e2e.count
          << " | | " << Us(e2e.p50) << " | " << Us(e2e.p90) << " | " << Us(e2e.p99) << " | "
          << Us(e2e.p999) << " | " << Us(e2e.max) << " | " << Us(e2e.jitter()) << " | | | | |\n\n";
   csv << "\"end to end\"," << e2e.count << ",," << e2e.p50 << ',' << e2e.p90 << ',' << e2e.p99
       << ',' << e2e.p999 << ',' << e2e.max << ',' << e2e.jitter() << ",,\n";
+}
 
+// report.md: the conditions, the hop table, deadline misses, compute and CPU use.
+std::string Report(const LatencyBenchOptions& options, const Conditions& c, Measured& m,
+                   const std::vector<std::uint32_t>& sizes,
+                   std::map<std::uint32_t, std::vector<double>>& baseline,
+                   const std::map<std::string, double>& cpu_seconds, std::ostream& csv) {
+  std::ostringstream report;
+  report << "# Latency: " << c.vendor << ", " << options.strategy << ", " << options.rate_hz
+         << " Hz, " << c.counted << " instants counted after " << c.first_counted
+         << " of warm-up\n\n"
+         << "CPUs " << c.cpus
+         << (c.load_cpu ? " (busy loop on CPU " + std::to_string(*c.load_cpu) + ")" : "") << ", "
+         << c.scheduling << ". Latencies in µs, from a message's send stamp to the "
+         << "receiving service's handler (wall clock, one machine). Baseline: the same vendor, "
+         << "QoS and payload between two otherwise idle probe processes, "
+         << std::lround(options.rate_hz * options.baseline_s) << " samples per size, measured "
+         << "right after the run.\n\n";
+  HopTable(m, sizes, baseline, report, csv);
   std::vector<double> compute_ms;
-  for (const auto& [instant, seconds] : compute_s) compute_ms.push_back(seconds * 1e3);
+  for (const auto& [instant, seconds] : m.compute_s) compute_ms.push_back(seconds * 1e3);
   const Stats compute = Describe(compute_ms);
-  const double period_ms = 1e3 / options.rate_hz;
   char line[512];
   std::snprintf(line, sizeof line,
                 "Deadline misses: %zu of %d camera measurements (%.2f %%) were made without "
@@ -507,24 +472,89 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
                 "instants, not counted.\n\n"
                 "Compute per instant (estimator update + planners), ms: p50 %.3f, p99 %.3f, "
                 "max %.3f.\n\n",
-                misses, 2 * counted, 100.0 * static_cast<double>(misses) / (2.0 * counted),
-                period_ms, warmup_misses, first_counted, compute.p50, compute.p99, compute.max);
-  report << line << "| process | CPU time [s] | CPU use (% of one core, over " << Us(wall_s)
+                m.misses, 2 * c.counted, 100.0 * static_cast<double>(m.misses) / (2.0 * c.counted),
+                1e3 / options.rate_hz, m.warmup_misses, c.first_counted, compute.p50, compute.p99,
+                compute.max);
+  report << line << "| process | CPU time [s] | CPU use (% of one core, over " << Us(c.wall_s)
          << " s) |\n|---|---|---|\n";
-  for (const auto& [name, seconds] : outcome.cpu_seconds) {
+  for (const auto& [name, seconds] : cpu_seconds) {
     std::snprintf(line, sizeof line, "| %s | %.2f | %.1f |\n", name.c_str(), seconds,
-                  100.0 * seconds / wall_s);
+                  100.0 * seconds / c.wall_s);
     report << line;
   }
+  return report.str();
+}
+
+// The benchmark after its options are checked: the run, its hops, the baseline, the report.
+int MeasureAndReport(const LatencyBenchOptions& options, services::SupervisorOptions& run,
+                     const fs::path& out, const std::atomic<bool>& interrupted) {
+  Conditions c;
+  c.vendor = transport::DdsVendorName();
+  c.cpus = options.cpus;
+  c.instants = static_cast<int>(core::Schedule(run.settings.scenario.walk).size());
+  const std::vector<int> cpus = ParseCpuList(options.cpus);
+  PinTo(cpus);
+  std::optional<BusyLoop> load;
+  if (options.load) {
+    load.emplace(cpus.back());  // before SCHED_FIFO: the load stays normal
+    c.load_cpu = cpus.back();
+  }
+  c.scheduling = options.fifo ? TryFifo() : "SCHED_OTHER";
+  std::optional<services::DomainLease> lease;
+  if (!options.domain) lease.emplace(services::LeaseFreeDomain());
+  run.settings.domain = options.domain ? *options.domain : lease->domain;
+  std::cerr << "viewplan bench latency: " << c.vendor << ", " << options.strategy << ", "
+            << c.instants << " instants at " << options.rate_hz << " Hz, CPUs " << options.cpus
+            << (c.load_cpu ? " with a busy loop on CPU " + std::to_string(*c.load_cpu) : "") << ", "
+            << c.scheduling << ", DDS domain " << run.settings.domain << "\n";
+  const auto started = std::chrono::steady_clock::now();
+  const services::RunOutcome outcome = services::SuperviseRun(run, interrupted);
+  c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (outcome.exit_code != 0) throw std::runtime_error("the run FAILED: " + outcome.message);
+
+  // The first instants are not counted: while DDS discovery settles, samples written
+  // before a reader matched arrive late, as history.
+  c.first_counted = static_cast<std::uint32_t>(
+      std::min<long>(c.instants - 1, std::lround(options.rate_hz * options.warmup_s)));
+  c.counted = c.instants - static_cast<int>(c.first_counted);
+  Measured m = ReadTimingDir(run.settings.timing_dir, c.first_counted);
+  // The baseline, with each hop's median payload.
+  std::vector<std::uint32_t> sizes;
+  for (const Hop* hop : m.Hops()) sizes.push_back(static_cast<std::uint32_t>(Median(hop->bytes)));
+  std::map<std::uint32_t, std::vector<double>> baseline =
+      MeasureBaseline(options, run.settings.domain, sizes, out);
+  std::ostringstream csv;
+  const std::string report = Report(options, c, m, sizes, baseline, outcome.cpu_seconds, csv);
+  services::WriteFileAtomically((out / "report.md").string(), report);
+  services::WriteFileAtomically((out / "hops.csv").string(), csv.str());
+  std::cout << report << "\nreport: " << fs::absolute(out / "report.md").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& interrupted) {
+  const fs::path out =
+      options.out_dir.empty()
+          ? fs::path("results") / ("bench-latency-" + std::string(transport::DdsVendorName()))
+          : fs::path(options.out_dir);
+  services::SupervisorOptions run;
   try {
-    services::WriteFileAtomically((out / "report.md").string(), report.str());
-    services::WriteFileAtomically((out / "hops.csv").string(), csv.str());
+    ParseCpuList(options.cpus);
+    run = BenchRun(options, out);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 2;
   } catch (const std::exception& error) {
     std::cerr << "viewplan bench latency: " << error.what() << "\n";
     return 1;
   }
-  std::cout << report.str() << "\nreport: " << fs::absolute(out / "report.md").string() << "\n";
-  return 0;
+  try {
+    return MeasureAndReport(options, run, out, interrupted);
+  } catch (const std::exception& error) {
+    std::cerr << "viewplan bench latency: " << error.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace viewplan::cli
