@@ -110,86 +110,100 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
     const auto k = static_cast<std::uint32_t>(result_.instants.size());
     const auto found = inputs_.find(k);
     if (found == inputs_.end()) return;
-    InstantInputs& in = found->second;
+    const InstantInputs& in = found->second;
     if (!Complete(in)) {
       // Real time: what has not come within StaleAfter of the estimate is not coming.
       const bool overdue = now && Estimated(in) && *in.estimated_at + StaleAfter(settings_) <= *now;
       if (!overdue) return;
     }
-    const core::FilterState localization = FromEstimate(*in.localization);
-    const core::FilterState tracker = in.tracker ? FromEstimate(*in.tracker) : core::FilterState{};
-    const core::FilterState& objects = in.tracker ? tracker : localization;
-
-    // The plan the views of instant k came from, as the commands tell it; a missing one
-    // (real time, its planner down) as the camera kept it.
-    core::PerCamera<int> seen;
-    for (const core::CameraRole c : core::kCameraRoles) {
-      if (in.measurement[c]) {
-        last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
-        seen[c] = static_cast<int>(in.measurement[c]->observations.size());
-      } else {
-        ++gaps_.without_measurement[c];
-        if (in.command[c]) last_applied_[c] = DirectionOf(*in.command[c]);
-      }
-      if (!in.command[c]) ++gaps_.without_command[c];
-    }
-    const msg::ViewCommand none;
-    const auto& wide_command = in.command[core::CameraRole::kWide];
-    const auto& tele_command = in.command[core::CameraRole::kTele];
-    const msg::ViewCommand& wide = wide_command ? *wide_command : none;
-    const msg::ViewCommand& tele = tele_command ? *tele_command : none;
-    core::Plan plan;
-    plan.wide = last_applied_[core::CameraRole::kWide];
-    plan.tele = last_applied_[core::CameraRole::kTele];
-    const bool decoupled = settings_.strategy == core::Strategy::kS3;
-    if (!decoupled) {
-      plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
-                                                                   : core::Task::kSelfLocalization;
-    }
-    const msg::ViewCommand& tracking = decoupled ? tele : wide;
-    if (tracking.has_target) plan.target = tracking.target_id;
-    plan.filter_updates = static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates
-                                                     : wide.filter_updates);
-    result_.instants.push_back(
-        core::RecordInstant(settings_.scenario.walk, schedule_[k], *in.truth, localization, objects,
-                            plan, seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]));
-
-    std::vector<core::TrueFeature> estimated;
-    // The tracker first: a static object is in both of S3's filters, and its estimate as a
-    // tracking target is the tracker's (the features CSV takes the first).
-    for (const core::FilterState* state : {&tracker, &localization}) {
-      for (const core::FeatureSlot& slot : state->features) {
-        estimated.push_back({slot.id, slot.kind, state->position(slot)});
-      }
-    }
-    true_features_.push_back(in.truth->features);
-    estimated_features_.push_back(std::move(estimated));
-    times_.planning.push_back(decoupled ? wide.planning_time + tele.planning_time
-                                        : wide.planning_time);
-    times_.estimation.push_back(in.localization->compute_time);
-    for (const auto& measurement : in.measurement) {
-      if (!measurement) continue;
-      times_.measurement.push_back(measurement->compute_time);
-      if (measurement->command_instant != measurement->instant) ++deadline_misses_;
-    }
+    Record(schedule_[k], in);
     inputs_.erase(found);
+    if (result_.instants.size() == schedule_.size()) WriteFiles();
+  }
+}
 
-    if (result_.instants.size() == schedule_.size()) {
-      core::SummarizeRun(result_);
-      RunReport report;
-      report.settings = &settings_;
-      report.result = &result_;
-      report.true_features = &true_features_;
-      report.estimated_features = &estimated_features_;
-      report.deadline_misses = deadline_misses_;
-      report.gaps = gaps_;
-      report.planning = Describe(times_.planning);
-      report.estimation = Describe(times_.estimation);
-      report.measurement = Describe(times_.measurement);
-      WriteRunFiles(out_dir_, report);
-      written_ = true;
+core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>& seen) {
+  // The plan the views of the instant came from, as the commands tell it; a missing one
+  // (real time, its planner down) as the camera kept it.
+  for (const core::CameraRole c : core::kCameraRoles) {
+    if (in.measurement[c]) {
+      last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
+      seen[c] = static_cast<int>(in.measurement[c]->observations.size());
+    } else {
+      ++gaps_.without_measurement[c];
+      if (in.command[c]) last_applied_[c] = DirectionOf(*in.command[c]);
+    }
+    if (!in.command[c]) ++gaps_.without_command[c];
+  }
+  const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
+  const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
+  core::Plan plan;
+  plan.wide = last_applied_[core::CameraRole::kWide];
+  plan.tele = last_applied_[core::CameraRole::kTele];
+  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  if (!decoupled) {
+    plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
+                                                                 : core::Task::kSelfLocalization;
+  }
+  const msg::ViewCommand& tracking = decoupled ? tele : wide;
+  if (tracking.has_target) plan.target = tracking.target_id;
+  plan.filter_updates =
+      static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates : wide.filter_updates);
+  return plan;
+}
+
+const msg::ViewCommand& RecorderService::CommandOr(const InstantInputs& in, core::CameraRole role) {
+  static const msg::ViewCommand kNone;
+  return in.command[role] ? *in.command[role] : kNone;
+}
+
+void RecorderService::Record(const core::Instant& instant, const InstantInputs& in) {
+  const core::FilterState localization = FromEstimate(*in.localization);
+  const core::FilterState tracker = in.tracker ? FromEstimate(*in.tracker) : core::FilterState{};
+  const core::FilterState& objects = in.tracker ? tracker : localization;
+  core::PerCamera<int> seen;
+  const core::Plan plan = PlanOf(in, seen);
+  result_.instants.push_back(
+      core::RecordInstant(settings_.scenario.walk, instant, *in.truth, localization, objects, plan,
+                          seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]));
+
+  std::vector<core::TrueFeature> estimated;
+  // The tracker first: a static object is in both of S3's filters, and its estimate as a
+  // tracking target is the tracker's (the features CSV takes the first).
+  for (const core::FilterState* state : {&tracker, &localization}) {
+    for (const core::FeatureSlot& slot : state->features) {
+      estimated.push_back({slot.id, slot.kind, state->position(slot)});
     }
   }
+  true_features_.push_back(in.truth->features);
+  estimated_features_.push_back(std::move(estimated));
+  const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
+  const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
+  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  times_.planning.push_back(decoupled ? wide.planning_time + tele.planning_time
+                                      : wide.planning_time);
+  times_.estimation.push_back(in.localization->compute_time);
+  for (const auto& measurement : in.measurement) {
+    if (!measurement) continue;
+    times_.measurement.push_back(measurement->compute_time);
+    if (measurement->command_instant != measurement->instant) ++deadline_misses_;
+  }
+}
+
+void RecorderService::WriteFiles() {
+  core::SummarizeRun(result_);
+  RunReport report;
+  report.settings = &settings_;
+  report.result = &result_;
+  report.true_features = &true_features_;
+  report.estimated_features = &estimated_features_;
+  report.deadline_misses = deadline_misses_;
+  report.gaps = gaps_;
+  report.planning = Describe(times_.planning);
+  report.estimation = Describe(times_.estimation);
+  report.measurement = Describe(times_.measurement);
+  WriteRunFiles(out_dir_, report);
+  written_ = true;
 }
 
 std::optional<std::string> RecorderService::WaitingFor() const {

@@ -53,6 +53,13 @@ class RecorderService final : public Service {
   bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
   /// Records every instant it can; `now`: also those overdue at that time (real time).
   void RecordPending(std::optional<std::chrono::steady_clock::time_point> now = std::nullopt);
+  /// Records instant `instant` from its inputs: its record, features and stage times.
+  void Record(const core::Instant& instant, const InstantInputs& in);
+  /// The plan the instant's views came from; counts its gaps, and what each camera saw.
+  core::Plan PlanOf(const InstantInputs& in, core::PerCamera<int>& seen);
+  /// The camera's command of the instant, or an empty one when it never came.
+  static const msg::ViewCommand& CommandOr(const InstantInputs& in, core::CameraRole role);
+  void WriteFiles();
   bool Complete(const InstantInputs& inputs) const;
   bool Estimated(const InstantInputs& inputs) const;
 

@@ -306,6 +306,82 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
   return 0;
 }
 
+// `viewplan run`'s options: the run settings, and what the supervisor takes besides.
+struct RunCommand {
+  CommonOptions common;
+  std::optional<std::uint32_t> domain;
+  std::vector<std::string> bin_dir_for;
+  bool no_report = false, quiet = false;
+};
+
+CLI::App* AddRunCommand(CLI::App& app, RunCommand& run) {
+  CLI::App* command =
+      app.add_subcommand("run", "run one strategy on one seed, every service a process");
+  AddCommon(*command, run.common, services::RunCommandSettings());
+  command
+      ->add_option("--domain", run.domain,
+                   "DDS domain id (0-232); default: a free one in 70-101, held while running")
+      ->check(CLI::Range(0, 232));
+  command->add_option("--out", run.common.out_dir,
+                      "results folder (default results/<scenario>-<strategy>-seed<N>)");
+  command->add_option(
+      "--bin-dir-for", run.bin_dir_for,
+      "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs); "
+      "SERVICE is a service of the run (camera/wide) or a kind (camera: all of them)");
+  command->add_flag("--external-services", run.common.external_services,
+                    "start no service: supervise the ones started elsewhere on --domain (one "
+                    "container each: deploy/docker-compose.yml, docs/deploy.md)");
+  command
+      ->add_option("--start-timeout", run.common.start_timeout_s,
+                   "seconds to wait for every service to report READY")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--restarts", run.common.restarts,
+                   "real time: start a camera, planner or estimator that dies up to N times "
+                   "again; it joins at the present instant, and the run's results count what "
+                   "it missed (docs/reliability.md)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  command
+      ->add_option("--restart-delay", run.common.restart_delay_s,
+                   "seconds a dead service stays down before it is started again")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  command->add_flag("--no-report", run.no_report, "write only the run's files (used by compare)");
+  command->add_flag("--quiet", run.quiet, "no progress or table");
+  return command;
+}
+
+struct CompareCommand {
+  CommonOptions common;
+  int seeds = 20;
+  std::uint64_t first_seed = 1;
+  int jobs = 2;
+  std::vector<std::string> strategies = {"S1", "S2", "S3"};
+};
+
+CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
+  CLI::App* command = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
+  AddCommon(*command, compare.common, services::CompareCommandSettings());
+  command->add_option("--seeds", compare.seeds, "seeds per strategy")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--first-seed", compare.first_seed, "first seed")
+      ->check(services::NotNegative())
+      ->capture_default_str();
+  command->add_option("--jobs", compare.jobs, "runs at a time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command->add_option("--strategies", compare.strategies, "strategies to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->capture_default_str();
+  command->add_option("--out", compare.common.out_dir,
+                      "results folder (default results/<scenario>-compare)");
+  return command;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -313,65 +389,10 @@ int main(int argc, char** argv) {
       "viewplan: multi-camera view direction planning for a walking robot.\n"
       "With no subcommand: `viewplan run` (the paper's dynamic scenario, S3, lockstep, over DDS)."};
   app.require_subcommand(0, 1);
-
-  CommonOptions run_common;
-  std::optional<std::uint32_t> domain;
-  std::vector<std::string> bin_dir_for;
-  bool no_report = false, quiet = false;
-  CLI::App* run =
-      app.add_subcommand("run", "run one strategy on one seed, every service a process");
-  AddCommon(*run, run_common, services::RunCommandSettings());
-  run->add_option("--domain", domain,
-                  "DDS domain id (0-232); default: a free one in 70-101, held while running")
-      ->check(CLI::Range(0, 232));
-  run->add_option("--out", run_common.out_dir,
-                  "results folder (default results/<scenario>-<strategy>-seed<N>)");
-  run->add_option("--bin-dir-for", bin_dir_for,
-                  "SERVICE=DIR: take that service's executable from DIR (mixed-vendor runs); "
-                  "SERVICE is a service of the run (camera/wide) or a kind (camera: all of them)");
-  run->add_flag("--external-services", run_common.external_services,
-                "start no service: supervise the ones started elsewhere on --domain (one "
-                "container each: deploy/docker-compose.yml, docs/deploy.md)");
-  run->add_option("--start-timeout", run_common.start_timeout_s,
-                  "seconds to wait for every service to report READY")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  run->add_option("--restarts", run_common.restarts,
-                  "real time: start a camera, planner or estimator that dies up to N times "
-                  "again; it joins at the present instant, and the run's results count what "
-                  "it missed (docs/reliability.md)")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
-  run->add_option("--restart-delay", run_common.restart_delay_s,
-                  "seconds a dead service stays down before it is started again")
-      ->check(CLI::Range(0.0, 3600.0))
-      ->capture_default_str();
-  run->add_flag("--no-report", no_report, "write only the run's files (used by compare)");
-  run->add_flag("--quiet", quiet, "no progress or table");
-
-  CommonOptions compare_common;
-  int seeds = 20;
-  std::uint64_t first_seed = 1;
-  int jobs = 2;
-  std::vector<std::string> strategies = {"S1", "S2", "S3"};
-  CLI::App* compare = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
-  AddCommon(*compare, compare_common, services::CompareCommandSettings());
-  compare->add_option("--seeds", seeds, "seeds per strategy")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  compare->add_option("--first-seed", first_seed, "first seed")
-      ->check(services::NotNegative())
-      ->capture_default_str();
-  compare->add_option("--jobs", jobs, "runs at a time")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  compare->add_option("--strategies", strategies, "strategies to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
-      ->capture_default_str();
-  compare->add_option("--out", compare_common.out_dir,
-                      "results folder (default results/<scenario>-compare)");
-
+  RunCommand run;
+  AddRunCommand(app, run);
+  CompareCommand compare;
+  CLI::App* compare_command = AddCompareCommand(app, compare);
   viewplan::cli::SweepOptions sweep_options;
   CLI::App* sweep = viewplan::cli::AddSweepCommand(app, sweep_options);
 
@@ -385,7 +406,10 @@ int main(int argc, char** argv) {
     bench_options.bin_dir = SelfDirectory();
     return viewplan::cli::BenchLatency(bench_options, g_interrupted);
   }
-  if (*compare) return Compare(compare_common, strategies, seeds, first_seed, jobs);
+  if (*compare_command) {
+    return Compare(compare.common, compare.strategies, compare.seeds, compare.first_seed,
+                   compare.jobs);
+  }
   if (*sweep) return viewplan::cli::Sweep(sweep_options, g_interrupted);
-  return Run(run_common, domain, bin_dir_for, no_report, quiet);
+  return Run(run.common, run.domain, run.bin_dir_for, run.no_report, run.quiet);
 }

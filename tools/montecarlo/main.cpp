@@ -29,112 +29,138 @@ struct Outcome {
   double head = 0, foot = 0, object = 0, nees = 0, object_nees = 0, seconds = 0;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"viewplan_montecarlo: strategies over many seeds, in process (no DDS)"};
+struct Options {
   std::string scenario_path;
   int seeds = 50;
   int first_seed = 1;
-  std::vector<std::string> strategy_names = {"S1", "S2", "S3"};
+  std::vector<std::string> strategies = {"S1", "S2", "S3"};
   std::string object_model;
   double random_walk_sigma = -1.0;
   double resolution_deg = 0.0;
   int jobs = 2;
-  app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
-  app.add_option("--seeds", seeds, "runs per strategy")->check(CLI::Range(1, 100000));
-  app.add_option("--first-seed", first_seed, "seed of the first run")
+};
+
+void AddOptions(CLI::App& app, Options& options) {
+  app.add_option("--scenario", options.scenario_path, "scenario YAML file")->required();
+  app.add_option("--seeds", options.seeds, "runs per strategy")->check(CLI::Range(1, 100000));
+  app.add_option("--first-seed", options.first_seed, "seed of the first run")
       ->check(CLI::Range(0, 1 << 30));
-  app.add_option("--strategies", strategy_names, "strategies to run")
+  app.add_option("--strategies", options.strategies, "strategies to run")
       ->delimiter(',')
       ->check(CLI::IsMember({"S1", "S2", "S3"}));
-  app.add_option("--object-model", object_model, "override filter.object_model")
+  app.add_option("--object-model", options.object_model, "override filter.object_model")
       ->check(CLI::IsMember({"random_walk", "constant_velocity"}));
-  app.add_option("--random-walk-sigma", random_walk_sigma, "override filter.random_walk_sigma [m]")
+  app.add_option("--random-walk-sigma", options.random_walk_sigma,
+                 "override filter.random_walk_sigma [m]")
       ->check(CLI::Range(0.0, 100.0));
-  app.add_option("--resolution-deg", resolution_deg, "override planner.resolution_deg")
+  app.add_option("--resolution-deg", options.resolution_deg, "override planner.resolution_deg")
       ->check(CLI::Range(0.01, 90.0));
-  app.add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
+  app.add_option("--jobs", options.jobs, "parallel runs")->check(CLI::Range(1, 64));
+}
+
+// The scenario file with the options' overrides.
+Scenario LoadScenario(const Options& options) {
+  Scenario scenario = ParseScenario(ReadFile(options.scenario_path), options.scenario_path);
+  if (!options.object_model.empty()) {
+    scenario.filter.object_motion.kind = options.object_model == "random_walk"
+                                             ? ObjectMotionModel::Kind::kRandomWalk
+                                             : ObjectMotionModel::Kind::kConstantVelocity;
+  }
+  if (options.random_walk_sigma >= 0.0) {
+    scenario.filter.object_motion.random_walk_sigma = options.random_walk_sigma;
+  }
+  if (options.resolution_deg > 0.0) scenario.grid.resolution_deg = options.resolution_deg;
+  return scenario;
+}
+
+// Every (strategy, seed), each an independent task, on `jobs` threads; strategy-major.
+std::vector<Outcome> RunAll(const Scenario& scenario, const std::vector<Strategy>& strategies,
+                            const Options& options) {
+  const auto seeds = static_cast<std::size_t>(options.seeds);
+  const std::size_t tasks = strategies.size() * seeds;
+  std::vector<Outcome> outcomes(tasks);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  const auto worker = [&] {
+    for (std::size_t task = next++; task < tasks; task = next++) {
+      const Strategy strategy = strategies[task / seeds];
+      const auto seed = static_cast<std::uint64_t>(options.first_seed) + task % seeds;
+      const auto start = std::chrono::steady_clock::now();
+      const RunResult run = Simulate(scenario, strategy, seed);
+      Outcome& outcome = outcomes[task];
+      outcome.head = run.mean_head_error;
+      outcome.foot = run.mean_foot_error;
+      outcome.object = run.mean_object_error;
+      outcome.nees = run.mean_foot_nees;
+      outcome.object_nees = run.mean_object_nees;
+      outcome.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < options.jobs; ++j) pool.emplace_back(worker);
+  for (std::thread& thread : pool) thread.join();
+  std::fprintf(stderr, "\n");
+  return outcomes;
+}
+
+std::string Cell(const std::vector<double>& values) {
+  const Statistic stat = Summarize(values);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4f ± %.4f", stat.mean, stat.ci95);
+  return text;
+}
+
+void PrintTable(const Scenario& scenario, const std::vector<Strategy>& strategies,
+                const Options& options, const std::vector<Outcome>& outcomes) {
+  const auto model = scenario.filter.object_motion;
+  std::printf(
+      "scenario `%s`, %d seeds from %d, grid %.2f deg, object model %s", scenario.name.c_str(),
+      options.seeds, options.first_seed, scenario.grid.resolution_deg,
+      model.kind == ObjectMotionModel::Kind::kRandomWalk ? "random walk" : "constant velocity");
+  if (model.kind == ObjectMotionModel::Kind::kRandomWalk) {
+    std::printf(" (sigma %.4f m/instant)", model.random_walk_sigma);
+  }
+  std::printf(
+      "\n\n| strategy | runs | head error [m] | foot error [m] | object error [m] | foot NEES (2 "
+      "dof) | object NEES (3 dof) | s/run (median) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  const auto seeds = static_cast<std::size_t>(options.seeds);
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    std::vector<double> head, foot, object, nees, object_nees, seconds;
+    for (std::size_t i = 0; i < seeds; ++i) {
+      const Outcome& outcome = outcomes[s * seeds + i];
+      head.push_back(outcome.head);
+      foot.push_back(outcome.foot);
+      object.push_back(outcome.object);
+      nees.push_back(outcome.nees);
+      object_nees.push_back(outcome.object_nees);
+      seconds.push_back(outcome.seconds);
+    }
+    std::sort(seconds.begin(), seconds.end());
+    std::printf("| %s | %d | %s | %s | %s | %s | %s | %.3f |\n", StrategyName(strategies[s]),
+                options.seeds, Cell(head).c_str(), Cell(foot).c_str(), Cell(object).c_str(),
+                Cell(nees).c_str(), Cell(object_nees).c_str(), seconds[seconds.size() / 2]);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"viewplan_montecarlo: strategies over many seeds, in process (no DDS)"};
+  Options options;
+  AddOptions(app, options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : 2;
   }
   try {
-    Scenario scenario = ParseScenario(ReadFile(scenario_path), scenario_path);
-    if (!object_model.empty()) {
-      scenario.filter.object_motion.kind = object_model == "random_walk"
-                                               ? ObjectMotionModel::Kind::kRandomWalk
-                                               : ObjectMotionModel::Kind::kConstantVelocity;
-    }
-    if (random_walk_sigma >= 0.0)
-      scenario.filter.object_motion.random_walk_sigma = random_walk_sigma;
-    if (resolution_deg > 0.0) scenario.grid.resolution_deg = resolution_deg;
+    const Scenario scenario = LoadScenario(options);
     std::vector<Strategy> strategies;
-    for (const std::string& name : strategy_names) strategies.push_back(ParseStrategy(name));
-
-    // Every (strategy, seed) is one independent task.
-    const std::size_t tasks = strategies.size() * static_cast<std::size_t>(seeds);
-    std::vector<Outcome> outcomes(tasks);
-    std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> done{0};
-    const auto worker = [&] {
-      for (std::size_t task = next++; task < tasks; task = next++) {
-        const Strategy strategy = strategies[task / static_cast<std::size_t>(seeds)];
-        const auto seed =
-            static_cast<std::uint64_t>(first_seed) + task % static_cast<std::size_t>(seeds);
-        const auto start = std::chrono::steady_clock::now();
-        const RunResult run = Simulate(scenario, strategy, seed);
-        Outcome& outcome = outcomes[task];
-        outcome.head = run.mean_head_error;
-        outcome.foot = run.mean_foot_error;
-        outcome.object = run.mean_object_error;
-        outcome.nees = run.mean_foot_nees;
-        outcome.object_nees = run.mean_object_nees;
-        outcome.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (std::thread& thread : pool) thread.join();
-    std::fprintf(stderr, "\n");
-
-    const auto model = scenario.filter.object_motion;
-    std::printf(
-        "scenario `%s`, %d seeds from %d, grid %.2f deg, object model %s", scenario.name.c_str(),
-        seeds, first_seed, scenario.grid.resolution_deg,
-        model.kind == ObjectMotionModel::Kind::kRandomWalk ? "random walk" : "constant velocity");
-    if (model.kind == ObjectMotionModel::Kind::kRandomWalk)
-      std::printf(" (sigma %.4f m/instant)", model.random_walk_sigma);
-    std::printf(
-        "\n\n| strategy | runs | head error [m] | foot error [m] | object error [m] | foot NEES (2 "
-        "dof) | object NEES (3 dof) | s/run (median) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
-    for (std::size_t s = 0; s < strategies.size(); ++s) {
-      std::vector<double> head, foot, object, nees, object_nees, seconds;
-      for (int i = 0; i < seeds; ++i) {
-        const Outcome& outcome =
-            outcomes[s * static_cast<std::size_t>(seeds) + static_cast<std::size_t>(i)];
-        head.push_back(outcome.head);
-        foot.push_back(outcome.foot);
-        object.push_back(outcome.object);
-        nees.push_back(outcome.nees);
-        object_nees.push_back(outcome.object_nees);
-        seconds.push_back(outcome.seconds);
-      }
-      std::sort(seconds.begin(), seconds.end());
-      const auto cell = [](const std::vector<double>& values) {
-        const Statistic stat = Summarize(values);
-        char text[64];
-        std::snprintf(text, sizeof text, "%.4f ± %.4f", stat.mean, stat.ci95);
-        return std::string(text);
-      };
-      std::printf("| %s | %d | %s | %s | %s | %s | %s | %.3f |\n", StrategyName(strategies[s]),
-                  seeds, cell(head).c_str(), cell(foot).c_str(), cell(object).c_str(),
-                  cell(nees).c_str(), cell(object_nees).c_str(), seconds[seconds.size() / 2]);
-    }
+    for (const std::string& name : options.strategies) strategies.push_back(ParseStrategy(name));
+    PrintTable(scenario, strategies, options, RunAll(scenario, strategies, options));
     return 0;
   } catch (const ScenarioError& error) {
     std::fprintf(stderr, "viewplan_montecarlo: %s\n", error.what());

@@ -212,10 +212,8 @@ std::string Format(const char* format, double value) {
   return text;
 }
 
-}  // namespace
-
-std::string WriteSummary(const std::string& out_dir) {
-  const fs::path runs = fs::path(out_dir) / "runs";
+// Every runs/*.json of `runs`, all of one scenario.
+std::vector<json> ReadRuns(const fs::path& runs) {
   std::vector<json> all;
   if (fs::is_directory(runs)) {
     for (const auto& entry : fs::directory_iterator(runs)) {
@@ -226,58 +224,57 @@ std::string WriteSummary(const std::string& out_dir) {
   }
   if (all.empty()) throw std::runtime_error("no finished run in " + runs.string());
   const std::string scenario = all.front().at("scenario");
-  std::map<std::string, std::vector<json>> by_strategy;
   for (const json& run : all) {
     if (run.at("scenario") != scenario) {
       throw std::runtime_error("runs of two scenarios in " + runs.string() + ": " + scenario +
                                " and " + run.at("scenario").get<std::string>());
     }
-    by_strategy[run.at("strategy")].push_back(run);
   }
+  return all;
+}
 
-  json summary = {{"scenario", scenario},
-                  {"scenario_file", all.front().at("scenario_file")},
-                  {"mode", all.front().at("mode")},
-                  {"strategies", json::object()}};
-  for (auto& [strategy, list] : by_strategy) {
-    std::sort(list.begin(), list.end(),
-              [](const json& a, const json& b) { return a.at("seed") < b.at("seed"); });
-    std::vector<double> head, foot, object, foot_nees, object_nees, planning, estimation;
-    std::vector<std::uint64_t> seeds;
-    std::uint64_t misses = 0;
-    for (const json& run : list) {
-      head.push_back(run.at("mean_head_error"));
-      foot.push_back(run.at("mean_foot_error"));
-      object.push_back(run.at("mean_object_error"));
-      foot_nees.push_back(run.at("mean_foot_nees"));
-      object_nees.push_back(run.at("mean_object_nees"));
-      planning.push_back(run.at("compute").at("planning").at("median_s"));
-      estimation.push_back(run.at("compute").at("estimation").at("median_s"));
-      seeds.push_back(run.at("seed"));
-      misses += run.at("deadline_misses").get<std::uint64_t>();
-    }
-    summary["strategies"][strategy] = {
-        {"runs", list.size()},
-        {"seeds", seeds},
-        {"robot_head_error", StatisticJson(head)},
-        {"robot_foot_error", StatisticJson(foot)},
-        {"object_error", StatisticJson(object)},
-        {"foot_nees", StatisticJson(foot_nees)},
-        {"object_nees", StatisticJson(object_nees)},
-        {"deadline_misses", misses},
-        {"compute_median_s",
-         {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
-    };
+// One strategy's entry of summary.json, from its runs.
+json StrategySummary(std::vector<json> list) {
+  std::sort(list.begin(), list.end(),
+            [](const json& a, const json& b) { return a.at("seed") < b.at("seed"); });
+  std::vector<double> head, foot, object, foot_nees, object_nees, planning, estimation;
+  std::vector<std::uint64_t> seeds;
+  std::uint64_t misses = 0;
+  for (const json& run : list) {
+    head.push_back(run.at("mean_head_error"));
+    foot.push_back(run.at("mean_foot_error"));
+    object.push_back(run.at("mean_object_error"));
+    foot_nees.push_back(run.at("mean_foot_nees"));
+    object_nees.push_back(run.at("mean_object_nees"));
+    planning.push_back(run.at("compute").at("planning").at("median_s"));
+    estimation.push_back(run.at("compute").at("estimation").at("median_s"));
+    seeds.push_back(run.at("seed"));
+    misses += run.at("deadline_misses").get<std::uint64_t>();
   }
-  WriteFileAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  return {
+      {"runs", list.size()},
+      {"seeds", seeds},
+      {"robot_head_error", StatisticJson(head)},
+      {"robot_foot_error", StatisticJson(foot)},
+      {"object_error", StatisticJson(object)},
+      {"foot_nees", StatisticJson(foot_nees)},
+      {"object_nees", StatisticJson(object_nees)},
+      {"deadline_misses", misses},
+      {"compute_median_s",
+       {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
+  };
+}
 
-  const auto paper = PaperNumbers().find(scenario);
+// report.md's table: a row per strategy, with the paper's numbers for its scenarios.
+std::string SummaryTable(const json& summary) {
+  const auto paper = PaperNumbers().find(summary.at("scenario").get<std::string>());
+  const bool has_paper = paper != PaperNumbers().end();
   std::ostringstream table;
   table << "| strategy | runs | robot head error [m] | object error [m] | foot NEES (2 dof) | "
            "deadline misses |"
-        << (paper != PaperNumbers().end() ? " paper: robot / object [m] |" : "") << "\n"
-        << "|---|---|---|---|---|---|" << (paper != PaperNumbers().end() ? "---|" : "") << "\n";
-  for (const auto& [strategy, entry] : summary["strategies"].items()) {
+        << (has_paper ? " paper: robot / object [m] |" : "") << "\n"
+        << "|---|---|---|---|---|---|" << (has_paper ? "---|" : "") << "\n";
+  for (const auto& [strategy, entry] : summary.at("strategies").items()) {
     const auto cell = [&entry](const char* key) {
       const json& interval = entry.at(key).at("ci95");
       return Format("%.4f", entry.at(key).at("mean")) +
@@ -288,7 +285,7 @@ std::string WriteSummary(const std::string& out_dir) {
           << cell("robot_head_error") << " | " << cell("object_error") << " | "
           << Format("%.2f", entry.at("foot_nees").at("mean")) << " | "
           << entry.at("deadline_misses").get<std::uint64_t>() << " |";
-    if (paper != PaperNumbers().end()) {
+    if (has_paper) {
       const auto row = paper->second.find(strategy);
       if (row != paper->second.end()) {
         table << ' ' << Format("%.4f", row->second.robot) << " / "
@@ -299,15 +296,19 @@ std::string WriteSummary(const std::string& out_dir) {
     }
     table << "\n";
   }
+  return table.str();
+}
 
+std::string ReportText(const json& summary, const std::string& table) {
+  const std::string scenario = summary.at("scenario");
   std::ostringstream report;
   report << "# viewplan results: " << scenario << "\n\n"
          << "Scenario file `" << summary.at("scenario_file").get<std::string>() << "`, mode "
          << summary.at("mode").get<std::string>()
          << ". Errors are each run's mean over its instants, then the mean over runs ± the 95 % "
             "confidence interval of that mean (Student t).\n\n"
-         << table.str() << "\n";
-  if (paper != PaperNumbers().end()) {
+         << table << "\n";
+  if (PaperNumbers().count(scenario) > 0) {
     report << "The paper's walking error comes from a real robot, ours from Gaussian step noise, "
               "so only the ordering and the size of the gaps can be compared; docs/results.md "
               "explains what the model reproduces and what it does not (in particular how the "
@@ -315,8 +316,26 @@ std::string WriteSummary(const std::string& out_dir) {
   }
   report << "Figures: `figures/` (top view, errors and covariances over instants, view "
             "directions, compute). Per-run data: `runs/`.\n";
-  WriteFileAtomically((fs::path(out_dir) / "report.md").string(), report.str());
-  return table.str();
+  return report.str();
+}
+
+}  // namespace
+
+std::string WriteSummary(const std::string& out_dir) {
+  const std::vector<json> all = ReadRuns(fs::path(out_dir) / "runs");
+  std::map<std::string, std::vector<json>> by_strategy;
+  for (const json& run : all) by_strategy[run.at("strategy")].push_back(run);
+  json summary = {{"scenario", all.front().at("scenario")},
+                  {"scenario_file", all.front().at("scenario_file")},
+                  {"mode", all.front().at("mode")},
+                  {"strategies", json::object()}};
+  for (const auto& [strategy, list] : by_strategy) {
+    summary["strategies"][strategy] = StrategySummary(list);
+  }
+  WriteFileAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  const std::string table = SummaryTable(summary);
+  WriteFileAtomically((fs::path(out_dir) / "report.md").string(), ReportText(summary, table));
+  return table;
 }
 
 }  // namespace viewplan::services

@@ -89,112 +89,165 @@ LoopOptions LoopOptionsFor(const std::string& name, const RunSettings& settings)
   return loop;
 }
 
-int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
-               const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
-  StatusReporter status(participant, options.name, service);
-  std::optional<msg::RunControl> control;
-  std::optional<SampleChecks> checks;
-  if (options.settings != nullptr) checks.emplace(*options.settings);
-  auto control_reader = participant.CreateReader<msg::RunControl>(
-      topics::kRunControl, topics::ControlReaderQos(), [&](const msg::RunControl& command) {
-        if (!checks || service.Accept(topics::kRunControl, checks->Control(command))) {
-          control = command;
-        }
-      });
-  const auto fail = [&](int code, const std::string& message) {
-    std::cerr << options.name << ": " << message << "\n";
-    status.Report(msg::ServiceStatus_Constants::FAILED, message);
+namespace {
+
+// One service's life in the run protocol (docs/architecture.md): READY, wait for START,
+// run until STOP or ABORT; each phase returns an exit code when it ends the life.
+class ServiceLoop {
+ public:
+  ServiceLoop(transport::Participant& participant, Service& service, const LoopOptions& options,
+              const std::atomic<bool>& stop, const std::atomic<int>& signal_number)
+      : participant_(participant),
+        service_(service),
+        options_(options),
+        stop_(stop),
+        signal_number_(signal_number),
+        status_(participant, options.name, service),
+        start_deadline_(Clock::now() + options.start_timeout) {
+    if (options.settings != nullptr) checks_.emplace(*options.settings);
+    control_reader_.emplace(participant.CreateReader<msg::RunControl>(
+        topics::kRunControl, topics::ControlReaderQos(), [this](const msg::RunControl& command) {
+          if (!checks_ || service_.Accept(topics::kRunControl, checks_->Control(command))) {
+            control_ = command;
+          }
+        }));
+  }
+
+  int Run() {
+    try {
+      if (const auto code = WaitForSubscribers()) return *code;
+      status_.Report(msg::ServiceStatus_Constants::READY);
+      if (const auto code = WaitForStart()) return *code;
+      service_.Start();
+      status_.Report(msg::ServiceStatus_Constants::RUNNING);
+      return RunUntilTheEnd();
+    } catch (const std::exception& error) {
+      return Fail(kExitFailed, error.what());
+    }
+  }
+
+ private:
+  int Fail(int code, const std::string& message) {
+    std::cerr << options_.name << ": " << message << "\n";
+    status_.Report(msg::ServiceStatus_Constants::FAILED, message);
     return code;
-  };
+  }
+  bool Said(std::uint8_t command) const { return control_ && control_->command == command; }
+  std::string StartTimeout() const {
+    return std::to_string(options_.start_timeout.count() / 1000) + " s";
+  }
 
-  try {
-    const auto start_deadline = Clock::now() + options.start_timeout;
-    while (service.fewest_ros_subscribers() < options.ros_subscribers) {
-      if (stop) return 128 + signal_number;
-      if (Clock::now() > start_deadline) {
-        return fail(kExitTimedOut, "fewer than " + std::to_string(options.ros_subscribers) +
-                                       " ROS 2 subscriber(s) matched within " +
-                                       std::to_string(options.start_timeout.count() / 1000) +
-                                       " s (--ros-subscribers)");
+  // --ros-subscribers: READY only once every ROS 2 writer has its subscribers.
+  std::optional<int> WaitForSubscribers() {
+    while (service_.fewest_ros_subscribers() < options_.ros_subscribers) {
+      if (stop_) return 128 + signal_number_;
+      if (Clock::now() > start_deadline_) {
+        return Fail(kExitTimedOut, "fewer than " + std::to_string(options_.ros_subscribers) +
+                                       " ROS 2 subscriber(s) matched within " + StartTimeout() +
+                                       " (--ros-subscribers)");
       }
-      participant.Dispatch(std::chrono::milliseconds(20));
+      participant_.Dispatch(std::chrono::milliseconds(20));
     }
-    status.Report(msg::ServiceStatus_Constants::READY);
-    while (!control || control->command != msg::RunControl_Constants::START) {
-      if (stop) return 128 + signal_number;
-      if (control && control->command == msg::RunControl_Constants::ABORT) {
-        return fail(kExitAborted, "aborted before the start: " + control->reason);
-      }
-      if (control && control->command == msg::RunControl_Constants::STOP) return kExitOk;
-      if (Clock::now() > start_deadline) {
-        return fail(kExitTimedOut, "no START on " + std::string(topics::kRunControl) + " within " +
-                                       std::to_string(options.start_timeout.count() / 1000) +
-                                       " s (is a `viewplan run` supervising this domain?)");
-      }
-      participant.Dispatch(std::chrono::milliseconds(50));
-    }
+    return std::nullopt;
+  }
 
-    service.Start();
-    status.Report(msg::ServiceStatus_Constants::RUNNING);
-    auto stall_limit = options.timeout;
-    if (options.mode == Mode::kRealtime && options.rate_hz > 0) {
+  std::optional<int> WaitForStart() {
+    while (!Said(msg::RunControl_Constants::START)) {
+      if (stop_) return 128 + signal_number_;
+      if (Said(msg::RunControl_Constants::ABORT)) {
+        return Fail(kExitAborted, "aborted before the start: " + control_->reason);
+      }
+      if (Said(msg::RunControl_Constants::STOP)) return kExitOk;
+      if (Clock::now() > start_deadline_) {
+        return Fail(kExitTimedOut, "no START on " + std::string(topics::kRunControl) + " within " +
+                                       StartTimeout() +
+                                       " (is a `viewplan run` supervising this domain?)");
+      }
+      participant_.Dispatch(std::chrono::milliseconds(50));
+    }
+    return std::nullopt;
+  }
+
+  // Waits for messages, but not past the service's next time-driven work (the real-time
+  // world's next instant): a fixed wait would send instants in bursts of two.
+  void DispatchUntilDue() {
+    auto wait = std::chrono::milliseconds(20);
+    const auto due = service_.NextDue();
+    if (due) {
+      const auto left = std::chrono::floor<std::chrono::milliseconds>(*due - Clock::now());
+      wait = std::clamp(left, std::chrono::milliseconds(0), wait);
+    }
+    participant_.Dispatch(wait);
+    if (due && *due > Clock::now() && *due - Clock::now() < std::chrono::milliseconds(1)) {
+      std::this_thread::sleep_until(*due);  // Dispatch() waits in whole milliseconds
+    }
+  }
+
+  int RunUntilTheEnd() {
+    auto stall_limit = options_.timeout;
+    if (options_.mode == Mode::kRealtime && options_.rate_hz > 0) {
       stall_limit = std::max(
-          stall_limit, std::chrono::milliseconds(static_cast<long>(3000.0 / options.rate_hz)));
+          stall_limit, std::chrono::milliseconds(static_cast<long>(3000.0 / options_.rate_hz)));
     }
     bool reported_done = false;
-    int last_instant = service.last_instant();
+    int last_instant = service_.last_instant();
     auto last_progress = Clock::now();
     auto last_report = Clock::now();
     while (true) {
-      if (stop) return 128 + signal_number;
-      // Wait for messages, but not past the service's next time-driven work (the real-time
-      // world's next instant): a fixed wait would send instants in bursts of two.
-      auto wait = std::chrono::milliseconds(20);
-      const auto due = service.NextDue();
-      if (due) {
-        const auto left = std::chrono::floor<std::chrono::milliseconds>(*due - Clock::now());
-        wait = std::clamp(left, std::chrono::milliseconds(0), wait);
-      }
-      participant.Dispatch(wait);
-      if (due && *due > Clock::now() && *due - Clock::now() < std::chrono::milliseconds(1)) {
-        std::this_thread::sleep_until(*due);  // Dispatch() waits in whole milliseconds
-      }
+      if (stop_) return 128 + signal_number_;
+      DispatchUntilDue();
       const auto now = Clock::now();
-      service.Poll(now);
-      if (control && control->command == msg::RunControl_Constants::STOP) {
+      service_.Poll(now);
+      if (Said(msg::RunControl_Constants::STOP)) {
         // The run is over: now, off the hot path, the timing records go to their file.
-        if (!options.timing_path.empty()) service.timing().WriteCsv(options.timing_path);
+        if (!options_.timing_path.empty()) service_.timing().WriteCsv(options_.timing_path);
         return kExitOk;
       }
-      if (control && control->command == msg::RunControl_Constants::ABORT) {
+      if (Said(msg::RunControl_Constants::ABORT)) {
         // Said in its log: what it was waiting for, which may be why another one failed.
-        const std::optional<std::string> waiting = service.WaitingFor();
-        return fail(kExitAborted, "aborted: " + control->reason +
+        const std::optional<std::string> waiting = service_.WaitingFor();
+        return Fail(kExitAborted, "aborted: " + control_->reason +
                                       (waiting ? "; it was waiting for " + *waiting : ""));
       }
-      if (service.Finished() && !reported_done) {
-        status.Report(msg::ServiceStatus_Constants::DONE);
+      if (service_.Finished() && !reported_done) {
+        status_.Report(msg::ServiceStatus_Constants::DONE);
         reported_done = true;
       }
-      if (service.last_instant() != last_instant) {
-        last_instant = service.last_instant();
+      if (service_.last_instant() != last_instant) {
+        last_instant = service_.last_instant();
         last_progress = now;
       }
       if (!reported_done && now - last_report > std::chrono::milliseconds(500)) {
-        status.Report(msg::ServiceStatus_Constants::RUNNING);
+        status_.Report(msg::ServiceStatus_Constants::RUNNING);
         last_report = now;
       }
-      const std::optional<std::string> waiting = service.WaitingFor();
+      const std::optional<std::string> waiting = service_.WaitingFor();
       // Real time too: a wait longer than the timeout (and than three instants) means a
       // message is not coming; say which, instead of hanging.
       if (waiting && now - last_progress > stall_limit) {
-        return fail(kExitTimedOut, "timed out after " + std::to_string(options.timeout.count()) +
+        return Fail(kExitTimedOut, "timed out after " + std::to_string(options_.timeout.count()) +
                                        " ms waiting for " + *waiting);
       }
     }
-  } catch (const std::exception& error) {
-    return fail(kExitFailed, error.what());
   }
+
+  transport::Participant& participant_;
+  Service& service_;
+  const LoopOptions& options_;
+  const std::atomic<bool>& stop_;
+  const std::atomic<int>& signal_number_;
+  StatusReporter status_;
+  const Clock::time_point start_deadline_;
+  std::optional<msg::RunControl> control_;
+  std::optional<SampleChecks> checks_;
+  std::optional<transport::Reader<msg::RunControl>> control_reader_;
+};
+
+}  // namespace
+
+int RunService(transport::Participant& participant, Service& service, const LoopOptions& options,
+               const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
+  return ServiceLoop(participant, service, options, stop, signal_number).Run();
 }
 
 }  // namespace viewplan::services
