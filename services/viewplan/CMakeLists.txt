@@ -8,13 +8,13 @@ viewplan_set_warnings(viewplan_sweep_plan)
 # The supervisor of a run: starts the services (processes, or threads over the in-memory
 # transport, for which the executable must link ${VIEWPLAN_SERVICE_LIBRARIES}), watches
 # them, stops them.
-add_library(viewplan_supervisor STATIC supervisor.cpp)
+add_library(viewplan_supervisor STATIC supervisor.cpp process.cpp)
 add_library(viewplan::supervisor ALIAS viewplan_supervisor)
 target_include_directories(viewplan_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(viewplan_supervisor PUBLIC viewplan::runtime)
 viewplan_set_warnings(viewplan_supervisor)
 
-add_executable(viewplan main.cpp process.cpp bench_latency.cpp sweep.cpp bin_dirs.cpp)
+add_executable(viewplan main.cpp bench_latency.cpp sweep.cpp bin_dirs.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan
                                        ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})

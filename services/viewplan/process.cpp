@@ -8,33 +8,49 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 
 extern char** environ;
 
 namespace viewplan::cli {
 
-int Spawn(const std::vector<std::string>& arguments, bool quiet, const std::string& log) {
+int StartProcess(const ProcessSpec& spec) {
+  std::vector<std::string> arguments = spec.arguments;
   std::vector<char*> argv;
-  std::vector<std::string> copy = arguments;
-  for (std::string& argument : copy) argv.push_back(argument.data());
+  for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
+  std::vector<std::string> environment = spec.environment.value_or(std::vector<std::string>());
+  std::vector<char*> envp;
+  for (std::string& variable : environment) envp.push_back(variable.data());
+  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (!log.empty()) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!spec.log.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, spec.log.c_str(),
+                                     O_WRONLY | O_CREAT | (spec.append_to_log ? O_APPEND : O_TRUNC),
+                                     0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  } else if (quiet) {
+  } else if (spec.quiet) {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   }
   pid_t pid = 0;
-  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(),
+                                 spec.environment ? envp.data() : environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) return -1;
+  if (error != 0) throw std::runtime_error(std::strerror(error));
   return pid;
+}
+
+int Spawn(const std::vector<std::string>& arguments, bool quiet, const std::string& log) {
+  try {
+    return StartProcess({arguments, log, false, quiet, std::nullopt});
+  } catch (const std::runtime_error&) {
+    return -1;
+  }
 }
 
 int WaitFor(int pid) {

@@ -1,16 +1,33 @@
-// Child processes of the `viewplan` command: the figures script, the latency probes.
+// Child processes of the `viewplan` command: the services of a run (supervisor.cpp), the
+// runs of a compare, the compares of a sweep, the figures script, the latency probes. The
+// one place that starts and waits for processes.
 #pragma once
 
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace viewplan::cli {
 
-/// Starts arguments[0] (looked up on PATH) with the rest as arguments. Its stdout (and
-/// stderr) go to `log` when given, stdout to /dev/null when `quiet`. Returns the pid, or -1.
+struct ProcessSpec {
+  /// [0] the executable (looked up on PATH when it has no '/'), then its arguments.
+  std::vector<std::string> arguments;
+  /// Its stdout and stderr go to this file; empty: they are this process's.
+  std::string log;
+  bool append_to_log = false;  ///< else the log is truncated
+  bool quiet = false;          ///< without a log: stdout to /dev/null
+  /// Its environment, NAME=value each; none: this process's.
+  std::optional<std::vector<std::string>> environment;
+};
+
+/// Starts `spec`; its pid. Throws std::runtime_error saying why it could not.
+int StartProcess(const ProcessSpec& spec);
+
+/// StartProcess of arguments[0] (looked up on PATH) with the rest as arguments, its stdout
+/// (and stderr) to `log` when given, stdout to /dev/null when `quiet`. The pid, or -1.
 int Spawn(const std::vector<std::string>& arguments, bool quiet, const std::string& log = "");
 
 /// Waits for `pid`; its exit code, or 128 + the signal that ended it.

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/file.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -21,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "process.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
@@ -66,13 +66,6 @@ class Launcher {
   virtual std::map<std::string, double> CpuSeconds() const { return {}; }
 };
 
-std::vector<char*> EnvironmentPointers(std::vector<std::string>& variables) {
-  std::vector<char*> pointers;
-  for (std::string& variable : variables) pointers.push_back(variable.data());
-  pointers.push_back(nullptr);
-  return pointers;
-}
-
 std::string LogName(const std::string& service) {
   std::string name = service;
   for (char& c : name) {
@@ -117,19 +110,10 @@ class ProcessLauncher final : public Launcher {
       arguments.push_back("--checkpoint");
       arguments.push_back(checkpoint_);
     }
-    std::vector<char*> argv;
-    for (std::string& argument : arguments) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-
     const std::string log = (log_dir_ / LogName(spec.name)).string();
     // A restarted service goes on with the log of its first life.
     const bool restart = std::any_of(children_.begin(), children_.end(),
                                      [&](const Child& child) { return child.name == spec.name; });
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                     O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     // Its environment: this one's, with its own DDS Security identity when secure.
     std::vector<std::string> environment;
     std::vector<std::string> secure;
@@ -144,14 +128,12 @@ class ProcessLauncher final : public Launcher {
       if (!replaced) environment.push_back(entry);
     }
     environment.insert(environment.end(), secure.begin(), secure.end());
-    std::vector<char*> envp = EnvironmentPointers(environment);
-    pid_t pid = 0;
-    const int error =
-        posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) {
+    int pid = 0;
+    try {
+      pid = cli::StartProcess({arguments, log, restart, false, environment});
+    } catch (const std::runtime_error& error) {
       throw std::runtime_error("cannot start " + spec.name + " (" + executable +
-                               "): " + std::strerror(error));
+                               "): " + error.what());
     }
     children_.push_back({spec.name, executable, log, pid, true});
   }
