@@ -164,15 +164,15 @@ set(paper_dynamic "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
 foreach(strategy S1 S2 S3)
   viewplan_test_domain(domain)
   add_test(NAME run_${strategy}_dds_matches_inproc
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/run_dds_matches_inproc.sh"
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
             "${viewplan_exe}" "${paper_dynamic}" ${strategy} 2 ${domain})
   set_tests_properties(run_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 endforeach()
 viewplan_test_domain(domain)
 add_test(NAME run_kill_one_service
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/kill_one_service.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/kill_one_service.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
-set_tests_properties(run_kill_one_service PROPERTIES LABELS dds TIMEOUT 120)
+set_tests_properties(run_kill_one_service PROPERTIES LABELS "dds;robustness" TIMEOUT 120)
 
 if(VIEWPLAN_PEER_BUILD)
   # Mixed vendors: the cameras, the estimator and one planner (S3's ot planner, S1's
@@ -187,7 +187,7 @@ if(VIEWPLAN_PEER_BUILD)
     endif()
     viewplan_test_domain(domain)
     add_test(NAME run_${strategy}_mixed_vendors_matches_inproc
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/run_dds_matches_inproc.sh"
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
               "${viewplan_exe}" "${paper_dynamic}" ${strategy} 3 ${domain}
               --bin-dir-for "camera=${peer_bin}" --bin-dir-for "estimator=${peer_bin}"
               --bin-dir-for "${peer_planner}=${peer_bin}")
@@ -197,7 +197,7 @@ if(VIEWPLAN_PEER_BUILD)
 endif()
 viewplan_test_domain(domain)
 add_test(NAME run_realtime_counts_deadline_misses
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/realtime_counts_misses.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_counts_misses.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
 
@@ -205,14 +205,14 @@ set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds T
 # by `viewplan run --external-services`.
 viewplan_test_domain(domain)
 add_test(NAME run_external_services
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/external_services.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/external_services.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
 set_tests_properties(run_external_services PROPERTIES LABELS dds TIMEOUT 120)
 
 # ---------------------------------------------------------------- robustness (docs/reliability.md)
 # Bad scenario files: exit code 2, one error naming file, key and value, no results folder.
 add_test(NAME robustness_bad_scenarios
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/bad_scenarios.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/robustness/bad_scenarios.py"
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
 
@@ -220,14 +220,14 @@ set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEO
 # or kind, nothing else.
 viewplan_test_domain(domain)
 add_test(NAME robustness_bad_arguments
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/bad_arguments.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/robustness/bad_arguments.py"
           "${VIEWPLAN_BIN_DIR}" ${domain})
 set_tests_properties(robustness_bad_arguments PROPERTIES LABELS robustness TIMEOUT 300)
 
 # Real time: camera, planner and estimator killed in turn and restarted (--restarts).
 viewplan_test_domain(domain)
 add_test(NAME robustness_restart_services
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/faults.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/faults.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_6.yaml" ${domain})
 if(VIEWPLAN_DDS STREQUAL "fastdds")
   # Fast DDS 2.9.1: in about 1 run in 4 a planner waits more than its 10 s stall limit for
@@ -239,12 +239,12 @@ else()
 endif()
 
 # A rogue participant writes bad samples on every topic during a lockstep run over DDS.
-add_executable(rogue_participant services/rogue_participant.cpp)
+add_executable(rogue_participant robustness/rogue_participant.cpp)
 target_link_libraries(rogue_participant PRIVATE viewplan::runtime CLI11::CLI11)
 viewplan_set_warnings(rogue_participant)
 viewplan_test_domain(domain)
 add_test(NAME robustness_rogue_participant
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/rogue_participant.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/rogue_participant.sh"
           "${viewplan_exe}" "$<TARGET_FILE:rogue_participant>" "${paper_dynamic}" ${domain})
 set_tests_properties(robustness_rogue_participant PROPERTIES LABELS robustness TIMEOUT 240)
 
@@ -259,12 +259,12 @@ foreach(mode cut loss)
 endforeach()
 
 # DDS Security: the same numbers as an open run; strangers and unpermitted writers kept out.
-add_executable(security_probe services/security_probe.cpp)
+add_executable(security_probe security/security_probe.cpp)
 target_link_libraries(security_probe PRIVATE viewplan::runtime CLI11::CLI11)
 viewplan_set_warnings(security_probe)
 viewplan_test_domain(domain)
 add_test(NAME security_profile
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/services/security.sh"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/security/security.sh"
           "${viewplan_exe}" "$<TARGET_FILE:security_probe>" "${paper_dynamic}" ${domain})
 if(VIEWPLAN_DDS STREQUAL "fastdds")
   # Fast DDS 2.9.1: in 3 to 4 of 8 secure runs some pair of participants never gets the
@@ -287,10 +287,10 @@ set_tests_properties(bench_latency_smoke PROPERTIES LABELS bench TIMEOUT 180)
 # (about 30 s each). The paper's gap with the paper's filter (objects taken as static); no
 # gap with the matched random walk, the stronger baseline (docs/results.md explains both).
 add_test(NAME compare_dds_paper_dynamic_s3_2x_better
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/statistical/compare_summary_check.py"
           "${viewplan_exe}" "${paper_dynamic}" 20 gap)
 add_test(NAME compare_dds_matched_model_no_gap
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/compare_summary_check.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/statistical/compare_summary_check.py"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/dynamic_matched_model.yaml" 20 no-gap)
 set_tests_properties(compare_dds_paper_dynamic_s3_2x_better compare_dds_matched_model_no_gap
   PROPERTIES LABELS statistical TIMEOUT 600)
@@ -298,7 +298,7 @@ set_tests_properties(compare_dds_paper_dynamic_s3_2x_better compare_dds_matched_
 # `viewplan sweep` for real, over DDS: a small sweep whose summary.json is checked against
 # its runs, a point's run against the in-process run of its scenario, bad keys refused.
 add_test(NAME sweep_dds_small
-  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/services/sweep_check.py"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_check.py"
           "${viewplan_exe}" "${paper_dynamic}")
 set_tests_properties(sweep_dds_small PROPERTIES LABELS dds TIMEOUT 300)
 
