@@ -127,12 +127,14 @@ endif()
 # ---------------------------------------------------------------- lint
 add_test(NAME lint_layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-layers.sh")
 add_test(NAME lint_format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-format.sh")
+add_test(NAME lint_function_length
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py" 80)
 add_test(NAME lint_unknown_vendor_fails_configure
   COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-unknown-vendor.sh" "${CMAKE_COMMAND}")
 add_test(NAME lint_idlgen_rejects_unsupported_idl
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tests/idl/idlgen_test.py"
           "${VIEWPLAN_IDLGEN}")
-set_tests_properties(lint_layers lint_format lint_unknown_vendor_fails_configure
+set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_vendor_fails_configure
   lint_idlgen_rejects_unsupported_idl PROPERTIES LABELS lint TIMEOUT 120
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 

@@ -14,8 +14,6 @@
 #include <map>
 #include <stdexcept>
 
-extern char** environ;
-
 namespace viewplan::cli {
 
 int StartProcess(const ProcessSpec& spec) {

@@ -28,8 +28,6 @@
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
 
-extern char** environ;
-
 namespace viewplan::services {
 
 namespace {
