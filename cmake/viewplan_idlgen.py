@@ -429,73 +429,144 @@ def write_type_list(idl_files, out_path):
 # ----------------------------------------------------------------------------- Cyclone DDS
 
 
-def cyclone_to_vendor(fld):
-    name = fld.name
+def field_shape(fld):
+    """The one dispatch over field kinds that every conversion emitter uses: (container,
+    element) with container "array", "sequence" or "single", and element "primitive",
+    "boolean", "string" or "struct"."""
     ref = fld.type
     if fld.array:
-        if ref.kind == "primitive":
-            return [f"  std::copy(in.{name}.begin(), in.{name}.end(), out.{name});"]
-        body = (
-            f"out.{name}[i] = BorrowString(in.{name}[i]);"
-            if ref.kind == "string"
-            else f"ToVendor(in.{name}[i], out.{name}[i], arena);"
-        )
-        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) {body}"]
-    if ref.kind == "primitive":
-        return [f"  out.{name} = in.{name};"]
-    if ref.kind == "string":
-        return [f"  out.{name} = BorrowString(in.{name});"]
-    if ref.kind == "struct":
-        return [f"  ToVendor(in.{name}, out.{name}, arena);"]
-    element = ref.element
-    check = []
-    if ref.bound:
-        check = [f'  CheckBound(in.{name}.size(), {ref.bound}, "{name}");']
-    if element.kind == "primitive" and element.name != "boolean":
-        return check + [f"  BorrowSequence(out.{name}, in.{name}.data(), in.{name}.size());"]
-    if element.kind == "primitive":
-        convert = f"buffer[i] = in.{name}[i];"
-    elif element.kind == "string":
-        convert = f"buffer[i] = BorrowString(in.{name}[i]);"
+        container, element = "array", ref
+    elif ref.kind == "sequence":
+        container, element = "sequence", ref.element
     else:
-        convert = f"ToVendor(in.{name}[i], buffer[i], arena);"
-    return check + [
+        container, element = "single", ref
+    kind = element.kind
+    if kind == "primitive" and element.name == "boolean":
+        kind = "boolean"
+    return container, kind
+
+
+def emit(rules, fld):
+    """The C++ lines of one field: the rule for its shape, from a table of an emitter's rules
+    keyed by (container, element), where element "*" stands for any element. A sequence with
+    a bound is checked first where the emitter passes `bound_check`."""
+    container, kind = field_shape(fld)
+    rule = rules.get((container, kind)) or rules[(container, "*")]
+    return rule(fld.name, fld)
+
+
+def bound_check(fld):
+    if fld.type.kind == "sequence" and fld.type.bound:
+        return [f'  CheckBound(in.{fld.name}.size(), {fld.type.bound}, "{fld.name}");']
+    return []
+
+
+def with_bound_check(rule):
+    return lambda n, fld: bound_check(fld) + rule(n, fld)
+
+
+def cyclone_buffer(n, convert):
+    return [
         "  {",
-        f"    auto* buffer = arena.Allocate<std::remove_pointer_t<decltype(out.{name}._buffer)>>(in.{name}.size());",
-        f"    for (std::size_t i = 0; i < in.{name}.size(); ++i) {convert}",
-        f"    SetSequence(out.{name}, buffer, in.{name}.size());",
+        f"    auto* buffer = arena.Allocate<std::remove_pointer_t<decltype(out.{n}._buffer)>>(in.{n}.size());",
+        f"    for (std::size_t i = 0; i < in.{n}.size(); ++i) {convert}",
+        f"    SetSequence(out.{n}, buffer, in.{n}.size());",
         "  }",
     ]
 
 
-def cyclone_from_vendor(fld):
-    name = fld.name
-    ref = fld.type
-    if fld.array:
-        if ref.kind == "primitive":
-            return [f"  std::copy(std::begin(in.{name}), std::end(in.{name}), out.{name}.begin());"]
-        body = (
-            f"out.{name}[i] = CopyString(in.{name}[i]);"
-            if ref.kind == "string"
-            else f"FromVendor(in.{name}[i], out.{name}[i]);"
-        )
-        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) {body}"]
-    if ref.kind == "primitive":
-        return [f"  out.{name} = in.{name};"]
-    if ref.kind == "string":
-        return [f"  out.{name} = CopyString(in.{name});"]
-    if ref.kind == "struct":
-        return [f"  FromVendor(in.{name}, out.{name});"]
-    element = ref.element
-    if element.kind == "primitive":
-        convert = f"out.{name}[i] = in.{name}._buffer[i];"
-    elif element.kind == "string":
-        convert = f"out.{name}[i] = CopyString(in.{name}._buffer[i]);"
-    else:
-        convert = f"FromVendor(in.{name}._buffer[i], out.{name}[i]);"
+def array_loop(fld, body):
+    return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) {body}"]
+
+
+CYCLONE_TO_VENDOR = {
+    ("array", "primitive"): lambda n, f: [f"  std::copy(in.{n}.begin(), in.{n}.end(), out.{n});"],
+    ("array", "boolean"): lambda n, f: [f"  std::copy(in.{n}.begin(), in.{n}.end(), out.{n});"],
+    ("array", "string"): lambda n, f: array_loop(f, f"out.{n}[i] = BorrowString(in.{n}[i]);"),
+    ("array", "struct"): lambda n, f: array_loop(f, f"ToVendor(in.{n}[i], out.{n}[i], arena);"),
+    ("single", "primitive"): lambda n, f: [f"  out.{n} = in.{n};"],
+    ("single", "boolean"): lambda n, f: [f"  out.{n} = in.{n};"],
+    ("single", "string"): lambda n, f: [f"  out.{n} = BorrowString(in.{n});"],
+    ("single", "struct"): lambda n, f: [f"  ToVendor(in.{n}, out.{n}, arena);"],
+    # A sequence of numbers is lent as it is; booleans (std::vector<bool>), strings and
+    # structs are converted into an arena buffer.
+    ("sequence", "primitive"): with_bound_check(
+        lambda n, f: [f"  BorrowSequence(out.{n}, in.{n}.data(), in.{n}.size());"]),
+    ("sequence", "boolean"): with_bound_check(
+        lambda n, f: cyclone_buffer(n, f"buffer[i] = in.{n}[i];")),
+    ("sequence", "string"): with_bound_check(
+        lambda n, f: cyclone_buffer(n, f"buffer[i] = BorrowString(in.{n}[i]);")),
+    ("sequence", "struct"): with_bound_check(
+        lambda n, f: cyclone_buffer(n, f"ToVendor(in.{n}[i], buffer[i], arena);")),
+}
+
+
+def cyclone_copy_sequence(n, convert):
     return [
-        f"  out.{name}.resize(in.{name}._length);",
-        f"  for (std::size_t i = 0; i < in.{name}._length; ++i) {convert}",
+        f"  out.{n}.resize(in.{n}._length);",
+        f"  for (std::size_t i = 0; i < in.{n}._length; ++i) {convert}",
+    ]
+
+
+CYCLONE_FROM_VENDOR = {
+    ("array", "primitive"): lambda n, f: [
+        f"  std::copy(std::begin(in.{n}), std::end(in.{n}), out.{n}.begin());"],
+    ("array", "boolean"): lambda n, f: [
+        f"  std::copy(std::begin(in.{n}), std::end(in.{n}), out.{n}.begin());"],
+    ("array", "string"): lambda n, f: array_loop(f, f"out.{n}[i] = CopyString(in.{n}[i]);"),
+    ("array", "struct"): lambda n, f: array_loop(f, f"FromVendor(in.{n}[i], out.{n}[i]);"),
+    ("single", "primitive"): lambda n, f: [f"  out.{n} = in.{n};"],
+    ("single", "boolean"): lambda n, f: [f"  out.{n} = in.{n};"],
+    ("single", "string"): lambda n, f: [f"  out.{n} = CopyString(in.{n});"],
+    ("single", "struct"): lambda n, f: [f"  FromVendor(in.{n}, out.{n});"],
+    ("sequence", "primitive"): lambda n, f: cyclone_copy_sequence(
+        n, f"out.{n}[i] = in.{n}._buffer[i];"),
+    ("sequence", "boolean"): lambda n, f: cyclone_copy_sequence(
+        n, f"out.{n}[i] = in.{n}._buffer[i];"),
+    ("sequence", "string"): lambda n, f: cyclone_copy_sequence(
+        n, f"out.{n}[i] = CopyString(in.{n}._buffer[i]);"),
+    ("sequence", "struct"): lambda n, f: cyclone_copy_sequence(
+        n, f"FromVendor(in.{n}._buffer[i], out.{n}[i]);"),
+}
+
+
+def conversion_functions(structs, vendor_name, arena, to_rules, from_rules):
+    """ToVendor and FromVendor of every struct (declared first: they call each other), the
+    bodies from an emitter's rules. `arena`: ToVendor takes the Cyclone arena."""
+    extra = ", Arena& arena" if arena else ""
+    lines = []
+    for struct in structs:
+        plain, vendor = plain_name(struct.idl_name), vendor_name(struct.idl_name)
+        lines.append(f"void ToVendor(const {plain}& in, {vendor}& out{extra});")
+        lines.append(f"void FromVendor(const {vendor}& in, {plain}& out);")
+    lines.append("")
+    for struct in structs:
+        plain, vendor = plain_name(struct.idl_name), vendor_name(struct.idl_name)
+        lines.append(f"void ToVendor(const {plain}& in, {vendor}& out{extra}) {{")
+        if arena:
+            lines.append("  static_cast<void>(arena);")
+        for fld in struct.fields:
+            lines += emit(to_rules, fld)
+        lines.append("}")
+        lines.append(f"void FromVendor(const {vendor}& in, {plain}& out) {{")
+        for fld in struct.fields:
+            lines += emit(from_rules, fld)
+        lines.append("}")
+        lines.append("")
+    return lines
+
+
+def find_type_function(vendor_type, find_name, entries):
+    """The registry the transport looks a type up in, by its DDS type name."""
+    return ["}  // namespace", "", f"const {vendor_type}* {find_name}(std::string_view dds_type_name) {{",
+            f"  static const {vendor_type} kTypes[] = {{"] + entries + [
+        "  };",
+        f"  for (const {vendor_type}& type : kTypes) {{",
+        "    if (type.dds_type_name == dds_type_name) return &type;",
+        "  }",
+        "  return nullptr;",
+        "}",
+        "",
     ]
 
 
@@ -507,38 +578,18 @@ def write_cyclone(idl_files, out_path):
         lines.append(f'#include "{idl_file.rel[:-4]}.h"')
         lines.append(f'#include "{header_for(idl_file.rel)}"')
     lines += ["", "namespace viewplan::transport::cyclonedds {", "namespace {", ""]
-    for struct in structs:
-        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {cyclone_name(struct.idl_name)}& out, Arena& arena);")
-        lines.append(f"void FromVendor(const {cyclone_name(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out);")
-    lines.append("")
-    for struct in structs:
-        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {cyclone_name(struct.idl_name)}& out, Arena& arena) {{")
-        lines.append("  static_cast<void>(arena);")
-        for fld in struct.fields:
-            lines += cyclone_to_vendor(fld)
-        lines.append("}")
-        lines.append(f"void FromVendor(const {cyclone_name(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out) {{")
-        for fld in struct.fields:
-            lines += cyclone_from_vendor(fld)
-        lines.append("}")
-        lines.append("")
-    lines += ["}  // namespace", "", "const CycloneType* FindCycloneType(std::string_view dds_type_name) {"]
-    lines.append("  static const CycloneType kTypes[] = {")
+    lines += conversion_functions(structs, cyclone_name, True, CYCLONE_TO_VENDOR,
+                                  CYCLONE_FROM_VENDOR)
+    entries = []
     for struct in structs:
         plain, c_type = plain_name(struct.idl_name), cyclone_name(struct.idl_name)
-        lines += [
+        entries += [
             f"      {{{plain}::kDdsTypeName, &{c_type}_desc, sizeof({c_type}),",
             f"       [](const void* p, void* s, Arena& a) {{ ToVendor(*static_cast<const {plain}*>(p), *static_cast<{c_type}*>(s), a); }},",
             f"       [](const void* s, void* p) {{ FromVendor(*static_cast<const {c_type}*>(s), *static_cast<{plain}*>(p)); }}}},",
         ]
+    lines += find_type_function("CycloneType", "FindCycloneType", entries)
     lines += [
-        "  };",
-        "  for (const CycloneType& type : kTypes) {",
-        "    if (type.dds_type_name == dds_type_name) return &type;",
-        "  }",
-        "  return nullptr;",
-        "}",
-        "",
         "}  // namespace viewplan::transport::cyclonedds",
     ]
     write_if_changed(out_path, "\n".join(lines) + "\n")
@@ -551,39 +602,31 @@ def fastdds_class(idl_scoped):
     return "::" + idl_scoped
 
 
-def fastdds_to_vendor(fld):
-    name = fld.name
-    ref = fld.type
-    element = ref.element if ref.kind == "sequence" else ref
-    check = []
-    if ref.kind == "sequence" and ref.bound:
-        check = [f'  CheckBound(in.{name}.size(), {ref.bound}, "{name}");']
-    if element.kind != "struct":
-        return check + [f"  out.{name}(in.{name});"]
-    if fld.array:
-        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) ToVendor(in.{name}[i], out.{name}()[i]);"]
-    if ref.kind == "struct":
-        return [f"  ToVendor(in.{name}, out.{name}());"]
-    return check + [
-        f"  out.{name}().resize(in.{name}.size());",
-        f"  for (std::size_t i = 0; i < in.{name}.size(); ++i) ToVendor(in.{name}[i], out.{name}()[i]);",
-    ]
+# Fast DDS's generated classes hold std::vector, std::array and std::string: everything
+# but structs is assigned whole.
+FASTDDS_TO_VENDOR = {
+    ("array", "*"): lambda n, f: [f"  out.{n}(in.{n});"],
+    ("array", "struct"): lambda n, f: array_loop(f, f"ToVendor(in.{n}[i], out.{n}()[i]);"),
+    ("single", "*"): lambda n, f: [f"  out.{n}(in.{n});"],
+    ("single", "struct"): lambda n, f: [f"  ToVendor(in.{n}, out.{n}());"],
+    ("sequence", "*"): with_bound_check(lambda n, f: [f"  out.{n}(in.{n});"]),
+    ("sequence", "struct"): with_bound_check(lambda n, f: [
+        f"  out.{n}().resize(in.{n}.size());",
+        f"  for (std::size_t i = 0; i < in.{n}.size(); ++i) ToVendor(in.{n}[i], out.{n}()[i]);",
+    ]),
+}
 
-
-def fastdds_from_vendor(fld):
-    name = fld.name
-    ref = fld.type
-    element = ref.element if ref.kind == "sequence" else ref
-    if element.kind != "struct":
-        return [f"  out.{name} = in.{name}();"]
-    if fld.array:
-        return [f"  for (std::size_t i = 0; i < {fld.array}; ++i) FromVendor(in.{name}()[i], out.{name}[i]);"]
-    if ref.kind == "struct":
-        return [f"  FromVendor(in.{name}(), out.{name});"]
-    return [
-        f"  out.{name}.resize(in.{name}().size());",
-        f"  for (std::size_t i = 0; i < out.{name}.size(); ++i) FromVendor(in.{name}()[i], out.{name}[i]);",
-    ]
+FASTDDS_FROM_VENDOR = {
+    ("array", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
+    ("array", "struct"): lambda n, f: array_loop(f, f"FromVendor(in.{n}()[i], out.{n}[i]);"),
+    ("single", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
+    ("single", "struct"): lambda n, f: [f"  FromVendor(in.{n}(), out.{n});"],
+    ("sequence", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
+    ("sequence", "struct"): lambda n, f: [
+        f"  out.{n}.resize(in.{n}().size());",
+        f"  for (std::size_t i = 0; i < out.{n}.size(); ++i) FromVendor(in.{n}()[i], out.{n}[i]);",
+    ],
+}
 
 
 def write_fastdds(idl_files, out_path):
@@ -593,25 +636,12 @@ def write_fastdds(idl_files, out_path):
         lines.append(f'#include "{idl_file.rel[:-4]}PubSubTypes.h"')
         lines.append(f'#include "{header_for(idl_file.rel)}"')
     lines += ["", "namespace viewplan::transport::fastdds {", "namespace {", ""]
-    for struct in structs:
-        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {fastdds_class(struct.idl_name)}& out);")
-        lines.append(f"void FromVendor(const {fastdds_class(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out);")
-    lines.append("")
-    for struct in structs:
-        lines.append(f"void ToVendor(const {plain_name(struct.idl_name)}& in, {fastdds_class(struct.idl_name)}& out) {{")
-        for fld in struct.fields:
-            lines += fastdds_to_vendor(fld)
-        lines.append("}")
-        lines.append(f"void FromVendor(const {fastdds_class(struct.idl_name)}& in, {plain_name(struct.idl_name)}& out) {{")
-        for fld in struct.fields:
-            lines += fastdds_from_vendor(fld)
-        lines.append("}")
-        lines.append("")
-    lines += ["}  // namespace", "", "const FastDdsType* FindFastDdsType(std::string_view dds_type_name) {"]
-    lines.append("  static const FastDdsType kTypes[] = {")
+    lines += conversion_functions(structs, fastdds_class, False, FASTDDS_TO_VENDOR,
+                                  FASTDDS_FROM_VENDOR)
+    entries = []
     for struct in structs:
         plain, vendor = plain_name(struct.idl_name), fastdds_class(struct.idl_name)
-        lines += [
+        entries += [
             f"      {{{plain}::kDdsTypeName,",
             f"       []() -> eprosima::fastdds::dds::TopicDataType* {{ return new {vendor}PubSubType(); }},",
             f"       []() -> void* {{ return new {vendor}(); }},",
@@ -619,14 +649,8 @@ def write_fastdds(idl_files, out_path):
             f"       [](const void* p, void* s) {{ ToVendor(*static_cast<const {plain}*>(p), *static_cast<{vendor}*>(s)); }},",
             f"       [](const void* s, void* p) {{ FromVendor(*static_cast<const {vendor}*>(s), *static_cast<{plain}*>(p)); }}}},",
         ]
+    lines += find_type_function("FastDdsType", "FindFastDdsType", entries)
     lines += [
-        "  };",
-        "  for (const FastDdsType& type : kTypes) {",
-        "    if (type.dds_type_name == dds_type_name) return &type;",
-        "  }",
-        "  return nullptr;",
-        "}",
-        "",
         "}  // namespace viewplan::transport::fastdds",
     ]
     write_if_changed(out_path, "\n".join(lines) + "\n")
