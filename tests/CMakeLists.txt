@@ -139,12 +139,18 @@ set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_v
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # ---------------------------------------------------------------- services
-add_executable(services_test services/services_test.cpp)
-target_link_libraries(services_test PRIVATE viewplan::supervisor ${VIEWPLAN_SERVICE_LIBRARIES}
-                                            nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
-viewplan_set_warnings(services_test)
-add_test(NAME services_inproc COMMAND services_test)
-set_tests_properties(services_inproc PROPERTIES LABELS unit TIMEOUT 300)
+# The services' unit tests, by the part they test; each runs services as threads over the
+# in-memory transport, so each links every service.
+foreach(unit runtime/runtime_test planner/planner_service_test viewplan/supervisor_test)
+  get_filename_component(name ${unit} NAME)
+  add_executable(${name} ${unit}.cpp)
+  target_link_libraries(${name} PRIVATE viewplan_test_support viewplan::supervisor
+                                         ${VIEWPLAN_SERVICE_LIBRARIES}
+                                         nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
+  viewplan_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()
 
 # The run settings' one field list (services/runtime/include/viewplan/services/setting_options.hpp).
 add_executable(setting_options_test runtime/setting_options_test.cpp)
@@ -153,7 +159,7 @@ viewplan_set_warnings(setting_options_test)
 add_test(NAME runtime_setting_options COMMAND setting_options_test)
 set_tests_properties(runtime_setting_options PROPERTIES LABELS unit TIMEOUT 60)
 
-add_executable(sweep_test services/sweep_test.cpp)
+add_executable(sweep_test viewplan/sweep_plan_test.cpp)
 target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(sweep_test)
 add_test(NAME sweep_plan COMMAND sweep_test)

@@ -1,6 +1,6 @@
-// The services over the in-memory transport: lossless wire conversions, an in-process run
-// that gives exactly what core::Simulate gives, structural isolation of S3's planners,
-// and the lockstep timeout that names what is missing.
+// The services' runtime: lossless wire conversions, CDR sizes, the checks of every sample
+// taken in, the service loop (rejections, the lockstep timeout), checkpoints, ROS 2
+// outputs and result files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -20,6 +20,7 @@
 #include "estimator_service.hpp"
 #include "planner_service.hpp"
 #include "recorder_service.hpp"
+#include "service_test_support.hpp"
 #include "supervisor.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
@@ -39,43 +40,10 @@ namespace viewplan::services {
 namespace {
 
 namespace fs = std::filesystem;
-
-RunSettings PaperSettings(core::Strategy strategy, std::uint64_t seed) {
-  RunSettings settings;
-  settings.scenario_path = "(in memory)";
-  settings.scenario = core::PaperDynamicScenario();
-  // A coarser grid keeps the test in seconds; equality does not depend on it.
-  settings.scenario.grid.resolution_deg = 3.0;
-  settings.strategy = strategy;
-  settings.seed = seed;
-  return settings;
-}
-
-/// The paper's dynamic scene with its four landmarks moved 60-80 m away, where the wide
-/// camera's measured depth is often negative (its noise is Gaussian along the ray).
-core::Scenario FarLandmarkScenario() {
-  core::Scenario scenario = core::PaperDynamicScenario();
-  const core::Vector3d far[] = {{70, 30, 0.5}, {75, -25, 0.5}, {-50, 45, 0.5}, {-50, -45, 0.5}};
-  int next = 0;
-  for (core::FeatureSpec& feature : scenario.features) {
-    if (feature.kind == core::FeatureKind::kLandmark && next < 4) feature.position = far[next++];
-  }
-  return scenario;
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-fs::path TemporaryDirectory(const std::string& name) {
-  const fs::path path = fs::temp_directory_path() /
-                        ("viewplan-services-test-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(path);
-  return path;
-}
+using test::FarLandmarkScenario;
+using test::PaperSettings;
+using test::ReadFile;
+using test::TemporaryDirectory;
 
 TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
   // The static scenario: S3's localization filter holds the still object too.
@@ -138,138 +106,6 @@ TEST(WireConvert, GroundTruthKeepsTheHeadingExactly) {
   EXPECT_EQ(back.features[4].position, world.truth().features[4].position);
 }
 
-class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
-
-TEST_P(InProcessRun, GivesExactlyWhatSimulateGives) {
-  const RunSettings settings = PaperSettings(GetParam(), 4);
-  SupervisorOptions options;
-  options.settings = settings;
-  options.transport = TransportKind::kInProcess;
-  options.out_dir = TemporaryDirectory(core::StrategyName(GetParam())).string();
-  const std::atomic<bool> interrupted{false};
-  const RunOutcome outcome = SuperviseRun(options, interrupted);
-  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
-
-  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 4);
-  const std::string run = RunName(settings.strategy, 4);
-  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(expected));
-  EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
-  fs::remove_all(options.out_dir);
-}
-
-INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
-                         ::testing::Values(core::Strategy::kS1, core::Strategy::kS2,
-                                           core::Strategy::kS3),
-                         [](const auto& param_info) {
-                           return core::StrategyName(param_info.param);
-                         });
-
-// Real time, with services that take no time against the period: every instant's commands
-// reach the cameras before the instant is due, so no deadline is missed, no sample is
-// rejected, no instant goes without a measurement or a command, and the run is exactly the
-// lockstep one. The far scene makes the wide camera measure negative depths, which once
-// held the estimator back for StaleAfter at every such measurement (half the deadlines
-// missed at 100 Hz); see EveryMeasurementTheCameraModelMakesPasses. A held-back estimator
-// misses here too (StaleAfter is longer than a period at any rate), and so does an instant
-// 0 due at START (its commands are planned from the prior the estimator publishes then).
-TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
-  RunSettings settings = PaperSettings(core::Strategy::kS3, 3);
-  settings.scenario = FarLandmarkScenario();
-  settings.scenario.grid.resolution_deg = 3.0;
-  settings.scenario.walk.steps = 10;
-  settings.mode = Mode::kRealtime;
-  settings.rate_hz = 5.0;  // a 200 ms period: the services' work is well under 1 % of it
-  SupervisorOptions options;
-  options.settings = settings;
-  options.transport = TransportKind::kInProcess;
-  options.out_dir = TemporaryDirectory("realtime").string();
-  const std::atomic<bool> interrupted{false};
-  const RunOutcome outcome = SuperviseRun(options, interrupted);
-  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
-  EXPECT_EQ(outcome.message.find("rejected"), std::string::npos) << outcome.message;
-
-  const std::string run = RunName(settings.strategy, settings.seed);
-  const auto report =
-      nlohmann::json::parse(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".json")));
-  EXPECT_EQ(report.at("deadline_misses"), 0) << report.dump();
-  for (const char* gap : {"instants_without_measurement", "instants_without_command"}) {
-    EXPECT_EQ(report.at(gap).at("wide"), 0) << gap;
-    EXPECT_EQ(report.at(gap).at("tele"), 0) << gap;
-  }
-  const core::RunResult lockstep = core::Simulate(settings.scenario, settings.strategy, 3);
-  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(lockstep));
-  fs::remove_all(options.out_dir);
-}
-
-std::map<std::string, int> CountEvents(const fs::path& csv, bool* receive_after_send) {
-  std::map<std::string, int> counts;
-  std::ifstream file(csv);
-  std::string line;
-  std::getline(file, line);
-  while (std::getline(file, line)) {
-    std::stringstream fields(line);
-    std::string event, instant, send, receive;
-    std::getline(fields, event, ',');
-    std::getline(fields, instant, ',');
-    std::getline(fields, send, ',');
-    std::getline(fields, receive, ',');
-    ++counts[event];
-    if (std::stoll(receive) < std::stoll(send)) *receive_after_send = false;
-  }
-  return counts;
-}
-
-// The latency benchmark's records: every hop of every instant, and the science unchanged.
-TEST(Timing, ARunRecordsEveryHopOfEveryInstantAndGivesTheSameResults) {
-  RunSettings settings = PaperSettings(core::Strategy::kS3, 2);
-  const fs::path dir = TemporaryDirectory("timing");
-  settings.timing_dir = (dir / "timing").string();
-  SupervisorOptions options;
-  options.settings = settings;
-  options.transport = TransportKind::kInProcess;
-  options.out_dir = (dir / "out").string();
-  const std::atomic<bool> interrupted{false};
-  const RunOutcome outcome = SuperviseRun(options, interrupted);
-  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
-  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 2);
-  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (RunName(settings.strategy, 2) + ".csv")),
-            RunCsv(expected));
-
-  const int instants = static_cast<int>(expected.instants.size());
-  bool ordered = true;
-  for (const char* camera : {"camera-wide", "camera-tele"}) {
-    SCOPED_TRACE(camera);
-    const auto counts = CountEvents(dir / "timing" / (std::string(camera) + ".csv"), &ordered);
-    EXPECT_EQ(counts.at("truth"), instants);
-    EXPECT_EQ(counts.at("command"), instants);
-    EXPECT_EQ(counts.at("compute"), instants);
-    EXPECT_EQ(counts.count("deadline_miss"), 0u);  // lockstep never misses
-  }
-  const auto estimator = CountEvents(dir / "timing" / "estimator.csv", &ordered);
-  EXPECT_EQ(estimator.at("measurement"), 2 * instants);
-  EXPECT_EQ(estimator.at("compute"), instants);
-  for (const char* planner : {"planner-sl", "planner-ot"}) {
-    SCOPED_TRACE(planner);
-    const auto counts = CountEvents(dir / "timing" / (std::string(planner) + ".csv"), &ordered);
-    EXPECT_EQ(counts.at("estimate"), instants);  // after each instant; not the prior
-    EXPECT_EQ(counts.at("compute"), instants);   // from the prior and all but the last estimate
-  }
-  EXPECT_TRUE(ordered) << "a message was received before it was sent";
-  fs::remove_all(dir);
-}
-
-TEST(Timing, AFullLogDropsRecordsInsteadOfGrowing) {
-  TimingLog log;
-  log.Computed(0, 1.0);  // not enabled: nothing
-  EXPECT_TRUE(log.records().empty());
-  EXPECT_EQ(log.dropped(), 0u);
-  log.Enable(2);
-  for (std::uint32_t instant = 0; instant < 3; ++instant) log.Computed(instant, 0.5);
-  EXPECT_EQ(log.records().size(), 2u);
-  EXPECT_EQ(log.records().capacity(), 2u);
-  EXPECT_EQ(log.dropped(), 1u);
-}
-
 TEST(CdrSize, CountsClassicCdrWithItsAlignment) {
   wire::builtin_interfaces::msg::Time stamp{};
   EXPECT_EQ(transport::CdrSize(stamp), 4u + 8u);  // encapsulation, sec, nanosec
@@ -278,73 +114,6 @@ TEST(CdrSize, CountsClassicCdrWithItsAlignment) {
   EXPECT_EQ(transport::CdrSize(header), 4u + 8u + 4u + 4u);  // + length, "map\0"
   wire::std_msgs::msg::Header empty_frame{};
   EXPECT_EQ(transport::CdrSize(empty_frame), 4u + 8u + 4u + 1u);
-}
-
-TEST(Isolation, EachS3PlannerCanReceiveOnlyItsOwnFilter) {
-  auto network = transport::CreateInProcessNetwork();
-  auto estimator_participant = transport::CreateInProcessParticipant(network, {0, "estimator"});
-  auto spy = transport::CreateInProcessParticipant(network, {0, "spy"});
-  EstimatorService estimator(*estimator_participant, PaperSettings(core::Strategy::kS3, 1));
-  // What the sl planner's reader could see (partition sl), on both estimate topics; and
-  // the same for the ot planner.
-  int sl_sees_tracker = 0, sl_sees_localization = 0, ot_sees_localization = 0, ot_sees_tracker = 0;
-  const auto count = [](int& counter) { return [&counter](const msg::Estimate&) { ++counter; }; };
-  auto r1 = spy->CreateReader<msg::Estimate>(
-      topics::kTrackerEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
-      count(sl_sees_tracker));
-  auto r2 = spy->CreateReader<msg::Estimate>(
-      topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
-      count(sl_sees_localization));
-  auto r3 = spy->CreateReader<msg::Estimate>(
-      topics::kLocalizationEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
-      count(ot_sees_localization));
-  auto r4 = spy->CreateReader<msg::Estimate>(
-      topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
-      count(ot_sees_tracker));
-  estimator.Start();  // publishes the priors
-  for (int i = 0; i < 5; ++i) spy->Dispatch(std::chrono::milliseconds(20));
-  EXPECT_EQ(sl_sees_localization, 1);
-  EXPECT_EQ(ot_sees_tracker, 1);
-  EXPECT_EQ(sl_sees_tracker, 0);
-  EXPECT_EQ(ot_sees_localization, 0);
-}
-
-// A planner whose reader matched late gets the estimator's history, and a vendor may hand
-// over a newer estimate before the prior (seen with Cyclone in real time): it plans every
-// instant all the same, in order.
-TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
-  auto network = transport::CreateInProcessNetwork();
-  auto planner_participant = transport::CreateInProcessParticipant(network, {0, "planner/sl"});
-  auto estimator_participant = transport::CreateInProcessParticipant(network, {0, "estimator"});
-  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
-  PlannerService planner(*planner_participant, settings, PlannerTask::kSelfLocalization);
-  std::vector<std::uint32_t> commanded;
-  auto commands = estimator_participant->CreateReader<msg::ViewCommand>(
-      topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
-      [&commanded](const msg::ViewCommand& command) { commanded.push_back(command.instant); });
-  auto writer = estimator_participant->CreateWriter<msg::Estimate>(
-      topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}));
-  const core::Estimator estimator(settings.scenario, settings.strategy);
-  const auto estimate = [&](int instant, bool prior) {
-    msg::Estimate sample =
-        ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,
-                   prior, std::nullopt);
-    sample.header.stamp = StampFor(settings, instant);  // as the estimator stamps it
-    return sample;
-  };
-  for (auto [instant, prior] : {std::pair{1, false}, {0, false}, {0, true}, {2, false}}) {
-    msg::Estimate sample = estimate(instant, prior);
-    writer.Write(sample);
-  }
-  msg::Estimate repeat = estimate(1, false);
-  writer.Write(repeat);
-  for (int i = 0; i < 5; ++i) {
-    planner_participant->Dispatch(std::chrono::milliseconds(10));
-    estimator_participant->Dispatch(std::chrono::milliseconds(10));
-  }
-  EXPECT_EQ(commanded, (std::vector<std::uint32_t>{0, 1, 2, 3}));
-  EXPECT_EQ(planner.last_instant(), 2);
-  EXPECT_EQ(planner.rejected_samples(), 1u);  // the repeat
 }
 
 // Every kind of bad sample is rejected, saying why; the run's own samples pass.
@@ -551,26 +320,6 @@ TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
   EXPECT_EQ(log,
             "planner/sl: rejected a sample on rt/a: bad 0; 1 rejected on this topic\n"
             "planner/sl: rejected a sample on rt/b: worse; 1 rejected on this topic\n");
-}
-
-// Each service registers itself from its own folder; this test links them all.
-TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
-  EXPECT_THAT(RegisteredServices(), ::testing::UnorderedElementsAre(
-                                        "world", "camera/wide", "camera/tele", "estimator",
-                                        "planner/sl", "planner/ot", "planner/decide", "recorder"));
-  auto network = transport::CreateInProcessNetwork();
-  auto participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
-  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
-  EXPECT_EQ(MakeService("camera/tele", *participant, settings, "")->name(), "camera/tele");
-  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus"}) {
-    try {
-      MakeService(bad, *participant, settings, "");
-      ADD_FAILURE() << bad << " was made";
-    } catch (const std::invalid_argument& error) {
-      EXPECT_THAT(error.what(), ::testing::HasSubstr(std::string("unknown service '") + bad));
-      EXPECT_THAT(error.what(), ::testing::HasSubstr("camera/wide, camera/tele"));
-    }
-  }
 }
 
 // A restarted estimator resumes from its checkpoint: the same filters, bit for bit.

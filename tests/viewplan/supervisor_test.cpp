@@ -1,0 +1,201 @@
+// Runs supervised in one process: an in-process run gives exactly what core::Simulate
+// gives, in lockstep and in real time with time to spare; the timing log; every service
+// registered.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "camera_service.hpp"
+#include "estimator_service.hpp"
+#include "planner_service.hpp"
+#include "recorder_service.hpp"
+#include "service_test_support.hpp"
+#include "supervisor.hpp"
+#include "viewplan/core/scenario.hpp"
+#include "viewplan/core/simulation.hpp"
+#include "viewplan/services/checkpoint.hpp"
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/service_registry.hpp"
+#include "viewplan/services/timing_log.hpp"
+#include "viewplan/services/topics.hpp"
+#include "viewplan/services/wire_convert.hpp"
+#include "viewplan/transport/cdr_size.hpp"
+#include "viewplan/wire/std_msgs/msg/Header.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
+
+namespace viewplan::services {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FarLandmarkScenario;
+using test::PaperSettings;
+using test::ReadFile;
+using test::TemporaryDirectory;
+
+class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
+
+TEST_P(InProcessRun, GivesExactlyWhatSimulateGives) {
+  const RunSettings settings = PaperSettings(GetParam(), 4);
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = TemporaryDirectory(core::StrategyName(GetParam())).string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+
+  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 4);
+  const std::string run = RunName(settings.strategy, 4);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(expected));
+  EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
+  fs::remove_all(options.out_dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
+                         ::testing::Values(core::Strategy::kS1, core::Strategy::kS2,
+                                           core::Strategy::kS3),
+                         [](const auto& param_info) {
+                           return core::StrategyName(param_info.param);
+                         });
+
+// Real time, with services that take no time against the period: every instant's commands
+// reach the cameras before the instant is due, so no deadline is missed, no sample is
+// rejected, no instant goes without a measurement or a command, and the run is exactly the
+// lockstep one. The far scene makes the wide camera measure negative depths, which once
+// held the estimator back for StaleAfter at every such measurement (half the deadlines
+// missed at 100 Hz); see EveryMeasurementTheCameraModelMakesPasses. A held-back estimator
+// misses here too (StaleAfter is longer than a period at any rate), and so does an instant
+// 0 due at START (its commands are planned from the prior the estimator publishes then).
+TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 3);
+  settings.scenario = FarLandmarkScenario();
+  settings.scenario.grid.resolution_deg = 3.0;
+  settings.scenario.walk.steps = 10;
+  settings.mode = Mode::kRealtime;
+  settings.rate_hz = 5.0;  // a 200 ms period: the services' work is well under 1 % of it
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = TemporaryDirectory("realtime").string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+  EXPECT_EQ(outcome.message.find("rejected"), std::string::npos) << outcome.message;
+
+  const std::string run = RunName(settings.strategy, settings.seed);
+  const auto report =
+      nlohmann::json::parse(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".json")));
+  EXPECT_EQ(report.at("deadline_misses"), 0) << report.dump();
+  for (const char* gap : {"instants_without_measurement", "instants_without_command"}) {
+    EXPECT_EQ(report.at(gap).at("wide"), 0) << gap;
+    EXPECT_EQ(report.at(gap).at("tele"), 0) << gap;
+  }
+  const core::RunResult lockstep = core::Simulate(settings.scenario, settings.strategy, 3);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(lockstep));
+  fs::remove_all(options.out_dir);
+}
+
+std::map<std::string, int> CountEvents(const fs::path& csv, bool* receive_after_send) {
+  std::map<std::string, int> counts;
+  std::ifstream file(csv);
+  std::string line;
+  std::getline(file, line);
+  while (std::getline(file, line)) {
+    std::stringstream fields(line);
+    std::string event, instant, send, receive;
+    std::getline(fields, event, ',');
+    std::getline(fields, instant, ',');
+    std::getline(fields, send, ',');
+    std::getline(fields, receive, ',');
+    ++counts[event];
+    if (std::stoll(receive) < std::stoll(send)) *receive_after_send = false;
+  }
+  return counts;
+}
+
+// The latency benchmark's records: every hop of every instant, and the science unchanged.
+TEST(Timing, ARunRecordsEveryHopOfEveryInstantAndGivesTheSameResults) {
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 2);
+  const fs::path dir = TemporaryDirectory("timing");
+  settings.timing_dir = (dir / "timing").string();
+  SupervisorOptions options;
+  options.settings = settings;
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = (dir / "out").string();
+  const std::atomic<bool> interrupted{false};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
+  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 2);
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (RunName(settings.strategy, 2) + ".csv")),
+            RunCsv(expected));
+
+  const int instants = static_cast<int>(expected.instants.size());
+  bool ordered = true;
+  for (const char* camera : {"camera-wide", "camera-tele"}) {
+    SCOPED_TRACE(camera);
+    const auto counts = CountEvents(dir / "timing" / (std::string(camera) + ".csv"), &ordered);
+    EXPECT_EQ(counts.at("truth"), instants);
+    EXPECT_EQ(counts.at("command"), instants);
+    EXPECT_EQ(counts.at("compute"), instants);
+    EXPECT_EQ(counts.count("deadline_miss"), 0u);  // lockstep never misses
+  }
+  const auto estimator = CountEvents(dir / "timing" / "estimator.csv", &ordered);
+  EXPECT_EQ(estimator.at("measurement"), 2 * instants);
+  EXPECT_EQ(estimator.at("compute"), instants);
+  for (const char* planner : {"planner-sl", "planner-ot"}) {
+    SCOPED_TRACE(planner);
+    const auto counts = CountEvents(dir / "timing" / (std::string(planner) + ".csv"), &ordered);
+    EXPECT_EQ(counts.at("estimate"), instants);  // after each instant; not the prior
+    EXPECT_EQ(counts.at("compute"), instants);   // from the prior and all but the last estimate
+  }
+  EXPECT_TRUE(ordered) << "a message was received before it was sent";
+  fs::remove_all(dir);
+}
+
+TEST(Timing, AFullLogDropsRecordsInsteadOfGrowing) {
+  TimingLog log;
+  log.Computed(0, 1.0);  // not enabled: nothing
+  EXPECT_TRUE(log.records().empty());
+  EXPECT_EQ(log.dropped(), 0u);
+  log.Enable(2);
+  for (std::uint32_t instant = 0; instant < 3; ++instant) log.Computed(instant, 0.5);
+  EXPECT_EQ(log.records().size(), 2u);
+  EXPECT_EQ(log.records().capacity(), 2u);
+  EXPECT_EQ(log.dropped(), 1u);
+}
+
+// Each service registers itself from its own folder; this test links them all.
+TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
+  EXPECT_THAT(RegisteredServices(), ::testing::UnorderedElementsAre(
+                                        "world", "camera/wide", "camera/tele", "estimator",
+                                        "planner/sl", "planner/ot", "planner/decide", "recorder"));
+  auto network = transport::CreateInProcessNetwork();
+  auto participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  EXPECT_EQ(MakeService("camera/tele", *participant, settings, "")->name(), "camera/tele");
+  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus"}) {
+    try {
+      MakeService(bad, *participant, settings, "");
+      ADD_FAILURE() << bad << " was made";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_THAT(error.what(), ::testing::HasSubstr(std::string("unknown service '") + bad));
+      EXPECT_THAT(error.what(), ::testing::HasSubstr("camera/wide, camera/tele"));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace viewplan::services
