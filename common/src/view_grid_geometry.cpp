@@ -1,6 +1,7 @@
 #include "viewplan/core/view_grid_geometry.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -27,7 +28,10 @@ const GridGeometry& GeometryFor(const ViewGrid& grid) {
            a.resolution_deg == b.resolution_deg;
   };
   if (!cached || !same(cached_grid, grid)) {
-    static int generations = 0;
+    // Shared by every thread (the services of an in-process run plan on their own
+    // threads): a lost increment could give one thread the same number for two grids, and
+    // its cone cache would then answer for the wrong one. Found by the TSan tree.
+    static std::atomic<int> generations{0};
     GridGeometry geometry;
     geometry.generation = ++generations;
     geometry.directions = GridDirections(grid);
