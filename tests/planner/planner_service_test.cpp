@@ -39,10 +39,6 @@ namespace viewplan::services {
 namespace {
 
 namespace fs = std::filesystem;
-using test::FarLandmarkScenario;
-using test::PaperSettings;
-using test::ReadFile;
-using test::TemporaryDirectory;
 
 TEST(Isolation, EachS3PlannerCanReceiveOnlyItsOwnFilter) {
   auto network = transport::CreateInProcessNetwork();

@@ -40,10 +40,6 @@ namespace viewplan::services {
 namespace {
 
 namespace fs = std::filesystem;
-using test::FarLandmarkScenario;
-using test::PaperSettings;
-using test::ReadFile;
-using test::TemporaryDirectory;
 
 TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
   // The static scenario: S3's localization filter holds the still object too.

@@ -12,9 +12,7 @@
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/services/run_settings.hpp"
 
-namespace viewplan::services::test {
-
-namespace fs = std::filesystem;
+namespace viewplan::services {
 
 inline RunSettings PaperSettings(core::Strategy strategy, std::uint64_t seed) {
   RunSettings settings;
@@ -39,18 +37,19 @@ inline core::Scenario FarLandmarkScenario() {
   return scenario;
 }
 
-inline std::string ReadFile(const fs::path& path) {
+inline std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream file(path);
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
 }
 
-inline fs::path TemporaryDirectory(const std::string& name) {
-  const fs::path path = fs::temp_directory_path() /
-                        ("viewplan-services-test-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(path);
+inline std::filesystem::path TemporaryDirectory(const std::string& name) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("viewplan-services-test-" + name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(path);
   return path;
 }
 
-}  // namespace viewplan::services::test
+}  // namespace viewplan::services

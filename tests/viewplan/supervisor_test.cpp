@@ -40,10 +40,6 @@ namespace viewplan::services {
 namespace {
 
 namespace fs = std::filesystem;
-using test::FarLandmarkScenario;
-using test::PaperSettings;
-using test::ReadFile;
-using test::TemporaryDirectory;
 
 class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
 
