@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "viewplan/services/joined.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::cli {
@@ -24,16 +25,10 @@ std::vector<std::string> KindsOf(const std::vector<services::ServiceSpec>& servi
   return kinds;
 }
 
-std::string Joined(const std::vector<std::string>& words) {
-  std::string text;
-  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
-  return text;
-}
-
 std::string ValidNames(const std::vector<services::ServiceSpec>& services) {
   std::vector<std::string> names;
   for (const services::ServiceSpec& spec : services) names.push_back(spec.name);
-  return Joined(names) + " (or a kind: " + Joined(KindsOf(services)) + ")";
+  return services::Joined(names) + " (or a kind: " + services::Joined(KindsOf(services)) + ")";
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "sweep_plan.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/cli_parse.hpp"
+#include "viewplan/services/joined.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/run_settings.hpp"
 
@@ -77,20 +78,14 @@ SweepPlan MakePlan(const SweepOptions& options, const std::string& base, const f
   return plan;
 }
 
-std::string Joined(const std::vector<std::string>& items) {
-  std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : ",") + item;
-  return text;
-}
-
 /// Runs one job's `viewplan compare`; its exit code.
 int RunCompare(const SweepOptions& options, const SweepJob& job) {
   const int pid =
       Spawn({(fs::path(SelfDirectory()) / "viewplan").string(), "compare", "--scenario",
              job.scenario_file, "--seeds", std::to_string(options.seeds), "--first-seed",
              std::to_string(options.first_seed), "--jobs", std::to_string(options.jobs),
-             "--strategies", Joined(options.strategies), "--transport", options.transport, "--out",
-             job.dir.string(), "--no-figures"},
+             "--strategies", services::Joined(options.strategies, ","), "--transport",
+             options.transport, "--out", job.dir.string(), "--no-figures"},
             /*quiet=*/true);  // its table goes to its report.md; progress to stderr
   return pid < 0 ? 127 : WaitFor(pid);
 }

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "viewplan/core/walking.hpp"
+#include "viewplan/services/joined.hpp"
 
 namespace viewplan::services {
 
@@ -21,12 +22,6 @@ struct Kind {
 std::vector<Kind>& Kinds() {
   static std::vector<Kind> kinds;
   return kinds;
-}
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
 }
 
 }  // namespace
