@@ -64,13 +64,7 @@ class Launcher {
   virtual std::map<std::string, double> CpuSeconds() const { return {}; }
 };
 
-std::string LogName(const std::string& service) {
-  std::string name = service;
-  for (char& c : name) {
-    if (c == '/') c = '-';
-  }
-  return name + ".log";
-}
+std::string LogName(const std::string& service) { return ServiceFileStem(service) + ".log"; }
 
 class ProcessLauncher final : public Launcher {
  public:
@@ -644,10 +638,7 @@ RunOutcome SuperviseRun(const SupervisorOptions& options, const std::atomic<bool
   return Supervision(options, interrupted).Run();
 }
 
-std::string SecurityIdentity(const std::string& service) {
-  const std::string log = LogName(service);
-  return log.substr(0, log.size() - 4);
-}
+std::string SecurityIdentity(const std::string& service) { return ServiceFileStem(service); }
 
 std::vector<std::string> SecurityEnvironment(const std::string& security_dir,
                                              const std::string& identity) {

@@ -25,13 +25,17 @@ std::chrono::nanoseconds StaleAfter(const RunSettings& settings) {
          std::chrono::milliseconds(20);
 }
 
-std::string TimingPath(const RunSettings& settings, const std::string& service) {
-  if (settings.timing_dir.empty()) return "";
-  std::string file = service;
-  for (char& c : file) {
+std::string ServiceFileStem(const std::string& service) {
+  std::string stem = service;
+  for (char& c : stem) {
     if (c == '/') c = '-';
   }
-  return settings.timing_dir + "/" + file + ".csv";
+  return stem;
+}
+
+std::string TimingPath(const RunSettings& settings, const std::string& service) {
+  if (settings.timing_dir.empty()) return "";
+  return settings.timing_dir + "/" + ServiceFileStem(service) + ".csv";
 }
 
 Mode ParseMode(const std::string& name) {

@@ -94,6 +94,10 @@ struct RunSettings {
 /// and 20 ms for the scheduling of a loaded host.
 std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
 
+/// A service's name as a file name: "camera/wide" -> "camera-wide" (its log, its timing
+/// file, its DDS Security identity).
+std::string ServiceFileStem(const std::string& service);
+
 /// <timing_dir>/<service>.csv, "camera/wide" -> "camera-wide.csv"; empty without a dir.
 std::string TimingPath(const RunSettings& settings, const std::string& service);
 
