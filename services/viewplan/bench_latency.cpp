@@ -486,13 +486,13 @@ std::string Report(const LatencyBenchOptions& options, const Conditions& c, Meas
 }
 
 // The benchmark after its options are checked: the run, its hops, the baseline, the report.
-int MeasureAndReport(const LatencyBenchOptions& options, services::SupervisorOptions& run,
-                     const fs::path& out, const std::atomic<bool>& interrupted) {
+int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>& cpus,
+                     services::SupervisorOptions& run, const fs::path& out,
+                     const std::atomic<bool>& interrupted) {
   Conditions c;
   c.vendor = transport::DdsVendorName();
   c.cpus = options.cpus;
   c.instants = static_cast<int>(core::Schedule(run.settings.scenario.walk).size());
-  const std::vector<int> cpus = ParseCpuList(options.cpus);
   PinTo(cpus);
   std::optional<BusyLoop> load;
   if (options.load) {
@@ -539,8 +539,9 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
           ? fs::path("results") / ("bench-latency-" + std::string(transport::DdsVendorName()))
           : fs::path(options.out_dir);
   services::SupervisorOptions run;
+  std::vector<int> cpus;
   try {
-    ParseCpuList(options.cpus);
+    cpus = ParseCpuList(options.cpus);
     run = BenchRun(options, out);
   } catch (const std::invalid_argument& error) {
     std::cerr << "viewplan bench latency: " << error.what() << "\n";
@@ -550,7 +551,7 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
     return 1;
   }
   try {
-    return MeasureAndReport(options, run, out, interrupted);
+    return MeasureAndReport(options, cpus, run, out, interrupted);
   } catch (const std::exception& error) {
     std::cerr << "viewplan bench latency: " << error.what() << "\n";
     return 1;

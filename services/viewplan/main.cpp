@@ -34,10 +34,8 @@
 #include "process.hpp"
 #include "supervisor.hpp"
 #include "sweep.hpp"
-#include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
-#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
 

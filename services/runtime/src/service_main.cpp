@@ -4,8 +4,6 @@
 #include <csignal>
 #include <iostream>
 
-#include "viewplan/core/scenario_yaml.hpp"
-#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
 

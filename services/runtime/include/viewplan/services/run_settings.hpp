@@ -52,40 +52,44 @@ struct RunSettings {
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
   /// every service (AddSettingOptions), the environment of a service in a container
   /// (VIEWPLAN_<NAME>, read by the same options), the arguments the supervisor gives the
-  /// processes it starts (SettingArguments), and the run's JSON (SettingsJson). After
-  /// Drake's Serialize(Archive*) with DRAKE_NVP. A new setting: a member, a line here, and
-  /// its use. `visit(name, member, help)`; the name is the option without its "--", then
-  /// any older names it is still known by, after commas.
+  /// processes it starts (SettingArguments), and the run's JSON (SettingValues). After
+  /// Drake's Serialize(Archive*) with DRAKE_NVP. A new setting: a member, a line in
+  /// VisitSettingsOf below, and its use. `visit(name, member, help)`; the name is the
+  /// option without its "--", then any older names it is still known by, after commas.
   template <class Visitor>
   void VisitSettings(Visitor&& visit) {
-    visit("scenario", scenario_path, "scenario YAML file");
-    visit("strategy", strategy, "S1, S2 or S3");
-    visit("seed", seed, "run seed (walk and camera noise)");
-    visit("domain", domain, "DDS domain id of the run (0-232)");
-    visit("mode", mode, "lockstep (deterministic) or realtime");
-    visit("rate", rate_hz, "real-time mode: instants per second");
-    visit("timeout", timeout, "lockstep: seconds a service waits for an expected message");
-    visit("ros-namespace", ros_namespace,
-          "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md");
-    visit("accept-external-commands,external-commands", accept_external_commands,
-          "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
-          "sensor_msgs/JointState) once one has come; see docs/ros2.md");
-    visit("ros-subscribers", ros_subscribers,
-          "start only when every ROS 2 topic has this many subscribers (a viewer, a "
-          "recorder), so they see the whole run (0-1000)");
-    visit("timing-dir", timing_dir,
-          "write each service's receive and compute times to DIR/<service>.csv when the run "
-          "stops (viewplan bench latency)");
-    visit("checkpoint", checkpoint_path,
-          "estimator: keep its filters in FILE after every instant and resume from it when "
-          "started again (real time; `viewplan run --restarts` gives it one)");
+    VisitSettingsOf(*this, visit);
   }
   template <class Visitor>
   void VisitSettings(Visitor&& visit) const {
-    const_cast<RunSettings*>(this)->VisitSettings(
-        [&visit](const char* name, const auto& member, const char* help) {
-          visit(name, member, help);
-        });
+    VisitSettingsOf(*this, visit);
+  }
+
+ private:
+  // The list itself, for a RunSettings or a const one.
+  template <class Self, class Visitor>
+  static void VisitSettingsOf(Self& self, Visitor& visit) {
+    visit("scenario", self.scenario_path, "scenario YAML file");
+    visit("strategy", self.strategy, "S1, S2 or S3");
+    visit("seed", self.seed, "run seed (walk and camera noise)");
+    visit("domain", self.domain, "DDS domain id of the run (0-232)");
+    visit("mode", self.mode, "lockstep (deterministic) or realtime");
+    visit("rate", self.rate_hz, "real-time mode: instants per second");
+    visit("timeout", self.timeout, "lockstep: seconds a service waits for an expected message");
+    visit("ros-namespace", self.ros_namespace,
+          "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md");
+    visit("accept-external-commands,external-commands", self.accept_external_commands,
+          "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
+          "sensor_msgs/JointState) once one has come; see docs/ros2.md");
+    visit("ros-subscribers", self.ros_subscribers,
+          "start only when every ROS 2 topic has this many subscribers (a viewer, a "
+          "recorder), so they see the whole run (0-1000)");
+    visit("timing-dir", self.timing_dir,
+          "write each service's receive and compute times to DIR/<service>.csv when the run "
+          "stops (viewplan bench latency)");
+    visit("checkpoint", self.checkpoint_path,
+          "estimator: keep its filters in FILE after every instant and resume from it when "
+          "started again (real time; `viewplan run --restarts` gives it one)");
   }
 };
 
