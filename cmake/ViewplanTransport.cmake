@@ -9,6 +9,7 @@ function(viewplan_add_transport target)
   set(src "${PROJECT_SOURCE_DIR}/transport/src")
   add_library(${target} STATIC
     ${src}/transport.cpp
+    ${src}/faults.cpp
     ${src}/inproc/inproc_participant.cpp
     ${src}/${VIEWPLAN_DDS}/${VIEWPLAN_DDS}_participant.cpp
     ${VIEWPLAN_WIRE_CONVERSIONS})

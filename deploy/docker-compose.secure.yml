@@ -1,12 +1,14 @@
 # DDS Security for the compose stack (docs/reliability.md): added to docker-compose.yml,
 # every container takes its own identity from a profile made for it:
 #
-#   deploy/security/make-security.sh deploy/security/profile \
+#   deploy/security/make-security.sh deploy/security/profile --layout network \
 #     --path-in-config /etc/viewplan/security --owner 10001
 #   podman-compose -f deploy/docker-compose.yml -f deploy/docker-compose.secure.yml up
 #
-# VIEWPLAN_SECURITY: the profile's host folder (default deploy/security/profile). A planner
-# slot with --task none makes no participant and needs no identity.
+# Cyclone DDS image only: Fast DDS 2.9.1's secure discovery across containers stalls
+# (docs/reliability.md). VIEWPLAN_SECURITY: the profile's host folder (default
+# deploy/security/profile). A planner slot with --task none makes no participant and needs
+# no identity.
 x-profile: &profile ${VIEWPLAN_SECURITY:-./security/profile}:/etc/viewplan/security:ro
 services:
   supervisor:

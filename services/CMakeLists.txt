@@ -11,6 +11,7 @@ add_library(viewplan_runtime STATIC
   runtime/src/sample_checks.cpp
   runtime/src/service.cpp
   runtime/src/service_main.cpp
+  runtime/src/run_faults.cpp
   runtime/src/service_registry.cpp
   runtime/src/setting_options.cpp
   runtime/src/results.cpp

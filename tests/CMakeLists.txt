@@ -85,6 +85,13 @@ viewplan_add_dds_test(NAME transport_contract_inproc LABELS unit TIMEOUT 60
 viewplan_add_dds_test(NAME transport_contract_dds LABELS dds TIMEOUT 180
   COMMAND transport_contract_test --gtest_filter=*dds*:DdsParticipant.*)
 
+# The fault decorator (transport/faults.hpp) on the in-memory network.
+add_executable(faults_test transport/faults_test.cpp)
+target_link_libraries(faults_test PRIVATE viewplan_test_support GTest::gtest_main)
+viewplan_set_warnings(faults_test)
+add_test(NAME transport_faults COMMAND faults_test)
+set_tests_properties(transport_faults PROPERTIES LABELS unit TIMEOUT 60)
+
 add_executable(viewplan_echo_peer transport/echo_peer.cpp)
 target_link_libraries(viewplan_echo_peer PRIVATE viewplan_test_support)
 viewplan_set_warnings(viewplan_echo_peer)
@@ -237,14 +244,18 @@ viewplan_test_domain(domain)
 add_test(NAME robustness_restart_services
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/faults.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic_6.yaml" ${domain})
-if(VIEWPLAN_DDS STREQUAL "fastdds")
-  # Fast DDS 2.9.1: in about 1 run in 4 a planner waits more than its 10 s stall limit for
-  # the restarted estimator's estimates, and the run fails (docs/reliability.md).
-  set_tests_properties(robustness_restart_services PROPERTIES
-    LABELS "robustness;known_failure" TIMEOUT 120)
-else()
-  set_tests_properties(robustness_restart_services PROPERTIES LABELS robustness TIMEOUT 120)
-endif()
+set_tests_properties(robustness_restart_services PROPERTIES LABELS robustness TIMEOUT 120)
+
+# Delay, reordering, duplication and loss injected (--faults): a lockstep run under them is
+# byte for byte the in-process run without; a real-time run that loses measurements
+# completes and counts the instants without them.
+foreach(mode lockstep realtime)
+  viewplan_test_domain(domain)
+  add_test(NAME robustness_injected_faults_${mode}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/injected_faults.sh"
+            "${viewplan_exe}" "${paper_dynamic}" ${domain} ${mode})
+  set_tests_properties(robustness_injected_faults_${mode} PROPERTIES LABELS robustness TIMEOUT 240)
+endforeach()
 
 # A rogue participant writes bad samples on every topic during a lockstep run over DDS.
 add_executable(rogue_participant robustness/rogue_participant.cpp)
@@ -266,6 +277,15 @@ foreach(mode cut loss)
   set_tests_properties(network_${mode} PROPERTIES LABELS network TIMEOUT 180)
 endforeach()
 
+# Two hosts without multicast (root: ip netns): a router namespace between two host
+# namespaces, the services split across them, discovery by this vendor's unicast variant
+# (Cyclone: peers; Fast DDS: a discovery server); lockstep, the same bytes as in process.
+viewplan_test_domain(domain)
+add_test(NAME network_two_hosts
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/two_hosts.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain} ${domain} ${VIEWPLAN_DDS})
+set_tests_properties(network_two_hosts PROPERTIES LABELS network TIMEOUT 240)
+
 # DDS Security: the same numbers as an open run; strangers and unpermitted writers kept out.
 add_executable(security_probe security/security_probe.cpp)
 target_link_libraries(security_probe PRIVATE viewplan::runtime CLI11::CLI11)
@@ -274,14 +294,25 @@ viewplan_test_domain(domain)
 add_test(NAME security_profile
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/security/security.sh"
           "${viewplan_exe}" "$<TARGET_FILE:security_probe>" "${paper_dynamic}" ${domain})
-if(VIEWPLAN_DDS STREQUAL "fastdds")
-  # Fast DDS 2.9.1: in 3 to 4 of 8 secure runs some pair of participants never gets the
-  # other's key material ("No key material yet") and the run stalls (docs/reliability.md).
-  # Run by hand; CI leaves the label known_failure out and says so.
-  set_tests_properties(security_profile PROPERTIES LABELS "security;known_failure" TIMEOUT 240)
-else()
-  set_tests_properties(security_profile PROPERTIES LABELS security TIMEOUT 240)
+set_tests_properties(security_profile PROPERTIES LABELS security TIMEOUT 240)
+if(VIEWPLAN_PEER_BUILD)
+  # One governance, both vendors: refused, one line saying why (Cyclone 0.10 and Fast DDS
+  # 2.9.1 fail each other's handshake; docs/reliability.md); one build as --bin-dir-for runs.
+  viewplan_test_domain(domain)
+  add_test(NAME security_mixed_vendors_refused
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/security/mixed_vendors.sh"
+            "${viewplan_exe}" "${paper_dynamic}" ${domain} "${VIEWPLAN_PEER_BUILD}/bin")
+  set_tests_properties(security_mixed_vendors_refused PROPERTIES
+    LABELS "security;cross_vendor" TIMEOUT 120)
 endif()
+
+# A security profile of --layout network: refused on Fast DDS (one line: why, and what
+# instead), run on Cyclone DDS.
+viewplan_test_domain(domain)
+add_test(NAME security_network_layout
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/security/network_layout.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain} ${VIEWPLAN_DDS})
+set_tests_properties(security_network_layout PROPERTIES LABELS security TIMEOUT 120)
 
 # The latency benchmark's short run: it must produce its report (label bench; speed is
 # measured in docs/benchmarks.md, never judged by a test).

@@ -9,32 +9,46 @@
 #   OUT/permissions.{xml,p7s}           what each identity may publish and subscribe to
 #   OUT/cyclonedds/<who>.xml            Cyclone DDS configuration (CYCLONEDDS_URI)
 #   OUT/fastdds/<who>.xml               Fast DDS profile (FASTRTPS_DEFAULT_PROFILES_FILE)
+#   OUT/layout                          "one-host" or "network" (--layout)
 #
 # `viewplan run --security OUT` gives each process its own identity's files.
 #
-#   deploy/security/make-security.sh OUT [--path-in-config DIR] [--ros-namespace NS] [--owner UID]
+#   deploy/security/make-security.sh OUT [--layout one-host|network] [--path-in-config DIR]
+#                                        [--ros-namespace NS] [--owner UID]
 #
 # --path-in-config: where OUT will be seen by the processes (a container's mount point;
 # default: OUT itself). --ros-namespace: the ROS 2 namespace of the run (default /viewplan).
 # --owner: give the files to that user, who must read the keys (the compose stack's
 # containers run as uid 10001: deploy/docker-compose.secure.yml).
+# --layout: one-host (the default; `viewplan run --security`) puts all of a Fast DDS
+# participant's discovery on one receive thread: no multicast, one metatraffic unicast
+# locator on 127.0.0.1, the first 32 participant ids there as initial peers; and makes
+# Cyclone DDS listen on those ids' ports too (participant index auto, peer 127.0.0.1), so
+# that the vendors find each other. With Fast DDS 2.9.1's multicast discovery, secure runs
+# stalled in 31 of 40 tries (an authentication race fixed only in 2.9.2); in this layout,
+# in none of 40 (docs/reliability.md). network: discovery as configured elsewhere
+# (containers, several hosts): Cyclone DDS only, since Fast DDS 2.9.1 stalls there.
 # Keys are EC P-256; the CAs' keys stay in OUT/ca: keep them there only for a test setup.
 set -euo pipefail
 
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
 [ $# -ge 1 ] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 out=$1; shift
-in_config="" ns="/viewplan" owner=""
+in_config="" ns="/viewplan" owner="" layout=one-host
 while [ $# -gt 0 ]; do
   case "$1" in
     --path-in-config) in_config=$2; shift 2 ;;
     --ros-namespace) ns=$2; shift 2 ;;
     --owner) owner=$2; shift 2 ;;
+    --layout) layout=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "make-security.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
 done
+case "$layout" in one-host|network) ;; *)
+  echo "make-security.sh: --layout '$layout': want one-host or network" >&2; exit 2 ;;
+esac
 command -v openssl >/dev/null || { echo "make-security.sh: openssl is missing (apt-get install openssl)" >&2; exit 1; }
 mkdir -p "$out"/{ca,identities,cyclonedds,fastdds}
 out=$(cd "$out" && pwd)
@@ -150,6 +164,27 @@ for document in governance permissions; do
     -signer "$out/ca/permissions_ca.pem" -inkey "$out/ca/permissions_ca.key"
 done
 
+# The one-host layout's extra elements (--layout): Fast DDS's transport and discovery,
+# Cyclone's discovery.
+one_host_ids=32
+fastdds_locator() { echo "<locator><udpv4><address>127.0.0.1</address></udpv4></locator>"; }
+fastdds_transport_extra() {
+  [ "$layout" = one-host ] && echo "<maxInitialPeersRange>$one_host_ids</maxInitialPeersRange>"
+}
+fastdds_discovery_extra() {
+  [ "$layout" = one-host ] || return 0
+  echo "        <metatrafficUnicastLocatorList>$(fastdds_locator)</metatrafficUnicastLocatorList>"
+  echo "        <initialPeersList>$(fastdds_locator)</initialPeersList>"
+}
+cyclonedds_discovery() {
+  [ "$layout" = one-host ] || return 0
+  echo "    <Discovery>"
+  echo "      <ParticipantIndex>auto</ParticipantIndex>"
+  echo "      <MaxAutoParticipantIndex>$((one_host_ids - 1))</MaxAutoParticipantIndex>"
+  echo "      <Peers><Peer address=\"127.0.0.1\"/></Peers>"
+  echo "    </Discovery>"
+}
+
 # ------------------------------------------------------------------ identities and configs
 for rule in "${rules[@]}"; do
   who=${rule%%|*}
@@ -167,6 +202,7 @@ for rule in "${rules[@]}"; do
 <!-- DDS Security for '$who' (made by deploy/security/make-security.sh). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
+$(cyclonedds_discovery)
     <Security>
       <Authentication>
         <Library path="$plugins/libdds_security_auth.so" initFunction="init_authentication" finalizeFunction="finalize_authentication"/>
@@ -194,14 +230,16 @@ EOF
     echo '<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
     # UDP only (containers do not share memory), and more initial announcements: a
     # handshake with a participant that has not discovered this one yet is lost.
-    echo '  <transport_descriptors><transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type></transport_descriptor></transport_descriptors>'
+    echo "  <transport_descriptors><transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type>$(fastdds_transport_extra)</transport_descriptor></transport_descriptors>"
     echo '  <participant profile_name="viewplan_secure" is_default_profile="true">'
     echo '    <rtps>'
     echo '      <userTransports><transport_id>udp</transport_id></userTransports>'
     echo '      <useBuiltinTransports>false</useBuiltinTransports>'
     echo '      <builtin><discovery_config>'
     echo '        <initialAnnouncements><count>30</count><period><nanosec>200000000</nanosec></period></initialAnnouncements>'
-    echo '      </discovery_config></builtin>'
+    echo '      </discovery_config>'
+    fastdds_discovery_extra
+    echo '      </builtin>'
     echo '      <propertiesPolicy>'
     echo '        <properties>'
     property dds.sec.auth.plugin builtin.PKI-DH
@@ -222,4 +260,5 @@ EOF
 done
 chmod 600 "$out"/identities/*.key "$out"/ca/*.key
 [ -z "$owner" ] || chown -R "$owner" "$out"
-echo "DDS Security profile in $out (${#rules[@]} identities; CAs in $out/ca)"
+echo "$layout" >"$out/layout"  # read by `viewplan run --security` (Fast DDS: one-host only)
+echo "DDS Security profile in $out (${#rules[@]} identities, layout $layout; CAs in $out/ca)"

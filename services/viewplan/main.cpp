@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -38,6 +39,7 @@
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
+#include "viewplan/transport/transport.hpp"
 
 extern char** environ;
 
@@ -102,8 +104,55 @@ std::optional<std::string> CannotWriteInto(const std::string& dir) {
 /// Every identity of the run must be in the DDS Security profile in `dir`.
 void CheckSecurityProfile(const std::string& dir, core::Strategy strategy) {
   services::SecurityEnvironment(dir, "supervisor");
+  // Fast DDS 2.9.1 authenticates reliably only with all discovery on one receive thread,
+  // the layout make-security.sh makes by default (docs/reliability.md, "Security").
+  std::string layout = "network (made before make-security.sh had --layout)";
+  if (std::ifstream file(fs::path(dir) / "layout"); file) std::getline(file, layout);
+  if (viewplan::transport::DdsVendorName() == "fastdds" && layout != "one-host") {
+    throw std::invalid_argument(
+        "--security " + dir + ": its Fast DDS discovery (layout " + layout +
+        ") stalls on Fast DDS 2.9.1 in most runs; make it with "
+        "deploy/security/make-security.sh DIR (layout one-host), or use a Cyclone DDS build");
+  }
   for (const services::ServiceSpec& spec : services::ServicesOf(strategy)) {
     services::SecurityEnvironment(dir, services::SecurityIdentity(spec.name));
+  }
+}
+
+/// The DDS vendor `executable` was built with (it says, asked with --dds-vendor); "" when
+/// it does not answer.
+std::string VendorOf(const std::string& executable) {
+  const fs::path answer =
+      fs::temp_directory_path() / ("viewplan-vendor-" + std::to_string(getpid()) + ".txt");
+  int status = -1;
+  try {
+    const int pid = viewplan::cli::StartProcess(
+        {{executable, "--dds-vendor"}, answer.string(), false, false, std::nullopt});
+    waitpid(pid, &status, 0);
+  } catch (const std::exception&) {
+    return "";
+  }
+  std::string vendor;
+  if (std::ifstream file(answer); file) std::getline(file, vendor);
+  fs::remove(answer);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? vendor : "";
+}
+
+/// A secure run takes every service from builds of this build's vendor: Cyclone DDS 0.10
+/// and Fast DDS 2.9.1 fail each other's DDS Security handshake (docs/reliability.md).
+void CheckSecureVendors(const services::SupervisorOptions& options) {
+  const std::string own(viewplan::transport::DdsVendorName());
+  for (const services::ServiceSpec& spec : services::ServicesOf(options.settings.strategy)) {
+    const auto dir = options.bin_dir_for.find(spec.name);
+    if (dir == options.bin_dir_for.end()) continue;
+    const std::string executable = (fs::path(dir->second) / spec.executable).string();
+    if (const std::string vendor = VendorOf(executable); vendor != own) {
+      throw std::invalid_argument(
+          "--security with --bin-dir-for " + spec.name + "=" + dir->second + ": that build's " +
+          "vendor is " + (vendor.empty() ? "unknown" : vendor) + ", this one's " + own +
+          "; Cyclone DDS 0.10 and Fast DDS 2.9.1 fail each other's security handshake, so a "
+          "secure run takes every service from builds of one vendor (docs/reliability.md)");
+    }
   }
 }
 
@@ -129,6 +178,7 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
   if (!common.security_dir.empty()) {
     if (!dds) throw std::invalid_argument("--security is for DDS runs (--transport dds)");
     CheckSecurityProfile(common.security_dir, options.settings.strategy);
+    CheckSecureVendors(options);
     options.security_dir = fs::absolute(common.security_dir).string();
   }
   options.out_dir = common.out_dir.empty()

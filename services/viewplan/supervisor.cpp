@@ -22,6 +22,7 @@
 
 #include "process.hpp"
 #include "viewplan/services/results.hpp"
+#include "viewplan/services/run_faults.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
@@ -250,8 +251,9 @@ class ThreadLauncher final : public Launcher {
     worker->thread = std::thread([this, raw] {
       int code = kExitFailed;
       try {
-        auto participant =
+        std::unique_ptr<transport::Participant> participant =
             transport::CreateInProcessParticipant(network_, {options_.settings.domain, raw->name});
+        const RunFaults faults(raw->name, options_.settings, participant);
         std::unique_ptr<Service> service =
             MakeService(raw->name, *participant, options_.settings, options_.out_dir);
         code = RunService(*participant, *service, LoopOptionsFor(raw->name, options_.settings),
@@ -344,18 +346,19 @@ const char* StateName(std::uint8_t state) {
 // The supervisor's own participant. With DDS Security it joins under its own identity,
 // which the vendor reads from the environment when the participant is created; then the
 // environment is as it was, for the services it starts.
-std::unique_ptr<transport::Participant> CreateSupervisorParticipant(
-    const SupervisorOptions& options) {
+std::unique_ptr<transport::Participant> CreateSupervisorParticipant(const std::string& security_dir,
+                                                                    const RunSettings& settings) {
   std::vector<std::pair<std::string, std::optional<std::string>>> saved;
-  if (!options.security_dir.empty()) {
-    for (const std::string& variable : SecurityEnvironment(options.security_dir, "supervisor")) {
+  if (!security_dir.empty()) {
+    for (const std::string& variable : SecurityEnvironment(security_dir, "supervisor")) {
       const std::string name = variable.substr(0, variable.find('='));
       const char* before = std::getenv(name.c_str());
       saved.emplace_back(name, before ? std::optional<std::string>(before) : std::nullopt);
       setenv(name.c_str(), variable.substr(name.size() + 1).c_str(), 1);
     }
   }
-  auto participant = transport::CreateDdsParticipant({options.settings.domain, "supervisor"});
+  auto participant =
+      transport::CreateDdsParticipant({settings.domain, "supervisor", !settings.udp_only});
   for (const auto& [name, before] : saved) {
     if (before) {
       setenv(name.c_str(), before->c_str(), 1);
@@ -393,7 +396,7 @@ class Supervision {
   RunOutcome Completed() const;
 
   const SupervisorOptions& options_;
-  const RunSettings& settings_;
+  RunSettings settings_;  // the run's, and what the supervisor adds (udp_only)
   const std::atomic<bool>& interrupted_;
   const std::vector<ServiceSpec> services_;
   const std::string run_name_;
@@ -426,6 +429,9 @@ Supervision::Supervision(const SupervisorOptions& options, const std::atomic<boo
       instants_(static_cast<int>(core::Schedule(settings_.scenario.walk).size())),
       may_restart_(options.restarts > 0 && settings_.mode == Mode::kRealtime &&
                    options.transport == TransportKind::kDds && options.launch_services) {
+  // Fast DDS 2.9.1: a participant restarted after a kill could be left deaf on shared
+  // memory (1 run in 24-40 failed); over UDP only none did (docs/reliability.md).
+  if (may_restart_) settings_.udp_only = true;
   RemoveRunFiles(options_);
   if (!settings_.timing_dir.empty()) fs::create_directories(settings_.timing_dir);
   ExternalLauncher* external = nullptr;  // owned by launcher_
@@ -435,7 +441,7 @@ Supervision::Supervision(const SupervisorOptions& options, const std::atomic<boo
         transport::CreateInProcessParticipant(network_, {options_.settings.domain, "supervisor"});
     launcher_ = std::make_unique<ThreadLauncher>(options_, network_);
   } else {
-    participant_ = CreateSupervisorParticipant(options_);
+    participant_ = CreateSupervisorParticipant(options_.security_dir, settings_);
     if (options_.launch_services) {
       launcher_ =
           std::make_unique<ProcessLauncher>(options_, SettingArguments(settings_, AllSettings()));

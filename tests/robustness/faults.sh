@@ -8,9 +8,17 @@
 # restarted from the prior, the robot would be metres from where it thinks).
 # In lockstep the same kill ends the run (run_kill_one_service).
 #   faults.sh VIEWPLAN SCENARIO DOMAIN
+# For the failure counts of docs/reliability.md (tools/reliability/repeat.sh): with
+# FAULTS_AFTER_KILL set, that command runs after each kill, before the restart (e.g.
+# "fastdds shm clean"); with FAULTS_KEEP_LOGS=DIR, a failed run's logs are kept in DIR.
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3
 work=$(mktemp -d)
+keep_logs() {
+  [ -n "${FAULTS_KEEP_LOGS:-}" ] && [ -d "$work/out/logs" ] || return 0
+  local dir; dir="$FAULTS_KEEP_LOGS/$(date +%H%M%S)-$$"
+  mkdir -p "$dir" && cp -r "$work/out/logs" "$work/stderr" "$dir/" 2>/dev/null
+}
 trap 'pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
 
 # The filters must expect the object to move for its uncertainty to grow unseen: the
@@ -31,6 +39,10 @@ kill_at() {  # SECONDS PATTERN NAME
   local pid; pid=$(pid_of "$2")
   [ -n "$pid" ] || { echo "FAIL: no $3 to kill"; return 1; }
   kill -KILL "$pid" && echo "killed $3 (pid $pid) at $(date +%T.%N | cut -c1-12)"
+  if [ -n "${FAULTS_AFTER_KILL:-}" ]; then
+    sleep 0.2  # the process is gone
+    $FAULTS_AFTER_KILL
+  fi
 }
 kill_at 3 "viewplan_camera --name tele" camera/tele
 kill_at 3 "viewplan_planner --task sl" planner/sl
@@ -39,7 +51,7 @@ wait "$run"; code=$?
 cat "$work/stderr"
 grep -h "resumed from" "$work"/out/logs/*/estimator.log
 fail=0
-[ "$code" -eq 0 ] || { echo "FAIL: the run exited $code"; tail -n 5 "$work"/out/logs/*/*.log; exit 1; }
+[ "$code" -eq 0 ] || { echo "FAIL: the run exited $code"; tail -n 5 "$work"/out/logs/*/*.log; keep_logs; exit 1; }
 for service in camera/tele planner/sl estimator; do
   grep -q "$service .*killed by signal 9.*restarting it in 1000 ms (1 of 3)" "$work/stderr" ||
     { echo "FAIL: the supervisor did not say it restarted $service"; fail=1; }
@@ -90,4 +102,5 @@ PY
 grep -q "estimator: resumed from .* after instant [0-9]" "$work"/out/logs/*/estimator.log ||
   { echo "FAIL: the restarted estimator did not resume from its checkpoint"; fail=1; }
 [ "$fail" -eq 0 ] && echo "three services killed and restarted; the run completed and counted the gaps"
+[ "$fail" -eq 0 ] || keep_logs
 exit "$fail"

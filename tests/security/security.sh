@@ -3,9 +3,12 @@
 # participant without a certificate sees no data and cannot command a camera; one with a
 # valid identity but no permission for a topic cannot write it (the ot planner's identity
 # and the wide camera's command topic); a viewer's identity, allowed to read, does read.
-#   security.sh VIEWPLAN PROBE SCENARIO DOMAIN
+#   security.sh VIEWPLAN PROBE SCENARIO DOMAIN [RUN-ARGUMENTS...]
+# RUN-ARGUMENTS go to both secure runs (a mixed-vendor run: --bin-dir-for S=DIR ...).
 set -uo pipefail
 viewplan=$1 probe=$2 scenario=$3 domain=$4
+shift 4
+extra=("$@")
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
@@ -19,7 +22,7 @@ bash "$here/../../deploy/security/make-security.sh" "$work/security" >/dev/null 
 "$viewplan" run --scenario "$scenario" --strategy S3 --domain "$domain" --out "$work/open" \
   --no-figures --quiet || { echo "FAIL: the open run failed"; exit 1; }
 if ! "$viewplan" run --scenario "$scenario" --strategy S3 --domain "$domain" --out "$work/secure" \
-  --security "$work/security" --no-figures --quiet; then
+  --security "$work/security" --no-figures --quiet "${extra[@]}"; then
   echo "FAIL: the secure run failed; its services' logs:"; tail -n 5 "$work"/secure/logs/*/*.log
   exit 1
 fi
@@ -30,13 +33,19 @@ done
 # (Cyclone 0.10 logs "Remote secure participant ... not allowed" for a few pairs of
 # participants that start together, and authenticates them on a later attempt: every pair
 # that shares a topic must have matched for a lockstep run to finish. docs/reliability.md)
-if grep -l -i "error\|denied" "$work"/secure/logs/*/*.log; then
+# (Fast DDS 2.9.1 logs "Cannot find local reader ... encode_reader_submessage" and "Cannot
+# encrypt ACKNACK submessage" in about 1 secure run in 4 when a process deletes a reader
+# whose acknowledgement is being sent, after the run's results are written: a teardown
+# race, not a refused peer; those two lines are not counted.)
+teardown="Cannot find local reader .*encode_reader_submessage|Cannot encrypt ACKNACK submessage"
+if grep -i -h "error\|denied" "$work"/secure/logs/*/*.log | grep -v -E "$teardown" | grep -q .; then
+  grep -l -i "error\|denied" "$work"/secure/logs/*/*.log
   echo "FAIL: a service of the secure run logged an error"; fail=1
 fi
 
 # 2. Outsiders during a secure real-time run (10 instants per second: about 7 s).
 "$viewplan" run --scenario "$scenario" --strategy S3 --domain "$domain" --out "$work/live" \
-  --security "$work/security" --mode realtime --rate 10 --no-figures --quiet \
+  --security "$work/security" --mode realtime --rate 10 --no-figures --quiet "${extra[@]}" \
   >"$work/live.out" 2>"$work/live.err" &
 run=$!
 identity() {  # the environment of a process with that identity ("" for none)

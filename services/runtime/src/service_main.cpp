@@ -4,8 +4,10 @@
 #include <csignal>
 #include <iostream>
 
+#include "viewplan/services/run_faults.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
+#include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
 
@@ -23,6 +25,13 @@ extern "C" void OnSignal(int signal_number) {
 
 void AddRunOptions(CLI::App& app, ProcessOptions& options) {
   AddSettingOptions(app, options.settings, AllSettings(), /*from_environment=*/true);
+  app.add_flag_callback(
+      "--dds-vendor",
+      [] {
+        std::cout << transport::DdsVendorName() << "\n";
+        throw CLI::Success();
+      },
+      "print the DDS vendor this executable was built with (cyclonedds or fastdds) and exit");
 }
 
 int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
@@ -36,7 +45,9 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   try {
-    auto participant = transport::CreateDdsParticipant({settings.domain, name});
+    std::unique_ptr<transport::Participant> participant =
+        transport::CreateDdsParticipant({settings.domain, name, !settings.udp_only});
+    const RunFaults faults(name, settings, participant);
     std::unique_ptr<Service> service = MakeService(name, *participant, settings, options.out_dir);
     return RunService(*participant, *service, LoopOptionsFor(name, settings), g_stop, g_signal);
   } catch (const std::invalid_argument& error) {

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/transport/faults.hpp"
 
 namespace viewplan::services {
 
@@ -187,6 +188,11 @@ void LoadAndCheckSettings(RunSettings& settings) {
     refuse("ros-subscribers", "want 0-1000, got " + ToText(settings.ros_subscribers));
   }
   ros::CheckNamespace(settings.ros_namespace);
+  try {
+    transport::ParseFaultSpec(settings.faults);
+  } catch (const std::invalid_argument& error) {
+    refuse("faults", error.what());
+  }
   settings.scenario = LoadScenarioFile(settings.scenario_path);
 }
 

@@ -1,5 +1,6 @@
 // The transport on eProsima Fast DDS 2.9. The only file besides type_support.hpp and the
 // generated conversions that includes a Fast DDS header.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -146,6 +147,11 @@ class Core {
     factory->load_profiles();
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
+    if (!options.shared_memory) {
+      qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports = {
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>()};
+    }
     participant_ = factory->create_participant(options.domain_id, qos);
     if (participant_ == nullptr) {
       Fail("create_participant on domain " + std::to_string(options.domain_id));

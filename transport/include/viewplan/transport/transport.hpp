@@ -82,6 +82,11 @@ struct ParticipantOptions {
   std::uint32_t domain_id = 0;
   /// Participant name, also written into the `info.source` of every stamped sample.
   std::string name = "viewplan";
+  /// Whether the vendor may use its shared-memory transport between processes of one
+  /// host (Fast DDS does by default). false: UDP only, replacing the transports of any
+  /// profile (a Fast DDS 2.9.1 participant restarted after a kill could be left deaf on
+  /// shared memory: docs/reliability.md). Cyclone here uses no shared memory either way.
+  bool shared_memory = true;
 };
 
 /// What an endpoint knows about its peers.
@@ -289,6 +294,10 @@ class Participant {
                                                                      const Qos& qos) = 0;
 
  private:
+  // The fault decorator (faults.hpp) creates its backends through the participant it wraps
+  // and shares that participant's registry, so that the wrapped backends wake its Dispatch().
+  friend class FaultInjectingParticipant;
+
   void Register(const std::shared_ptr<detail::ReaderState>& state);
 
   ParticipantOptions options_;

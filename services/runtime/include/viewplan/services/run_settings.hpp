@@ -47,6 +47,12 @@ struct RunSettings {
   std::string timing_dir;
   /// The estimator's checkpoint file (real time with restarts, checkpoint.hpp); empty: none.
   std::string checkpoint_path;
+  /// DDS between the processes over UDP only, never shared memory (Fast DDS: a service
+  /// restarted after a kill could otherwise be left deaf; `viewplan run --restarts` sets it).
+  bool udp_only = false;
+  /// Faults injected into what every service receives (transport/faults.hpp), e.g.
+  /// "delay=0..20,reorder=0.1,duplicate=0.05,drop=0,seed=3"; empty: none.
+  std::string faults;
 
   /// The one list of the run's settings: each is named once here, with its help text, and
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
@@ -90,6 +96,13 @@ struct RunSettings {
     visit("checkpoint", self.checkpoint_path,
           "estimator: keep its filters in FILE after every instant and resume from it when "
           "started again (real time; `viewplan run --restarts` gives it one)");
+    visit("udp-only", self.udp_only,
+          "DDS between processes over UDP only, never shared memory (Fast DDS; set by "
+          "`viewplan run --restarts`, see docs/reliability.md)");
+    visit("faults", self.faults,
+          "inject faults into what every service receives, for tests: delay=MIN..MAX (ms), "
+          "reorder=P, duplicate=P, drop=P, seed=N, topics=TEXT, comma-separated "
+          "(docs/reliability.md)");
   }
 };
 
