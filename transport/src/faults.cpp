@@ -162,7 +162,9 @@ class WakeTimer {
         times_.pop();
         notifier_->Notify();
       } else {
-        changed_.wait_until(lock, times_.top());
+        // A copy: At() may grow the queue while this waits, and a reference into it with it.
+        const Clock::time_point next = times_.top();
+        changed_.wait_until(lock, next);
       }
     }
   }
