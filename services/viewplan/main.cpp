@@ -142,11 +142,14 @@ std::string VendorOf(const std::string& executable) {
 /// and Fast DDS 2.9.1 fail each other's DDS Security handshake (docs/reliability.md).
 void CheckSecureVendors(const services::SupervisorOptions& options) {
   const std::string own(viewplan::transport::DdsVendorName());
+  std::map<std::string, std::string> vendors;  // by executable: both cameras ask one
   for (const services::ServiceSpec& spec : services::ServicesOf(options.settings.strategy)) {
     const auto dir = options.bin_dir_for.find(spec.name);
     if (dir == options.bin_dir_for.end()) continue;
     const std::string executable = (fs::path(dir->second) / spec.executable).string();
-    if (const std::string vendor = VendorOf(executable); vendor != own) {
+    auto [known, asked] = vendors.try_emplace(executable);
+    if (asked) known->second = VendorOf(executable);
+    if (const std::string& vendor = known->second; vendor != own) {
       throw std::invalid_argument(
           "--security with --bin-dir-for " + spec.name + "=" + dir->second + ": that build's " +
           "vendor is " + (vendor.empty() ? "unknown" : vendor) + ", this one's " + own +
