@@ -15,6 +15,8 @@ add_library(viewplan_runtime STATIC
   runtime/src/service_registry.cpp
   runtime/src/setting_options.cpp
   runtime/src/results.cpp
+  runtime/src/run_files.cpp
+  runtime/src/stage_times.cpp
   runtime/src/ros_outputs.cpp
   runtime/src/timing_log.cpp)
 add_library(viewplan::runtime ALIAS viewplan_runtime)

@@ -51,23 +51,26 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
   return record;
 }
 
+void RunTotals::Add(const InstantRecord& record) {
+  sums_.head_error += record.head_error;
+  sums_.foot_error += record.foot_error;
+  sums_.object_error += record.object_error;
+  sums_.foot_nees += record.foot_nees;
+  sums_.object_nees += record.object_nees;
+  ++instants_;
+}
+
+RunMeans RunTotals::Means() const {
+  if (instants_ == 0) return {};
+  const double count = static_cast<double>(instants_);
+  return {sums_.head_error / count, sums_.foot_error / count, sums_.object_error / count,
+          sums_.foot_nees / count, sums_.object_nees / count};
+}
+
 void SummarizeRun(RunResult& result) {
-  result.mean_head_error = result.mean_foot_error = result.mean_object_error = 0.0;
-  result.mean_foot_nees = result.mean_object_nees = 0.0;
-  for (const InstantRecord& record : result.instants) {
-    result.mean_head_error += record.head_error;
-    result.mean_foot_error += record.foot_error;
-    result.mean_object_error += record.object_error;
-    result.mean_foot_nees += record.foot_nees;
-    result.mean_object_nees += record.object_nees;
-  }
-  if (result.instants.empty()) return;
-  const double count = static_cast<double>(result.instants.size());
-  result.mean_head_error /= count;
-  result.mean_foot_error /= count;
-  result.mean_object_error /= count;
-  result.mean_foot_nees /= count;
-  result.mean_object_nees /= count;
+  RunTotals totals;
+  for (const InstantRecord& record : result.instants) totals.Add(record);
+  result.means = totals.Means();
 }
 
 }  // namespace viewplan::core

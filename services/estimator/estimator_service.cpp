@@ -15,7 +15,8 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
     : settings_(settings),
       checks_(settings),
       estimator_(settings.scenario, settings.strategy),
-      instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
+      schedule_(core::Schedule(settings.scenario.walk)),
+      instants_(static_cast<int>(schedule_.size())),
       tick_reader_(participant.CreateReader<msg::Tick>(
           topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); })),
       measurement_readers_(CameraReaders<msg::StereoMeasurement>(
@@ -71,10 +72,12 @@ void EstimatorService::WriteCheckpointOf(int instant) {
 
 std::optional<std::chrono::steady_clock::time_point> EstimatorService::NextDue() const {
   if (settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
-  const auto tick = ticks_.find(static_cast<std::uint32_t>(next_instant_));
+  const auto k = static_cast<std::uint32_t>(next_instant_);
+  // The instant's tick; if it is lost, the next one this estimator has.
+  const auto tick = TickLost(k) ? ticks_.upper_bound(k) : ticks_.find(k);
   if (tick == ticks_.end()) return std::nullopt;
-  // When the tick's instant goes stale; and never within StaleAfter of its own start: a
-  // restarted estimator first gets the world's and the cameras' backlogs, all of them.
+  // When that tick goes stale; and never within StaleAfter of its own start: a restarted
+  // estimator first gets the world's and the cameras' backlogs, all of them.
   using Duration = std::chrono::steady_clock::duration;
   const auto stale_after = std::chrono::duration_cast<Duration>(StaleAfter(settings_));
   const auto age = std::chrono::duration_cast<Duration>(AgeOf(tick->second.header.stamp));
@@ -120,13 +123,19 @@ void EstimatorService::EstimatePending(bool overdue) {
   while (next_instant_ < instants_) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
-    if (tick == ticks_.end()) return;
+    const bool lost = tick == ticks_.end();
+    if (lost && !(overdue && TickLost(k))) return;
     const bool complete =
         measurements_.All([k](const auto& pending) { return pending.count(k) > 0; });
     if (!complete && !overdue) return;
     overdue = false;  // only the instant that was due goes without
     const auto started = std::chrono::steady_clock::now();
-    estimator_.Predict(FromTick(tick->second));
+    if (lost && lost_ticks_++ == 0) {
+      std::cerr << "estimator: the world's tick of instant " << k
+                << " had left its history before this estimator matched: estimated from the "
+                   "walk's schedule, as is every other instant whose tick is lost\n";
+    }
+    estimator_.Predict(lost ? schedule_[k] : FromTick(tick->second));
     for (const core::CameraRole role : core::kCameraRoles) {
       auto& pending = measurements_[role];
       const auto measurement = pending.find(k);
@@ -137,12 +146,17 @@ void EstimatorService::EstimatePending(bool overdue) {
     }
     const double compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    ticks_.erase(tick);
+    if (!lost) ticks_.erase(tick);
     ++next_instant_;
     timing_.Computed(k, compute_time);
     Publish(static_cast<int>(k), /*prior=*/false, compute_time);
     if (!settings_.checkpoint_path.empty()) WriteCheckpointOf(static_cast<int>(k));
   }
+}
+
+bool EstimatorService::TickLost(std::uint32_t instant) const {
+  return settings_.mode == Mode::kRealtime && ticks_.count(instant) == 0 &&
+         ticks_.upper_bound(instant) != ticks_.end();
 }
 
 void EstimatorService::Publish(int instant, bool prior, double compute_time) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "viewplan/core/estimator.hpp"
 #include "viewplan/core/roles.hpp"
@@ -43,13 +44,19 @@ class EstimatorService final : public Service {
   void WriteCheckpointOf(int instant);
   /// Estimates every instant it can; `overdue`: also the next one, with whatever came.
   void EstimatePending(bool overdue = false);
+  /// Real time: whether the world's tick of `instant` is not coming, a later one having
+  /// come (one writer, in order): it left the world's history before this estimator's
+  /// reader matched, after a restart slower than that history (256 instants) lasts.
+  bool TickLost(std::uint32_t instant) const;
   void Publish(int instant, bool prior, double compute_time);
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::Estimator estimator_;
+  std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;
   int next_instant_ = 0;
+  int lost_ticks_ = 0;  // instants estimated without their tick (TickLost)
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
   bool resumed_ = false;  // from its checkpoint: a restart

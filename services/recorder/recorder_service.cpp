@@ -1,9 +1,9 @@
 #include "recorder_service.hpp"
 
 #include <string>
+#include <vector>
 
 #include "viewplan/services/camera_readers.hpp"
-#include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -13,8 +13,8 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
                                  std::string out_dir)
     : settings_(settings),
       checks_(settings),
-      out_dir_(std::move(out_dir)),
       schedule_(core::Schedule(settings.scenario.walk)),
+      files_(out_dir, settings),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) {
@@ -65,7 +65,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
 template <class Slot>
 bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
                            const std::optional<Slot>& slot) {
-  if (instant >= result_.instants.size() && !slot) return true;
+  if (instant >= files_.instants() && !slot) return true;
   // Real time: a restarted service's backlog, or what came after its instant was recorded.
   if (settings_.mode == Mode::kRealtime) return false;
   Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
@@ -107,7 +107,7 @@ void RecorderService::Poll(std::chrono::steady_clock::time_point now) {
 
 void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::time_point> now) {
   while (!written_) {
-    const auto k = static_cast<std::uint32_t>(result_.instants.size());
+    const auto k = static_cast<std::uint32_t>(files_.instants());
     const auto found = inputs_.find(k);
     if (found == inputs_.end()) return;
     const InstantInputs& in = found->second;
@@ -118,7 +118,7 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
     }
     Record(schedule_[k], in);
     inputs_.erase(found);
-    if (result_.instants.size() == schedule_.size()) WriteFiles();
+    if (files_.instants() == schedule_.size()) WriteFiles();
   }
 }
 
@@ -163,9 +163,9 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   const core::FilterState& objects = in.tracker ? tracker : localization;
   core::PerCamera<int> seen;
   const core::Plan plan = PlanOf(in, seen);
-  result_.instants.push_back(
+  const core::InstantRecord record =
       core::RecordInstant(settings_.scenario.walk, instant, *in.truth, localization, objects, plan,
-                          seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]));
+                          seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]);
 
   std::vector<core::TrueFeature> estimated;
   // The tracker first: a static object is in both of S3's filters, and its estimate as a
@@ -175,40 +175,33 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
       estimated.push_back({slot.id, slot.kind, state->position(slot)});
     }
   }
-  true_features_.push_back(in.truth->features);
-  estimated_features_.push_back(std::move(estimated));
+  files_.Add(record, in.truth->features, estimated);
   const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
   const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
-  times_.planning.push_back(decoupled ? wide.planning_time + tele.planning_time
-                                      : wide.planning_time);
-  times_.estimation.push_back(in.localization->compute_time);
+  times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
+  times_.estimation.Add(in.localization->compute_time);
   for (const auto& measurement : in.measurement) {
     if (!measurement) continue;
-    times_.measurement.push_back(measurement->compute_time);
+    times_.measurement.Add(measurement->compute_time);
     if (measurement->command_instant != measurement->instant) ++deadline_misses_;
   }
 }
 
 void RecorderService::WriteFiles() {
-  core::SummarizeRun(result_);
-  RunReport report;
-  report.settings = &settings_;
-  report.result = &result_;
-  report.true_features = &true_features_;
-  report.estimated_features = &estimated_features_;
-  report.deadline_misses = deadline_misses_;
-  report.gaps = gaps_;
-  report.planning = Describe(times_.planning);
-  report.estimation = Describe(times_.estimation);
-  report.measurement = Describe(times_.measurement);
-  WriteRunFiles(out_dir_, report);
+  RunStatistics statistics;
+  statistics.deadline_misses = deadline_misses_;
+  statistics.gaps = gaps_;
+  statistics.planning = times_.planning.Describe();
+  statistics.estimation = times_.estimation.Describe();
+  statistics.measurement = times_.measurement.Describe();
+  files_.Finish(statistics);
   written_ = true;
 }
 
 std::optional<std::string> RecorderService::WaitingFor() const {
   if (written_) return std::nullopt;
-  const auto k = static_cast<std::uint32_t>(result_.instants.size());
+  const auto k = static_cast<std::uint32_t>(files_.instants());
   const auto found = inputs_.find(k);
   const InstantInputs empty;
   const InstantInputs& in = found == inputs_.end() ? empty : found->second;

@@ -7,13 +7,12 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
-#include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/run_files.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/sample_checks.hpp"
 #include "viewplan/services/service.hpp"
@@ -23,7 +22,8 @@
 namespace viewplan::services {
 
 /// Collects truth, estimates, commands and measurements, turns each complete instant into
-/// a core::InstantRecord, and when the run is over writes its files (results.hpp).
+/// a core::InstantRecord and appends it to the run's files at once (run_files.hpp), so
+/// that its memory does not grow with the run; the last instant finishes the files.
 class RecorderService final : public Service {
  public:
   RecorderService(transport::Participant& participant, const RunSettings& settings,
@@ -34,8 +34,7 @@ class RecorderService final : public Service {
   /// files count such instants.
   void Poll(std::chrono::steady_clock::time_point now) override;
   std::optional<std::string> WaitingFor() const override;
-  int last_instant() const override { return static_cast<int>(result_.instants.size()) - 1; }
-  const core::RunResult& result() const { return result_; }
+  int last_instant() const override { return static_cast<int>(files_.instants()) - 1; }
 
  private:
   struct InstantInputs {
@@ -53,7 +52,7 @@ class RecorderService final : public Service {
   bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
   /// Records every instant it can; `now`: also those overdue at that time (real time).
   void RecordPending(std::optional<std::chrono::steady_clock::time_point> now = std::nullopt);
-  /// Records instant `instant` from its inputs: its record, features and stage times.
+  /// Records instant `instant` from its inputs: its rows, and its stage times.
   void Record(const core::Instant& instant, const InstantInputs& in);
   /// The plan the instant's views came from; counts its gaps, and what each camera saw.
   core::Plan PlanOf(const InstantInputs& in, core::PerCamera<int>& seen);
@@ -65,14 +64,11 @@ class RecorderService final : public Service {
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
-  std::string out_dir_;
   std::vector<core::Instant> schedule_;
-  std::map<std::uint32_t, InstantInputs> inputs_;
-  core::RunResult result_;
-  std::vector<std::vector<core::TrueFeature>> true_features_;
-  std::vector<std::vector<core::TrueFeature>> estimated_features_;
+  std::map<std::uint32_t, InstantInputs> inputs_;  // of instants not yet recorded
+  RunFiles files_;
   struct StageTimes {
-    std::vector<double> planning, estimation, measurement;
+    StageSamples planning, estimation, measurement;
   } times_;
   bool written_ = false;
   GapCounts gaps_;

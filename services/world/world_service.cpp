@@ -37,7 +37,11 @@ void WorldService::Start() {
 
 void WorldService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   if (!Accept(topics::CameraCommand(role), checks_.Command(command, role))) return;
-  ++commands_[role][command.instant];
+  // Real time keeps its pace whatever the planners send; an instant already begun needs
+  // no command.
+  if (settings_.mode != Mode::kLockstep) return;
+  if (static_cast<int>(command.instant) <= world_.truth().instant) return;
+  commands_[role].insert(command.instant);
   AdvanceLockstep();
 }
 
@@ -50,6 +54,7 @@ void WorldService::AdvanceLockstep() {
       return;
     }
     Advance();
+    for (auto& commanded : commands_) commanded.erase(next);  // memory flat over a long run
   }
 }
 

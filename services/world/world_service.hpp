@@ -4,8 +4,8 @@
 
 #include <chrono>
 #include <cstdint>
-#include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "viewplan/core/roles.hpp"
@@ -39,7 +39,7 @@ class WorldService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::World world_;
-  core::PerCamera<std::map<std::uint32_t, int>> commands_;  // instants commanded
+  core::PerCamera<std::set<std::uint32_t>> commands_;  // lockstep: instants commanded, to come
   bool started_ = false;
   std::chrono::steady_clock::time_point start_time_;
   transport::Writer<msg::Tick> tick_writer_;

@@ -22,8 +22,8 @@ StrategyErrors OverSeeds(Scenario scenario, Strategy strategy) {
   std::vector<double> head, object;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const RunResult run = Simulate(scenario, strategy, static_cast<std::uint64_t>(seed));
-    head.push_back(run.mean_head_error);
-    object.push_back(run.mean_object_error);
+    head.push_back(run.means.head_error);
+    object.push_back(run.means.object_error);
   }
   return {Summarize(head), Summarize(object)};
 }

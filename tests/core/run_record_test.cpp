@@ -60,12 +60,12 @@ TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {
     run.instants.push_back(record);
   }
   SummarizeRun(run);
-  EXPECT_NEAR(run.mean_head_error, 0.3, 1e-12);
-  EXPECT_NEAR(run.mean_foot_error, 0.6, 1e-12);
-  EXPECT_NEAR(run.mean_object_nees, 3.0, 1e-12);
+  EXPECT_NEAR(run.means.head_error, 0.3, 1e-12);
+  EXPECT_NEAR(run.means.foot_error, 0.6, 1e-12);
+  EXPECT_NEAR(run.means.object_nees, 3.0, 1e-12);
   RunResult empty;
   SummarizeRun(empty);
-  EXPECT_EQ(empty.mean_head_error, 0.0);
+  EXPECT_EQ(empty.means.head_error, 0.0);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ Scenario Coarse(Scenario scenario) {
 double MeanHeadError(const Scenario& scenario, Strategy strategy, int seeds) {
   double sum = 0.0;
   for (int seed = 1; seed <= seeds; ++seed)
-    sum += Simulate(scenario, strategy, seed).mean_head_error;
+    sum += Simulate(scenario, strategy, seed).means.head_error;
   return sum / seeds;
 }
 
@@ -33,7 +33,7 @@ TEST(Simulation, ARunIsDeterministicForItsSeed) {
     EXPECT_EQ(first.instants[i].head_error, again.instants[i].head_error);
     EXPECT_EQ(first.instants[i].wide.pan, again.instants[i].wide.pan);
   }
-  EXPECT_NE(first.mean_head_error, other.mean_head_error);
+  EXPECT_NE(first.means.head_error, other.means.head_error);
 }
 
 TEST(Simulation, S3LocalizationDoesNotDependOnTheObjectModel) {
@@ -47,7 +47,7 @@ TEST(Simulation, S3LocalizationDoesNotDependOnTheObjectModel) {
   for (std::size_t i = 0; i < static_model.instants.size(); ++i) {
     EXPECT_EQ(static_model.instants[i].head_error, velocity_model.instants[i].head_error) << i;
   }
-  EXPECT_NE(static_model.mean_object_error, velocity_model.mean_object_error);
+  EXPECT_NE(static_model.means.object_error, velocity_model.means.object_error);
 }
 
 TEST(Simulation, AnUnmodelledMovingObjectCorruptsOnlyTheCoupledFilter) {
@@ -116,9 +116,9 @@ TEST(Simulation, RigidMotionOfTheWholeWorldLeavesTheErrorsUnchanged) {
   for (Strategy strategy : {Strategy::kS1, Strategy::kS3}) {
     const RunResult original = Simulate(scenario, strategy, 21);
     const RunResult transformed = Simulate(moved, strategy, 21);
-    EXPECT_NEAR(transformed.mean_head_error, original.mean_head_error, 1e-9)
+    EXPECT_NEAR(transformed.means.head_error, original.means.head_error, 1e-9)
         << StrategyName(strategy);
-    EXPECT_NEAR(transformed.mean_object_error, original.mean_object_error, 1e-9)
+    EXPECT_NEAR(transformed.means.object_error, original.means.object_error, 1e-9)
         << StrategyName(strategy);
   }
 }
@@ -134,9 +134,9 @@ TEST(Simulation, ObjectNeesShowsAnOverconfidentTrackerWhenTheModelIsTooNarrow) {
   // a random walk as wide as the motion is not.
   Scenario scenario = Coarse(PaperDynamicScenario());
   scenario.filter.object_motion.random_walk_sigma = 0.0;
-  const double narrow = Simulate(scenario, Strategy::kS1, 2).mean_object_nees;
+  const double narrow = Simulate(scenario, Strategy::kS1, 2).means.object_nees;
   scenario.filter.object_motion.random_walk_sigma = 0.01;
-  const double matched = Simulate(scenario, Strategy::kS1, 2).mean_object_nees;
+  const double matched = Simulate(scenario, Strategy::kS1, 2).means.object_nees;
   EXPECT_GT(narrow, 10.0 * matched);
   EXPECT_LT(matched, 3.0 * 3.0);  // around its expectation of 3
   EXPECT_GT(matched, 0.0);

@@ -27,7 +27,9 @@
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/run_files.hpp"
 #include "viewplan/services/service_registry.hpp"
+#include "viewplan/services/stage_times.hpp"
 #include "viewplan/services/timing_log.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/services/wire_convert.hpp"
@@ -318,6 +320,45 @@ TEST(Service, RejectionsAreCountedAndTheirLogLinesRateLimited) {
             "planner/sl: rejected a sample on rt/b: worse; 1 rejected on this topic\n");
 }
 
+// A restarted estimator whose next instant's tick has left the world's history (its
+// restart took longer than the 256 instants the history holds at the run's rate) waited
+// for that tick for ever, and so did the run (issue 19's soak). In real time it estimates
+// that instant from the walk's schedule once a later tick has gone stale; lockstep, where
+// every tick comes, waits.
+TEST(Estimator, InRealTimeALostTickIsTakenFromTheSchedule) {
+  for (const Mode mode : {Mode::kRealtime, Mode::kLockstep}) {
+    RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+    settings.mode = mode;
+    settings.rate_hz = 100.0;  // StaleAfter: 50 ms
+    auto network = transport::CreateInProcessNetwork();
+    auto own = transport::CreateInProcessParticipant(network, {0, "estimator"});
+    auto world = transport::CreateInProcessParticipant(network, {0, "world"});
+    EstimatorService estimator(*own, settings);
+    auto ticks = world->CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos());
+    estimator.Start();
+    const std::vector<core::Instant> schedule = core::Schedule(settings.scenario.walk);
+    for (std::size_t k = 3; k <= 5; ++k) {  // instants 0 to 2 are lost
+      msg::Tick tick = ToTick(schedule[k], false);
+      tick.header.stamp = StampFor(settings, static_cast<int>(k));
+      ticks.Write(tick);
+    }
+    ::testing::internal::CaptureStderr();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    while (std::chrono::steady_clock::now() < until) {
+      own->Dispatch(std::chrono::milliseconds(10));
+      estimator.Poll(std::chrono::steady_clock::now());
+    }
+    const std::string log = ::testing::internal::GetCapturedStderr();
+    if (mode == Mode::kRealtime) {
+      EXPECT_EQ(estimator.last_instant(), 5);  // 0-2 from the schedule, 3-5 from their ticks
+      EXPECT_THAT(log, ::testing::HasSubstr("tick of instant 0 had left its history"));
+    } else {
+      EXPECT_EQ(estimator.last_instant(), -1);
+      EXPECT_EQ(log, "");
+    }
+  }
+}
+
 // A restarted estimator resumes from its checkpoint: the same filters, bit for bit.
 TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   RunSettings settings = PaperSettings(core::Strategy::kS3, 4);
@@ -419,6 +460,69 @@ TEST(Results, FilesAreWrittenWholeOrNotAtAll) {
   }
   EXPECT_THROW(WriteFileAtomically("/proc/viewplan-cannot-write-here/x", "y"), std::exception);
   fs::remove_all(dir);
+}
+
+bool HasTemporaryFile(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.path().string().find(".tmp.") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Results, RunFilesStreamTheBytesOfTheWholeRunsCsv) {
+  const RunSettings settings = PaperSettings(core::Strategy::kS1, 3);
+  const core::RunResult run = core::Simulate(settings.scenario, settings.strategy, 3);
+  const fs::path dir = TemporaryDirectory("streamed");
+  const fs::path csv = dir / "runs" / (RunName(settings.strategy, 3) + ".csv");
+  {
+    RunFiles files(dir.string(), settings);
+    for (const core::InstantRecord& record : run.instants) files.Add(record, {}, {});
+    EXPECT_FALSE(fs::exists(csv));  // a half-written run is not under its name
+    EXPECT_TRUE(HasTemporaryFile(dir));
+    files.Finish({});
+  }
+  EXPECT_EQ(ReadFile(csv), RunCsv(run));
+  EXPECT_FALSE(HasTemporaryFile(dir));
+  const auto json =
+      nlohmann::json::parse(ReadFile(dir / "runs" / (RunName(settings.strategy, 3) + ".json")));
+  EXPECT_EQ(json.at("instants"), run.instants.size());
+  EXPECT_EQ(json.at("mean_head_error").get<double>(), run.means.head_error);  // the same sums
+  fs::remove_all(dir);
+}
+
+TEST(Results, AnUnfinishedRunLeavesNoFile) {
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  const fs::path dir = TemporaryDirectory("unfinished");
+  {
+    RunFiles files(dir.string(), settings);
+    files.Add(core::InstantRecord{}, {}, {});
+  }
+  EXPECT_TRUE(fs::is_empty(dir / "runs"));
+  fs::remove_all(dir);
+}
+
+TEST(StageTimes, BoundedSamplesDescribeAllOfAShortRunAndKeepTheMaximumOfALongOne) {
+  StageSamples short_run;
+  std::vector<double> all;
+  for (int i = 0; i < 1001; ++i) {
+    all.push_back(std::fmod(i * 0.37, 1.0));
+    short_run.Add(all.back());
+  }
+  const StageTime exact = Describe(all);
+  const StageTime described = short_run.Describe();
+  EXPECT_EQ(described.median, exact.median);
+  EXPECT_EQ(described.p90, exact.p90);
+  EXPECT_EQ(described.max, exact.max);
+  EXPECT_EQ(described.samples, 1001);
+
+  StageSamples long_run;  // 4 x kKept uniform samples of [0, 1), one spike
+  const int count = 4 * static_cast<int>(StageSamples::kKept);
+  for (int i = 0; i < count; ++i) long_run.Add(i == 12345 ? 7.0 : (i % 1000) / 1000.0);
+  const StageTime time = long_run.Describe();
+  EXPECT_EQ(time.samples, count);
+  EXPECT_EQ(time.max, 7.0);
+  EXPECT_NEAR(time.median, 0.5, 0.02);
+  EXPECT_NEAR(time.p90, 0.9, 0.02);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/run_files.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/timing_log.hpp"
 #include "viewplan/services/topics.hpp"

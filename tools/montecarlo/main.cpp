@@ -88,11 +88,11 @@ std::vector<Outcome> RunAll(const Scenario& scenario, const std::vector<Strategy
       const auto start = std::chrono::steady_clock::now();
       const RunResult run = Simulate(scenario, strategy, seed);
       Outcome& outcome = outcomes[task];
-      outcome.head = run.mean_head_error;
-      outcome.foot = run.mean_foot_error;
-      outcome.object = run.mean_object_error;
-      outcome.nees = run.mean_foot_nees;
-      outcome.object_nees = run.mean_object_nees;
+      outcome.head = run.means.head_error;
+      outcome.foot = run.means.foot_error;
+      outcome.object = run.means.object_error;
+      outcome.nees = run.means.foot_nees;
+      outcome.object_nees = run.means.object_nees;
       outcome.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);

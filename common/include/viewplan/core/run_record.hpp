@@ -2,6 +2,7 @@
 // The recorder service and Simulate() make them the same way.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -32,13 +33,32 @@ struct InstantRecord {
   int planner_updates = 0;
 };
 
+/// Means over a run's instants.
+struct RunMeans {
+  double head_error = 0.0;
+  double foot_error = 0.0;
+  double object_error = 0.0;
+  double foot_nees = 0.0;
+  double object_nees = 0.0;
+};
+
 struct RunResult {
   std::vector<InstantRecord> instants;
-  double mean_head_error = 0.0;
-  double mean_foot_error = 0.0;
-  double mean_object_error = 0.0;
-  double mean_foot_nees = 0.0;
-  double mean_object_nees = 0.0;
+  RunMeans means;
+};
+
+/// A run's sums, added one instant at a time in the instants' order: the means
+/// SummarizeRun gives, to the bit, without keeping the records (the recorder of a long run).
+class RunTotals {
+ public:
+  void Add(const InstantRecord& record);
+  std::size_t instants() const { return instants_; }
+  /// All zero before the first instant.
+  RunMeans Means() const;
+
+ private:
+  std::size_t instants_ = 0;
+  RunMeans sums_;
 };
 
 /// The outcome of `instant`, from the truth and the filters after its measurements, and

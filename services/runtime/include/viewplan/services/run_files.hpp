@@ -1,0 +1,75 @@
+// One run's three files in DIR/runs (results.hpp), written while the run goes: each
+// recorded instant's rows are appended to the two CSVs at once, so that the recorder's
+// memory does not grow with the run's length (a 30-minute run at 100 Hz has 180 000
+// instants, about 0.75 kB of rows each).
+//
+// Until Finish() the CSVs have temporary names (NAME.csv.tmp.PID); Finish() renames them
+// and then writes NAME.json, so a run counts as written when its .json exists. An
+// unfinished RunFiles removes its temporary files when destroyed; a killed recorder
+// leaves them, under names no reader takes for a run's.
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "viewplan/core/roles.hpp"
+#include "viewplan/core/run_record.hpp"
+#include "viewplan/core/world.hpp"
+#include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/stage_times.hpp"
+
+namespace viewplan::services {
+
+/// Real time: instants recorded without a camera's measurement or a planner's command
+/// (per camera), because the service was down or late.
+struct GapCounts {
+  core::PerCamera<std::uint64_t> without_measurement;
+  core::PerCamera<std::uint64_t> without_command;
+};
+
+/// What a run's .json tells beside its means, known at the run's end.
+struct RunStatistics {
+  std::uint64_t deadline_misses = 0;
+  GapCounts gaps;
+  StageTime planning, estimation, measurement;
+};
+
+/// The per-instant CSV of a whole run: the same bytes for the same run, whatever the
+/// transport (RunFiles writes these bytes row by row).
+std::string RunCsv(const core::RunResult& result);
+
+class RunFiles {
+ public:
+  /// Opens the CSVs' temporary files in `out_dir`/runs and writes their headers. Throws
+  /// std::runtime_error naming the file if it cannot.
+  RunFiles(const std::string& out_dir, const RunSettings& settings);
+  ~RunFiles();
+  RunFiles(const RunFiles&) = delete;
+  RunFiles& operator=(const RunFiles&) = delete;
+
+  /// Appends the next instant: its record, and the true and the estimated features
+  /// (an estimated feature of an id listed twice: the first counts).
+  void Add(const core::InstantRecord& record, const std::vector<core::TrueFeature>& truth,
+           const std::vector<core::TrueFeature>& estimated);
+  /// Renames the CSVs and writes the .json. Throws std::runtime_error on a write failure.
+  void Finish(const RunStatistics& statistics);
+  std::size_t instants() const { return totals_.instants(); }
+
+ private:
+  struct Stream {
+    std::string path, temporary;
+    std::ofstream file;
+  };
+  void Open(Stream& stream, const std::string& path, const char* header);
+  void Close(Stream& stream);
+
+  RunSettings settings_;
+  std::string base_;  // DIR/runs/<strategy>-seed<N>
+  Stream csv_, features_;
+  core::RunTotals totals_;
+  bool finished_ = false;
+};
+
+}  // namespace viewplan::services

@@ -1,0 +1,188 @@
+#include "viewplan/services/run_files.hpp"
+
+#include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "viewplan/services/results.hpp"
+#include "viewplan/services/setting_options.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kRunCsvHeader =
+    "instant,step,foot_change,true_foot_x,true_foot_y,true_foot_theta,est_foot_x,"
+    "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
+    "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees,"
+    "wide_pan,wide_tilt,tele_pan,tele_tilt,task,wide_observations,tele_observations,"
+    "planner_updates\n";
+constexpr const char* kFeaturesCsvHeader =
+    "instant,id,kind,true_x,true_y,true_z,est_x,est_y,est_z\n";
+
+// Round-trip precision: the CSV of a distributed run and of an in-process run are compared
+// byte for byte.
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+const char* TaskName(const std::optional<core::Task>& task) {
+  if (!task) return "";
+  return *task == core::Task::kSelfLocalization ? "sl" : "ot";
+}
+
+void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
+  const double values[] = {r.true_foot.x,
+                           r.true_foot.y,
+                           r.true_foot.theta,
+                           r.estimated_foot.x,
+                           r.estimated_foot.y,
+                           r.estimated_foot.theta,
+                           r.true_head.x(),
+                           r.true_head.y(),
+                           r.true_head.z(),
+                           r.estimated_head.x(),
+                           r.estimated_head.y(),
+                           r.estimated_head.z(),
+                           r.head_error,
+                           r.foot_error,
+                           r.object_error,
+                           r.v_sl,
+                           r.v_ot,
+                           r.foot_nees,
+                           r.object_nees,
+                           r.wide.pan,
+                           r.wide.tilt,
+                           r.tele.pan,
+                           r.tele.tilt};
+  csv << r.instant << ',' << r.step << ',' << (r.foot_change ? 1 : 0);
+  for (const double value : values) csv << ',' << Number(value);
+  csv << ',' << TaskName(r.task) << ',' << r.wide_observations << ',' << r.tele_observations << ','
+      << r.planner_updates << '\n';
+}
+
+// One row per true feature that has an estimate.
+void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::TrueFeature>& truth,
+                      const std::vector<core::TrueFeature>& estimated) {
+  for (const core::TrueFeature& feature : truth) {
+    const auto found = std::find_if(estimated.begin(), estimated.end(),
+                                    [&](const core::TrueFeature& e) { return e.id == feature.id; });
+    if (found == estimated.end()) continue;
+    csv << instant << ',' << feature.id << ','
+        << (feature.kind == core::FeatureKind::kLandmark ? "landmark" : "object");
+    for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(feature.position[axis]);
+    for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(found->position[axis]);
+    csv << '\n';
+  }
+}
+
+// {"tele": n, "wide": n}: one count per camera, by the camera's name.
+json PerCameraJson(const core::PerCamera<std::uint64_t>& counts) {
+  json object = json::object();
+  for (const core::CameraRole role : core::kCameraRoles)
+    object[topics::CameraName(role)] = counts[role];
+  return object;
+}
+
+json StageJson(const StageTime& time) {
+  return {{"median_s", time.median},
+          {"p90_s", time.p90},
+          {"max_s", time.max},
+          {"samples", time.samples}};
+}
+
+}  // namespace
+
+std::string RunCsv(const core::RunResult& result) {
+  std::ostringstream csv;
+  csv << kRunCsvHeader;
+  for (const core::InstantRecord& record : result.instants) WriteRunRow(csv, record);
+  return csv.str();
+}
+
+RunFiles::RunFiles(const std::string& out_dir, const RunSettings& settings)
+    : settings_(settings),
+      base_((fs::path(out_dir) / "runs" / RunName(settings.strategy, settings.seed)).string()) {
+  fs::create_directories(fs::path(base_).parent_path());
+  Open(csv_, base_ + ".csv", kRunCsvHeader);
+  Open(features_, base_ + "-features.csv", kFeaturesCsvHeader);
+}
+
+RunFiles::~RunFiles() {
+  if (finished_) return;
+  for (Stream* stream : {&csv_, &features_}) {
+    stream->file.close();
+    std::remove(stream->temporary.c_str());
+  }
+}
+
+void RunFiles::Open(Stream& stream, const std::string& path, const char* header) {
+  stream.path = path;
+  stream.temporary = path + ".tmp." + std::to_string(getpid());
+  stream.file.open(stream.temporary, std::ios::binary | std::ios::trunc);
+  stream.file << header;
+  if (!stream.file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+void RunFiles::Add(const core::InstantRecord& record, const std::vector<core::TrueFeature>& truth,
+                   const std::vector<core::TrueFeature>& estimated) {
+  WriteRunRow(csv_.file, record);
+  WriteFeatureRows(features_.file, record.instant, truth, estimated);
+  totals_.Add(record);
+  for (const Stream* stream : {&csv_, &features_}) {
+    if (!stream->file) throw std::runtime_error("cannot write " + stream->path);
+  }
+}
+
+void RunFiles::Close(Stream& stream) {
+  stream.file.flush();
+  stream.file.close();
+  if (!stream.file) throw std::runtime_error("cannot write " + stream.path);
+  if (std::rename(stream.temporary.c_str(), stream.path.c_str()) != 0) {
+    throw std::runtime_error("cannot rename " + stream.temporary + " to " + stream.path + ": " +
+                             std::strerror(errno));
+  }
+}
+
+void RunFiles::Finish(const RunStatistics& statistics) {
+  const core::RunMeans means = totals_.Means();
+  const json run = {
+      {"scenario", settings_.scenario.name},
+      {"scenario_file", settings_.scenario_path},
+      {"strategy", core::StrategyName(settings_.strategy)},
+      {"seed", settings_.seed},
+      {"mode", ModeName(settings_.mode)},
+      {"settings", SettingValues(settings_)},  // all of them, as their options take them
+      {"instants", totals_.instants()},
+      {"mean_head_error", means.head_error},
+      {"mean_foot_error", means.foot_error},
+      {"mean_object_error", means.object_error},
+      {"mean_foot_nees", means.foot_nees},
+      {"mean_object_nees", means.object_nees},
+      {"deadline_misses", statistics.deadline_misses},
+      {"instants_without_measurement", PerCameraJson(statistics.gaps.without_measurement)},
+      {"instants_without_command", PerCameraJson(statistics.gaps.without_command)},
+      {"compute",
+       {{"planning", StageJson(statistics.planning)},
+        {"estimation", StageJson(statistics.estimation)},
+        {"measurement", StageJson(statistics.measurement)}}},
+  };
+  Close(csv_);
+  Close(features_);
+  finished_ = true;  // the CSVs are in place: nothing for the destructor to remove
+  WriteFileAtomically(base_ + ".json", run.dump(2) + "\n");
+}
+
+}  // namespace viewplan::services
