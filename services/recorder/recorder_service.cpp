@@ -19,8 +19,9 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) {
             if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
-            if (Keep(topics::kTruth, truth.instant, inputs_[truth.instant].truth)) {
-              inputs_[truth.instant].truth = FromGroundTruth(truth);
+            InstantInputs* inputs = Pending(truth.instant);
+            if (Keep(topics::kTruth, truth.instant, inputs ? &inputs->truth : nullptr)) {
+              inputs->truth = FromGroundTruth(truth);
               RecordPending();
             }
           })),
@@ -38,12 +39,12 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
     return [this, topic, filter](const msg::Estimate& estimate) {
       if (!Accept(topic, checks_.Estimate(estimate, filter))) return;
       if (estimate.prior) return;  // the records are of the estimates after each instant
-      InstantInputs& inputs = inputs_[estimate.instant];
-      auto& slot =
-          filter == msg::Estimate_Constants::FILTER_TRACKER ? inputs.tracker : inputs.localization;
+      InstantInputs* inputs = Pending(estimate.instant);
+      const bool tracker = filter == msg::Estimate_Constants::FILTER_TRACKER;
+      auto* slot = inputs ? (tracker ? &inputs->tracker : &inputs->localization) : nullptr;
       if (Keep(topic, estimate.instant, slot)) {
-        slot = estimate;
-        if (!inputs.estimated_at) inputs.estimated_at = std::chrono::steady_clock::now();
+        *slot = estimate;
+        if (!inputs->estimated_at) inputs->estimated_at = std::chrono::steady_clock::now();
         RecordPending();
       }
     };
@@ -62,10 +63,17 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
   }
 }
 
+RecorderService::InstantInputs* RecorderService::Pending(std::uint32_t instant) {
+  // No entry for an instant already recorded (real time: a late sample, a restarted
+  // service's backlog): nothing would ever erase it.
+  if (instant < files_.instants()) return nullptr;
+  return &inputs_[instant];
+}
+
 template <class Slot>
 bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
-                           const std::optional<Slot>& slot) {
-  if (instant >= files_.instants() && !slot) return true;
+                           const std::optional<Slot>* slot) {
+  if (slot != nullptr && !*slot) return true;
   // Real time: a restarted service's backlog, or what came after its instant was recorded.
   if (settings_.mode == Mode::kRealtime) return false;
   Accept(topic, "a second sample of instant " + std::to_string(instant) + " (the first is kept)");
@@ -75,9 +83,10 @@ bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
 void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   const std::string topic = topics::CameraCommand(role);
   if (!Accept(topic, checks_.Command(command, role))) return;
-  auto& slot = inputs_[command.instant].command[role];
+  InstantInputs* inputs = Pending(command.instant);
+  auto* slot = inputs ? &inputs->command[role] : nullptr;
   if (!Keep(topic, command.instant, slot)) return;
-  slot = command;
+  *slot = command;
   RecordPending();
 }
 
@@ -85,9 +94,10 @@ void RecorderService::OnMeasurement(core::CameraRole role,
                                     const msg::StereoMeasurement& measurement) {
   const std::string topic = topics::CameraMeasurement(role);
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
-  auto& slot = inputs_[measurement.instant].measurement[role];
+  InstantInputs* inputs = Pending(measurement.instant);
+  auto* slot = inputs ? &inputs->measurement[role] : nullptr;
   if (!Keep(topic, measurement.instant, slot)) return;
-  slot = measurement;
+  *slot = measurement;
   RecordPending();
 }
 

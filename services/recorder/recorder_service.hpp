@@ -47,9 +47,12 @@ class RecorderService final : public Service {
   };
   void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
   void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
-  /// Whether a sample of `instant` fills a slot that is still empty; counts it if not.
+  /// The inputs of `instant`, or nullptr if it is recorded already.
+  InstantInputs* Pending(std::uint32_t instant);
+  /// Whether a sample of `instant` fills `slot`, still empty (nullptr: its instant is
+  /// recorded); counts it if not.
   template <class Slot>
-  bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>& slot);
+  bool Keep(const std::string& topic, std::uint32_t instant, const std::optional<Slot>* slot);
   /// Records every instant it can; `now`: also those overdue at that time (real time).
   void RecordPending(std::optional<std::chrono::steady_clock::time_point> now = std::nullopt);
   /// Records instant `instant` from its inputs: its rows, and its stage times.
