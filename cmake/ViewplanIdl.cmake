@@ -11,6 +11,7 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(VIEWPLAN_IDLGEN "${CMAKE_CURRENT_LIST_DIR}/viewplan_idlgen.py")
+set(VIEWPLAN_TYPEHASH "${CMAKE_CURRENT_LIST_DIR}/viewplan_typehash.py")  # imported by it
 
 if(VIEWPLAN_DDS STREQUAL "cyclonedds")
   find_package(CycloneDDS 0.10 REQUIRED)
@@ -28,7 +29,8 @@ function(viewplan_add_wire_types)
   endif()
   set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_PREFIX}")
   set(idl_paths "")
-  set(plain_headers "${gen}/plain/viewplan/wire/all_types.hpp")
+  set(plain_headers "${gen}/plain/viewplan/wire/all_types.hpp"
+                    "${gen}/plain/viewplan/wire/ros_types.hpp")
   foreach(rel IN LISTS ARG_FILES)
     list(APPEND idl_paths "${ARG_IDL_ROOT}/${rel}")
     string(REGEX REPLACE "\\.idl$" ".hpp" header "${rel}")
@@ -41,7 +43,7 @@ function(viewplan_add_wire_types)
     OUTPUT ${plain_headers} ${conversions}
     COMMAND Python3::Interpreter "${VIEWPLAN_IDLGEN}" --idl-root "${ARG_IDL_ROOT}"
             --plain-out "${gen}/plain" --${VIEWPLAN_DDS}-out "${conversions}" ${ARG_FILES}
-    DEPENDS "${VIEWPLAN_IDLGEN}" ${idl_paths}
+    DEPENDS "${VIEWPLAN_IDLGEN}" "${VIEWPLAN_TYPEHASH}" ${idl_paths}
     COMMENT "viewplan_idlgen: plain C++ wire types and ${VIEWPLAN_DDS} conversions"
     VERBATIM)
   add_custom_target(${ARG_PREFIX}_headers DEPENDS ${plain_headers})

@@ -7,7 +7,9 @@ fastddsgen) turn it into each vendor's type support; this script turns the same 
   * plain C++ structs (`viewplan::wire::<pkg>::msg::<Name>`) that service code uses and that
     mention no vendor, with a field visitor (`ForEachField`) for generic code such as tests;
   * for each vendor, the functions that copy a plain struct to the vendor's generated type
-    and back, plus a table that the vendor layer looks types up in by their DDS type name.
+    and back, plus a table that the vendor layer looks types up in by their DDS type name;
+  * viewplan/wire/ros_types.hpp: each struct's ROS 2 type name and type hash
+    (viewplan_typehash.py), for the endpoints' USER_DATA.
 
 It reads a deliberately small subset of IDL 4, the subset the project writes:
 `#include "..."`, nested `module`s, `@final struct`s, `const` declarations, fields of the
@@ -22,6 +24,9 @@ import os
 import re
 import sys
 from dataclasses import dataclass, field
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import viewplan_typehash  # noqa: E402
 
 PRIMITIVES = {
     # IDL name: C++ type (the same spelling is what idlc and fastddsgen emit)
@@ -659,6 +664,37 @@ def write_fastdds(idl_files, out_path):
 # ----------------------------------------------------------------------------- main
 
 
+def write_ros_types(idl_files, structs, out_path):
+    """viewplan/wire/ros_types.hpp: each struct's ROS 2 type name and type hash."""
+    lines = [GENERATED.format(source="idl/"), "#pragma once", "", "#include <string_view>", ""]
+    lines.append("namespace viewplan::wire {")
+    lines.append("")
+    lines.append("/// A wire type's ROS 2 name and REP 2011 type hash (cmake/viewplan_typehash.py).")
+    lines.append("struct RosType {")
+    lines.append("  std::string_view dds_type_name, ros_type_name, type_hash;")
+    lines.append("};")
+    lines.append("")
+    lines.append("inline constexpr RosType kRosTypes[] = {")
+    for idl_file in idl_files:
+        for struct in idl_file.structs:
+            name = struct.idl_name
+            hashed = viewplan_typehash.type_hash(struct, structs)
+            lines.append(f'    {{"{name}", "{viewplan_typehash.ros_type_name(name)}",')
+            lines.append(f'     "{hashed}"}},')
+    lines.append("};")
+    lines.append("")
+    lines.append("/// The ROS 2 identity of one of these DDS type names; nullptr for another name.")
+    lines.append("constexpr const RosType* RosTypeOf(std::string_view dds_type_name) {")
+    lines.append("  for (const RosType& type : kRosTypes) {")
+    lines.append("    if (type.dds_type_name == dds_type_name) return &type;")
+    lines.append("  }")
+    lines.append("  return nullptr;")
+    lines.append("}")
+    lines.append("")
+    lines.append("}  // namespace viewplan::wire")
+    write_if_changed(out_path, "\n".join(lines) + "\n")
+
+
 def write_if_changed(path, text):
     """Leaves an unchanged file alone, so that a re-run does not trigger a rebuild."""
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
@@ -682,15 +718,16 @@ def main():
     args = parser.parse_args()
     try:
         idl_files = load(args.idl_root, args.files)
-        resolve_types(idl_files)
+        structs = resolve_types(idl_files)
         for idl_file in idl_files:
             write_plain_header(idl_file, args.plain_out)
         write_type_list(idl_files, os.path.join(args.plain_out, "viewplan/wire/all_types.hpp"))
+        write_ros_types(idl_files, structs, os.path.join(args.plain_out, "viewplan/wire/ros_types.hpp"))
         if args.cyclonedds_out:
             write_cyclone(idl_files, args.cyclonedds_out)
         if args.fastdds_out:
             write_fastdds(idl_files, args.fastdds_out)
-    except IdlError as error:
+    except (IdlError, viewplan_typehash.TypeHashError) as error:
         print(f"viewplan_idlgen: error: {error}", file=sys.stderr)
         return 2
     return 0

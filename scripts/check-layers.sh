@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Layering and hygiene checks that hold for every commit:
 #  - Cyclone DDS and Fast DDS headers are included only inside the vendor layer
-#    (transport/src/cyclonedds, transport/src/fastdds);
+#    (transport/src/cyclonedds, transport/src/fastdds), and in tests/foreign/: test tools
+#    that stand for another DDS application (a ROS 2 tool) and so use a vendor's API;
 #  - the layers import only downwards (docs/architecture.md): the science core (common/)
 #    nothing of transport, wire types or services; the transport nothing of the core or
 #    services; the services' runtime no service; a service folder no other service and not
@@ -13,7 +14,7 @@ status=0
 
 vendor_includes=$(git grep -n -E '#include *[<"](dds/|fastdds/|fastrtps/|fastcdr/)' -- \
   '*.c' '*.cc' '*.cpp' '*.cxx' '*.h' '*.hpp' \
-  ':!transport/src/cyclonedds/' ':!transport/src/fastdds/' || true)
+  ':!transport/src/cyclonedds/' ':!transport/src/fastdds/' ':!tests/foreign/' || true)
 if [ -n "$vendor_includes" ]; then
   echo "vendor DDS headers outside the vendor layer (transport/src/{cyclonedds,fastdds}):"
   echo "$vendor_includes"

@@ -384,9 +384,41 @@ if(EXISTS "${ros2_interfaces}")
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_teleop_test.sh"
             "$<TARGET_FILE:ros2_teleop>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
   set_tests_properties(ros2_external_commands PROPERTIES LABELS dds TIMEOUT 120)
+
+  # The type hashes in the endpoints' USER_DATA, read as a ROS 2 tool reads them, by a
+  # program on Cyclone's own API (tests/foreign/) with its table from the upstream .msg
+  # files; a Cyclone build checks its own run and, with a peer, the Fast DDS build's.
+  if(VIEWPLAN_DDS STREQUAL "cyclonedds")
+    add_executable(endpoint_type_hashes foreign/endpoint_type_hashes.cpp)
+    target_link_libraries(endpoint_type_hashes PRIVATE ros2ref_wire CycloneDDS::ddsc CLI11::CLI11)
+    viewplan_set_warnings(endpoint_type_hashes)
+    set(type_hash_runs "${viewplan_exe}")
+    set(type_hash_labels dds)
+    if(VIEWPLAN_PEER_BUILD)
+      list(APPEND type_hash_runs "${VIEWPLAN_PEER_BUILD}/bin/viewplan")
+      list(APPEND type_hash_labels cross_vendor)
+    endif()
+    viewplan_test_domain(domain)
+    add_test(NAME ros2_endpoint_type_hashes
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/endpoint_type_hashes_test.sh"
+              "$<TARGET_FILE:endpoint_type_hashes>" "${paper_dynamic}" ${domain} ${type_hash_runs})
+    set_tests_properties(ros2_endpoint_type_hashes PROPERTIES LABELS "${type_hash_labels}"
+                         TIMEOUT 240)
+  endif()
 else()
   message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")
 endif()
+
+# The ROS 2 type hashes generated from idl/ are ROS 2's: its published values, and an
+# independent computation from the upstream .msg files where they are beside the checkout.
+set(type_hash_upstream "")
+if(EXISTS "${ros2_interfaces}")
+  set(type_hash_upstream "${ros2_interfaces}")
+endif()
+add_test(NAME lint_ros2_type_hashes
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/idl/type_hash_test.py"
+          "${PROJECT_SOURCE_DIR}" ${type_hash_upstream})
+set_tests_properties(lint_ros2_type_hashes PROPERTIES LABELS lint TIMEOUT 60)
 
 # The ROS 2 interface package and idl/ agree field for field (both parsed).
 add_test(NAME lint_ros2_interface_package_matches_idl

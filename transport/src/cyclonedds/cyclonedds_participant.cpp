@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cyclonedds/type_support.hpp"
+#include "ros_user_data.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::transport {
@@ -61,8 +62,10 @@ struct QosDeleter {
 };
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
-QosPtr EndpointQos(const Qos& qos) {
+QosPtr EndpointQos(const Qos& qos, std::string_view dds_type_name) {
   QosPtr result(dds_create_qos());
+  const std::string user_data = detail::RosEndpointUserData(dds_type_name);  // ROS 2's type hash
+  if (!user_data.empty()) dds_qset_userdata(result.get(), user_data.data(), user_data.size());
   dds_qset_reliability(result.get(),
                        qos.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
                                                                  : DDS_RELIABILITY_BEST_EFFORT,
@@ -134,9 +137,9 @@ class CycloneWriter final : public detail::WriterBackend {
               "dds_create_topic for " + where));
     publisher_ = Entity(Check(dds_create_publisher(participant, PartitionQos(qos).get(), nullptr),
                               "dds_create_publisher for " + where));
-    writer_ = Entity(
-        Check(dds_create_writer(publisher_.get(), topic_.get(), EndpointQos(qos).get(), nullptr),
-              "dds_create_writer on " + where + " with QoS " + Describe(qos)));
+    writer_ = Entity(Check(dds_create_writer(publisher_.get(), topic_.get(),
+                                             EndpointQos(qos, type.dds_type_name).get(), nullptr),
+                           "dds_create_writer on " + where + " with QoS " + Describe(qos)));
   }
 
   ~CycloneWriter() override {
@@ -187,7 +190,8 @@ class CycloneReader final : public detail::ReaderBackend {
     ListenerPtr listener(dds_create_listener(notifier_.get()));
     dds_lset_data_available(listener.get(), &CycloneReader::OnDataAvailable);
     const dds_entity_t reader =
-        dds_create_reader(subscriber_.get(), topic_.get(), EndpointQos(qos).get(), listener.get());
+        dds_create_reader(subscriber_.get(), topic_.get(),
+                          EndpointQos(qos, type.dds_type_name).get(), listener.get());
     reader_ = Entity(Check(reader, "dds_create_reader on " + where + " with QoS " + Describe(qos)));
   }
 

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "fastdds/type_support.hpp"
+#include "ros_user_data.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::transport {
@@ -97,7 +98,9 @@ dds::SubscriberQos SubscriberQosFor(const Qos& qos) {
 }
 
 template <class EndpointQos>
-EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos) {
+EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos, std::string_view dds_type_name) {
+  const std::string user_data = detail::RosEndpointUserData(dds_type_name);  // ROS 2's type hash
+  result.user_data().data_vec({user_data.begin(), user_data.end()});
   result.reliability().kind = qos.reliability == Reliability::kReliable
                                   ? dds::RELIABLE_RELIABILITY_QOS
                                   : dds::BEST_EFFORT_RELIABILITY_QOS;
@@ -204,8 +207,8 @@ class FastDdsWriter final : public detail::WriterBackend {
     dds::Topic* dds_topic = core_->TopicFor(topic, type);
     publisher_ = core_->participant()->create_publisher(PublisherQosFor(qos));
     if (publisher_ == nullptr) Fail("create_publisher for topic '" + topic + "'");
-    writer_ =
-        publisher_->create_datawriter(dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos));
+    writer_ = publisher_->create_datawriter(
+        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos, type.dds_type_name));
     if (writer_ == nullptr) {
       Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
     }
@@ -260,9 +263,9 @@ class FastDdsReader final : public detail::ReaderBackend {
     dds::Topic* dds_topic = core_->TopicFor(topic, type);
     subscriber_ = core_->participant()->create_subscriber(SubscriberQosFor(qos));
     if (subscriber_ == nullptr) Fail("create_subscriber for topic '" + topic + "'");
-    reader_ =
-        subscriber_->create_datareader(dds_topic, EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos),
-                                       &listener_, dds::StatusMask::data_available());
+    reader_ = subscriber_->create_datareader(
+        dds_topic, EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos, type.dds_type_name), &listener_,
+        dds::StatusMask::data_available());
     if (reader_ == nullptr) {
       Fail("create_datareader on topic '" + topic + "' with QoS " + Describe(qos));
     }
