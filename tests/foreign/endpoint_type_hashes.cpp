@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <thread>
@@ -37,6 +36,23 @@ struct TypeSeen {
   int endpoints = 0;
   std::set<std::string> hashes;  // as announced ("" for none)
 };
+
+// "RIHS01_<64 lowercase hex>" from USER_DATA "...typehash=<it>;...", or "" if none.
+std::string TypeHashIn(const std::string& user_data) {
+  const std::string key = "typehash=";
+  const std::size_t start = user_data.find(key);
+  if (start == std::string::npos) return "";
+  const std::size_t end = user_data.find(';', start);
+  if (end == std::string::npos) return "";
+  const std::string hash = user_data.substr(start + key.size(), end - start - key.size());
+  const std::string prefix = "RIHS01_";
+  if (hash.size() != prefix.size() + 64 || hash.compare(0, prefix.size(), prefix) != 0) return "";
+  for (std::size_t i = prefix.size(); i < hash.size(); ++i) {
+    const char c = hash[i];
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return "";
+  }
+  return hash;
+}
 
 std::string UserData(const dds_qos_t* qos) {
   void* value = nullptr;
@@ -61,12 +77,9 @@ int TakeEndpoints(dds_entity_t reader, std::set<std::string>& guids,
     const std::string guid(reinterpret_cast<const char*>(endpoint->key.v), sizeof endpoint->key.v);
     if (!guids.insert(guid).second) continue;
     ++added;
-    static const std::regex kTypeHash("typehash=(RIHS01_[0-9a-f]{64});");
-    std::smatch match;
-    const std::string user_data = UserData(endpoint->qos);
     TypeSeen& seen = types[endpoint->type_name];
     ++seen.endpoints;
-    seen.hashes.insert(std::regex_search(user_data, match, kTypeHash) ? match[1].str() : "");
+    seen.hashes.insert(TypeHashIn(UserData(endpoint->qos)));
   }
   if (count > 0) dds_return_loan(reader, samples, count);
   return added;
