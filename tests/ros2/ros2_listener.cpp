@@ -92,7 +92,12 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
-  const transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
+  // ROS 2's default QoS, but a reader history that holds a whole run: this listener checks
+  // every instant, and under load its thread can fall more than 10 samples behind (the
+  // likely cause of one CI failure, 62 of 71 true poses, beside a 4-minute test). A
+  // reader's depth is not part of QoS matching.
+  transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
+  ros.depth = 256;  // a run has 71 instants (143 at 6 a step); Fast DDS 2.9 takes at most 400
   transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
   tf_static.depth = 100;
   const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
