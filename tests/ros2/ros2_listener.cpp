@@ -75,85 +75,21 @@ int InstantOf(const wire::builtin_interfaces::msg::Time& stamp, double rate) {
   return static_cast<int>(std::lround((stamp.sec + stamp.nanosec * 1e-9) * rate));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"ros2_listener: checks a run's ROS 2 topics with upstream-generated types"};
-  std::uint32_t domain = 0;
-  std::string ns = "/viewplan";
-  std::string csv;
-  double rate = 100.0;
-  double timeout_s = 60.0;
-  app.add_option("--domain", domain, "DDS domain of the run")->required();
-  app.add_option("--csv", csv, "the run's runs/<run>.csv (waited for)")->required();
-  app.add_option("--namespace", ns, "ROS namespace of the run");
-  app.add_option("--rate", rate, "the run's instant rate (lockstep stamps are k / rate)");
-  app.add_option("--timeout", timeout_s, "seconds to wait for the run");
-  CLI11_PARSE(app, argc, argv);
-
-  auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
-  // ROS 2's default QoS, but a reader history that holds a whole run: this listener checks
-  // every instant, and under load its thread can fall more than 10 samples behind (the
-  // likely cause of one CI failure, 62 of 71 true poses, beside a 4-minute test). A
-  // reader's depth is not part of QoS matching.
-  transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
-  ros.depth = 256;  // a run has 71 instants (143 at 6 a step); Fast DDS 2.9 takes at most 400
-  transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
-  tf_static.depth = 100;
-  const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
-
+// What the readers received, by topic.
+struct Received {
   std::map<int, PoseCov> poses;
   std::map<int, Pose> true_poses;
   std::set<std::pair<std::string, std::string>> edges, static_edges;
   std::map<std::string, std::map<int, double>> joints;  // joint -> instant -> position
   std::map<std::string, Info> infos;
   std::map<std::string, Markers> markers;
-  auto r1 = participant->CreateReader<PoseCov>(topic("robot/pose"), ros, [&](const PoseCov& m) {
-    poses[InstantOf(m.header.stamp, rate)] = m;
-  });
-  auto r2 = participant->CreateReader<Pose>(topic("robot/true_pose"), ros, [&](const Pose& m) {
-    true_poses[InstantOf(m.header.stamp, rate)] = m;
-  });
-  auto r3 = participant->CreateReader<Tf>("rt/tf", ros, [&](const Tf& m) {
-    for (const auto& t : m.transforms) edges.insert({t.header.frame_id, t.child_frame_id});
-  });
-  auto r4 = participant->CreateReader<Tf>("rt/tf_static", tf_static, [&](const Tf& m) {
-    for (const auto& t : m.transforms) static_edges.insert({t.header.frame_id, t.child_frame_id});
-  });
-  auto r5 = participant->CreateReader<Joints>(topic("joint_states"), ros, [&](const Joints& m) {
-    for (std::size_t i = 0; i < m.name.size() && i < m.position.size(); ++i) {
-      joints[m.name[i]][InstantOf(m.header.stamp, rate)] = m.position[i];
-    }
-  });
-  std::vector<transport::Reader<Info>> info_readers;
-  std::vector<transport::Reader<Markers>> marker_readers;
-  for (const std::string camera : {"wide", "tele"}) {
-    for (const std::string eye : {"left", "right"}) {
-      const std::string key = camera + "/" + eye;
-      info_readers.push_back(
-          participant->CreateReader<Info>(topic("camera/" + key + "/camera_info"), ros,
-                                          [&infos, key](const Info& m) { infos[key] = m; }));
-    }
-  }
-  for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
-    marker_readers.push_back(participant->CreateReader<Markers>(
-        topic("markers/" + name), ros, [&markers, name](const Markers& m) { markers[name] = m; }));
-  }
-  std::printf("ros2_listener: ready on domain %u\n", domain);
-  std::fflush(stdout);
+};
 
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!std::filesystem::exists(csv) && std::chrono::steady_clock::now() < deadline) {
-    participant->Dispatch(std::chrono::milliseconds(50));
-  }
-  for (int i = 0; i < 10; ++i) participant->Dispatch(std::chrono::milliseconds(20));  // the tail
-  if (!std::filesystem::exists(csv)) {
-    std::printf("FAIL no results file %s within %.0f s\n", csv.c_str(), timeout_s);
-    return 1;
-  }
-  const std::vector<Row> rows = ReadCsv(csv);
+// The estimated and the true head pose, and the pose covariance, against the run's CSV.
+void CheckPoses(const Received& got, const std::vector<Row>& rows) {
+  const auto& poses = got.poses;
+  const auto& true_poses = got.true_poses;
   const int instants = static_cast<int>(rows.size());
-
   // Every sample may not arrive (volatile QoS, as ROS 2's default): nearly all must.
   Check(poses.size() * 10 >= static_cast<std::size_t>(instants) * 9,
         "robot/pose: " + std::to_string(poses.size()) + " of " + std::to_string(instants + 1) +
@@ -197,7 +133,49 @@ int main(int argc, char** argv) {
   Check(asymmetric == 0, "pose covariance symmetric");
   Check(covariance_mismatch == 0, "v_sl (eq. 1) of the pose covariance equals the run's");
   Check(truth_mismatch == 0, "true head position equals the run's");
+}
 
+// One camera's joint states and camera_info.
+void CheckCamera(const Received& got, const std::vector<Row>& rows, const std::string& camera) {
+  const auto& joints = got.joints;
+  const auto& infos = got.infos;
+  const int instants = static_cast<int>(rows.size());
+  for (const std::string angle : {"pan", "tilt"}) {
+    static const std::map<int, double> kNone;
+    const auto found = joints.find(camera + "_" + angle);
+    const auto& received = found == joints.end() ? kNone : found->second;
+    int mismatch = 0;
+    for (const auto& [k, value] : received) {
+      if (k >= 0 && k < instants &&
+          std::abs(value - rows[static_cast<std::size_t>(k)].at(camera + "_" + angle)) > 1e-12) {
+        ++mismatch;
+      }
+    }
+    Check(received.size() * 10 >= static_cast<std::size_t>(instants) * 9 && mismatch == 0,
+          "joint_states " + camera + "_" + angle + ": " + std::to_string(received.size()) +
+              " samples, equal to the run's view directions");
+  }
+  const auto left = infos.find(camera + "/left");
+  const auto right = infos.find(camera + "/right");
+  Check(left != infos.end() && right != infos.end(), "camera_info " + camera + " left and right");
+  if (left != infos.end() && right != infos.end()) {
+    const Info& l = left->second;
+    const Info& r = right->second;
+    const bool pinhole = l.k[0] > 0 && l.k[0] == l.k[4] &&
+                         std::abs(l.k[2] - l.width / 2.0) <= 0.5 && l.k[8] == 1.0 &&
+                         l.distortion_model == "plumb_bob" && l.p[3] == 0.0 && r.p[3] < 0.0 &&
+                         r.p[0] == l.k[0] && l.header.frame_id == camera + "_left_optical" &&
+                         r.header.frame_id == camera + "_right_optical";
+    Check(pinhole, "camera_info " + camera + ": f " + std::to_string(l.k[0]) + " px, " +
+                       std::to_string(l.width) + " px wide, right Tx " + std::to_string(r.p[3]));
+  }
+}
+
+// The tf tree, and each camera's static frames, joint states, camera_info and frustum.
+void CheckFramesAndCameras(const Received& got, const std::vector<Row>& rows) {
+  const auto& edges = got.edges;
+  const auto& static_edges = got.static_edges;
+  const auto& markers = got.markers;
   const std::pair<std::string, std::string> chain[] = {{"world", "base_footprint"},
                                                        {"base_footprint", "head"},
                                                        {"head", "wide_camera_link"},
@@ -212,38 +190,17 @@ int main(int argc, char** argv) {
              {camera + "_camera_optical", camera + "_right_optical"}}) {
       Check(static_edges.count(edge) == 1, "tf_static " + edge.first + " -> " + edge.second);
     }
-    for (const std::string angle : {"pan", "tilt"}) {
-      const auto& received = joints[camera + "_" + angle];
-      int mismatch = 0;
-      for (const auto& [k, value] : received) {
-        if (k >= 0 && k < instants &&
-            std::abs(value - rows[static_cast<std::size_t>(k)].at(camera + "_" + angle)) > 1e-12) {
-          ++mismatch;
-        }
-      }
-      Check(received.size() * 10 >= static_cast<std::size_t>(instants) * 9 && mismatch == 0,
-            "joint_states " + camera + "_" + angle + ": " + std::to_string(received.size()) +
-                " samples, equal to the run's view directions");
-    }
-    const auto left = infos.find(camera + "/left");
-    const auto right = infos.find(camera + "/right");
-    Check(left != infos.end() && right != infos.end(), "camera_info " + camera + " left and right");
-    if (left != infos.end() && right != infos.end()) {
-      const Info& l = left->second;
-      const Info& r = right->second;
-      const bool pinhole = l.k[0] > 0 && l.k[0] == l.k[4] &&
-                           std::abs(l.k[2] - l.width / 2.0) <= 0.5 && l.k[8] == 1.0 &&
-                           l.distortion_model == "plumb_bob" && l.p[3] == 0.0 && r.p[3] < 0.0 &&
-                           r.p[0] == l.k[0] && l.header.frame_id == camera + "_left_optical" &&
-                           r.header.frame_id == camera + "_right_optical";
-      Check(pinhole, "camera_info " + camera + ": f " + std::to_string(l.k[0]) + " px, " +
-                         std::to_string(l.width) + " px wide, right Tx " + std::to_string(r.p[3]));
-    }
+    CheckCamera(got, rows, camera);
     const auto frustum = markers.find("camera/" + camera);
     Check(frustum != markers.end() && !frustum->second.markers.empty() &&
               frustum->second.markers[0].points.size() == 16,
           "markers/camera/" + camera + ": frustum of 8 lines");
   }
+}
+
+// The truth's markers and the estimate's covariance ellipsoids.
+void CheckMarkers(const Received& got) {
+  const auto& markers = got.markers;
   const auto truth = markers.find("truth");
   const auto estimate = markers.find("estimate");
   Check(truth != markers.end() && truth->second.markers.size() >= 5,
@@ -255,6 +212,95 @@ int main(int argc, char** argv) {
     }
   }
   Check(ellipsoids, "markers/estimate: a covariance ellipsoid per feature");
+}
+// Takes samples until the run's CSV exists (and a little after); false if it never came.
+bool DispatchUntilResults(transport::Participant& participant, const std::string& csv,
+                          double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!std::filesystem::exists(csv) && std::chrono::steady_clock::now() < deadline) {
+    participant.Dispatch(std::chrono::milliseconds(50));
+  }
+  for (int i = 0; i < 10; ++i) participant.Dispatch(std::chrono::milliseconds(20));  // the tail
+  if (std::filesystem::exists(csv)) return true;
+  std::printf("FAIL no results file %s within %.0f s\n", csv.c_str(), timeout_s);
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ros2_listener: checks a run's ROS 2 topics with upstream-generated types"};
+  std::uint32_t domain = 0;
+  std::string ns = "/viewplan";
+  std::string csv;
+  double rate = 100.0;
+  double timeout_s = 60.0;
+  app.add_option("--domain", domain, "DDS domain of the run")->required();
+  app.add_option("--csv", csv, "the run's runs/<run>.csv (waited for)")->required();
+  app.add_option("--namespace", ns, "ROS namespace of the run");
+  app.add_option("--rate", rate, "the run's instant rate (lockstep stamps are k / rate)");
+  app.add_option("--timeout", timeout_s, "seconds to wait for the run");
+  CLI11_PARSE(app, argc, argv);
+
+  auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
+  // ROS 2's default QoS, but a reader history that holds a whole run: this listener checks
+  // every instant, and under load its thread can fall more than 10 samples behind (the
+  // likely cause of one CI failure, 62 of 71 true poses, beside a 4-minute test). A
+  // reader's depth is not part of QoS matching.
+  transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
+  ros.depth = 256;  // a run has 71 instants (143 at 6 a step); Fast DDS 2.9 takes at most 400
+  transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
+  tf_static.depth = 100;
+  const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
+
+  Received got;
+  auto& poses = got.poses;
+  auto& true_poses = got.true_poses;
+  auto& edges = got.edges;
+  auto& static_edges = got.static_edges;
+  auto& joints = got.joints;
+  auto& infos = got.infos;
+  auto& markers = got.markers;
+  auto r1 = participant->CreateReader<PoseCov>(topic("robot/pose"), ros, [&](const PoseCov& m) {
+    poses[InstantOf(m.header.stamp, rate)] = m;
+  });
+  auto r2 = participant->CreateReader<Pose>(topic("robot/true_pose"), ros, [&](const Pose& m) {
+    true_poses[InstantOf(m.header.stamp, rate)] = m;
+  });
+  auto r3 = participant->CreateReader<Tf>("rt/tf", ros, [&](const Tf& m) {
+    for (const auto& t : m.transforms) edges.insert({t.header.frame_id, t.child_frame_id});
+  });
+  auto r4 = participant->CreateReader<Tf>("rt/tf_static", tf_static, [&](const Tf& m) {
+    for (const auto& t : m.transforms) static_edges.insert({t.header.frame_id, t.child_frame_id});
+  });
+  auto r5 = participant->CreateReader<Joints>(topic("joint_states"), ros, [&](const Joints& m) {
+    for (std::size_t i = 0; i < m.name.size() && i < m.position.size(); ++i) {
+      joints[m.name[i]][InstantOf(m.header.stamp, rate)] = m.position[i];
+    }
+  });
+  std::vector<transport::Reader<Info>> info_readers;
+  std::vector<transport::Reader<Markers>> marker_readers;
+  for (const std::string camera : {"wide", "tele"}) {
+    for (const std::string eye : {"left", "right"}) {
+      const std::string key = camera + "/" + eye;
+      info_readers.push_back(
+          participant->CreateReader<Info>(topic("camera/" + key + "/camera_info"), ros,
+                                          [&infos, key](const Info& m) { infos[key] = m; }));
+    }
+  }
+  for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
+    marker_readers.push_back(participant->CreateReader<Markers>(
+        topic("markers/" + name), ros, [&markers, name](const Markers& m) { markers[name] = m; }));
+  }
+  std::printf("ros2_listener: ready on domain %u\n", domain);
+  std::fflush(stdout);
+
+  if (!DispatchUntilResults(*participant, csv, timeout_s)) return 1;
+  const std::vector<Row> rows = ReadCsv(csv);
+
+  CheckPoses(got, rows);
+  CheckFramesAndCameras(got, rows);
+  CheckMarkers(got);
   std::printf("%s: %d checks failed\n", failures == 0 ? "ros2_listener ok" : "ros2_listener FAILED",
               failures);
   return failures == 0 ? 0 : 1;
