@@ -199,7 +199,7 @@ TEST_F(SampleChecksTest, EveryMeasurementTheCameraModelMakesPasses) {
   EXPECT_GT(behind, 10) << "the scene no longer makes negative depths: the test tests nothing";
 }
 
-TEST_F(SampleChecksTest, EachDefectIsRejectedWithItsReason) {
+TEST_F(SampleChecksTest, EachDefectOfATickTruthOrMeasurementIsRejectedWithItsReason) {
   const auto tick = [this](const msg::Tick& t) { return checks_.Tick(t); };
   EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.control[2] = kNaN; }),
               ::testing::HasSubstr("is not a step"));
@@ -241,7 +241,9 @@ TEST_F(SampleChecksTest, EachDefectIsRejectedWithItsReason) {
   EXPECT_THAT(
       Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.observations.resize(100000); }),
       ::testing::HasSubstr("100000 observations"));
+}
 
+TEST_F(SampleChecksTest, EachDefectOfACommandEstimateOrControlIsRejectedWithItsReason) {
   const auto command = [this](const msg::ViewCommand& c) {
     return checks_.Command(c, core::CameraRole::kWide);
   };
