@@ -30,7 +30,8 @@ function(viewplan_add_wire_types)
   set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_PREFIX}")
   set(idl_paths "")
   set(plain_headers "${gen}/plain/viewplan/wire/all_types.hpp"
-                    "${gen}/plain/viewplan/wire/ros_types.hpp")
+                    "${gen}/plain/viewplan/wire/ros_types.hpp"
+                    "${gen}/plain/viewplan/wire/bounded_string.hpp")
   foreach(rel IN LISTS ARG_FILES)
     list(APPEND idl_paths "${ARG_IDL_ROOT}/${rel}")
     string(REGEX REPLACE "\\.idl$" ".hpp" header "${rel}")

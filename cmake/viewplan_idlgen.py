@@ -13,8 +13,13 @@ fastddsgen) turn it into each vendor's type support; this script turns the same 
 
 It reads a deliberately small subset of IDL 4, the subset the project writes:
 `#include "..."`, nested `module`s, `@final struct`s, `const` declarations, fields of the
-classic primitive types, `string`, nested structs, one-dimensional arrays and unbounded or
-bounded `sequence<T>` of a non-sequence type, and `@default(value=...)` on a field.
+classic primitive types, `string` and bounded `string<N>` (single fields), nested structs,
+one-dimensional arrays and unbounded or bounded `sequence<T>` of a non-sequence type, and
+`@default(value=...)` on a field. One extension, in a comment so that idlc and fastddsgen
+read past it: a line `//@dds_type_name a::b::C_` right before a struct registers that
+struct with the vendors under that DDS type name instead of its own (two layouts of one
+ROS 2 type: Humble's and Iron's rmw_dds_common/msg/ParticipantEntitiesInfo). The plain
+struct's kDdsTypeName stays its IDL name, which the generated tables are keyed on.
 Anything else is an error naming the file and line, so that an IDL change the generator
 does not understand never turns into silently wrong code.
 """
@@ -70,10 +75,15 @@ class Struct:
     name: str  # IDL name, e.g. "Point_"
     fields: list
     source: str  # IDL file, relative to the IDL root
+    wire_name: str = ""  # the DDS type name on the wire when `//@dds_type_name` renames it
 
     @property
     def idl_name(self):
         return "::".join(self.scope + [self.name])
+
+    @property
+    def dds_type_name(self):
+        return self.wire_name or self.idl_name
 
 
 @dataclass
@@ -103,10 +113,18 @@ def strip_comments(text):
     return re.sub(r"//[^\n]*", "", text)
 
 
+DDS_TYPE_NAME_DIRECTIVE = re.compile(r"^[ \t]*//@dds_type_name[ \t]+([A-Za-z_][A-Za-z0-9_:]*)[ \t]*$", re.M)
+
+
 def tokenize(text, path):
     tokens = []
+    # The one directive in a comment becomes a line that survives strip_comments().
+    text = DDS_TYPE_NAME_DIRECTIVE.sub(r"#dds_type_name \1", text)
     for line_no, line in enumerate(strip_comments(text).split("\n"), start=1):
         stripped = line.strip()
+        if stripped.startswith("#dds_type_name "):
+            tokens.append(("dds_type_name", stripped.split()[1], line_no))
+            continue
         if stripped.startswith("#"):
             # Include guards (idlc's preprocessor has no #pragma once) and includes only.
             if re.fullmatch(r"#(ifndef|define)\s+[A-Z0-9_]+|#endif(\s.*)?", stripped):
@@ -170,7 +188,10 @@ class Parser:
 
     def parse_definitions(self, scope):
         while self.peek()[0] is not None and self.peek()[1] != "}":
+            wire_name = self.take() if self.peek()[0] == "dds_type_name" else ""
             annotations = self.parse_annotations()
+            if wire_name and self.peek()[1] != "struct":
+                self.error("//@dds_type_name must come right before a struct")
             keyword = self.word()
             if keyword == "module":
                 if annotations:
@@ -181,7 +202,7 @@ class Parser:
                 self.take("}")
                 self.take(";")
             elif keyword == "struct":
-                self.parse_struct(scope, annotations)
+                self.parse_struct(scope, annotations, wire_name)
             elif keyword == "const":
                 self.parse_const(scope)
             else:
@@ -203,7 +224,7 @@ class Parser:
             annotations[name] = value
         return annotations
 
-    def parse_struct(self, scope, annotations):
+    def parse_struct(self, scope, annotations, wire_name=""):
         if set(annotations) - {"final"}:
             self.error("structs must be @final (key-less, XCDR1); other annotations are not supported")
         if "final" not in annotations:
@@ -218,6 +239,8 @@ class Parser:
             field_type = self.parse_type(scope)
             field_name = self.word()
             array = 0
+            if field_type.kind == "string" and field_type.bound and self.peek()[1] == "[":
+                self.error("arrays of bounded strings are not supported")
             if self.peek()[1] == "[":
                 self.take("[")
                 array = int(self.take())
@@ -236,7 +259,7 @@ class Parser:
         self.take(";")
         if not fields:
             self.error(f"struct {name} has no fields")
-        self.result.structs.append(Struct(scope, name, fields, self.rel))
+        self.result.structs.append(Struct(scope, name, fields, self.rel, wire_name))
 
     def parse_const(self, scope):
         type_name = self.parse_primitive_name()
@@ -266,7 +289,10 @@ class Parser:
         if self.peek()[1] == "string":
             self.take()
             if self.peek()[1] == "<":
-                self.error("bounded strings are not supported")
+                self.take("<")
+                bound = int(self.take())
+                self.take(">")
+                return TypeRef("string", bound=bound)
             return TypeRef("string")
         if self.peek()[1] == "sequence":
             self.take()
@@ -274,6 +300,8 @@ class Parser:
             element = self.parse_type(scope)
             if element.kind == "sequence":
                 self.error("sequences of sequences are not supported")
+            if element.kind == "string" and element.bound:
+                self.error("sequences of bounded strings are not supported")
             bound = 0
             if self.peek()[1] == ",":
                 self.take(",")
@@ -358,7 +386,7 @@ def cxx_type(ref):
     if ref.kind == "primitive":
         return PRIMITIVES[ref.name]
     if ref.kind == "string":
-        return "std::string"
+        return f"::viewplan::wire::BoundedString<{ref.bound}>" if ref.bound else "std::string"
     if ref.kind == "struct":
         return plain_name(ref.name)
     return f"std::vector<{cxx_type(ref.element)}>"
@@ -378,6 +406,8 @@ def write_plain_header(idl_file, out_dir):
     lines = [GENERATED.format(source="idl/" + idl_file.rel), "#pragma once", ""]
     for system in ("array", "cstdint", "string", "vector"):
         lines.append(f"#include <{system}>")
+    if any(fld.type.kind == "string" and fld.type.bound for s in idl_file.structs for fld in s.fields):
+        lines.append(f'#include "{BOUNDED_STRING_HEADER}"')
     for include in idl_file.includes:
         lines.append(f'#include "{header_for(include)}"')
     lines.append("")
@@ -400,6 +430,9 @@ def write_plain_header(idl_file, out_dir):
         lines.append(f"/// Wire type `{struct.idl_name}` (idl/{struct.source}).")
         lines.append(f"struct {name} {{")
         lines.append(f'  static constexpr const char* kDdsTypeName = "{struct.idl_name}";')
+        if struct.wire_name:
+            lines.append("  /// The DDS type name on the wire (`//@dds_type_name` in the IDL).")
+        lines.append(f'  static constexpr const char* kWireTypeName = "{struct.dds_type_name}";')
         for fld in struct.fields:
             init = f"{{{fld.default}}}" if fld.default else "{}"
             lines.append(f"  {field_type(fld)} {fld.name}{init};")
@@ -417,6 +450,29 @@ def write_plain_header(idl_file, out_dir):
         lines.append("")
     path = os.path.join(out_dir, header_for(idl_file.rel))
     write_if_changed(path, "\n".join(lines) + "\n")
+
+
+BOUNDED_STRING_HEADER = "viewplan/wire/bounded_string.hpp"
+BOUNDED_STRING = """#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace viewplan::wire {
+
+/// An IDL `string<N>`: a std::string that the vendor conversions refuse above N bytes
+/// (TransportError). kBound tells generic code (tests' samples) the bound.
+template <std::size_t N>
+struct BoundedString : std::string {
+  static constexpr std::size_t kBound = N;
+  using std::string::string;
+  using std::string::operator=;
+  BoundedString() = default;
+  BoundedString(const std::string& text) : std::string(text) {}  // NOLINT: as a std::string
+};
+
+}  // namespace viewplan::wire
+"""
 
 
 def write_type_list(idl_files, out_path):
@@ -437,7 +493,7 @@ def write_type_list(idl_files, out_path):
 def field_shape(fld):
     """The one dispatch over field kinds that every conversion emitter uses: (container,
     element) with container "array", "sequence" or "single", and element "primitive",
-    "boolean", "string" or "struct"."""
+    "boolean", "string", "bounded_string" (single fields only) or "struct"."""
     ref = fld.type
     if fld.array:
         container, element = "array", ref
@@ -448,6 +504,8 @@ def field_shape(fld):
     kind = element.kind
     if kind == "primitive" and element.name == "boolean":
         kind = "boolean"
+    if kind == "string" and element.bound:
+        kind = "bounded_string"
     return container, kind
 
 
@@ -461,7 +519,7 @@ def emit(rules, fld):
 
 
 def bound_check(fld):
-    if fld.type.kind == "sequence" and fld.type.bound:
+    if fld.type.kind in ("sequence", "string") and fld.type.bound:
         return [f'  CheckBound(in.{fld.name}.size(), {fld.type.bound}, "{fld.name}");']
     return []
 
@@ -492,6 +550,9 @@ CYCLONE_TO_VENDOR = {
     ("single", "primitive"): lambda n, f: [f"  out.{n} = in.{n};"],
     ("single", "boolean"): lambda n, f: [f"  out.{n} = in.{n};"],
     ("single", "string"): lambda n, f: [f"  out.{n} = BorrowString(in.{n});"],
+    # idlc makes a bounded string a char array of bound + 1.
+    ("single", "bounded_string"): with_bound_check(
+        lambda n, f: [f"  CopyToChars(in.{n}, out.{n});"]),
     ("single", "struct"): lambda n, f: [f"  ToVendor(in.{n}, out.{n}, arena);"],
     # A sequence of numbers is lent as it is; booleans (std::vector<bool>), strings and
     # structs are converted into an arena buffer.
@@ -523,6 +584,7 @@ CYCLONE_FROM_VENDOR = {
     ("single", "primitive"): lambda n, f: [f"  out.{n} = in.{n};"],
     ("single", "boolean"): lambda n, f: [f"  out.{n} = in.{n};"],
     ("single", "string"): lambda n, f: [f"  out.{n} = CopyString(in.{n});"],
+    ("single", "bounded_string"): lambda n, f: [f"  out.{n} = CopyString(in.{n});"],
     ("single", "struct"): lambda n, f: [f"  FromVendor(in.{n}, out.{n});"],
     ("sequence", "primitive"): lambda n, f: cyclone_copy_sequence(
         n, f"out.{n}[i] = in.{n}._buffer[i];"),
@@ -562,12 +624,12 @@ def conversion_functions(structs, vendor_name, arena, to_rules, from_rules):
 
 
 def find_type_function(vendor_type, find_name, entries):
-    """The registry the transport looks a type up in, by its DDS type name."""
-    return ["}  // namespace", "", f"const {vendor_type}* {find_name}(std::string_view dds_type_name) {{",
+    """The registry the transport looks a type up in, by its IDL name (kDdsTypeName)."""
+    return ["}  // namespace", "", f"const {vendor_type}* {find_name}(std::string_view idl_name) {{",
             f"  static const {vendor_type} kTypes[] = {{"] + entries + [
         "  };",
         f"  for (const {vendor_type}& type : kTypes) {{",
-        "    if (type.dds_type_name == dds_type_name) return &type;",
+        "    if (type.idl_name == idl_name) return &type;",
         "  }",
         "  return nullptr;",
         "}",
@@ -585,11 +647,17 @@ def write_cyclone(idl_files, out_path):
     lines += ["", "namespace viewplan::transport::cyclonedds {", "namespace {", ""]
     lines += conversion_functions(structs, cyclone_name, True, CYCLONE_TO_VENDOR,
                                   CYCLONE_FROM_VENDOR)
+    for struct in structs:  # a renamed type's descriptor: idlc's, under the wire name
+        if struct.wire_name:
+            c_type = cyclone_name(struct.idl_name)
+            lines.append(f'const dds_topic_descriptor_t k{c_type}_renamed = '
+                         f'RenamedDescriptor({c_type}_desc, "{struct.wire_name}");')
     entries = []
     for struct in structs:
         plain, c_type = plain_name(struct.idl_name), cyclone_name(struct.idl_name)
+        descriptor = f"k{c_type}_renamed" if struct.wire_name else f"{c_type}_desc"
         entries += [
-            f"      {{{plain}::kDdsTypeName, &{c_type}_desc, sizeof({c_type}),",
+            f'      {{{plain}::kDdsTypeName, "{struct.dds_type_name}", &{descriptor}, sizeof({c_type}),',
             f"       [](const void* p, void* s, Arena& a) {{ ToVendor(*static_cast<const {plain}*>(p), *static_cast<{c_type}*>(s), a); }},",
             f"       [](const void* s, void* p) {{ FromVendor(*static_cast<const {c_type}*>(s), *static_cast<{plain}*>(p)); }}}},",
         ]
@@ -613,6 +681,8 @@ FASTDDS_TO_VENDOR = {
     ("array", "*"): lambda n, f: [f"  out.{n}(in.{n});"],
     ("array", "struct"): lambda n, f: array_loop(f, f"ToVendor(in.{n}[i], out.{n}()[i]);"),
     ("single", "*"): lambda n, f: [f"  out.{n}(in.{n});"],
+    # fastddsgen makes a bounded string an eprosima::fastrtps::fixed_string<bound>.
+    ("single", "bounded_string"): with_bound_check(lambda n, f: [f"  out.{n}(in.{n});"]),
     ("single", "struct"): lambda n, f: [f"  ToVendor(in.{n}, out.{n}());"],
     ("sequence", "*"): with_bound_check(lambda n, f: [f"  out.{n}(in.{n});"]),
     ("sequence", "struct"): with_bound_check(lambda n, f: [
@@ -625,6 +695,7 @@ FASTDDS_FROM_VENDOR = {
     ("array", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
     ("array", "struct"): lambda n, f: array_loop(f, f"FromVendor(in.{n}()[i], out.{n}[i]);"),
     ("single", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
+    ("single", "bounded_string"): lambda n, f: [f"  out.{n} = in.{n}().to_string();"],
     ("single", "struct"): lambda n, f: [f"  FromVendor(in.{n}(), out.{n});"],
     ("sequence", "*"): lambda n, f: [f"  out.{n} = in.{n}();"],
     ("sequence", "struct"): lambda n, f: [
@@ -647,7 +718,7 @@ def write_fastdds(idl_files, out_path):
     for struct in structs:
         plain, vendor = plain_name(struct.idl_name), fastdds_class(struct.idl_name)
         entries += [
-            f"      {{{plain}::kDdsTypeName,",
+            f'      {{{plain}::kDdsTypeName, "{struct.dds_type_name}",',
             f"       []() -> eprosima::fastdds::dds::TopicDataType* {{ return new {vendor}PubSubType(); }},",
             f"       []() -> void* {{ return new {vendor}(); }},",
             f"       [](void* s) {{ delete static_cast<{vendor}*>(s); }},",
@@ -677,6 +748,8 @@ def write_ros_types(idl_files, structs, out_path):
     lines.append("inline constexpr RosType kRosTypes[] = {")
     for idl_file in idl_files:
         for struct in idl_file.structs:
+            if struct.wire_name:  # another layout of a ROS 2 type: Humble's, which has no hash
+                continue
             name = struct.idl_name
             hashed = viewplan_typehash.type_hash(struct, structs)
             lines.append(f'    {{"{name}", "{viewplan_typehash.ros_type_name(name)}",')
@@ -719,6 +792,8 @@ def main():
     try:
         idl_files = load(args.idl_root, args.files)
         structs = resolve_types(idl_files)
+        write_if_changed(os.path.join(args.plain_out, BOUNDED_STRING_HEADER),
+                         GENERATED.format(source="cmake/viewplan_idlgen.py") + BOUNDED_STRING)
         for idl_file in idl_files:
             write_plain_header(idl_file, args.plain_out)
         write_type_list(idl_files, os.path.join(args.plain_out, "viewplan/wire/all_types.hpp"))

@@ -35,6 +35,7 @@ FIELD_TYPE_IDS = {
     "double": 11,
     "boolean": 15,
     "string": 17,
+    "bounded_string": 21,  # string<N>, with string_capacity N
     "struct": 1,  # FIELD_TYPE_NESTED_TYPE
 }
 ARRAY_OFFSET = 48
@@ -65,12 +66,14 @@ def field_type(fld, where):
         offset = BOUNDED_SEQUENCE_OFFSET if ref.bound else UNBOUNDED_SEQUENCE_OFFSET
         ref = ref.element
     key = ref.name if ref.kind == "primitive" else ref.kind
+    if ref.kind == "string" and ref.bound:
+        key = "bounded_string"
     if key not in FIELD_TYPE_IDS:
         raise TypeHashError(f"{where}: no ROS 2 field type for IDL '{key}'")
     return {
         "type_id": FIELD_TYPE_IDS[key] + offset,
         "capacity": capacity,
-        "string_capacity": 0,  # idl/ has no bounded strings (the parser refuses them)
+        "string_capacity": ref.bound if ref.kind == "string" else 0,
         "nested_type_name": ros_type_name(ref.name) if ref.kind == "struct" else "",
     }
 

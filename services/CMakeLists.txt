@@ -24,7 +24,7 @@ target_include_directories(viewplan_runtime PUBLIC runtime/include)
 # Default scenario files are found in the source tree, whatever the working directory.
 target_compile_definitions(viewplan_runtime PUBLIC VIEWPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viewplan_runtime
-  PUBLIC viewplan::core viewplan::transport CLI11::CLI11
+  PUBLIC viewplan::core viewplan::transport viewplan::ros_graph CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json)
 viewplan_set_warnings(viewplan_runtime)
 

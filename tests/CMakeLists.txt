@@ -78,10 +78,11 @@ target_compile_definitions(scenario_yaml_test PRIVATE
 
 # ---------------------------------------------------------------- transport
 add_executable(transport_contract_test transport/transport_contract_test.cpp)
-target_link_libraries(transport_contract_test PRIVATE viewplan_test_support GTest::gtest_main)
+target_link_libraries(transport_contract_test
+  PRIVATE viewplan_test_support viewplan::ros_graph GTest::gtest_main)
 viewplan_set_warnings(transport_contract_test)
 viewplan_add_dds_test(NAME transport_contract_inproc LABELS unit TIMEOUT 60
-  COMMAND transport_contract_test --gtest_filter=*inproc*)
+  COMMAND transport_contract_test --gtest_filter=*inproc*:RosGraph.*)
 viewplan_add_dds_test(NAME transport_contract_dds LABELS dds TIMEOUT 180
   COMMAND transport_contract_test --gtest_filter=*dds*:DdsParticipant.*)
 
@@ -385,25 +386,43 @@ if(EXISTS "${ros2_interfaces}")
             "$<TARGET_FILE:ros2_teleop>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
   set_tests_properties(ros2_external_commands PROPERTIES LABELS dds TIMEOUT 120)
 
-  # The type hashes in the endpoints' USER_DATA, read as a ROS 2 tool reads them, by a
-  # program on Cyclone's own API (tests/foreign/) with its table from the upstream .msg
-  # files; a Cyclone build checks its own run and, with a peer, the Fast DDS build's.
+  # A run as a ROS 2 graph, read as ROS 2's tools read it, by a program on Cyclone's own
+  # API (tests/foreign/): the type hashes in the endpoints' USER_DATA against its table from
+  # the upstream .msg files, and the nodes in ros_discovery_info against the built-in topics,
+  # once per Gid layout (its types from rmw_dds_common's .msg files: foreign/<distro>/). A
+  # Cyclone build checks its own runs and, with a peer, the Fast DDS build's.
   if(VIEWPLAN_DDS STREQUAL "cyclonedds")
-    add_executable(endpoint_type_hashes foreign/endpoint_type_hashes.cpp)
-    target_link_libraries(endpoint_type_hashes PRIVATE ros2ref_wire CycloneDDS::ddsc CLI11::CLI11)
-    viewplan_set_warnings(endpoint_type_hashes)
-    set(type_hash_runs "${viewplan_exe}")
-    set(type_hash_labels dds)
+    set(graph_checkers "")
+    foreach(distro humble jazzy)
+      set(out "${CMAKE_CURRENT_BINARY_DIR}/generated/ros2_graph_${distro}")
+      set(idl "${CMAKE_CURRENT_SOURCE_DIR}/foreign/${distro}/ParticipantEntitiesInfo.idl")
+      add_custom_command(
+        OUTPUT "${out}/ParticipantEntitiesInfo.c" "${out}/ParticipantEntitiesInfo.h"
+        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
+        COMMAND "${VIEWPLAN_IDLC}" -o "${out}" "${idl}"
+        DEPENDS "${idl}"
+        COMMENT "idlc ${distro}'s ros_discovery_info type (tests/foreign)"
+        VERBATIM)
+      add_executable(ros2_graph_check_${distro} foreign/ros2_graph_check.cpp
+                     "${out}/ParticipantEntitiesInfo.c")
+      target_include_directories(ros2_graph_check_${distro} PRIVATE "${out}")
+      target_link_libraries(ros2_graph_check_${distro}
+        PRIVATE ros2ref_wire CycloneDDS::ddsc CLI11::CLI11)
+      set_source_files_properties("${out}/ParticipantEntitiesInfo.c" PROPERTIES COMPILE_OPTIONS -w)
+      viewplan_set_warnings(ros2_graph_check_${distro})
+      list(APPEND graph_checkers "${distro}=$<TARGET_FILE:ros2_graph_check_${distro}>")
+    endforeach()
+    set(graph_runs "${viewplan_exe}")
+    set(graph_labels dds)
     if(VIEWPLAN_PEER_BUILD)
-      list(APPEND type_hash_runs "${VIEWPLAN_PEER_BUILD}/bin/viewplan")
-      list(APPEND type_hash_labels cross_vendor)
+      list(APPEND graph_runs "${VIEWPLAN_PEER_BUILD}/bin/viewplan")
+      list(APPEND graph_labels cross_vendor)
     endif()
     viewplan_test_domain(domain)
-    add_test(NAME ros2_endpoint_type_hashes
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/endpoint_type_hashes_test.sh"
-              "$<TARGET_FILE:endpoint_type_hashes>" "${paper_dynamic}" ${domain} ${type_hash_runs})
-    set_tests_properties(ros2_endpoint_type_hashes PROPERTIES LABELS "${type_hash_labels}"
-                         TIMEOUT 240)
+    add_test(NAME ros2_graph
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/ros2_graph_test.sh"
+              "${paper_dynamic}" ${domain} ${graph_checkers} -- ${graph_runs})
+    set_tests_properties(ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
   endif()
 else()
   message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")

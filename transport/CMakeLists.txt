@@ -9,3 +9,10 @@ viewplan_add_wire_types(IDL_ROOT "${PROJECT_SOURCE_DIR}/idl" FILES ${idl_files})
 
 viewplan_add_transport(viewplan_transport WIRE viewplan_wire)
 add_library(viewplan::transport ALIAS viewplan_transport)
+
+# A participant as a ROS 2 node (ros_graph.hpp): on the project's own wire types, which
+# have rmw_dds_common's; the tests' second transport (tests/) does without it.
+add_library(viewplan_ros_graph STATIC src/ros_graph.cpp)
+target_link_libraries(viewplan_ros_graph PUBLIC viewplan_transport)
+viewplan_set_warnings(viewplan_ros_graph)
+add_library(viewplan::ros_graph ALIAS viewplan_ros_graph)

@@ -22,7 +22,7 @@
 
 #include "process.hpp"
 #include "viewplan/services/results.hpp"
-#include "viewplan/services/run_faults.hpp"
+#include "viewplan/services/service_main.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
@@ -253,11 +253,8 @@ class ThreadLauncher final : public Launcher {
       try {
         std::unique_ptr<transport::Participant> participant =
             transport::CreateInProcessParticipant(network_, {options_.settings.domain, raw->name});
-        const RunFaults faults(raw->name, options_.settings, participant);
-        std::unique_ptr<Service> service =
-            MakeService(raw->name, *participant, options_.settings, options_.out_dir);
-        code = RunService(*participant, *service, LoopOptionsFor(raw->name, options_.settings),
-                          stop_, signal_);
+        code = RunServiceOn(participant, raw->name, options_.settings, options_.out_dir, stop_,
+                            signal_);
       } catch (const std::exception& error) {
         std::cerr << raw->name << ": " << error.what() << "\n";
       }
@@ -404,6 +401,7 @@ class Supervision {
   const bool may_restart_;
   std::shared_ptr<transport::InProcessNetwork> network_;  // in-process runs only
   std::unique_ptr<transport::Participant> participant_;
+  std::optional<transport::RosGraphPresence> ros_node_;  // before the endpoints it announces
   std::unique_ptr<Launcher> launcher_;
   std::map<std::string, Status> states_;
   std::uint64_t ignored_statuses_ = 0;
@@ -450,6 +448,8 @@ Supervision::Supervision(const SupervisorOptions& options, const std::atomic<boo
       launcher_.reset(external);
     }
   }
+  ros_node_.emplace(*participant_, transport::RosNodeName{"supervisor", settings_.ros_namespace},
+                    settings_.ros_distro);
   status_reader_.emplace(
       participant_->CreateReader<Status>(topics::kRunStatus, topics::StatusReaderQos(),
                                          [this](const Status& status) { OnStatus(status); }));

@@ -5,7 +5,8 @@
 
 1. Hashes that ROS 2 itself published, from its generated code (rosidl_generator_c's
    *__description.c of Jazzy and later): those of idl/'s Time, Header, Vector3 and
-   Twist, and of std_msgs/msg/String from a one-line IDL written here.
+   Twist, of ros_discovery_info's type and the two it uses (rmw_dds_common: bounded
+   strings, char arrays), and of std_msgs/msg/String from a one-line IDL written here.
 2. With ROS2_INTERFACES (the upstream .msg files, ../shared/ros2_interfaces): every
    standard type of idl/ hashes as an independent computation from the upstream .msg
    does. That computation is written here again from REP 2011 on purpose, reading .msg
@@ -27,7 +28,16 @@ PUBLISHED = {
         "RIHS01_cc12fe83e4c02719f1ce8070bfd14aecd40f75a96696a67a2a1f37f7dbb0765d",
     "geometry_msgs::msg::dds_::Twist_":
         "RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a",
+    "rmw_dds_common::msg::dds_::Gid_":
+        "RIHS01_ab6f21cfbb0a6dbb837161e1110c2051a2850ed9f9c53944d7115d9bcebedf71",
+    "rmw_dds_common::msg::dds_::NodeEntitiesInfo_":
+        "RIHS01_8ffef65ee2d088c63b1e8fcd31e800ba9fc8dbe0ee15ca60d1676de5218087a7",
+    "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_":
+        "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e",
 }
+# Not among the upstream .msg files beside the checkout (ROS 2's middleware types, not
+# interfaces): checked against the published hashes above only.
+NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::")
 STRING_IDL = "module std_msgs { module msg { module dds_ { @final struct String_ { string data; }; }; }; };\n"
 STRING_HASH = "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
 
@@ -96,7 +106,7 @@ def main(argv):
     compared = 0
     if len(argv) > 2:
         for name, struct in structs.items():
-            if name.startswith("viewplan_msgs::"):
+            if name.startswith(NOT_UPSTREAM):
                 continue
             full = viewplan_typehash.ros_type_name(name).replace("/msg/", "/")
             expected = upstream_hash(argv[2], full, msg_to_idl)

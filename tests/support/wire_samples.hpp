@@ -42,6 +42,10 @@ class SampleFiller {
       const std::string choices[] = {"", "camera/wide", "UTF-8: Grüße, 視点, ✓",
                                      std::string(2000, 'x') + "|end", "tab\tand \"quotes\""};
       value = choices[Next() % 5];
+    } else if constexpr (requires { T::kBound; }) {  // wire::BoundedString<N>: up to N
+      const std::string choices[] = {"", "camera/wide", "UTF-8: Grüße, 視点, ✓",
+                                     std::string(T::kBound - 4, 'x') + "|end"};
+      value = choices[Next() % 4];
     } else if constexpr (WireStruct<T>) {
       ForEachField(value, [this](const char*, auto& field) { Fill(field); });
     } else {
@@ -92,10 +96,10 @@ std::string ToText(const T& value) {
     char text[40];
     std::snprintf(text, sizeof text, "%.17g", static_cast<double>(value));
     return text;
-  } else if constexpr (std::is_same_v<T, std::string>) {
+  } else if constexpr (std::is_base_of_v<std::string, T>) {  // and wire::BoundedString
     return "\"" +
            (value.size() > 40 ? value.substr(0, 40) + "...(" + std::to_string(value.size()) + ")"
-                              : value) +
+                              : static_cast<const std::string&>(value)) +
            "\"";
   } else if constexpr (WireStruct<T>) {
     std::string text = "{";

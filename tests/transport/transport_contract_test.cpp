@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "transport_test_support.hpp"
+#include "viewplan/transport/ros_graph.hpp"
 #include "viewplan/transport/transport.hpp"
 #include "viewplan/wire/all_types.hpp"
 #include "wire_samples.hpp"
@@ -27,6 +28,8 @@ using testing::ToText;
 using testing::TypeLabel;
 using Tick = wire::viewplan_msgs::msg::Tick;
 using JointState = wire::sensor_msgs::msg::JointState;
+using DiscoveryInfo = wire::rmw_dds_common::msg::ParticipantEntitiesInfo;
+using HumbleDiscoveryInfo = wire::rmw_dds_common_humble::msg::ParticipantEntitiesInfo;
 
 constexpr auto kMatchTimeout = 20s;
 
@@ -77,9 +80,135 @@ class TransportContract : public ::testing::TestWithParam<std::string> {
 TEST_P(TransportContract, EveryWireTypeRoundTripsUnchanged) {
   auto sender = MakeParticipant("sender");
   auto receiver = MakeParticipant("receiver");
-#define VIEWPLAN_ROUND_TRIP(Type) ExpectRoundTrip<Type>(*sender, *receiver);
+  // A renamed type shares its wire name with another one, which one participant cannot
+  // use at once: it has its own test below.
+#define VIEWPLAN_ROUND_TRIP(Type)                                    \
+  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) { \
+    ExpectRoundTrip<Type>(*sender, *receiver);                       \
+  }
   VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ROUND_TRIP)
 #undef VIEWPLAN_ROUND_TRIP
+}
+
+TEST_P(TransportContract, ARenamedTypeRoundTripsAndCannotShareAParticipantWithItsNamesake) {
+  static_assert(std::string_view(HumbleDiscoveryInfo::kWireTypeName) ==
+                DiscoveryInfo::kDdsTypeName);
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  ExpectRoundTrip<HumbleDiscoveryInfo>(*sender, *receiver);
+  EXPECT_THROW(
+      sender->CreateWriter<DiscoveryInfo>(TopicPrefix() + "/other", QosFor(QosProfile::kLatched)),
+      TransportError);
+}
+
+TEST_P(TransportContract, EndpointsShareTheirParticipantsGuidPrefixAndAreReportedAsTheyComeAndGo) {
+  auto participant = MakeParticipant("one");
+  std::vector<EndpointEvent> events;
+  participant->SetEndpointObserver([&](const EndpointEvent& event) { events.push_back(event); });
+  const Guid own = participant->guid();
+  std::optional<Writer<Tick>> writer(
+      participant->CreateWriter<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep)));
+  auto reader = participant->CreateReader<Tick>(TopicPrefix(), QosFor(QosProfile::kLockstep));
+  const Guid writer_guid = writer->guid(), reader_guid = reader.guid();
+  EXPECT_NE(writer_guid, reader_guid);
+  for (const Guid& guid : {writer_guid, reader_guid}) {
+    EXPECT_TRUE(std::equal(own.begin(), own.begin() + 12, guid.begin())) << "not the prefix";
+    EXPECT_NE(guid, own);
+  }
+  writer.reset();
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_TRUE(events[0].kind == EndpointEvent::Kind::kWriter && events[0].created);
+  EXPECT_EQ(events[0].guid, writer_guid);
+  EXPECT_EQ(events[0].topic, TopicPrefix());
+  EXPECT_TRUE(events[1].kind == EndpointEvent::Kind::kReader && events[1].created);
+  EXPECT_EQ(events[1].guid, reader_guid);
+  EXPECT_TRUE(events[2].kind == EndpointEvent::Kind::kWriter && !events[2].created);
+  EXPECT_EQ(events[2].guid, writer_guid);
+  participant->SetEndpointObserver(nullptr);
+}
+
+/// The latest ros_discovery_info sample `reader` has within a while, if any.
+template <class Info>
+std::optional<Info> LatestInfo(Reader<Info>& reader, std::size_t expected_writers) {
+  std::optional<Info> latest;
+  const auto deadline = std::chrono::steady_clock::now() + kMatchTimeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    while (auto sample = reader.Take()) latest = std::move(sample);
+    if (latest && latest->node_entities_info_seq.size() == 1 &&
+        latest->node_entities_info_seq[0].writer_gid_seq.size() == expected_writers) {
+      break;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  return latest;
+}
+
+template <class Info>
+void ExpectANodeAnnouncesItsEndpoints(Participant& node_side, Participant& viewer, RosDistro distro,
+                                      const std::string& topic) {
+  auto reader = viewer.CreateReader<Info>("ros_discovery_info", QosFor(QosProfile::kLatched));
+  std::optional<Writer<Tick>> writer;
+  std::vector<Guid> endpoint_guids;
+  {
+    const RosGraphPresence node(node_side, {"camera_wide", "/viewplan"}, distro);
+    writer.emplace(node_side.CreateWriter<Tick>(topic, QosFor(QosProfile::kLockstep)));
+    auto endpoint_reader =
+        node_side.CreateReader<JointState>(topic + "/j", QosFor(QosProfile::kRosDefault));
+    EXPECT_EQ(node.writers(), std::vector<Guid>{writer->guid()});
+    EXPECT_EQ(node.readers(), std::vector<Guid>{endpoint_reader.guid()});
+    std::optional<Info> info = LatestInfo(reader, 1);
+    ASSERT_TRUE(info.has_value());
+    const Guid own = node_side.guid();
+    EXPECT_TRUE(std::equal(own.begin(), own.end(), info->gid.data.begin()));
+    ASSERT_EQ(info->node_entities_info_seq.size(), 1u);
+    const auto& entry = info->node_entities_info_seq[0];
+    EXPECT_EQ(entry.node_namespace, "/viewplan");
+    EXPECT_EQ(entry.node_name, "camera_wide");
+    ASSERT_EQ(entry.writer_gid_seq.size(), 1u);
+    ASSERT_EQ(entry.reader_gid_seq.size(), 1u);
+    EXPECT_EQ(entry.writer_gid_seq[0].data.size(), GidSize(distro));
+    const Guid w = writer->guid(), r = endpoint_reader.guid();
+    EXPECT_TRUE(std::equal(w.begin(), w.end(), entry.writer_gid_seq[0].data.begin()));
+    EXPECT_TRUE(std::equal(r.begin(), r.end(), entry.reader_gid_seq[0].data.begin()));
+    EXPECT_TRUE(std::all_of(entry.writer_gid_seq[0].data.begin() + 16,
+                            entry.writer_gid_seq[0].data.end(), [](auto b) { return b == 0; }));
+    writer.reset();  // the node says so
+    info = LatestInfo(reader, 0);
+    ASSERT_TRUE(info.has_value());
+    EXPECT_TRUE(info->node_entities_info_seq[0].writer_gid_seq.empty());
+    EXPECT_EQ(info->node_entities_info_seq[0].reader_gid_seq.size(), 1u);
+  }
+  // Gone with the node: endpoints made afterwards are nobody's, and nothing is reported.
+  writer.emplace(node_side.CreateWriter<Tick>(topic + "/after", QosFor(QosProfile::kLockstep)));
+}
+
+TEST_P(TransportContract, ANodeAnnouncesItsEndpointsOnRosDiscoveryInfo) {
+  {
+    auto node_side = MakeParticipant("node");
+    auto viewer = MakeParticipant("viewer");
+    ExpectANodeAnnouncesItsEndpoints<DiscoveryInfo>(*node_side, *viewer, RosDistro::kJazzy,
+                                                    TopicPrefix() + "/jazzy");
+  }
+  // The in-memory network keeps a topic's type for good (DDS forgets it with the last
+  // participant that used it): Humble's layout on ros_discovery_info needs a network of its own.
+  network_ = CreateInProcessNetwork();
+  auto node_side = MakeParticipant("node");
+  auto viewer = MakeParticipant("viewer");
+  ExpectANodeAnnouncesItsEndpoints<HumbleDiscoveryInfo>(*node_side, *viewer, RosDistro::kHumble,
+                                                        TopicPrefix() + "/humble");
+}
+
+TEST(RosGraph, NamesAndDistrosAreChecked) {
+  EXPECT_EQ(ParseRosDistro("humble"), RosDistro::kHumble);
+  EXPECT_EQ(GidSize(ParseRosDistro("humble")), 24u);
+  EXPECT_EQ(GidSize(ParseRosDistro("jazzy")), 16u);
+  EXPECT_STREQ(RosDistroName(ParseRosDistro("rolling")), "rolling");
+  EXPECT_THROW(ParseRosDistro("foxy"), std::invalid_argument);
+  EXPECT_NO_THROW(CheckRosNodeName({"planner_sl", "/viewplan"}));
+  for (const char* bad : {"", "camera/wide", "2d", "a-b"}) {
+    EXPECT_THROW(CheckRosNodeName({bad, "/viewplan"}), std::invalid_argument) << bad;
+  }
+  EXPECT_THROW(CheckRosNodeName({"world", "viewplan"}), std::invalid_argument);
 }
 
 TEST_P(TransportContract, SamplesWithDifferentSeedsDiffer) {

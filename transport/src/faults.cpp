@@ -221,6 +221,7 @@ class FaultyReader final : public detail::ReaderBackend {
   }
 
   EndpointStatus Status() const override { return inner_->Status(); }
+  Guid guid() const override { return inner_->guid(); }
 
  private:
   struct Held {

@@ -4,10 +4,12 @@
 
 namespace viewplan::transport::detail {
 
-std::string RosEndpointUserData(std::string_view dds_type_name) {
-  const wire::RosType* type = wire::RosTypeOf(dds_type_name);
+std::string RosEndpointUserData(std::string_view idl_name) {
+  const wire::RosType* type = wire::RosTypeOf(idl_name);
   if (type == nullptr) return "";
   return "typehash=" + std::string(type->type_hash) + ";";
 }
+
+std::string RosParticipantUserData() { return "enclave=/;"; }
 
 }  // namespace viewplan::transport::detail

@@ -116,6 +116,31 @@ class Registry {
 
 void Unregister(Registry& registry, ReaderState* state) { registry.Remove(state); }
 
+void EndpointObserverSlot::Report(const EndpointEvent& event) {
+  std::lock_guard lock(mutex);
+  if (observer) observer(event);
+}
+
+EndpointTicket::EndpointTicket(std::shared_ptr<EndpointObserverSlot> slot, EndpointEvent event)
+    : slot_(std::move(slot)), event_(std::move(event)) {
+  slot_->Report(event_);
+}
+
+EndpointTicket& EndpointTicket::operator=(EndpointTicket&& other) noexcept {
+  if (this != &other) {
+    EndpointTicket gone(std::move(*this));  // reports this one's deletion
+    slot_ = std::move(other.slot_);
+    event_ = std::move(other.event_);
+  }
+  return *this;
+}
+
+EndpointTicket::~EndpointTicket() {
+  if (!slot_) return;  // moved from, or never made
+  event_.created = false;
+  slot_->Report(event_);
+}
+
 }  // namespace detail
 
 Participant::Participant(ParticipantOptions options)
@@ -131,6 +156,26 @@ void Participant::Register(const std::shared_ptr<detail::ReaderState>& state) {
 }
 
 void Participant::Wake() { registry_->notifier->RequestWake(); }
+
+void Participant::SetEndpointObserver(std::function<void(const EndpointEvent&)> observer) {
+  std::lock_guard lock(endpoint_observer_->mutex);
+  endpoint_observer_->observer = std::move(observer);
+}
+
+void Participant::CheckWireType(const detail::PlainType& type) {
+  std::lock_guard lock(wire_types_mutex_);
+  const auto [entry, inserted] = wire_types_.emplace(type.wire_type_name, type.dds_type_name);
+  if (!inserted && entry->second != type.dds_type_name) {
+    throw TransportError("DDS type name " + entry->first + " is " + entry->second +
+                         " in this participant, so it cannot also be " + type.dds_type_name +
+                         " (two layouts of one type: use another participant)");
+  }
+}
+
+detail::EndpointTicket Participant::Announce(EndpointEvent::Kind kind, const std::string& topic,
+                                             Guid guid) {
+  return detail::EndpointTicket(endpoint_observer_, {kind, true, topic, guid});
+}
 
 std::size_t Participant::Dispatch(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;

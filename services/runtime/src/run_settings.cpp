@@ -1,5 +1,6 @@
 #include "viewplan/services/run_settings.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +32,12 @@ std::string ServiceFileStem(const std::string& service) {
     if (c == '/') c = '-';
   }
   return stem;
+}
+
+std::string RosNodeNameOf(const std::string& service) {
+  std::string name = service;
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name;
 }
 
 std::string TimingPath(const RunSettings& settings, const std::string& service) {

@@ -7,6 +7,7 @@
 #include "viewplan/services/run_faults.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
+#include "viewplan/transport/ros_graph.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
@@ -16,7 +17,7 @@ namespace {
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 
-extern "C" void OnSignal(int signal_number) {
+extern "C" void OnServiceSignal(int signal_number) {
   g_signal = signal_number;
   g_stop = true;
 }
@@ -34,6 +35,16 @@ void AddRunOptions(CLI::App& app, ProcessOptions& options) {
       "print the DDS vendor this executable was built with (cyclonedds or fastdds) and exit");
 }
 
+int RunServiceOn(std::unique_ptr<transport::Participant>& participant, const std::string& name,
+                 const RunSettings& settings, const std::string& out_dir,
+                 const std::atomic<bool>& stop, const std::atomic<int>& signal_number) {
+  const RunFaults faults(name, settings, participant);
+  const transport::RosGraphPresence ros_node(
+      *participant, {RosNodeNameOf(name), settings.ros_namespace}, settings.ros_distro);
+  std::unique_ptr<Service> service = MakeService(name, *participant, settings, out_dir);
+  return RunService(*participant, *service, LoopOptionsFor(name, settings), stop, signal_number);
+}
+
 int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
   RunSettings settings = options.settings;
   try {
@@ -42,14 +53,12 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
     std::cerr << name << ": " << error.what() << "\n";
     return kExitUsage;
   }
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnServiceSignal);
+  std::signal(SIGTERM, OnServiceSignal);
   try {
     std::unique_ptr<transport::Participant> participant =
         transport::CreateDdsParticipant({settings.domain, name, !settings.udp_only});
-    const RunFaults faults(name, settings, participant);
-    std::unique_ptr<Service> service = MakeService(name, *participant, settings, options.out_dir);
-    return RunService(*participant, *service, LoopOptionsFor(name, settings), g_stop, g_signal);
+    return RunServiceOn(participant, name, settings, options.out_dir, g_stop, g_signal);
   } catch (const std::invalid_argument& error) {
     std::cerr << name << ": " << error.what() << "\n";
     return kExitUsage;

@@ -17,6 +17,7 @@ namespace {
 std::string ToText(const std::string& value) { return value; }
 std::string ToText(core::Strategy value) { return core::StrategyName(value); }
 std::string ToText(Mode value) { return ModeName(value); }
+std::string ToText(transport::RosDistro value) { return transport::RosDistroName(value); }
 std::string ToText(bool value) { return value ? "true" : "false"; }
 std::string ToText(double value) {
   char text[32];
@@ -35,6 +36,7 @@ std::string ToText(Integer value) {
 const char* TypeName(const std::string&) { return "TEXT"; }
 const char* TypeName(core::Strategy) { return "S1|S2|S3"; }
 const char* TypeName(Mode) { return "lockstep|realtime"; }
+const char* TypeName(transport::RosDistro) { return "humble|iron|jazzy|rolling"; }
 const char* TypeName(double) { return "NUMBER"; }
 const char* TypeName(std::chrono::milliseconds) { return "SECONDS"; }
 template <class Integer, class = std::enable_if_t<std::is_integral_v<Integer>>>
@@ -45,6 +47,9 @@ const char* TypeName(Integer) {
 void FromText(const std::string& text, std::string& value) { value = text; }
 void FromText(const std::string& text, core::Strategy& value) { value = core::ParseStrategy(text); }
 void FromText(const std::string& text, Mode& value) { value = ParseMode(text); }
+void FromText(const std::string& text, transport::RosDistro& value) {
+  value = transport::ParseRosDistro(text);
+}
 template <class Number>
 void FromNumberText(const std::string& text, Number& value, const char* what) {
   // from_chars takes no sign or space in front, so "-3" is refused for an unsigned number

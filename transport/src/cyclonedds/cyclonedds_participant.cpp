@@ -2,7 +2,9 @@
 // and the generated conversions that includes a Cyclone header.
 #include <dds/dds.h>
 
+#include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -62,9 +64,9 @@ struct QosDeleter {
 };
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
-QosPtr EndpointQos(const Qos& qos, std::string_view dds_type_name) {
+QosPtr EndpointQos(const Qos& qos, std::string_view idl_name) {
   QosPtr result(dds_create_qos());
-  const std::string user_data = detail::RosEndpointUserData(dds_type_name);  // ROS 2's type hash
+  const std::string user_data = detail::RosEndpointUserData(idl_name);  // ROS 2's type hash
   if (!user_data.empty()) dds_qset_userdata(result.get(), user_data.data(), user_data.size());
   dds_qset_reliability(result.get(),
                        qos.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
@@ -113,6 +115,15 @@ class IncompatibleQosCount {
   std::atomic<std::int32_t> count_{0};
 };
 
+/// The GUID Cyclone announces for an entity.
+Guid GuidOf(dds_entity_t entity) {
+  dds_guid_t guid{};
+  Check(dds_get_guid(entity, &guid), "dds_get_guid");
+  Guid result;
+  std::copy(std::begin(guid.v), std::end(guid.v), result.begin());
+  return result;
+}
+
 struct ListenerDeleter {
   void operator()(dds_listener_t* listener) const { dds_delete_listener(listener); }
 };
@@ -138,7 +149,7 @@ class CycloneWriter final : public detail::WriterBackend {
     publisher_ = Entity(Check(dds_create_publisher(participant, PartitionQos(qos).get(), nullptr),
                               "dds_create_publisher for " + where));
     writer_ = Entity(Check(dds_create_writer(publisher_.get(), topic_.get(),
-                                             EndpointQos(qos, type.dds_type_name).get(), nullptr),
+                                             EndpointQos(qos, type.idl_name).get(), nullptr),
                            "dds_create_writer on " + where + " with QoS " + Describe(qos)));
   }
 
@@ -166,6 +177,8 @@ class CycloneWriter final : public detail::WriterBackend {
     return {static_cast<std::int32_t>(matched.current_count), incompatible_qos_.Add(incompatible)};
   }
 
+  Guid guid() const override { return GuidOf(writer_.get()); }
+
  private:
   mutable IncompatibleQosCount incompatible_qos_;
   const CycloneType& type_;
@@ -189,9 +202,8 @@ class CycloneReader final : public detail::ReaderBackend {
                                "dds_create_subscriber for " + where));
     ListenerPtr listener(dds_create_listener(notifier_.get()));
     dds_lset_data_available(listener.get(), &CycloneReader::OnDataAvailable);
-    const dds_entity_t reader =
-        dds_create_reader(subscriber_.get(), topic_.get(),
-                          EndpointQos(qos, type.dds_type_name).get(), listener.get());
+    const dds_entity_t reader = dds_create_reader(
+        subscriber_.get(), topic_.get(), EndpointQos(qos, type.idl_name).get(), listener.get());
     reader_ = Entity(Check(reader, "dds_create_reader on " + where + " with QoS " + Describe(qos)));
   }
 
@@ -224,6 +236,8 @@ class CycloneReader final : public detail::ReaderBackend {
     return {static_cast<std::int32_t>(matched.current_count), incompatible_qos_.Add(incompatible)};
   }
 
+  Guid guid() const override { return GuidOf(reader_.get()); }
+
  private:
   // Runs on a Cyclone thread: only wakes the participant's Dispatch().
   static void OnDataAvailable(dds_entity_t /*reader*/, void* notifier) {
@@ -241,12 +255,16 @@ class CycloneReader final : public detail::ReaderBackend {
 class CycloneParticipant final : public Participant {
  public:
   explicit CycloneParticipant(const ParticipantOptions& options) : Participant(options) {
+    QosPtr qos(dds_create_qos());
+    const std::string user_data = detail::RosParticipantUserData();
+    dds_qset_userdata(qos.get(), user_data.data(), user_data.size());
     participant_ =
-        Entity(Check(dds_create_participant(options.domain_id, nullptr, nullptr),
+        Entity(Check(dds_create_participant(options.domain_id, qos.get(), nullptr),
                      "dds_create_participant on domain " + std::to_string(options.domain_id)));
   }
 
   std::string_view backend_name() const override { return "cyclonedds"; }
+  Guid guid() const override { return GuidOf(participant_.get()); }
 
  protected:
   std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,

@@ -14,6 +14,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -98,8 +100,8 @@ dds::SubscriberQos SubscriberQosFor(const Qos& qos) {
 }
 
 template <class EndpointQos>
-EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos, std::string_view dds_type_name) {
-  const std::string user_data = detail::RosEndpointUserData(dds_type_name);  // ROS 2's type hash
+EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos, std::string_view idl_name) {
+  const std::string user_data = detail::RosEndpointUserData(idl_name);  // ROS 2's type hash
   result.user_data().data_vec({user_data.begin(), user_data.end()});
   result.reliability().kind = qos.reliability == Reliability::kReliable
                                   ? dds::RELIABLE_RELIABILITY_QOS
@@ -109,6 +111,15 @@ EndpointQos EndpointQosFor(EndpointQos result, const Qos& qos, std::string_view 
                                  : dds::VOLATILE_DURABILITY_QOS;
   result.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   result.history().depth = qos.depth;
+  return result;
+}
+
+/// A Fast DDS GUID as RTPS orders it: the prefix, then the entity id.
+Guid GuidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  Guid result;
+  const auto after_prefix =
+      std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), result.begin());
+  std::copy(std::begin(guid.entityId.value), std::end(guid.entityId.value), after_prefix);
   return result;
 }
 
@@ -150,6 +161,8 @@ class Core {
     factory->load_profiles();
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
+    const std::string user_data = detail::RosParticipantUserData();
+    qos.user_data().data_vec({user_data.begin(), user_data.end()});
     if (!options.shared_memory) {
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports = {
@@ -181,7 +194,9 @@ class Core {
       return found->second;
     }
     if (registered_types_.insert(std::string(type.dds_type_name)).second) {
-      dds::TypeSupport support(type.create_type_support());
+      eprosima::fastdds::dds::TopicDataType* vendor_type = type.create_type_support();
+      vendor_type->setName(std::string(type.dds_type_name).c_str());  // `//@dds_type_name`
+      dds::TypeSupport support(vendor_type);
       CheckReturn(support.register_type(participant_),
                   "register_type " + std::string(type.dds_type_name));
     }
@@ -208,7 +223,7 @@ class FastDdsWriter final : public detail::WriterBackend {
     publisher_ = core_->participant()->create_publisher(PublisherQosFor(qos));
     if (publisher_ == nullptr) Fail("create_publisher for topic '" + topic + "'");
     writer_ = publisher_->create_datawriter(
-        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos, type.dds_type_name));
+        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos, type.idl_name));
     if (writer_ == nullptr) {
       Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
     }
@@ -232,6 +247,8 @@ class FastDdsWriter final : public detail::WriterBackend {
                 "get_offered_incompatible_qos_status");
     return {matched.current_count, static_cast<std::int32_t>(incompatible.total_count)};
   }
+
+  Guid guid() const override { return GuidOf(writer_->guid()); }
 
  private:
   std::shared_ptr<Core> core_;
@@ -264,7 +281,7 @@ class FastDdsReader final : public detail::ReaderBackend {
     subscriber_ = core_->participant()->create_subscriber(SubscriberQosFor(qos));
     if (subscriber_ == nullptr) Fail("create_subscriber for topic '" + topic + "'");
     reader_ = subscriber_->create_datareader(
-        dds_topic, EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos, type.dds_type_name), &listener_,
+        dds_topic, EndpointQosFor(dds::DATAREADER_QOS_DEFAULT, qos, type.idl_name), &listener_,
         dds::StatusMask::data_available());
     if (reader_ == nullptr) {
       Fail("create_datareader on topic '" + topic + "' with QoS " + Describe(qos));
@@ -298,6 +315,8 @@ class FastDdsReader final : public detail::ReaderBackend {
     return {matched.current_count, static_cast<std::int32_t>(incompatible.total_count)};
   }
 
+  Guid guid() const override { return GuidOf(reader_->guid()); }
+
  private:
   std::shared_ptr<Core> core_;
   const FastDdsType& type_;
@@ -313,6 +332,7 @@ class FastDdsParticipant final : public Participant {
       : Participant(options), core_(std::make_shared<Core>(options)) {}
 
   std::string_view backend_name() const override { return "fastdds"; }
+  Guid guid() const override { return GuidOf(core_->participant()->guid()); }
 
  protected:
   std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,

@@ -10,12 +10,13 @@
 
 namespace viewplan::transport::fastdds {
 
-/// Throws TransportError for a bounded sequence longer than its IDL bound.
+/// Throws TransportError for a bounded sequence or string longer than its IDL bound.
 void CheckBound(std::size_t length, std::size_t bound, const char* field);
 
 /// One wire type as Fast DDS sees it.
 struct FastDdsType {
-  std::string_view dds_type_name;
+  std::string_view idl_name;       // the plain type's kDdsTypeName: the table's key
+  std::string_view dds_type_name;  // registered under this name: mostly the same
   eprosima::fastdds::dds::TopicDataType* (*create_type_support)();
   void* (*create_sample)();  // a fastddsgen-generated object
   void (*destroy_sample)(void* sample);
@@ -23,7 +24,7 @@ struct FastDdsType {
   void (*from_vendor)(const void* sample, void* plain);
 };
 
-/// The type with this DDS type name, or nullptr (generated from idl/).
-const FastDdsType* FindFastDdsType(std::string_view dds_type_name);
+/// The type with this IDL name (a plain type's kDdsTypeName), or nullptr (generated from idl/).
+const FastDdsType* FindFastDdsType(std::string_view idl_name);
 
 }  // namespace viewplan::transport::fastdds

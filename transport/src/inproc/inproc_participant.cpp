@@ -2,6 +2,7 @@
 // partitions, reliability and durability request/offer, keep-last depth, transient-local
 // history), for tests and for running every service inside one process.
 #include <algorithm>
+#include <atomic>
 #include <deque>
 #include <list>
 #include <map>
@@ -70,6 +71,7 @@ class InProcessNetwork {
  public:
   std::mutex mutex;
   std::map<std::pair<std::uint32_t, std::string>, Topic> topics;
+  std::uint32_t participants_made = 0;  // numbers the participants' made-up GUIDs
 
   /// The topic, created on first use; throws if it exists with another type.
   Topic& TopicFor(std::uint32_t domain_id, const std::string& name, const PlainType& type) {
@@ -86,10 +88,26 @@ class InProcessNetwork {
 
 namespace {
 
+/// A made-up GUID in RTPS's layout: the participant's number in the last 4 bytes of the
+/// prefix, then an entity id (RTPS's entity kinds: 0xc1 participant, 0x03 writer, 0x04
+/// reader, each numbered from 1).
+Guid MadeUpGuid(std::uint32_t participant, std::uint32_t entity, std::uint8_t kind) {
+  Guid guid{};
+  guid[0] = 0x01;  // not a vendor's: vendor ids start the prefix and 0x01 0x0f is not one
+  guid[1] = 0x0f;
+  for (int i = 0; i < 4; ++i) {
+    guid[8 + i] = static_cast<std::uint8_t>(participant >> (24 - 8 * i));
+    if (i < 3) guid[12 + i] = static_cast<std::uint8_t>(entity >> (16 - 8 * i));
+  }
+  guid[15] = kind;
+  return guid;
+}
+
 class InProcessWriter final : public detail::WriterBackend {
  public:
-  InProcessWriter(std::shared_ptr<InProcessNetwork> network, Topic& topic, const Qos& qos)
-      : network_(std::move(network)), topic_(topic) {
+  InProcessWriter(std::shared_ptr<InProcessNetwork> network, Topic& topic, const Qos& qos,
+                  Guid guid)
+      : network_(std::move(network)), topic_(topic), guid_(guid) {
     endpoint_.qos = qos;
     std::lock_guard lock(network_->mutex);
     for (ReaderEndpoint* reader : topic_.readers) {
@@ -126,6 +144,8 @@ class InProcessWriter final : public detail::WriterBackend {
     return status;
   }
 
+  Guid guid() const override { return guid_; }
+
  private:
   bool Matches(const ReaderEndpoint& reader) const {
     return PartitionsIntersect(endpoint_.qos, reader.qos) &&
@@ -135,13 +155,14 @@ class InProcessWriter final : public detail::WriterBackend {
   std::shared_ptr<InProcessNetwork> network_;
   Topic& topic_;  // topics are never removed from the network's map
   WriterEndpoint endpoint_;
+  Guid guid_;
 };
 
 class InProcessReader final : public detail::ReaderBackend {
  public:
   InProcessReader(std::shared_ptr<InProcessNetwork> network, Topic& topic, const Qos& qos,
-                  std::shared_ptr<detail::DataNotifier> notifier)
-      : network_(std::move(network)), topic_(topic) {
+                  std::shared_ptr<detail::DataNotifier> notifier, Guid guid)
+      : network_(std::move(network)), topic_(topic), guid_(guid) {
     endpoint_.qos = qos;
     endpoint_.notifier = std::move(notifier);
     std::lock_guard lock(network_->mutex);
@@ -187,32 +208,41 @@ class InProcessReader final : public detail::ReaderBackend {
     return status;
   }
 
+  Guid guid() const override { return guid_; }
+
  private:
   std::shared_ptr<InProcessNetwork> network_;
   Topic& topic_;
   ReaderEndpoint endpoint_;
+  Guid guid_;
 };
 
 class InProcessParticipant final : public Participant {
  public:
   InProcessParticipant(std::shared_ptr<InProcessNetwork> network, ParticipantOptions options)
-      : Participant(std::move(options)), network_(std::move(network)) {}
+      : Participant(std::move(options)), network_(std::move(network)) {
+    std::lock_guard lock(network_->mutex);
+    number_ = ++network_->participants_made;
+  }
 
   std::string_view backend_name() const override { return "inproc"; }
+  Guid guid() const override { return MadeUpGuid(number_, 1, 0xc1); }
 
  protected:
   std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,
                                                              const PlainType& type,
                                                              const Qos& qos) override {
     Topic& entry = LockedTopic(topic, type);
-    return std::make_unique<InProcessWriter>(network_, entry, qos);
+    return std::make_unique<InProcessWriter>(network_, entry, qos,
+                                             MadeUpGuid(number_, ++endpoints_made_, 0x03));
   }
 
   std::unique_ptr<detail::ReaderBackend> CreateReaderBackend(const std::string& topic,
                                                              const PlainType& type,
                                                              const Qos& qos) override {
     Topic& entry = LockedTopic(topic, type);
-    return std::make_unique<InProcessReader>(network_, entry, qos, notifier());
+    return std::make_unique<InProcessReader>(network_, entry, qos, notifier(),
+                                             MadeUpGuid(number_, ++endpoints_made_, 0x04));
   }
 
  private:
@@ -222,6 +252,8 @@ class InProcessParticipant final : public Participant {
   }
 
   std::shared_ptr<InProcessNetwork> network_;
+  std::uint32_t number_ = 0;
+  std::atomic<std::uint32_t> endpoints_made_{0};
 };
 
 }  // namespace

@@ -28,7 +28,7 @@ template <class T>
 std::size_t CdrEnd(const T& value, std::size_t offset) {
   if constexpr (std::is_arithmetic_v<T>) {
     return AlignTo(offset, sizeof(T)) + sizeof(T);
-  } else if constexpr (std::is_same_v<T, std::string>) {
+  } else if constexpr (std::is_base_of_v<std::string, T>) {
     return AlignTo(offset, 4) + 4 + value.size() + 1;  // length, characters, NUL
   } else if constexpr (CdrStruct<T>) {
     ForEachField(value,

@@ -82,6 +82,7 @@ class FaultInjectingParticipant final : public Participant {
   FaultCounts counts() const;
   const FaultSpec& spec() const { return spec_; }
   std::string_view backend_name() const override { return inner_->backend_name(); }
+  Guid guid() const override { return inner_->guid(); }
 
  protected:
   std::unique_ptr<detail::WriterBackend> CreateWriterBackend(const std::string& topic,

@@ -16,11 +16,14 @@
 // A participant must outlive the writers and readers it created.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -89,6 +92,19 @@ struct ParticipantOptions {
   bool shared_memory = true;
 };
 
+/// A DDS entity's GUID as the vendor announces it in discovery: the 12-byte prefix of its
+/// participant, then the 4-byte entity id (RTPS order). In-process: unique, made up.
+using Guid = std::array<std::uint8_t, 16>;
+
+/// A writer or reader that a participant created or deleted (SetEndpointObserver).
+struct EndpointEvent {
+  enum class Kind { kWriter, kReader };
+  Kind kind = Kind::kWriter;
+  bool created = true;  ///< false: deleted
+  std::string topic;
+  Guid guid{};
+};
+
 /// What an endpoint knows about its peers.
 struct EndpointStatus {
   std::int32_t matched = 0;  ///< Peers currently matched.
@@ -100,7 +116,8 @@ namespace detail {
 
 /// How a backend handles a message type it does not know at compile time.
 struct PlainType {
-  const char* dds_type_name;
+  const char* dds_type_name;   // the IDL name, which the vendors' tables are keyed on
+  const char* wire_type_name;  // the DDS type name on the wire: mostly the same
   void* (*create)();
   void (*destroy)(void*);
   void (*copy)(const void* from, void* to);
@@ -110,7 +127,9 @@ struct PlainType {
 template <class T>
 const PlainType& PlainTypeOf() {
   static const PlainType kType{
-      T::kDdsTypeName, []() -> void* { return new T(); },
+      T::kDdsTypeName,
+      T::kWireTypeName,
+      []() -> void* { return new T(); },
       [](void* sample) { delete static_cast<T*>(sample); },
       [](const void* from, void* to) { *static_cast<T*>(to) = *static_cast<const T*>(from); },
       [](void* from, void* to) { *static_cast<T*>(to) = std::move(*static_cast<T*>(from)); }};
@@ -126,6 +145,7 @@ class WriterBackend {
   /// Writes `sample`, a pointer to the plain type the backend was created for.
   virtual void Write(const void* sample) = 0;
   virtual EndpointStatus Status() const = 0;
+  virtual Guid guid() const = 0;
 };
 
 class ReaderBackend {
@@ -134,6 +154,7 @@ class ReaderBackend {
   /// Moves the oldest unread sample into `sample` (the plain type); false when none.
   virtual bool Take(void* sample) = 0;
   virtual EndpointStatus Status() const = 0;
+  virtual Guid guid() const = 0;
 };
 
 /// Wakes Dispatch(); backends call Notify() from whatever thread data arrives on.
@@ -145,6 +166,28 @@ class DataNotifier {
 
 class Registry;  // readers with handlers, for Dispatch()
 struct ReaderState;
+
+/// The observer of a participant's endpoints (Participant::SetEndpointObserver), shared
+/// with the tickets that report a deletion.
+struct EndpointObserverSlot {
+  std::recursive_mutex mutex;  // an observer may create or delete an endpoint itself
+  std::function<void(const EndpointEvent&)> observer;
+  void Report(const EndpointEvent& event);
+};
+
+/// Held by a Writer or Reader: reports its creation when made, its deletion when it goes.
+class EndpointTicket {
+ public:
+  EndpointTicket() = default;
+  EndpointTicket(std::shared_ptr<EndpointObserverSlot> slot, EndpointEvent event);
+  EndpointTicket(EndpointTicket&&) noexcept = default;
+  EndpointTicket& operator=(EndpointTicket&& other) noexcept;
+  ~EndpointTicket();
+
+ private:
+  std::shared_ptr<EndpointObserverSlot> slot_;
+  EndpointEvent event_;
+};
 
 /// Stamps `info` if the message type carries viewplan's MessageInfo.
 template <class T>
@@ -182,15 +225,23 @@ class Writer {
 
   EndpointStatus Status() const { return backend_->Status(); }
   const std::string& topic() const { return topic_; }
+  Guid guid() const { return backend_->guid(); }
 
  private:
   friend class Participant;
-  Writer(std::string topic, std::string source, std::unique_ptr<detail::WriterBackend> backend)
-      : topic_(std::move(topic)), source_(std::move(source)), backend_(std::move(backend)) {}
+  Writer(std::string topic, std::string source, std::unique_ptr<detail::WriterBackend> backend,
+         detail::EndpointTicket ticket)
+      : topic_(std::move(topic)),
+        source_(std::move(source)),
+        backend_(std::move(backend)),
+        ticket_(std::move(ticket)) {}
 
   std::string topic_;
   std::string source_;
   std::unique_ptr<detail::WriterBackend> backend_;
+  // Declared after the backend, so it goes first: the deletion is reported just before the
+  // entity is deleted, as the rmw layers update the graph.
+  detail::EndpointTicket ticket_;
   std::uint64_t last_sequence_ = 0;
 };
 
@@ -204,6 +255,7 @@ struct ReaderState {
 
   std::string topic;
   std::unique_ptr<ReaderBackend> backend;
+  EndpointTicket ticket;  // after the backend, so it goes first (as Writer::ticket_)
   /// Called by Dispatch() with each sample (a pointer to the plain type); may be empty.
   std::function<void(const void*)> handler;
   SamplePtr scratch;  // reused by Dispatch()
@@ -228,6 +280,7 @@ class Reader {
 
   EndpointStatus Status() const { return state_->backend->Status(); }
   const std::string& topic() const { return state_->topic; }
+  Guid guid() const { return state_->backend->guid(); }
 
  private:
   friend class Participant;
@@ -248,8 +301,10 @@ class Participant {
   /// (e.g. the topic exists in this participant with another type).
   template <class T>
   Writer<T> CreateWriter(const std::string& topic, const Qos& qos) {
-    return Writer<T>(topic, options_.name,
-                     CreateWriterBackend(topic, detail::PlainTypeOf<T>(), qos));
+    CheckWireType(detail::PlainTypeOf<T>());
+    auto backend = CreateWriterBackend(topic, detail::PlainTypeOf<T>(), qos);
+    detail::EndpointTicket ticket = Announce(EndpointEvent::Kind::kWriter, topic, backend->guid());
+    return Writer<T>(topic, options_.name, std::move(backend), std::move(ticket));
   }
 
   /// A reader of T on `topic`. With a handler, Dispatch() calls it for each sample and
@@ -257,9 +312,11 @@ class Participant {
   template <class T>
   Reader<T> CreateReader(const std::string& topic, const Qos& qos,
                          std::function<void(const T&)> on_sample = nullptr) {
+    CheckWireType(detail::PlainTypeOf<T>());
     auto state = std::make_shared<detail::ReaderState>(
         topic, CreateReaderBackend(topic, detail::PlainTypeOf<T>(), qos),
         detail::SamplePtr(new T(), detail::PlainTypeOf<T>().destroy));
+    state->ticket = Announce(EndpointEvent::Kind::kReader, topic, state->backend->guid());
     if (on_sample) {
       state->handler = [handler = std::move(on_sample)](const void* sample) {
         handler(*static_cast<const T*>(sample));
@@ -280,6 +337,13 @@ class Participant {
   const ParticipantOptions& options() const { return options_; }
   /// "cyclonedds", "fastdds" or "inproc".
   virtual std::string_view backend_name() const = 0;
+  /// The participant's own GUID (its entity id is RTPS's participant id, 0x000001c1).
+  virtual Guid guid() const = 0;
+
+  /// Calls `observer` (on the thread that creates or deletes it) for every writer and
+  /// reader of this participant created or deleted from now on; nullptr stops it. For
+  /// ROS 2's graph (ros_graph.hpp). Not called for the endpoints that exist already.
+  void SetEndpointObserver(std::function<void(const EndpointEvent&)> observer);
 
  protected:
   explicit Participant(ParticipantOptions options);
@@ -299,9 +363,17 @@ class Participant {
   friend class FaultInjectingParticipant;
 
   void Register(const std::shared_ptr<detail::ReaderState>& state);
+  /// Two IDL types with one wire name (Humble's and Iron's ros_discovery_info) cannot both
+  /// be used in one participant: a vendor registers a type name once. Throws TransportError.
+  void CheckWireType(const detail::PlainType& type);
+  detail::EndpointTicket Announce(EndpointEvent::Kind kind, const std::string& topic, Guid guid);
 
   ParticipantOptions options_;
   std::shared_ptr<detail::Registry> registry_;
+  std::shared_ptr<detail::EndpointObserverSlot> endpoint_observer_ =
+      std::make_shared<detail::EndpointObserverSlot>();
+  std::mutex wire_types_mutex_;
+  std::map<std::string, std::string, std::less<>> wire_types_;  // wire name -> IDL name
 };
 
 namespace detail {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "viewplan/core/scenario.hpp"
+#include "viewplan/transport/ros_graph.hpp"
 
 namespace viewplan::services {
 
@@ -34,8 +35,12 @@ struct RunSettings {
   double rate_hz = 100.0;
   /// Lockstep: how long a service waits for an expected message before it reports it.
   std::chrono::milliseconds timeout{10000};
-  /// ROS 2 namespace of the standard topics (ros_outputs.hpp): rt/<namespace>/...
+  /// ROS 2 namespace of the standard topics (ros_outputs.hpp): rt/<namespace>/..., and of
+  /// the services' ROS 2 nodes.
   std::string ros_namespace = "/viewplan";
+  /// Whose layout of ros_discovery_info the services publish (transport/ros_graph.hpp):
+  /// Humble's 24-byte Gids or Iron's and later's 16.
+  transport::RosDistro ros_distro = transport::RosDistro::kJazzy;
   /// Cameras take their direction from rt/<ns>/camera/<name>/external_command
   /// (sensor_msgs/JointState) when one has come; the planners' commands still pace the run.
   bool accept_external_commands = false;
@@ -83,7 +88,10 @@ struct RunSettings {
     visit("rate", self.rate_hz, "real-time mode: instants per second");
     visit("timeout", self.timeout, "lockstep: seconds a service waits for an expected message");
     visit("ros-namespace", self.ros_namespace,
-          "namespace of the ROS 2 topics (rt/<namespace>/...), see docs/ros2.md");
+          "namespace of the ROS 2 topics (rt/<namespace>/...) and nodes, see docs/ros2.md");
+    visit("ros-distro", self.ros_distro,
+          "ROS 2 release whose ros_discovery_info layout the services' nodes are announced in "
+          "(Humble's Gids are 24 bytes, later ones' 16), see docs/ros2.md");
     visit("accept-external-commands,external-commands", self.accept_external_commands,
           "cameras take pan/tilt from ROS 2 (rt/<ns>/camera/<name>/external_command, "
           "sensor_msgs/JointState) once one has come; see docs/ros2.md");
@@ -114,6 +122,9 @@ std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
 /// A service's name as a file name: "camera/wide" -> "camera-wide" (its log, its timing
 /// file, its DDS Security identity).
 std::string ServiceFileStem(const std::string& service);
+
+/// A service's ROS 2 node name: "camera/wide" -> "camera_wide" (docs/ros2.md).
+std::string RosNodeNameOf(const std::string& service);
 
 /// <timing_dir>/<service>.csv, "camera/wide" -> "camera-wide.csv"; empty without a dir.
 std::string TimingPath(const RunSettings& settings, const std::string& service);

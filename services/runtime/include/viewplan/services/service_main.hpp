@@ -3,11 +3,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
 
@@ -24,5 +27,14 @@ void AddRunOptions(CLI::App& app, ProcessOptions& options);
 /// the service `name` (MakeService) until the supervisor stops it or SIGINT/SIGTERM, and
 /// returns the process exit code (service.hpp's ExitCode, or 128 + signal).
 int RunServiceProcess(const std::string& name, const ProcessOptions& options);
+
+/// What a service process and a service thread of an in-process run share: on
+/// `participant`, the faults the settings ask for (RunFaults, which may wrap it), the
+/// service's ROS 2 node (transport/ros_graph.hpp: every endpoint created after it is the
+/// node's), the service `name` (MakeService) and its loop (RunService). Returns RunService's
+/// exit code; throws what they throw.
+int RunServiceOn(std::unique_ptr<transport::Participant>& participant, const std::string& name,
+                 const RunSettings& settings, const std::string& out_dir,
+                 const std::atomic<bool>& stop, const std::atomic<int>& signal_number);
 
 }  // namespace viewplan::services
