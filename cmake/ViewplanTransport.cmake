@@ -11,6 +11,7 @@ function(viewplan_add_transport target)
     ${src}/transport.cpp
     ${src}/faults.cpp
     ${src}/ros_user_data.cpp
+    ${src}/ros_discovery.cpp
     ${src}/inproc/inproc_participant.cpp
     ${src}/${VIEWPLAN_DDS}/${VIEWPLAN_DDS}_participant.cpp
     ${VIEWPLAN_WIRE_CONVERSIONS})

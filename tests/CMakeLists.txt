@@ -77,6 +77,12 @@ target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # ---------------------------------------------------------------- transport
+add_executable(ros_discovery_test transport/ros_discovery_test.cpp)
+target_link_libraries(ros_discovery_test PRIVATE viewplan::transport GTest::gtest_main)
+viewplan_set_warnings(ros_discovery_test)
+add_test(NAME transport_ros_discovery COMMAND ros_discovery_test)
+set_tests_properties(transport_ros_discovery PROPERTIES LABELS unit TIMEOUT 30)
+
 add_executable(transport_contract_test transport/transport_contract_test.cpp)
 target_link_libraries(transport_contract_test
   PRIVATE viewplan_test_support viewplan::ros_graph GTest::gtest_main)
@@ -423,6 +429,16 @@ if(EXISTS "${ros2_interfaces}")
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/ros2_graph_test.sh"
               "${paper_dynamic}" ${domain} ${graph_checkers} -- ${graph_runs})
     set_tests_properties(ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
+
+    # ROS 2's discovery variables honoured by the same runs (root: ip netns): LOCALHOST
+    # with ROS_DOMAIN_ID in a network namespace with only loopback up, and OFF.
+    viewplan_test_domain(domain)
+    add_test(NAME ros2_discovery_settings
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/ros_discovery_settings.sh"
+              "$<TARGET_FILE:ros2_graph_check_jazzy>" "${paper_dynamic}" ${domain} ${domain}
+              ${graph_runs})
+    set_tests_properties(ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
+                         TIMEOUT 400)
   endif()
 else()
   message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")

@@ -39,6 +39,7 @@
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
+#include "viewplan/transport/ros_discovery.hpp"
 #include "viewplan/transport/transport.hpp"
 
 extern char** environ;
@@ -213,6 +214,7 @@ int Run(const CommonOptions& common, std::optional<std::uint32_t> domain,
         const std::vector<std::string>& bin_dir_for, bool no_report, bool quiet) {
   services::SupervisorOptions options;
   try {
+    if (!domain) domain = viewplan::transport::RosDomainIdFromEnvironment();  // docs/ros2.md
     options = RunOptionsFrom(common, domain, bin_dir_for, quiet);
   } catch (const std::exception& error) {
     std::cerr << "viewplan run: " << error.what() << "\n";
@@ -371,7 +373,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunCommand& run) {
   AddCommon(*command, run.common, services::RunCommandSettings());
   command
       ->add_option("--domain", run.domain,
-                   "DDS domain id (0-232); default: a free one in 70-101, held while running")
+                   "DDS domain id (0-232); default: ROS_DOMAIN_ID, else a free one in 70-101, "
+                   "held while running")
       ->check(CLI::Range(0, 232));
   command->add_option("--out", run.common.out_dir,
                       "results folder (default results/<scenario>-<strategy>-seed<N>)");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <type_traits>
 
@@ -87,6 +88,17 @@ std::string OptionNames(const char* name) {
   return options;
 }
 
+// The variable a service reads a setting from when its option is not given: VIEWPLAN_<NAME>,
+// or for the domain, ROS 2's ROS_DOMAIN_ID when VIEWPLAN_DOMAIN is not set (docs/ros2.md).
+std::string EnvironmentNameOf(const std::string& setting) {
+  const std::string own = EnvironmentName(setting);
+  if (setting == "domain" && std::getenv(own.c_str()) == nullptr) {
+    const char* ros = std::getenv("ROS_DOMAIN_ID");
+    if (ros != nullptr && *ros != '\0') return "ROS_DOMAIN_ID";
+  }
+  return own;
+}
+
 bool Wanted(const SettingNames& names, const char* name) {
   return std::find(names.begin(), names.end(), Primary(name)) != names.end();
 }
@@ -143,7 +155,7 @@ void AddSettingOptions(CLI::App& app, RunSettings& settings, const SettingNames&
           help);
       added->type_name(TypeName(member))->default_str(ToText(member));
     }
-    if (from_environment) added->envname(EnvironmentName(Primary(name)));
+    if (from_environment) added->envname(EnvironmentNameOf(Primary(name)));
   });
 }
 

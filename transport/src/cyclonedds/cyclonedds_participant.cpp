@@ -1,18 +1,22 @@
 // The transport on Eclipse Cyclone DDS 0.10 (C API). The only file besides type_support.hpp
 // and the generated conversions that includes a Cyclone header.
 #include <dds/dds.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "cyclonedds/type_support.hpp"
 #include "ros_user_data.hpp"
+#include "viewplan/transport/ros_discovery.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::transport {
@@ -252,9 +256,61 @@ class CycloneReader final : public detail::ReaderBackend {
   Entity reader_;
 };
 
+/// The configuration fragment for ROS 2's discovery settings, as rmw_cyclonedds writes it
+/// (Jazzy); empty where Cyclone's own defaults are what ROS 2 asks for.
+std::string DiscoveryFragment(const RosDiscovery& discovery) {
+  using Range = RosDiscovery::Range;
+  const bool localhost = discovery.range == Range::kLocalhost;
+  const bool peers =
+      (discovery.range == Range::kSubnet || localhost) && !discovery.static_peers.empty();
+  const bool no_multicast = localhost || discovery.range == Range::kOff;
+  if (!localhost && !peers && !no_multicast) return "";
+  std::string xml = "<CycloneDDS><Domain>";
+  if (no_multicast) xml += "<General><AllowMulticast>false</AllowMulticast></General>";
+  if (discovery.range == Range::kOff) {
+    // A tag no other process has: nobody is discovered, not even on this host.
+    xml += "<Discovery><ParticipantIndex>none</ParticipantIndex><Tag>ros_discovery_off_" +
+           std::to_string(::getpid()) + "</Tag>";
+  } else {
+    xml +=
+        "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+        "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>";
+  }
+  if (localhost || peers) {
+    xml += "<Peers>";
+    if (localhost) xml += "<Peer address=\"localhost\"/>";
+    for (const std::string& peer : discovery.static_peers)
+      xml += "<Peer address=\"" + peer + "\"/>";
+    xml += "</Peers>";
+  }
+  return xml + "</Discovery></Domain></CycloneDDS>";
+}
+
+/// Cyclone reads its configuration once per domain and process, when the domain is made:
+/// the first participant of a domain makes it with the discovery fragment, then
+/// CYCLONEDDS_URI (which may refine it: rmw_cyclonedds's order); later ones share it.
+/// The environment is the process's, so every participant asks for the same.
+void ConfigureDomain(std::uint32_t domain_id) {
+  const RosDiscovery discovery = RosDiscoveryForParticipant();
+  const std::string fragment = DiscoveryFragment(discovery);
+  if (fragment.empty()) return;
+  static std::mutex mutex;
+  static std::set<std::uint32_t> configured;  // their domain entities live until exit
+  std::lock_guard lock(mutex);
+  if (!configured.insert(domain_id).second) return;
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const std::string config = fragment + "," + (uri != nullptr ? uri : "");
+  const dds_entity_t domain = dds_create_domain(domain_id, config.c_str());
+  if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not: made already
+    Check(domain, "dds_create_domain " + std::to_string(domain_id) + " for " +
+                      RangeName(discovery.range) + " discovery");
+  }
+}
+
 class CycloneParticipant final : public Participant {
  public:
   explicit CycloneParticipant(const ParticipantOptions& options) : Participant(options) {
+    ConfigureDomain(options.domain_id);
     QosPtr qos(dds_create_qos());
     const std::string user_data = detail::RosParticipantUserData();
     dds_qset_userdata(qos.get(), user_data.data(), user_data.size());

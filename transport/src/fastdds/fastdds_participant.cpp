@@ -1,6 +1,8 @@
 // The transport on eProsima Fast DDS 2.9. The only file besides type_support.hpp and the
 // generated conversions that includes a Fast DDS header.
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -24,6 +26,7 @@
 
 #include "fastdds/type_support.hpp"
 #include "ros_user_data.hpp"
+#include "viewplan/transport/ros_discovery.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::transport {
@@ -131,6 +134,54 @@ const FastDdsType& TypeFor(const detail::PlainType& type) {
   return *found;
 }
 
+/// ROS 2's discovery settings on a participant's QoS, as rmw_fastrtps applies them (Jazzy).
+void ApplyDiscovery(const RosDiscovery& discovery, bool shared_memory,
+                    dds::DomainParticipantQos& qos) {
+  using Range = RosDiscovery::Range;
+  namespace rtps = eprosima::fastrtps::rtps;
+  auto& builtin = qos.wire_protocol().builtin;
+  if (discovery.range == Range::kOff || discovery.range == Range::kLocalhost) {
+    builtin.metatrafficMulticastLocatorList.clear();
+    // A unicast locator of the defaults, so that no multicast one is added for discovery.
+    builtin.metatrafficUnicastLocatorList.push_back(rtps::Locator_t());
+  }
+  if (discovery.range == Range::kOff) {  // nobody but this participant
+    qos.allocation().participants.initial = 1;
+    qos.allocation().participants.maximum = 1;
+    qos.allocation().participants.increment = 0;
+  }
+  if (discovery.range == Range::kLocalhost) {
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports.clear();
+    if (shared_memory) {
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    }
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->maxInitialPeersRange = 32;  // participants on this host it looks for, as rmw_fastrtps
+    qos.transport().user_transports.push_back(udp);
+  }
+  for (const std::string& peer : discovery.static_peers) {  // SUBNET and LOCALHOST only
+    const auto addresses = rtps::IPLocator::resolveNameDNS(peer);
+    if (addresses.first.empty()) {
+      throw TransportError("fastdds: ROS_STATIC_PEERS: cannot resolve '" + peer + "' (IPv4)");
+    }
+    rtps::Locator_t locator;  // no port: every participant's, up to maxInitialPeersRange
+    rtps::IPLocator::setIPv4(locator, *addresses.first.begin());
+    builtin.initialPeersList.push_back(locator);
+  }
+  if (discovery.range == Range::kLocalhost) {
+    rtps::Locator_t localhost;
+    rtps::IPLocator::setIPv4(localhost, "127.0.0.1");
+    builtin.initialPeersList.push_back(localhost);
+  }
+  if (discovery.range == Range::kSubnet && !builtin.initialPeersList.empty()) {
+    rtps::Locator_t multicast;  // announce on the multicast address as well
+    rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
+    builtin.initialPeersList.push_back(multicast);
+  }
+}
+
 constexpr std::uint32_t kMaxDomainId = 232;
 
 /// The DomainParticipant and its topics; writers and readers share it, so it is deleted
@@ -168,6 +219,7 @@ class Core {
       qos.transport().user_transports = {
           std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>()};
     }
+    ApplyDiscovery(RosDiscoveryForParticipant(), options.shared_memory, qos);
     participant_ = factory->create_participant(options.domain_id, qos);
     if (participant_ == nullptr) {
       Fail("create_participant on domain " + std::to_string(options.domain_id));
