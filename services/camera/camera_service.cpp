@@ -41,7 +41,7 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) { OnTruth(truth); })),
-      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::DefaultQos())),
+      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::TfQos())),
       ros_tf_static_(
           participant.CreateWriter<ros::TFMessage>(ros::kTfStaticTopic, ros::TfStaticQos())),
       ros_joints_(participant.CreateWriter<ros::JointState>(

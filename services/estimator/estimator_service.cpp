@@ -26,7 +26,7 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
           })),
       ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
           ros::Topic(settings.ros_namespace, "robot/pose"), ros::DefaultQos())),
-      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::DefaultQos())),
+      ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::TfQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
           ros::Topic(settings.ros_namespace, "markers/estimate"), ros::DefaultQos())) {
   WatchRosWriter(ros_pose_);

@@ -15,6 +15,9 @@
 //    its participant's GUID and those of that participant's own writers and readers (the
 //    rest of a Humble Gid zero), and they are all of that participant's endpoints but the
 //    one on ros_discovery_info.
+// 3. QoS as tf2 and RViz expect it (what discovery announces: reliability, durability):
+//    writers on rt/tf reliable and volatile, on rt/tf_static reliable and transient local,
+//    of markers and camera_info reliable.
 // It waits until it has seen every node and an endpoint of each type in kExpected, then
 // until nothing new came for 2 s, and prints what it found. Exit 0 if all is well.
 #include <dds/dds.h>
@@ -69,6 +72,8 @@ struct Endpoint {
   std::string topic;
   std::string type;
   std::string type_hash;  // as announced, "" for none
+  bool reliable = false;
+  bool transient_local = false;
 };
 
 struct Node {
@@ -151,6 +156,21 @@ void Remember(const Info& info, Graph& graph) {
   }
 }
 
+Endpoint EndpointOf(const dds_builtintopic_endpoint_t& endpoint, bool writer) {
+  Endpoint result{writer, endpoint.topic_name, endpoint.type_name,
+                  TypeHashIn(UserData(endpoint.qos))};
+  dds_reliability_kind_t reliability = DDS_RELIABILITY_BEST_EFFORT;
+  dds_duration_t blocking = 0;
+  dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
+  if (endpoint.qos != nullptr) {
+    dds_qget_reliability(endpoint.qos, &reliability, &blocking);
+    dds_qget_durability(endpoint.qos, &durability);
+  }
+  result.reliable = reliability == DDS_RELIABILITY_RELIABLE;
+  result.transient_local = durability == DDS_DURABILITY_TRANSIENT_LOCAL;
+  return result;
+}
+
 struct Readers {
   dds_entity_t participants, publications, subscriptions, discovery;
 };
@@ -164,8 +184,7 @@ int TakeEverything(const Readers& readers, Graph& graph) {
     taken += TakeAll<dds_builtintopic_endpoint_t>(
         writer ? readers.publications : readers.subscriptions,
         [&](const dds_builtintopic_endpoint_t& endpoint) {
-          graph.endpoints[GuidOf(endpoint.key)] = {writer, endpoint.topic_name, endpoint.type_name,
-                                                   TypeHashIn(UserData(endpoint.qos))};
+          graph.endpoints[GuidOf(endpoint.key)] = EndpointOf(endpoint, writer);
         });
   }
   taken += TakeAll<Info>(readers.discovery, [&](const Info& info) { Remember(info, graph); });
@@ -291,6 +310,60 @@ bool ReportNodes(const Graph& graph, const std::string& name_space,
   return good;
 }
 
+bool EndsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// What tf2_ros and RViz offer and ask for on the topics they use.
+struct ExpectedQos {
+  const char* what;
+  bool (*applies)(const std::string& topic);
+  enum class Durability { kVolatile, kTransientLocal, kEither } durability;
+};
+
+const ExpectedQos kExpectedQos[] = {
+    {"rt/tf: reliable, volatile", [](const std::string& t) { return t == "rt/tf"; },
+     ExpectedQos::Durability::kVolatile},
+    {"rt/tf_static: reliable, transient local",
+     [](const std::string& t) { return t == "rt/tf_static"; },
+     ExpectedQos::Durability::kTransientLocal},
+    {"markers: reliable",
+     [](const std::string& t) { return t.find("/markers/") != std::string::npos; },
+     ExpectedQos::Durability::kEither},
+    {"camera_info: reliable", [](const std::string& t) { return EndsWith(t, "/camera_info"); },
+     ExpectedQos::Durability::kEither},
+};
+
+bool QosAsExpected(const Endpoint& endpoint, const ExpectedQos& expected) {
+  switch (expected.durability) {
+    case ExpectedQos::Durability::kVolatile:
+      return endpoint.reliable && !endpoint.transient_local;
+    case ExpectedQos::Durability::kTransientLocal:
+      return endpoint.reliable && endpoint.transient_local;
+    case ExpectedQos::Durability::kEither:
+      return endpoint.reliable;
+  }
+  return false;
+}
+
+// Part 3: one line per kind of topic; false if a writer's QoS is not what tf2 or RViz expect.
+bool ReportQos(const Graph& graph) {
+  bool good = true;
+  for (const ExpectedQos& expected : kExpectedQos) {
+    int writers = 0, wrong = 0;
+    for (const auto& [guid, endpoint] : graph.endpoints) {
+      if (!endpoint.writer || !expected.applies(endpoint.topic)) continue;
+      ++writers;
+      if (!QosAsExpected(endpoint, expected)) ++wrong;
+    }
+    const bool ok = writers > 0 && wrong == 0;
+    good = good && ok;
+    std::cout << "qos " << expected.what << ": " << writers << " writer(s), " << wrong
+              << " otherwise: " << (ok ? "ok" : "FAIL") << "\n";
+  }
+  return good;
+}
+
 std::vector<std::string> Split(const std::string& list) {
   std::vector<std::string> names;
   std::stringstream stream(list);
@@ -353,6 +426,7 @@ int main(int argc, char** argv) {
   }
   const bool hashes_good = ReportTypeHashes(graph);
   const bool nodes_good = ReportNodes(graph, name_space, names);
+  const bool qos_good = ReportQos(graph);
   dds_delete(participant);
-  return hashes_good && nodes_good ? 0 : 1;
+  return hashes_good && nodes_good && qos_good ? 0 : 1;
 }

@@ -441,6 +441,19 @@ TEST(RosOutputs, NamespacesAreChecked) {
   EXPECT_EQ(ros::Topic("/viewplan", "robot/pose"), "rt/viewplan/robot/pose");
 }
 
+TEST(RosOutputs, TfQosIsTf2s) {
+  // tf2_ros: DynamicBroadcasterQoS (reliable, volatile, 100), StaticBroadcasterQoS
+  // (reliable, transient local, 1).
+  const transport::Qos tf = ros::TfQos(), tf_static = ros::TfStaticQos();
+  EXPECT_EQ(tf.reliability, transport::Reliability::kReliable);
+  EXPECT_EQ(tf.durability, transport::Durability::kVolatile);
+  EXPECT_EQ(tf.depth, 100);
+  EXPECT_EQ(tf_static.reliability, transport::Reliability::kReliable);
+  EXPECT_EQ(tf_static.durability, transport::Durability::kTransientLocal);
+  EXPECT_EQ(tf_static.depth, 1);
+  EXPECT_TRUE(tf.partitions.empty() && tf_static.partitions.empty());  // ROS 2 uses none
+}
+
 TEST(RosOutputs, CameraFramesComposeToTheModelsCameraPose) {
   // world -> base_footprint (heading) -> head -> camera_link (pan, tilt) -> optical must be
   // the camera pose the science core observes with.

@@ -88,11 +88,13 @@ std::string Topic(const std::string& ros_namespace, const std::string& name) {
 
 transport::Qos DefaultQos() { return transport::QosFor(transport::QosProfile::kRosDefault); }
 
-transport::Qos TfStaticQos() {
-  transport::Qos qos = transport::QosFor(transport::QosProfile::kLatched);
+transport::Qos TfQos() {
+  transport::Qos qos = transport::QosFor(transport::QosProfile::kRosDefault);
   qos.depth = 100;
   return qos;
 }
+
+transport::Qos TfStaticQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
 Matrix3d CameraLinkRotation(const core::ViewDirection& direction) {
   return core::RotationZ(direction.pan) * core::RotationY(-direction.tilt);

@@ -45,9 +45,12 @@ std::string Topic(const std::string& ros_namespace, const std::string& name);
 /// Throws std::invalid_argument unless `ros_namespace` is "/" + ROS name tokens.
 void CheckNamespace(const std::string& ros_namespace);
 
-/// ROS 2's default QoS (reliable, volatile, keep-last 10), and /tf_static's (reliable,
-/// transient-local, keep-last 1... deep enough for every static frame: 100).
+/// ROS 2's default QoS (reliable, volatile, keep-last 10).
 transport::Qos DefaultQos();
+/// /tf's as tf2_ros's TransformBroadcaster offers it: reliable, volatile, keep-last 100.
+transport::Qos TfQos();
+/// /tf_static's as tf2_ros's StaticTransformBroadcaster offers it: reliable,
+/// transient-local, keep-last 1, so each publisher's one sample must hold all its frames.
 transport::Qos TfStaticQos();
 
 /// head -> <cam>_camera_link: pan about z, then tilt (up is a negative pitch).
