@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy                                # results figures
   openssl iproute2 iptables     # DDS Security profiles; the network tests' namespaces and loss
+  python3-rosidl rosidl-tools rosidl-generator-c-cpp python3-ament-index  # ROS 2's IDL tooling,
+  librosidl-runtime-c-cpp-dev librcutils-dev                              # Humble's 3.3.1 (tests)
 )
 
 missing=()

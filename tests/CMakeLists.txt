@@ -460,3 +460,13 @@ add_test(NAME lint_ros2_interface_package_matches_idl
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/ros2/interface_package_test.py"
           "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint_ros2_interface_package_matches_idl PROPERTIES LABELS lint TIMEOUT 60)
+
+# ROS 2's own IDL tooling (Debian's python3-rosidl, rosidl-generator-c-cpp: Humble's 3.3.1)
+# on the interface package: rosidl's .msg -> IDL and parser against idl/, and its C
+# generator's code compiled and run. Debian's python3, where python3-rosidl is installed.
+if(EXISTS "${ros2_interfaces}")
+  add_test(NAME lint_ros2_rosidl_tooling
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ros2/rosidl_check.py"
+            "${PROJECT_SOURCE_DIR}" "${ros2_interfaces}")
+  set_tests_properties(lint_ros2_rosidl_tooling PROPERTIES LABELS lint TIMEOUT 120)
+endif()
