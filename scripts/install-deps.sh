@@ -13,6 +13,7 @@ packages=(
   openssl iproute2 iptables     # DDS Security profiles; the network tests' namespaces and loss
   python3-rosidl rosidl-tools rosidl-generator-c-cpp python3-ament-index  # ROS 2's IDL tooling,
   librosidl-runtime-c-cpp-dev librcutils-dev                              # Humble's 3.3.1 (tests)
+  python3-yaml                                                            # the viewer configs' test
 )
 
 missing=()

@@ -470,3 +470,9 @@ if(EXISTS "${ros2_interfaces}")
             "${PROJECT_SOURCE_DIR}" "${ros2_interfaces}")
   set_tests_properties(lint_ros2_rosidl_tooling PROPERTIES LABELS lint TIMEOUT 120)
 endif()
+
+# The RViz 2 and Foxglove configurations (ros2/) look at what a run publishes.
+add_test(NAME lint_ros2_viewer_configs
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ros2/viewer_config_test.py"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(lint_ros2_viewer_configs PROPERTIES LABELS lint TIMEOUT 60)
