@@ -82,7 +82,12 @@ int main(int argc, char** argv) {
     auto participant =
         transport::CreateDdsParticipant({static_cast<std::uint32_t>(domain), "echo_peer"});
     std::vector<std::unique_ptr<EchoBase>> echoes;
-#define VIEWPLAN_ECHO(Type) echoes.push_back(std::make_unique<Echo<Type>>(*participant, prefix));
+    // Not a renamed type: it shares its wire name with another, which one participant cannot
+    // use at once (Humble's ros_discovery_info; ros2_graph carries it across vendors).
+#define VIEWPLAN_ECHO(Type)                                               \
+  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) {      \
+    echoes.push_back(std::make_unique<Echo<Type>>(*participant, prefix)); \
+  }
     VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ECHO)
 #undef VIEWPLAN_ECHO
     std::printf("echo_peer (%s): echoing %zu types on domain %ld under %s\n",

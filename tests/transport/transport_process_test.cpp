@@ -125,9 +125,12 @@ class EchoPeerTest : public ::testing::Test {
 };
 
 TEST_F(EchoPeerTest, EveryWireTypeTravelsToThePeerAndBackUnchanged) {
-#define VIEWPLAN_ECHOED(Type) \
-  ExpectEchoed<Type>();       \
-  if (HasFatalFailure()) return;
+  // The peer echoes every type but a renamed one (echo_peer.cpp says why).
+#define VIEWPLAN_ECHOED(Type)                                        \
+  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) { \
+    ExpectEchoed<Type>();                                            \
+    if (HasFatalFailure()) return;                                   \
+  }
   VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ECHOED)
 #undef VIEWPLAN_ECHOED
 }
