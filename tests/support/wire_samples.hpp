@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -115,6 +116,13 @@ std::string ToText(const T& value) {
     }
     return text + "]";
   }
+}
+
+/// Whether T goes on the wire under another type's name (`//@dds_type_name`: Humble's
+/// ros_discovery_info), so that one participant cannot use it beside that type.
+template <class T>
+constexpr bool IsRenamed() {
+  return std::string_view(T::kWireTypeName) != T::kDdsTypeName;
 }
 
 /// "viewplan_msgs/msg/Tick": a topic-name-safe label of a wire type.

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     // Not a renamed type: it shares its wire name with another, which one participant cannot
     // use at once (Humble's ros_discovery_info; ros2_graph carries it across vendors).
 #define VIEWPLAN_ECHO(Type)                                               \
-  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) {      \
+  if (!viewplan::testing::IsRenamed<Type>()) {                            \
     echoes.push_back(std::make_unique<Echo<Type>>(*participant, prefix)); \
   }
     VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ECHO)

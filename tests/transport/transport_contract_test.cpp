@@ -82,9 +82,9 @@ TEST_P(TransportContract, EveryWireTypeRoundTripsUnchanged) {
   auto receiver = MakeParticipant("receiver");
   // A renamed type shares its wire name with another one, which one participant cannot
   // use at once: it has its own test below.
-#define VIEWPLAN_ROUND_TRIP(Type)                                    \
-  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) { \
-    ExpectRoundTrip<Type>(*sender, *receiver);                       \
+#define VIEWPLAN_ROUND_TRIP(Type)              \
+  if (!testing::IsRenamed<Type>()) {           \
+    ExpectRoundTrip<Type>(*sender, *receiver); \
   }
   VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ROUND_TRIP)
 #undef VIEWPLAN_ROUND_TRIP

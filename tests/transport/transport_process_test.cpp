@@ -126,10 +126,10 @@ class EchoPeerTest : public ::testing::Test {
 
 TEST_F(EchoPeerTest, EveryWireTypeTravelsToThePeerAndBackUnchanged) {
   // The peer echoes every type but a renamed one (echo_peer.cpp says why).
-#define VIEWPLAN_ECHOED(Type)                                        \
-  if (std::string_view(Type::kWireTypeName) == Type::kDdsTypeName) { \
-    ExpectEchoed<Type>();                                            \
-    if (HasFatalFailure()) return;                                   \
+#define VIEWPLAN_ECHOED(Type)        \
+  if (!testing::IsRenamed<Type>()) { \
+    ExpectEchoed<Type>();            \
+    if (HasFatalFailure()) return;   \
   }
   VIEWPLAN_WIRE_FOR_EACH_TYPE(VIEWPLAN_ECHOED)
 #undef VIEWPLAN_ECHOED

@@ -261,10 +261,10 @@ class CycloneReader final : public detail::ReaderBackend {
 std::string DiscoveryFragment(const RosDiscovery& discovery) {
   using Range = RosDiscovery::Range;
   const bool localhost = discovery.range == Range::kLocalhost;
-  const bool peers =
-      (discovery.range == Range::kSubnet || localhost) && !discovery.static_peers.empty();
+  // RosDiscoveryFromEnvironment keeps static peers only where ROS 2 uses them.
+  const bool peers = !discovery.static_peers.empty();
   const bool no_multicast = localhost || discovery.range == Range::kOff;
-  if (!localhost && !peers && !no_multicast) return "";
+  if (!peers && !no_multicast) return "";  // SUBNET without peers, SYSTEM_DEFAULT
   std::string xml = "<CycloneDDS><Domain>";
   if (no_multicast) xml += "<General><AllowMulticast>false</AllowMulticast></General>";
   if (discovery.range == Range::kOff) {
