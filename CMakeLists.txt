@@ -47,6 +47,7 @@ message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 
 add_subdirectory(common)
 add_subdirectory(transport)
+add_subdirectory(mcap)
 add_subdirectory(services)
 add_subdirectory(tools)
 add_subdirectory(bench)

@@ -12,6 +12,7 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(VIEWPLAN_IDLGEN "${CMAKE_CURRENT_LIST_DIR}/viewplan_idlgen.py")
 set(VIEWPLAN_TYPEHASH "${CMAKE_CURRENT_LIST_DIR}/viewplan_typehash.py")  # imported by it
+set(VIEWPLAN_ROSMSG "${CMAKE_CURRENT_LIST_DIR}/viewplan_rosmsg.py")  # imported by it
 
 if(VIEWPLAN_DDS STREQUAL "cyclonedds")
   find_package(CycloneDDS 0.10 REQUIRED)
@@ -44,7 +45,7 @@ function(viewplan_add_wire_types)
     OUTPUT ${plain_headers} ${conversions}
     COMMAND Python3::Interpreter "${VIEWPLAN_IDLGEN}" --idl-root "${ARG_IDL_ROOT}"
             --plain-out "${gen}/plain" --${VIEWPLAN_DDS}-out "${conversions}" ${ARG_FILES}
-    DEPENDS "${VIEWPLAN_IDLGEN}" "${VIEWPLAN_TYPEHASH}" ${idl_paths}
+    DEPENDS "${VIEWPLAN_IDLGEN}" "${VIEWPLAN_TYPEHASH}" "${VIEWPLAN_ROSMSG}" ${idl_paths}
     COMMENT "viewplan_idlgen: plain C++ wire types and ${VIEWPLAN_DDS} conversions"
     VERBATIM)
   add_custom_target(${ARG_PREFIX}_headers DEPENDS ${plain_headers})

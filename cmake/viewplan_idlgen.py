@@ -31,6 +31,7 @@ import sys
 from dataclasses import dataclass, field
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import viewplan_rosmsg  # noqa: E402
 import viewplan_typehash  # noqa: E402
 
 PRIMITIVES = {
@@ -740,9 +741,10 @@ def write_ros_types(idl_files, structs, out_path):
     lines = [GENERATED.format(source="idl/"), "#pragma once", "", "#include <string_view>", ""]
     lines.append("namespace viewplan::wire {")
     lines.append("")
-    lines.append("/// A wire type's ROS 2 name and REP 2011 type hash (cmake/viewplan_typehash.py).")
+    lines.append("/// A wire type's ROS 2 name, REP 2011 type hash (cmake/viewplan_typehash.py) and")
+    lines.append("/// `ros2msg` schema: its .msg text and its dependencies' (cmake/viewplan_rosmsg.py).")
     lines.append("struct RosType {")
-    lines.append("  std::string_view dds_type_name, ros_type_name, type_hash;")
+    lines.append("  std::string_view dds_type_name, ros_type_name, type_hash, ros2msg;")
     lines.append("};")
     lines.append("")
     lines.append("inline constexpr RosType kRosTypes[] = {")
@@ -753,7 +755,9 @@ def write_ros_types(idl_files, structs, out_path):
             name = struct.idl_name
             hashed = viewplan_typehash.type_hash(struct, structs)
             lines.append(f'    {{"{name}", "{viewplan_typehash.ros_type_name(name)}",')
-            lines.append(f'     "{hashed}"}},')
+            schema = viewplan_rosmsg.ros2msg_schema(struct, structs, idl_files)
+            lines.append(f'     "{hashed}",')
+            lines.append(f'     R"msg({schema})msg"}},')
     lines.append("};")
     lines.append("")
     lines.append("/// The ROS 2 identity of one of these DDS type names; nullptr for another name.")

@@ -14,6 +14,7 @@ packages=(
   python3-rosidl rosidl-tools rosidl-generator-c-cpp python3-ament-index  # ROS 2's IDL tooling,
   librosidl-runtime-c-cpp-dev librcutils-dev                              # Humble's 3.3.1 (tests)
   python3-yaml                                                            # the viewer configs' test
+  nodejs                        # run.mcap's independent reader (tests/mcap/, npm packages below)
 )
 
 missing=()
@@ -22,16 +23,27 @@ for package in "${packages[@]}"; do
     missing+=("$package")
   fi
 done
+# Debian packages npm apart from nodejs; a Node.js from elsewhere (NodeSource's) brings its
+# own npm and conflicts with Debian's, so npm is asked for only when there is none.
+command -v npm >/dev/null || missing+=(npm)
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "install-deps: run as root or install sudo" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  echo "install-deps: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-sudo=""
-if [ "$(id -u)" -ne 0 ]; then
-  command -v sudo >/dev/null || { echo "install-deps: run as root or install sudo" >&2; exit 1; }
-  sudo="sudo"
+# The npm packages of tests/mcap/package.json (exact versions), into tests/mcap/node_modules:
+# the MCAP test's reader. Again only when one is missing or of another version.
+mcap_tests="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
+if ! node "$mcap_tests/installed.cjs" 2>/dev/null; then
+  echo "install-deps: npm packages for tests/mcap"
+  (cd "$mcap_tests" && npm install --no-package-lock --no-audit --no-fund --loglevel=error)
+  node "$mcap_tests/installed.cjs"
 fi
-echo "install-deps: installing ${missing[*]}"
-$sudo apt-get update -qq
-$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -77,6 +77,12 @@ target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # ---------------------------------------------------------------- transport
+add_executable(mcap_writer_test mcap/mcap_writer_test.cpp)
+target_link_libraries(mcap_writer_test PRIVATE viewplan::mcap viewplan::transport GTest::gtest_main)
+viewplan_set_warnings(mcap_writer_test)
+add_test(NAME mcap_writer COMMAND mcap_writer_test)
+set_tests_properties(mcap_writer PROPERTIES LABELS unit TIMEOUT 30)
+
 add_executable(ros_discovery_test transport/ros_discovery_test.cpp)
 target_link_libraries(ros_discovery_test PRIVATE viewplan::transport GTest::gtest_main)
 viewplan_set_warnings(ros_discovery_test)
@@ -383,6 +389,12 @@ if(EXISTS "${ros2_interfaces}")
               ${domain})
     set_tests_properties(ros2_topics_${strategy} PROPERTIES LABELS dds TIMEOUT 180)
   endforeach()
+  # A replay of a run's run.mcap, received by the same listener (tests/mcap/replay_test.sh).
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_replay
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay_test.sh"
+            "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
+  set_tests_properties(ros2_replay PROPERTIES LABELS dds TIMEOUT 180)
   add_executable(ros2_teleop ros2/ros2_teleop.cpp)
   target_link_libraries(ros2_teleop PRIVATE ros2ref_transport CLI11::CLI11)
   viewplan_set_warnings(ros2_teleop)
@@ -439,6 +451,14 @@ if(EXISTS "${ros2_interfaces}")
               ${graph_runs})
     set_tests_properties(ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
                          TIMEOUT 400)
+
+    # run.mcap of S1 and S3 runs of both vendors' builds, read in Node by @mcap/core and
+    # @foxglove's ROS 2 decoders, checked against the runs' CSVs (tests/mcap/).
+    viewplan_test_domain(domain)
+    add_test(NAME ros2_mcap_recording
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/mcap_recording_test.sh"
+              "${paper_dynamic}" ${domain} ${graph_runs})
+    set_tests_properties(ros2_mcap_recording PROPERTIES LABELS "${graph_labels}" TIMEOUT 300)
   endif()
 else()
   message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")

@@ -74,21 +74,22 @@ done
 # ------------------------------------------------------------------ who may do what
 # identity | topics it may publish | topics it may subscribe to (space-separated patterns;
 # "@sl"/"@ot" after a topic: only in that partition, as the S3 estimates are).
-# Every participant announces its ROS 2 node on ros_discovery_info (docs/ros2.md "Nodes").
+# Every participant announces its ROS 2 node on ros_discovery_info (docs/ros2.md "Nodes");
+# the recorder reads every ROS 2 topic for run.mcap (docs/ros2.md "Recording").
 status="rt/viewplan/run/status" control="rt/viewplan/run/control" graph="ros_discovery_info"
 rules=(
   "supervisor|$control $graph|$status"
-  "world|$status $graph rt/viewplan/world/tick rt/viewplan/world/truth $rt/robot/true_pose $rt/markers/truth|$control rt/viewplan/camera/wide/command rt/viewplan/camera/tele/command"
+  "world|$status $graph rt/viewplan/world/tick rt/viewplan/world/truth $rt/robot/true_pose $rt/markers/truth rt/clock|$control rt/viewplan/camera/wide/command rt/viewplan/camera/tele/command"
   "camera-wide|$status $graph rt/viewplan/camera/wide/measurement rt/tf rt/tf_static $rt/joint_states $rt/camera/wide/left/camera_info $rt/camera/wide/right/camera_info $rt/markers/camera/wide|$control rt/viewplan/camera/wide/command rt/viewplan/world/truth $rt/camera/wide/external_command"
   "camera-tele|$status $graph rt/viewplan/camera/tele/measurement rt/tf rt/tf_static $rt/joint_states $rt/camera/tele/left/camera_info $rt/camera/tele/right/camera_info $rt/markers/camera/tele|$control rt/viewplan/camera/tele/command rt/viewplan/world/truth $rt/camera/tele/external_command"
   "estimator|$status $graph rt/viewplan/estimate/coupled rt/viewplan/estimate/localization@sl rt/viewplan/estimate/tracker@ot $rt/robot/pose rt/tf $rt/markers/estimate|$control rt/viewplan/world/tick rt/viewplan/camera/wide/measurement rt/viewplan/camera/tele/measurement"
   "planner-sl|$status $graph rt/viewplan/camera/wide/command|$control rt/viewplan/estimate/localization@sl"
   "planner-ot|$status $graph rt/viewplan/camera/tele/command|$control rt/viewplan/estimate/tracker@ot"
   "planner-decide|$status $graph rt/viewplan/camera/wide/command rt/viewplan/camera/tele/command|$control rt/viewplan/estimate/coupled"
-  "recorder|$status $graph|$control rt/viewplan/world/truth rt/viewplan/camera/wide/command rt/viewplan/camera/tele/command rt/viewplan/camera/wide/measurement rt/viewplan/camera/tele/measurement rt/viewplan/estimate/coupled rt/viewplan/estimate/localization@sl rt/viewplan/estimate/tracker@ot"
+  "recorder|$status $graph|$control rt/viewplan/world/truth rt/viewplan/camera/wide/command rt/viewplan/camera/tele/command rt/viewplan/camera/wide/measurement rt/viewplan/camera/tele/measurement rt/viewplan/estimate/coupled rt/viewplan/estimate/localization@sl rt/viewplan/estimate/tracker@ot rt/tf rt/tf_static rt/clock $rt/*"
   # A ROS 2 viewer (RViz, a bag recorder): reads the standard topics and the graph, and
   # announces its own node, as every ROS 2 participant does.
-  "viewer|$graph|rt/tf rt/tf_static $rt/* $graph"
+  "viewer|$graph|rt/tf rt/tf_static rt/clock $rt/* $graph"
 )
 
 # <publish> or <subscribe> criteria for a list of patterns: one per partition.

@@ -45,19 +45,13 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
       ros_tf_static_(
           participant.CreateWriter<ros::TFMessage>(ros::kTfStaticTopic, ros::TfStaticQos())),
       ros_joints_(participant.CreateWriter<ros::JointState>(
-          ros::Topic(settings.ros_namespace, "joint_states"), ros::DefaultQos())),
+          ros::JointStatesTopic(settings.ros_namespace), ros::DefaultQos())),
       ros_left_info_(participant.CreateWriter<ros::CameraInfo>(
-          ros::Topic(settings.ros_namespace,
-                     std::string("camera/") + topics::CameraName(role) + "/left/camera_info"),
-          ros::DefaultQos())),
+          ros::CameraInfoTopic(settings.ros_namespace, role, true), ros::DefaultQos())),
       ros_right_info_(participant.CreateWriter<ros::CameraInfo>(
-          ros::Topic(settings.ros_namespace,
-                     std::string("camera/") + topics::CameraName(role) + "/right/camera_info"),
-          ros::DefaultQos())),
+          ros::CameraInfoTopic(settings.ros_namespace, role, false), ros::DefaultQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
-          ros::Topic(settings.ros_namespace,
-                     std::string("markers/camera/") + topics::CameraName(role)),
-          ros::DefaultQos())) {
+          ros::CameraMarkersTopic(settings.ros_namespace, role), ros::DefaultQos())) {
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_tf_static_);
   WatchRosWriter(ros_joints_);
@@ -68,9 +62,8 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
   ros_tf_static_.Write(frames);
   if (settings.accept_external_commands) {
     external_commands_.emplace(participant.CreateReader<ros::JointState>(
-        ros::Topic(settings.ros_namespace,
-                   std::string("camera/") + topics::CameraName(role) + "/external_command"),
-        ros::DefaultQos(), [this](const ros::JointState& command) { OnExternalCommand(command); }));
+        ros::ExternalCommandTopic(settings.ros_namespace, role), ros::DefaultQos(),
+        [this](const ros::JointState& command) { OnExternalCommand(command); }));
   }
 }
 
@@ -90,7 +83,7 @@ void CameraService::OnExternalCommand(const ros::JointState& command) {
   };
   if (!inside(pan, grid.pan_min_deg, grid.pan_max_deg) ||
       !inside(tilt, grid.tilt_min_deg, grid.tilt_max_deg)) {
-    Accept(ros::Topic(settings_.ros_namespace, "camera/" + camera + "/external_command"),
+    Accept(ros::ExternalCommandTopic(settings_.ros_namespace, role_),
            "no " + camera + "_pan and " + camera +
                "_tilt inside the head's limits (finite, in radians)");
     return;

@@ -25,10 +25,10 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
             OnMeasurement(role, measurement);
           })),
       ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
-          ros::Topic(settings.ros_namespace, "robot/pose"), ros::DefaultQos())),
+          ros::PoseTopic(settings.ros_namespace), ros::DefaultQos())),
       ros_tf_(participant.CreateWriter<ros::TFMessage>(ros::kTfTopic, ros::TfQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
-          ros::Topic(settings.ros_namespace, "markers/estimate"), ros::DefaultQos())) {
+          ros::EstimateMarkersTopic(settings.ros_namespace), ros::DefaultQos())) {
   WatchRosWriter(ros_pose_);
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_markers_);

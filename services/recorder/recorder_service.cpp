@@ -1,9 +1,12 @@
 #include "recorder_service.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "viewplan/services/camera_readers.hpp"
+#include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -18,6 +21,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) {
+            Recorded(topics::kTruth, topics::LockstepQos(), truth);
             if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
             InstantInputs* inputs = Pending(truth.instant);
             if (Keep(topics::kTruth, truth.instant, inputs ? &inputs->truth : nullptr)) {
@@ -35,8 +39,16 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
           [this](core::CameraRole role, const msg::StereoMeasurement& measurement) {
             OnMeasurement(role, measurement);
           })) {
-  const auto on_estimate = [this](const std::string& topic, std::uint8_t filter) {
-    return [this, topic, filter](const msg::Estimate& estimate) {
+  if (settings.record == Record::kMcap) {
+    mcap_.emplace((std::filesystem::path(out_dir) / "runs" /
+                   (RunName(settings.strategy, settings.seed) + ".mcap"))
+                      .string());
+    RecordRosOutputs(participant);
+  }
+  const auto on_estimate = [this](const std::string& topic, std::uint8_t filter,
+                                  const transport::Qos& qos) {
+    return [this, topic, filter, qos](const msg::Estimate& estimate) {
+      Recorded(topic, qos, estimate);
       if (!Accept(topic, checks_.Estimate(estimate, filter))) return;
       if (estimate.prior) return;  // the records are of the estimates after each instant
       InstantInputs* inputs = Pending(estimate.instant);
@@ -52,15 +64,37 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
   if (settings.strategy == core::Strategy::kS3) {
     localization_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
-        on_estimate(topics::kLocalizationEstimate, msg::Estimate_Constants::FILTER_LOCALIZATION)));
+        on_estimate(topics::kLocalizationEstimate, msg::Estimate_Constants::FILTER_LOCALIZATION,
+                    topics::LockstepQos({topics::kSelfLocalizationPartition}))));
     tracker_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kTrackerEstimate, topics::LockstepQos({topics::kObjectTrackingPartition}),
-        on_estimate(topics::kTrackerEstimate, msg::Estimate_Constants::FILTER_TRACKER)));
+        on_estimate(topics::kTrackerEstimate, msg::Estimate_Constants::FILTER_TRACKER,
+                    topics::LockstepQos({topics::kObjectTrackingPartition}))));
   } else {
     coupled_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kCoupledEstimate, topics::LockstepQos(),
-        on_estimate(topics::kCoupledEstimate, msg::Estimate_Constants::FILTER_COUPLED)));
+        on_estimate(topics::kCoupledEstimate, msg::Estimate_Constants::FILTER_COUPLED,
+                    topics::LockstepQos())));
   }
+}
+
+void RecorderService::RecordRosOutputs(transport::Participant& participant) {
+  ros::ForEachRosOutput(
+      settings_.ros_namespace, [&](const std::string& topic, const transport::Qos& qos, auto type) {
+        using T = typename decltype(type)::Type;
+        // Deeper than the writers' (as tf2's listener is, 100): /tf_static's depth is 1, and
+        // both cameras' samples must be kept until they are taken.
+        transport::Qos reader_qos = qos;
+        reader_qos.depth = std::max(qos.depth, 100);
+        ros_readers_.push_back(std::make_shared<transport::Reader<T>>(
+            participant.CreateReader<T>(topic, reader_qos, [this, topic, qos](const T& sample) {
+              Recorded(topic, qos, sample);  // the QoS offered, as rosbag2 records it
+            })));
+      });
+}
+
+void RecorderService::Stop() {
+  if (mcap_) mcap_->Finish();
 }
 
 RecorderService::InstantInputs* RecorderService::Pending(std::uint32_t instant) {
@@ -82,6 +116,7 @@ bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
 
 void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
   const std::string topic = topics::CameraCommand(role);
+  Recorded(topic, topics::LockstepQos(), command);
   if (!Accept(topic, checks_.Command(command, role))) return;
   InstantInputs* inputs = Pending(command.instant);
   auto* slot = inputs ? &inputs->command[role] : nullptr;
@@ -93,6 +128,7 @@ void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& c
 void RecorderService::OnMeasurement(core::CameraRole role,
                                     const msg::StereoMeasurement& measurement) {
   const std::string topic = topics::CameraMeasurement(role);
+  Recorded(topic, topics::LockstepQos(), measurement);
   if (!Accept(topic, checks_.Measurement(measurement, role))) return;
   InstantInputs* inputs = Pending(measurement.instant);
   auto* slot = inputs ? &inputs->measurement[role] : nullptr;

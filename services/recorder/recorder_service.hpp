@@ -5,9 +5,12 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "mcap_recording.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
@@ -34,6 +37,8 @@ class RecorderService final : public Service {
   /// files count such instants.
   void Poll(std::chrono::steady_clock::time_point now) override;
   std::optional<std::string> WaitingFor() const override;
+  /// Finishes run.mcap: at STOP, when every service has published all it will.
+  void Stop() override;
   int last_instant() const override { return static_cast<int>(files_.instants()) - 1; }
 
  private:
@@ -45,6 +50,13 @@ class RecorderService final : public Service {
     core::PerCamera<std::optional<msg::StereoMeasurement>> measurement;
     std::optional<std::chrono::steady_clock::time_point> estimated_at;
   };
+  /// Logs a sample of one of its inputs in run.mcap (when it records one).
+  template <class T>
+  void Recorded(const std::string& topic, const transport::Qos& qos, const T& sample) {
+    if (mcap_) mcap_->Add(topic, qos, sample);
+  }
+  /// Subscribes to every ROS 2 output of the services (ros::ForEachRosOutput) for run.mcap.
+  void RecordRosOutputs(transport::Participant& participant);
   void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
   void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
   /// The inputs of `instant`, or nullptr if it is recorded already.
@@ -82,6 +94,8 @@ class RecorderService final : public Service {
   std::optional<transport::Reader<msg::Estimate>> tracker_reader_;
   core::PerCamera<transport::Reader<msg::ViewCommand>> command_readers_;
   core::PerCamera<transport::Reader<msg::StereoMeasurement>> measurement_readers_;
+  std::optional<McapRecording> mcap_;
+  std::vector<std::shared_ptr<void>> ros_readers_;  // transport::Reader<T>s, for mcap_
 };
 
 }  // namespace viewplan::services

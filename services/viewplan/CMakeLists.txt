@@ -14,8 +14,8 @@ target_include_directories(viewplan_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(viewplan_supervisor PUBLIC viewplan::runtime)
 viewplan_set_warnings(viewplan_supervisor)
 
-add_executable(viewplan main.cpp bench_latency.cpp sweep.cpp bin_dirs.cpp)
-target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan
+add_executable(viewplan main.cpp bench_latency.cpp sweep.cpp replay.cpp bin_dirs.cpp)
+target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan viewplan::mcap
                                        ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
 viewplan_set_warnings(viewplan)

@@ -336,6 +336,9 @@ services::SupervisorOptions BenchRun(const LatencyBenchOptions& options, const f
   run.settings.strategy = services::ParseStrategy(options.strategy);
   run.settings.seed = 1;
   run.settings.mode = services::Mode::kRealtime;
+  // The services' path as measured before recordings existed: the recorder's ROS 2
+  // subscriptions would add a reader to every ROS 2 topic (docs/benchmarks.md).
+  run.settings.record = services::Record::kNone;
   run.settings.rate_hz = options.rate_hz;
   run.settings.timing_dir = (out / "timing").string();
   run.transport = services::TransportKind::kDds;

@@ -33,6 +33,7 @@
 #include "bench_latency.hpp"
 #include "bin_dirs.hpp"
 #include "process.hpp"
+#include "replay.hpp"
 #include "supervisor.hpp"
 #include "sweep.hpp"
 #include "viewplan/services/cli_parse.hpp"
@@ -417,6 +418,8 @@ struct CompareCommand {
 
 CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
   CLI::App* command = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
+  // Many runs, read for their means: no recording unless asked for.
+  compare.common.settings.record = services::Record::kNone;
   AddCommon(*command, compare.common, services::CompareCommandSettings());
   command->add_option("--seeds", compare.seeds, "seeds per strategy")
       ->check(CLI::Range(1, 100000))
@@ -452,6 +455,8 @@ int main(int argc, char** argv) {
 
   viewplan::cli::LatencyBenchOptions bench_options;
   CLI::App* latency = viewplan::cli::AddBenchLatencyCommand(app, bench_options);
+  viewplan::cli::ReplayOptions replay_options;
+  CLI::App* replay = viewplan::cli::AddReplayCommand(app, replay_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
@@ -460,6 +465,7 @@ int main(int argc, char** argv) {
     bench_options.bin_dir = SelfDirectory();
     return viewplan::cli::BenchLatency(bench_options, g_interrupted);
   }
+  if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
   if (*compare_command) {
     return Compare(compare.common, compare.strategies, compare.seeds, compare.first_seed,
                    compare.jobs);

@@ -22,11 +22,16 @@ WorldService::WorldService(transport::Participant& participant, const RunSetting
             OnCommand(role, command);
           })),
       ros_true_pose_(participant.CreateWriter<ros::PoseStamped>(
-          ros::Topic(settings.ros_namespace, "robot/true_pose"), ros::DefaultQos())),
+          ros::TruePoseTopic(settings.ros_namespace), ros::DefaultQos())),
       ros_truth_markers_(participant.CreateWriter<ros::MarkerArray>(
-          ros::Topic(settings.ros_namespace, "markers/truth"), ros::DefaultQos())) {
+          ros::TruthMarkersTopic(settings.ros_namespace), ros::DefaultQos())) {
   WatchRosWriter(ros_true_pose_);
   WatchRosWriter(ros_truth_markers_);
+  if (settings.mode == Mode::kLockstep) {
+    // Not watched for --ros-subscribers: a viewer does not subscribe to /clock, only a
+    // use_sim_time node does (the recorder, which subscribes to all, matches with the rest).
+    ros_clock_.emplace(participant.CreateWriter<ros::Clock>(ros::kClockTopic, ros::ClockQos()));
+  }
 }
 
 void WorldService::Start() {
@@ -80,6 +85,12 @@ void WorldService::Advance() {
   const bool last = index + 1 == world_.schedule().size();
   msg::GroundTruth truth_message = ToGroundTruth(truth);
   truth_message.header.stamp = StampFor(settings_, truth.instant);
+  // Lockstep: the simulation's clock moves first, so that a use_sim_time node has reached
+  // instant k when the data of k comes.
+  if (ros_clock_) {
+    ros::Clock clock{truth_message.header.stamp};
+    ros_clock_->Write(clock);
+  }
   truth_writer_.Write(truth_message);
   msg::Tick tick = ToTick(world_.schedule()[index], last);
   tick.header.stamp = truth_message.header.stamp;

@@ -48,6 +48,7 @@ class WorldService final : public Service {
   // ROS 2 (simulation only): the true head pose, landmarks and objects.
   transport::Writer<ros::PoseStamped> ros_true_pose_;
   transport::Writer<ros::MarkerArray> ros_truth_markers_;
+  std::optional<transport::Writer<ros::Clock>> ros_clock_;  // lockstep only: simulation time
 };
 
 }  // namespace viewplan::services

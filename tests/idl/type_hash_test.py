@@ -36,8 +36,9 @@ PUBLISHED = {
         "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e",
 }
 # Not among the upstream .msg files beside the checkout (ROS 2's middleware types, not
-# interfaces): checked against the published hashes above only.
-NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::")
+# interfaces; rosgraph_msgs/Clock, whose one field is the Time above): checked against the
+# published hashes above only, or not at all.
+NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::", "rosgraph_msgs::")
 STRING_IDL = "module std_msgs { module msg { module dds_ { @final struct String_ { string data; }; }; }; };\n"
 STRING_HASH = "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
 

@@ -8,6 +8,7 @@
 //                 [--rate 100] [--timeout 60]
 #include <CLI/CLI.hpp>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -83,7 +84,22 @@ struct Received {
   std::map<std::string, std::map<int, double>> joints;  // joint -> instant -> position
   std::map<std::string, Info> infos;
   std::map<std::string, Markers> markers;
+  // The instants of the pose samples in the order they came.
+  std::vector<int> pose_order, true_pose_order;
 };
+
+// Samples of one topic came in the order of their instants; with `every`, each instant
+// of the CSV came (a replay of a recording that holds them all).
+void CheckOrder(const std::vector<int>& order, const std::string& topic, int instants, bool every) {
+  Check(std::is_sorted(order.begin(), order.end()),
+        topic + ": " + std::to_string(order.size()) + " samples in the order of their instants");
+  if (!every) return;
+  const std::set<int> seen(order.begin(), order.end());
+  Check(static_cast<int>(seen.size()) == instants && !seen.empty() && *seen.begin() == 0 &&
+            *seen.rbegin() == instants - 1,
+        topic + ": every instant of the CSV (" + std::to_string(seen.size()) + " of " +
+            std::to_string(instants) + ")");
+}
 
 // The estimated and the true head pose, and the pose covariance, against the run's CSV.
 void CheckPoses(const Received& got, const std::vector<Row>& rows) {
@@ -240,6 +256,9 @@ int main(int argc, char** argv) {
   app.add_option("--namespace", ns, "ROS namespace of the run");
   app.add_option("--rate", rate, "the run's instant rate (lockstep stamps are k / rate)");
   app.add_option("--timeout", timeout_s, "seconds to wait for the run");
+  bool every = false;
+  app.add_flag("--every-instant", every,
+               "every instant's poses must come (a replay), not nearly all (a live run)");
   CLI11_PARSE(app, argc, argv);
 
   auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
@@ -263,9 +282,11 @@ int main(int argc, char** argv) {
   auto& markers = got.markers;
   auto r1 = participant->CreateReader<PoseCov>(topic("robot/pose"), ros, [&](const PoseCov& m) {
     poses[InstantOf(m.header.stamp, rate)] = m;
+    got.pose_order.push_back(InstantOf(m.header.stamp, rate));
   });
   auto r2 = participant->CreateReader<Pose>(topic("robot/true_pose"), ros, [&](const Pose& m) {
     true_poses[InstantOf(m.header.stamp, rate)] = m;
+    got.true_pose_order.push_back(InstantOf(m.header.stamp, rate));
   });
   auto r3 = participant->CreateReader<Tf>("rt/tf", ros, [&](const Tf& m) {
     for (const auto& t : m.transforms) edges.insert({t.header.frame_id, t.child_frame_id});
@@ -299,6 +320,8 @@ int main(int argc, char** argv) {
   const std::vector<Row> rows = ReadCsv(csv);
 
   CheckPoses(got, rows);
+  CheckOrder(got.pose_order, "robot/pose", static_cast<int>(rows.size()), every);
+  CheckOrder(got.true_pose_order, "robot/true_pose", static_cast<int>(rows.size()), every);
   CheckFramesAndCameras(got, rows);
   CheckMarkers(got);
   std::printf("%s: %d checks failed\n", failures == 0 ? "ros2_listener ok" : "ros2_listener FAILED",

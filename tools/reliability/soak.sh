@@ -13,6 +13,8 @@
 set -uo pipefail
 [ $# -eq 4 ] || { sed -n '7p' "$0" | sed 's/^# *//' >&2; exit 2; }
 viewplan=$1 minutes=$2 domain=$3 out=$4
+# No run.mcap: about 12 kB an instant, 2 GB for 30 minutes at 100 Hz; and the soak's
+# memory figures are of the processes as they were measured before recordings existed.
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$out" || exit 2
 rate=100
@@ -22,6 +24,7 @@ grep -q "steps: $steps" "$out/scenario.yaml" || { echo "soak: could not set walk
 
 "$viewplan" run --scenario "$out/scenario.yaml" --strategy S3 --mode realtime --rate "$rate" \
   --restarts 1000 --restart-delay 1 --domain "$domain" --out "$out/run" --no-figures --quiet \
+  --record none \
   >"$out/stdout" 2>"$out/stderr" &
 run=$!
 start=$(date +%s)

@@ -16,25 +16,7 @@ import sys
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "cmake"))
 import viewplan_idlgen  # noqa: E402
-
-MSG_TYPES = {
-    "boolean": "bool", "octet": "uint8", "char": "char", "short": "int16",
-    "unsigned short": "uint16", "long": "int32", "unsigned long": "uint32",
-    "long long": "int64", "unsigned long long": "uint64", "float": "float32",
-    "double": "float64",
-}
-
-
-def msg_type(ref, package):
-    if ref.kind == "string":
-        return "string"
-    if ref.kind == "primitive":
-        return MSG_TYPES[ref.name]
-    if ref.kind == "sequence":
-        return msg_type(ref.element, package) + "[]"
-    scope = ref.name.split("::")  # pkg::msg::dds_::Type_
-    owner, name = scope[0], scope[-1].rstrip("_")
-    return name if owner == package else f"{owner}/{name}"
+from viewplan_rosmsg import MSG_TYPES, msg_type  # noqa: E402
 
 
 def comments_of(path):

@@ -86,7 +86,25 @@ std::string Topic(const std::string& ros_namespace, const std::string& name) {
   return "rt" + ros_namespace + "/" + name;
 }
 
+std::string PoseTopic(const std::string& ns) { return Topic(ns, "robot/pose"); }
+std::string TruePoseTopic(const std::string& ns) { return Topic(ns, "robot/true_pose"); }
+std::string JointStatesTopic(const std::string& ns) { return Topic(ns, "joint_states"); }
+std::string TruthMarkersTopic(const std::string& ns) { return Topic(ns, "markers/truth"); }
+std::string EstimateMarkersTopic(const std::string& ns) { return Topic(ns, "markers/estimate"); }
+
+std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role) {
+  return Topic(ns, "markers/camera/" + Name(role));
+}
+std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left) {
+  return Topic(ns, "camera/" + Name(role) + (left ? "/left" : "/right") + "/camera_info");
+}
+std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role) {
+  return Topic(ns, "camera/" + Name(role) + "/external_command");
+}
+
 transport::Qos DefaultQos() { return transport::QosFor(transport::QosProfile::kRosDefault); }
+
+transport::Qos ClockQos() { return DefaultQos(); }
 
 transport::Qos TfQos() {
   transport::Qos qos = transport::QosFor(transport::QosProfile::kRosDefault);

@@ -53,4 +53,12 @@ Mode ParseMode(const std::string& name) {
 
 const char* ModeName(Mode mode) { return mode == Mode::kLockstep ? "lockstep" : "realtime"; }
 
+Record ParseRecord(const std::string& name) {
+  if (name == "mcap") return Record::kMcap;
+  if (name == "none") return Record::kNone;
+  throw std::invalid_argument("unknown recording '" + name + "' (mcap or none)");
+}
+
+const char* RecordName(Record record) { return record == Record::kMcap ? "mcap" : "none"; }
+
 }  // namespace viewplan::services

@@ -84,7 +84,9 @@ LoopOptions LoopOptionsFor(const std::string& name, const RunSettings& settings)
   loop.timeout = settings.timeout;
   loop.rate_hz = settings.rate_hz;
   loop.settings = &settings;
-  loop.ros_subscribers = settings.ros_subscribers;
+  // The recorder subscribes to every ROS 2 topic when it writes run.mcap: it is one more
+  // subscriber to wait for, so that the recording, too, holds the run from its first instant.
+  loop.ros_subscribers = settings.ros_subscribers + (settings.record == Record::kMcap ? 1 : 0);
   loop.timing_path = TimingPath(settings, name);
   return loop;
 }
@@ -201,6 +203,7 @@ class ServiceLoop {
       if (Said(msg::RunControl_Constants::STOP)) {
         // The run is over: now, off the hot path, the timing records go to their file.
         if (!options_.timing_path.empty()) service_.timing().WriteCsv(options_.timing_path);
+        service_.Stop();
         return kExitOk;
       }
       if (Said(msg::RunControl_Constants::ABORT)) {

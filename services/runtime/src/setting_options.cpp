@@ -18,6 +18,7 @@ namespace {
 std::string ToText(const std::string& value) { return value; }
 std::string ToText(core::Strategy value) { return core::StrategyName(value); }
 std::string ToText(Mode value) { return ModeName(value); }
+std::string ToText(Record value) { return RecordName(value); }
 std::string ToText(transport::RosDistro value) { return transport::RosDistroName(value); }
 std::string ToText(bool value) { return value ? "true" : "false"; }
 std::string ToText(double value) {
@@ -37,6 +38,7 @@ std::string ToText(Integer value) {
 const char* TypeName(const std::string&) { return "TEXT"; }
 const char* TypeName(core::Strategy) { return "S1|S2|S3"; }
 const char* TypeName(Mode) { return "lockstep|realtime"; }
+const char* TypeName(Record) { return "mcap|none"; }
 const char* TypeName(transport::RosDistro) { return "humble|iron|jazzy|rolling"; }
 const char* TypeName(double) { return "NUMBER"; }
 const char* TypeName(std::chrono::milliseconds) { return "SECONDS"; }
@@ -48,6 +50,7 @@ const char* TypeName(Integer) {
 void FromText(const std::string& text, std::string& value) { value = text; }
 void FromText(const std::string& text, core::Strategy& value) { value = core::ParseStrategy(text); }
 void FromText(const std::string& text, Mode& value) { value = ParseMode(text); }
+void FromText(const std::string& text, Record& value) { value = ParseRecord(text); }
 void FromText(const std::string& text, transport::RosDistro& value) {
   value = transport::ParseRosDistro(text);
 }
@@ -121,7 +124,7 @@ SettingNames RunCommandSettings() {
 }
 
 SettingNames CompareCommandSettings() {
-  return {"scenario", "mode", "rate", "timeout", "ros-namespace"};
+  return {"scenario", "mode", "rate", "timeout", "ros-namespace", "record"};
 }
 
 std::string EnvironmentName(const std::string& setting) {

@@ -16,6 +16,7 @@
 #include "viewplan/transport/transport.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "viewplan/wire/rosgraph_msgs/msg/Clock.hpp"
 #include "viewplan/wire/sensor_msgs/msg/CameraInfo.hpp"
 #include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
 #include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
@@ -30,6 +31,7 @@ using PoseWithCovarianceStamped = wire::geometry_msgs::msg::PoseWithCovarianceSt
 using JointState = wire::sensor_msgs::msg::JointState;
 using CameraInfo = wire::sensor_msgs::msg::CameraInfo;
 using MarkerArray = wire::visualization_msgs::msg::MarkerArray;
+using Clock = wire::rosgraph_msgs::msg::Clock;
 
 inline constexpr const char* kWorldFrame = "world";
 inline constexpr const char* kFootFrame = "base_footprint";
@@ -41,9 +43,21 @@ std::string EyeOpticalFrame(core::CameraRole role, bool left);  // "wide_left_op
 /// "rt/tf", "rt/tf_static" (no namespace, as ROS 2 has them), and "rt" + ns + "/" + name.
 inline constexpr const char* kTfTopic = "rt/tf";
 inline constexpr const char* kTfStaticTopic = "rt/tf_static";
+/// Simulation time, global as in ROS 2: the world's in lockstep runs, a replay's.
+inline constexpr const char* kClockTopic = "rt/clock";
 std::string Topic(const std::string& ros_namespace, const std::string& name);
 /// Throws std::invalid_argument unless `ros_namespace` is "/" + ROS name tokens.
 void CheckNamespace(const std::string& ros_namespace);
+
+// The topics of the table in docs/ros2.md, in namespace `ns`.
+std::string PoseTopic(const std::string& ns);             // robot/pose
+std::string TruePoseTopic(const std::string& ns);         // robot/true_pose
+std::string JointStatesTopic(const std::string& ns);      // joint_states
+std::string TruthMarkersTopic(const std::string& ns);     // markers/truth
+std::string EstimateMarkersTopic(const std::string& ns);  // markers/estimate
+std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role);
+std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left);
+std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role);
 
 /// ROS 2's default QoS (reliable, volatile, keep-last 10).
 transport::Qos DefaultQos();
@@ -52,6 +66,34 @@ transport::Qos TfQos();
 /// /tf_static's as tf2_ros's StaticTransformBroadcaster offers it: reliable,
 /// transient-local, keep-last 1, so each publisher's one sample must hold all its frames.
 transport::Qos TfStaticQos();
+/// /clock's: ROS 2's default (rclcpp's clock subscription, best effort and keep-last 1,
+/// matches it). Not keep-last 1: a writer that deep drops samples a reader has not yet
+/// acknowledged (Fast DDS did, 3 of 71 in a lockstep run), and a recording wants them all.
+transport::Qos ClockQos();
+
+template <class T>
+struct TypeTag {
+  using Type = T;
+};
+/// Every topic the services publish for ROS 2, once each, with its type and QoS:
+/// visit(topic, qos, TypeTag<Type>{}) (the recorder subscribes to all of them).
+template <class Visitor>
+void ForEachRosOutput(const std::string& ns, Visitor&& visit) {
+  visit(PoseTopic(ns), DefaultQos(), TypeTag<PoseWithCovarianceStamped>{});
+  visit(TruePoseTopic(ns), DefaultQos(), TypeTag<PoseStamped>{});
+  visit(std::string(kTfTopic), TfQos(), TypeTag<TFMessage>{});
+  visit(std::string(kTfStaticTopic), TfStaticQos(), TypeTag<TFMessage>{});
+  visit(std::string(kClockTopic), ClockQos(), TypeTag<Clock>{});
+  visit(JointStatesTopic(ns), DefaultQos(), TypeTag<JointState>{});
+  visit(TruthMarkersTopic(ns), DefaultQos(), TypeTag<MarkerArray>{});
+  visit(EstimateMarkersTopic(ns), DefaultQos(), TypeTag<MarkerArray>{});
+  for (core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
+    visit(CameraMarkersTopic(ns, role), DefaultQos(), TypeTag<MarkerArray>{});
+    for (bool left : {true, false}) {
+      visit(CameraInfoTopic(ns, role, left), DefaultQos(), TypeTag<CameraInfo>{});
+    }
+  }
+}
 
 /// head -> <cam>_camera_link: pan about z, then tilt (up is a negative pitch).
 core::Matrix3d CameraLinkRotation(const core::ViewDirection& direction);

@@ -18,6 +18,12 @@ enum class Mode {
   kRealtime,
 };
 
+/// What the recorder writes beside the run's CSVs (recorder/mcap_recording.hpp).
+enum class Record {
+  kMcap,  ///< DIR/runs/<strategy>-seed<N>.mcap: every ROS 2 topic it sees (docs/ros2.md)
+  kNone,  ///< the CSVs and the .json only
+};
+
 /// The scenario a run uses when none is named: the paper's dynamic one.
 inline constexpr const char* kDefaultScenarioPath =
     VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
@@ -58,6 +64,8 @@ struct RunSettings {
   /// Faults injected into what every service receives (transport/faults.hpp), e.g.
   /// "delay=0..20,reorder=0.1,duplicate=0.05,drop=0,seed=3"; empty: none.
   std::string faults;
+  /// What the recorder writes beside the CSVs.
+  Record record = Record::kMcap;
 
   /// The one list of the run's settings: each is named once here, with its help text, and
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
@@ -111,6 +119,9 @@ struct RunSettings {
           "inject faults into what every service receives, for tests: delay=MIN..MAX (ms), "
           "reorder=P, duplicate=P, drop=P, seed=N, topics=TEXT, comma-separated "
           "(docs/reliability.md)");
+    visit("record", self.record,
+          "mcap: the recorder also writes runs/<strategy>-seed<N>.mcap, every ROS 2 topic it "
+          "sees, which ros2 bag and Foxglove open (docs/ros2.md); none: only the CSVs");
   }
 };
 
@@ -140,5 +151,8 @@ using core::ParseStrategy;  // "S1", "S2", "S3" (scenario.hpp)
 /// "lockstep", "realtime" -> the mode; throws std::invalid_argument otherwise.
 Mode ParseMode(const std::string& name);
 const char* ModeName(Mode mode);
+/// "mcap", "none" -> the recording; throws std::invalid_argument otherwise.
+Record ParseRecord(const std::string& name);
+const char* RecordName(Record record);
 
 }  // namespace viewplan::services

@@ -30,6 +30,9 @@ class Service {
   virtual ~Service() = default;
   /// Called once, when the run starts (RunControl START).
   virtual void Start() {}
+  /// Called once, when the run stops (RunControl STOP), before the service exits: for
+  /// files that must hold everything the other services sent (the recorder's run.mcap).
+  virtual void Stop() {}
   /// Called after every dispatch round: time-driven work (the real-time world).
   virtual void Poll(std::chrono::steady_clock::time_point /*now*/) {}
   /// When Poll() next has time-driven work to do; nothing if it has none.
