@@ -28,6 +28,7 @@ COPY cmake cmake
 COPY idl idl
 COPY common common
 COPY transport transport
+COPY mcap mcap
 COPY services services
 COPY tools tools
 COPY bench bench
