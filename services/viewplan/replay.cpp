@@ -2,12 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <regex>
 #include <stdexcept>
 #include <thread>
 
@@ -74,6 +75,17 @@ std::map<std::string, Factory> ReplayableTypes() {
   return types;
 }
 
+/// The word after the first "`key`:" in `yaml`, or "" (no YAML parser: the field list
+/// of rosbag2's profiles is flat, and the first profile's value is the one wanted).
+std::string YamlValue(const std::string& yaml, const std::string& key) {
+  const std::size_t at = yaml.find(key + ":");
+  if (at == std::string::npos) return "";
+  const std::size_t begin = yaml.find_first_not_of(' ', at + key.size() + 1);
+  if (begin == std::string::npos) return "";
+  const std::size_t end = yaml.find_first_of(" \n", begin);
+  return yaml.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
 /// A channel's offered_qos_profiles (rosbag2's YAML, numbers or names): reliability,
 /// durability and depth of its first profile; ROS 2's default for what it does not say.
 transport::Qos QosOf(const mcap::Channel& channel) {
@@ -81,21 +93,19 @@ transport::Qos QosOf(const mcap::Channel& channel) {
   const auto found = channel.metadata.find("offered_qos_profiles");
   if (found == channel.metadata.end()) return qos;
   const std::string& yaml = found->second;
-  std::smatch match;
-  if (std::regex_search(yaml, match, std::regex(R"(reliability:\s*(\w+))"))) {
-    const std::string value = match[1];
-    if (value == "2" || value == "best_effort")
-      qos.reliability = transport::Reliability::kBestEffort;
+  const std::string reliability = YamlValue(yaml, "reliability");
+  if (reliability == "2" || reliability == "best_effort") {
+    qos.reliability = transport::Reliability::kBestEffort;
   }
-  if (std::regex_search(yaml, match, std::regex(R"(durability:\s*(\w+))"))) {
-    const std::string value = match[1];
-    if (value == "1" || value == "transient_local") {
-      qos.durability = transport::Durability::kTransientLocal;
-    }
+  const std::string durability = YamlValue(yaml, "durability");
+  if (durability == "1" || durability == "transient_local") {
+    qos.durability = transport::Durability::kTransientLocal;
   }
-  if (std::regex_search(yaml, match, std::regex(R"(depth:\s*([0-9]+))"))) {
-    const int depth = std::stoi(match[1]);
-    if (depth > 0) qos.depth = std::min(depth, 400);  // Fast DDS's most per instance
+  const std::string depth = YamlValue(yaml, "depth");
+  int value = 0;
+  const auto [end, error] = std::from_chars(depth.data(), depth.data() + depth.size(), value);
+  if (error == std::errc() && end == depth.data() + depth.size() && value > 0) {
+    qos.depth = std::min(value, 400);  // Fast DDS's most per instance
   }
   return qos;
 }

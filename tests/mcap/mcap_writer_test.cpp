@@ -1,4 +1,5 @@
-// The MCAP writer's framing (mcap/), and the CDR bytes it is given (cdr_serialize.hpp).
+// The MCAP writer's framing and the reader that reads it back (mcap/), and the CDR bytes
+// they carry (cdr_serialize.hpp, cdr_deserialize.hpp).
 // Whether real readers accept the files is mcap_check.mjs's question (ros2_mcap_recording).
 #include <gtest/gtest.h>
 
@@ -7,11 +8,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "viewplan/mcap/crc32.hpp"
+#include "viewplan/mcap/reader.hpp"
 #include "viewplan/mcap/writer.hpp"
+#include "viewplan/transport/cdr_deserialize.hpp"
 #include "viewplan/transport/cdr_serialize.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
 #include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
@@ -91,6 +95,70 @@ TEST(CdrSerialize, AlignsEachPrimitiveFromTheBodyAndCountsWhatCdrSizeCounts) {
   joints.name = {"wide_pan", "wide_tilt"};
   joints.position = {0.25, -0.5};
   EXPECT_EQ(transport::CdrSerialize(joints).size(), transport::CdrSize(joints));
+}
+
+TEST(McapReader, ReadsBackWhatTheWriterWroteInOrder) {
+  const std::string path = (std::filesystem::temp_directory_path() / "mcap_reader_test.mcap");
+  {
+    mcap::Writer writer(path, {.chunk_size = 100});
+    const auto schema = writer.AddSchema("pkg/msg/A", "ros2msg", "int32 a\n");
+    const auto a = writer.AddChannel(schema, "/a", "cdr", {{"offered_qos_profiles", "x"}});
+    const auto b = writer.AddChannel(schema, "/b", "cdr", {});
+    for (std::uint8_t i = 0; i < 20; ++i) {
+      const std::uint8_t payload[] = {0, 1, 0, 0, i};
+      writer.Write(i % 2 ? b : a, 1000 + i, 1000 + i, payload, sizeof payload);
+    }
+    writer.Finish();
+  }
+  mcap::Reader reader(path);
+  ASSERT_EQ(reader.channels().size(), 2u);
+  EXPECT_EQ(reader.channels().at(0).topic, "/a");
+  EXPECT_EQ(reader.channels().at(0).metadata.at("offered_qos_profiles"), "x");
+  EXPECT_EQ(reader.schemas().at(1).data, "int32 a\n");
+  std::vector<std::uint8_t> order;
+  reader.ForEachMessage([&](const mcap::MessageView& message) {
+    ASSERT_EQ(message.size, 5u);
+    EXPECT_EQ(message.log_time, 1000u + message.data[4]);
+    EXPECT_EQ(message.channel_id, message.data[4] % 2);
+    EXPECT_EQ(message.sequence, message.data[4] / 2u);  // per channel
+    order.push_back(message.data[4]);
+  });
+  std::filesystem::remove(path);
+  ASSERT_EQ(order.size(), 20u);
+  for (std::uint8_t i = 0; i < 20; ++i) EXPECT_EQ(order[i], i);
+}
+
+TEST(McapReader, RefusesAFileThatIsNotMcapNamingIt) {
+  const std::string path = (std::filesystem::temp_directory_path() / "mcap_not_mcap.mcap");
+  std::ofstream(path) << std::string(100, 'x');
+  try {
+    mcap::Reader reader(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(CdrDeserialize, ReadsBackWhatCdrSerializeWrote) {
+  wire::sensor_msgs::msg::JointState joints;
+  joints.header.stamp = {12, 345};
+  joints.header.frame_id = "head";
+  joints.name = {"wide_pan", "wide_tilt"};
+  joints.position = {0.25, -0.5};
+  joints.velocity = {1e-3};
+  const std::vector<std::uint8_t> bytes = transport::CdrSerialize(joints);
+  EXPECT_EQ(
+      transport::CdrDeserialize<wire::sensor_msgs::msg::JointState>(bytes.data(), bytes.size()),
+      joints);
+  // A payload cut short is refused, not read past its end.
+  EXPECT_THROW(
+      transport::CdrDeserialize<wire::sensor_msgs::msg::JointState>(bytes.data(), bytes.size() - 3),
+      std::invalid_argument);
+  const std::vector<std::uint8_t> big_endian = {0x00, 0x00, 0x00, 0x00};
+  EXPECT_THROW(transport::CdrDeserialize<wire::sensor_msgs::msg::JointState>(big_endian.data(),
+                                                                             big_endian.size()),
+               std::invalid_argument);
 }
 
 }  // namespace
