@@ -117,85 +117,30 @@ std::string DdsTopicOf(const std::string& ros_topic) {
 }
 
 ros::Time TimeOf(std::uint64_t nanoseconds) {
-  return {static_cast<std::int32_t>(nanoseconds / 1'000'000'000u),
-          static_cast<std::uint32_t>(nanoseconds % 1'000'000'000u)};
+  constexpr std::uint64_t kPerSecond = 1000000000;
+  return {static_cast<std::int32_t>(nanoseconds / kPerSecond),
+          static_cast<std::uint32_t>(nanoseconds % kPerSecond)};
 }
 
+/// Publishes one recording's messages at their recorded times.
 class Replayer {
  public:
   Replayer(const ReplayOptions& options, mcap::Reader& reader, transport::Participant& participant)
       : options_(options), reader_(reader), participant_(participant) {}
 
   /// Makes a writer for every channel it can replay; says which it cannot.
-  void MakeWriters() {
-    const std::map<std::string, Factory> types = ReplayableTypes();
-    for (const auto& [id, channel] : reader_.channels()) MakeWriter(types, channel);
-    if (!has_clock_) {
-      clock_.emplace(participant_.CreateWriter<ros::Clock>(ros::kClockTopic, ros::ClockQos()));
-    }
-  }
-
+  void MakeWriters();
   /// Publishes every message at its time; false if interrupted.
-  bool Play(const std::atomic<bool>& interrupted) {
-    const Clock::time_point start = Clock::now();
-    std::optional<std::uint64_t> first;
-    bool stopped = false;
-    reader_.ForEachMessage([&](const mcap::MessageView& message) {
-      if (stopped || (stopped = interrupted.load())) return;
-      if (!first) first = message.log_time;
-      const double after_s =
-          static_cast<double>(message.log_time - std::min(message.log_time, *first)) * 1e-9;
-      WaitUntil(start + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(after_s / options_.rate)),
-                interrupted);
-      Publish(message);
-    });
-    return !stopped;
-  }
+  bool Play(const std::atomic<bool>& interrupted);
 
   std::uint64_t published() const { return published_; }
   std::uint64_t rejected() const { return rejected_; }
   std::size_t channels() const { return writers_.size(); }
 
  private:
-  void MakeWriter(const std::map<std::string, Factory>& types, const mcap::Channel& channel) {
-    const auto schema = reader_.schemas().find(channel.schema_id);
-    const std::string type = schema == reader_.schemas().end() ? "" : schema->second.name;
-    const auto factory = types.find(type);
-    if (channel.message_encoding != "cdr" || factory == types.end()) {
-      std::cerr << "viewplan replay: not replaying " << channel.topic << " (" << type << ", "
-                << channel.message_encoding << "): not a type viewplan knows\n";
-      return;
-    }
-    writers_[channel.id] = factory->second(participant_, DdsTopicOf(channel.topic), QosOf(channel));
-    has_clock_ = has_clock_ || channel.topic == "/clock";
-  }
-
-  void WaitUntil(Clock::time_point due, const std::atomic<bool>& interrupted) {
-    while (!interrupted && Clock::now() < due) {
-      std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(50)));
-    }
-  }
-
-  void Publish(const mcap::MessageView& message) {
-    if (clock_ && message.log_time != last_clock_) {
-      ros::Clock now{TimeOf(message.log_time)};
-      clock_->Write(now);
-      last_clock_ = message.log_time;
-    }
-    const auto writer = writers_.find(message.channel_id);
-    if (writer == writers_.end()) return;
-    try {
-      writer->second->Publish(message.data, message.size);
-      ++published_;
-    } catch (const std::invalid_argument& error) {
-      if (rejected_++ == 0) {
-        std::cerr << "viewplan replay: a message on "
-                  << reader_.channels().at(message.channel_id).topic << " is not its type's ("
-                  << error.what() << "); such messages are skipped\n";
-      }
-    }
-  }
+  void MakeWriter(const std::map<std::string, Factory>& types, const mcap::Channel& channel);
+  void WaitUntil(Clock::time_point due, const std::atomic<bool>& interrupted);
+  void Publish(const mcap::MessageView& message);
 
   const ReplayOptions& options_;
   mcap::Reader& reader_;
@@ -206,6 +151,71 @@ class Replayer {
   std::uint64_t last_clock_ = 0;
   std::uint64_t published_ = 0, rejected_ = 0;
 };
+
+void Replayer::MakeWriters() {
+  const std::map<std::string, Factory> types = ReplayableTypes();
+  for (const auto& [id, channel] : reader_.channels()) MakeWriter(types, channel);
+  if (!has_clock_) {
+    clock_.emplace(participant_.CreateWriter<ros::Clock>(ros::kClockTopic, ros::ClockQos()));
+  }
+}
+
+bool Replayer::Play(const std::atomic<bool>& interrupted) {
+  const Clock::time_point start = Clock::now();
+  std::optional<std::uint64_t> first;
+  bool stopped = false;
+  reader_.ForEachMessage([&](const mcap::MessageView& message) {
+    if (stopped || (stopped = interrupted.load())) return;
+    if (!first) first = message.log_time;
+    const double after_s =
+        static_cast<double>(message.log_time - std::min(message.log_time, *first)) * 1e-9;
+    WaitUntil(start + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(after_s / options_.rate)),
+              interrupted);
+    Publish(message);
+  });
+  return !stopped;
+}
+
+void Replayer::MakeWriter(const std::map<std::string, Factory>& types,
+                          const mcap::Channel& channel) {
+  const auto schema = reader_.schemas().find(channel.schema_id);
+  const std::string type = schema == reader_.schemas().end() ? "" : schema->second.name;
+  const auto factory = types.find(type);
+  if (channel.message_encoding != "cdr" || factory == types.end()) {
+    std::cerr << "viewplan replay: not replaying " << channel.topic << " (" << type << ", "
+              << channel.message_encoding << "): not a type viewplan knows\n";
+    return;
+  }
+  writers_[channel.id] = factory->second(participant_, DdsTopicOf(channel.topic), QosOf(channel));
+  has_clock_ = has_clock_ || channel.topic == "/clock";
+}
+
+void Replayer::WaitUntil(Clock::time_point due, const std::atomic<bool>& interrupted) {
+  while (!interrupted && Clock::now() < due) {
+    std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(50)));
+  }
+}
+
+void Replayer::Publish(const mcap::MessageView& message) {
+  if (clock_ && message.log_time != last_clock_) {
+    ros::Clock now{TimeOf(message.log_time)};
+    clock_->Write(now);
+    last_clock_ = message.log_time;
+  }
+  const auto writer = writers_.find(message.channel_id);
+  if (writer == writers_.end()) return;
+  try {
+    writer->second->Publish(message.data, message.size);
+    ++published_;
+  } catch (const std::invalid_argument& error) {
+    if (rejected_++ == 0) {
+      std::cerr << "viewplan replay: a message on "
+                << reader_.channels().at(message.channel_id).topic << " is not its type's ("
+                << error.what() << "); such messages are skipped\n";
+    }
+  }
+}
 
 }  // namespace
 
