@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -242,6 +243,67 @@ bool DispatchUntilResults(transport::Participant& participant, const std::string
   return false;
 }
 
+// The listener's readers, each filling `got`; they listen while they live.
+struct Subscriptions {
+  std::optional<transport::Reader<PoseCov>> r1;
+  std::optional<transport::Reader<Pose>> r2;
+  std::optional<transport::Reader<Tf>> r3, r4;
+  std::optional<transport::Reader<Joints>> r5;
+  std::vector<transport::Reader<Info>> infos;
+  std::vector<transport::Reader<Markers>> markers;
+};
+
+void Subscribe(transport::Participant& participant, const std::string& ns, double rate,
+               Received& got, Subscriptions& subscriptions) {
+  // ROS 2's default QoS, but a reader history that holds a whole run: this listener checks
+  // every instant, and under load its thread can fall more than 10 samples behind (the
+  // likely cause of one CI failure, 62 of 71 true poses, beside a 4-minute test). A
+  // reader's depth is not part of QoS matching.
+  transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
+  ros.depth = 256;  // a run has 71 instants (143 at 6 a step); Fast DDS 2.9 takes at most 400
+  transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
+  tf_static.depth = 100;
+  const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
+
+  // The handlers outlive this function: they capture `got` and `rate`, nothing local.
+  subscriptions.r1.emplace(
+      participant.CreateReader<PoseCov>(topic("robot/pose"), ros, [&got, rate](const PoseCov& m) {
+        got.poses[InstantOf(m.header.stamp, rate)] = m;
+        got.pose_order.push_back(InstantOf(m.header.stamp, rate));
+      }));
+  subscriptions.r2.emplace(
+      participant.CreateReader<Pose>(topic("robot/true_pose"), ros, [&got, rate](const Pose& m) {
+        got.true_poses[InstantOf(m.header.stamp, rate)] = m;
+        got.true_pose_order.push_back(InstantOf(m.header.stamp, rate));
+      }));
+  subscriptions.r3.emplace(participant.CreateReader<Tf>("rt/tf", ros, [&got, rate](const Tf& m) {
+    for (const auto& t : m.transforms) got.edges.insert({t.header.frame_id, t.child_frame_id});
+  }));
+  subscriptions.r4.emplace(
+      participant.CreateReader<Tf>("rt/tf_static", tf_static, [&got, rate](const Tf& m) {
+        for (const auto& t : m.transforms)
+          got.static_edges.insert({t.header.frame_id, t.child_frame_id});
+      }));
+  subscriptions.r5.emplace(
+      participant.CreateReader<Joints>(topic("joint_states"), ros, [&got, rate](const Joints& m) {
+        for (std::size_t i = 0; i < m.name.size() && i < m.position.size(); ++i) {
+          got.joints[m.name[i]][InstantOf(m.header.stamp, rate)] = m.position[i];
+        }
+      }));
+  for (const std::string camera : {"wide", "tele"}) {
+    for (const std::string eye : {"left", "right"}) {
+      const std::string key = camera + "/" + eye;
+      subscriptions.infos.push_back(
+          participant.CreateReader<Info>(topic("camera/" + key + "/camera_info"), ros,
+                                         [&got, key](const Info& m) { got.infos[key] = m; }));
+    }
+  }
+  for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
+    subscriptions.markers.push_back(participant.CreateReader<Markers>(
+        topic("markers/" + name), ros, [&got, name](const Markers& m) { got.markers[name] = m; }));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -262,57 +324,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
-  // ROS 2's default QoS, but a reader history that holds a whole run: this listener checks
-  // every instant, and under load its thread can fall more than 10 samples behind (the
-  // likely cause of one CI failure, 62 of 71 true poses, beside a 4-minute test). A
-  // reader's depth is not part of QoS matching.
-  transport::Qos ros = transport::QosFor(transport::QosProfile::kRosDefault);
-  ros.depth = 256;  // a run has 71 instants (143 at 6 a step); Fast DDS 2.9 takes at most 400
-  transport::Qos tf_static = transport::QosFor(transport::QosProfile::kLatched);
-  tf_static.depth = 100;
-  const auto topic = [&ns](const std::string& name) { return "rt" + ns + "/" + name; };
-
   Received got;
-  auto& poses = got.poses;
-  auto& true_poses = got.true_poses;
-  auto& edges = got.edges;
-  auto& static_edges = got.static_edges;
-  auto& joints = got.joints;
-  auto& infos = got.infos;
-  auto& markers = got.markers;
-  auto r1 = participant->CreateReader<PoseCov>(topic("robot/pose"), ros, [&](const PoseCov& m) {
-    poses[InstantOf(m.header.stamp, rate)] = m;
-    got.pose_order.push_back(InstantOf(m.header.stamp, rate));
-  });
-  auto r2 = participant->CreateReader<Pose>(topic("robot/true_pose"), ros, [&](const Pose& m) {
-    true_poses[InstantOf(m.header.stamp, rate)] = m;
-    got.true_pose_order.push_back(InstantOf(m.header.stamp, rate));
-  });
-  auto r3 = participant->CreateReader<Tf>("rt/tf", ros, [&](const Tf& m) {
-    for (const auto& t : m.transforms) edges.insert({t.header.frame_id, t.child_frame_id});
-  });
-  auto r4 = participant->CreateReader<Tf>("rt/tf_static", tf_static, [&](const Tf& m) {
-    for (const auto& t : m.transforms) static_edges.insert({t.header.frame_id, t.child_frame_id});
-  });
-  auto r5 = participant->CreateReader<Joints>(topic("joint_states"), ros, [&](const Joints& m) {
-    for (std::size_t i = 0; i < m.name.size() && i < m.position.size(); ++i) {
-      joints[m.name[i]][InstantOf(m.header.stamp, rate)] = m.position[i];
-    }
-  });
-  std::vector<transport::Reader<Info>> info_readers;
-  std::vector<transport::Reader<Markers>> marker_readers;
-  for (const std::string camera : {"wide", "tele"}) {
-    for (const std::string eye : {"left", "right"}) {
-      const std::string key = camera + "/" + eye;
-      info_readers.push_back(
-          participant->CreateReader<Info>(topic("camera/" + key + "/camera_info"), ros,
-                                          [&infos, key](const Info& m) { infos[key] = m; }));
-    }
-  }
-  for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
-    marker_readers.push_back(participant->CreateReader<Markers>(
-        topic("markers/" + name), ros, [&markers, name](const Markers& m) { markers[name] = m; }));
-  }
+  Subscriptions subscriptions;
+  Subscribe(*participant, ns, rate, got, subscriptions);
   std::printf("ros2_listener: ready on domain %u\n", domain);
   std::fflush(stdout);
 
