@@ -20,7 +20,8 @@ RUN set -eux; \
     apt-get update; \
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build python3 pkg-config $vendor \
-      libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev; \
+      libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
+      libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libapriltag-dev; \
     rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt ./
@@ -29,6 +30,7 @@ COPY idl idl
 COPY common common
 COPY transport transport
 COPY mcap mcap
+COPY imaging imaging
 COPY services services
 COPY tools tools
 COPY bench bench
@@ -48,7 +50,8 @@ RUN set -eux; \
     esac; \
     apt-get update; \
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      $vendor libyaml-cpp0.7; \
+      $vendor libyaml-cpp0.7 \
+      libopencv-core406 libopencv-imgproc406 libopencv-calib3d406 libapriltag3; \
     rm -rf /var/lib/apt/lists/*; \
     useradd --create-home --uid 10001 viewplan
 COPY --from=build /build/bin/ /opt/viewplan/bin/

@@ -15,6 +15,8 @@ packages=(
   librosidl-runtime-c-cpp-dev librcutils-dev                              # Humble's 3.3.1 (tests)
   python3-yaml                                                            # the viewer configs' test
   nodejs                        # run.mcap's independent reader (tests/mcap/, npm packages below)
+  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev  # image mode: OpenCV 4.6,
+  libapriltag-dev                                                 # and AprilTag 3.3 (issue 17)
 )
 
 missing=()

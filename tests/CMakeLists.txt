@@ -76,6 +76,13 @@ set_tests_properties(core_reproduction_static_within_1_5x PROPERTIES
 target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
+# ---------------------------------------------------------------- images (issue 17)
+add_executable(imaging_test imaging/imaging_test.cpp)
+target_link_libraries(imaging_test PRIVATE viewplan::imaging GTest::gtest_main)
+viewplan_set_warnings(imaging_test)
+add_test(NAME imaging_pipeline COMMAND imaging_test)
+set_tests_properties(imaging_pipeline PROPERTIES LABELS unit TIMEOUT 120)
+
 # ---------------------------------------------------------------- transport
 add_executable(mcap_writer_test mcap/mcap_writer_test.cpp)
 target_link_libraries(mcap_writer_test PRIVATE viewplan::mcap viewplan::transport GTest::gtest_main)
@@ -196,6 +203,14 @@ foreach(strategy S1 S2 S3)
             "${viewplan_exe}" "${paper_dynamic}" ${strategy} 2 ${domain})
   set_tests_properties(run_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 endforeach()
+# The image model (issue 17): rendering and detection are deterministic, so its DDS run
+# too equals the in-process one byte for byte.
+viewplan_test_domain(domain)
+add_test(NAME run_image_model_dds_matches_inproc
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+          "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 1
+          ${domain})
+set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
 viewplan_test_domain(domain)
 add_test(NAME run_kill_one_service
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/kill_one_service.sh"

@@ -1,1 +1,2 @@
 add_subdirectory(montecarlo)
+add_subdirectory(image_error)

@@ -66,13 +66,20 @@ class MapReader {
   /// A [x, y, z] list.
   Vector3d Vector(const std::string& key, const Vector3d& fallback, double bound = 1e6) {
     if (!Has(key)) return fallback;
+    const std::vector<double> values = Numbers(key, 3, "[x, y, z]", bound);
+    return {values[0], values[1], values[2]};
+  }
+
+  /// A list of `count` numbers in [-bound, bound], written like `shape` in messages.
+  std::vector<double> Numbers(const std::string& key, std::size_t count, const std::string& shape,
+                              double bound) {
     const YAML::Node value = Child(key);
-    if (!value.IsSequence() || value.size() != 3)
-      Fail(Path(key), value, "must be a list [x, y, z]");
-    Vector3d result;
-    for (std::size_t i = 0; i < 3; ++i) {
-      result(static_cast<int>(i)) =
-          NumberAt(value[i], Path(key) + "[" + std::to_string(i) + "]", -bound, bound, true);
+    if (!value.IsSequence() || value.size() != count)
+      Fail(Path(key), value, "must be a list " + shape);
+    std::vector<double> result;
+    for (std::size_t i = 0; i < count; ++i) {
+      result.push_back(
+          NumberAt(value[i], Path(key) + "[" + std::to_string(i) + "]", -bound, bound, true));
     }
     return result;
   }
@@ -160,6 +167,39 @@ void ReadWalk(MapReader& reader, WalkConfig& walk) {
   reader.RejectUnknownKeys();
 }
 
+void ReadImageModel(MapReader& reader, ImageModelConfig& image) {
+  image.marker_size = reader.Number("marker_size", image.marker_size, 0.0, 100.0, false);
+  image.blur_sigma = reader.Number("blur_sigma", image.blur_sigma, 0.0, 100.0);
+  image.noise_sigma = reader.Number("noise_sigma", image.noise_sigma, 0.0, 255.0);
+  image.background = reader.Number("background", image.background, 0.0, 255.0);
+  image.max_row_difference =
+      reader.Number("max_row_difference", image.max_row_difference, 0.0, 1e4, false);
+  reader.RejectUnknownKeys();
+}
+
+// model: geometric | image; distortion: [k1, k2, p1, p2, k3] and image: {...}, which only
+// the image model has (a distortion given to the ideal camera would silently do nothing).
+void ReadCameraModel(MapReader& reader, StereoCameraConfig& camera, const std::string& source) {
+  camera.model =
+      reader.Choice("model", CameraModelName(camera.model), {"geometric", "image"}) == "image"
+          ? CameraModel::kImage
+          : CameraModel::kGeometric;
+  for (const char* key : {"distortion", "image"}) {
+    if (reader.Has(key) && camera.model != CameraModel::kImage) {
+      reader.Fail(reader.Path(key), reader.Child(key), "applies to model: image only");
+    }
+  }
+  if (reader.Has("distortion")) {
+    const std::vector<double> values =
+        reader.Numbers("distortion", 5, "[k1, k2, p1, p2, k3]", 100.0);
+    std::copy(values.begin(), values.end(), camera.distortion.begin());
+  }
+  if (reader.Has("image")) {
+    MapReader image(reader.Child("image"), reader.Path("image"), source);
+    ReadImageModel(image, camera.image);
+  }
+}
+
 void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string& source) {
   camera.aperture_deg = reader.Number("aperture_deg", camera.aperture_deg, 0.0, 180.0, false);
   const bool has_lens = reader.Has("focal_length") || reader.Has("pixel_pitch");
@@ -178,6 +218,7 @@ void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string
   camera.baseline = reader.Number("baseline", camera.baseline, 0.0, 100.0, false);
   camera.pixel_sigma = reader.Number("pixel_sigma", camera.pixel_sigma, 0.0, 1e4, false);
   camera.min_depth = reader.Number("min_depth", camera.min_depth, 0.0, 1e3);
+  ReadCameraModel(reader, camera, source);
   reader.RejectUnknownKeys();
   try {
     MakeIntrinsics(camera);

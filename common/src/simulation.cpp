@@ -1,15 +1,33 @@
 #include "viewplan/core/simulation.hpp"
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace viewplan::core {
 
-RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed) {
+CameraObserver GeometricObserver(const Scenario& scenario) {
+  for (const StereoCameraConfig* camera : {&scenario.wide, &scenario.tele}) {
+    if (camera->model != CameraModel::kGeometric) {
+      throw std::invalid_argument("cameras." + camera->name +
+                                  ".model: " + CameraModelName(camera->model) +
+                                  " is not the geometric model (imaging::ObserverFor has it)");
+    }
+  }
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+  return [wide, tele](CameraRole role, const Truth& truth, const ViewDirection& direction,
+                      std::mt19937_64& rng) {
+    return Observe(truth, role == CameraRole::kWide ? wide : tele, direction, rng);
+  };
+}
+
+RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
+                   const CameraObserver& observe) {
+  const CameraObserver cameras = observe ? observe : GeometricObserver(scenario);
   World world(scenario, seed);
   Estimator estimator(scenario, strategy);
   ViewPlanner planner(scenario, strategy);
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
   std::mt19937_64 wide_rng(StreamSeed(seed, kWideCameraStream));
   std::mt19937_64 tele_rng(StreamSeed(seed, kTeleCameraStream));
   const WalkConfig& walk = scenario.walk;
@@ -20,8 +38,10 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
   for (const Instant& instant : schedule) {
     world.Advance();
     estimator.Predict(instant);
-    const std::vector<Observation> seen_wide = world.Observe(wide, plan.wide, wide_rng);
-    const std::vector<Observation> seen_tele = world.Observe(tele, plan.tele, tele_rng);
+    const std::vector<Observation> seen_wide =
+        cameras(CameraRole::kWide, world.truth(), plan.wide, wide_rng);
+    const std::vector<Observation> seen_tele =
+        cameras(CameraRole::kTele, world.truth(), plan.tele, tele_rng);
     estimator.Correct(CameraRole::kWide, plan.wide, seen_wide);
     estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
 

@@ -43,6 +43,10 @@ StereoCameraConfig PaperCamera(const char* name, double aperture_deg, double foc
 StereoCameraConfig PaperWideCamera() { return PaperCamera("wide", 60.0, 0.002); }
 StereoCameraConfig PaperTeleCamera() { return PaperCamera("tele", 30.0, 0.020); }
 
+const char* CameraModelName(CameraModel model) {
+  return model == CameraModel::kImage ? "image" : "geometric";
+}
+
 StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   if (!(config.aperture_deg > 0.0 && config.aperture_deg < 180.0)) {
     Reject(config, "aperture_deg must be in (0, 180), not " + std::to_string(config.aperture_deg));

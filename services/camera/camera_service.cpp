@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <string>
 
@@ -52,6 +53,10 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
           ros::CameraInfoTopic(settings.ros_namespace, role, false), ros::DefaultQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
           ros::CameraMarkersTopic(settings.ros_namespace, role), ros::DefaultQos())) {
+  if (ConfigOf(settings.scenario, role).model == core::CameraModel::kImage) {
+    imaging::CheckMarkerIds(settings.scenario.features);
+    image_camera_ = std::make_unique<const imaging::ImageCamera>(ConfigOf(settings.scenario, role));
+  }
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_tf_static_);
   WatchRosWriter(ros_joints_);
@@ -149,7 +154,7 @@ void CameraService::MeasurePending() {
     }
     if (external_) direction = *external_;
     const auto started = std::chrono::steady_clock::now();
-    const std::vector<core::Observation> seen = core::Observe(truth, intrinsics_, direction, rng_);
+    const std::vector<core::Observation> seen = Observe(truth, direction);
     msg::StereoMeasurement measurement = ToMeasurement(
         role_, intrinsics_, static_cast<int>(instant), direction, command_instant, truth, seen);
     measurement.header.stamp = StampFor(settings_, static_cast<int>(instant));
@@ -163,6 +168,24 @@ void CameraService::MeasurePending() {
     pending_truth_.erase(pending_truth_.begin());
     commands_.erase(commands_.begin(), commands_.upper_bound(instant));
   }
+}
+
+std::vector<core::Observation> CameraService::Observe(const core::Truth& truth,
+                                                      const core::ViewDirection& direction) {
+  if (!image_camera_) return core::Observe(truth, intrinsics_, direction, rng_);
+  imaging::StereoFrame frame = image_camera_->Observe(truth, direction, rng_);
+  image_counts_ += frame.counts;
+  return std::move(frame.observations);
+}
+
+void CameraService::Stop() {
+  if (!image_camera_) return;
+  const imaging::ImageCounts& counts = image_counts_;
+  std::cerr << name() << ": image model over " << last_instant_ + 1
+            << " instants: " << counts.visible << " features in view, " << counts.measured
+            << " measured, " << counts.missed << " missed, " << counts.false_ids << " false ids, "
+            << counts.pairing.unpaired << " seen in one image only, " << counts.pairing.rejected
+            << " pairs refused, " << counts.pairing.duplicate_ids << " duplicate ids\n";
 }
 
 void CameraService::PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp) {

@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
 
 #include "viewplan/core/world.hpp"
+#include "viewplan/imaging/image_camera.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/sample_checks.hpp"
@@ -28,11 +30,16 @@ class CameraService final : public Service {
   bool Finished() const override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return last_instant_; }
+  /// With the image model, logs what its images gave over the run.
+  void Stop() override;
 
  private:
   void OnCommand(const msg::ViewCommand& command);
   void OnTruth(const msg::GroundTruth& truth);
   void MeasurePending();
+  /// What it sees of `truth` from `direction`, by its camera model.
+  std::vector<core::Observation> Observe(const core::Truth& truth,
+                                         const core::ViewDirection& direction);
   void PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp);
   void OnExternalCommand(const ros::JointState& command);
 
@@ -40,6 +47,8 @@ class CameraService final : public Service {
   SampleChecks checks_;  // of every sample it takes in
   core::CameraRole role_;
   core::StereoIntrinsics intrinsics_;
+  std::unique_ptr<const imaging::ImageCamera> image_camera_;  // the image model only
+  imaging::ImageCounts image_counts_;                         // summed over the run
   std::mt19937_64 rng_;
   int instants_ = 0;
   int last_instant_ = -1;

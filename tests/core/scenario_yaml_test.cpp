@@ -103,6 +103,20 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
        {"cameras.tele", "inconsistent"}},
       {"cameras: {tele: {focal_length: 0.02}}\n",
        {"cameras.tele", "focal_length and pixel_pitch go together"}},
+      {"cameras: {wide: {model: pixels}}\n",
+       {"cameras.wide.model", "geometric, image", "'pixels'"}},
+      {"cameras: {wide: {distortion: [-0.1, 0, 0, 0, 0]}}\n",
+       {"cameras.wide.distortion", "model: image only"}},
+      {"cameras: {tele: {model: image, distortion: [-0.1, 0, 0]}}\n",
+       {"cameras.tele.distortion", "[k1, k2, p1, p2, k3]"}},
+      {"cameras: {tele: {model: image, distortion: [-0.1, 0, 0, x, 0]}}\n",
+       {"cameras.tele.distortion[3]", "must be a number", "'x'"}},
+      {"cameras: {wide: {model: image, image: {marker_size: 0}}}\n",
+       {"cameras.wide.image.marker_size", "must be in (0", "'0'"}},
+      {"cameras: {wide: {model: image, image: {markersize: 0.4}}}\n",
+       {"cameras.wide.image.markersize", "unknown key", "marker_size"}},
+      {"cameras: {wide: {image: {marker_size: 0.4}}}\n",
+       {"cameras.wide.image", "model: image only"}},
       {"landmarks: [{id: 1, position: [1, 2]}]\n", {"landmarks[0].position", "[x, y, z]"}},
       {"landmarks: [{id: 1, position: [1, 2, 0]}, {id: 1, position: [3, 4, 0]}]\n",
        {"landmarks[1].id", "duplicates", "'1'"}},
@@ -140,6 +154,29 @@ TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
   ASSERT_EQ(minimal.features.size(), 1u);
   EXPECT_EQ(minimal.features[0].velocity_per_step, Vector3d::Zero());
   EXPECT_FALSE(minimal.grid.max_slew_deg.has_value());
+  EXPECT_EQ(minimal.wide.model, CameraModel::kGeometric);
+  EXPECT_EQ(minimal.tele.model, CameraModel::kGeometric);
+}
+
+TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
+  const Scenario scenario = ParseScenario(
+      "cameras:\n"
+      "  tele:\n"
+      "    model: image\n"
+      "    distortion: [-0.25, 0.07, 0.001, -0.002, 0.01]\n"
+      "    image: {marker_size: 0.3, blur_sigma: 0, noise_sigma: 4, background: 90,\n"
+      "            max_row_difference: 1.5}\n"
+      "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
+      "image.yaml");
+  EXPECT_EQ(scenario.wide.model, CameraModel::kGeometric);
+  EXPECT_EQ(scenario.tele.model, CameraModel::kImage);
+  EXPECT_EQ(scenario.tele.distortion, (std::array<double, 5>{-0.25, 0.07, 0.001, -0.002, 0.01}));
+  EXPECT_DOUBLE_EQ(scenario.tele.image.marker_size, 0.3);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.blur_sigma, 0.0);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.noise_sigma, 4.0);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.background, 90.0);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.max_row_difference, 1.5);
+  EXPECT_DOUBLE_EQ(scenario.wide.image.marker_size, ImageModelConfig{}.marker_size);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "viewplan/core/evaluation.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/core/simulation.hpp"
+#include "viewplan/imaging/observer.hpp"
 
 namespace {
 
@@ -86,7 +87,9 @@ std::vector<Outcome> RunAll(const Scenario& scenario, const std::vector<Strategy
       const Strategy strategy = strategies[task / seeds];
       const auto seed = static_cast<std::uint64_t>(options.first_seed) + task % seeds;
       const auto start = std::chrono::steady_clock::now();
-      const RunResult run = Simulate(scenario, strategy, seed);
+      // Each run its own cameras: an image camera's detector is not shared between threads.
+      const RunResult run =
+          Simulate(scenario, strategy, seed, viewplan::imaging::ObserverFor(scenario));
       Outcome& outcome = outcomes[task];
       outcome.head = run.means.head_error;
       outcome.foot = run.means.foot_error;

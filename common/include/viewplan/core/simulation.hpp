@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <random>
+#include <vector>
 
 #include "viewplan/core/estimator.hpp"
 #include "viewplan/core/run_record.hpp"
@@ -14,7 +17,19 @@
 
 namespace viewplan::core {
 
-/// A whole run of `strategy` on `scenario` for `seed`, in this process.
-RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed);
+/// What the camera of `role` measures of `truth` from `direction`, drawing its noise from
+/// `rng`. The image model's comes from the imaging library (imaging::ObserverFor), which the
+/// core does not link.
+using CameraObserver = std::function<std::vector<Observation>(
+    CameraRole role, const Truth& truth, const ViewDirection& direction, std::mt19937_64& rng)>;
+
+/// core::Observe with each camera's intrinsics: the geometric model. Throws
+/// std::invalid_argument when a camera of `scenario` has another model.
+CameraObserver GeometricObserver(const Scenario& scenario);
+
+/// A whole run of `strategy` on `scenario` for `seed`, in this process; the cameras measure
+/// through `observe` (GeometricObserver(scenario) when empty).
+RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
+                   const CameraObserver& observe = {});
 
 }  // namespace viewplan::core

@@ -3,12 +3,29 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 
 #include "viewplan/core/geometry.hpp"
 
 namespace viewplan::core {
+
+/// How a camera measures. kGeometric: the paper's ideal camera, the true point plus the
+/// noise of TriangulationCovarianceWorld (core::Observe). kImage: it renders its images and
+/// finds the features in them (the imaging library; issue 17), beyond the paper.
+enum class CameraModel { kGeometric, kImage };
+const char* CameraModelName(CameraModel model);
+
+/// The image model's scene and sensor (scenario `cameras.<name>.image`); assumptions, none
+/// of them the paper's (docs/model.md).
+struct ImageModelConfig {
+  double marker_size = 0.5;         ///< edge of each feature's AprilTag [m]
+  double blur_sigma = 0.6;          ///< Gaussian point spread [px]; 0 for none
+  double noise_sigma = 2.0;         ///< additive noise [grey levels of 255]; 0 for none
+  double background = 110.0;        ///< grey level of what is not a marker
+  double max_row_difference = 2.0;  ///< a left/right pair further apart in rows is refused [px]
+};
 
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size
 /// then follows from the aperture), or the resolution (the focal length in pixels then
@@ -22,6 +39,11 @@ struct StereoCameraConfig {
   double baseline = 0.20;               ///< [m] (assumption)
   double pixel_sigma = 0.5;             ///< per pixel coordinate [px] (assumption)
   double min_depth = 0.3;               ///< nothing closer is measured [m] (assumption)
+  CameraModel model = CameraModel::kGeometric;
+  /// Lens distortion [k1, k2, p1, p2, k3] (OpenCV's order, ROS's plumb_bob); the image
+  /// model only: the geometric one is the paper's ideal lens.
+  std::array<double, 5> distortion{};
+  ImageModelConfig image;  ///< the image model only
 };
 
 /// The paper's cameras: wide 60° / 2 mm, tele 30° / 20 mm, both with a 6 µm pitch.

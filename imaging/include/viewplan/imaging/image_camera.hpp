@@ -1,0 +1,64 @@
+// A stereo camera that measures from images (issue 17's `camera.model: image`): render the
+// pair at the commanded direction, find the tags in both images, triangulate. It gives the
+// same core::Observation as core::Observe, so everything downstream is unchanged; the
+// filters keep the geometric model's covariance with pixel_sigma (docs/model.md says how
+// far that is from this pipeline's real error).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <random>
+#include <vector>
+
+#include "viewplan/core/planner.hpp"
+#include "viewplan/core/world.hpp"
+#include "viewplan/imaging/lens.hpp"
+#include "viewplan/imaging/marker_renderer.hpp"
+#include "viewplan/imaging/stereo_triangulation.hpp"
+#include "viewplan/imaging/tag_detector.hpp"
+
+namespace viewplan::imaging {
+
+/// Outcomes of one frame, summed over a run by the camera.
+struct ImageCounts {
+  int visible = 0;    ///< features the geometric model would have measured
+  int measured = 0;   ///< observations published
+  int missed = 0;     ///< visible but not measured
+  int false_ids = 0;  ///< measured ids that are no feature of the scene
+  PairingCounts pairing;
+  ImageCounts& operator+=(const ImageCounts& other);
+};
+
+struct StereoFrame {
+  cv::Mat left;
+  cv::Mat right;
+  std::vector<core::Observation> observations;
+  ImageCounts counts;
+};
+
+class ImageCamera {
+ public:
+  /// The camera of `config` (its intrinsics, distortion and image settings). Throws
+  /// std::invalid_argument as core::MakeIntrinsics does.
+  explicit ImageCamera(const core::StereoCameraConfig& config);
+
+  /// Renders what the camera sees of `truth` from `direction` and measures it.
+  StereoFrame Observe(const core::Truth& truth, const core::ViewDirection& direction,
+                      std::mt19937_64& rng) const;
+
+  /// The measurement of a pair of images, from wherever they came.
+  std::vector<core::Observation> Measure(const cv::Mat& left, const cv::Mat& right,
+                                         PairingCounts& counts) const;
+
+  const core::StereoIntrinsics& intrinsics() const { return intrinsics_; }
+  const Lens& lens() const { return lens_; }
+  const MarkerRenderer& renderer() const { return renderer_; }
+
+ private:
+  core::StereoIntrinsics intrinsics_;
+  core::ImageModelConfig settings_;
+  Lens lens_;
+  MarkerRenderer renderer_;
+  TagDetector detector_;
+};
+
+}  // namespace viewplan::imaging

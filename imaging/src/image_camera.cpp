@@ -1,0 +1,56 @@
+#include "viewplan/imaging/image_camera.hpp"
+
+#include <set>
+
+namespace viewplan::imaging {
+
+ImageCounts& ImageCounts::operator+=(const ImageCounts& other) {
+  visible += other.visible;
+  measured += other.measured;
+  missed += other.missed;
+  false_ids += other.false_ids;
+  pairing.unpaired += other.pairing.unpaired;
+  pairing.rejected += other.pairing.rejected;
+  pairing.duplicate_ids += other.pairing.duplicate_ids;
+  return *this;
+}
+
+ImageCamera::ImageCamera(const core::StereoCameraConfig& config)
+    : intrinsics_(core::MakeIntrinsics(config)),
+      settings_(config.image),
+      lens_(LensOf(intrinsics_, config.distortion)),
+      renderer_(config.image) {}
+
+std::vector<core::Observation> ImageCamera::Measure(const cv::Mat& left, const cv::Mat& right,
+                                                    PairingCounts& counts) const {
+  return PairAndTriangulate(detector_.Detect(left), detector_.Detect(right), lens_, intrinsics_,
+                            settings_.max_row_difference, counts);
+}
+
+StereoFrame ImageCamera::Observe(const core::Truth& truth, const core::ViewDirection& direction,
+                                 std::mt19937_64& rng) const {
+  const core::CameraPose X_WC =
+      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
+  const double half_baseline = intrinsics_.baseline / 2.0;
+  StereoFrame frame;
+  frame.left = renderer_.Render(lens_, {-half_baseline, 0.0, 0.0}, markers, rng);
+  frame.right = renderer_.Render(lens_, {half_baseline, 0.0, 0.0}, markers, rng);
+  frame.observations = Measure(frame.left, frame.right, frame.counts.pairing);
+
+  std::set<std::uint32_t> in_scene, measured;
+  for (const core::TrueFeature& feature : truth.features) in_scene.insert(feature.id);
+  for (const core::Observation& observation : frame.observations) {
+    measured.insert(observation.feature_id);
+    if (in_scene.count(observation.feature_id) == 0) ++frame.counts.false_ids;
+  }
+  for (const core::TrueFeature& feature : truth.features) {
+    if (!core::InFieldOfView(intrinsics_, core::ToCamera(X_WC, feature.position))) continue;
+    ++frame.counts.visible;
+    if (measured.count(feature.id) == 0) ++frame.counts.missed;
+  }
+  frame.counts.measured = static_cast<int>(frame.observations.size());
+  return frame;
+}
+
+}  // namespace viewplan::imaging
