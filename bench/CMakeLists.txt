@@ -19,3 +19,11 @@ add_test(NAME bench_scaling_smoke
   COMMAND viewplan_scaling_bench --landmarks 16 --objects 2 --part s3_planners --reps 1
           --resolution 5)
 set_tests_properties(bench_scaling_smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# The image model's cost per measurement, by stage (issue 17).
+add_executable(viewplan_image_bench image_bench.cpp)
+target_link_libraries(viewplan_image_bench PRIVATE viewplan::imaging benchmark::benchmark)
+viewplan_set_warnings(viewplan_image_bench)
+add_test(NAME bench_image_smoke
+  COMMAND viewplan_image_bench --benchmark_min_time=0.001 "--benchmark_filter=tele:0")
+set_tests_properties(bench_image_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -174,6 +174,7 @@ void ReadImageModel(MapReader& reader, ImageModelConfig& image) {
   image.background = reader.Number("background", image.background, 0.0, 255.0);
   image.max_row_difference =
       reader.Number("max_row_difference", image.max_row_difference, 0.0, 1e4, false);
+  image.decimate = reader.Number("decimate", image.decimate, 1.0, 16.0);
   reader.RejectUnknownKeys();
 }
 

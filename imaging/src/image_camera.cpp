@@ -19,7 +19,8 @@ ImageCamera::ImageCamera(const core::StereoCameraConfig& config)
     : intrinsics_(core::MakeIntrinsics(config)),
       settings_(config.image),
       lens_(LensOf(intrinsics_, config.distortion)),
-      renderer_(config.image) {}
+      renderer_(config.image),
+      detector_(config.image.decimate) {}
 
 std::vector<core::Observation> ImageCamera::Measure(const cv::Mat& left, const cv::Mat& right,
                                                     PairingCounts& counts) const {

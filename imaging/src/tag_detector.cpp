@@ -9,10 +9,10 @@ namespace viewplan::imaging {
 struct TagDetector::Library {
   apriltag_family_t* family = tagStandard41h12_create();
   apriltag_detector_t* detector = apriltag_detector_create();
-  Library() {
+  explicit Library(double decimate) {
     apriltag_detector_add_family_bits(detector, family, 2);
     detector->nthreads = 1;
-    detector->quad_decimate = 1.0F;
+    detector->quad_decimate = static_cast<float>(decimate);
     detector->quad_sigma = 0.0F;
     detector->refine_edges = true;
   }
@@ -22,7 +22,7 @@ struct TagDetector::Library {
   }
 };
 
-TagDetector::TagDetector() : library_(std::make_unique<Library>()) {}
+TagDetector::TagDetector(double decimate) : library_(std::make_unique<Library>(decimate)) {}
 TagDetector::~TagDetector() = default;
 
 std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image) const {

@@ -115,6 +115,8 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
        {"cameras.wide.image.marker_size", "must be in (0", "'0'"}},
       {"cameras: {wide: {model: image, image: {markersize: 0.4}}}\n",
        {"cameras.wide.image.markersize", "unknown key", "marker_size"}},
+      {"cameras: {wide: {model: image, image: {decimate: 0.5}}}\n",
+       {"cameras.wide.image.decimate", "must be in [1", "'0.5'"}},
       {"cameras: {wide: {image: {marker_size: 0.4}}}\n",
        {"cameras.wide.image", "model: image only"}},
       {"landmarks: [{id: 1, position: [1, 2]}]\n", {"landmarks[0].position", "[x, y, z]"}},
@@ -165,7 +167,7 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
       "    model: image\n"
       "    distortion: [-0.25, 0.07, 0.001, -0.002, 0.01]\n"
       "    image: {marker_size: 0.3, blur_sigma: 0, noise_sigma: 4, background: 90,\n"
-      "            max_row_difference: 1.5}\n"
+      "            max_row_difference: 1.5, decimate: 2}\n"
       "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
       "image.yaml");
   EXPECT_EQ(scenario.wide.model, CameraModel::kGeometric);
@@ -176,6 +178,7 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
   EXPECT_DOUBLE_EQ(scenario.tele.image.noise_sigma, 4.0);
   EXPECT_DOUBLE_EQ(scenario.tele.image.background, 90.0);
   EXPECT_DOUBLE_EQ(scenario.tele.image.max_row_difference, 1.5);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.decimate, 2.0);
   EXPECT_DOUBLE_EQ(scenario.wide.image.marker_size, ImageModelConfig{}.marker_size);
 }
 

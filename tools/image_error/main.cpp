@@ -23,6 +23,7 @@ struct Options {
   double marker_size = core::ImageModelConfig{}.marker_size;
   std::vector<double> distortion = {0, 0, 0, 0, 0};
   std::uint64_t seed = 1;
+  double decimate = 1.0;
 };
 
 struct Cell {
@@ -45,8 +46,8 @@ core::Truth OneMarker(double distance, double angle) {
   return truth;
 }
 
-Cell Measure(const imaging::ImageCamera& camera, double distance, double angle, int trials,
-             std::mt19937_64& rng) {
+Cell Measure(const imaging::ImageCamera& camera, double decimate, double distance, double angle,
+             int trials, std::mt19937_64& rng) {
   const core::Truth truth = OneMarker(distance, angle);
   const core::CameraPose X_WC = core::CameraPoseInWorld(truth.head, 0.0, 0.0, 0.0);
   const core::Vector3d p_W = truth.features[0].position;
@@ -56,7 +57,7 @@ Cell Measure(const imaging::ImageCamera& camera, double distance, double angle, 
   const core::Matrix3d covariance_C =
       X_WC.R_WC.transpose() *
       core::TriangulationCovarianceWorld(camera.intrinsics(), p_W - X_WC.p_WC) * X_WC.R_WC;
-  imaging::TagDetector detector;
+  const imaging::TagDetector detector(decimate);
   Cell cell;
   for (int trial = 0; trial < trials; ++trial) {
     ++cell.trials;
@@ -123,28 +124,32 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--distortion", options.distortion, "k1,k2,p1,p2,k3")->delimiter(',')->expected(5);
   app.add_option("--seed", options.seed, "noise seed")->capture_default_str();
+  app.add_option("--decimate", options.decimate, "the detector's image.decimate")
+      ->check(CLI::Range(1.0, 16.0))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   core::StereoCameraConfig config =
       options.camera == "wide" ? core::PaperWideCamera() : core::PaperTeleCamera();
   config.model = core::CameraModel::kImage;
   config.image.marker_size = options.marker_size;
+  config.image.decimate = options.decimate;
   std::copy(options.distortion.begin(), options.distortion.end(), config.distortion.begin());
   const imaging::ImageCamera camera(config);
   std::mt19937_64 rng(options.seed);
   std::printf(
       "%s camera (f = %.0f px, %.0f px images), %.2f m markers, blur %.1f px, noise %.1f, "
-      "%d renderings per row; model sigma %.2f px\n\n",
+      "decimate %.0f, %d renderings per row; model sigma %.2f px\n\n",
       options.camera.c_str(), camera.intrinsics().focal_px, camera.intrinsics().image_size,
-      options.marker_size, config.image.blur_sigma, config.image.noise_sigma, options.trials,
-      camera.intrinsics().pixel_sigma);
+      options.marker_size, config.image.blur_sigma, config.image.noise_sigma, options.decimate,
+      options.trials, camera.intrinsics().pixel_sigma);
   std::printf(
       "| distance [m] | angle [deg] | measured | centre error [px] | range error: real / model [m] "
       "| across: real / model [m] | NEES (3 = model) |\n|---|---|---|---|---|---|---|\n");
   for (const double distance : options.distances) {
     for (const double fraction : options.angles) {
       const double angle = fraction * config.aperture_deg / 2.0 * 3.14159265358979323846 / 180.0;
-      const Cell cell = Measure(camera, distance, angle, options.trials, rng);
+      const Cell cell = Measure(camera, options.decimate, distance, angle, options.trials, rng);
       PrintRow(camera.intrinsics(), distance, angle * 180.0 / 3.14159265358979323846, cell);
     }
   }

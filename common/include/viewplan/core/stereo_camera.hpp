@@ -25,6 +25,10 @@ struct ImageModelConfig {
   double noise_sigma = 2.0;         ///< additive noise [grey levels of 255]; 0 for none
   double background = 110.0;        ///< grey level of what is not a marker
   double max_row_difference = 2.0;  ///< a left/right pair further apart in rows is refused [px]
+  /// The detector looks for tag outlines in an image this many times smaller (libapriltag's
+  /// quad_decimate; the corners are then refined at full resolution): 2 is about 4x faster
+  /// and loses the smallest tags (docs/model.md).
+  double decimate = 1.0;
 };
 
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size

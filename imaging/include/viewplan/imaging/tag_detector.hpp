@@ -21,13 +21,14 @@ struct TagDetection {
 
 class TagDetector {
  public:
-  TagDetector();
+  /// `decimate`: libapriltag's quad_decimate (1: outlines searched at full resolution).
+  explicit TagDetector(double decimate = 1.0);
   ~TagDetector();
   TagDetector(const TagDetector&) = delete;
   TagDetector& operator=(const TagDetector&) = delete;
 
-  /// Every tag in `image` (CV_8U, one channel). Single-threaded, full resolution (no
-  /// decimation: the corners are the measurement).
+  /// Every tag in `image` (CV_8U, one channel). Single-threaded; the corners are refined
+  /// at full resolution whatever the decimation.
   std::vector<TagDetection> Detect(const cv::Mat& image) const;
 
  private:
