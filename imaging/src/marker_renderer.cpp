@@ -21,6 +21,16 @@ constexpr int kShift = 8;
 
 cv::Vec3d Normalized(const cv::Vec3d& v) { return v / cv::norm(v); }
 
+// Whether a point (in the camera's frame) lies within 1.5 times the image's half-diagonal
+// of the optical axis, in the undistorted image plane. Beyond the image a distortion
+// polynomial may fold back (r (1 + k1 r² + ...) is not monotonic for every lens) and would
+// draw a tag that is not in view into it; inside this field, none of the tests' lenses do.
+bool InsideLensField(const Lens& lens, const cv::Vec3d& p) {
+  const double half_diagonal =
+      std::hypot(lens.width / 2.0 / lens.K(0, 0), lens.height / 2.0 / lens.K(1, 1));
+  return p[2] > 0.0 && std::hypot(p[0] / p[2], p[1] / p[2]) < 1.5 * half_diagonal;
+}
+
 }  // namespace
 
 struct MarkerRenderer::Family {
@@ -125,7 +135,14 @@ void MarkerRenderer::Draw(cv::Mat& image, const Lens& lens, const cv::Vec3d& off
       corners.emplace_back(p[0], p[1], p[2]);
     }
   }
+  if (!InsideLensField(lens, marker.centre - offset)) return;
   const std::vector<cv::Point2d> pixels = Project(lens, corners);
+  // A tag this much larger than the image is not found anyway, and its corners would not
+  // fit fillConvexPoly's fixed-point coordinates.
+  const double limit = 8.0 * std::max(image.cols, image.rows);
+  for (const cv::Point2d& p : pixels) {
+    if (!(std::abs(p.x) < limit && std::abs(p.y) < limit)) return;
+  }
   cv::Rect2d bounds = cv::boundingRect(std::vector<cv::Point2f>(pixels.begin(), pixels.end()));
   const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(std::floor(bounds.x)) - 1,
                                           static_cast<int>(std::floor(bounds.y)) - 1),

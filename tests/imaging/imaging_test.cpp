@@ -231,6 +231,21 @@ TEST(ImageCamera, MarkersTooSmallToDecodeAreCountedAsMissed) {
   EXPECT_EQ(frame.counts.missed, 2);
 }
 
+TEST(MarkerRenderer, DrawsNothingOfTagsOutOfViewOrAtTheLens) {
+  // With k1 = -0.3 the distortion polynomial folds back beyond the image: a point 60 deg
+  // off the axis of the 60 deg wide camera would land near its centre. A tag 1 cm from the
+  // lens would cover the image many times over. Neither may be drawn.
+  const ImageCamera camera(WideImage({-0.3, 0.0, 0.0, 0.0, 0.0}, 0.0, 0.0));
+  const cv::Vec3d right(1, 0, 0), down(0, 1, 0);
+  const std::vector<Marker> markers = {{1, {std::tan(60.0 * kDegree) * 4.0, 0.0, 4.0}, right, down},
+                                       {2, {0.0, 0.0, 0.01}, right, down}};
+  std::mt19937_64 rng(1);
+  const cv::Mat image = camera.renderer().Render(camera.lens(), {0, 0, 0}, markers, rng);
+  double low = 0.0, high = 0.0;
+  cv::minMaxLoc(image, &low, &high);
+  EXPECT_EQ(low, high) << "something was drawn";
+}
+
 TEST(MarkerRenderer, AScenarioWithAnIdNoMarkerCarriesIsRefusedNamingIt) {
   std::vector<core::FeatureSpec> features(2);
   features[0].id = 3;
