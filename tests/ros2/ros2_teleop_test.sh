@@ -11,7 +11,11 @@ trap 'kill $teleop_pid 2>/dev/null || true; rm -rf "$work"' EXIT
 teleop_pid=$!
 sleep 1
 rc=0
-"$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 20 --external-commands \
+# 10 Hz, so the run lasts about 7 s: Fast DDS sometimes matches the teleop's writer with
+# the camera's reader only about 2 s after the camera starts (seen in 1 of 3 runs at 20 Hz,
+# where the first 42 of 71 instants then came before the command). What is checked is the
+# camera's behaviour once a command has come, not how fast discovery is.
+"$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 10 --external-commands \
   --domain "$domain" --out "$work/out" --no-figures --quiet 2>"$work/stderr" >/dev/null || rc=$?
 cat "$work/stderr"
 if [ "$rc" -ne 0 ]; then
