@@ -28,9 +28,8 @@ TagDetector::~TagDetector() = default;
 std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image) const {
   if (image.type() != CV_8UC1)
     throw std::invalid_argument("TagDetector: needs an 8-bit grey image");
-  cv::Mat contiguous = image.isContinuous() ? image : image.clone();
-  image_u8_t view{contiguous.cols, contiguous.rows, static_cast<int32_t>(contiguous.step[0]),
-                  contiguous.data};
+  // libapriltag reads rows `stride` bytes apart: an OpenCV region of interest needs no copy.
+  image_u8_t view{image.cols, image.rows, static_cast<int32_t>(image.step[0]), image.data};
   zarray_t* found = apriltag_detector_detect(library_->detector, &view);
   std::vector<TagDetection> detections;
   for (int i = 0; i < zarray_size(found); ++i) {

@@ -33,6 +33,8 @@ struct Cell {
   double range_sq = 0.0;  // along the ray [m²]
   double across_sq = 0.0;
   double nees = 0.0;
+  double model_range = 0.0;   // the geometric model's sigma along the ray [m]
+  double model_across = 0.0;  // and per axis across it
 };
 
 // One marker at `distance` and `angle` (rad, to the right) from a level camera looking +x.
@@ -57,8 +59,12 @@ Cell Measure(const imaging::ImageCamera& camera, double decimate, double distanc
   const core::Matrix3d covariance_C =
       X_WC.R_WC.transpose() *
       core::TriangulationCovarianceWorld(camera.intrinsics(), p_W - X_WC.p_WC) * X_WC.R_WC;
+  const auto information = covariance_C.ldlt();
   const imaging::TagDetector detector(decimate);
   Cell cell;
+  const double along_variance = ray.dot(covariance_C * ray);
+  cell.model_range = std::sqrt(along_variance);
+  cell.model_across = std::sqrt((covariance_C.trace() - along_variance) / 2.0);
   for (int trial = 0; trial < trials; ++trial) {
     ++cell.trials;
     const imaging::StereoFrame frame = camera.Observe(truth, {}, rng);
@@ -76,18 +82,12 @@ Cell Measure(const imaging::ImageCamera& camera, double decimate, double distanc
     const double along = error.dot(ray);
     cell.range_sq += along * along;
     cell.across_sq += (error - along * ray).squaredNorm();
-    cell.nees += error.dot(covariance_C.ldlt().solve(error));
+    cell.nees += error.dot(information.solve(error));
   }
   return cell;
 }
 
-void PrintRow(const core::StereoIntrinsics& intrinsics, double distance, double angle_deg,
-              const Cell& cell) {
-  const double f = intrinsics.focal_px;
-  const double sigma = intrinsics.pixel_sigma;
-  const double model_range =
-      distance * distance * std::sqrt(2.0) * sigma / (f * intrinsics.baseline);
-  const double model_across = distance * sigma / (std::sqrt(2.0) * f);
+void PrintRow(double distance, double angle_deg, const Cell& cell) {
   const double n = cell.measured;
   if (cell.measured == 0) {
     std::printf("| %.1f | %.1f | 0 %% | | | | | |\n", distance, angle_deg);
@@ -96,8 +96,8 @@ void PrintRow(const core::StereoIntrinsics& intrinsics, double distance, double 
   // The per-coordinate pixel error: the centre's squared error has two coordinates.
   std::printf("| %.1f | %.1f | %.0f %% | %.3f | %.4f / %.4f | %.5f / %.5f | %.2f |\n", distance,
               angle_deg, 100.0 * n / cell.trials, std::sqrt(cell.pixel_sq / (2 * n)),
-              std::sqrt(cell.range_sq / n), model_range, std::sqrt(cell.across_sq / (2 * n)),
-              model_across, cell.nees / n);
+              std::sqrt(cell.range_sq / n), cell.model_range, std::sqrt(cell.across_sq / (2 * n)),
+              cell.model_across, cell.nees / n);
 }
 
 }  // namespace
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     for (const double fraction : options.angles) {
       const double angle = fraction * config.aperture_deg / 2.0 * 3.14159265358979323846 / 180.0;
       const Cell cell = Measure(camera, options.decimate, distance, angle, options.trials, rng);
-      PrintRow(camera.intrinsics(), distance, angle * 180.0 / 3.14159265358979323846, cell);
+      PrintRow(distance, angle * 180.0 / 3.14159265358979323846, cell);
     }
   }
   return 0;
