@@ -28,10 +28,11 @@ struct Scene {
 };
 
 core::StereoCameraConfig ImageConfig(const core::Scenario& scenario, bool tele,
-                                     double decimate = 1.0) {
+                                     double decimate = 1.0, double min_contrast = 40.0) {
   core::StereoCameraConfig config = tele ? scenario.tele : scenario.wide;
   config.model = core::CameraModel::kImage;
   config.image.decimate = decimate;
+  config.image.min_contrast = min_contrast;
   return config;
 }
 
@@ -46,12 +47,15 @@ void BM_Geometric(benchmark::State& state) {
 }
 
 // state.range(0): 0 wide, 1 tele; range(1): 0 render, 1 detect, 2 pair and triangulate,
-// 3 the whole Observe; range(2): the detector's decimation (image.decimate).
+// 3 the whole Observe; range(2): the detector's decimation (image.decimate); range(3):
+// its image.min_contrast (5 is libapriltag's own default, the baseline).
 void BM_ImageStage(benchmark::State& state) {
   const Scene scene;
-  const auto decimate = static_cast<double>(state.range(2));
-  const imaging::ImageCamera camera(ImageConfig(scene.scenario, state.range(0) == 1, decimate));
-  const imaging::TagDetector detector(decimate);
+  const core::StereoCameraConfig config =
+      ImageConfig(scene.scenario, state.range(0) == 1, static_cast<double>(state.range(2)),
+                  static_cast<double>(state.range(3)));
+  const imaging::ImageCamera camera(config);
+  const imaging::TagDetector detector(config.image);
   std::mt19937_64 rng(1);
   const imaging::StereoFrame frame = camera.Observe(scene.world.truth(), scene.direction, rng);
   const auto left = detector.Detect(frame.left);
@@ -89,8 +93,8 @@ void BM_ImageStage(benchmark::State& state) {
 
 BENCHMARK(BM_Geometric)->ArgName("tele")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ImageStage)
-    ->ArgNames({"tele", "stage", "decimate"})
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}, {1, 2}})
+    ->ArgNames({"tele", "stage", "decimate", "min_contrast"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}, {1, 2}, {5, 40}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -175,6 +175,7 @@ void ReadImageModel(MapReader& reader, ImageModelConfig& image) {
   image.max_row_difference =
       reader.Number("max_row_difference", image.max_row_difference, 0.0, 1e4, false);
   image.decimate = reader.Number("decimate", image.decimate, 1.0, 16.0);
+  image.min_contrast = reader.Number("min_contrast", image.min_contrast, 0.0, 255.0);
   reader.RejectUnknownKeys();
 }
 

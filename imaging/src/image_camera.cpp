@@ -20,7 +20,7 @@ ImageCamera::ImageCamera(const core::StereoCameraConfig& config)
       settings_(config.image),
       lens_(LensOf(intrinsics_, config.distortion)),
       renderer_(config.image),
-      detector_(config.image.decimate) {}
+      detector_(config.image) {}
 
 std::vector<core::Observation> ImageCamera::Measure(const cv::Mat& left, const cv::Mat& right,
                                                     PairingCounts& counts) const {

@@ -9,10 +9,11 @@ namespace viewplan::imaging {
 struct TagDetector::Library {
   apriltag_family_t* family = tagStandard41h12_create();
   apriltag_detector_t* detector = apriltag_detector_create();
-  explicit Library(double decimate) {
+  explicit Library(const core::ImageModelConfig& settings) {
     apriltag_detector_add_family_bits(detector, family, 2);
     detector->nthreads = 1;
-    detector->quad_decimate = static_cast<float>(decimate);
+    detector->quad_decimate = static_cast<float>(settings.decimate);
+    detector->qtp.min_white_black_diff = static_cast<int>(settings.min_contrast);
     detector->quad_sigma = 0.0F;
     detector->refine_edges = true;
   }
@@ -22,7 +23,8 @@ struct TagDetector::Library {
   }
 };
 
-TagDetector::TagDetector(double decimate) : library_(std::make_unique<Library>(decimate)) {}
+TagDetector::TagDetector(const core::ImageModelConfig& settings)
+    : library_(std::make_unique<Library>(settings)) {}
 TagDetector::~TagDetector() = default;
 
 std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image) const {

@@ -167,7 +167,7 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
       "    model: image\n"
       "    distortion: [-0.25, 0.07, 0.001, -0.002, 0.01]\n"
       "    image: {marker_size: 0.3, blur_sigma: 0, noise_sigma: 4, background: 90,\n"
-      "            max_row_difference: 1.5, decimate: 2}\n"
+      "            max_row_difference: 1.5, decimate: 2, min_contrast: 25}\n"
       "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
       "image.yaml");
   EXPECT_EQ(scenario.wide.model, CameraModel::kGeometric);
@@ -179,6 +179,7 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
   EXPECT_DOUBLE_EQ(scenario.tele.image.background, 90.0);
   EXPECT_DOUBLE_EQ(scenario.tele.image.max_row_difference, 1.5);
   EXPECT_DOUBLE_EQ(scenario.tele.image.decimate, 2.0);
+  EXPECT_DOUBLE_EQ(scenario.tele.image.min_contrast, 25.0);
   EXPECT_DOUBLE_EQ(scenario.wide.image.marker_size, ImageModelConfig{}.marker_size);
 }
 

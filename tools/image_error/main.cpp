@@ -23,7 +23,8 @@ struct Options {
   double marker_size = core::ImageModelConfig{}.marker_size;
   std::vector<double> distortion = {0, 0, 0, 0, 0};
   std::uint64_t seed = 1;
-  double decimate = 1.0;
+  double decimate = core::ImageModelConfig{}.decimate;
+  double min_contrast = core::ImageModelConfig{}.min_contrast;
 };
 
 struct Cell {
@@ -48,8 +49,8 @@ core::Truth OneMarker(double distance, double angle) {
   return truth;
 }
 
-Cell Measure(const imaging::ImageCamera& camera, double decimate, double distance, double angle,
-             int trials, std::mt19937_64& rng) {
+Cell Measure(const imaging::ImageCamera& camera, const core::ImageModelConfig& settings,
+             double distance, double angle, int trials, std::mt19937_64& rng) {
   const core::Truth truth = OneMarker(distance, angle);
   const core::CameraPose X_WC = core::CameraPoseInWorld(truth.head, 0.0, 0.0, 0.0);
   const core::Vector3d p_W = truth.features[0].position;
@@ -60,7 +61,7 @@ Cell Measure(const imaging::ImageCamera& camera, double decimate, double distanc
       X_WC.R_WC.transpose() *
       core::TriangulationCovarianceWorld(camera.intrinsics(), p_W - X_WC.p_WC) * X_WC.R_WC;
   const auto information = covariance_C.ldlt();
-  const imaging::TagDetector detector(decimate);
+  const imaging::TagDetector detector(settings);
   Cell cell;
   const double along_variance = ray.dot(covariance_C * ray);
   cell.model_range = std::sqrt(along_variance);
@@ -127,6 +128,9 @@ int main(int argc, char** argv) {
   app.add_option("--decimate", options.decimate, "the detector's image.decimate")
       ->check(CLI::Range(1.0, 16.0))
       ->capture_default_str();
+  app.add_option("--min-contrast", options.min_contrast, "the detector's image.min_contrast")
+      ->check(CLI::Range(0.0, 255.0))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   core::StereoCameraConfig config =
@@ -134,22 +138,23 @@ int main(int argc, char** argv) {
   config.model = core::CameraModel::kImage;
   config.image.marker_size = options.marker_size;
   config.image.decimate = options.decimate;
+  config.image.min_contrast = options.min_contrast;
   std::copy(options.distortion.begin(), options.distortion.end(), config.distortion.begin());
   const imaging::ImageCamera camera(config);
   std::mt19937_64 rng(options.seed);
   std::printf(
       "%s camera (f = %.0f px, %.0f px images), %.2f m markers, blur %.1f px, noise %.1f, "
-      "decimate %.0f, %d renderings per row; model sigma %.2f px\n\n",
+      "decimate %.0f, min_contrast %.0f, %d renderings per row; model sigma %.2f px\n\n",
       options.camera.c_str(), camera.intrinsics().focal_px, camera.intrinsics().image_size,
       options.marker_size, config.image.blur_sigma, config.image.noise_sigma, options.decimate,
-      options.trials, camera.intrinsics().pixel_sigma);
+      options.min_contrast, options.trials, camera.intrinsics().pixel_sigma);
   std::printf(
       "| distance [m] | angle [deg] | measured | centre error [px] | range error: real / model [m] "
       "| across: real / model [m] | NEES (3 = model) |\n|---|---|---|---|---|---|---|\n");
   for (const double distance : options.distances) {
     for (const double fraction : options.angles) {
       const double angle = fraction * config.aperture_deg / 2.0 * 3.14159265358979323846 / 180.0;
-      const Cell cell = Measure(camera, options.decimate, distance, angle, options.trials, rng);
+      const Cell cell = Measure(camera, config.image, distance, angle, options.trials, rng);
       PrintRow(distance, angle * 180.0 / 3.14159265358979323846, cell);
     }
   }

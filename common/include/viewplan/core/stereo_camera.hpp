@@ -29,6 +29,11 @@ struct ImageModelConfig {
   /// quad_decimate; the corners are then refined at full resolution): 2 is about 4x faster
   /// and loses the smallest tags (docs/model.md).
   double decimate = 1.0;
+  /// The detector searches for outlines only where the grey levels around a 4x4 tile span
+  /// at least this much (libapriltag's min_white_black_diff). Its default, 5, is under the
+  /// span of the rendered noise alone (about 5 sigma over a tile's 144 neighbours), so every
+  /// tile of plain background was searched: 40 is 10x faster and loses no tag (docs/model.md).
+  double min_contrast = 40.0;
 };
 
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size

@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "viewplan/core/stereo_camera.hpp"
+
 namespace viewplan::imaging {
 
 struct TagDetection {
@@ -21,8 +23,9 @@ struct TagDetection {
 
 class TagDetector {
  public:
-  /// `decimate`: libapriltag's quad_decimate (1: outlines searched at full resolution).
-  explicit TagDetector(double decimate = 1.0);
+  /// Takes the image model's `decimate` (libapriltag's quad_decimate; 1: outlines searched
+  /// at full resolution) and `min_contrast` (its min_white_black_diff).
+  explicit TagDetector(const core::ImageModelConfig& settings = {});
   ~TagDetector();
   TagDetector(const TagDetector&) = delete;
   TagDetector& operator=(const TagDetector&) = delete;
