@@ -23,9 +23,11 @@ int GridCount(double min, double max, double resolution) {
   return static_cast<int>(std::floor((max - min) / resolution + 1e-9)) + 1;
 }
 
-/// The planning margin in `camera`'s pixels.
-double MarginPx(const StereoIntrinsics& camera, double margin_deg) {
-  return camera.focal_px * std::tan(Radians(margin_deg));
+/// The planning margin in `camera`'s pixels for a feature `range` from the head: the
+/// angular margin, plus the feature's own extent (0 for a point) as it would appear there.
+double MarginPx(const StereoIntrinsics& camera, double margin_deg, double range) {
+  const double extent_px = range > 0.0 ? camera.focal_px * camera.feature_extent / range : 0.0;
+  return camera.focal_px * std::tan(Radians(margin_deg)) + extent_px;
 }
 
 /// What a view of the problem could observe: each usable feature by each of its cameras
@@ -51,7 +53,7 @@ PlanItems ItemsOf(const PlanningProblem& problem, double margin_deg) {
       if (problem.usable && !problem.usable(feature)) continue;
       items.seen.push_back({static_cast<int>(i), camera});
       items.p_BF.push_back(R_BW * (state.position(feature) - p_WH));
-      items.margin_px.push_back(MarginPx(*camera, margin_deg));
+      items.margin_px.push_back(MarginPx(*camera, margin_deg, items.p_BF.back().norm()));
     }
   }
   return items;
@@ -226,7 +228,14 @@ class BranchAndBound {
  public:
   BranchAndBound(const PlanItems& items, const GridGeometry& geometry, MeasureAfterSet& after,
                  const ViewDirection& current)
-      : items_(items), geometry_(geometry), after_(after), current_(current) {}
+      : items_(items), geometry_(geometry), after_(after), current_(current) {
+    // One cone per camera holds every item of that camera only if it is made with the
+    // smallest of their margins (the image model's differ with each feature's range).
+    for (std::size_t at = 0; at < items_.seen.size(); ++at) {
+      double& margin = cone_margin_px_[CameraIndex(at)];
+      margin = std::min(margin, items_.margin_px[at]);
+    }
+  }
 
   Scores Search(const CellRange& range) {
     const std::vector<int> all = AllItems(items_);
@@ -258,9 +267,9 @@ class BranchAndBound {
     VisibilityCone cones[2];
     for (const int item : parent_items) {
       const auto at = static_cast<std::size_t>(item);
-      const int c = items_.seen[at].camera == items_.seen.front().camera ? 0 : 1;
+      const int c = CameraIndex(at);
       if (cone[c] == nullptr) {
-        cones[c] = CachedConeOf(geometry_, range, *items_.seen[at].camera, items_.margin_px[at]);
+        cones[c] = CachedConeOf(geometry_, range, *items_.seen[at].camera, cone_margin_px_[c]);
         cone[c] = &cones[c];
       }
       if (cone[c]->MayContain(items_.p_BF[at])) rectangle.items.push_back(item);
@@ -291,6 +300,11 @@ class BranchAndBound {
   // cell c gains best_ and lies nearest_best_ from the head; a direction x gaining no more
   // than best_ is in the final tie set only if c is too, and then c, nearer by more than the
   // tie rule's 1e-12, is chosen before x: x can be left out, and it cannot raise the best.
+  /// 0 for the problem's camera, 1 for its coupled camera.
+  int CameraIndex(std::size_t at) const {
+    return items_.seen[at].camera == items_.seen.front().camera ? 0 : 1;
+  }
+
   bool OnlyFartherTies(double bound, double min_motion) const {
     return bound <= best_ && min_motion > nearest_best_ + 1e-12;
   }
@@ -335,6 +349,8 @@ class BranchAndBound {
   Scores scores_;
   double best_ = -std::numeric_limits<double>::infinity();
   double nearest_best_ = std::numeric_limits<double>::infinity();  ///< see OnlyFartherTies
+  double cone_margin_px_[2] = {std::numeric_limits<double>::infinity(),
+                               std::numeric_limits<double>::infinity()};
 };
 
 /// The tie rule (planner.hpp): among the directions within 1e-9 of the best gain, the

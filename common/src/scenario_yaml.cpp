@@ -176,6 +176,8 @@ void ReadImageModel(MapReader& reader, ImageModelConfig& image) {
       reader.Number("max_row_difference", image.max_row_difference, 0.0, 1e4, false);
   image.decimate = reader.Number("decimate", image.decimate, 1.0, 16.0);
   image.min_contrast = reader.Number("min_contrast", image.min_contrast, 0.0, 255.0);
+  image.plan_whole_tags = reader.Choice("plan_whole_tags", image.plan_whole_tags ? "true" : "false",
+                                        {"true", "false"}) == "true";
   reader.RejectUnknownKeys();
 }
 

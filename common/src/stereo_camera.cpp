@@ -73,6 +73,9 @@ StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   intrinsics.baseline = config.baseline;
   intrinsics.pixel_sigma = config.pixel_sigma;
   intrinsics.min_depth = config.min_depth;
+  if (config.model == CameraModel::kImage && config.image.plan_whole_tags) {
+    intrinsics.feature_extent = config.image.marker_size / std::numbers::sqrt2;
+  }
   if (has_lens) {
     if (!(*config.focal_length > 0.0) || !(*config.pixel_pitch > 0.0)) {
       Reject(config, "focal_length and pixel_pitch must be positive");

@@ -54,7 +54,8 @@ TEST(Planner, FastPlannerMatchesNaivePerCellUpdatesOnRandomScenes) {
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 6; ++trial) {
     const FilterState state = RandomState(rng, 6);
-    const StereoIntrinsics& camera = trial % 2 == 0 ? wide : tele;
+    StereoIntrinsics camera = trial % 2 == 0 ? wide : tele;
+    if (trial >= 4) camera.feature_extent = 0.35;  // the image model's whole tags
     const PlanningProblem sl = SelfLocalization(state, walk, camera);
     const PlanningProblem ot = ObjectTracking(state, walk, camera, state.features[2]);
     for (const PlanningProblem* problem : {&sl, &ot}) {
@@ -64,6 +65,10 @@ TEST(Planner, FastPlannerMatchesNaivePerCellUpdatesOnRandomScenes) {
       EXPECT_DOUBLE_EQ(fast.direction.tilt, naive.direction.tilt) << "trial " << trial;
       EXPECT_NEAR(fast.gain, naive.gain, 1e-9) << "trial " << trial;
       EXPECT_LT(fast.covariance_updates, naive.covariance_updates);
+      const PlanResult bounded = PlanView(*problem, CoarseGrid(), {});  // branch and bound
+      EXPECT_DOUBLE_EQ(bounded.direction.pan, naive.direction.pan) << "trial " << trial;
+      EXPECT_DOUBLE_EQ(bounded.direction.tilt, naive.direction.tilt) << "trial " << trial;
+      EXPECT_NEAR(bounded.gain, naive.gain, 1e-9) << "trial " << trial;
     }
   }
 }
@@ -158,6 +163,51 @@ TEST(Planner, SlewLimitKeepsTheHeadNearItsCurrentDirection) {
   EXPECT_LE(std::abs(Degrees(result.direction.pan)), 9.0 + 1e-9);
   EXPECT_LE(std::abs(Degrees(result.direction.tilt)), 9.0 + 1e-9);
   EXPECT_EQ(result.candidates, 7 * 7);
+}
+
+// The image model plans for whole tags: a direction counts as seeing a feature only when
+// its tag's half-diagonal, at the feature's range, is inside the image too. So the
+// directions that see one landmark shrink, on each side, by the tag's angular half-size.
+TEST(Planner, PlanningForWholeTagsSeesAFeatureFromFewerDirections) {
+  const WalkConfig walk;
+  StereoCameraConfig config = PaperTeleCamera();
+  const StereoIntrinsics point = MakeIntrinsics(config);
+  config.model = CameraModel::kImage;
+  const StereoIntrinsics tag = MakeIntrinsics(config);
+  ASSERT_DOUBLE_EQ(tag.feature_extent, config.image.marker_size / std::numbers::sqrt2);
+  const FilterState state = PaperState();
+  const auto only_landmark_3 = [](const FeatureSlot& feature) { return feature.id == 3; };
+  const Vector3d p_WH = HeadInWorld(walk, state.robot(), state.support);
+  const Vector3d offset = state.position(state.features[2]) - p_WH;
+  ASSERT_EQ(state.features[2].id, 3u);
+  const double bearing = Degrees(std::atan2(offset.y(), offset.x()));
+  const double elevation = Degrees(std::atan2(offset.z(), offset.head<2>().norm()));
+  const double resolution = 0.25;
+  std::vector<double> point_pans, tag_pans;  // at the landmark's elevation
+  for (double pan = bearing - 20.0; pan <= bearing + 20.0; pan += resolution) {
+    ViewGrid one;
+    one.pan_min_deg = one.pan_max_deg = pan;
+    one.tilt_min_deg = one.tilt_max_deg = elevation;
+    const ViewDirection direction{pan * std::numbers::pi / 180.0,
+                                  elevation * std::numbers::pi / 180.0};
+    for (const StereoIntrinsics* camera : {&point, &tag}) {
+      PlanningProblem sl = SelfLocalization(state, walk, *camera);
+      sl.usable = only_landmark_3;
+      if (PlanView(sl, one, direction).gain > 0.0) {
+        (camera == &point ? point_pans : tag_pans).push_back(pan);
+      }
+    }
+  }
+  ASSERT_FALSE(tag_pans.empty());
+  EXPECT_LT(tag_pans.size(), point_pans.size());
+  EXPECT_GE(tag_pans.front(), point_pans.front());
+  EXPECT_LE(tag_pans.back(), point_pans.back());
+  const double narrower =
+      (point_pans.back() - point_pans.front()) - (tag_pans.back() - tag_pans.front());
+  const double expected = 2.0 * Degrees(std::atan(tag.feature_extent / offset.norm()));
+  EXPECT_NEAR(narrower, expected, 2.0 * resolution);
+  // A geometric camera plans for points, whatever its image settings say.
+  EXPECT_EQ(point.feature_extent, 0.0);
 }
 
 TEST(Information, MeasuresAreTheEquationsOfThePaper) {

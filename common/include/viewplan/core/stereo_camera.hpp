@@ -34,6 +34,11 @@ struct ImageModelConfig {
   /// span of the rendered noise alone (about 5 sigma over a tile's 144 neighbours), so every
   /// tile of plain background was searched: 40 is 10x faster and loses no tag (docs/model.md).
   double min_contrast = 40.0;
+  /// The planners count a feature as visible only when its whole tag fits in the image,
+  /// not just its centre: the tag's half-diagonal at the feature's estimated range is added
+  /// to the planner's visibility margin (StereoIntrinsics::feature_extent). False plans for
+  /// points, as the geometric model, and loses the tags the border cuts (docs/results.md).
+  bool plan_whole_tags = true;
 };
 
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size
@@ -65,6 +70,10 @@ struct StereoIntrinsics {
   double baseline = 0.0;     ///< [m]
   double pixel_sigma = 0.0;  ///< [px]
   double min_depth = 0.0;    ///< [m]
+  /// [m] How far around a feature must be in the image for the camera to measure it, as the
+  /// planners assume: 0 for the geometric model's points; the image model's tag
+  /// half-diagonal when it plans for whole tags (ImageModelConfig::plan_whole_tags).
+  double feature_extent = 0.0;
 };
 
 /// Intrinsics from either parametrization. Throws std::invalid_argument naming the camera
