@@ -95,6 +95,20 @@ const cv::Mat& MarkerRenderer::Pattern(std::uint32_t id) const {
   return family_->patterns.emplace(id, cells).first->second;
 }
 
+std::vector<cv::Point2f> MarkerRenderer::CardOutline(const Lens& lens, const cv::Vec3d& offset,
+                                                     const Marker& marker) const {
+  const int n = Pattern(marker.id).rows;
+  const double half = settings_.marker_size * n / (n - 2) / 2.0;  // as Draw's card
+  std::vector<cv::Point3d> corners;
+  for (const auto& [right, down] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+    const cv::Vec3d p = marker.centre - offset + half * (right * marker.right + down * marker.down);
+    if (p[2] <= 1e-3) return {};
+    corners.emplace_back(p[0], p[1], p[2]);
+  }
+  const std::vector<cv::Point2d> pixels = Project(lens, corners);
+  return {pixels.begin(), pixels.end()};
+}
+
 cv::Mat MarkerRenderer::Render(const Lens& lens, const cv::Vec3d& offset,
                                const std::vector<Marker>& markers, std::mt19937_64& rng) const {
   cv::Mat image(lens.height, lens.width, CV_8U, cv::Scalar(settings_.background));

@@ -185,7 +185,9 @@ void CameraService::Stop() {
             << " instants: " << counts.visible << " features in view, " << counts.measured
             << " measured, " << counts.missed << " missed, " << counts.false_ids << " false ids, "
             << counts.pairing.unpaired << " seen in one image only, " << counts.pairing.rejected
-            << " pairs refused, " << counts.pairing.duplicate_ids << " duplicate ids\n";
+            << " pairs refused, " << counts.pairing.duplicate_ids
+            << " duplicate ids; of the missed, " << counts.occluded << " behind a nearer tag, "
+            << counts.cut << " cut by the border\n";
 }
 
 void CameraService::PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp) {

@@ -229,6 +229,24 @@ TEST(ImageCamera, MarkersTooSmallToDecodeAreCountedAsMissed) {
   EXPECT_TRUE(frame.observations.empty());
   EXPECT_EQ(frame.counts.visible, 2);
   EXPECT_EQ(frame.counts.missed, 2);
+  EXPECT_EQ(frame.counts.occluded, 0);  // too small: neither hidden nor cut
+  EXPECT_EQ(frame.counts.cut, 0);
+}
+
+TEST(ImageCamera, CountsWhyTagsInViewWereMissed) {
+  const ImageCamera camera(WideImage());
+  const double edge = 3.0 * std::tan(28.0 * kDegree);       // 2 deg inside the 30 deg border
+  const core::Truth truth = TruthWith({{4.0, 0.0, 1.5},     // measured
+                                       {8.0, 0.1, 1.5},     // behind it
+                                       {3.0, edge, 1.5}});  // its card across the border
+  std::mt19937_64 rng(5);
+  const StereoFrame frame = camera.Observe(truth, {}, rng);
+  ASSERT_EQ(frame.observations.size(), 1u);
+  EXPECT_EQ(frame.observations[0].feature_id, 1u);
+  EXPECT_EQ(frame.counts.visible, 3);
+  EXPECT_EQ(frame.counts.missed, 2);
+  EXPECT_EQ(frame.counts.occluded, 1);
+  EXPECT_EQ(frame.counts.cut, 1);
 }
 
 TEST(MarkerRenderer, DrawsNothingOfTagsOutOfViewOrAtTheLens) {

@@ -24,6 +24,10 @@ struct ImageCounts {
   int measured = 0;   ///< observations published
   int missed = 0;     ///< visible but not measured
   int false_ids = 0;  ///< measured ids that are no feature of the scene
+  /// Of the missed: a nearer tag's card overlaps this one's in either image.
+  int occluded = 0;
+  /// Of the other missed: the card reaches past the border of either image.
+  int cut = 0;
   PairingCounts pairing;
   ImageCounts& operator+=(const ImageCounts& other);
 };
@@ -54,6 +58,12 @@ class ImageCamera {
   const MarkerRenderer& renderer() const { return renderer_; }
 
  private:
+  enum class MissCause { kOccluded, kCut, kOther };
+  /// Why a tag in view was not measured, as far as the scene tells: a nearer card overlaps
+  /// it (occlusion, which the geometric model does not have), or its card crosses the
+  /// border, or neither (too small, too blurred to decode).
+  MissCause WhyMissed(const Marker& missed, const std::vector<Marker>& markers) const;
+
   core::StereoIntrinsics intrinsics_;
   core::ImageModelConfig settings_;
   Lens lens_;

@@ -56,6 +56,11 @@ class MarkerRenderer {
   /// The cells of marker `id`, white card included: 255 white, 0 black.
   const cv::Mat& Pattern(std::uint32_t id) const;
 
+  /// The four corners of `marker`'s card in the image of the camera at `offset` (as
+  /// Render), through the lens; empty when a corner is behind it.
+  std::vector<cv::Point2f> CardOutline(const Lens& lens, const cv::Vec3d& offset,
+                                       const Marker& marker) const;
+
  private:
   void Draw(cv::Mat& image, const Lens& lens, const cv::Vec3d& offset, const Marker& marker) const;
 
