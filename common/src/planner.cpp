@@ -296,15 +296,15 @@ class BranchAndBound {
     });
   }
 
-  // Directions that can at best tie, farther than a direction already scored. A scored
-  // cell c gains best_ and lies nearest_best_ from the head; a direction x gaining no more
-  // than best_ is in the final tie set only if c is too, and then c, nearer by more than the
-  // tie rule's 1e-12, is chosen before x: x can be left out, and it cannot raise the best.
   /// 0 for the problem's camera, 1 for its coupled camera.
   int CameraIndex(std::size_t at) const {
     return items_.seen[at].camera == items_.seen.front().camera ? 0 : 1;
   }
 
+  // Directions that can at best tie, farther than a direction already scored. A scored
+  // cell c gains best_ and lies nearest_best_ from the head; a direction x gaining no more
+  // than best_ is in the final tie set only if c is too, and then c, nearer by more than the
+  // tie rule's 1e-12, is chosen before x: x can be left out, and it cannot raise the best.
   bool OnlyFartherTies(double bound, double min_motion) const {
     return bound <= best_ && min_motion > nearest_best_ + 1e-12;
   }
