@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <set>
 
 namespace viewplan::imaging {
@@ -32,15 +33,20 @@ std::vector<core::Observation> ImageCamera::Measure(const cv::Mat& left, const c
                             settings_.max_row_difference, counts);
 }
 
+std::array<cv::Vec3d, 2> ImageCamera::EyeOffsets() const {
+  const double half_baseline = intrinsics_.baseline / 2.0;
+  return {cv::Vec3d(-half_baseline, 0.0, 0.0), cv::Vec3d(half_baseline, 0.0, 0.0)};
+}
+
 StereoFrame ImageCamera::Observe(const core::Truth& truth, const core::ViewDirection& direction,
                                  std::mt19937_64& rng) const {
   const core::CameraPose X_WC =
       core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
   const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
-  const double half_baseline = intrinsics_.baseline / 2.0;
+  const std::array<cv::Vec3d, 2> eyes = EyeOffsets();
   StereoFrame frame;
-  frame.left = renderer_.Render(lens_, {-half_baseline, 0.0, 0.0}, markers, rng);
-  frame.right = renderer_.Render(lens_, {half_baseline, 0.0, 0.0}, markers, rng);
+  frame.left = renderer_.Render(lens_, eyes[0], markers, rng);
+  frame.right = renderer_.Render(lens_, eyes[1], markers, rng);
   frame.observations = Measure(frame.left, frame.right, frame.counts.pairing);
 
   std::set<std::uint32_t> in_scene, measured;
@@ -49,41 +55,62 @@ StereoFrame ImageCamera::Observe(const core::Truth& truth, const core::ViewDirec
     measured.insert(observation.feature_id);
     if (in_scene.count(observation.feature_id) == 0) ++frame.counts.false_ids;
   }
-  for (const core::TrueFeature& feature : truth.features) {
-    if (!core::InFieldOfView(intrinsics_, core::ToCamera(X_WC, feature.position))) continue;
-    ++frame.counts.visible;
-    if (measured.count(feature.id) != 0) continue;
-    ++frame.counts.missed;
-    const auto marker = std::find_if(markers.begin(), markers.end(),
-                                     [&](const Marker& m) { return m.id == feature.id; });
-    if (marker == markers.end()) continue;
-    const MissCause cause = WhyMissed(*marker, markers);
-    if (cause == MissCause::kOccluded) ++frame.counts.occluded;
-    if (cause == MissCause::kCut) ++frame.counts.cut;
-  }
+  CountMisses(truth, X_WC, markers, measured, frame.counts);
   frame.counts.measured = static_cast<int>(frame.observations.size());
   return frame;
 }
 
-ImageCamera::MissCause ImageCamera::WhyMissed(const Marker& missed,
-                                              const std::vector<Marker>& markers) const {
-  const double half_baseline = intrinsics_.baseline / 2.0;
+void ImageCamera::CountMisses(const core::Truth& truth, const core::CameraPose& X_WC,
+                              const std::vector<Marker>& markers,
+                              const std::set<std::uint32_t>& measured, ImageCounts& counts) const {
+  std::optional<EyeOutlines> outlines;  // made at the first miss, for all of them
+  for (const core::TrueFeature& feature : truth.features) {
+    if (!core::InFieldOfView(intrinsics_, core::ToCamera(X_WC, feature.position))) continue;
+    ++counts.visible;
+    if (measured.count(feature.id) != 0) continue;
+    ++counts.missed;
+    const auto marker = std::find_if(markers.begin(), markers.end(),
+                                     [&](const Marker& m) { return m.id == feature.id; });
+    if (marker == markers.end()) continue;
+    if (!outlines) outlines = OutlinesOf(markers);
+    const MissCause cause =
+        WhyMissed(static_cast<std::size_t>(marker - markers.begin()), markers, *outlines);
+    if (cause == MissCause::kOccluded) ++counts.occluded;
+    if (cause == MissCause::kCut) ++counts.cut;
+  }
+}
+
+ImageCamera::EyeOutlines ImageCamera::OutlinesOf(const std::vector<Marker>& markers) const {
+  const std::array<cv::Vec3d, 2> eyes = EyeOffsets();
+  EyeOutlines outlines;
+  for (std::size_t eye = 0; eye < eyes.size(); ++eye) {
+    for (const Marker& marker : markers) {
+      outlines[eye].push_back(renderer_.CardOutline(lens_, eyes[eye], marker));
+    }
+  }
+  return outlines;
+}
+
+ImageCamera::MissCause ImageCamera::WhyMissed(std::size_t missed,
+                                              const std::vector<Marker>& markers,
+                                              const EyeOutlines& outlines) const {
+  const std::array<cv::Vec3d, 2> eyes = EyeOffsets();
   const cv::Rect2f image(-0.5F, -0.5F, static_cast<float>(lens_.width),
                          static_cast<float>(lens_.height));
   bool cut = false;
-  for (const cv::Vec3d& offset :
-       {cv::Vec3d(-half_baseline, 0, 0), cv::Vec3d(half_baseline, 0, 0)}) {
-    const std::vector<cv::Point2f> outline = renderer_.CardOutline(lens_, offset, missed);
+  for (std::size_t eye = 0; eye < eyes.size(); ++eye) {
+    const std::vector<cv::Point2f>& outline = outlines[eye][missed];
     if (outline.empty()) continue;
     for (const cv::Point2f& corner : outline) cut = cut || !image.contains(corner);
-    const double distance = cv::norm(missed.centre - offset);
-    for (const Marker& other : markers) {
-      if (other.id == missed.id || !(cv::norm(other.centre - offset) < distance)) continue;
-      const std::vector<cv::Point2f> nearer = renderer_.CardOutline(lens_, offset, other);
-      std::vector<cv::Point2f> overlap;
-      if (!nearer.empty() && cv::intersectConvexConvex(outline, nearer, overlap) > 0.0F) {
-        return MissCause::kOccluded;
+    const double distance = cv::norm(markers[missed].centre - eyes[eye]);
+    for (std::size_t other = 0; other < markers.size(); ++other) {
+      const std::vector<cv::Point2f>& nearer = outlines[eye][other];
+      if (other == missed || nearer.empty() ||
+          !(cv::norm(markers[other].centre - eyes[eye]) < distance)) {
+        continue;
       }
+      std::vector<cv::Point2f> overlap;
+      if (cv::intersectConvexConvex(outline, nearer, overlap) > 0.0F) return MissCause::kOccluded;
     }
   }
   return cut ? MissCause::kCut : MissCause::kOther;

@@ -95,10 +95,15 @@ const cv::Mat& MarkerRenderer::Pattern(std::uint32_t id) const {
   return family_->patterns.emplace(id, cells).first->second;
 }
 
+double MarkerRenderer::CardEdge(std::uint32_t id) const {
+  // The tag's cells plus one white cell on each side.
+  const int n = Pattern(id).rows;
+  return settings_.marker_size * n / (n - 2);
+}
+
 std::vector<cv::Point2f> MarkerRenderer::CardOutline(const Lens& lens, const cv::Vec3d& offset,
                                                      const Marker& marker) const {
-  const int n = Pattern(marker.id).rows;
-  const double half = settings_.marker_size * n / (n - 2) / 2.0;  // as Draw's card
+  const double half = CardEdge(marker.id) / 2.0;
   std::vector<cv::Point3d> corners;
   for (const auto& [right, down] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
     const cv::Vec3d p = marker.centre - offset + half * (right * marker.right + down * marker.down);
@@ -138,8 +143,7 @@ void MarkerRenderer::Draw(cv::Mat& image, const Lens& lens, const cv::Vec3d& off
                           const Marker& marker) const {
   const cv::Mat& cells = Pattern(marker.id);
   const int n = cells.rows;
-  // The card's edge: the tag's cells plus one white cell on each side.
-  const double card = settings_.marker_size * n / (n - 2);
+  const double card = CardEdge(marker.id);
   std::vector<cv::Point3d> corners;  // (n + 1)² cell corners, row by row, in this camera
   for (int row = 0; row <= n; ++row) {
     for (int col = 0; col <= n; ++col) {

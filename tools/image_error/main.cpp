@@ -49,7 +49,9 @@ core::Truth OneMarker(double distance, double angle) {
   return truth;
 }
 
-Cell Measure(const imaging::ImageCamera& camera, const core::ImageModelConfig& settings,
+// `detector` finds the tag again in the left image for its centre's pixel error (the
+// camera's own measurement averages the two images' rows).
+Cell Measure(const imaging::ImageCamera& camera, const imaging::TagDetector& detector,
              double distance, double angle, int trials, std::mt19937_64& rng) {
   const core::Truth truth = OneMarker(distance, angle);
   const core::CameraPose X_WC = core::CameraPoseInWorld(truth.head, 0.0, 0.0, 0.0);
@@ -61,7 +63,6 @@ Cell Measure(const imaging::ImageCamera& camera, const core::ImageModelConfig& s
       X_WC.R_WC.transpose() *
       core::TriangulationCovarianceWorld(camera.intrinsics(), p_W - X_WC.p_WC) * X_WC.R_WC;
   const auto information = covariance_C.ldlt();
-  const imaging::TagDetector detector(settings);
   Cell cell;
   const double along_variance = ray.dot(covariance_C * ray);
   cell.model_range = std::sqrt(along_variance);
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
   config.image.min_contrast = options.min_contrast;
   std::copy(options.distortion.begin(), options.distortion.end(), config.distortion.begin());
   const imaging::ImageCamera camera(config);
+  const imaging::TagDetector detector(config.image);
   std::mt19937_64 rng(options.seed);
   std::printf(
       "%s camera (f = %.0f px, %.0f px images), %.2f m markers, blur %.1f px, noise %.1f, "
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
   for (const double distance : options.distances) {
     for (const double fraction : options.angles) {
       const double angle = fraction * config.aperture_deg / 2.0 * 3.14159265358979323846 / 180.0;
-      const Cell cell = Measure(camera, config.image, distance, angle, options.trials, rng);
+      const Cell cell = Measure(camera, detector, distance, angle, options.trials, rng);
       PrintRow(distance, angle * 180.0 / 3.14159265358979323846, cell);
     }
   }

@@ -5,8 +5,10 @@
 // far that is from this pipeline's real error).
 #pragma once
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "viewplan/core/planner.hpp"
@@ -58,11 +60,24 @@ class ImageCamera {
   const MarkerRenderer& renderer() const { return renderer_; }
 
  private:
+  /// The left and right cameras' centres in the stereo centre's optical frame.
+  std::array<cv::Vec3d, 2> EyeOffsets() const;
+
+  /// Counts the features in view and, of those not `measured`, why they were missed.
+  void CountMisses(const core::Truth& truth, const core::CameraPose& X_WC,
+                   const std::vector<Marker>& markers, const std::set<std::uint32_t>& measured,
+                   ImageCounts& counts) const;
+
+  /// Every marker's card outline in the left [0] and right [1] image, in `markers`' order.
+  using EyeOutlines = std::array<std::vector<std::vector<cv::Point2f>>, 2>;
+  EyeOutlines OutlinesOf(const std::vector<Marker>& markers) const;
+
   enum class MissCause { kOccluded, kCut, kOther };
-  /// Why a tag in view was not measured, as far as the scene tells: a nearer card overlaps
-  /// it (occlusion, which the geometric model does not have), or its card crosses the
-  /// border, or neither (too small, too blurred to decode).
-  MissCause WhyMissed(const Marker& missed, const std::vector<Marker>& markers) const;
+  /// Why markers[missed], in view, was not measured, as far as the scene tells: a nearer
+  /// card overlaps it (occlusion, which the geometric model does not have), or its card
+  /// crosses the border, or neither (too small, too blurred to decode).
+  MissCause WhyMissed(std::size_t missed, const std::vector<Marker>& markers,
+                      const EyeOutlines& outlines) const;
 
   core::StereoIntrinsics intrinsics_;
   core::ImageModelConfig settings_;

@@ -62,6 +62,8 @@ class MarkerRenderer {
                                        const Marker& marker) const;
 
  private:
+  /// The edge of marker `id`'s card [m], its white border included.
+  double CardEdge(std::uint32_t id) const;
   void Draw(cv::Mat& image, const Lens& lens, const cv::Vec3d& offset, const Marker& marker) const;
 
   core::ImageModelConfig settings_;
