@@ -21,7 +21,7 @@ RUN set -eux; \
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build python3 pkg-config $vendor \
       libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
-      libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libapriltag-dev; \
+      libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libapriltag-dev libpng-dev; \
     rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt ./
@@ -51,7 +51,7 @@ RUN set -eux; \
     apt-get update; \
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       $vendor libyaml-cpp0.7 \
-      libopencv-core406 libopencv-imgproc406 libopencv-calib3d406 libapriltag3; \
+      libopencv-core406 libopencv-imgproc406 libopencv-calib3d406 libapriltag3 libpng16-16; \
     rm -rf /var/lib/apt/lists/*; \
     useradd --create-home --uid 10001 viewplan
 COPY --from=build /build/bin/ /opt/viewplan/bin/

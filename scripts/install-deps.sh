@@ -16,7 +16,8 @@ packages=(
   python3-yaml                                                            # the viewer configs' test
   nodejs                        # run.mcap's independent reader (tests/mcap/, npm packages below)
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev  # image mode: OpenCV 4.6,
-  libapriltag-dev                                                 # and AprilTag 3.3 (issue 17)
+  libapriltag-dev                                                 # and AprilTag 3.3 (issue 17);
+  libpng-dev libopencv-imgcodecs-dev    # the cameras' PNGs; the tests' decoder (calib3d brings it)
 )
 
 missing=()

@@ -186,6 +186,17 @@ viewplan_set_warnings(setting_options_test)
 add_test(NAME runtime_setting_options COMMAND setting_options_test)
 set_tests_properties(runtime_setting_options PROPERTIES LABELS unit TIMEOUT 60)
 
+# The camera's images as ROS 2 messages (services/camera/camera_images.hpp), decoded by
+# OpenCV's imgcodecs, not by the libpng that encoded them.
+include(ViewplanOpenCV)
+viewplan_find_opencv(imgcodecs)
+add_executable(camera_images_test camera/camera_images_test.cpp)
+target_link_libraries(camera_images_test PRIVATE viewplan_camera_service viewplan::opencv_imgcodecs
+                                                 GTest::gtest_main)
+viewplan_set_warnings(camera_images_test)
+add_test(NAME camera_images COMMAND camera_images_test)
+set_tests_properties(camera_images PROPERTIES LABELS unit TIMEOUT 60)
+
 add_executable(sweep_test viewplan/sweep_plan_test.cpp)
 target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(sweep_test)
@@ -382,7 +393,8 @@ if(EXISTS "${ros2_interfaces}")
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py"
             "${ros2_interfaces}" "${ros2_reference_idl}"
             geometry_msgs/PoseWithCovarianceStamped geometry_msgs/PoseStamped tf2_msgs/TFMessage
-            sensor_msgs/JointState sensor_msgs/CameraInfo visualization_msgs/MarkerArray
+            sensor_msgs/JointState sensor_msgs/CameraInfo sensor_msgs/CompressedImage
+            visualization_msgs/MarkerArray
     OUTPUT_VARIABLE ros2_reference_files OUTPUT_STRIP_TRAILING_WHITESPACE
     RESULT_VARIABLE ros2_reference_result)
   if(NOT ros2_reference_result EQUAL 0)
@@ -393,8 +405,11 @@ if(EXISTS "${ros2_interfaces}")
   viewplan_add_transport(ros2ref_transport WIRE ros2ref_wire)
 
   find_package(Eigen3 REQUIRED NO_MODULE)
+  include(ViewplanOpenCV)
+  viewplan_find_opencv(core imgcodecs)
   add_executable(ros2_listener ros2/ros2_listener.cpp)
-  target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11)
+  target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11
+                                              viewplan::opencv_core viewplan::opencv_imgcodecs)
   viewplan_set_warnings(ros2_listener)
   foreach(strategy S1 S3)
     viewplan_test_domain(domain)
@@ -404,6 +419,16 @@ if(EXISTS "${ros2_interfaces}")
               ${domain})
     set_tests_properties(ros2_topics_${strategy} PROPERTIES LABELS dds TIMEOUT 180)
   endforeach()
+  # The image model's images as a ROS 2 viewer receives them (PNG, sensor-data QoS): each
+  # equals the camera's own PNG dump of its instant; the wide lens's distortion in its
+  # camera_info (tests/integration/image_model_short.yaml).
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_images
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
+            "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 ${domain} images
+            "wide=-0.15,0.03,0.0005,-0.0005,0.0")
+  set_tests_properties(ros2_images PROPERTIES LABELS dds TIMEOUT 180)
   # A replay of a run's run.mcap, received by the same listener (tests/mcap/replay_test.sh).
   viewplan_test_domain(domain)
   add_test(NAME ros2_replay

@@ -47,6 +47,10 @@ const char* CameraModelName(CameraModel model) {
   return model == CameraModel::kImage ? "image" : "geometric";
 }
 
+int PixelColumns(const StereoIntrinsics& camera) {
+  return static_cast<int>(std::ceil(camera.image_size));
+}
+
 StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   if (!(config.aperture_deg > 0.0 && config.aperture_deg < 180.0)) {
     Reject(config, "aperture_deg must be in (0, 180), not " + std::to_string(config.aperture_deg));

@@ -12,7 +12,7 @@ Lens LensOf(const core::StereoIntrinsics& intrinsics, const Distortion& distorti
                        0.0, intrinsics.focal_px, centre,  //
                        0.0, 0.0, 1.0);
   lens.distortion = distortion;
-  lens.width = static_cast<int>(std::ceil(intrinsics.image_size));
+  lens.width = core::PixelColumns(intrinsics);
   lens.height = lens.width;
   return lens;
 }

@@ -53,9 +53,19 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
           ros::CameraInfoTopic(settings.ros_namespace, role, false), ros::DefaultQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
           ros::CameraMarkersTopic(settings.ros_namespace, role), ros::DefaultQos())) {
-  if (ConfigOf(settings.scenario, role).model == core::CameraModel::kImage) {
+  const core::StereoCameraConfig& config = ConfigOf(settings.scenario, role);
+  if (config.model == core::CameraModel::kImage) {
     imaging::CheckMarkerIds(settings.scenario.features);
-    image_camera_ = std::make_unique<const imaging::ImageCamera>(ConfigOf(settings.scenario, role));
+    image_camera_ = std::make_unique<const imaging::ImageCamera>(config);
+    distortion_ = config.distortion;
+    images_.emplace(participant, settings, role);
+    for (const bool left : {true, false}) {
+      if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);
+      if (const auto* writer = images_->compressed(left)) WatchRosWriter(*writer);
+    }
+  } else if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty()) {
+    std::cerr << "camera/" << topics::CameraName(role)
+              << ": the geometric model renders no images; it publishes and dumps none\n";
   }
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_tf_static_);
@@ -163,7 +173,7 @@ void CameraService::MeasurePending() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     measurement_writer_.Write(measurement);
     timing_.Computed(instant, measurement.compute_time);
-    PublishForRos(direction, measurement.header.stamp);
+    PublishForRos(direction, static_cast<int>(instant), measurement.header.stamp);
     last_instant_ = static_cast<int>(instant);
     pending_truth_.erase(pending_truth_.begin());
     commands_.erase(commands_.begin(), commands_.upper_bound(instant));
@@ -175,6 +185,8 @@ std::vector<core::Observation> CameraService::Observe(const core::Truth& truth,
   if (!image_camera_) return core::Observe(truth, intrinsics_, direction, rng_);
   imaging::StereoFrame frame = image_camera_->Observe(truth, direction, rng_);
   image_counts_ += frame.counts;
+  left_image_ = frame.left;
+  right_image_ = frame.right;
   return std::move(frame.observations);
 }
 
@@ -190,15 +202,17 @@ void CameraService::Stop() {
             << counts.cut << " cut by the border\n";
 }
 
-void CameraService::PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp) {
+void CameraService::PublishForRos(const core::ViewDirection& direction, int instant,
+                                  const ros::Time& stamp) {
   ros::TFMessage transform = ros::CameraTransform(role_, direction, stamp);
   ros_tf_.Write(transform);
   ros::JointState joints = ros::CameraJoints(role_, direction, stamp);
   ros_joints_.Write(joints);
-  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp);
+  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp, distortion_);
   ros_left_info_.Write(left);
-  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp);
+  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp, distortion_);
   ros_right_info_.Write(right);
+  if (images_) images_->Show(left_image_, right_image_, instant, stamp);
   ros::MarkerArray markers = ros::CameraMarkers(role_, intrinsics_, stamp);
   ros_markers_.Write(markers);
 }

@@ -2,6 +2,7 @@
 // Registered as a service of its kind (service_registry.hpp) by camera_service.cpp.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -10,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "camera_images.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/imaging/image_camera.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -40,7 +42,8 @@ class CameraService final : public Service {
   /// What it sees of `truth` from `direction`, by its camera model.
   std::vector<core::Observation> Observe(const core::Truth& truth,
                                          const core::ViewDirection& direction);
-  void PublishForRos(const core::ViewDirection& direction, const ros::Time& stamp);
+  /// Its frame, intrinsics and field of view, and the images of `instant` if it has them.
+  void PublishForRos(const core::ViewDirection& direction, int instant, const ros::Time& stamp);
   void OnExternalCommand(const ros::JointState& command);
 
   RunSettings settings_;
@@ -49,6 +52,8 @@ class CameraService final : public Service {
   core::StereoIntrinsics intrinsics_;
   std::unique_ptr<const imaging::ImageCamera> image_camera_;  // the image model only
   imaging::ImageCounts image_counts_;                         // summed over the run
+  std::array<double, 5> distortion_{};  // of the image model's lens; the ideal one's zero
+  cv::Mat left_image_, right_image_;    // the image model's, of the newest instant
   std::mt19937_64 rng_;
   int instants_ = 0;
   int last_instant_ = -1;
@@ -66,6 +71,7 @@ class CameraService final : public Service {
   transport::Writer<ros::CameraInfo> ros_left_info_;
   transport::Writer<ros::CameraInfo> ros_right_info_;
   transport::Writer<ros::MarkerArray> ros_markers_;
+  std::optional<CameraImages> images_;  // the image model only
   std::optional<transport::Reader<ros::JointState>> external_commands_;
 };
 

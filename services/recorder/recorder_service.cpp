@@ -80,7 +80,8 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
 
 void RecorderService::RecordRosOutputs(transport::Participant& participant) {
   ros::ForEachRosOutput(
-      settings_.ros_namespace, [&](const std::string& topic, const transport::Qos& qos, auto type) {
+      settings_.ros_namespace, settings_.ros_images,
+      [&](const std::string& topic, const transport::Qos& qos, auto type) {
         using T = typename decltype(type)::Type;
         // Deeper than the writers' (as tf2's listener is, 100): /tf_static's depth is 1, and
         // both cameras' samples must be kept until they are taken.

@@ -65,8 +65,10 @@ std::map<std::string, Factory> ReplayableTypes() {
       return std::make_unique<TypedRepublisher<T>>(participant, topic, qos);
     };
   };
-  ros::ForEachRosOutput("/viewplan",
-                        [&](const std::string&, const transport::Qos&, auto type) { add(type); });
+  for (const auto images : {services::RosImages::kRaw, services::RosImages::kCompressed}) {
+    ros::ForEachRosOutput("/viewplan", images,
+                          [&](const std::string&, const transport::Qos&, auto type) { add(type); });
+  }
   add(ros::TypeTag<msg::GroundTruth>{});
   add(ros::TypeTag<msg::Estimate>{});
   add(ros::TypeTag<msg::ViewCommand>{});

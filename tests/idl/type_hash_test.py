@@ -34,11 +34,16 @@ PUBLISHED = {
         "RIHS01_8ffef65ee2d088c63b1e8fcd31e800ba9fc8dbe0ee15ca60d1676de5218087a7",
     "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_":
         "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e",
+    # Jazzy's sensor_msgs/msg/Image (its Image__description.c); the .msg is not among the
+    # upstream files beside the checkout, so this is its only check.
+    "sensor_msgs::msg::dds_::Image_":
+        "RIHS01_d31d41a9a4c4bc8eae9be757b0beed306564f7526c88ea6a4588fb9582527d47",
 }
 # Not among the upstream .msg files beside the checkout (ROS 2's middleware types, not
 # interfaces; rosgraph_msgs/Clock, whose one field is the Time above): checked against the
-# published hashes above only, or not at all.
-NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::", "rosgraph_msgs::")
+# published hashes above only, or not at all. sensor_msgs/Image: its .msg is missing there.
+NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::", "rosgraph_msgs::",
+                "sensor_msgs::msg::dds_::Image_")
 STRING_IDL = "module std_msgs { module msg { module dds_ { @final struct String_ { string data; }; }; }; };\n"
 STRING_HASH = "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
 

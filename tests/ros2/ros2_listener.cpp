@@ -3,9 +3,12 @@
 // topic a run publishes, with ROS 2's QoS, and after the run checks what it received
 // against the run's own results (runs/<run>.csv): the frame chain, the estimated pose and
 // its covariance, the true pose, the joint states, the camera intrinsics, the markers.
+// With --images DIR, also the image model's compressed images (a run with --ros-images
+// compressed --image-dump DIR): each received image decodes to the camera's own PNG of that
+// instant, pixel for pixel, and its camera_info carries the lens's distortion (--distortion).
 //
 //   ros2_listener --domain D --csv DIR/runs/S3-seed1.csv [--namespace /viewplan]
-//                 [--rate 100] [--timeout 60]
+//                 [--rate 100] [--timeout 60] [--images DUMP_DIR [--distortion CAM=k1,..,k3]]
 #include <CLI/CLI.hpp>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -16,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -27,6 +31,7 @@
 #include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
 #include "viewplan/wire/sensor_msgs/msg/CameraInfo.hpp"
+#include "viewplan/wire/sensor_msgs/msg/CompressedImage.hpp"
 #include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
 #include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
 #include "viewplan/wire/visualization_msgs/msg/MarkerArray.hpp"
@@ -40,6 +45,7 @@ using Pose = wire::geometry_msgs::msg::PoseStamped;
 using Tf = wire::tf2_msgs::msg::TFMessage;
 using Joints = wire::sensor_msgs::msg::JointState;
 using Info = wire::sensor_msgs::msg::CameraInfo;
+using Compressed = wire::sensor_msgs::msg::CompressedImage;
 using Markers = wire::visualization_msgs::msg::MarkerArray;
 
 int failures = 0;
@@ -85,6 +91,7 @@ struct Received {
   std::map<std::string, std::map<int, double>> joints;  // joint -> instant -> position
   std::map<std::string, Info> infos;
   std::map<std::string, Markers> markers;
+  std::map<std::string, std::map<int, Compressed>> images;  // "wide/left" -> instant -> image
   // The instants of the pose samples in the order they came.
   std::vector<int> pose_order, true_pose_order;
 };
@@ -230,6 +237,74 @@ void CheckMarkers(const Received& got) {
   }
   Check(ellipsoids, "markers/estimate: a covariance ellipsoid per feature");
 }
+std::string Text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// FNV-1a over an image's pixels, row by row (a decoded PNG and a dumped one compare by it).
+std::uint64_t PixelChecksum(const cv::Mat& image) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (int row = 0; row < image.rows; ++row) {
+    const std::uint8_t* pixels = image.ptr<std::uint8_t>(row);
+    for (std::size_t i = 0; i < image.cols * image.elemSize(); ++i) {
+      hash = (hash ^ pixels[i]) * 1099511628211ull;
+    }
+  }
+  return hash;
+}
+
+// One eye's compressed images against the camera's dump of the same instants, and its
+// camera_info's distortion against `distortion` (empty: zero).
+void CheckImages(const Received& got, const std::string& dump_dir, const std::string& key,
+                 const std::vector<double>& distortion) {
+  static const std::map<int, Compressed> kNone;
+  const auto found = got.images.find(key);
+  const auto& images = found == got.images.end() ? kNone : found->second;
+  const std::string camera = key.substr(0, key.find('/'));
+  const std::string eye = key.substr(key.find('/') + 1);
+  const auto info = got.infos.find(key);
+  int equal = 0;
+  std::string problem;
+  for (const auto& [k, message] : images) {
+    const cv::Mat sent = cv::imdecode(message.data, cv::IMREAD_UNCHANGED);
+    const std::string dumped_path =
+        dump_dir + "/" + camera + "-" + std::to_string(k) + "-" + eye + ".png";
+    const cv::Mat dumped = cv::imread(dumped_path, cv::IMREAD_UNCHANGED);
+    if (message.format != "mono8; png compressed" ||
+        message.header.frame_id != camera + "_" + eye + "_optical") {
+      problem = "format '" + message.format + "', frame " + message.header.frame_id;
+    } else if (sent.empty() || sent.type() != CV_8UC1) {
+      problem = "instant " + std::to_string(k) + " does not decode to mono8";
+    } else if (dumped.empty()) {
+      problem = "no dump " + dumped_path;
+    } else if (info != got.infos.end() && (sent.cols != static_cast<int>(info->second.width) ||
+                                           sent.rows != static_cast<int>(info->second.height))) {
+      problem = "instant " + std::to_string(k) + " is not camera_info's size";
+    } else if (sent.size() != dumped.size() || PixelChecksum(sent) != PixelChecksum(dumped)) {
+      problem = "instant " + std::to_string(k) + " differs from " + dumped_path;
+    } else {
+      ++equal;
+    }
+  }
+  // Best effort, as sensor data is: not every image need come, but every one that came
+  // must be the camera's.
+  Check(!images.empty() && problem.empty(),
+        "camera/" + key + "/image_raw/compressed: " + std::to_string(equal) + " of " +
+            std::to_string(images.size()) + " images equal to the camera's PNG dump" +
+            (problem.empty() ? "" : " (" + problem + ")"));
+  std::vector<double> expected = distortion;
+  expected.resize(5, 0.0);
+  std::string received = "none";
+  if (info != got.infos.end()) {
+    received.clear();
+    for (const double k : info->second.d) received += (received.empty() ? "" : ", ") + Text(k);
+  }
+  Check(info != got.infos.end() && info->second.d == expected,
+        "camera_info " + key + ": the lens's distortion [" + received + "]");
+}
+
 // Takes samples until the run's CSV exists (and a little after); false if it never came.
 bool DispatchUntilResults(transport::Participant& participant, const std::string& csv,
                           double timeout_s) {
@@ -251,6 +326,7 @@ struct Subscriptions {
   std::optional<transport::Reader<Joints>> r5;
   std::vector<transport::Reader<Info>> infos;
   std::vector<transport::Reader<Markers>> markers;
+  std::vector<transport::Reader<Compressed>> images;
 };
 
 void Subscribe(transport::Participant& participant, const std::string& ns, double rate,
@@ -304,6 +380,23 @@ void Subscribe(transport::Participant& participant, const std::string& ns, doubl
   }
 }
 
+void SubscribeImages(transport::Participant& participant, const std::string& ns, double rate,
+                     Received& got, Subscriptions& subscriptions) {
+  // ROS 2's sensor-data QoS (best effort), with a reader history for a whole short run.
+  transport::Qos sensor = transport::QosFor(transport::QosProfile::kSensorData);
+  sensor.depth = 256;
+  for (const std::string camera : {"wide", "tele"}) {
+    for (const std::string eye : {"left", "right"}) {
+      const std::string key = camera + "/" + eye;
+      subscriptions.images.push_back(participant.CreateReader<Compressed>(
+          "rt" + ns + "/camera/" + key + "/image_raw/compressed", sensor,
+          [&got, key, rate](const Compressed& m) {
+            got.images[key][InstantOf(m.header.stamp, rate)] = m;
+          }));
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -321,12 +414,26 @@ int main(int argc, char** argv) {
   bool every = false;
   app.add_flag("--every-instant", every,
                "every instant's poses must come (a replay), not nearly all (a live run)");
+  std::string image_dump;
+  app.add_option("--images", image_dump,
+                 "also check the compressed images against the camera's PNG dump in DIR");
+  std::vector<std::string> distortion_texts;
+  app.add_option("--distortion", distortion_texts,
+                 "CAMERA=k1,k2,p1,p2,k3: the lens's distortion (default zero)");
   CLI11_PARSE(app, argc, argv);
+  std::map<std::string, std::vector<double>> distortion;
+  for (const std::string& text : distortion_texts) {
+    std::stringstream values(text.substr(text.find('=') + 1));
+    for (std::string value; std::getline(values, value, ',');) {
+      distortion[text.substr(0, text.find('='))].push_back(std::stod(value));
+    }
+  }
 
   auto participant = transport::CreateDdsParticipant({domain, "ros2_listener"});
   Received got;
   Subscriptions subscriptions;
   Subscribe(*participant, ns, rate, got, subscriptions);
+  if (!image_dump.empty()) SubscribeImages(*participant, ns, rate, got, subscriptions);
   std::printf("ros2_listener: ready on domain %u\n", domain);
   std::fflush(stdout);
 
@@ -338,6 +445,11 @@ int main(int argc, char** argv) {
   CheckOrder(got.true_pose_order, "robot/true_pose", static_cast<int>(rows.size()), every);
   CheckFramesAndCameras(got, rows);
   CheckMarkers(got);
+  if (!image_dump.empty()) {
+    for (const std::string key : {"wide/left", "wide/right", "tele/left", "tele/right"}) {
+      CheckImages(got, image_dump, key, distortion[key.substr(0, key.find('/'))]);
+    }
+  }
   std::printf("%s: %d checks failed\n", failures == 0 ? "ros2_listener ok" : "ros2_listener FAILED",
               failures);
   return failures == 0 ? 0 : 1;

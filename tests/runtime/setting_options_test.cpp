@@ -30,6 +30,8 @@ RunSettings Unusual() {
   settings.ros_subscribers = 7;
   settings.timing_dir = "/tmp/timing dir";
   settings.checkpoint_path = "/tmp/estimator.checkpoint";
+  settings.ros_images = RosImages::kCompressed;
+  settings.image_dump_dir = "/tmp/image dump";
   return settings;
 }
 

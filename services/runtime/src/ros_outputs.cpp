@@ -98,11 +98,17 @@ std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role) {
 std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left) {
   return Topic(ns, "camera/" + Name(role) + (left ? "/left" : "/right") + "/camera_info");
 }
+std::string ImageTopic(const std::string& ns, core::CameraRole role, bool left, bool compressed) {
+  return Topic(ns, "camera/" + Name(role) + (left ? "/left" : "/right") + "/image_raw" +
+                       (compressed ? "/compressed" : ""));
+}
 std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role) {
   return Topic(ns, "camera/" + Name(role) + "/external_command");
 }
 
 transport::Qos DefaultQos() { return transport::QosFor(transport::QosProfile::kRosDefault); }
+
+transport::Qos SensorDataQos() { return transport::QosFor(transport::QosProfile::kSensorData); }
 
 transport::Qos ClockQos() { return DefaultQos(); }
 
@@ -197,15 +203,15 @@ JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direct
 }
 
 CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
-                        const Time& stamp) {
+                        const Time& stamp, const std::array<double, 5>& distortion) {
   CameraInfo info;
   info.header.stamp = stamp;
   info.header.frame_id = EyeOpticalFrame(role, left);
-  const auto size = static_cast<std::uint32_t>(std::lround(camera.image_size));
+  const auto size = static_cast<std::uint32_t>(core::PixelColumns(camera));
   info.width = size;
   info.height = size;
   info.distortion_model = "plumb_bob";
-  info.d = {0.0, 0.0, 0.0, 0.0, 0.0};  // ideal pinhole (the paper's cameras)
+  info.d.assign(distortion.begin(), distortion.end());
   const double f = camera.focal_px;
   const double c = camera.image_size / 2.0;
   info.k = {f, 0.0, c, 0.0, f, c, 0.0, 0.0, 1.0};

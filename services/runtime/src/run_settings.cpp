@@ -61,4 +61,23 @@ Record ParseRecord(const std::string& name) {
 
 const char* RecordName(Record record) { return record == Record::kMcap ? "mcap" : "none"; }
 
+RosImages ParseRosImages(const std::string& name) {
+  if (name == "none") return RosImages::kNone;
+  if (name == "raw") return RosImages::kRaw;
+  if (name == "compressed") return RosImages::kCompressed;
+  throw std::invalid_argument("unknown ROS images '" + name + "' (none, raw or compressed)");
+}
+
+const char* RosImagesName(RosImages images) {
+  switch (images) {
+    case RosImages::kRaw:
+      return "raw";
+    case RosImages::kCompressed:
+      return "compressed";
+    case RosImages::kNone:
+      break;
+  }
+  return "none";
+}
+
 }  // namespace viewplan::services

@@ -81,6 +81,11 @@ struct StereoIntrinsics {
 /// (focal length / pitch and resolution disagreeing by more than 1 %).
 StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config);
 
+/// The image's width = height in whole pixels: every column the field of view touches
+/// (1 787 for the paper's tele camera, whose field is 1 786.3 px wide); the image model
+/// renders this many and the cameras' ROS 2 camera_info says so.
+int PixelColumns(const StereoIntrinsics& camera);
+
 /// Pose of the stereo centre's optical frame (z along the view, x right, y down) in W.
 struct CameraPose {
   Vector3d p_WC;

@@ -9,15 +9,19 @@
 //         -> <cam>_left_optical, <cam>_right_optical (static, -/+ baseline/2 along x)
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/world.hpp"
+#include "viewplan/services/run_settings.hpp"
 #include "viewplan/transport/transport.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseStamped.hpp"
 #include "viewplan/wire/geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
 #include "viewplan/wire/rosgraph_msgs/msg/Clock.hpp"
 #include "viewplan/wire/sensor_msgs/msg/CameraInfo.hpp"
+#include "viewplan/wire/sensor_msgs/msg/CompressedImage.hpp"
+#include "viewplan/wire/sensor_msgs/msg/Image.hpp"
 #include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
 #include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
 #include "viewplan/wire/visualization_msgs/msg/MarkerArray.hpp"
@@ -30,6 +34,8 @@ using PoseStamped = wire::geometry_msgs::msg::PoseStamped;
 using PoseWithCovarianceStamped = wire::geometry_msgs::msg::PoseWithCovarianceStamped;
 using JointState = wire::sensor_msgs::msg::JointState;
 using CameraInfo = wire::sensor_msgs::msg::CameraInfo;
+using Image = wire::sensor_msgs::msg::Image;
+using CompressedImage = wire::sensor_msgs::msg::CompressedImage;
 using MarkerArray = wire::visualization_msgs::msg::MarkerArray;
 using Clock = wire::rosgraph_msgs::msg::Clock;
 
@@ -57,10 +63,15 @@ std::string TruthMarkersTopic(const std::string& ns);     // markers/truth
 std::string EstimateMarkersTopic(const std::string& ns);  // markers/estimate
 std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role);
 std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left);
+/// camera/<name>/{left,right}/image_raw (sensor_msgs/Image), and image_transport's
+/// .../image_raw/compressed (sensor_msgs/CompressedImage) with `compressed`.
+std::string ImageTopic(const std::string& ns, core::CameraRole role, bool left, bool compressed);
 std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role);
 
 /// ROS 2's default QoS (reliable, volatile, keep-last 10).
 transport::Qos DefaultQos();
+/// ROS 2's sensor-data QoS (best effort, volatile, keep-last 5): the images'.
+transport::Qos SensorDataQos();
 /// /tf's as tf2_ros's TransformBroadcaster offers it: reliable, volatile, keep-last 100.
 transport::Qos TfQos();
 /// /tf_static's as tf2_ros's StaticTransformBroadcaster offers it: reliable,
@@ -76,9 +87,10 @@ struct TypeTag {
   using Type = T;
 };
 /// Every topic the services publish for ROS 2, once each, with its type and QoS:
-/// visit(topic, qos, TypeTag<Type>{}) (the recorder subscribes to all of them).
+/// visit(topic, qos, TypeTag<Type>{}) (the recorder subscribes to all of them). The
+/// cameras' images are among them as `images` (--ros-images) has them.
 template <class Visitor>
-void ForEachRosOutput(const std::string& ns, Visitor&& visit) {
+void ForEachRosOutput(const std::string& ns, RosImages images, Visitor&& visit) {
   visit(PoseTopic(ns), DefaultQos(), TypeTag<PoseWithCovarianceStamped>{});
   visit(TruePoseTopic(ns), DefaultQos(), TypeTag<PoseStamped>{});
   visit(std::string(kTfTopic), TfQos(), TypeTag<TFMessage>{});
@@ -91,6 +103,11 @@ void ForEachRosOutput(const std::string& ns, Visitor&& visit) {
     visit(CameraMarkersTopic(ns, role), DefaultQos(), TypeTag<MarkerArray>{});
     for (bool left : {true, false}) {
       visit(CameraInfoTopic(ns, role, left), DefaultQos(), TypeTag<CameraInfo>{});
+      if (images == RosImages::kRaw) {
+        visit(ImageTopic(ns, role, left, false), SensorDataQos(), TypeTag<Image>{});
+      } else if (images == RosImages::kCompressed) {
+        visit(ImageTopic(ns, role, left, true), SensorDataQos(), TypeTag<CompressedImage>{});
+      }
     }
   }
 }
@@ -118,10 +135,11 @@ TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrin
 /// <cam>_pan and <cam>_tilt [rad].
 JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
                         const Time& stamp);
-/// The left or right camera of a stereo head (ideal pinhole, no distortion; the right
-/// camera's projection has Tx = -f * baseline, as ROS stereo expects).
+/// The left or right camera of a stereo head, plumb_bob with `distortion` [k1, k2, p1, p2,
+/// k3] (the image model's lens; zero: the paper's ideal pinhole). The right camera's
+/// projection has Tx = -f * baseline, as ROS stereo expects.
 CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
-                        const Time& stamp);
+                        const Time& stamp, const std::array<double, 5>& distortion = {});
 
 /// Landmarks (cubes) and objects (spheres) where they truly are.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);

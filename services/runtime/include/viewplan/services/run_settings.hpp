@@ -24,6 +24,13 @@ enum class Record {
   kNone,  ///< the CSVs and the .json only
 };
 
+/// What the cameras of the image model publish of their images for ROS 2 (docs/ros2.md).
+enum class RosImages {
+  kNone,        ///< nothing: the default (a tele pair is 6.4 MB an instant)
+  kRaw,         ///< sensor_msgs/Image, mono8, on rt/<ns>/camera/<name>/{left,right}/image_raw
+  kCompressed,  ///< sensor_msgs/CompressedImage, PNG, on .../image_raw/compressed
+};
+
 /// The scenario a run uses when none is named: the paper's dynamic one.
 inline constexpr const char* kDefaultScenarioPath =
     VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
@@ -66,6 +73,11 @@ struct RunSettings {
   std::string faults;
   /// What the recorder writes beside the CSVs.
   Record record = Record::kMcap;
+  /// The image model's cameras' images for ROS 2 viewers.
+  RosImages ros_images = RosImages::kNone;
+  /// Debug: the image model's cameras write every image they render to
+  /// DIR/<camera>-<instant>-{left,right}.png; empty: off.
+  std::string image_dump_dir;
 
   /// The one list of the run's settings: each is named once here, with its help text, and
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
@@ -122,6 +134,14 @@ struct RunSettings {
     visit("record", self.record,
           "mcap: the recorder also writes runs/<strategy>-seed<N>.mcap, every ROS 2 topic it "
           "sees, which ros2 bag and Foxglove open (docs/ros2.md); none: only the CSVs");
+    visit("ros-images", self.ros_images,
+          "cameras of the image model publish their left and right images for ROS 2 viewers: "
+          "raw (sensor_msgs/Image on rt/<ns>/camera/<name>/{left,right}/image_raw), compressed "
+          "(sensor_msgs/CompressedImage, PNG, on .../image_raw/compressed) or none; "
+          "docs/ros2.md");
+    visit("image-dump", self.image_dump_dir,
+          "debug: cameras of the image model write every image they render to "
+          "DIR/<camera>-<instant>-{left,right}.png");
   }
 };
 
@@ -154,5 +174,8 @@ const char* ModeName(Mode mode);
 /// "mcap", "none" -> the recording; throws std::invalid_argument otherwise.
 Record ParseRecord(const std::string& name);
 const char* RecordName(Record record);
+/// "none", "raw", "compressed" -> the images; throws std::invalid_argument otherwise.
+RosImages ParseRosImages(const std::string& name);
+const char* RosImagesName(RosImages images);
 
 }  // namespace viewplan::services
