@@ -7,6 +7,8 @@ find_package(apriltag REQUIRED)
 
 add_library(viewplan_imaging STATIC
   src/lens.cpp
+  src/pattern_drawing.cpp
+  src/calibration.cpp
   src/marker_renderer.cpp
   src/tag_detector.cpp
   src/stereo_triangulation.cpp

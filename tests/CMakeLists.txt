@@ -77,11 +77,17 @@ target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # ---------------------------------------------------------------- images (issue 17)
-add_executable(imaging_test imaging/imaging_test.cpp)
+add_executable(imaging_test imaging/imaging_test.cpp imaging/calibration_test.cpp)
 target_link_libraries(imaging_test PRIVATE viewplan::imaging GTest::gtest_main)
 viewplan_set_warnings(imaging_test)
 add_test(NAME imaging_pipeline COMMAND imaging_test)
 set_tests_properties(imaging_pipeline PROPERTIES LABELS unit TIMEOUT 120)
+# The calibration check tool (issue 17): estimates the lens back from rendered checkerboards.
+add_test(NAME calibration_check
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/imaging/calibration_check_test.sh"
+          "$<TARGET_FILE:viewplan_calibration_check>"
+          "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
+set_tests_properties(calibration_check PROPERTIES LABELS unit TIMEOUT 120)
 
 # ---------------------------------------------------------------- transport
 add_executable(mcap_writer_test mcap/mcap_writer_test.cpp)

@@ -1,2 +1,3 @@
 add_subdirectory(montecarlo)
 add_subdirectory(image_error)
+add_subdirectory(calibration_check)

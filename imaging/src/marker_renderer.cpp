@@ -9,27 +9,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "viewplan/imaging/pattern_drawing.hpp"
+
 namespace viewplan::imaging {
 
 namespace {
 
-// Cells are filled at this many times the image resolution, then averaged down: every
-// pixel gets the share of its area each cell covers, to 1/16 of a pixel.
-constexpr int kSupersampling = 4;
-// fillConvexPoly's fractional bits.
-constexpr int kShift = 8;
-
 cv::Vec3d Normalized(const cv::Vec3d& v) { return v / cv::norm(v); }
-
-// Whether a point (in the camera's frame) lies within 1.5 times the image's half-diagonal
-// of the optical axis, in the undistorted image plane. Beyond the image a distortion
-// polynomial may fold back (r (1 + k1 r² + ...) is not monotonic for every lens) and would
-// draw a tag that is not in view into it; inside this field, none of the tests' lenses do.
-bool InsideLensField(const Lens& lens, const cv::Vec3d& p) {
-  const double half_diagonal =
-      std::hypot(lens.width / 2.0 / lens.K(0, 0), lens.height / 2.0 / lens.K(1, 1));
-  return p[2] > 0.0 && std::hypot(p[0] / p[2], p[1] / p[2]) < 1.5 * half_diagonal;
-}
 
 }  // namespace
 
@@ -123,71 +109,15 @@ cv::Mat MarkerRenderer::Render(const Lens& lens, const cv::Vec3d& offset,
     return cv::norm(a->centre - offset) > cv::norm(b->centre - offset);
   });
   for (const Marker* marker : far_first) Draw(image, lens, offset, *marker);
-  if (settings_.blur_sigma > 0.0) {
-    cv::GaussianBlur(image, image, cv::Size(), settings_.blur_sigma, settings_.blur_sigma,
-                     cv::BORDER_REPLICATE);
-  }
-  if (settings_.noise_sigma > 0.0) {
-    cv::Mat noisy;
-    image.convertTo(noisy, CV_32F);
-    cv::Mat noise(image.size(), CV_32F);
-    cv::RNG stream(rng());
-    stream.fill(noise, cv::RNG::NORMAL, 0.0, settings_.noise_sigma);
-    noisy += noise;
-    noisy.convertTo(image, CV_8U);  // rounds and saturates
-  }
+  BlurAndNoise(image, settings_, rng);
   return image;
 }
 
 void MarkerRenderer::Draw(cv::Mat& image, const Lens& lens, const cv::Vec3d& offset,
                           const Marker& marker) const {
-  const cv::Mat& cells = Pattern(marker.id);
-  const int n = cells.rows;
   const double card = CardEdge(marker.id);
-  std::vector<cv::Point3d> corners;  // (n + 1)² cell corners, row by row, in this camera
-  for (int row = 0; row <= n; ++row) {
-    for (int col = 0; col <= n; ++col) {
-      const cv::Vec3d p = marker.centre - offset + (col / double(n) - 0.5) * card * marker.right +
-                          (row / double(n) - 0.5) * card * marker.down;
-      if (p[2] <= 1e-3) return;  // reaches behind the lens: not drawn
-      corners.emplace_back(p[0], p[1], p[2]);
-    }
-  }
-  if (!InsideLensField(lens, marker.centre - offset)) return;
-  const std::vector<cv::Point2d> pixels = Project(lens, corners);
-  // A tag this much larger than the image is not found anyway, and its corners would not
-  // fit fillConvexPoly's fixed-point coordinates.
-  const double limit = 8.0 * std::max(image.cols, image.rows);
-  for (const cv::Point2d& p : pixels) {
-    if (!(std::abs(p.x) < limit && std::abs(p.y) < limit)) return;
-  }
-  cv::Rect2d bounds = cv::boundingRect(std::vector<cv::Point2f>(pixels.begin(), pixels.end()));
-  const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(std::floor(bounds.x)) - 1,
-                                          static_cast<int>(std::floor(bounds.y)) - 1),
-                                cv::Point(static_cast<int>(std::ceil(bounds.br().x)) + 2,
-                                          static_cast<int>(std::ceil(bounds.br().y)) + 2)) &
-                       cv::Rect(0, 0, image.cols, image.rows);
-  if (roi.empty()) return;
-  cv::Mat fine;
-  cv::resize(image(roi), fine, cv::Size(), kSupersampling, kSupersampling, cv::INTER_NEAREST);
-  const auto at = [&](int row, int col) {
-    const cv::Point2d& p = pixels[static_cast<std::size_t>(row * (n + 1) + col)];
-    // Pixel centres are at integer coordinates, in the image as in the fine image, whose
-    // pixel k covers [k - 0.5, k + 0.5] / kSupersampling - 0.5 of the region's pixels.
-    const auto fine_coordinate = [&](double x) {
-      return static_cast<int>(std::lround(((x + 0.5) * kSupersampling - 0.5) * (1 << kShift)));
-    };
-    return cv::Point(fine_coordinate(p.x - roi.x), fine_coordinate(p.y - roi.y));
-  };
-  for (int row = 0; row < n; ++row) {
-    for (int col = 0; col < n; ++col) {
-      const cv::Point quad[4] = {at(row, col), at(row, col + 1), at(row + 1, col + 1),
-                                 at(row + 1, col)};
-      cv::fillConvexPoly(fine, quad, 4, cv::Scalar(cells.at<std::uint8_t>(row, col)), cv::LINE_8,
-                         kShift);
-    }
-  }
-  cv::resize(fine, image(roi), roi.size(), 0, 0, cv::INTER_AREA);
+  DrawPattern(image, lens, offset,
+              {marker.centre, marker.right, marker.down, card, card, Pattern(marker.id)});
 }
 
 }  // namespace viewplan::imaging

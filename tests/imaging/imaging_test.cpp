@@ -145,8 +145,9 @@ TEST(RenderThenDetect, FindsEveryMarkerWithItsIdAndCorners) {
   const Detected result = RenderAndDetect(WideImage({}, 0.0, 0.0), NineMarkers());
   ASSERT_EQ(result.markers, 9);
   EXPECT_EQ(result.found, 9);
-  // libapriltag's corners lie about 0.14 px up and left of the true ones on these images
-  // (its known bias, AprilRobotics/apriltag issue 334) and scatter by about as much.
+  // libapriltag's corners scatter by a few tenths of a pixel on these images. (A further
+  // 1/8 px up and left, once ascribed to its bias, AprilRobotics/apriltag issue 334, was the
+  // renderer's: tests/imaging/calibration_test.cpp.)
   EXPECT_LT(result.worst_corner, 0.6) << "px, noise-free";
 }
 

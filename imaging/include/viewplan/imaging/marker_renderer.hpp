@@ -3,9 +3,8 @@
 // has 587). Each tag is printed on a white card one cell wider on every side, centred on
 // the feature, and turned to face the stereo pair's centre (assumption: the geometric
 // model sees a feature from any side, so the image model does too; a marker seen at a
-// slant is a later setting). Rendering is exact area sampling: the cells are filled at
-// kSupersampling times the resolution through the lens (distortion included, per cell
-// corner), averaged down, then blurred and given noise.
+// slant is a later setting). Rendering is exact area sampling through the lens, distortion
+// included (pattern_drawing.hpp), then blur and noise.
 #pragma once
 
 #include <cstdint>

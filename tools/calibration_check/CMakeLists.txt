@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+add_executable(viewplan_calibration_check main.cpp)
+target_link_libraries(viewplan_calibration_check PRIVATE viewplan::imaging CLI11::CLI11)
+set_target_properties(viewplan_calibration_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+viewplan_set_warnings(viewplan_calibration_check)
