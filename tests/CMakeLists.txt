@@ -228,6 +228,13 @@ add_test(NAME run_image_model_dds_matches_inproc
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 1
           ${domain})
 set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
+# --source video:DIR: a run that measures the images another run dumped gives its results.
+viewplan_test_domain(domain)
+add_test(NAME run_video_source_replays_dumped_images
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/video_source_test.sh"
+          "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml"
+          ${domain})
+set_tests_properties(run_video_source_replays_dumped_images PROPERTIES LABELS dds TIMEOUT 240)
 viewplan_test_domain(domain)
 add_test(NAME run_kill_one_service
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/kill_one_service.sh"

@@ -44,9 +44,19 @@ StereoFrame ImageCamera::Observe(const core::Truth& truth, const core::ViewDirec
       core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
   const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
   const std::array<cv::Vec3d, 2> eyes = EyeOffsets();
+  cv::Mat left = renderer_.Render(lens_, eyes[0], markers, rng);
+  cv::Mat right = renderer_.Render(lens_, eyes[1], markers, rng);
+  return MeasureImages(std::move(left), std::move(right), truth, direction);
+}
+
+StereoFrame ImageCamera::MeasureImages(cv::Mat left, cv::Mat right, const core::Truth& truth,
+                                       const core::ViewDirection& direction) const {
+  const core::CameraPose X_WC =
+      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
   StereoFrame frame;
-  frame.left = renderer_.Render(lens_, eyes[0], markers, rng);
-  frame.right = renderer_.Render(lens_, eyes[1], markers, rng);
+  frame.left = std::move(left);
+  frame.right = std::move(right);
   frame.observations = Measure(frame.left, frame.right, frame.counts.pairing);
 
   std::set<std::uint32_t> in_scene, measured;

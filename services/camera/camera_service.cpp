@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "png_encoding.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -63,9 +64,10 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
       if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);
       if (const auto* writer = images_->compressed(left)) WatchRosWriter(*writer);
     }
-  } else if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty()) {
+  } else if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty() ||
+             settings.camera_source.kind != CameraSource::Kind::kRender) {
     std::cerr << "camera/" << topics::CameraName(role)
-              << ": the geometric model renders no images; it publishes and dumps none\n";
+              << ": the geometric model has no images; it publishes, dumps and reads none\n";
   }
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_tf_static_);
@@ -164,7 +166,8 @@ void CameraService::MeasurePending() {
     }
     if (external_) direction = *external_;
     const auto started = std::chrono::steady_clock::now();
-    const std::vector<core::Observation> seen = Observe(truth, direction);
+    const std::vector<core::Observation> seen =
+        Observe(static_cast<int>(instant), truth, direction);
     msg::StereoMeasurement measurement = ToMeasurement(
         role_, intrinsics_, static_cast<int>(instant), direction, command_instant, truth, seen);
     measurement.header.stamp = StampFor(settings_, static_cast<int>(instant));
@@ -180,10 +183,18 @@ void CameraService::MeasurePending() {
   }
 }
 
-std::vector<core::Observation> CameraService::Observe(const core::Truth& truth,
+std::vector<core::Observation> CameraService::Observe(int instant, const core::Truth& truth,
                                                       const core::ViewDirection& direction) {
   if (!image_camera_) return core::Observe(truth, intrinsics_, direction, rng_);
-  imaging::StereoFrame frame = image_camera_->Observe(truth, direction, rng_);
+  const CameraSource& source = settings_.camera_source;
+  imaging::StereoFrame frame;
+  if (source.kind == CameraSource::Kind::kVideo) {
+    cv::Mat left = ReadPng(ImageDumpPath(source.path, role_, instant, true));  // left first
+    cv::Mat right = ReadPng(ImageDumpPath(source.path, role_, instant, false));
+    frame = image_camera_->MeasureImages(std::move(left), std::move(right), truth, direction);
+  } else {
+    frame = image_camera_->Observe(truth, direction, rng_);
+  }
   image_counts_ += frame.counts;
   left_image_ = frame.left;
   right_image_ = frame.right;

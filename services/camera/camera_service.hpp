@@ -39,8 +39,9 @@ class CameraService final : public Service {
   void OnCommand(const msg::ViewCommand& command);
   void OnTruth(const msg::GroundTruth& truth);
   void MeasurePending();
-  /// What it sees of `truth` from `direction`, by its camera model.
-  std::vector<core::Observation> Observe(const core::Truth& truth,
+  /// What it sees of `truth` at `instant` from `direction`, by its camera model (and, with
+  /// --source video:, in the recorded images of that instant).
+  std::vector<core::Observation> Observe(int instant, const core::Truth& truth,
                                          const core::ViewDirection& direction);
   /// Its frame, intrinsics and field of view, and the images of `instant` if it has them.
   void PublishForRos(const core::ViewDirection& direction, int instant, const ros::Time& stamp);

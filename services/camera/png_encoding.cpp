@@ -58,6 +58,23 @@ std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
   return bytes;
 }
 
+cv::Mat ReadPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
+    throw std::runtime_error("cannot read " + path + ": " + png.message);
+  }
+  png.format = PNG_FORMAT_GRAY;
+  cv::Mat image(static_cast<int>(png.height), static_cast<int>(png.width), CV_8UC1);
+  if (png_image_finish_read(&png, nullptr, image.data, static_cast<png_int_32>(image.step[0]),
+                            nullptr) == 0) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw std::runtime_error("cannot decode " + path + ": " + why);
+  }
+  return image;
+}
+
 void WriteFile(const std::vector<std::uint8_t>& bytes, const std::string& path) {
   std::ofstream file(path, std::ios::binary);
   file.write(reinterpret_cast<const char*>(bytes.data()),

@@ -1,6 +1,6 @@
-// PNG bytes of an 8-bit grey image, with libpng. Not OpenCV's imgcodecs: in the container
-// image that module brings 88 more Debian packages (GDAL, OpenEXR, ...) where libpng is
-// one (docs/ros2.md, "Images").
+// PNG bytes of an 8-bit grey image, and PNG files read back, with libpng. Not OpenCV's imgcodecs:
+// in the container image that module brings 88 more Debian packages (GDAL, OpenEXR, ...) where
+// libpng is one (docs/ros2.md, "Images").
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,10 @@ void RequireMono8(const cv::Mat& image);
 /// for a tele image). Throws std::invalid_argument for another type, std::runtime_error if
 /// libpng fails.
 std::vector<std::uint8_t> EncodePng(const cv::Mat& image);
+
+/// The 8-bit grey image of the PNG file `path` (a colour one is converted to grey); throws
+/// std::runtime_error naming the file if it cannot be read or decoded.
+cv::Mat ReadPng(const std::string& path);
 
 /// Writes `bytes` to `path`; throws std::runtime_error if it cannot.
 void WriteFile(const std::vector<std::uint8_t>& bytes, const std::string& path);

@@ -52,6 +52,17 @@ TEST(CameraImages, CompressedImageDecodesToThePixels) {
   EXPECT_EQ(cv::countNonZero(back != card), 0);
 }
 
+TEST(CameraImages, APngFileReadsBackToThePixels) {
+  const cv::Mat card = Card();
+  const std::string path = testing::TempDir() + "/camera_images_test.png";
+  WriteFile(EncodePng(card), path);
+  const cv::Mat back = ReadPng(path);
+  ASSERT_EQ(back.type(), CV_8UC1);
+  ASSERT_EQ(back.size(), card.size());
+  EXPECT_EQ(cv::countNonZero(back != card), 0);
+  EXPECT_THROW(ReadPng(path + ".missing"), std::runtime_error);
+}
+
 TEST(CameraImages, OnlyMono8IsTaken) {
   const cv::Mat colour(4, 4, CV_8UC3, cv::Scalar(1, 2, 3));
   EXPECT_THROW(ros::ImageOf(colour, "f", {}), std::invalid_argument);

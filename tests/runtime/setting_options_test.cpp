@@ -32,6 +32,7 @@ RunSettings Unusual() {
   settings.checkpoint_path = "/tmp/estimator.checkpoint";
   settings.ros_images = RosImages::kCompressed;
   settings.image_dump_dir = "/tmp/image dump";
+  settings.camera_source = {CameraSource::Kind::kVideo, "/tmp/a dir:with colon"};
   return settings;
 }
 

@@ -145,9 +145,9 @@ int main(int argc, char** argv) {
   const imaging::TagDetector detector(config.image);
   std::mt19937_64 rng(options.seed);
   std::printf(
-      "%s camera (f = %.0f px, %.0f px images), %.2f m markers, blur %.1f px, noise %.1f, "
+      "%s camera (f = %.0f px, %d px images), %.2f m markers, blur %.1f px, noise %.1f, "
       "decimate %.0f, min_contrast %.0f, %d renderings per row; model sigma %.2f px\n\n",
-      options.camera.c_str(), camera.intrinsics().focal_px, camera.intrinsics().image_size,
+      options.camera.c_str(), camera.intrinsics().focal_px, camera.lens().width,
       options.marker_size, config.image.blur_sigma, config.image.noise_sigma, options.decimate,
       options.min_contrast, options.trials, camera.intrinsics().pixel_sigma);
   std::printf(

@@ -68,6 +68,23 @@ RosImages ParseRosImages(const std::string& name) {
   throw std::invalid_argument("unknown ROS images '" + name + "' (none, raw or compressed)");
 }
 
+CameraSource ParseCameraSource(const std::string& text) {
+  if (text == "render") return {};
+  const std::string video = "video:";
+  if (text.rfind(video, 0) == 0 && text.size() > video.size()) {
+    return {CameraSource::Kind::kVideo, text.substr(video.size())};
+  }
+  if (text.rfind("device:", 0) == 0) {
+    throw std::invalid_argument("camera source '" + text +
+                                "': devices are not supported yet (render or video:DIR)");
+  }
+  throw std::invalid_argument("unknown camera source '" + text + "' (render or video:DIR)");
+}
+
+std::string CameraSourceName(const CameraSource& source) {
+  return source.kind == CameraSource::Kind::kRender ? "render" : "video:" + source.path;
+}
+
 const char* RosImagesName(RosImages images) {
   switch (images) {
     case RosImages::kRaw:

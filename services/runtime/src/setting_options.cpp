@@ -20,6 +20,7 @@ std::string ToText(core::Strategy value) { return core::StrategyName(value); }
 std::string ToText(Mode value) { return ModeName(value); }
 std::string ToText(Record value) { return RecordName(value); }
 std::string ToText(RosImages value) { return RosImagesName(value); }
+std::string ToText(const CameraSource& value) { return CameraSourceName(value); }
 std::string ToText(transport::RosDistro value) { return transport::RosDistroName(value); }
 std::string ToText(bool value) { return value ? "true" : "false"; }
 std::string ToText(double value) {
@@ -41,6 +42,7 @@ const char* TypeName(core::Strategy) { return "S1|S2|S3"; }
 const char* TypeName(Mode) { return "lockstep|realtime"; }
 const char* TypeName(Record) { return "mcap|none"; }
 const char* TypeName(RosImages) { return "none|raw|compressed"; }
+const char* TypeName(const CameraSource&) { return "render|video:DIR"; }
 const char* TypeName(transport::RosDistro) { return "humble|iron|jazzy|rolling"; }
 const char* TypeName(double) { return "NUMBER"; }
 const char* TypeName(std::chrono::milliseconds) { return "SECONDS"; }
@@ -54,6 +56,7 @@ void FromText(const std::string& text, core::Strategy& value) { value = core::Pa
 void FromText(const std::string& text, Mode& value) { value = ParseMode(text); }
 void FromText(const std::string& text, Record& value) { value = ParseRecord(text); }
 void FromText(const std::string& text, RosImages& value) { value = ParseRosImages(text); }
+void FromText(const std::string& text, CameraSource& value) { value = ParseCameraSource(text); }
 void FromText(const std::string& text, transport::RosDistro& value) {
   value = transport::ParseRosDistro(text);
 }

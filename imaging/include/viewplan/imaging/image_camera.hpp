@@ -51,6 +51,12 @@ class ImageCamera {
   StereoFrame Observe(const core::Truth& truth, const core::ViewDirection& direction,
                       std::mt19937_64& rng) const;
 
+  /// Measures a pair of images taken from `direction` at `truth`, rendered (Observe) or
+  /// recorded (a camera's --source video:), and counts what they gave of `truth`'s
+  /// features as Observe does.
+  StereoFrame MeasureImages(cv::Mat left, cv::Mat right, const core::Truth& truth,
+                            const core::ViewDirection& direction) const;
+
   /// The measurement of a pair of images, from wherever they came.
   std::vector<core::Observation> Measure(const cv::Mat& left, const cv::Mat& right,
                                          PairingCounts& counts) const;

@@ -31,6 +31,20 @@ enum class RosImages {
   kCompressed,  ///< sensor_msgs/CompressedImage, PNG, on .../image_raw/compressed
 };
 
+/// Where the image model's cameras take their images from.
+struct CameraSource {
+  enum class Kind {
+    kRender,  ///< "render": they render the simulated scene (the default)
+    /// "video:DIR": they read DIR/<camera>-<instant>-{left,right}.png, the layout
+    /// --image-dump writes, and measure those; their view is still commanded and recorded,
+    /// but not executed (the images are what they are).
+    kVideo,
+  };
+  Kind kind = Kind::kRender;
+  std::string path;  ///< kVideo: the directory
+  bool operator==(const CameraSource&) const = default;
+};
+
 /// The scenario a run uses when none is named: the paper's dynamic one.
 inline constexpr const char* kDefaultScenarioPath =
     VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
@@ -78,6 +92,8 @@ struct RunSettings {
   /// Debug: the image model's cameras write every image they render to
   /// DIR/<camera>-<instant>-{left,right}.png; empty: off.
   std::string image_dump_dir;
+  /// The image model's cameras' images: rendered, or read from a recorded sequence.
+  CameraSource camera_source;
 
   /// The one list of the run's settings: each is named once here, with its help text, and
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
@@ -142,6 +158,10 @@ struct RunSettings {
     visit("image-dump", self.image_dump_dir,
           "debug: cameras of the image model write every image they render to "
           "DIR/<camera>-<instant>-{left,right}.png");
+    visit("source", self.camera_source,
+          "where cameras of the image model take their images: render (the simulated scene) "
+          "or video:DIR (DIR/<camera>-<instant>-{left,right}.png, as --image-dump writes "
+          "them; the view is commanded but not executed); docs/model.md");
   }
 };
 
@@ -177,5 +197,9 @@ const char* RecordName(Record record);
 /// "none", "raw", "compressed" -> the images; throws std::invalid_argument otherwise.
 RosImages ParseRosImages(const std::string& name);
 const char* RosImagesName(RosImages images);
+/// "render", "video:DIR" -> the source; throws std::invalid_argument otherwise (a device,
+/// "device:/dev/videoN", is not built: docs/model.md says why).
+CameraSource ParseCameraSource(const std::string& text);
+std::string CameraSourceName(const CameraSource& source);
 
 }  // namespace viewplan::services
