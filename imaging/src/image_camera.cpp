@@ -38,22 +38,30 @@ std::array<cv::Vec3d, 2> ImageCamera::EyeOffsets() const {
   return {cv::Vec3d(-half_baseline, 0.0, 0.0), cv::Vec3d(half_baseline, 0.0, 0.0)};
 }
 
+ImageCamera::Scene ImageCamera::SceneAt(const core::Truth& truth,
+                                        const core::ViewDirection& direction) const {
+  Scene scene;
+  scene.X_WC = core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  scene.markers = MarkersFacing(truth, scene.X_WC);
+  return scene;
+}
+
 StereoFrame ImageCamera::Observe(const core::Truth& truth, const core::ViewDirection& direction,
                                  std::mt19937_64& rng) const {
-  const core::CameraPose X_WC =
-      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
-  const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
+  const Scene scene = SceneAt(truth, direction);
   const std::array<cv::Vec3d, 2> eyes = EyeOffsets();
-  cv::Mat left = renderer_.Render(lens_, eyes[0], markers, rng);
-  cv::Mat right = renderer_.Render(lens_, eyes[1], markers, rng);
-  return MeasureImages(std::move(left), std::move(right), truth, direction);
+  cv::Mat left = renderer_.Render(lens_, eyes[0], scene.markers, rng);
+  cv::Mat right = renderer_.Render(lens_, eyes[1], scene.markers, rng);
+  return MeasureScene(std::move(left), std::move(right), truth, scene);
 }
 
 StereoFrame ImageCamera::MeasureImages(cv::Mat left, cv::Mat right, const core::Truth& truth,
                                        const core::ViewDirection& direction) const {
-  const core::CameraPose X_WC =
-      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
-  const std::vector<Marker> markers = MarkersFacing(truth, X_WC);
+  return MeasureScene(std::move(left), std::move(right), truth, SceneAt(truth, direction));
+}
+
+StereoFrame ImageCamera::MeasureScene(cv::Mat left, cv::Mat right, const core::Truth& truth,
+                                      const Scene& scene) const {
   StereoFrame frame;
   frame.left = std::move(left);
   frame.right = std::move(right);
@@ -65,7 +73,7 @@ StereoFrame ImageCamera::MeasureImages(cv::Mat left, cv::Mat right, const core::
     measured.insert(observation.feature_id);
     if (in_scene.count(observation.feature_id) == 0) ++frame.counts.false_ids;
   }
-  CountMisses(truth, X_WC, markers, measured, frame.counts);
+  CountMisses(truth, scene.X_WC, scene.markers, measured, frame.counts);
   frame.counts.measured = static_cast<int>(frame.observations.size());
   return frame;
 }

@@ -58,7 +58,6 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
   if (config.model == core::CameraModel::kImage) {
     imaging::CheckMarkerIds(settings.scenario.features);
     image_camera_ = std::make_unique<const imaging::ImageCamera>(config);
-    distortion_ = config.distortion;
     images_.emplace(participant, settings, role);
     for (const bool left : {true, false}) {
       if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);
@@ -219,9 +218,12 @@ void CameraService::PublishForRos(const core::ViewDirection& direction, int inst
   ros_tf_.Write(transform);
   ros::JointState joints = ros::CameraJoints(role_, direction, stamp);
   ros_joints_.Write(joints);
-  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp, distortion_);
+  // The image model's lens; the geometric model's is the paper's ideal one.
+  const imaging::Distortion distortion =
+      image_camera_ ? image_camera_->lens().distortion : imaging::Distortion{};
+  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp, distortion);
   ros_left_info_.Write(left);
-  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp, distortion_);
+  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp, distortion);
   ros_right_info_.Write(right);
   if (images_) images_->Show(left_image_, right_image_, instant, stamp);
   ros::MarkerArray markers = ros::CameraMarkers(role_, intrinsics_, stamp);

@@ -2,7 +2,6 @@
 // Registered as a service of its kind (service_registry.hpp) by camera_service.cpp.
 #pragma once
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -53,8 +52,7 @@ class CameraService final : public Service {
   core::StereoIntrinsics intrinsics_;
   std::unique_ptr<const imaging::ImageCamera> image_camera_;  // the image model only
   imaging::ImageCounts image_counts_;                         // summed over the run
-  std::array<double, 5> distortion_{};  // of the image model's lens; the ideal one's zero
-  cv::Mat left_image_, right_image_;    // the image model's, of the newest instant
+  cv::Mat left_image_, right_image_;  // the image model's, of the newest instant
   std::mt19937_64 rng_;
   int instants_ = 0;
   int last_instant_ = -1;

@@ -66,6 +66,16 @@ class ImageCamera {
   const MarkerRenderer& renderer() const { return renderer_; }
 
  private:
+  /// The camera's pose at `truth` looking along `direction`, and the markers it faces.
+  struct Scene {
+    core::CameraPose X_WC;
+    std::vector<Marker> markers;
+  };
+  Scene SceneAt(const core::Truth& truth, const core::ViewDirection& direction) const;
+  /// Measures the images of `scene` and counts what they gave of `truth`'s features.
+  StereoFrame MeasureScene(cv::Mat left, cv::Mat right, const core::Truth& truth,
+                           const Scene& scene) const;
+
   /// The left and right cameras' centres in the stereo centre's optical frame.
   std::array<cv::Vec3d, 2> EyeOffsets() const;
 
