@@ -15,6 +15,9 @@ endif()
 
 option(VIEWPLAN_WERROR "Treat warnings in viewplan's own code as errors" OFF)
 option(VIEWPLAN_BUILD_TESTS "Build the tests" ON)
+option(VIEWPLAN_VIDEOIO
+       "Cameras read stereo video files and devices with OpenCV's videoio (--source video:FILE, device:PATH)"
+       ON)
 set(VIEWPLAN_SANITIZE "" CACHE STRING
     "Sanitizers for the whole build, as for -fsanitize= (e.g. address,undefined); empty for none")
 set(VIEWPLAN_PEER_BUILD "" CACHE PATH

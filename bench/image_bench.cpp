@@ -79,8 +79,8 @@ void BM_ImageStage(benchmark::State& state) {
         break;
       case 2: {
         imaging::PairingCounts counts;
-        benchmark::DoNotOptimize(imaging::PairAndTriangulate(left, right, camera.lens(),
-                                                             camera.intrinsics(), 2.0, counts));
+        benchmark::DoNotOptimize(imaging::PairAndTriangulate(
+            left, right, camera.calibration(), camera.intrinsics().min_depth, 2.0, counts));
         break;
       }
       default:

@@ -5,6 +5,7 @@ add_library(viewplan_core STATIC
   src/geometry.cpp
   src/walking.cpp
   src/stereo_camera.cpp
+  src/camera_calibration.cpp
   src/ekf.cpp
   src/information.cpp
   src/block_posterior.cpp
@@ -23,7 +24,8 @@ target_link_libraries(viewplan_core PUBLIC Eigen3::Eigen)
 target_compile_features(viewplan_core PUBLIC cxx_std_20)
 viewplan_set_warnings(viewplan_core)
 
-# YAML scenarios: text in, Scenario out (reading the file is the caller's job).
+# YAML scenarios and camera calibrations: text in, structs out (reading the file is the
+# caller's job).
 find_package(yaml-cpp REQUIRED)
-target_sources(viewplan_core PRIVATE src/scenario_yaml.cpp)
+target_sources(viewplan_core PRIVATE src/scenario_yaml.cpp src/camera_calibration_yaml.cpp)
 target_link_libraries(viewplan_core PRIVATE yaml-cpp)

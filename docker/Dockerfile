@@ -36,7 +36,7 @@ COPY tools tools
 COPY bench bench
 COPY scenarios scenarios
 RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVIEWPLAN_DDS="$VIEWPLAN_DDS" \
-      -DVIEWPLAN_BUILD_TESTS=OFF \
+      -DVIEWPLAN_BUILD_TESTS=OFF -DVIEWPLAN_VIDEOIO=OFF \
  && cmake --build /build -j2 --target viewplan viewplan_world viewplan_camera \
       viewplan_estimator viewplan_planner viewplan_recorder viewplan_latency_probe \
  && rm -f /build/bin/viewplan_figures.py

@@ -7,6 +7,7 @@ find_package(apriltag REQUIRED)
 
 add_library(viewplan_imaging STATIC
   src/lens.cpp
+  src/rectification.cpp
   src/pattern_drawing.cpp
   src/calibration.cpp
   src/marker_renderer.cpp

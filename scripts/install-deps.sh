@@ -18,6 +18,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev  # image mode: OpenCV 4.6,
   libapriltag-dev                                                 # and AprilTag 3.3 (issue 17);
   libpng-dev libopencv-imgcodecs-dev    # the cameras' PNGs; the tests' decoder (calib3d brings it)
+  libopencv-videoio-dev   # video files and devices as camera sources (calib3d brings it too)
 )
 
 missing=()

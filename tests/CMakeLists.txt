@@ -41,7 +41,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
-    world estimator run_record evaluation simulation scenario_yaml)
+    world estimator run_record evaluation simulation scenario_yaml camera_calibration)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
@@ -77,7 +77,8 @@ target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # ---------------------------------------------------------------- images (issue 17)
-add_executable(imaging_test imaging/imaging_test.cpp imaging/calibration_test.cpp)
+add_executable(imaging_test imaging/imaging_test.cpp imaging/calibration_test.cpp
+  imaging/rectification_test.cpp)
 target_link_libraries(imaging_test PRIVATE viewplan::imaging GTest::gtest_main)
 viewplan_set_warnings(imaging_test)
 add_test(NAME imaging_pipeline COMMAND imaging_test)
@@ -228,13 +229,32 @@ add_test(NAME run_image_model_dds_matches_inproc
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 1
           ${domain})
 set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
-# --source video:DIR: a run that measures the images another run dumped gives its results.
+# --source video:DIR and video:FILE: a run that measures the images another run dumped, or
+# a lossless video made of them, gives its results.
+if(VIEWPLAN_VIDEOIO)
+  viewplan_find_opencv(videoio)
+  add_executable(pack_stereo_video camera/pack_stereo_video.cpp)
+  target_link_libraries(pack_stereo_video PRIVATE viewplan::opencv_videoio
+                                                  viewplan::opencv_imgcodecs viewplan::opencv_core)
+  viewplan_set_warnings(pack_stereo_video)
+  set(video_packer "$<TARGET_FILE:pack_stereo_video>")
+else()
+  set(video_packer "none")
+endif()
 viewplan_test_domain(domain)
 add_test(NAME run_video_source_replays_dumped_images
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/video_source_test.sh"
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml"
-          ${domain})
+          ${domain} "${video_packer}")
 set_tests_properties(run_video_source_replays_dumped_images PROPERTIES LABELS dds TIMEOUT 240)
+# --calibration DIR: the cameras measure with ROS camera_info files; bad ones exit 2.
+viewplan_test_domain(domain)
+add_test(NAME run_calibration_file
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/calibration_file_test.sh"
+          "${viewplan_exe}" "$<TARGET_FILE:viewplan_calibration_check>"
+          "${VIEWPLAN_BIN_DIR}/viewplan_camera"
+          "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" ${domain})
+set_tests_properties(run_calibration_file PROPERTIES LABELS dds TIMEOUT 240)
 viewplan_test_domain(domain)
 add_test(NAME run_kill_one_service
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/kill_one_service.sh"

@@ -4,6 +4,8 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 namespace viewplan::imaging {
 
@@ -20,17 +22,30 @@ ImageCounts& ImageCounts::operator+=(const ImageCounts& other) {
   return *this;
 }
 
-ImageCamera::ImageCamera(const core::StereoCameraConfig& config)
+ImageCamera::ImageCamera(const core::StereoCameraConfig& config,
+                         std::optional<core::StereoCalibration> calibration)
     : intrinsics_(core::MakeIntrinsics(config)),
       settings_(config.image),
       lens_(LensOf(intrinsics_, config.distortion)),
+      calibration_(
+          calibration ? std::move(*calibration)
+                      : core::StereoCalibrationOf(intrinsics_, config.distortion,
+                                                  {config.name + "_left", config.name + "_right"})),
       renderer_(config.image),
       detector_(config.image) {}
 
 std::vector<core::Observation> ImageCamera::Measure(const cv::Mat& left, const cv::Mat& right,
                                                     PairingCounts& counts) const {
-  return PairAndTriangulate(detector_.Detect(left), detector_.Detect(right), lens_, intrinsics_,
-                            settings_.max_row_difference, counts);
+  for (const cv::Mat* image : {&left, &right}) {
+    if (image->cols != calibration_.left.width || image->rows != calibration_.left.height) {
+      throw std::runtime_error(
+          "an image of " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
+          " px, but the camera's calibration is for " + std::to_string(calibration_.left.width) +
+          "x" + std::to_string(calibration_.left.height));
+    }
+  }
+  return PairAndTriangulate(detector_.Detect(left), detector_.Detect(right), calibration_,
+                            intrinsics_.min_depth, settings_.max_row_difference, counts);
 }
 
 std::array<cv::Vec3d, 2> ImageCamera::EyeOffsets() const {

@@ -3,13 +3,15 @@
 #include <cmath>
 #include <map>
 
+#include "viewplan/imaging/rectification.hpp"
+
 namespace viewplan::imaging {
 
 namespace {
 
-// The centres of the tags found exactly once in an image, by id, in ideal pixels.
+// The centres of the tags found exactly once in an eye's image, by id, in rectified pixels.
 std::map<int, cv::Point2d> CentresById(const std::vector<TagDetection>& detections,
-                                       const Lens& lens, int& duplicates) {
+                                       const core::EyeCalibration& eye, int& duplicates) {
   std::map<int, int> seen;
   for (const TagDetection& detection : detections) ++seen[detection.id];
   std::map<int, cv::Point2d> centres;
@@ -19,7 +21,7 @@ std::map<int, cv::Point2d> CentresById(const std::vector<TagDetection>& detectio
       continue;
     }
     const std::vector<cv::Point2d> ideal =
-        Undistort(lens, {detection.corners.begin(), detection.corners.end()});
+        Rectify(eye, {detection.corners.begin(), detection.corners.end()});
     const auto centre = DiagonalsCrossing({ideal[0], ideal[1], ideal[2], ideal[3]});
     if (centre) centres[detection.id] = *centre;
   }
@@ -52,11 +54,16 @@ std::optional<core::Vector3d> TriangulateRectified(const cv::Matx33d& K, double 
   return core::Vector3d(x, y, z);
 }
 
-std::vector<core::Observation> PairAndTriangulate(
-    const std::vector<TagDetection>& left, const std::vector<TagDetection>& right, const Lens& lens,
-    const core::StereoIntrinsics& intrinsics, double max_row_difference, PairingCounts& counts) {
-  const std::map<int, cv::Point2d> in_left = CentresById(left, lens, counts.duplicate_ids);
-  const std::map<int, cv::Point2d> in_right = CentresById(right, lens, counts.duplicate_ids);
+std::vector<core::Observation> PairAndTriangulate(const std::vector<TagDetection>& left,
+                                                  const std::vector<TagDetection>& right,
+                                                  const core::StereoCalibration& calibration,
+                                                  double min_depth, double max_row_difference,
+                                                  PairingCounts& counts) {
+  const std::map<int, cv::Point2d> in_left =
+      CentresById(left, calibration.left, counts.duplicate_ids);
+  const std::map<int, cv::Point2d> in_right =
+      CentresById(right, calibration.right, counts.duplicate_ids);
+  const cv::Matx33d rectified_K = RectifiedCameraMatrixOf(calibration.left);
   std::vector<core::Observation> observations;
   for (const auto& [id, left_centre] : in_left) {
     const auto match = in_right.find(id);
@@ -67,9 +74,9 @@ std::vector<core::Observation> PairAndTriangulate(
     const cv::Point2d& right_centre = match->second;
     const auto point =
         std::abs(left_centre.y - right_centre.y) <= max_row_difference
-            ? TriangulateRectified(lens.K, intrinsics.baseline, left_centre, right_centre)
+            ? TriangulateRectified(rectified_K, calibration.baseline, left_centre, right_centre)
             : std::nullopt;
-    if (!point || !(point->z() > intrinsics.min_depth)) {
+    if (!point || !(point->z() > min_depth)) {
       ++counts.rejected;
       continue;
     }

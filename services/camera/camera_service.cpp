@@ -6,7 +6,6 @@
 #include <limits>
 #include <string>
 
-#include "png_encoding.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -57,16 +56,30 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
   const core::StereoCameraConfig& config = ConfigOf(settings.scenario, role);
   if (config.model == core::CameraModel::kImage) {
     imaging::CheckMarkerIds(settings.scenario.features);
-    image_camera_ = std::make_unique<const imaging::ImageCamera>(config);
+    std::optional<core::StereoCalibration> calibration;
+    if (!settings.calibration_dir.empty()) {
+      calibration = LoadCalibration(settings.calibration_dir, topics::CameraName(role));
+    }
+    image_camera_ = std::make_unique<const imaging::ImageCamera>(config, calibration);
+    calibration_ = image_camera_->calibration();
+    image_source_ = OpenImageSource(settings.camera_source, role);
     images_.emplace(participant, settings, role);
     for (const bool left : {true, false}) {
       if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);
       if (const auto* writer = images_->compressed(left)) WatchRosWriter(*writer);
     }
-  } else if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty() ||
-             settings.camera_source.kind != CameraSource::Kind::kRender) {
-    std::cerr << "camera/" << topics::CameraName(role)
-              << ": the geometric model has no images; it publishes, dumps and reads none\n";
+  } else {
+    // The paper's ideal pinhole.
+    const std::string camera = topics::CameraName(role);
+    calibration_ =
+        core::StereoCalibrationOf(intrinsics_, {}, {camera + "_left", camera + "_right"});
+    if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty() ||
+        settings.camera_source.kind != CameraSource::Kind::kRender ||
+        !settings.calibration_dir.empty()) {
+      std::cerr << "camera/" << camera
+                << ": the geometric model has no images; it publishes, dumps, reads and "
+                   "calibrates none\n";
+    }
   }
   WatchRosWriter(ros_tf_);
   WatchRosWriter(ros_tf_static_);
@@ -185,12 +198,11 @@ void CameraService::MeasurePending() {
 std::vector<core::Observation> CameraService::Observe(int instant, const core::Truth& truth,
                                                       const core::ViewDirection& direction) {
   if (!image_camera_) return core::Observe(truth, intrinsics_, direction, rng_);
-  const CameraSource& source = settings_.camera_source;
   imaging::StereoFrame frame;
-  if (source.kind == CameraSource::Kind::kVideo) {
-    cv::Mat left = ReadPng(ImageDumpPath(source.path, role_, instant, true));  // left first
-    cv::Mat right = ReadPng(ImageDumpPath(source.path, role_, instant, false));
-    frame = image_camera_->MeasureImages(std::move(left), std::move(right), truth, direction);
+  if (image_source_) {
+    StereoImages images = image_source_->Take(instant);
+    frame = image_camera_->MeasureImages(std::move(images.left), std::move(images.right), truth,
+                                         direction);
   } else {
     frame = image_camera_->Observe(truth, direction, rng_);
   }
@@ -218,12 +230,9 @@ void CameraService::PublishForRos(const core::ViewDirection& direction, int inst
   ros_tf_.Write(transform);
   ros::JointState joints = ros::CameraJoints(role_, direction, stamp);
   ros_joints_.Write(joints);
-  // The image model's lens; the geometric model's is the paper's ideal one.
-  const imaging::Distortion distortion =
-      image_camera_ ? image_camera_->lens().distortion : imaging::Distortion{};
-  ros::CameraInfo left = ros::CameraInfoOf(role_, intrinsics_, true, stamp, distortion);
+  ros::CameraInfo left = ros::CameraInfoOf(role_, calibration_.left, true, stamp);
   ros_left_info_.Write(left);
-  ros::CameraInfo right = ros::CameraInfoOf(role_, intrinsics_, false, stamp, distortion);
+  ros::CameraInfo right = ros::CameraInfoOf(role_, calibration_.right, false, stamp);
   ros_right_info_.Write(right);
   if (images_) images_->Show(left_image_, right_image_, instant, stamp);
   ros::MarkerArray markers = ros::CameraMarkers(role_, intrinsics_, stamp);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "camera_images.hpp"
+#include "image_source.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/imaging/image_camera.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -39,7 +40,7 @@ class CameraService final : public Service {
   void OnTruth(const msg::GroundTruth& truth);
   void MeasurePending();
   /// What it sees of `truth` at `instant` from `direction`, by its camera model (and, with
-  /// --source video:, in the recorded images of that instant).
+  /// --source video: or device:, in that source's images of the instant).
   std::vector<core::Observation> Observe(int instant, const core::Truth& truth,
                                          const core::ViewDirection& direction);
   /// Its frame, intrinsics and field of view, and the images of `instant` if it has them.
@@ -51,8 +52,10 @@ class CameraService final : public Service {
   core::CameraRole role_;
   core::StereoIntrinsics intrinsics_;
   std::unique_ptr<const imaging::ImageCamera> image_camera_;  // the image model only
-  imaging::ImageCounts image_counts_;                         // summed over the run
-  cv::Mat left_image_, right_image_;  // the image model's, of the newest instant
+  core::StereoCalibration calibration_;        // what it measures with; published as camera_info
+  std::unique_ptr<ImageSource> image_source_;  // the image model's, when it does not render
+  imaging::ImageCounts image_counts_;          // summed over the run
+  cv::Mat left_image_, right_image_;           // the image model's, of the newest instant
   std::mt19937_64 rng_;
   int instants_ = 0;
   int last_instant_ = -1;

@@ -6,6 +6,11 @@
 //
 //   viewplan_calibration_check --scenario FILE [--camera wide|tele] [--views 30] [--seed 1]
 //                              [--against FILE] [--sigmas 3] [--k-coefficients 2|3]
+//                              [--write DIR]
+//
+// --write DIR keeps the estimate as the camera's stereo calibration, both eyes with the
+// estimated lens and the scenario's baseline, in ROS camera_info YAML
+// (DIR/<camera>-{left,right}.yaml), which a run's cameras measure with (--calibration DIR).
 //
 // Exit status: 0 every parameter of the estimate is within --sigmas of --against's (default:
 // the scenario's own), 1 one is not, 2 bad arguments or scenario (the message names the key).
@@ -20,6 +25,7 @@
 #include <sstream>
 #include <string>
 
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/imaging/calibration.hpp"
 
@@ -34,6 +40,7 @@ struct Options {
   std::string scenario;
   std::string against;  // empty: the scenario
   std::string camera = "wide";
+  std::string write_dir;  // empty: write nothing
   int views = 30;
   std::uint64_t seed = 1;
   double sigmas = 3.0;
@@ -46,6 +53,7 @@ struct Options {
 struct CameraOfScenario {
   imaging::Lens lens;
   core::ImageModelConfig image;
+  double baseline = 0.0;
 };
 CameraOfScenario LoadCamera(const std::string& path, const std::string& camera) {
   std::ifstream file(path);
@@ -54,7 +62,29 @@ CameraOfScenario LoadCamera(const std::string& path, const std::string& camera) 
   text << file.rdbuf();
   const core::Scenario scenario = core::ParseScenario(text.str(), path);
   const core::StereoCameraConfig& config = camera == "wide" ? scenario.wide : scenario.tele;
-  return {imaging::LensOf(core::MakeIntrinsics(config), config.distortion), config.image};
+  return {imaging::LensOf(core::MakeIntrinsics(config), config.distortion), config.image,
+          config.baseline};
+}
+
+// Writes the estimated lens as both eyes of a parallel pair `baseline` apart: R = I, P = [K | Tx].
+void WriteCalibration(const std::string& dir, const std::string& camera, const imaging::Lens& lens,
+                      double baseline) {
+  for (const bool left : {true, false}) {
+    core::EyeCalibration eye;
+    eye.camera_name = camera + (left ? "_left" : "_right");
+    eye.width = lens.width;
+    eye.height = lens.height;
+    const cv::Matx33d& K = lens.K;
+    eye.K = {K(0, 0), 0.0, K(0, 2), 0.0, K(1, 1), K(1, 2), 0.0, 0.0, 1.0};
+    eye.D = lens.distortion;
+    const double tx = left ? 0.0 : -K(0, 0) * baseline;
+    eye.P = {K(0, 0), 0.0, K(0, 2), tx, 0.0, K(1, 1), K(1, 2), 0.0, 0.0, 0.0, 1.0, 0.0};
+    const std::string path = dir + "/" + core::CalibrationFileName(camera, left);
+    std::ofstream file(path);
+    file << core::EyeCalibrationYaml(eye);
+    if (!file.flush()) throw std::runtime_error("cannot write " + path);
+    std::printf("wrote %s\n", path.c_str());
+  }
 }
 
 // The nine parameters of a lens in calibrateCamera's order: fx, fy, cx, cy, k1 .. k3.
@@ -105,6 +135,9 @@ int Check(const Options& options) {
       against, imaging::LargestPixelDifference(expected.lens, estimate.lens, estimate.covered),
       imaging::LargestPixelDifference(expected.lens, estimate.lens), options.sigmas, against,
       within ? "yes" : "NO", worst);
+  if (!options.write_dir.empty()) {
+    WriteCalibration(options.write_dir, options.camera, estimate.lens, rendered.baseline);
+  }
   return within ? 0 : kFailedCheck;
 }
 
@@ -135,6 +168,10 @@ int main(int argc, char** argv) {
                  "default) or 3")
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
+  app.add_option("--write", options.write_dir,
+                 "keep the estimate as the camera's stereo calibration in "
+                 "DIR/<camera>-{left,right}.yaml (ROS camera_info YAML; a run's --calibration)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

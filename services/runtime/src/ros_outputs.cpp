@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
@@ -202,22 +203,18 @@ JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direct
   return joints;
 }
 
-CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
-                        const Time& stamp, const std::array<double, 5>& distortion) {
+CameraInfo CameraInfoOf(core::CameraRole role, const core::EyeCalibration& eye, bool left,
+                        const Time& stamp) {
   CameraInfo info;
   info.header.stamp = stamp;
   info.header.frame_id = EyeOpticalFrame(role, left);
-  const auto size = static_cast<std::uint32_t>(core::PixelColumns(camera));
-  info.width = size;
-  info.height = size;
+  info.width = static_cast<std::uint32_t>(eye.width);
+  info.height = static_cast<std::uint32_t>(eye.height);
   info.distortion_model = "plumb_bob";
-  info.d.assign(distortion.begin(), distortion.end());
-  const double f = camera.focal_px;
-  const double c = camera.image_size / 2.0;
-  info.k = {f, 0.0, c, 0.0, f, c, 0.0, 0.0, 1.0};
-  info.r = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
-  const double tx = left ? 0.0 : -f * camera.baseline;
-  info.p = {f, 0.0, c, tx, 0.0, f, c, 0.0, 0.0, 0.0, 1.0, 0.0};
+  info.d.assign(eye.D.begin(), eye.D.end());
+  std::copy(eye.K.begin(), eye.K.end(), info.k.begin());
+  std::copy(eye.R.begin(), eye.R.end(), info.r.begin());
+  std::copy(eye.P.begin(), eye.P.end(), info.p.begin());
   return info;
 }
 

@@ -1,9 +1,11 @@
 #include "viewplan/services/run_settings.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "viewplan/core/scenario_yaml.hpp"
 
@@ -19,6 +21,24 @@ std::string ReadScenarioText(const std::string& path) {
 
 core::Scenario LoadScenarioFile(const std::string& path) {
   return core::ParseScenario(ReadScenarioText(path), path);
+}
+
+std::string CalibrationPath(const std::string& dir, const std::string& camera, bool left) {
+  return dir + "/" + core::CalibrationFileName(camera, left);
+}
+
+core::StereoCalibration LoadCalibration(const std::string& dir, const std::string& camera) {
+  const std::array<std::string, 2> paths = {CalibrationPath(dir, camera, true),
+                                            CalibrationPath(dir, camera, false)};
+  std::array<core::EyeCalibration, 2> eyes;
+  for (int eye = 0; eye < 2; ++eye) {
+    std::ifstream file(paths[eye]);
+    if (!file) throw core::CalibrationError("cannot read calibration file " + paths[eye]);
+    std::ostringstream text;
+    text << file.rdbuf();
+    eyes[eye] = core::ParseEyeCalibration(text.str(), paths[eye]);
+  }
+  return core::MakeStereoCalibration(eyes[0], eyes[1], paths);
 }
 
 std::chrono::nanoseconds StaleAfter(const RunSettings& settings) {
@@ -70,19 +90,27 @@ RosImages ParseRosImages(const std::string& name) {
 
 CameraSource ParseCameraSource(const std::string& text) {
   if (text == "render") return {};
-  const std::string video = "video:";
-  if (text.rfind(video, 0) == 0 && text.size() > video.size()) {
-    return {CameraSource::Kind::kVideo, text.substr(video.size())};
+  for (const auto& [prefix, kind] :
+       {std::pair{std::string("video:"), CameraSource::Kind::kVideo},
+        std::pair{std::string("device:"), CameraSource::Kind::kDevice}}) {
+    if (text.rfind(prefix, 0) == 0 && text.size() > prefix.size()) {
+      return {kind, text.substr(prefix.size())};
+    }
   }
-  if (text.rfind("device:", 0) == 0) {
-    throw std::invalid_argument("camera source '" + text +
-                                "': devices are not supported yet (render or video:DIR)");
-  }
-  throw std::invalid_argument("unknown camera source '" + text + "' (render or video:DIR)");
+  throw std::invalid_argument("unknown camera source '" + text +
+                              "' (render, video:DIR, video:FILE or device:PATH)");
 }
 
 std::string CameraSourceName(const CameraSource& source) {
-  return source.kind == CameraSource::Kind::kRender ? "render" : "video:" + source.path;
+  switch (source.kind) {
+    case CameraSource::Kind::kVideo:
+      return "video:" + source.path;
+    case CameraSource::Kind::kDevice:
+      return "device:" + source.path;
+    case CameraSource::Kind::kRender:
+      break;
+  }
+  return "render";
 }
 
 const char* RosImagesName(RosImages images) {

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/topics.hpp"
 #include "viewplan/transport/faults.hpp"
 
 namespace viewplan::services {
@@ -42,7 +43,7 @@ const char* TypeName(core::Strategy) { return "S1|S2|S3"; }
 const char* TypeName(Mode) { return "lockstep|realtime"; }
 const char* TypeName(Record) { return "mcap|none"; }
 const char* TypeName(RosImages) { return "none|raw|compressed"; }
-const char* TypeName(const CameraSource&) { return "render|video:DIR"; }
+const char* TypeName(const CameraSource&) { return "render|video:PATH|device:PATH"; }
 const char* TypeName(transport::RosDistro) { return "humble|iron|jazzy|rolling"; }
 const char* TypeName(double) { return "NUMBER"; }
 const char* TypeName(std::chrono::milliseconds) { return "SECONDS"; }
@@ -220,6 +221,17 @@ void LoadAndCheckSettings(RunSettings& settings) {
     refuse("faults", error.what());
   }
   settings.scenario = LoadScenarioFile(settings.scenario_path);
+  if (settings.calibration_dir.empty()) return;
+  for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
+    const core::StereoCameraConfig& camera =
+        role == core::CameraRole::kWide ? settings.scenario.wide : settings.scenario.tele;
+    if (camera.model != core::CameraModel::kImage) continue;
+    try {
+      LoadCalibration(settings.calibration_dir, topics::CameraName(role));
+    } catch (const core::CalibrationError& error) {
+      refuse("calibration", error.what());
+    }
+  }
 }
 
 }  // namespace viewplan::services

@@ -7,10 +7,12 @@
 
 #include <array>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <random>
 #include <set>
 #include <vector>
 
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/planner.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/imaging/lens.hpp"
@@ -43,9 +45,11 @@ struct StereoFrame {
 
 class ImageCamera {
  public:
-  /// The camera of `config` (its intrinsics, distortion and image settings). Throws
-  /// std::invalid_argument as core::MakeIntrinsics does.
-  explicit ImageCamera(const core::StereoCameraConfig& config);
+  /// The camera of `config` (its intrinsics, distortion and image settings), measuring with
+  /// `calibration` (a real camera's, `--calibration DIR`) or, without one, with the lens it
+  /// renders through. Throws std::invalid_argument as core::MakeIntrinsics does.
+  explicit ImageCamera(const core::StereoCameraConfig& config,
+                       std::optional<core::StereoCalibration> calibration = std::nullopt);
 
   /// Renders what the camera sees of `truth` from `direction` and measures it.
   StereoFrame Observe(const core::Truth& truth, const core::ViewDirection& direction,
@@ -57,12 +61,16 @@ class ImageCamera {
   StereoFrame MeasureImages(cv::Mat left, cv::Mat right, const core::Truth& truth,
                             const core::ViewDirection& direction) const;
 
-  /// The measurement of a pair of images, from wherever they came.
+  /// The measurement of a pair of images, from wherever they came, through calibration().
+  /// Throws std::runtime_error when an image is not of the calibration's size.
   std::vector<core::Observation> Measure(const cv::Mat& left, const cv::Mat& right,
                                          PairingCounts& counts) const;
 
   const core::StereoIntrinsics& intrinsics() const { return intrinsics_; }
+  /// The lens it renders through (the scenario's).
   const Lens& lens() const { return lens_; }
+  /// What it measures with: the scenario's lens unless it was given a calibration.
+  const core::StereoCalibration& calibration() const { return calibration_; }
   const MarkerRenderer& renderer() const { return renderer_; }
 
  private:
@@ -98,6 +106,7 @@ class ImageCamera {
   core::StereoIntrinsics intrinsics_;
   core::ImageModelConfig settings_;
   Lens lens_;
+  core::StereoCalibration calibration_;
   MarkerRenderer renderer_;
   TagDetector detector_;
 };

@@ -1,17 +1,19 @@
 // From the tags found in the left and right images to points in the stereo centre's
-// optical frame: undistort the corners, take the tag's centre where its diagonals cross
-// (the image of the square's centre under any perspective), match left and right by id,
-// and triangulate from the rectified disparity (the pair is parallel, with one lens model,
-// as core::ProjectStereo has it; this equals cv::triangulatePoints for such a rig).
+// optical frame: rectify the corners (undistort each eye and turn it into the pair's common
+// orientation, rectification.hpp), take the tag's centre where its diagonals cross (the
+// image of the square's centre under any perspective), match left and right by id, and
+// triangulate from the rectified disparity (this equals cv::triangulatePoints for the
+// rectified pair). The stereo centre's frame is the rectified one, halfway between the eyes:
+// the scenario's parallel pair, as core::ProjectStereo has it, or a calibration's.
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/ekf.hpp"
 #include "viewplan/core/stereo_camera.hpp"
-#include "viewplan/imaging/lens.hpp"
 #include "viewplan/imaging/tag_detector.hpp"
 
 namespace viewplan::imaging {
@@ -34,13 +36,13 @@ struct PairingCounts {
   int duplicate_ids = 0;  ///< an id found more than once in one image: all of them dropped
 };
 
-/// The stereo measurements of one pair of images: one per id found once in each image
-/// whose centres lie within `max_row_difference` px of the same row (after undistortion)
-/// and that triangulates at least min_depth ahead.
+/// The stereo measurements of one pair of images, through the pair's `calibration`: one per
+/// id found once in each image whose rectified centres lie within `max_row_difference` px of
+/// the same row and that triangulates more than `min_depth` [m] ahead.
 std::vector<core::Observation> PairAndTriangulate(const std::vector<TagDetection>& left,
                                                   const std::vector<TagDetection>& right,
-                                                  const Lens& lens,
-                                                  const core::StereoIntrinsics& intrinsics,
-                                                  double max_row_difference, PairingCounts& counts);
+                                                  const core::StereoCalibration& calibration,
+                                                  double min_depth, double max_row_difference,
+                                                  PairingCounts& counts);
 
 }  // namespace viewplan::imaging

@@ -12,6 +12,7 @@
 #include <array>
 #include <string>
 
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/run_settings.hpp"
@@ -135,11 +136,11 @@ TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrin
 /// <cam>_pan and <cam>_tilt [rad].
 JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
                         const Time& stamp);
-/// The left or right camera of a stereo head, plumb_bob with `distortion` [k1, k2, p1, p2,
-/// k3] (the image model's lens; zero: the paper's ideal pinhole). The right camera's
-/// projection has Tx = -f * baseline, as ROS stereo expects.
-CameraInfo CameraInfoOf(core::CameraRole role, const core::StereoIntrinsics& camera, bool left,
-                        const Time& stamp, const std::array<double, 5>& distortion = {});
+/// The left or right camera of a stereo head: its calibration (core::StereoCalibrationOf
+/// of the scenario's lens, or a camera's --calibration) as plumb_bob camera_info; the right
+/// camera's projection has Tx = -f' * baseline, as ROS stereo expects.
+CameraInfo CameraInfoOf(core::CameraRole role, const core::EyeCalibration& eye, bool left,
+                        const Time& stamp);
 
 /// Landmarks (cubes) and objects (spheres) where they truly are.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/transport/ros_graph.hpp"
 
@@ -31,17 +32,20 @@ enum class RosImages {
   kCompressed,  ///< sensor_msgs/CompressedImage, PNG, on .../image_raw/compressed
 };
 
-/// Where the image model's cameras take their images from.
+/// Where the image model's cameras take their images from (services/camera/image_source.hpp).
+/// Their view is still commanded and recorded when they do not render, but not executed
+/// (the images are what they are). In a path, "{camera}" stands for the camera's name.
 struct CameraSource {
   enum class Kind {
     kRender,  ///< "render": they render the simulated scene (the default)
-    /// "video:DIR": they read DIR/<camera>-<instant>-{left,right}.png, the layout
-    /// --image-dump writes, and measure those; their view is still commanded and recorded,
-    /// but not executed (the images are what they are).
+    /// "video:PATH": a directory: they read PATH/<camera>-<instant>-{left,right}.png, the
+    /// layout --image-dump writes; a file: a stereo video, side by side, frame k instant k.
     kVideo,
+    /// "device:PATH": a stereo camera (V4L2, side by side), the newest frame each instant.
+    kDevice,
   };
   Kind kind = Kind::kRender;
-  std::string path;  ///< kVideo: the directory
+  std::string path;  ///< kVideo, kDevice: the directory, file or device
   bool operator==(const CameraSource&) const = default;
 };
 
@@ -94,6 +98,10 @@ struct RunSettings {
   std::string image_dump_dir;
   /// The image model's cameras' images: rendered, or read from a recorded sequence.
   CameraSource camera_source;
+  /// The image model's cameras measure with the stereo calibration in
+  /// DIR/<camera>-{left,right}.yaml (ROS camera_info YAML, LoadCalibration) instead of the
+  /// scenario's lens; empty: the scenario's.
+  std::string calibration_dir;
 
   /// The one list of the run's settings: each is named once here, with its help text, and
   /// every reader and writer visits this list: the command lines of `viewplan run` and of
@@ -159,9 +167,15 @@ struct RunSettings {
           "debug: cameras of the image model write every image they render to "
           "DIR/<camera>-<instant>-{left,right}.png");
     visit("source", self.camera_source,
-          "where cameras of the image model take their images: render (the simulated scene) "
-          "or video:DIR (DIR/<camera>-<instant>-{left,right}.png, as --image-dump writes "
-          "them; the view is commanded but not executed); docs/model.md");
+          "where cameras of the image model take their images: render (the simulated scene), "
+          "video:DIR (DIR/<camera>-<instant>-{left,right}.png, as --image-dump writes them), "
+          "video:FILE (a side-by-side stereo video, frame k at instant k) or device:PATH (a "
+          "side-by-side stereo camera); {camera} in a path is the camera's name; the view is "
+          "commanded but not executed; docs/model.md");
+    visit("calibration", self.calibration_dir,
+          "cameras of the image model measure with the stereo calibration in "
+          "DIR/<camera>-{left,right}.yaml (ROS camera_info YAML, as camera_calibration writes "
+          "it) instead of the scenario's lens, which still renders; docs/model.md");
   }
 };
 
@@ -187,6 +201,14 @@ std::string ReadScenarioText(const std::string& path);
 /// naming the file, or std::runtime_error if it cannot be read.
 core::Scenario LoadScenarioFile(const std::string& path);
 
+/// DIR/<camera>-left.yaml or -right.yaml: one eye's calibration file.
+std::string CalibrationPath(const std::string& dir, const std::string& camera, bool left);
+
+/// The stereo calibration of `camera` in `dir` (CalibrationPath; core::ParseEyeCalibration,
+/// core::MakeStereoCalibration); throws core::CalibrationError naming the file (also one that
+/// cannot be read) and the key.
+core::StereoCalibration LoadCalibration(const std::string& dir, const std::string& camera);
+
 using core::ParseStrategy;  // "S1", "S2", "S3" (scenario.hpp)
 /// "lockstep", "realtime" -> the mode; throws std::invalid_argument otherwise.
 Mode ParseMode(const std::string& name);
@@ -197,8 +219,8 @@ const char* RecordName(Record record);
 /// "none", "raw", "compressed" -> the images; throws std::invalid_argument otherwise.
 RosImages ParseRosImages(const std::string& name);
 const char* RosImagesName(RosImages images);
-/// "render", "video:DIR" -> the source; throws std::invalid_argument otherwise (a device,
-/// "device:/dev/videoN", is not built: docs/model.md says why).
+/// "render", "video:PATH", "device:PATH" -> the source; throws std::invalid_argument
+/// otherwise.
 CameraSource ParseCameraSource(const std::string& text);
 std::string CameraSourceName(const CameraSource& source);
 

@@ -1,0 +1,77 @@
+#include "image_source.hpp"
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "camera_images.hpp"
+#include "png_encoding.hpp"
+#include "video_capture_source.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+namespace {
+
+// DIR/<camera>-<instant>-{left,right}.png, the layout --image-dump writes.
+class PngSequence final : public ImageSource {
+ public:
+  PngSequence(std::string dir, core::CameraRole role) : dir_(std::move(dir)), role_(role) {}
+  StereoImages Take(int instant) override {
+    StereoImages images;
+    images.left = ReadPng(ImageDumpPath(dir_, role_, instant, true));  // left first
+    images.right = ReadPng(ImageDumpPath(dir_, role_, instant, false));
+    return images;
+  }
+
+ private:
+  std::string dir_;
+  core::CameraRole role_;
+};
+
+// `path` with every "{camera}" replaced by the camera's name.
+std::string ForCamera(std::string path, core::CameraRole role) {
+  const std::string placeholder = "{camera}";
+  for (std::size_t at = path.find(placeholder); at != std::string::npos;
+       at = path.find(placeholder, at)) {
+    path.replace(at, placeholder.size(), topics::CameraName(role));
+  }
+  return path;
+}
+
+}  // namespace
+
+std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, core::CameraRole role) {
+  const std::string path = ForCamera(source.path, role);
+  switch (source.kind) {
+    case CameraSource::Kind::kRender:
+      return nullptr;
+    case CameraSource::Kind::kVideo:
+      if (!std::filesystem::exists(path)) {
+        throw std::runtime_error("video:" + path + ": no such directory or file");
+      }
+      if (std::filesystem::is_directory(path)) return std::make_unique<PngSequence>(path, role);
+      return OpenVideoCapture(path, VideoCaptureKind::kFile);
+    case CameraSource::Kind::kDevice:
+      return OpenVideoCapture(path, VideoCaptureKind::kDevice);
+  }
+  return nullptr;
+}
+
+StereoImages SplitSideBySide(const cv::Mat& frame, const std::string& where) {
+  if (frame.depth() != CV_8U || (frame.channels() != 1 && frame.channels() != 3)) {
+    throw std::runtime_error(where + ": a frame that is not 8-bit grey or colour");
+  }
+  if (frame.cols % 2 != 0) {
+    throw std::runtime_error(where + ": a frame " + std::to_string(frame.cols) +
+                             " px wide, which no side-by-side stereo pair is (odd)");
+  }
+  cv::Mat grey = frame;
+  // For R = G = B this is the grey value itself: OpenCV's weights sum to 1 exactly.
+  if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+  const int half = grey.cols / 2;
+  return {grey(cv::Rect(0, 0, half, grey.rows)).clone(),
+          grey(cv::Rect(half, 0, half, grey.rows)).clone()};
+}
+
+}  // namespace viewplan::services
