@@ -6,6 +6,7 @@ add_library(viewplan_core STATIC
   src/walking.cpp
   src/stereo_camera.cpp
   src/camera_calibration.cpp
+  src/camera_assignment.cpp
   src/ekf.cpp
   src/information.cpp
   src/block_posterior.cpp
