@@ -1,7 +1,6 @@
 #include "image_source.hpp"
 
 #include <filesystem>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "camera_images.hpp"
@@ -56,22 +55,6 @@ std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, core::C
       return OpenVideoCapture(path, VideoCaptureKind::kDevice);
   }
   return nullptr;
-}
-
-StereoImages SplitSideBySide(const cv::Mat& frame, const std::string& where) {
-  if (frame.depth() != CV_8U || (frame.channels() != 1 && frame.channels() != 3)) {
-    throw std::runtime_error(where + ": a frame that is not 8-bit grey or colour");
-  }
-  if (frame.cols % 2 != 0) {
-    throw std::runtime_error(where + ": a frame " + std::to_string(frame.cols) +
-                             " px wide, which no side-by-side stereo pair is (odd)");
-  }
-  cv::Mat grey = frame;
-  // For R = G = B this is the grey value itself: OpenCV's weights sum to 1 exactly.
-  if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-  const int half = grey.cols / 2;
-  return {grey(cv::Rect(0, 0, half, grey.rows)).clone(),
-          grey(cv::Rect(half, 0, half, grey.rows)).clone()};
 }
 
 }  // namespace viewplan::services
