@@ -34,6 +34,10 @@ scenario="$work/scenario.yaml"
 run=$!
 pid_of() { pgrep -f -- "$1 .*--domain $domain( |$)" | head -1; }
 for _ in $(seq 100); do [ -n "$(pid_of "viewplan_recorder")" ] && break; sleep 0.1; done
+# The kills are timed from the run's start: the estimator's first checkpoint. A service
+# killed before the start ends the run (nothing to resume), and on a loaded machine Fast
+# DDS's discovery can take longer than the 3 s the first kill waits.
+for _ in $(seq 300); do [ -f "$work/out/logs/S3-seed1/estimator.checkpoint" ] && break; sleep 0.1; done
 kill_at() {  # SECONDS PATTERN NAME
   sleep "$1"
   local pid; pid=$(pid_of "$2")
