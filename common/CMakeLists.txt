@@ -15,7 +15,9 @@ add_library(viewplan_core STATIC
   src/scenario.cpp
   src/world.cpp
   src/estimator.cpp
+  src/task_problems.cpp
   src/view_planner.cpp
+  src/task_bids.cpp
   src/run_record.cpp
   src/simulation.cpp
   src/evaluation.cpp)

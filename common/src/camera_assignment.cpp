@@ -96,14 +96,16 @@ Assignment AssignExactly(const AssignmentProblem& problem) {
   }
   for (std::size_t t = 1; t < tasks; ++t) {
     for (CameraSet set = 0; set <= all; ++set) {
-      // Every subset `mine` of `set`, the empty one last.
-      for (CameraSet mine = set;; mine = (mine - 1) & set) {
+      // Task t takes none of `set`, unless a subset `mine` gains strictly more: of equal
+      // gains the cameras go to the earlier tasks (localization is task 0 in S4).
+      best[t][set] = best[t - 1][set] + problem.gains[t][0];
+      chosen[t][set] = 0;
+      for (CameraSet mine = set; mine != 0; mine = (mine - 1) & set) {
         const double gain = best[t - 1][set & ~mine] + problem.gains[t][mine];
-        if (mine == set || gain > best[t][set]) {
+        if (gain > best[t][set]) {
           best[t][set] = gain;
           chosen[t][set] = mine;
         }
-        if (mine == 0) break;
       }
     }
   }

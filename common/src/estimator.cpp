@@ -28,6 +28,7 @@ RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const
 
 Estimator::Estimator(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
+      strategy_(strategy),
       wide_(MakeIntrinsics(scenario.wide)),
       tele_(MakeIntrinsics(scenario.tele)) {
   const FilterConfig& filter = scenario.filter;
@@ -64,8 +65,14 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
     if (constant_velocity) {
       velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
     }
-    (tracker_ ? to_tracker : to_localization)
-        .push_back({feature.id, feature.kind, feature.position, object_prior, velocity});
+    const FilterState::NewFeature moving{feature.id, feature.kind, feature.position, object_prior,
+                                         velocity};
+    if (strategy == Strategy::kS4) {
+      object_trackers_.push_back(FilterState::WithoutRobot());
+      object_trackers_.back().AddFeatures({moving});
+      continue;
+    }
+    (tracker_ ? to_tracker : to_localization).push_back(moving);
   }
   localization_.AddFeatures(to_localization);
   if (tracker_) tracker_->AddFeatures(to_tracker);
@@ -74,12 +81,15 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
 void Estimator::Predict(const Instant& instant) {
   PredictState(localization_, scenario_, instant);
   if (tracker_) PredictState(*tracker_, scenario_, instant);
+  for (FilterState& tracker : object_trackers_) PredictState(tracker, scenario_, instant);
 }
 
 void Estimator::Correct(CameraRole role, const ViewDirection& direction,
                         const std::vector<Observation>& observations) {
   const View view{role == CameraRole::kWide ? &wide_ : &tele_, direction.pan, direction.tilt};
-  if (!tracker_) {
+  if (strategy_ == Strategy::kS4) {
+    CorrectEveryTracker(view, observations);
+  } else if (!tracker_) {
     Update(localization_, scenario_.walk, view, observations);
   } else if (role == CameraRole::kWide) {
     // Holds the landmarks and the static objects: what the wide camera sees of them.
@@ -94,6 +104,31 @@ void Estimator::Correct(CameraRole role, const ViewDirection& direction,
   }
 }
 
+void Estimator::CorrectEveryTracker(const View& view,
+                                    const std::vector<Observation>& observations) {
+  // The localization filter holds only landmarks and static objects: Update skips the
+  // moving objects. The trackers then take the robot so corrected as their consider
+  // parameter; a tracker never changes the robot.
+  Update(localization_, scenario_.walk, view, observations);
+  const RobotPrior corrected = robot();
+  for (FilterState& tracker : object_trackers_) {
+    const std::uint32_t object = tracker.features.front().id;
+    std::vector<Observation> of_it;
+    for (const Observation& observation : observations) {
+      if (observation.feature_id == object) of_it.push_back(observation);
+    }
+    if (!of_it.empty()) Update(tracker, scenario_.walk, view, of_it, corrected);
+  }
+}
+
+std::vector<const FilterState*> Estimator::object_states() const {
+  if (strategy_ != Strategy::kS4) return {&objects()};
+  std::vector<const FilterState*> states;
+  for (const FilterState& tracker : object_trackers_) states.push_back(&tracker);
+  states.push_back(&localization_);
+  return states;
+}
+
 std::vector<Observation> Estimator::StaticObjectsOf(
     const std::vector<Observation>& observations) const {
   std::vector<Observation> still;
@@ -105,6 +140,9 @@ std::vector<Observation> Estimator::StaticObjectsOf(
 }
 
 void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {
+  if (strategy_ == Strategy::kS4) {
+    throw std::invalid_argument("S4's estimator is not restored from checkpoints (issue 20)");
+  }
   if (tracker.has_value() != tracker_.has_value()) {
     throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
                                         : "no tracker to restore, but the strategy is decoupled");

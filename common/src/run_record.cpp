@@ -4,9 +4,30 @@
 
 namespace viewplan::core {
 
+namespace {
+
+// The first of `states` that holds `id`, and its slot there.
+std::pair<const FilterState*, const FeatureSlot*> FindIn(
+    const std::vector<const FilterState*>& states, std::uint32_t id) {
+  for (const FilterState* state : states) {
+    if (const FeatureSlot* slot = state->Find(id)) return {state, slot};
+  }
+  return {nullptr, nullptr};
+}
+
+}  // namespace
+
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization, const FilterState& objects,
                             const Plan& plan, int wide_observations, int tele_observations) {
+  return RecordInstant(walk, instant, truth, localization, std::vector{&objects}, plan,
+                       wide_observations, tele_observations);
+}
+
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization,
+                            const std::vector<const FilterState*>& object_states, const Plan& plan,
+                            int wide_observations, int tele_observations) {
   InstantRecord record;
   record.instant = instant.index;
   record.step = instant.step;
@@ -26,11 +47,11 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
   int counted = 0;
   for (const TrueFeature& feature : truth.features) {
     if (feature.kind != FeatureKind::kObject) continue;
-    const FeatureSlot* slot = objects.Find(feature.id);
+    const auto [objects, slot] = FindIn(object_states, feature.id);
     if (slot == nullptr) continue;
-    const Vector3d error = objects.position(*slot) - feature.position;
+    const Vector3d error = objects->position(*slot) - feature.position;
     record.object_error += error.norm();
-    record.object_nees += error.dot(objects.position_covariance(*slot).ldlt().solve(error));
+    record.object_nees += error.dot(objects->position_covariance(*slot).ldlt().solve(error));
     ++counted;
   }
   if (counted > 0) {
@@ -38,13 +59,14 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
     record.object_nees /= counted;
   }
   if (plan.target) {
-    if (const FeatureSlot* slot = objects.Find(*plan.target)) {
-      record.v_ot = ObjectTrackingMeasure(objects.position_covariance(*slot));
+    if (const auto [objects, slot] = FindIn(object_states, *plan.target); slot != nullptr) {
+      record.v_ot = ObjectTrackingMeasure(objects->position_covariance(*slot));
     }
   }
   record.wide = plan.wide;
   record.tele = plan.tele;
   record.task = plan.task;
+  record.duties = DutiesOf(plan);
   record.wide_observations = wide_observations;
   record.tele_observations = tele_observations;
   record.planner_updates = plan.filter_updates;

@@ -12,6 +12,8 @@ const char* StrategyName(Strategy strategy) {
       return "S2";
     case Strategy::kS3:
       return "S3";
+    case Strategy::kS4:
+      return "S4";
   }
   return "?";
 }
@@ -20,7 +22,8 @@ Strategy ParseStrategy(const std::string& name) {
   if (name == "S1") return Strategy::kS1;
   if (name == "S2") return Strategy::kS2;
   if (name == "S3") return Strategy::kS3;
-  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2 or S3)");
+  if (name == "S4") return Strategy::kS4;
+  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2, S3 or S4)");
 }
 
 bool ClassifiedStatic(const FeatureSpec& feature) {

@@ -179,6 +179,19 @@ void ReadPlanner(MapReader& planner, Scenario& scenario) {
       planner.Choice("task_policy", "relative_gain", {"relative_gain", "alternate"}) == "alternate"
           ? TaskPolicy::kAlternate
           : TaskPolicy::kRelativeGain;
+  AssignmentConfig& assignment = scenario.assignment;
+  assignment.rule =
+      planner.Choice("camera_assignment", "best_gain", {"best_gain", "s3_wiring"}) == "best_gain"
+          ? AssignmentRule::kBestGain
+          : AssignmentRule::kS3Wiring;
+  assignment.object_weighting =
+      planner.Choice("object_weighting", "equal", {"equal", "inverse_distance"}) == "equal"
+          ? ObjectWeighting::kEqual
+          : ObjectWeighting::kInverseDistance;
+  assignment.weight_distance =
+      planner.Number("weight_distance", assignment.weight_distance, 0.0, 1000.0, false);
+  assignment.hysteresis =
+      planner.Number("assignment_hysteresis", assignment.hysteresis, 0.0, 1000.0);
   planner.RejectUnknownKeys();
 }
 

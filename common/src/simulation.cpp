@@ -46,7 +46,7 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
 
     result.instants.push_back(RecordInstant(
-        walk, instant, world.truth(), estimator.localization(), estimator.objects(), plan,
+        walk, instant, world.truth(), estimator.localization(), estimator.object_states(), plan,
         static_cast<int>(seen_wide.size()), static_cast<int>(seen_tele.size())));
 
     if (instant.index + 1 < static_cast<int>(schedule.size())) {

@@ -1,49 +1,21 @@
 #include "viewplan/core/view_planner.hpp"
 
+#include "viewplan/core/task_bids.hpp"
+#include "viewplan/core/task_problems.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 
 namespace viewplan::core {
 
-namespace {
-
-double RelativeGain(const PlanResult& plan) {
-  return plan.information_before > 0.0 ? plan.gain / plan.information_before : 0.0;
-}
-
-}  // namespace
-
 ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
       strategy_(strategy),
-      wide_(MakeIntrinsics(scenario.wide)),
-      tele_(MakeIntrinsics(scenario.tele)),
+      cameras_(CameraIntrinsics(scenario)),
       selector_(scenario.nearest_object_hysteresis) {}
 
 namespace {
-
-PlanningProblem SelfLocalizationProblem(const FilterState& predicted, const WalkConfig& walk) {
-  PlanningProblem sl;
-  sl.predicted = &predicted;
-  sl.walk = &walk;
-  sl.measured_offset = 0;
-  sl.measure = [&walk, X_WF = predicted.robot(), support = predicted.support](const Matrix3d& P) {
-    return SelfLocalizationMeasure(P, walk, X_WF, support);
-  };
-  return sl;
-}
-
-PlanningProblem ObjectTrackingProblem(const FilterState& predicted, const WalkConfig& walk,
-                                      std::uint32_t target, std::optional<RobotPrior> consider) {
-  PlanningProblem ot;
-  ot.predicted = &predicted;
-  ot.walk = &walk;
-  ot.consider = std::move(consider);
-  ot.measured_offset = predicted.Find(target)->offset;
-  ot.measure = [](const Matrix3d& P) { return ObjectTrackingMeasure(P); };
-  return ot;
-}
 
 CameraPlan CameraPlanOf(const PlanResult& result) {
   return {result.direction, result.information_before, result.gain, std::nullopt,
@@ -57,7 +29,7 @@ CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, co
   FilterState predicted = localization;
   PredictState(predicted, scenario_, next);
   PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
-  sl.camera = &wide_;
+  sl.camera = &cameras_[CameraRole::kWide];
   return CameraPlanOf(PlanView(sl, scenario_.grid, current));
 }
 
@@ -71,7 +43,7 @@ CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const Rob
       HeadInWorld(scenario_.walk, predicted_robot.X_WF, predicted_robot.support).head<2>());
   if (!target) return {current, 0.0, 0.0, std::nullopt, 0};
   PlanningProblem ot = ObjectTrackingProblem(predicted, scenario_.walk, *target, predicted_robot);
-  ot.camera = &tele_;
+  ot.camera = &cameras_[CameraRole::kTele];
   CameraPlan plan = CameraPlanOf(PlanView(ot, scenario_.grid, current));
   plan.target = target;
   return plan;
@@ -89,6 +61,8 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   std::optional<PlanningProblem> ot;
   if (plan.target) ot = ObjectTrackingProblem(predicted, walk, *plan.target, std::nullopt);
   const ViewGrid& grid = scenario_.grid;
+  const StereoIntrinsics& wide_camera = cameras_[CameraRole::kWide];
+  const StereoIntrinsics& tele_camera = cameras_[CameraRole::kTele];
   const auto plan_with = [&](PlanningProblem problem, const StereoIntrinsics& camera,
                              const StereoIntrinsics* coupled, const ViewDirection& from) {
     problem.camera = &camera;
@@ -107,9 +81,9 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   };
   if (strategy_ == Strategy::kS1) {
     // Rigidly coupled: one direction, planned with both cameras' measurements.
-    const PlanResult for_sl = plan_with(sl, wide_, &tele_, current.wide);
+    const PlanResult for_sl = plan_with(sl, wide_camera, &tele_camera, current.wide);
     std::optional<PlanResult> for_ot;
-    if (ot) for_ot = plan_with(*ot, wide_, &tele_, current.wide);
+    if (ot) for_ot = plan_with(*ot, wide_camera, &tele_camera, current.wide);
     plan.sl_gain = for_sl.gain;
     plan.ot_gain = for_ot ? for_ot->gain : 0.0;
     plan.task = decide(RelativeGain(for_sl), for_ot ? RelativeGain(*for_ot) : 0.0);
@@ -118,11 +92,11 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   } else {
     // S2: each camera plans its own direction for the task of the instant.
     const auto both_for = [&](const PlanningProblem& problem) {
-      const PlanResult wide = plan_with(problem, wide_, nullptr, current.wide);
-      const PlanResult tele = plan_with(problem, tele_, nullptr, current.tele);
-      const double after =
-          MeasureAfterViews(problem, {{&wide_, wide.direction}, {&tele_, tele.direction}},
-                            grid.visibility_margin_deg);
+      const PlanResult wide = plan_with(problem, wide_camera, nullptr, current.wide);
+      const PlanResult tele = plan_with(problem, tele_camera, nullptr, current.tele);
+      const double after = MeasureAfterViews(
+          problem, {{&wide_camera, wide.direction}, {&tele_camera, tele.direction}},
+          grid.visibility_margin_deg);
       const double before = wide.information_before;
       return std::tuple{wide.direction, tele.direction, before - after,
                         before > 0.0 ? (before - after) / before : 0.0};
@@ -141,7 +115,42 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   return plan;
 }
 
+Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next,
+                               const Plan& current) {
+  PerCamera<ViewDirection> from;
+  from[CameraRole::kWide] = current.wide;
+  from[CameraRole::kTele] = current.tele;
+  std::vector<TaskBid> bids{
+      BidForSelfLocalization(scenario_, cameras_, estimator.localization(), next, from)};
+  for (const FilterState& tracker : estimator.object_trackers()) {
+    bids.push_back(BidForObject(scenario_, cameras_, tracker, estimator.robot(), next, from));
+  }
+  const CameraAssignment assigned = AssignCameras(bids, assignment_, scenario_);
+  assignment_ = assigned.task_of_camera;
+  Plan plan;
+  plan.wide = assigned.directions[CameraRole::kWide];
+  plan.tele = assigned.directions[CameraRole::kTele];
+  plan.duties = assigned.duties;
+  for (const TaskBid& bid : bids) plan.filter_updates += bid.filter_updates;
+  return plan;
+}
+
+PerCamera<CameraDuty> DutiesOf(const Plan& plan) {
+  if (plan.duties) return *plan.duties;
+  PerCamera<CameraDuty> duties;
+  if (plan.task) {
+    const CameraDuty both{*plan.task,
+                          *plan.task == Task::kObjectTracking ? plan.target : std::nullopt};
+    duties[CameraRole::kWide] = both;
+    duties[CameraRole::kTele] = both;
+  } else {
+    duties[CameraRole::kTele] = {Task::kObjectTracking, plan.target};
+  }
+  return duties;
+}
+
 Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
+  if (strategy_ == Strategy::kS4) return PlanAssigned(estimator, next, current);
   if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
   // Each planner alone, with its own criterion (eqs. 2 and 4).
   const CameraPlan wide = PlanSelfLocalization(estimator.localization(), next, current.wide);

@@ -92,6 +92,16 @@ TEST(CameraAssignment, GreedyMissesASecondTaskThatOnlyOneCameraCanServe) {
   EXPECT_EQ(AssignByEnumeration(problem), exact);
 }
 
+TEST(CameraAssignment, OfEqualGainsTheCamerasGoToTheEarlierTasks) {
+  // Nothing to gain anywhere: every camera stays with task 0 (localization, in S4).
+  const AssignmentProblem nothing{3, std::vector<std::vector<double>>(3, std::vector<double>(8))};
+  EXPECT_EQ(AssignExactly(nothing).task_of_camera, (std::vector<int>{0, 0, 0}));
+  // Camera 1 serves task 0 and task 2 alike: task 0 gets it.
+  const AssignmentProblem tie{2,
+                              {{0.0, 0.0, 0.5, 0.5}, {0.0, 0.7, 0.0, 0.7}, {0.0, 0.0, 0.5, 0.5}}};
+  EXPECT_EQ(AssignExactly(tie).task_of_camera, (std::vector<int>{1, 0}));
+}
+
 TEST(CameraAssignment, HysteresisKeepsThePreviousAssignmentUnlessBeatenByTheMargin) {
   const AssignmentProblem problem{2, {{0.0, 1.0, 1.0, 1.0}, {0.0, 0.9, 0.0, 0.9}}};
   const Assignment best = AssignExactly(problem);                   // 1.9

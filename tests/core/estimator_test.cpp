@@ -61,5 +61,51 @@ TEST(Estimator, AStaticObjectIsALandmarkToS3LocalizationAndAMovingOneNeverReache
   }
 }
 
+// Issue 20: S4 keeps one tracker per moving object, each holding that object alone; any
+// camera's sighting of an object reaches its tracker, and never the robot.
+TEST(Estimator, S4TrackersTakeEveryCamerasObjectAndNeverCorrectTheRobot) {
+  const Scenario scenario = PaperMultiObjectScenario();
+  Estimator estimator(scenario, Strategy::kS4);
+  ASSERT_EQ(estimator.object_trackers().size(), 2u);
+  for (const FilterState& tracker : estimator.object_trackers()) {
+    EXPECT_FALSE(tracker.has_robot);
+    EXPECT_EQ(tracker.features.size(), 1u);
+  }
+  EXPECT_EQ(estimator.localization().Find(100), nullptr);
+  EXPECT_EQ(estimator.localization().Find(101), nullptr);
+  for (const CameraRole role : {CameraRole::kWide, CameraRole::kTele}) {
+    for (const auto& [object, tracker] : {std::pair{100u, 0u}, {101u, 1u}}) {
+      SCOPED_TRACE(testing::Message()
+                   << "object " << object << " seen by camera " << static_cast<int>(role));
+      const Sight sight = LookAt(scenario, object, role);
+      ASSERT_EQ(sight.seen.size(), 1u) << "the camera must see the object";
+      const FilterState localization_before = estimator.localization();
+      const FilterState other_before = estimator.object_trackers()[1 - tracker];
+      const Eigen::VectorXd mine_before = estimator.object_trackers()[tracker].mean;
+      estimator.Correct(role, sight.toward, sight.seen);
+      // Bit for bit: the robot and the other object are not touched.
+      EXPECT_EQ(estimator.localization().mean, localization_before.mean);
+      EXPECT_EQ(estimator.localization().covariance, localization_before.covariance);
+      EXPECT_EQ(estimator.object_trackers()[1 - tracker].mean, other_before.mean);
+      EXPECT_NE(estimator.object_trackers()[tracker].mean, mine_before);
+    }
+  }
+}
+
+// S4's localization filter takes the landmarks of every camera, the tele camera's too
+// (S3's takes only its static objects from it).
+TEST(Estimator, S4LocalizationTakesEveryCamerasLandmarks) {
+  const Scenario scenario = PaperDynamicScenario();
+  for (const Strategy strategy : {Strategy::kS3, Strategy::kS4}) {
+    Estimator estimator(scenario, strategy);
+    const Sight sight = LookAt(scenario, 3, CameraRole::kTele);
+    ASSERT_EQ(sight.seen.size(), 1u) << "the tele camera must see landmark 3";
+    const Eigen::VectorXd before = estimator.localization().mean;
+    estimator.Correct(CameraRole::kTele, sight.toward, sight.seen);
+    EXPECT_EQ(estimator.localization().mean != before, strategy == Strategy::kS4)
+        << StrategyName(strategy);
+  }
+}
+
 }  // namespace
 }  // namespace viewplan::core

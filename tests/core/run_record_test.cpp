@@ -48,6 +48,44 @@ TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   EXPECT_EQ(record.wide_observations, 5);
   EXPECT_EQ(record.tele_observations, 1);
   EXPECT_EQ(record.planner_updates, 17);
+  // No task and a target: S3's wiring.
+  EXPECT_EQ(record.duties[CameraRole::kWide], CameraDuty{});
+  EXPECT_EQ(record.duties[CameraRole::kTele], (CameraDuty{Task::kObjectTracking, 100}));
+}
+
+TEST(RunRecord, DutiesFollowTheStrategysPlan) {
+  Plan coupled;  // S1/S2: both cameras on the task of the instant
+  coupled.task = Task::kObjectTracking;
+  coupled.target = 100;
+  EXPECT_EQ(DutiesOf(coupled)[CameraRole::kWide], (CameraDuty{Task::kObjectTracking, 100}));
+  coupled.task = Task::kSelfLocalization;
+  EXPECT_EQ(DutiesOf(coupled)[CameraRole::kTele], CameraDuty{});
+  Plan assigned;  // S4: what the assignment said
+  assigned.duties.emplace();
+  (*assigned.duties)[CameraRole::kWide] = {Task::kObjectTracking, 101};
+  EXPECT_EQ(DutiesOf(assigned)[CameraRole::kWide], (CameraDuty{Task::kObjectTracking, 101}));
+  EXPECT_EQ(DutiesOf(assigned)[CameraRole::kTele], CameraDuty{});
+  EXPECT_EQ(DutyName({Task::kObjectTracking, 101}), "ot:101");
+  EXPECT_EQ(DutyName({Task::kObjectTracking, std::nullopt}), "ot");
+  EXPECT_EQ(DutyName({}), "sl");
+}
+
+// S4's objects are in several states: each is looked up in turn.
+TEST(RunRecord, ObjectsAreFoundInAnyOfTheStates) {
+  WalkConfig walk;
+  Truth truth;
+  truth.X_WF = walk.start_foot;
+  truth.head = HeadInWorld(walk, truth.X_WF, truth.support);
+  truth.features = {{100, FeatureKind::kObject, Vector3d(2.0, 1.0, 0.8)},
+                    {101, FeatureKind::kObject, Vector3d(3.0, 1.0, 0.8)}};
+  const FilterState localization =
+      FilterState::WithRobot(truth.X_WF, truth.support, Matrix3d::Identity() * 1e-4);
+  FilterState first = FilterState::WithoutRobot(), second = FilterState::WithoutRobot();
+  first.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.1, 0.8), Matrix3d::Identity());
+  second.AddFeature(101, FeatureKind::kObject, Vector3d(3.0, 1.3, 0.8), Matrix3d::Identity());
+  const InstantRecord record =
+      RecordInstant(walk, Instant{}, truth, localization, {&first, &second}, Plan{}, 0, 0);
+  EXPECT_NEAR(record.object_error, (0.1 + 0.3) / 2, 1e-12);
 }
 
 TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +91,9 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
     std::vector<std::string> expected;
   };
   const std::vector<Case> cases = {
+      {"planner: {object_weighting: nearest}\n", {"planner.object_weighting", "'nearest'"}},
+      {"planner: {weight_distance: 0}\n", {"planner.weight_distance", "'0'"}},
+      {"planner: {camera_assignment: hungarian}\n", {"planner.camera_assignment", "'hungarian'"}},
       {"walk: {step_lenght: 0.3}\n",
        {"bad.yaml:1", "walk.step_lenght", "unknown key", "step_length"}},
       {"walk:\n  steps: many\n", {"bad.yaml:2", "walk.steps", "must be a number", "'many'"}},
@@ -158,6 +162,29 @@ TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
   EXPECT_FALSE(minimal.grid.max_slew_deg.has_value());
   EXPECT_EQ(minimal.wide.model, CameraModel::kGeometric);
   EXPECT_EQ(minimal.tele.model, CameraModel::kGeometric);
+}
+
+TEST(ScenarioYaml, S4sSettingsAreThePlanners) {
+  const Scenario defaults = ParseScenario("name: s4\n", "s4.yaml");
+  EXPECT_EQ(defaults.assignment.object_weighting, ObjectWeighting::kEqual);
+  EXPECT_EQ(defaults.assignment.rule, AssignmentRule::kBestGain);
+  EXPECT_EQ(defaults.assignment.hysteresis, AssignmentConfig{}.hysteresis);
+  const Scenario set = ParseScenario(
+      "planner: {object_weighting: inverse_distance, weight_distance: 2.5, "
+      "assignment_hysteresis: 0.3, camera_assignment: s3_wiring}\n",
+      "s4.yaml");
+  EXPECT_EQ(set.assignment.object_weighting, ObjectWeighting::kInverseDistance);
+  EXPECT_EQ(set.assignment.weight_distance, 2.5);
+  EXPECT_EQ(set.assignment.hysteresis, 0.3);
+  EXPECT_EQ(set.assignment.rule, AssignmentRule::kS3Wiring);
+  // S4's scene: four people walking, the paper's walk and cameras.
+  const Scenario plaza = ParseScenario(ReadFile("plaza_4_people.yaml"), "plaza_4_people.yaml");
+  EXPECT_EQ(std::count_if(plaza.features.begin(), plaza.features.end(),
+                          [](const FeatureSpec& f) {
+                            return f.kind == FeatureKind::kObject && !ClassifiedStatic(f);
+                          }),
+            4);
+  EXPECT_EQ(plaza.walk.steps, PaperDynamicScenario().walk.steps);
 }
 
 TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "viewplan/core/geometry.hpp"
 #include "viewplan/core/simulation.hpp"
@@ -34,6 +35,35 @@ TEST(Simulation, ARunIsDeterministicForItsSeed) {
     EXPECT_EQ(first.instants[i].wide.pan, again.instants[i].wide.pan);
   }
   EXPECT_NE(first.means.head_error, other.means.head_error);
+}
+
+// Issue 20: in the multi-object scene S4 gives each moving object a camera at some
+// instants, and the wide camera serves an object too (S3 never points a camera at the
+// second object while the first is nearer, and never the wide one at any).
+TEST(Simulation, S4AssignsACameraToEveryMovingObjectAndIsDeterministic) {
+  const Scenario scenario = Coarse(PaperMultiObjectScenario());
+  const RunResult run = Simulate(scenario, Strategy::kS4, 3);
+  std::set<std::uint32_t> tracked;
+  int wide_on_objects = 0;
+  for (const InstantRecord& record : run.instants) {
+    for (const CameraRole role : kCameraRoles) {
+      const CameraDuty& duty = record.duties[role];
+      if (duty.task != Task::kObjectTracking) continue;
+      ASSERT_TRUE(duty.object.has_value());
+      tracked.insert(*duty.object);
+      wide_on_objects += role == CameraRole::kWide ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(tracked, (std::set<std::uint32_t>{100, 101}));
+  EXPECT_GT(wide_on_objects, 0);
+  const RunResult again = Simulate(scenario, Strategy::kS4, 3);
+  ASSERT_EQ(again.instants.size(), run.instants.size());
+  for (std::size_t i = 0; i < run.instants.size(); ++i) {
+    EXPECT_EQ(again.instants[i].head_error, run.instants[i].head_error);
+    EXPECT_EQ(again.instants[i].object_error, run.instants[i].object_error);
+    EXPECT_EQ(again.instants[i].duties[CameraRole::kTele],
+              run.instants[i].duties[CameraRole::kTele]);
+  }
 }
 
 TEST(Simulation, S3LocalizationDoesNotDependOnTheObjectModel) {

@@ -93,7 +93,9 @@ TEST(SettingOptions, ABadValueIsAUsageErrorNamingItsOption) {
   EXPECT_THAT(error_of({"--seed", "-3"}), HasSubstr("--seed"));
   EXPECT_THAT(error_of({"--seed", "12x"}), HasSubstr("--seed"));
   EXPECT_THAT(error_of({"--rate", "fast"}), HasSubstr("--rate"));
-  EXPECT_THAT(error_of({"--strategy", "S4"}), HasSubstr("S4"));
+  EXPECT_THAT(error_of({"--strategy", "S5"}), HasSubstr("S5"));
+  // S4 is the science core's only, so far (issue 20): the services refuse it by name.
+  EXPECT_THAT(error_of({"--strategy", "S4"}), HasSubstr("S4 runs in one process only"));
   EXPECT_THAT(error_of({"--mode", "sometimes"}), HasSubstr("sometimes"));
   EXPECT_THAT(error_of({"--timeout", "inf"}), HasSubstr("--timeout"));
   EXPECT_TRUE(Parsed({"--external-commands"}, false).accept_external_commands);  // older name

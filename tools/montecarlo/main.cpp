@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -28,7 +29,22 @@ std::string ReadFile(const std::string& path) {
 
 struct Outcome {
   double head = 0, foot = 0, object = 0, nees = 0, object_nees = 0, seconds = 0;
+  /// "<camera> <duty>" -> the share of the run's instants that camera served that duty.
+  std::map<std::string, double> duty_shares;
 };
+
+std::map<std::string, double> DutyShares(const Scenario& scenario, const RunResult& run) {
+  std::map<std::string, double> shares;
+  for (const InstantRecord& record : run.instants) {
+    for (const CameraRole role : kCameraRoles) {
+      const std::string& camera =
+          role == CameraRole::kWide ? scenario.wide.name : scenario.tele.name;
+      shares[camera + " " + DutyName(record.duties[role])] +=
+          1.0 / static_cast<double>(run.instants.size());
+    }
+  }
+  return shares;
+}
 
 struct Options {
   std::string scenario_path;
@@ -48,7 +64,7 @@ void AddOptions(CLI::App& app, Options& options) {
       ->check(CLI::Range(0, 1 << 30));
   app.add_option("--strategies", options.strategies, "strategies to run")
       ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3"}));
+      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}));
   app.add_option("--object-model", options.object_model, "override filter.object_model")
       ->check(CLI::IsMember({"random_walk", "constant_velocity"}));
   app.add_option("--random-walk-sigma", options.random_walk_sigma,
@@ -96,6 +112,7 @@ std::vector<Outcome> RunAll(const Scenario& scenario, const std::vector<Strategy
       outcome.object = run.means.object_error;
       outcome.nees = run.means.foot_nees;
       outcome.object_nees = run.means.object_nees;
+      outcome.duty_shares = DutyShares(scenario, run);
       outcome.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::fprintf(stderr, "\r%zu/%zu runs", ++done, tasks);
@@ -148,6 +165,28 @@ void PrintTable(const Scenario& scenario, const std::vector<Strategy>& strategie
   }
 }
 
+// Who looked at what: each camera's share of the instants per duty, mean over the runs.
+void PrintDutyShares(const std::vector<Strategy>& strategies, const Options& options,
+                     const std::vector<Outcome>& outcomes) {
+  std::printf("\n| strategy | camera: duty (share of the instants, mean over runs) |\n|---|---|\n");
+  const auto seeds = static_cast<std::size_t>(options.seeds);
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    std::map<std::string, double> mean;
+    for (std::size_t i = 0; i < seeds; ++i) {
+      for (const auto& [duty, share] : outcomes[s * seeds + i].duty_shares) {
+        mean[duty] += share / static_cast<double>(seeds);
+      }
+    }
+    std::string cells;
+    for (const auto& [duty, share] : mean) {
+      char cell[96];
+      std::snprintf(cell, sizeof cell, "%s%s %.2f", cells.empty() ? "" : ", ", duty.c_str(), share);
+      cells += cell;
+    }
+    std::printf("| %s | %s |\n", StrategyName(strategies[s]), cells.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,7 +202,9 @@ int main(int argc, char** argv) {
     const Scenario scenario = LoadScenario(options);
     std::vector<Strategy> strategies;
     for (const std::string& name : options.strategies) strategies.push_back(ParseStrategy(name));
-    PrintTable(scenario, strategies, options, RunAll(scenario, strategies, options));
+    const std::vector<Outcome> outcomes = RunAll(scenario, strategies, options);
+    PrintTable(scenario, strategies, options, outcomes);
+    PrintDutyShares(strategies, options, outcomes);
     return 0;
   } catch (const ScenarioError& error) {
     std::fprintf(stderr, "viewplan_montecarlo: %s\n", error.what());

@@ -26,7 +26,7 @@ constexpr const char* kRunCsvHeader =
     "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
     "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees,"
     "wide_pan,wide_tilt,tele_pan,tele_tilt,task,wide_observations,tele_observations,"
-    "planner_updates\n";
+    "planner_updates,wide_task,tele_task\n";
 constexpr const char* kFeaturesCsvHeader =
     "instant,id,kind,true_x,true_y,true_z,est_x,est_y,est_z\n";
 
@@ -70,7 +70,10 @@ void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
   csv << r.instant << ',' << r.step << ',' << (r.foot_change ? 1 : 0);
   for (const double value : values) csv << ',' << Number(value);
   csv << ',' << TaskName(r.task) << ',' << r.wide_observations << ',' << r.tele_observations << ','
-      << r.planner_updates << '\n';
+      << r.planner_updates;
+  for (const core::CameraRole role : core::kCameraRoles)
+    csv << ',' << core::DutyName(r.duties[role]);
+  csv << '\n';
 }
 
 // One row per true feature that has an estimate.

@@ -53,7 +53,15 @@ const char* TypeName(Integer) {
 }
 
 void FromText(const std::string& text, std::string& value) { value = text; }
-void FromText(const std::string& text, core::Strategy& value) { value = core::ParseStrategy(text); }
+void FromText(const std::string& text, core::Strategy& value) {
+  value = core::ParseStrategy(text);
+  // S4's planners and assignment are not services yet: only the science core runs it.
+  if (value == core::Strategy::kS4) {
+    throw std::invalid_argument(
+        "S4 runs in one process only so far (viewplan_montecarlo --strategies S4); its "
+        "services are issue 20's next step");
+  }
+}
 void FromText(const std::string& text, Mode& value) { value = ParseMode(text); }
 void FromText(const std::string& text, Record& value) { value = ParseRecord(text); }
 void FromText(const std::string& text, RosImages& value) { value = ParseRosImages(text); }

@@ -46,7 +46,8 @@ double TotalGain(const AssignmentProblem& problem, const std::vector<int>& task_
 Assignment AssignByEnumeration(const AssignmentProblem& problem);
 
 /// The optimum by dynamic programming over subsets: best(t, S) = max over T within S of
-/// best(t - 1, S \ T) + gains[t][T]. The same gain as AssignByEnumeration, to rounding.
+/// best(t - 1, S \ T) + gains[t][T]. The same gain as AssignByEnumeration, to rounding; of
+/// equal gains, cameras go to the earlier tasks.
 Assignment AssignExactly(const AssignmentProblem& problem);
 
 /// Cameras in turn (0 .. N-1), each to the task whose gain it raises most given the cameras

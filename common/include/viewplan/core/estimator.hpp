@@ -1,5 +1,6 @@
 // The estimator of a run: coupled (one joint filter, S1/S2) or decoupled (localization
-// filter and object tracker, S3), and the prediction every filter shares (eq. 5).
+// filter and object tracker, S3; localization filter and one tracker per moving object,
+// S4), and the prediction every filter shares (eq. 5).
 #pragma once
 
 #include <optional>
@@ -31,17 +32,26 @@ class Estimator {
   /// Decoupled: the wide camera's landmarks and static objects correct the localization
   /// filter; the tele camera's static objects correct it too, then its objects the tracker
   /// (robot as a consider parameter); the rest (moving objects seen by the wide camera,
-  /// landmarks seen by the tele camera) is unused.
+  /// landmarks seen by the tele camera) is unused. S4: every camera's landmarks and static
+  /// objects correct the localization filter, then each moving object's observation its
+  /// own tracker (robot as a consider parameter): nothing is unused.
   void Correct(CameraRole role, const ViewDirection& direction,
                const std::vector<Observation>& observations);
 
+  /// S3's decoupling: a localization filter and one object tracker.
   bool decoupled() const { return tracker_.has_value(); }
   /// The state with the robot: the joint state (coupled) or the localization filter.
   const FilterState& localization() const { return localization_; }
-  /// The object tracker (decoupled only).
+  /// S3's object tracker (S3 only).
   const FilterState* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
-  /// The state that holds the objects.
+  /// S4's trackers, one per moving object, each holding that object alone, in the
+  /// scenario's order (empty for S1-S3).
+  const std::vector<FilterState>& object_trackers() const { return object_trackers_; }
+  /// The state that holds the objects (S1-S3).
   const FilterState& objects() const { return tracker_ ? *tracker_ : localization_; }
+  /// Every state that holds objects, to look an object up in: S4's trackers then its
+  /// localization filter (static objects), or objects() alone.
+  std::vector<const FilterState*> object_states() const;
   RobotPrior robot() const;
   /// Takes up the filters where an earlier estimator of the same run left them (its
   /// checkpoint). The tracker must be given exactly when the strategy is decoupled.
@@ -51,11 +61,16 @@ class Estimator {
   /// The observations of features the localization filter holds as static objects.
   std::vector<Observation> StaticObjectsOf(const std::vector<Observation>& observations) const;
 
+  /// S4's correction (see Correct).
+  void CorrectEveryTracker(const View& view, const std::vector<Observation>& observations);
+
   Scenario scenario_;
+  Strategy strategy_;
   StereoIntrinsics wide_;
   StereoIntrinsics tele_;
   FilterState localization_;
   std::optional<FilterState> tracker_;
+  std::vector<FilterState> object_trackers_;
 };
 
 }  // namespace viewplan::core

@@ -1,10 +1,14 @@
 // The paper's two cameras and two tasks: the wide camera serves self-localization (sl),
-// the tele camera object tracking (ot), in S3; in S1/S2 both serve the task of the instant.
+// the tele camera object tracking (ot), in S3; in S1/S2 both serve the task of the instant;
+// in S4 each camera serves the task it is assigned each instant.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -12,6 +16,20 @@ namespace viewplan::core {
 
 enum class CameraRole { kWide, kTele };
 enum class Task { kSelfLocalization, kObjectTracking };
+
+/// What one camera serves in an instant: a task, and the object of an ot task (none when
+/// there is no object to track).
+struct CameraDuty {
+  Task task = Task::kSelfLocalization;
+  std::optional<std::uint32_t> object;
+  bool operator==(const CameraDuty&) const = default;
+};
+
+/// "sl", "ot:<object id>", or "ot" when there was no object to track: a duty in run files.
+inline std::string DutyName(const CameraDuty& duty) {
+  if (duty.task == Task::kSelfLocalization) return "sl";
+  return duty.object ? "ot:" + std::to_string(*duty.object) : "ot";
+}
 
 /// Every camera of a run, in the order a PerCamera holds them.
 inline constexpr std::array<CameraRole, 2> kCameraRoles{CameraRole::kWide, CameraRole::kTele};

@@ -23,11 +23,12 @@ struct InstantRecord {
   double foot_error = 0.0;    ///< support foot position [m]
   double object_error = 0.0;  ///< mean over moving-or-not objects [m]; 0 without objects
   double v_sl = 0.0;          ///< eq. (1) after the update
-  double v_ot = 0.0;          ///< eq. (3) of the tracked object after the update
+  double v_ot = 0.0;          ///< eq. (3) of the plan's target after the update (S1-S3)
   double foot_nees = 0.0;     ///< e^T P^-1 e of the foot position (2 dof)
   double object_nees = 0.0;   ///< e^T P^-1 e of each object's position (3 dof), mean
   ViewDirection wide, tele;
   std::optional<Task> task;
+  PerCamera<CameraDuty> duties;  ///< what each camera served (DutiesOf the plan)
   int wide_observations = 0;
   int tele_observations = 0;
   int planner_updates = 0;
@@ -66,6 +67,12 @@ class RunTotals {
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization, const FilterState& objects,
                             const Plan& plan, int wide_observations, int tele_observations);
+/// The same, with the objects looked up in `object_states` in turn (S4's trackers and its
+/// localization filter: Estimator::object_states).
+InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
+                            const FilterState& localization,
+                            const std::vector<const FilterState*>& object_states, const Plan& plan,
+                            int wide_observations, int tele_observations);
 
 /// Fills the run's means from its instants.
 void SummarizeRun(RunResult& result);

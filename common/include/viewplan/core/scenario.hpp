@@ -44,6 +44,35 @@ enum class TaskPolicy {
   kAlternate,
 };
 
+/// How S4 weighs one object's tracking task against the others and against localization
+/// (its relative gain is multiplied by the weight; localization's weight is 1).
+enum class ObjectWeighting {
+  /// Every object as much as localization.
+  kEqual,
+  /// w = min(1, r / d): an object within r of the head as much as localization, one
+  /// further away by r / d, d its predicted distance in the ground plane.
+  kInverseDistance,
+};
+
+/// How S4 assigns the cameras to the tasks.
+enum class AssignmentRule {
+  /// The assignment of the largest summed weighted gain, with hysteresis.
+  kBestGain,
+  /// S3's wiring kept: wide to localization, tele to the nearest object (with
+  /// nearest_object_hysteresis). An ablation: S4's estimation under S3's assignment.
+  kS3Wiring,
+};
+
+/// Strategy S4's settings (issue 20): which task each camera serves, each instant.
+struct AssignmentConfig {
+  AssignmentRule rule = AssignmentRule::kBestGain;
+  ObjectWeighting object_weighting = ObjectWeighting::kEqual;  ///< (assumption)
+  double weight_distance = 3.0;  ///< r of kInverseDistance [m] (assumption)
+  /// The last instant's assignment is kept unless the best one gains more than this much
+  /// more, relative (KeepUnlessBeaten in camera_assignment.hpp) (assumption).
+  double hysteresis = 0.1;
+};
+
 /// How the filters tell a static object from a moving one (DESIGN.md §7). A static object
 /// is a landmark to every localization filter (S3's included) and stays an object-tracking
 /// target; a moving one never reaches S3's localization filter.
@@ -71,11 +100,16 @@ struct Scenario {
   ViewGrid grid;
   double nearest_object_hysteresis = 0.5;  ///< [m] (assumption)
   TaskPolicy task_policy = TaskPolicy::kRelativeGain;
+  AssignmentConfig assignment;
 };
 
-enum class Strategy { kS1, kS2, kS3 };
+/// The paper's S1 (rigidly coupled cameras), S2 (independent cameras, one task an
+/// instant) and S3 (decoupled: wide for localization, tele for the nearest object), and
+/// issue 20's S4 (decoupled, one tracker per moving object, cameras assigned to tasks
+/// each instant).
+enum class Strategy { kS1, kS2, kS3, kS4 };
 const char* StrategyName(Strategy strategy);
-/// "S1", "S2", "S3" -> the strategy; throws std::invalid_argument otherwise.
+/// "S1" .. "S4" -> the strategy; throws std::invalid_argument otherwise.
 Strategy ParseStrategy(const std::string& name);
 
 /// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.

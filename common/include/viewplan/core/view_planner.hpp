@@ -1,9 +1,11 @@
-// The view planners of a run: S3's sl and ot planners and S1/S2's task-decision
-// coordinator, over core::PlanView (planner.hpp) on the grid of directions.
+// The view planners of a run: S3's sl and ot planners, S1/S2's task-decision coordinator
+// and S4's task planners with their assignment (task_bids.hpp), over core::PlanView
+// (planner.hpp) on the grid of directions.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "viewplan/core/estimator.hpp"
 #include "viewplan/core/information.hpp"
@@ -31,7 +33,13 @@ struct Plan {
   double sl_gain = 0.0;                 ///< predicted decrease of v_sl
   double ot_gain = 0.0;                 ///< predicted decrease of v_ot
   int filter_updates = 0;               ///< covariance updates computed
+  /// S4: the task each camera is assigned (S1-S3's follow from the strategy: DutiesOf).
+  std::optional<PerCamera<CameraDuty>> duties;
 };
+
+/// What each camera serves under `plan`: S4's assignment, S1/S2's task of the instant for
+/// both, or S3's wiring (wide: sl; tele: ot of the plan's target).
+PerCamera<CameraDuty> DutiesOf(const Plan& plan);
 
 /// The view planners. Each entry point sees only what its process receives: in S3 the sl
 /// planner the localization filter, the ot planner the tracker and the robot pose; in
@@ -50,6 +58,9 @@ class ViewPlanner {
                                 const Instant& next, const ViewDirection& current);
   /// S1/S2's task-decision coordinator: one task for both cameras, and their views.
   Plan PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current);
+  /// S4: every task's bid (localization and each of `estimator`'s object trackers), and
+  /// the cameras assigned to them, with hysteresis against the last call's assignment.
+  Plan PlanAssigned(const Estimator& estimator, const Instant& next, const Plan& current);
 
   /// Whichever of the above the strategy uses, from an estimator in this process.
   Plan PlanFor(const Estimator& estimator, const Instant& next, const Plan& current);
@@ -57,10 +68,10 @@ class ViewPlanner {
  private:
   Scenario scenario_;
   Strategy strategy_;
-  StereoIntrinsics wide_;
-  StereoIntrinsics tele_;
+  PerCamera<StereoIntrinsics> cameras_;
   NearestObjectSelector selector_;
   int decisions_ = 0;
+  std::vector<int> assignment_;  ///< S4: the last instant's task of each camera
 };
 
 }  // namespace viewplan::core
