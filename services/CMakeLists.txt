@@ -45,7 +45,7 @@ function(viewplan_add_service name)
   viewplan_set_warnings(viewplan_${name})
 endfunction()
 
-set(VIEWPLAN_SERVICES world camera estimator planner recorder)
+set(VIEWPLAN_SERVICES world camera estimator planner assigner recorder)
 set(VIEWPLAN_SERVICE_LIBRARIES "")
 foreach(service IN LISTS VIEWPLAN_SERVICES)
   add_subdirectory(${service})

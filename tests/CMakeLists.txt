@@ -215,6 +215,12 @@ set_tests_properties(sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
 # separate processes, against the in-process run of the same seed.
 set(viewplan_exe "${VIEWPLAN_BIN_DIR}/viewplan")
 set(paper_dynamic "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
+# S4 (issue 20) on the two-object scene: three task planners and the assignment process.
+viewplan_test_domain(domain)
+add_test(NAME run_S4_dds_matches_inproc
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_multi_object.yaml" S4 2 ${domain})
+set_tests_properties(run_S4_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 foreach(strategy S1 S2 S3)
   viewplan_test_domain(domain)
   add_test(NAME run_${strategy}_dds_matches_inproc

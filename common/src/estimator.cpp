@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace viewplan::core {
 
@@ -22,6 +24,43 @@ RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const
   FilterState alone = FilterState::WithRobot(robot.X_WF, robot.support, robot.covariance);
   PredictState(alone, scenario, instant);
   return {alone.robot(), alone.support, alone.robot_covariance()};
+}
+
+FilterState JoinTrackers(const std::vector<FilterState>& trackers) {
+  FilterState joined = FilterState::WithoutRobot();
+  Eigen::Index size = 0;
+  for (const FilterState& tracker : trackers) size += tracker.mean.size();
+  joined.mean = Eigen::VectorXd::Zero(size);
+  joined.covariance = Eigen::MatrixXd::Zero(size, size);
+  Eigen::Index at = 0;
+  for (const FilterState& tracker : trackers) {
+    const Eigen::Index n = tracker.mean.size();
+    joined.mean.segment(at, n) = tracker.mean;
+    joined.covariance.block(at, at, n, n) = tracker.covariance;
+    for (FeatureSlot slot : tracker.features) {
+      slot.offset += static_cast<int>(at);
+      joined.features.push_back(slot);
+    }
+    at += n;
+  }
+  return joined;
+}
+
+FilterState TrackerOf(const FilterState& joined, std::uint32_t object) {
+  const FeatureSlot* slot = joined.Find(object);
+  if (slot == nullptr || joined.has_robot) {
+    throw std::invalid_argument("no tracker of object " + std::to_string(object) +
+                                " in the joined trackers");
+  }
+  FilterState tracker = FilterState::WithoutRobot();
+  tracker.support = joined.support;
+  tracker.mean = joined.mean.segment(slot->offset, slot->dimension);
+  tracker.covariance =
+      joined.covariance.block(slot->offset, slot->offset, slot->dimension, slot->dimension);
+  FeatureSlot alone = *slot;
+  alone.offset = 0;
+  tracker.features.push_back(alone);
+  return tracker;
 }
 
 // ----------------------------------------------------------------------------- Estimator
@@ -140,15 +179,24 @@ std::vector<Observation> Estimator::StaticObjectsOf(
 }
 
 void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {
-  if (strategy_ == Strategy::kS4) {
-    throw std::invalid_argument("S4's estimator is not restored from checkpoints (issue 20)");
-  }
-  if (tracker.has_value() != tracker_.has_value()) {
+  const bool decoupled = tracker_.has_value() || strategy_ == Strategy::kS4;
+  if (tracker.has_value() != decoupled) {
     throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
                                         : "no tracker to restore, but the strategy is decoupled");
   }
   localization_ = std::move(localization);
-  tracker_ = std::move(tracker);
+  if (strategy_ != Strategy::kS4) {
+    tracker_ = std::move(tracker);
+    return;
+  }
+  for (FilterState& object_tracker : object_trackers_) {
+    object_tracker = TrackerOf(*tracker, object_tracker.features.front().id);
+  }
+}
+
+std::optional<FilterState> Estimator::tracker_estimate() const {
+  if (strategy_ == Strategy::kS4) return JoinTrackers(object_trackers_);
+  return tracker_;
 }
 
 RobotPrior Estimator::robot() const {

@@ -26,6 +26,14 @@ Strategy ParseStrategy(const std::string& name) {
   throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2, S3 or S4)");
 }
 
+std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy) {
+  if (strategy == Strategy::kS4 && scenario.grid.max_slew_deg) {
+    return "S4 plans each task from its own last bid and takes no slew limit "
+           "(planner.max_slew_deg is set)";
+  }
+  return std::nullopt;
+}
+
 bool ClassifiedStatic(const FeatureSpec& feature) {
   return feature.kind == FeatureKind::kObject && feature.velocity_per_step.isZero(0.0);
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <stdexcept>
 
 namespace viewplan::core {
 
@@ -13,7 +14,11 @@ ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
       strategy_(strategy),
       cameras_(CameraIntrinsics(scenario)),
-      selector_(scenario.nearest_object_hysteresis) {}
+      selector_(scenario.nearest_object_hysteresis) {
+  if (const auto refusal = StrategyRefusal(scenario, strategy)) {
+    throw std::invalid_argument(*refusal);
+  }
+}
 
 namespace {
 
@@ -115,16 +120,17 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   return plan;
 }
 
-Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next,
-                               const Plan& current) {
-  PerCamera<ViewDirection> from;
-  from[CameraRole::kWide] = current.wide;
-  from[CameraRole::kTele] = current.tele;
-  std::vector<TaskBid> bids{
-      BidForSelfLocalization(scenario_, cameras_, estimator.localization(), next, from)};
-  for (const FilterState& tracker : estimator.object_trackers()) {
-    bids.push_back(BidForObject(scenario_, cameras_, tracker, estimator.robot(), next, from));
+Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next) {
+  // Each task plans from its own last bid (task_bids.hpp): its planner knows nothing else.
+  const std::size_t tasks = 1 + estimator.object_trackers().size();
+  if (bid_directions_.size() != tasks) bid_directions_.assign(tasks, PerCamera<ViewDirection>{});
+  std::vector<TaskBid> bids{BidForSelfLocalization(scenario_, cameras_, estimator.localization(),
+                                                   next, bid_directions_[0])};
+  for (std::size_t t = 1; t < tasks; ++t) {
+    bids.push_back(BidForObject(scenario_, cameras_, estimator.object_trackers()[t - 1],
+                                estimator.robot(), next, bid_directions_[t]));
   }
+  for (std::size_t t = 0; t < tasks; ++t) bid_directions_[t] = bids[t].directions;
   const CameraAssignment assigned = AssignCameras(bids, assignment_, scenario_);
   assignment_ = assigned.task_of_camera;
   Plan plan;
@@ -150,7 +156,7 @@ PerCamera<CameraDuty> DutiesOf(const Plan& plan) {
 }
 
 Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
-  if (strategy_ == Strategy::kS4) return PlanAssigned(estimator, next, current);
+  if (strategy_ == Strategy::kS4) return PlanAssigned(estimator, next);
   if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
   // Each planner alone, with its own criterion (eqs. 2 and 4).
   const CameraPlan wide = PlanSelfLocalization(estimator.localization(), next, current.wide);

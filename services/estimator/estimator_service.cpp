@@ -42,7 +42,7 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
                 << checkpoint->instant << "\n";
     }
   }
-  if (estimator_.decoupled()) {
+  if (estimator_.tracker_estimate()) {
     localization_writer_.emplace(participant.CreateWriter<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition})));
     tracker_writer_.emplace(participant.CreateWriter<msg::Estimate>(
@@ -66,7 +66,7 @@ void EstimatorService::WriteCheckpointOf(int instant) {
   EstimatorCheckpoint checkpoint;
   checkpoint.instant = instant;
   checkpoint.localization = estimator_.localization();
-  if (estimator_.tracker()) checkpoint.tracker = *estimator_.tracker();
+  checkpoint.tracker = estimator_.tracker_estimate();
   WriteCheckpoint(settings_.checkpoint_path, settings_, checkpoint);
 }
 
@@ -167,7 +167,8 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
   ros::TFMessage transforms =
       ros::RobotTransforms(settings_.scenario.walk, robot.robot(), robot.support, stamp);
   ros_tf_.Write(transforms);
-  ros::MarkerArray markers = ros::EstimateMarkers(robot, estimator_.tracker(), stamp);
+  const std::optional<core::FilterState> tracker = estimator_.tracker_estimate();
+  ros::MarkerArray markers = ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, stamp);
   ros_markers_.Write(markers);
 
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {
@@ -184,8 +185,8 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
   send(*localization_writer_,
        ToEstimate(estimator_.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,
                   prior, std::nullopt));
-  send(*tracker_writer_, ToEstimate(*estimator_.tracker(), msg::Estimate_Constants::FILTER_TRACKER,
-                                    instant, prior, estimator_.robot()));
+  send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
+                                    prior, estimator_.robot()));
 }
 
 bool EstimatorService::Finished() const { return next_instant_ == instants_; }

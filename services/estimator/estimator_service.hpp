@@ -20,7 +20,9 @@
 
 namespace viewplan::services {
 
-/// The estimator of the strategy: one coupled filter (S1/S2) or the decoupled pair (S3).
+/// The estimator of the strategy: one coupled filter (S1/S2), the decoupled pair (S3), or
+/// the localization filter and one tracker per moving object (S4; published joined, as one
+/// tracker estimate: core::JoinTrackers).
 /// Publishes the prior at the start and the estimate after each instant's measurements.
 class EstimatorService final : public Service {
  public:

@@ -28,15 +28,40 @@ const char* PlannerTaskName(PlannerTask task) {
   return "?";
 }
 
+PlannerInstance ParsePlannerInstance(const std::string& name) {
+  static const std::string kObject = "object_";
+  if (name.rfind(kObject, 0) != 0) return {ParsePlannerTask(name), std::nullopt};
+  const std::string id = name.substr(kObject.size());
+  if (id.empty() || id.size() > 9 || id.find_first_not_of("0123456789") != std::string::npos) {
+    throw std::invalid_argument("planner task '" + name + "': want object_<id>, an object's id");
+  }
+  return {PlannerTask::kObjectTracking, static_cast<std::uint32_t>(std::stoul(id))};
+}
+
 namespace {
 
-void CheckStrategy(PlannerTask task, core::Strategy strategy) {
-  const bool decoupled = strategy == core::Strategy::kS3;
-  if (decoupled == (task == PlannerTask::kDecide)) {
-    throw std::invalid_argument(std::string("planner task '") + PlannerTaskName(task) +
-                                "' is not part of strategy " + core::StrategyName(strategy) +
-                                " (S3 has the sl and ot planners; S1/S2 the 'decide' coordinator)");
+void CheckStrategy(PlannerTask task, std::optional<std::uint32_t> object,
+                   const RunSettings& settings) {
+  const core::Strategy strategy = settings.strategy;
+  const bool decoupled = strategy == core::Strategy::kS3 || strategy == core::Strategy::kS4;
+  const bool s4_object = strategy == core::Strategy::kS4 && task == PlannerTask::kObjectTracking;
+  if (decoupled == (task == PlannerTask::kDecide) || s4_object != object.has_value()) {
+    throw std::invalid_argument(
+        std::string("planner task '") +
+        (object ? "object_" + std::to_string(*object) : PlannerTaskName(task)) +
+        "' is not part of strategy " + core::StrategyName(strategy) +
+        " (S3 has the sl and ot planners; S1/S2 the 'decide' coordinator; S4 sl and "
+        "object_<id> for each moving object)");
   }
+  if (!object) return;
+  for (const core::FeatureSpec& feature : settings.scenario.features) {
+    if (feature.id == *object && feature.kind == core::FeatureKind::kObject &&
+        !core::ClassifiedStatic(feature)) {
+      return;
+    }
+  }
+  throw std::invalid_argument("planner task 'object_" + std::to_string(*object) +
+                              "': the scenario has no moving object " + std::to_string(*object));
 }
 
 const char* EstimateTopicOf(PlannerTask task) {
@@ -78,16 +103,23 @@ std::vector<std::string> PartitionsOf(PlannerTask task) {
 }  // namespace
 
 PlannerService::PlannerService(transport::Participant& participant, const RunSettings& settings,
-                               PlannerTask task)
+                               PlannerTask task, std::optional<std::uint32_t> object)
     : settings_(settings),
       checks_(settings),
-      task_((CheckStrategy(task, settings.strategy), task)),
+      task_((CheckStrategy(task, object, settings), task)),
+      object_(object),
       planner_(settings.scenario, settings.strategy),
       schedule_(core::Schedule(settings.scenario.walk)),
+      cameras_(core::CameraIntrinsics(settings.scenario)),
       estimate_topic_(EstimateTopicOf(task)),
       estimate_reader_(participant.CreateReader<msg::Estimate>(
           estimate_topic_, topics::LockstepQos(PartitionsOf(task)),
           [this](const msg::Estimate& estimate) { OnEstimate(estimate); })) {
+  if (settings.strategy == core::Strategy::kS4) {
+    bid_writer_.emplace(
+        participant.CreateWriter<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos()));
+    return;  // the assignment commands the cameras
+  }
   for (const core::CameraRole role : core::kCameraRoles) {
     const bool commands = role == core::CameraRole::kWide ? task != PlannerTask::kObjectTracking
                                                           : task != PlannerTask::kSelfLocalization;
@@ -143,6 +175,10 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
   const auto elapsed = [&started] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
+  if (bid_writer_) {
+    BidFrom(estimate, instant);
+    return;
+  }
   const auto stamp = StampFor(settings_, instant.index);
   const auto send = [&](core::CameraRole role, msg::ViewCommand command) {
     command.header.stamp = stamp;
@@ -187,6 +223,24 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
   timing_.Computed(static_cast<std::uint32_t>(instant.index), elapsed());
 }
 
+void PlannerService::BidFrom(const msg::Estimate& estimate, const core::Instant& instant) {
+  const auto started = std::chrono::steady_clock::now();
+  const core::FilterState state = FromEstimate(estimate);
+  // As core::ViewPlanner::PlanAssigned: each task from its own last bid.
+  const core::TaskBid bid =
+      object_
+          ? core::BidForObject(settings_.scenario, cameras_, core::TrackerOf(state, *object_),
+                               RobotOf(estimate), instant, last_bid_)
+          : core::BidForSelfLocalization(settings_.scenario, cameras_, state, instant, last_bid_);
+  last_bid_ = bid.directions;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  msg::TaskBid wire = ToBid(bid, instant.index, elapsed);
+  wire.header.stamp = StampFor(settings_, instant.index);
+  bid_writer_->Write(wire);
+  timing_.Computed(static_cast<std::uint32_t>(instant.index), elapsed);
+}
+
 void PlannerService::Poll(std::chrono::steady_clock::time_point /*now*/) {
   if (!newest_) return;
   const msg::Estimate estimate = std::move(*newest_);
@@ -209,12 +263,14 @@ std::optional<std::string> PlannerService::WaitingFor() const {
 namespace {
 
 std::unique_ptr<Service> MakePlanner(const ServiceContext& context) {
-  return std::make_unique<PlannerService>(context.participant, context.settings,
-                                          ParsePlannerTask(context.instance));
+  const PlannerInstance instance = ParsePlannerInstance(context.instance);
+  return std::make_unique<PlannerService>(context.participant, context.settings, instance.task,
+                                          instance.object);
 }
 
 // Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"planner", {"sl", "ot", "decide"}, MakePlanner};
+const ServiceRegistration kRegistration{
+    "planner", {"sl", "ot", "decide", "object_<id>"}, MakePlanner};
 
 }  // namespace
 

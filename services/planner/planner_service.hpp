@@ -22,15 +22,24 @@
 namespace viewplan::services {
 
 /// What a planner process does: S3's sl planner (wide camera), S3's ot planner (tele
-/// camera), or the S1/S2 task-decision coordinator (both cameras).
+/// camera), or the S1/S2 task-decision coordinator (both cameras). Under S4 the sl planner
+/// and one ot planner per moving object bid for the cameras instead (core/task_bids.hpp),
+/// and the assignment process commands them.
 enum class PlannerTask { kSelfLocalization, kObjectTracking, kDecide };
 PlannerTask ParsePlannerTask(const std::string& name);  // "sl", "ot", "decide"
 const char* PlannerTaskName(PlannerTask task);
 
+/// A planner instance: "sl", "ot", "decide", or S4's "object_<id>" (ot of that object).
+struct PlannerInstance {
+  PlannerTask task = PlannerTask::kSelfLocalization;
+  std::optional<std::uint32_t> object;
+};
+PlannerInstance ParsePlannerInstance(const std::string& name);
+
 class PlannerService final : public Service {
  public:
-  PlannerService(transport::Participant& participant, const RunSettings& settings,
-                 PlannerTask task);
+  PlannerService(transport::Participant& participant, const RunSettings& settings, PlannerTask task,
+                 std::optional<std::uint32_t> object = std::nullopt);
   /// Real time: plans from the newest estimate that came since the last round (a backlog,
   /// after a restart of its own or of the estimator's, is skipped).
   void Poll(std::chrono::steady_clock::time_point now) override;
@@ -42,10 +51,13 @@ class PlannerService final : public Service {
   void OnEstimate(const msg::Estimate& estimate);
   /// Plans from the estimate that comes next in the run (the prior, then instant 0, ...).
   void PlanFrom(const msg::Estimate& estimate);
+  /// S4: the task's bid for `instant`, from the estimate before it.
+  void BidFrom(const msg::Estimate& estimate, const core::Instant& instant);
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   PlannerTask task_;
+  std::optional<std::uint32_t> object_;  // S4's ot planners: the object
   core::ViewPlanner planner_;
   std::vector<core::Instant> schedule_;
   core::Plan current_;
@@ -56,6 +68,10 @@ class PlannerService final : public Service {
   std::optional<msg::Estimate> newest_;  // real time: the one to plan from next
   /// The cameras it commands: sl the wide, ot the tele, decide both.
   core::PerCamera<std::optional<transport::Writer<msg::ViewCommand>>> command_writers_;
+  /// S4: the cameras, the directions of its last bid, and where it bids.
+  core::PerCamera<core::StereoIntrinsics> cameras_;
+  core::PerCamera<core::ViewDirection> last_bid_;
+  std::optional<transport::Writer<msg::TaskBid>> bid_writer_;
   std::string estimate_topic_;
   transport::Reader<msg::Estimate> estimate_reader_;
 };

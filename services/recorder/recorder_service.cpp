@@ -12,6 +12,15 @@
 
 namespace viewplan::services {
 
+namespace {
+
+// Whether the run's estimator publishes a localization filter and a tracker (S3, S4).
+bool Decoupled(core::Strategy strategy) {
+  return strategy == core::Strategy::kS3 || strategy == core::Strategy::kS4;
+}
+
+}  // namespace
+
 RecorderService::RecorderService(transport::Participant& participant, const RunSettings& settings,
                                  std::string out_dir)
     : settings_(settings),
@@ -61,7 +70,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       }
     };
   };
-  if (settings.strategy == core::Strategy::kS3) {
+  if (Decoupled(settings.strategy)) {
     localization_reader_.emplace(participant.CreateReader<msg::Estimate>(
         topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}),
         on_estimate(topics::kLocalizationEstimate, msg::Estimate_Constants::FILTER_LOCALIZATION,
@@ -139,7 +148,7 @@ void RecorderService::OnMeasurement(core::CameraRole role,
 }
 
 bool RecorderService::Estimated(const InstantInputs& inputs) const {
-  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  const bool decoupled = Decoupled(settings_.strategy);
   return inputs.truth && inputs.localization && (!decoupled || inputs.tracker);
 }
 
@@ -187,6 +196,19 @@ core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>
   core::Plan plan;
   plan.wide = last_applied_[core::CameraRole::kWide];
   plan.tele = last_applied_[core::CameraRole::kTele];
+  if (settings_.strategy == core::Strategy::kS4) {
+    // The assignment's: each command its camera's task; each carries the whole cost.
+    plan.duties.emplace();
+    for (const core::CameraRole c : core::kCameraRoles) {
+      const msg::ViewCommand& command = CommandOr(in, c);
+      (*plan.duties)[c] = {
+          command.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
+                                                              : core::Task::kSelfLocalization,
+          command.has_target ? std::optional<std::uint32_t>(command.target_id) : std::nullopt};
+    }
+    plan.filter_updates = static_cast<int>(wide.filter_updates);
+    return plan;
+  }
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
   if (!decoupled) {
     plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
@@ -207,7 +229,10 @@ const msg::ViewCommand& RecorderService::CommandOr(const InstantInputs& in, core
 void RecorderService::Record(const core::Instant& instant, const InstantInputs& in) {
   const core::FilterState localization = FromEstimate(*in.localization);
   const core::FilterState tracker = in.tracker ? FromEstimate(*in.tracker) : core::FilterState{};
-  const core::FilterState& objects = in.tracker ? tracker : localization;
+  // As core::Estimator::object_states: S4's trackers (joined), then its localization
+  // filter, which holds the static objects.
+  std::vector<const core::FilterState*> objects{in.tracker ? &tracker : &localization};
+  if (settings_.strategy == core::Strategy::kS4) objects.push_back(&localization);
   core::PerCamera<int> seen;
   const core::Plan plan = PlanOf(in, seen);
   const core::InstantRecord record =
@@ -225,6 +250,7 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   files_.Add(record, in.truth->features, estimated);
   const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
   const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
+  // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
   times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
   times_.estimation.Add(in.localization->compute_time);
@@ -259,7 +285,7 @@ std::optional<std::string> RecorderService::WaitingFor() const {
     missing += what;
   };
   add(in.truth.has_value(), std::string(topics::kTruth) + " (from world)");
-  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  const bool decoupled = Decoupled(settings_.strategy);
   add(in.localization.has_value(),
       std::string(decoupled ? topics::kLocalizationEstimate : topics::kCoupledEstimate) +
           " (from estimator)");

@@ -34,8 +34,9 @@ std::string ValidNames(const std::vector<services::ServiceSpec>& services) {
 }  // namespace
 
 std::map<std::string, std::string> BinDirsFor(core::Strategy strategy,
+                                              const core::Scenario& scenario,
                                               const std::vector<std::string>& entries) {
-  const std::vector<services::ServiceSpec> services = services::ServicesOf(strategy);
+  const std::vector<services::ServiceSpec> services = services::ServicesOf(strategy, scenario);
   const std::vector<std::string> kinds = KindsOf(services);
   std::map<std::string, std::string> by_kind, by_service;
   for (const std::string& entry : entries) {

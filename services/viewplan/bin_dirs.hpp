@@ -10,10 +10,11 @@
 
 namespace viewplan::cli {
 
-/// Service name -> folder, for the services of a run of `strategy`. Throws
+/// Service name -> folder, for the services of a run of `strategy` on `scenario`. Throws
 /// std::invalid_argument, naming the valid services and kinds, for an entry that is not
 /// SERVICE=DIR or names no service of the run.
 std::map<std::string, std::string> BinDirsFor(core::Strategy strategy,
+                                              const core::Scenario& scenario,
                                               const std::vector<std::string>& entries);
 
 }  // namespace viewplan::cli

@@ -104,7 +104,7 @@ std::optional<std::string> CannotWriteInto(const std::string& dir) {
 }
 
 /// Every identity of the run must be in the DDS Security profile in `dir`.
-void CheckSecurityProfile(const std::string& dir, core::Strategy strategy) {
+void CheckSecurityProfile(const std::string& dir, const services::RunSettings& settings) {
   services::SecurityEnvironment(dir, "supervisor");
   // Fast DDS 2.9.1 authenticates reliably only with all discovery on one receive thread,
   // the layout make-security.sh makes by default (docs/reliability.md, "Security").
@@ -116,7 +116,8 @@ void CheckSecurityProfile(const std::string& dir, core::Strategy strategy) {
         ") stalls on Fast DDS 2.9.1 in most runs; make it with "
         "deploy/security/make-security.sh DIR (layout one-host), or use a Cyclone DDS build");
   }
-  for (const services::ServiceSpec& spec : services::ServicesOf(strategy)) {
+  for (const services::ServiceSpec& spec :
+       services::ServicesOf(settings.strategy, settings.scenario)) {
     services::SecurityEnvironment(dir, services::SecurityIdentity(spec.name));
   }
 }
@@ -145,7 +146,8 @@ std::string VendorOf(const std::string& executable) {
 void CheckSecureVendors(const services::SupervisorOptions& options) {
   const std::string own(viewplan::transport::DdsVendorName());
   std::map<std::string, std::string> vendors;  // by executable: both cameras ask one
-  for (const services::ServiceSpec& spec : services::ServicesOf(options.settings.strategy)) {
+  for (const services::ServiceSpec& spec :
+       services::ServicesOf(options.settings.strategy, options.settings.scenario)) {
     const auto dir = options.bin_dir_for.find(spec.name);
     if (dir == options.bin_dir_for.end()) continue;
     const std::string executable = (fs::path(dir->second) / spec.executable).string();
@@ -171,7 +173,8 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
   options.settings = common.settings;
   if (domain) options.settings.domain = *domain;
   services::LoadAndCheckSettings(options.settings);
-  options.bin_dir_for = viewplan::cli::BinDirsFor(options.settings.strategy, bin_dir_for);
+  options.bin_dir_for =
+      viewplan::cli::BinDirsFor(options.settings.strategy, options.settings.scenario, bin_dir_for);
   options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
                                                    : services::TransportKind::kDds;
   const bool dds = options.transport == services::TransportKind::kDds;
@@ -182,7 +185,7 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
   }
   if (!common.security_dir.empty()) {
     if (!dds) throw std::invalid_argument("--security is for DDS runs (--transport dds)");
-    CheckSecurityProfile(common.security_dir, options.settings.strategy);
+    CheckSecurityProfile(common.security_dir, options.settings);
     CheckSecureVendors(options);
     options.security_dir = fs::absolute(common.security_dir).string();
   }
@@ -432,7 +435,7 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
       ->capture_default_str();
   command->add_option("--strategies", compare.strategies, "strategies to run")
       ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
       ->capture_default_str();
   command->add_option("--out", compare.common.out_dir,
                       "results folder (default results/<scenario>-compare)");

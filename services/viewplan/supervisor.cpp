@@ -422,7 +422,7 @@ Supervision::Supervision(const SupervisorOptions& options, const std::atomic<boo
     : options_(options),
       settings_(options.settings),
       interrupted_(interrupted),
-      services_(ServicesOf(settings_.strategy)),
+      services_(ServicesOf(settings_.strategy, settings_.scenario)),
       run_name_(RunName(settings_.strategy, settings_.seed)),
       instants_(static_cast<int>(core::Schedule(settings_.scenario.walk).size())),
       may_restart_(options.restarts > 0 && settings_.mode == Mode::kRealtime &&

@@ -211,7 +211,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
       ->capture_default_str();
   sweep->add_option("--strategies", options.strategies, "strategies to run")
       ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
       ->capture_default_str();
   sweep
       ->add_option("--transport", options.transport,

@@ -92,6 +92,36 @@ TEST(Estimator, S4TrackersTakeEveryCamerasObjectAndNeverCorrectTheRobot) {
   }
 }
 
+// S4's trackers travel joined (one tracker estimate, one checkpoint) and come apart
+// exactly: a planner of one object plans from the very tracker the estimator holds.
+TEST(Estimator, S4TrackersJoinAndComeApartBitForBit) {
+  Scenario scenario = PaperMultiObjectScenario();
+  scenario.filter.object_motion.kind = ObjectMotionModel::Kind::kConstantVelocity;  // 6-dim
+  Estimator estimator(scenario, Strategy::kS4);
+  for (const auto& [object, role] :
+       {std::pair{100u, CameraRole::kTele}, std::pair{101u, CameraRole::kWide}}) {
+    const Sight sight = LookAt(scenario, object, role);
+    estimator.Correct(role, sight.toward, sight.seen);
+  }
+  const std::optional<FilterState> joined = estimator.tracker_estimate();
+  ASSERT_TRUE(joined.has_value());
+  EXPECT_EQ(joined->dimension(), 12);
+  for (const FilterState& tracker : estimator.object_trackers()) {
+    const FilterState apart = TrackerOf(*joined, tracker.features.front().id);
+    EXPECT_EQ(apart.mean, tracker.mean);
+    EXPECT_EQ(apart.covariance, tracker.covariance);
+    EXPECT_EQ(apart.features.front().offset, 0);
+    EXPECT_EQ(apart.features.front().dimension, tracker.features.front().dimension);
+  }
+  EXPECT_THROW(TrackerOf(*joined, 1), std::invalid_argument);  // a landmark
+  Estimator resumed(scenario, Strategy::kS4);
+  resumed.Restore(estimator.localization(), joined);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(resumed.object_trackers()[k].covariance, estimator.object_trackers()[k].covariance);
+  }
+  EXPECT_THROW(resumed.Restore(estimator.localization(), std::nullopt), std::invalid_argument);
+}
+
 // S4's localization filter takes the landmarks of every camera, the tele camera's too
 // (S3's takes only its static objects from it).
 TEST(Estimator, S4LocalizationTakesEveryCamerasLandmarks) {

@@ -286,6 +286,45 @@ TEST_F(SampleChecksTest, EachDefectOfACommandEstimateOrControlIsRejectedWithItsR
               ::testing::HasSubstr("command code 0"));
 }
 
+// S4's bids (issue 20): a real one crosses the wire unchanged and passes; each defect is
+// rejected with its reason.
+TEST_F(SampleChecksTest, ABidCrossesTheWireExactlyAndEachDefectIsRejected) {
+  const core::Scenario scenario = core::PaperMultiObjectScenario();
+  const core::Estimator estimator(scenario, core::Strategy::kS4);
+  const core::TaskBid bid = core::BidForObject(
+      scenario, core::CameraIntrinsics(scenario), estimator.object_trackers()[1], estimator.robot(),
+      core::Schedule(scenario.walk)[1], core::PerCamera<core::ViewDirection>{});
+  msg::TaskBid wire = ToBid(bid, 1, 0.002);
+  wire.header.stamp = truth_.header.stamp;
+  const core::TaskBid back = FromBid(wire);
+  EXPECT_EQ(back.duty, bid.duty);
+  EXPECT_EQ(back.relative_gains, bid.relative_gains);
+  EXPECT_EQ(back.weight, bid.weight);
+  EXPECT_EQ(back.distance, bid.distance);
+  for (const core::CameraRole role : core::kCameraRoles) {
+    EXPECT_EQ(back.directions[role].pan, bid.directions[role].pan);
+    EXPECT_EQ(back.directions[role].tilt, bid.directions[role].tilt);
+  }
+  const SampleChecks checks(settings_);  // the dynamic scene has object 100, not 101
+  wire.object_id = 100;
+  EXPECT_EQ(checks.Bid(wire), std::nullopt);
+  const auto check = [&checks](const msg::TaskBid& b) { return checks.Bid(b); };
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.object_id = 101; }),
+              ::testing::HasSubstr("object 101 is not in the scenario"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.relative_gains[2] = 1.5; }),
+              ::testing::HasSubstr("outside [0, 1]"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.relative_gains.pop_back(); }),
+              ::testing::HasSubstr("gains"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.cameras[0] = "tele"; }),
+              ::testing::HasSubstr("not wide"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.pan[1] = -2.7; }),
+              ::testing::HasSubstr("outside the head's limits"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.has_object = false; }),
+              ::testing::HasSubstr("exactly when it tracks one"));
+  EXPECT_THAT(Why(wire, check, [](msg::TaskBid& b) { b.weight = kNaN; }),
+              ::testing::HasSubstr("not finite"));
+}
+
 TEST_F(SampleChecksTest, RealTimeStampsMayBeOffOnlyByTheClockTolerance) {
   settings_.mode = Mode::kRealtime;
   const SampleChecks checks(settings_);

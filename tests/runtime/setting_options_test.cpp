@@ -4,7 +4,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
+#include <fstream>
 
 #include <string>
 #include <vector>
@@ -94,8 +96,6 @@ TEST(SettingOptions, ABadValueIsAUsageErrorNamingItsOption) {
   EXPECT_THAT(error_of({"--seed", "12x"}), HasSubstr("--seed"));
   EXPECT_THAT(error_of({"--rate", "fast"}), HasSubstr("--rate"));
   EXPECT_THAT(error_of({"--strategy", "S5"}), HasSubstr("S5"));
-  // S4 is the science core's only, so far (issue 20): the services refuse it by name.
-  EXPECT_THAT(error_of({"--strategy", "S4"}), HasSubstr("S4 runs in one process only"));
   EXPECT_THAT(error_of({"--mode", "sometimes"}), HasSubstr("sometimes"));
   EXPECT_THAT(error_of({"--timeout", "inf"}), HasSubstr("--timeout"));
   EXPECT_TRUE(Parsed({"--external-commands"}, false).accept_external_commands);  // older name
@@ -122,6 +122,20 @@ TEST(SettingOptions, ValuesNoOptionTypeCanCheckAreCheckedWithTheScenario) {
   EXPECT_THAT(refusal([](RunSettings& s) { s.ros_namespace = "no slash"; }), HasSubstr("no slash"));
   EXPECT_THAT(refusal([](RunSettings& s) { s.scenario_path = "/nonexistent.yaml"; }),
               HasSubstr("/nonexistent.yaml"));
+  // S4 (issue 20): lockstep only, and no slew limit (each task plans from its own bids).
+  EXPECT_EQ(refusal([](RunSettings& s) { s.strategy = core::Strategy::kS4; }), "accepted");
+  EXPECT_THAT(refusal([](RunSettings& s) {
+                s.strategy = core::Strategy::kS4;
+                s.mode = Mode::kRealtime;
+              }),
+              HasSubstr("S4 runs in lockstep only"));
+  static const std::string slewed = ::testing::TempDir() + "/slewed.yaml";  // for a plain lambda
+  std::ofstream(slewed) << "name: slewed\nplanner: {max_slew_deg: 30}\n";
+  EXPECT_THAT(refusal([](RunSettings& s) {
+                s.strategy = core::Strategy::kS4;
+                s.scenario_path = slewed;
+              }),
+              HasSubstr("no slew limit"));
 }
 
 }  // namespace

@@ -42,31 +42,48 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
-
-TEST_P(InProcessRun, GivesExactlyWhatSimulateGives) {
-  const RunSettings settings = PaperSettings(GetParam(), 4);
+/// Runs `settings` with every service a thread over the in-memory transport, checks that
+/// its run CSV is exactly core::Simulate's, and returns that CSV.
+std::string ExpectInProcessRunIsSimulate(const RunSettings& settings, const std::string& label) {
   SupervisorOptions options;
   options.settings = settings;
   options.transport = TransportKind::kInProcess;
-  options.out_dir = TemporaryDirectory(core::StrategyName(GetParam())).string();
+  options.out_dir = TemporaryDirectory(label).string();
   const std::atomic<bool> interrupted{false};
   const RunOutcome outcome = SuperviseRun(options, interrupted);
-  ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
-
-  const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 4);
-  const std::string run = RunName(settings.strategy, 4);
-  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(expected));
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.message;
+  const core::RunResult expected =
+      core::Simulate(settings.scenario, settings.strategy, settings.seed);
+  const std::string run = RunName(settings.strategy, settings.seed);
+  const std::string csv = ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv"));
+  EXPECT_EQ(csv, RunCsv(expected));
   EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
   fs::remove_all(options.out_dir);
+  return csv;
+}
+
+class InProcessRun : public ::testing::TestWithParam<core::Strategy> {};
+
+TEST_P(InProcessRun, GivesExactlyWhatSimulateGives) {
+  ExpectInProcessRunIsSimulate(PaperSettings(GetParam(), 4), core::StrategyName(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, InProcessRun,
                          ::testing::Values(core::Strategy::kS1, core::Strategy::kS2,
-                                           core::Strategy::kS3),
+                                           core::Strategy::kS3, core::Strategy::kS4),
                          [](const auto& param_info) {
                            return core::StrategyName(param_info.param);
                          });
+
+// S4 with two moving objects: three task planners and the assignment, each a service,
+// give exactly what one process gives.
+TEST(InProcessRunS4, TwoObjectsGiveExactlyWhatSimulateGives) {
+  RunSettings settings = PaperSettings(core::Strategy::kS4, 5);
+  settings.scenario = core::PaperMultiObjectScenario();
+  settings.scenario.grid.resolution_deg = 3.0;
+  const std::string csv = ExpectInProcessRunIsSimulate(settings, "S4-two-objects");
+  EXPECT_NE(csv.find("ot:101"), std::string::npos) << "the second object was never assigned";
+}
 
 // Real time, with services that take no time against the period: every instant's commands
 // reach the cameras before the instant is due, so no deadline is missed, no sample is
@@ -176,14 +193,19 @@ TEST(Timing, AFullLogDropsRecordsInsteadOfGrowing) {
 
 // Each service registers itself from its own folder; this test links them all.
 TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
-  EXPECT_THAT(RegisteredServices(), ::testing::UnorderedElementsAre(
-                                        "world", "camera/wide", "camera/tele", "estimator",
-                                        "planner/sl", "planner/ot", "planner/decide", "recorder"));
+  EXPECT_THAT(RegisteredServices(),
+              ::testing::UnorderedElementsAre("world", "camera/wide", "camera/tele", "estimator",
+                                              "planner/sl", "planner/ot", "planner/decide",
+                                              "planner/object_<id>", "assigner", "recorder"));
   auto network = transport::CreateInProcessNetwork();
   auto participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
   const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
   EXPECT_EQ(MakeService("camera/tele", *participant, settings, "")->name(), "camera/tele");
-  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus"}) {
+  // S4's object planners: "object_" and a number, nothing else.
+  const RunSettings s4 = PaperSettings(core::Strategy::kS4, 1);
+  EXPECT_EQ(MakeService("planner/object_100", *participant, s4, "")->name(), "planner/object_100");
+  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus", "planner/object_",
+                          "planner/object_1x", "planner/object_<id>"}) {
     try {
       MakeService(bad, *participant, settings, "");
       ADD_FAILURE() << bad << " was made";

@@ -10,6 +10,7 @@ and writes DIR/figures/:
     errors.png           robot head and object error over instants (mean over seeds)
     covariances.png      v_sl (eq. 1) and v_ot (eq. 3) over instants (mean over seeds)
     view_directions.png  pan and tilt of both cameras over instants (first seed)
+    duties.png           who looked at what: each camera's task per instant (first seed)
     compute.png          median planning and estimation time per instant, per strategy
 
 Needs Debian's python3-matplotlib and python3-numpy. Each file is written under a
@@ -24,11 +25,12 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-COLOURS = {"S1": "tab:blue", "S2": "tab:orange", "S3": "tab:green"}
-RUN_NAME = re.compile(r"^(S[123])-seed(\d+)\.csv$")
+COLOURS = {"S1": "tab:blue", "S2": "tab:orange", "S3": "tab:green", "S4": "tab:red"}
+RUN_NAME = re.compile(r"^(S[1234])-seed(\d+)\.csv$")
 
 
 def read_csv(path):
@@ -159,6 +161,34 @@ def view_directions(runs, path):
     save(figure, path)
 
 
+def duties(runs, path):
+    """Each camera's task per instant (the run CSV's wide_task and tele_task), first seed."""
+    strategies = sorted(runs)
+    names = sorted({row[f"{camera}_task"] for strategy in strategies
+                    for row in runs[strategy][0]["instants"] for camera in ("wide", "tele")},
+                   key=lambda name: (name != "sl", name))
+    palette = ["0.7"] + [plt.cm.tab10(i % 10) for i in range(len(names))]
+    colour = {name: palette[i] for i, name in enumerate(names)}
+    figure, axes = plt.subplots(len(strategies), 1, figsize=(9, 1.3 + 0.9 * len(strategies)),
+                                squeeze=False, sharex=True)
+    for index, strategy in enumerate(strategies):
+        axis = axes[index][0]
+        rows = runs[strategy][0]["instants"]
+        for level, camera in enumerate(("tele", "wide")):
+            for name in names:
+                spans = [(int(row["instant"]) - 0.5, 1.0) for row in rows
+                         if row[f"{camera}_task"] == name]
+                axis.broken_barh(spans, (level - 0.4, 0.8), color=colour[name])
+        axis.set_yticks([0, 1], ["tele", "wide"])
+        axis.set_title(f"{strategy}, seed {runs[strategy][0]['seed']}", fontsize=9)
+    axes[-1][0].set_xlabel("measurement instant")
+    handles = [matplotlib.patches.Patch(color=colour[name], label=name) for name in names]
+    axes[-1][0].legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.6),
+                       fontsize=8, ncol=min(len(names), 8))
+    figure.suptitle("Who looked at what: each camera's task per instant (sl, ot:<object>)")
+    save(figure, path)
+
+
 def compute(runs, path):
     strategies = sorted(runs)
     stages = ["planning", "estimation", "measurement"]
@@ -198,8 +228,9 @@ def main(argv):
                   "Uncertainty measures over instants (paper Figs. 12, 13)",
                   os.path.join(out, "covariances.png"), log=True)
     view_directions(runs, os.path.join(out, "view_directions.png"))
+    duties(runs, os.path.join(out, "duties.png"))
     compute(runs, os.path.join(out, "compute.png"))
-    print(f"viewplan_figures: 5 figures in {out}")
+    print(f"viewplan_figures: 6 figures in {out}")
     return 0
 
 

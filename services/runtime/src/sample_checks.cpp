@@ -218,6 +218,38 @@ Rejection SampleChecks::Command(const msg::ViewCommand& command, core::CameraRol
   return std::nullopt;
 }
 
+Rejection SampleChecks::Bid(const msg::TaskBid& bid) const {
+  if (Rejection why = InstantAndStamp(bid.instant, bid.header.stamp)) return why;
+  if (bid.task != msg::ViewCommand_Constants::TASK_SL &&
+      bid.task != msg::ViewCommand_Constants::TASK_OT) {
+    return "task code " + std::to_string(bid.task) + " is neither task";
+  }
+  if ((bid.task == msg::ViewCommand_Constants::TASK_OT) != bid.has_object) {
+    return "a bid with an object exactly when it tracks one";
+  }
+  if (bid.has_object && feature_kinds_.count(bid.object_id) == 0) {
+    return "object " + std::to_string(bid.object_id) + " is not in the scenario";
+  }
+  core::TaskBid parsed;
+  try {
+    parsed = FromBid(bid);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  for (const core::ViewDirection& direction : parsed.directions) {
+    if (Rejection why = Direction(direction.pan, direction.tilt)) return why;
+  }
+  for (const double gain : bid.relative_gains) {
+    if (!(gain >= 0.0 && gain <= 1.0)) return "a relative gain outside [0, 1]";
+  }
+  if (bid.relative_gains.front() != 0.0) return "a gain from no camera";
+  if (!Finite(bid.weight) || bid.weight < 0.0 || !Finite(bid.distance) ||
+      !Finite(bid.information_before) || !Finite(bid.planning_time)) {
+    return "weight, distance, information or planning time is not finite";
+  }
+  return std::nullopt;
+}
+
 Rejection SampleChecks::Estimate(const msg::Estimate& estimate, std::uint8_t filter) const {
   if (estimate.filter != filter) {
     return "filter code " + std::to_string(estimate.filter) + " on the topic of filter " +

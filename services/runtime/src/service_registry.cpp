@@ -24,6 +24,21 @@ std::vector<Kind>& Kinds() {
   return kinds;
 }
 
+// Whether `instance` is one `pattern` names: itself, or for a pattern ending in "<id>"
+// (planner's "object_<id>") its prefix followed by a number.
+bool Names(const std::string& pattern, const std::string& instance) {
+  static const std::string kId = "<id>";
+  if (pattern.size() <= kId.size() ||
+      pattern.compare(pattern.size() - kId.size(), kId.size(), kId) != 0) {
+    return pattern == instance;
+  }
+  const std::string prefix = pattern.substr(0, pattern.size() - kId.size());
+  if (instance.size() <= prefix.size() || instance.compare(0, prefix.size(), prefix) != 0)
+    return false;
+  return std::all_of(instance.begin() + static_cast<std::ptrdiff_t>(prefix.size()), instance.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
 }  // namespace
 
 ServiceRegistration::ServiceRegistration(std::string kind, std::vector<std::string> instances,
@@ -50,10 +65,11 @@ std::unique_ptr<Service> MakeService(const std::string& name, transport::Partici
   const std::string instance = slash == std::string::npos ? "" : name.substr(slash + 1);
   for (const Kind& kind : Kinds()) {
     if (kind.name != kind_name) continue;
-    const bool known = kind.instances.empty()
-                           ? slash == std::string::npos
-                           : std::find(kind.instances.begin(), kind.instances.end(), instance) !=
-                                 kind.instances.end();
+    const bool known =
+        kind.instances.empty()
+            ? slash == std::string::npos
+            : std::any_of(kind.instances.begin(), kind.instances.end(),
+                          [&](const std::string& pattern) { return Names(pattern, instance); });
     if (!known) break;
     std::unique_ptr<Service> service = kind.factory({participant, settings, instance, out_dir});
     service->set_name(name);

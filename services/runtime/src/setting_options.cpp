@@ -39,7 +39,7 @@ std::string ToText(Integer value) {
 
 // What --help shows for a value of the type.
 const char* TypeName(const std::string&) { return "TEXT"; }
-const char* TypeName(core::Strategy) { return "S1|S2|S3"; }
+const char* TypeName(core::Strategy) { return "S1|S2|S3|S4"; }
 const char* TypeName(Mode) { return "lockstep|realtime"; }
 const char* TypeName(Record) { return "mcap|none"; }
 const char* TypeName(RosImages) { return "none|raw|compressed"; }
@@ -53,15 +53,7 @@ const char* TypeName(Integer) {
 }
 
 void FromText(const std::string& text, std::string& value) { value = text; }
-void FromText(const std::string& text, core::Strategy& value) {
-  value = core::ParseStrategy(text);
-  // S4's planners and assignment are not services yet: only the science core runs it.
-  if (value == core::Strategy::kS4) {
-    throw std::invalid_argument(
-        "S4 runs in one process only so far (viewplan_montecarlo --strategies S4); its "
-        "services are issue 20's next step");
-  }
-}
+void FromText(const std::string& text, core::Strategy& value) { value = core::ParseStrategy(text); }
 void FromText(const std::string& text, Mode& value) { value = ParseMode(text); }
 void FromText(const std::string& text, Record& value) { value = ParseRecord(text); }
 void FromText(const std::string& text, RosImages& value) { value = ParseRosImages(text); }
@@ -229,6 +221,14 @@ void LoadAndCheckSettings(RunSettings& settings) {
     refuse("faults", error.what());
   }
   settings.scenario = LoadScenarioFile(settings.scenario_path);
+  if (const auto refusal = core::StrategyRefusal(settings.scenario, settings.strategy)) {
+    refuse("strategy", *refusal);
+  }
+  // S4's assignment waits for every task's bid of an instant; real time would need it to
+  // decide without a late one (issue 20).
+  if (settings.strategy == core::Strategy::kS4 && settings.mode == Mode::kRealtime) {
+    refuse("mode", "S4 runs in lockstep only so far");
+  }
   if (settings.calibration_dir.empty()) return;
   for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
     const core::StereoCameraConfig& camera =

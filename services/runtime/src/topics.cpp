@@ -35,7 +35,7 @@ transport::Qos StatusReaderQos() {
 
 namespace viewplan::services {
 
-std::vector<ServiceSpec> ServicesOf(core::Strategy strategy) {
+std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario) {
   std::vector<ServiceSpec> services = {
       {"world", "viewplan_world", {}},
       {"camera/wide", "viewplan_camera", {"--name", "wide"}},
@@ -45,6 +45,14 @@ std::vector<ServiceSpec> ServicesOf(core::Strategy strategy) {
   if (strategy == core::Strategy::kS3) {
     services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
     services.push_back({"planner/ot", "viewplan_planner", {"--task", "ot"}});
+  } else if (strategy == core::Strategy::kS4) {
+    services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
+    for (const core::FeatureSpec& feature : scenario.features) {
+      if (feature.kind != core::FeatureKind::kObject || core::ClassifiedStatic(feature)) continue;
+      const std::string task = "object_" + std::to_string(feature.id);
+      services.push_back({"planner/" + task, "viewplan_planner", {"--task", task}});
+    }
+    services.push_back({"assigner", "viewplan_assigner", {}});
   } else {
     services.push_back({"planner/decide", "viewplan_planner", {"--task", "decide"}});
   }

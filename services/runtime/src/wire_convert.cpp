@@ -314,4 +314,54 @@ core::ViewDirection DirectionOf(const msg::ViewCommand& command) {
   return {command.pan, command.tilt};
 }
 
+msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time) {
+  msg::TaskBid wire;
+  wire.header.frame_id = "base_link";
+  wire.instant = static_cast<std::uint32_t>(instant);
+  wire.task = bid.duty.task == core::Task::kSelfLocalization ? msg::ViewCommand_Constants::TASK_SL
+                                                             : msg::ViewCommand_Constants::TASK_OT;
+  wire.has_object = bid.duty.object.has_value();
+  wire.object_id = bid.duty.object.value_or(0);
+  wire.weight = bid.weight;
+  wire.distance = bid.distance;
+  wire.information_before = bid.information_before;
+  for (const core::CameraRole role : core::kCameraRoles) {
+    wire.cameras.push_back(topics::CameraName(role));
+    wire.pan.push_back(bid.directions[role].pan);
+    wire.tilt.push_back(bid.directions[role].tilt);
+  }
+  wire.relative_gains = bid.relative_gains;
+  wire.filter_updates = static_cast<std::uint32_t>(bid.filter_updates);
+  wire.planning_time = planning_time;
+  return wire;
+}
+
+core::TaskBid FromBid(const msg::TaskBid& wire) {
+  const std::size_t cameras = core::kCameraRoles.size();
+  if (wire.cameras.size() != cameras || wire.pan.size() != cameras || wire.tilt.size() != cameras ||
+      wire.relative_gains.size() != std::size_t{1} << cameras) {
+    throw std::invalid_argument("a bid of " + std::to_string(wire.cameras.size()) + " cameras, " +
+                                std::to_string(wire.relative_gains.size()) +
+                                " gains: the run has " + std::to_string(cameras) + " cameras");
+  }
+  core::TaskBid bid;
+  bid.duty.task = wire.task == msg::ViewCommand_Constants::TASK_SL ? core::Task::kSelfLocalization
+                                                                   : core::Task::kObjectTracking;
+  if (wire.has_object) bid.duty.object = wire.object_id;
+  bid.weight = wire.weight;
+  bid.distance = wire.distance;
+  bid.information_before = wire.information_before;
+  for (std::size_t c = 0; c < cameras; ++c) {
+    const core::CameraRole role = core::kCameraRoles[c];
+    if (wire.cameras[c] != topics::CameraName(role)) {
+      throw std::invalid_argument("a bid's camera " + std::to_string(c) + " is '" +
+                                  wire.cameras[c] + "', not " + topics::CameraName(role));
+    }
+    bid.directions[role] = {wire.pan[c], wire.tilt[c]};
+  }
+  bid.relative_gains = wire.relative_gains;
+  bid.filter_updates = static_cast<int>(wire.filter_updates);
+  return bid;
+}
+
 }  // namespace viewplan::services

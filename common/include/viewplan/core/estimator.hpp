@@ -21,6 +21,13 @@ void PredictState(FilterState& state, const Scenario& scenario, const Instant& i
 /// The robot pose of a consider parameter, predicted to `instant` (a foot change moves it).
 RobotPrior PredictRobot(const RobotPrior& robot, const Scenario& scenario, const Instant& instant);
 
+/// S4's trackers as one state, block diagonal (they are independent), in their order:
+/// what the estimator service publishes as the tracker estimate.
+FilterState JoinTrackers(const std::vector<FilterState>& trackers);
+/// The tracker of `object` out of a JoinTrackers state, exactly the one joined; throws
+/// std::invalid_argument when `joined` does not hold it.
+FilterState TrackerOf(const FilterState& joined, std::uint32_t object);
+
 class Estimator {
  public:
   Estimator(const Scenario& scenario, Strategy strategy);
@@ -52,9 +59,13 @@ class Estimator {
   /// Every state that holds objects, to look an object up in: S4's trackers then its
   /// localization filter (static objects), or objects() alone.
   std::vector<const FilterState*> object_states() const;
+  /// What the estimator publishes (and checkpoints) as its tracker: S3's tracker, or S4's
+  /// trackers joined (JoinTrackers); none for S1/S2.
+  std::optional<FilterState> tracker_estimate() const;
   RobotPrior robot() const;
   /// Takes up the filters where an earlier estimator of the same run left them (its
-  /// checkpoint). The tracker must be given exactly when the strategy is decoupled.
+  /// checkpoint). The tracker (tracker_estimate()) must be given exactly when the strategy
+  /// is decoupled (S3, S4).
   void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:

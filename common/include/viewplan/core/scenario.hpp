@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,10 @@ enum class Strategy { kS1, kS2, kS3, kS4 };
 const char* StrategyName(Strategy strategy);
 /// "S1" .. "S4" -> the strategy; throws std::invalid_argument otherwise.
 Strategy ParseStrategy(const std::string& name);
+
+/// Why `strategy` cannot run `scenario`, or nothing: S4 takes no slew limit
+/// (task_bids.hpp).
+std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy);
 
 /// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.
 Scenario PaperStaticScenario(int measurements_per_step = 3);

@@ -6,6 +6,9 @@
 // task's relative gain (v - v')/v from every set of cameras, each at its direction (the
 // joint prediction, as S2's). The tasks are self-localization and the tracking of each
 // moving object; an object's gains are weighed (ObjectWeighting), localization's weigh 1.
+// Each task plans from its own last bid's directions (ties go to the smallest motion from
+// them), not from where the cameras were assigned: its planner sees only its filter. So S4
+// takes no slew limit (a bid planned from elsewhere might not be reachable).
 // The assignment maximizes the summed weighted gain (camera_assignment.hpp), keeping the
 // last instant's assignment unless beaten by the scenario's hysteresis. In a distributed
 // run each planner would be its own process and the assignment its own: a bid is all that

@@ -58,9 +58,10 @@ class ViewPlanner {
                                 const Instant& next, const ViewDirection& current);
   /// S1/S2's task-decision coordinator: one task for both cameras, and their views.
   Plan PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current);
-  /// S4: every task's bid (localization and each of `estimator`'s object trackers), and
-  /// the cameras assigned to them, with hysteresis against the last call's assignment.
-  Plan PlanAssigned(const Estimator& estimator, const Instant& next, const Plan& current);
+  /// S4: every task's bid (localization and each of `estimator`'s object trackers), each
+  /// planned from that task's own last bid, and the cameras assigned to them, with
+  /// hysteresis against the last call's assignment.
+  Plan PlanAssigned(const Estimator& estimator, const Instant& next);
 
   /// Whichever of the above the strategy uses, from an estimator in this process.
   Plan PlanFor(const Estimator& estimator, const Instant& next, const Plan& current);
@@ -72,6 +73,7 @@ class ViewPlanner {
   NearestObjectSelector selector_;
   int decisions_ = 0;
   std::vector<int> assignment_;  ///< S4: the last instant's task of each camera
+  std::vector<PerCamera<ViewDirection>> bid_directions_;  ///< S4: each task's last bid
 };
 
 }  // namespace viewplan::core

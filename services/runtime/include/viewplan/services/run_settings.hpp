@@ -125,7 +125,7 @@ struct RunSettings {
   template <class Self, class Visitor>
   static void VisitSettingsOf(Self& self, Visitor& visit) {
     visit("scenario", self.scenario_path, "scenario YAML file");
-    visit("strategy", self.strategy, "S1, S2 or S3");
+    visit("strategy", self.strategy, "S1, S2, S3 or S4");
     visit("seed", self.seed, "run seed (walk and camera noise)");
     visit("domain", self.domain, "DDS domain id of the run (0-232)");
     visit("mode", self.mode, "lockstep (deterministic) or realtime");
@@ -209,7 +209,7 @@ std::string CalibrationPath(const std::string& dir, const std::string& camera, b
 /// cannot be read) and the key.
 core::StereoCalibration LoadCalibration(const std::string& dir, const std::string& camera);
 
-using core::ParseStrategy;  // "S1", "S2", "S3" (scenario.hpp)
+using core::ParseStrategy;  // "S1" .. "S4" (scenario.hpp)
 /// "lockstep", "realtime" -> the mode; throws std::invalid_argument otherwise.
 Mode ParseMode(const std::string& name);
 const char* ModeName(Mode mode);

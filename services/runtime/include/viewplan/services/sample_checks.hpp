@@ -36,6 +36,8 @@ class SampleChecks {
   Rejection Truth(const msg::GroundTruth& truth) const;
   Rejection Measurement(const msg::StereoMeasurement& measurement, core::CameraRole role) const;
   Rejection Command(const msg::ViewCommand& command, core::CameraRole role) const;
+  /// S4: a task planner's bid (directions within the head's limits, gains in [0, 1]).
+  Rejection Bid(const msg::TaskBid& bid) const;
   /// `filter` is the Estimate_Constants filter the topic carries.
   Rejection Estimate(const msg::Estimate& estimate, std::uint8_t filter) const;
   /// Commands for another run (strategy or seed) are not for this service.

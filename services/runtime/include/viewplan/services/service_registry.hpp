@@ -28,8 +28,9 @@ struct ServiceContext {
 using ServiceFactory = std::unique_ptr<Service> (*)(const ServiceContext& context);
 
 /// Registers `kind` with its instances (none: the kind is one service named `kind`; else
-/// services "kind/instance") when the static object is constructed. Registering a kind
-/// twice throws std::logic_error.
+/// services "kind/instance"; an instance ending in "<id>" names every instance of its
+/// prefix followed by a number, S4's "object_<id>" planners) when the static object is
+/// constructed. Registering a kind twice throws std::logic_error.
 class ServiceRegistration {
  public:
   ServiceRegistration(std::string kind, std::vector<std::string> instances, ServiceFactory factory);

@@ -25,6 +25,8 @@ inline constexpr const char* kTruth = "rt/viewplan/world/truth";
 inline constexpr const char* kCoupledEstimate = "rt/viewplan/estimate/coupled";
 inline constexpr const char* kLocalizationEstimate = "rt/viewplan/estimate/localization";
 inline constexpr const char* kTrackerEstimate = "rt/viewplan/estimate/tracker";
+/// S4: every task planner's bid, for the assignment (core/task_bids.hpp).
+inline constexpr const char* kTaskBids = "rt/viewplan/plan/bids";
 
 inline constexpr const char* kSelfLocalizationPartition = "sl";
 inline constexpr const char* kObjectTrackingPartition = "ot";
@@ -57,8 +59,9 @@ struct ServiceSpec {
   std::vector<std::string> arguments;  ///< its own, e.g. {"--name", "wide"}
 };
 
-/// The services of a run of `strategy`: world, both cameras, estimator, the planners (sl
-/// and ot for S3; the task-decision coordinator for S1/S2) and the recorder.
-std::vector<ServiceSpec> ServicesOf(core::Strategy strategy);
+/// The services of a run of `strategy` on `scenario`: world, both cameras, estimator, the
+/// planners (sl and ot for S3; the task-decision coordinator for S1/S2; sl and one
+/// "object_<id>" per moving object, with the assignment, for S4) and the recorder.
+std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario);
 
 }  // namespace viewplan::services

@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "viewplan/core/roles.hpp"
+#include "viewplan/core/task_bids.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/Estimate.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/GroundTruth.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/StereoMeasurement.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/TaskBid.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/Tick.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ViewCommand.hpp"
 
@@ -61,5 +63,11 @@ msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewD
                            double information_before, double gain, int filter_updates,
                            double planning_time);
 core::ViewDirection DirectionOf(const msg::ViewCommand& command);
+
+/// An S4 task planner's bid for `instant` (its cameras in kCameraRoles' order).
+msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time);
+/// The bid a TaskBid carries. Throws std::invalid_argument unless it has one direction per
+/// camera, named in kCameraRoles' order, and one gain per subset of them.
+core::TaskBid FromBid(const msg::TaskBid& bid);
 
 }  // namespace viewplan::services

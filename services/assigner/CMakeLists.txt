@@ -1,0 +1,1 @@
+viewplan_add_service(assigner)

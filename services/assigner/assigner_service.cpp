@@ -1,0 +1,147 @@
+#include "assigner_service.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "viewplan/core/task_bids.hpp"
+#include "viewplan/services/service_registry.hpp"
+#include "viewplan/services/topics.hpp"
+
+namespace viewplan::services {
+
+namespace {
+
+std::vector<std::optional<std::uint32_t>> TasksOf(const core::Scenario& scenario) {
+  std::vector<std::optional<std::uint32_t>> tasks{std::nullopt};
+  for (const core::FeatureSpec& feature : scenario.features) {
+    if (feature.kind == core::FeatureKind::kObject && !core::ClassifiedStatic(feature)) {
+      tasks.push_back(feature.id);
+    }
+  }
+  return tasks;
+}
+
+std::string TaskName(const std::optional<std::uint32_t>& object) {
+  return object ? "object_" + std::to_string(*object) : std::string("sl");
+}
+
+}  // namespace
+
+AssignerService::AssignerService(transport::Participant& participant, const RunSettings& settings)
+    : settings_(settings),
+      checks_(settings),
+      tasks_(TasksOf(settings.scenario)),
+      instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
+      command_writers_(core::PerCamera<transport::Writer<msg::ViewCommand>>::Made(
+          [&participant](core::CameraRole role) {
+            return participant.CreateWriter<msg::ViewCommand>(topics::CameraCommand(role),
+                                                              topics::LockstepQos());
+          })),
+      bid_reader_(
+          participant.CreateReader<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos(),
+                                                 [this](const msg::TaskBid& bid) { OnBid(bid); })) {
+  if (settings.strategy != core::Strategy::kS4) {
+    throw std::invalid_argument(std::string("the assigner is S4's; this run is ") +
+                                core::StrategyName(settings.strategy));
+  }
+}
+
+std::optional<std::size_t> AssignerService::TaskOf(const msg::TaskBid& bid) const {
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    const bool same = bid.has_object ? tasks_[t] && *tasks_[t] == bid.object_id : !tasks_[t];
+    if (same) return t;
+  }
+  return std::nullopt;
+}
+
+void AssignerService::OnBid(const msg::TaskBid& bid) {
+  if (!Accept(topics::kTaskBids, checks_.Bid(bid))) return;
+  const std::optional<std::size_t> task = TaskOf(bid);
+  if (!task) {
+    Accept(topics::kTaskBids, "a bid for object " + std::to_string(bid.object_id) +
+                                  ", not a moving object of the scenario");
+    return;
+  }
+  const auto pending = bids_.find(bid.instant);
+  if (static_cast<int>(bid.instant) < next_instant_ ||
+      (pending != bids_.end() && pending->second[*task])) {
+    Accept(topics::kTaskBids, "a second bid of " + TaskName(tasks_[*task]) + " for instant " +
+                                  std::to_string(bid.instant) + " (the first is kept)");
+    return;
+  }
+  auto& of_instant = bids_[bid.instant];
+  of_instant.resize(tasks_.size());  // empty when new
+  of_instant[*task] = bid;
+  AssignPending();
+}
+
+void AssignerService::AssignPending() {
+  while (next_instant_ < instants_) {
+    const auto found = bids_.find(static_cast<std::uint32_t>(next_instant_));
+    if (found == bids_.end()) return;
+    for (const auto& bid : found->second) {
+      if (!bid) return;
+    }
+    Assign(found->second);
+    bids_.erase(found);
+    ++next_instant_;
+  }
+}
+
+void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wire) {
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<core::TaskBid> bids;
+  int filter_updates = 0;
+  double planning_time = 0.0;
+  for (const auto& bid : wire) {
+    bids.push_back(FromBid(*bid));  // checked in OnBid
+    filter_updates += bids.back().filter_updates;
+    planning_time += bid->planning_time;
+  }
+  const core::CameraAssignment assigned = core::AssignCameras(bids, previous_, settings_.scenario);
+  previous_ = assigned.task_of_camera;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const auto stamp = StampFor(settings_, next_instant_);
+  // Every command carries the instant's whole planning cost: the bids' and the assignment's
+  // (the recorder counts it once, as S1/S2's coordinator's).
+  for (std::size_t c = 0; c < core::kCameraRoles.size(); ++c) {
+    const core::CameraRole role = core::kCameraRoles[c];
+    const core::TaskBid& bid = bids[static_cast<std::size_t>(assigned.task_of_camera[c])];
+    msg::ViewCommand command =
+        ToCommand(role, next_instant_, assigned.directions[role], bid.duty.task, bid.duty.object,
+                  bid.information_before, assigned.gain, filter_updates, planning_time + elapsed);
+    command.header.stamp = stamp;
+    command_writers_[role].Write(command);
+  }
+  timing_.Computed(static_cast<std::uint32_t>(next_instant_), elapsed);
+}
+
+bool AssignerService::Finished() const { return next_instant_ == instants_; }
+
+std::optional<std::string> AssignerService::WaitingFor() const {
+  if (Finished()) return std::nullopt;
+  const auto found = bids_.find(static_cast<std::uint32_t>(next_instant_));
+  std::string missing;
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    if (found != bids_.end() && found->second[t]) continue;
+    if (!missing.empty()) missing += ", ";
+    missing += "planner/" + TaskName(tasks_[t]);
+  }
+  return std::string(topics::kTaskBids) + " of instant " + std::to_string(next_instant_) +
+         " (from " + missing + ")";
+}
+
+namespace {
+
+std::unique_ptr<Service> MakeAssigner(const ServiceContext& context) {
+  return std::make_unique<AssignerService>(context.participant, context.settings);
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{"assigner", {}, MakeAssigner};
+
+}  // namespace
+
+}  // namespace viewplan::services
