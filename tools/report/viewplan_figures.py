@@ -9,7 +9,8 @@ and writes DIR/figures/:
     top_view.png         true and estimated head paths, landmarks, objects (first seed)
     errors.png           robot head and object error over instants (mean over seeds)
     covariances.png      v_sl (eq. 1) and v_ot (eq. 3) over instants (mean over seeds)
-    view_directions.png  pan and tilt of both cameras over instants (first seed)
+    view_directions.png  pan and tilt of both cameras over instants (first seed; their
+                         tasks are in duties.png)
     duties.png           who looked at what: each camera's task per instant (first seed)
     compute.png          median planning and estimation time per instant, per strategy
 
@@ -148,8 +149,8 @@ def view_directions(runs, path):
         rows = runs[strategy][0]["instants"]
         for row, angle in enumerate(["pan", "tilt"]):
             axis = axes[row][index]
-            axis.plot(np.degrees(column(rows, f"wide_{angle}")), ".-", ms=3, label="wide (sl)")
-            axis.plot(np.degrees(column(rows, f"tele_{angle}")), ".-", ms=3, label="tele (ot)")
+            axis.plot(np.degrees(column(rows, f"wide_{angle}")), ".-", ms=3, label="wide")
+            axis.plot(np.degrees(column(rows, f"tele_{angle}")), ".-", ms=3, label="tele")
             axis.set_ylabel(f"{angle} [deg]")
             axis.grid(alpha=0.3)
             if row == 0:
