@@ -26,6 +26,19 @@ Strategy ParseStrategy(const std::string& name) {
   throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2, S3 or S4)");
 }
 
+std::vector<std::uint32_t> MovingObjects(const Scenario& scenario) {
+  std::vector<std::uint32_t> moving;
+  for (const FeatureSpec& feature : scenario.features) {
+    if (feature.kind == FeatureKind::kObject && !ClassifiedStatic(feature))
+      moving.push_back(feature.id);
+  }
+  return moving;
+}
+
+const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraRole role) {
+  return role == CameraRole::kWide ? scenario.wide : scenario.tele;
+}
+
 std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy) {
   if (strategy == Strategy::kS4 && scenario.grid.max_slew_deg) {
     return "S4 plans each task from its own last bid and takes no slew limit "

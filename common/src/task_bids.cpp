@@ -44,9 +44,8 @@ TaskBid BidWith(PlanningProblem problem, const ViewGrid& grid,
 }  // namespace
 
 PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario) {
-  return PerCamera<StereoIntrinsics>::Made([&](CameraRole role) {
-    return MakeIntrinsics(role == CameraRole::kWide ? scenario.wide : scenario.tele);
-  });
+  return PerCamera<StereoIntrinsics>::Made(
+      [&](CameraRole role) { return MakeIntrinsics(CameraConfigOf(scenario, role)); });
 }
 
 TaskBid BidForSelfLocalization(const Scenario& scenario, const PerCamera<StereoIntrinsics>& cameras,

@@ -14,16 +14,12 @@ namespace {
 
 std::vector<std::optional<std::uint32_t>> TasksOf(const core::Scenario& scenario) {
   std::vector<std::optional<std::uint32_t>> tasks{std::nullopt};
-  for (const core::FeatureSpec& feature : scenario.features) {
-    if (feature.kind == core::FeatureKind::kObject && !core::ClassifiedStatic(feature)) {
-      tasks.push_back(feature.id);
-    }
-  }
+  for (const std::uint32_t object : core::MovingObjects(scenario)) tasks.push_back(object);
   return tasks;
 }
 
 std::string TaskName(const std::optional<std::uint32_t>& object) {
-  return object ? "object_" + std::to_string(*object) : std::string("sl");
+  return object ? ObjectPlannerName(*object) : std::string("sl");
 }
 
 }  // namespace

@@ -13,10 +13,6 @@ namespace viewplan::services {
 
 namespace {
 
-const core::StereoCameraConfig& ConfigOf(const core::Scenario& scenario, core::CameraRole role) {
-  return role == core::CameraRole::kWide ? scenario.wide : scenario.tele;
-}
-
 // Real time, before any command has come: the camera looks straight ahead.
 constexpr std::uint32_t kNoCommand = std::numeric_limits<std::uint32_t>::max();
 
@@ -27,7 +23,7 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
     : settings_(settings),
       checks_(settings),
       role_(role),
-      intrinsics_(core::MakeIntrinsics(ConfigOf(settings.scenario, role))),
+      intrinsics_(core::MakeIntrinsics(core::CameraConfigOf(settings.scenario, role))),
       rng_(core::StreamSeed(settings.seed, role == core::CameraRole::kWide
                                                ? core::kWideCameraStream
                                                : core::kTeleCameraStream)),
@@ -53,7 +49,7 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
           ros::CameraInfoTopic(settings.ros_namespace, role, false), ros::DefaultQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
           ros::CameraMarkersTopic(settings.ros_namespace, role), ros::DefaultQos())) {
-  const core::StereoCameraConfig& config = ConfigOf(settings.scenario, role);
+  const core::StereoCameraConfig& config = core::CameraConfigOf(settings.scenario, role);
   if (config.model == core::CameraModel::kImage) {
     imaging::CheckMarkerIds(settings.scenario.features);
     std::optional<core::StereoCalibration> calibration;

@@ -1,5 +1,6 @@
 #include "planner_service.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -48,19 +49,15 @@ void CheckStrategy(PlannerTask task, std::optional<std::uint32_t> object,
   if (decoupled == (task == PlannerTask::kDecide) || s4_object != object.has_value()) {
     throw std::invalid_argument(
         std::string("planner task '") +
-        (object ? "object_" + std::to_string(*object) : PlannerTaskName(task)) +
+        (object ? ObjectPlannerName(*object) : PlannerTaskName(task)) +
         "' is not part of strategy " + core::StrategyName(strategy) +
         " (S3 has the sl and ot planners; S1/S2 the 'decide' coordinator; S4 sl and "
         "object_<id> for each moving object)");
   }
   if (!object) return;
-  for (const core::FeatureSpec& feature : settings.scenario.features) {
-    if (feature.id == *object && feature.kind == core::FeatureKind::kObject &&
-        !core::ClassifiedStatic(feature)) {
-      return;
-    }
-  }
-  throw std::invalid_argument("planner task 'object_" + std::to_string(*object) +
+  const std::vector<std::uint32_t> moving = core::MovingObjects(settings.scenario);
+  if (std::find(moving.begin(), moving.end(), *object) != moving.end()) return;
+  throw std::invalid_argument("planner task '" + ObjectPlannerName(*object) +
                               "': the scenario has no moving object " + std::to_string(*object));
 }
 

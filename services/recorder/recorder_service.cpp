@@ -198,21 +198,14 @@ core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>
   plan.tele = last_applied_[core::CameraRole::kTele];
   if (settings_.strategy == core::Strategy::kS4) {
     // The assignment's: each command its camera's task; each carries the whole cost.
-    plan.duties.emplace();
-    for (const core::CameraRole c : core::kCameraRoles) {
-      const msg::ViewCommand& command = CommandOr(in, c);
-      (*plan.duties)[c] = {
-          command.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
-                                                              : core::Task::kSelfLocalization,
-          command.has_target ? std::optional<std::uint32_t>(command.target_id) : std::nullopt};
-    }
+    plan.duties = core::PerCamera<core::CameraDuty>::Made(
+        [&](core::CameraRole c) { return DutyOf(CommandOr(in, c)); });
     plan.filter_updates = static_cast<int>(wide.filter_updates);
     return plan;
   }
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
   if (!decoupled) {
-    plan.task = wide.task == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
-                                                                 : core::Task::kSelfLocalization;
+    plan.task = TaskOfCode(wide.task);
   }
   const msg::ViewCommand& tracking = decoupled ? tele : wide;
   if (tracking.has_target) plan.target = tracking.target_id;

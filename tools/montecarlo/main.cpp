@@ -37,9 +37,7 @@ std::map<std::string, double> DutyShares(const Scenario& scenario, const RunResu
   std::map<std::string, double> shares;
   for (const InstantRecord& record : run.instants) {
     for (const CameraRole role : kCameraRoles) {
-      const std::string& camera =
-          role == CameraRole::kWide ? scenario.wide.name : scenario.tele.name;
-      shares[camera + " " + DutyName(record.duties[role])] +=
+      shares[CameraConfigOf(scenario, role).name + " " + DutyName(record.duties[role])] +=
           1.0 / static_cast<double>(run.instants.size());
     }
   }

@@ -231,8 +231,7 @@ void LoadAndCheckSettings(RunSettings& settings) {
   }
   if (settings.calibration_dir.empty()) return;
   for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
-    const core::StereoCameraConfig& camera =
-        role == core::CameraRole::kWide ? settings.scenario.wide : settings.scenario.tele;
+    const core::StereoCameraConfig& camera = core::CameraConfigOf(settings.scenario, role);
     if (camera.model != core::CameraModel::kImage) continue;
     try {
       LoadCalibration(settings.calibration_dir, topics::CameraName(role));

@@ -35,6 +35,8 @@ transport::Qos StatusReaderQos() {
 
 namespace viewplan::services {
 
+std::string ObjectPlannerName(std::uint32_t object) { return "object_" + std::to_string(object); }
+
 std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario) {
   std::vector<ServiceSpec> services = {
       {"world", "viewplan_world", {}},
@@ -47,9 +49,8 @@ std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenari
     services.push_back({"planner/ot", "viewplan_planner", {"--task", "ot"}});
   } else if (strategy == core::Strategy::kS4) {
     services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
-    for (const core::FeatureSpec& feature : scenario.features) {
-      if (feature.kind != core::FeatureKind::kObject || core::ClassifiedStatic(feature)) continue;
-      const std::string task = "object_" + std::to_string(feature.id);
+    for (const std::uint32_t object : core::MovingObjects(scenario)) {
+      const std::string task = ObjectPlannerName(object);
       services.push_back({"planner/" + task, "viewplan_planner", {"--task", task}});
     }
     services.push_back({"assigner", "viewplan_assigner", {}});

@@ -286,6 +286,16 @@ std::vector<core::Observation> ObservationsOf(const msg::StereoMeasurement& meas
   return observations;
 }
 
+std::uint8_t TaskCode(core::Task task) {
+  return task == core::Task::kSelfLocalization ? msg::ViewCommand_Constants::TASK_SL
+                                               : msg::ViewCommand_Constants::TASK_OT;
+}
+
+core::Task TaskOfCode(std::uint8_t code) {
+  return code == msg::ViewCommand_Constants::TASK_OT ? core::Task::kObjectTracking
+                                                     : core::Task::kSelfLocalization;
+}
+
 msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
                            std::optional<core::Task> task, std::optional<std::uint32_t> target,
                            double information_before, double gain, int filter_updates,
@@ -296,11 +306,9 @@ msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewD
   command.instant = static_cast<std::uint32_t>(instant);
   command.pan = direction.pan;
   command.tilt = direction.tilt;
-  const core::Task served =
-      task.value_or(role == core::CameraRole::kWide ? core::Task::kSelfLocalization
-                                                    : core::Task::kObjectTracking);
-  command.task = served == core::Task::kSelfLocalization ? msg::ViewCommand_Constants::TASK_SL
-                                                         : msg::ViewCommand_Constants::TASK_OT;
+  command.task =
+      TaskCode(task.value_or(role == core::CameraRole::kWide ? core::Task::kSelfLocalization
+                                                             : core::Task::kObjectTracking));
   command.has_target = target.has_value();
   command.target_id = target.value_or(0);
   command.information_before = information_before;
@@ -314,12 +322,16 @@ core::ViewDirection DirectionOf(const msg::ViewCommand& command) {
   return {command.pan, command.tilt};
 }
 
+core::CameraDuty DutyOf(const msg::ViewCommand& command) {
+  return {TaskOfCode(command.task),
+          command.has_target ? std::optional<std::uint32_t>(command.target_id) : std::nullopt};
+}
+
 msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time) {
   msg::TaskBid wire;
   wire.header.frame_id = "base_link";
   wire.instant = static_cast<std::uint32_t>(instant);
-  wire.task = bid.duty.task == core::Task::kSelfLocalization ? msg::ViewCommand_Constants::TASK_SL
-                                                             : msg::ViewCommand_Constants::TASK_OT;
+  wire.task = TaskCode(bid.duty.task);
   wire.has_object = bid.duty.object.has_value();
   wire.object_id = bid.duty.object.value_or(0);
   wire.weight = bid.weight;
@@ -345,8 +357,7 @@ core::TaskBid FromBid(const msg::TaskBid& wire) {
                                 " gains: the run has " + std::to_string(cameras) + " cameras");
   }
   core::TaskBid bid;
-  bid.duty.task = wire.task == msg::ViewCommand_Constants::TASK_SL ? core::Task::kSelfLocalization
-                                                                   : core::Task::kObjectTracking;
+  bid.duty.task = TaskOfCode(wire.task);
   if (wire.has_object) bid.duty.object = wire.object_id;
   bid.weight = wire.weight;
   bid.distance = wire.distance;

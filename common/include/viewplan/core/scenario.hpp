@@ -10,6 +10,7 @@
 
 #include "viewplan/core/ekf.hpp"
 #include "viewplan/core/planner.hpp"
+#include "viewplan/core/roles.hpp"
 #include "viewplan/core/stereo_camera.hpp"
 #include "viewplan/core/walking.hpp"
 
@@ -112,6 +113,13 @@ enum class Strategy { kS1, kS2, kS3, kS4 };
 const char* StrategyName(Strategy strategy);
 /// "S1" .. "S4" -> the strategy; throws std::invalid_argument otherwise.
 Strategy ParseStrategy(const std::string& name);
+
+/// The ids of the objects the filters take as moving, in the scenario's order: S4's
+/// tracking tasks (and trackers, and object planners).
+std::vector<std::uint32_t> MovingObjects(const Scenario& scenario);
+
+/// The scenario's configuration of the camera of `role`.
+const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraRole role);
 
 /// Why `strategy` cannot run `scenario`, or nothing: S4 takes no slew limit
 /// (task_bids.hpp).

@@ -59,6 +59,9 @@ struct ServiceSpec {
   std::vector<std::string> arguments;  ///< its own, e.g. {"--name", "wide"}
 };
 
+/// S4's planner instance of moving object `object`: "object_<id>".
+std::string ObjectPlannerName(std::uint32_t object);
+
 /// The services of a run of `strategy` on `scenario`: world, both cameras, estimator, the
 /// planners (sl and ot for S3; the task-decision coordinator for S1/S2; sl and one
 /// "object_<id>" per moving object, with the assignment, for S4) and the recorder.

@@ -57,12 +57,19 @@ msg::StereoMeasurement ToMeasurement(core::CameraRole role, const core::StereoIn
                                      const std::vector<core::Observation>& observations);
 std::vector<core::Observation> ObservationsOf(const msg::StereoMeasurement& measurement);
 
+/// ViewCommand_Constants' TASK_SL or TASK_OT for a task, and back (a code that is neither,
+/// which the sample checks refuse, reads as TASK_SL).
+std::uint8_t TaskCode(core::Task task);
+core::Task TaskOfCode(std::uint8_t code);
+
 /// A planner's command for `instant`.
 msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
                            std::optional<core::Task> task, std::optional<std::uint32_t> target,
                            double information_before, double gain, int filter_updates,
                            double planning_time);
 core::ViewDirection DirectionOf(const msg::ViewCommand& command);
+/// The task and object a command sends its camera to.
+core::CameraDuty DutyOf(const msg::ViewCommand& command);
 
 /// An S4 task planner's bid for `instant` (its cameras in kCameraRoles' order).
 msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time);
