@@ -27,7 +27,7 @@ Scenario Scene(int landmarks, int objects, double resolution_deg) {
 void PlannerDecision(benchmark::State& state, PlannerMode mode) {
   const Scenario scenario = Scene(4, 1, 1.0);
   const Estimator estimator(scenario, Strategy::kS3);
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
   const FilterState& robot = estimator.localization();
   PlanningProblem problem;
   problem.predicted = &robot;
@@ -93,8 +93,8 @@ void BM_EstimatorInstant(benchmark::State& state) {
   World world(scenario, 3);
   world.Advance();
   std::mt19937_64 rng(5);
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
   const ViewDirection wide_view{0.6, -0.3}, tele_view{0.5, -0.1};
   const std::vector<Observation> seen_wide = world.Observe(wide, wide_view, rng);
   const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
@@ -105,8 +105,8 @@ void BM_EstimatorInstant(benchmark::State& state) {
     Estimator estimator(scenario, strategy);
     state.ResumeTiming();
     estimator.Predict(instant);
-    estimator.Correct(CameraRole::kWide, wide_view, seen_wide);
-    estimator.Correct(CameraRole::kTele, tele_view, seen_tele);
+    estimator.Correct(kWideCamera, wide_view, seen_wide);
+    estimator.Correct(kTeleCamera, tele_view, seen_tele);
     benchmark::DoNotOptimize(estimator.localization().mean.data());
   }
   state.counters["observations"] = static_cast<double>(seen_wide.size() + seen_tele.size());

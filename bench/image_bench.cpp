@@ -29,7 +29,8 @@ struct Scene {
 
 core::StereoCameraConfig ImageConfig(const core::Scenario& scenario, bool tele,
                                      double decimate = 1.0, double min_contrast = 40.0) {
-  core::StereoCameraConfig config = tele ? scenario.tele : scenario.wide;
+  core::StereoCameraConfig config =
+      tele ? scenario.cameras[core::kTeleCamera] : scenario.cameras[core::kWideCamera];
   config.model = core::CameraModel::kImage;
   config.image.decimate = decimate;
   config.image.min_contrast = min_contrast;

@@ -43,8 +43,8 @@ WarmState Warm(const Scenario& scenario, int warm) {
                   Estimator(scenario, Strategy::kS3),
                   Estimator(scenario, Strategy::kS1),
                   {}};
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
   std::mt19937_64 rng(5);
   const std::vector<Instant>& schedule = state.world.schedule();
   warm = std::min(warm, static_cast<int>(schedule.size()) - 2);
@@ -56,8 +56,8 @@ WarmState Warm(const Scenario& scenario, int warm) {
     const std::vector<Observation> seen_tele = state.world.Observe(tele, tele_view, rng);
     for (Estimator* estimator : {&state.decoupled, &state.coupled}) {
       estimator->Predict(instant);
-      estimator->Correct(CameraRole::kWide, wide_view, seen_wide);
-      estimator->Correct(CameraRole::kTele, tele_view, seen_tele);
+      estimator->Correct(kWideCamera, wide_view, seen_wide);
+      estimator->Correct(kTeleCamera, tele_view, seen_tele);
     }
   }
   state.next = schedule[static_cast<std::size_t>(warm)];
@@ -103,8 +103,8 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
             }};
   }
   if (part == "s3_estimator") {
-    const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-    const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
+    const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
+    const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
     std::mt19937_64 rng(6);
     const ViewDirection wide_view{0.4, -0.3}, tele_view{-0.3, -0.1};
     World world = state.world;
@@ -117,8 +117,8 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
     return {[&state, estimator] { *estimator = state.decoupled; },
             [estimator, next, seen_wide, seen_tele, wide_view, tele_view] {
               estimator->Predict(next);
-              estimator->Correct(CameraRole::kWide, wide_view, seen_wide);
-              estimator->Correct(CameraRole::kTele, tele_view, seen_tele);
+              estimator->Correct(kWideCamera, wide_view, seen_wide);
+              estimator->Correct(kTeleCamera, tele_view, seen_tele);
             }};
   }
   throw CLI::ValidationError("--part", "unknown part '" + part + "'");

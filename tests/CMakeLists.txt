@@ -221,6 +221,13 @@ add_test(NAME run_S4_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_multi_object.yaml" S4 2 ${domain})
 set_tests_properties(run_S4_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+# ... and with three cameras, one mounted off the head with its own limits, and four
+# people: twelve processes.
+viewplan_test_domain(domain)
+add_test(NAME run_S4_three_cameras_dds_matches_inproc
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" S4 2 ${domain})
+set_tests_properties(run_S4_three_cameras_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 foreach(strategy S1 S2 S3)
   viewplan_test_domain(domain)
   add_test(NAME run_${strategy}_dds_matches_inproc
@@ -288,6 +295,16 @@ if(VIEWPLAN_PEER_BUILD)
     set_tests_properties(run_${strategy}_mixed_vendors_matches_inproc PROPERTIES
       LABELS cross_vendor TIMEOUT 240)
   endforeach()
+  # S4 with three cameras: the shoulder camera, one object's planner and the assignment
+  # from the other vendor's tree.
+  viewplan_test_domain(domain)
+  add_test(NAME run_S4_three_cameras_mixed_vendors_matches_inproc
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+            "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" S4 3 ${domain}
+            --bin-dir-for "camera/shoulder=${peer_bin}" --bin-dir-for "assigner=${peer_bin}"
+            --bin-dir-for "planner/object_101=${peer_bin}")
+  set_tests_properties(run_S4_three_cameras_mixed_vendors_matches_inproc PROPERTIES
+    LABELS cross_vendor TIMEOUT 240)
 endif()
 viewplan_test_domain(domain)
 add_test(NAME run_realtime_counts_deadline_misses

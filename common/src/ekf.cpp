@@ -141,17 +141,20 @@ void PredictObjects(FilterState& state, const ObjectMotionModel& model) {
 Linearization Linearize(const WalkConfig& walk, const View& view, const Pose2& X_WF, Foot support,
                         const Vector3d& p_W) {
   const Vector3d p_WH = HeadInWorld(walk, X_WF, support);
-  const CameraPose X_WC = CameraPoseInWorld(p_WH, X_WF.theta, view.pan, view.tilt);
+  const CameraPose X_WC =
+      CameraPoseInWorld(p_WH, X_WF.theta, view.pan, view.tilt, view.camera->mount_offset);
   const Matrix3d R_CW = X_WC.R_WC.transpose();
   Linearization linearization;
-  linearization.predicted_p_C = R_CW * (p_W - p_WH);
+  linearization.predicted_p_C = R_CW * (p_W - X_WC.p_WC);
   linearization.H_feature = R_CW;
   linearization.H_robot.col(0) = -R_CW.col(0);
   linearization.H_robot.col(1) = -R_CW.col(1);
-  // d/dtheta of R_WC^T (p_W - p_WF - R_z(theta) o) = -R_WC^T S_z (p_W - p_WF).
+  // d/dtheta of R_WC^T (p_W - p_WF - R_z(theta) o) = -R_WC^T S_z (p_W - p_WF), o the
+  // camera's offset from the foot in the body frame (the head's and its mount's): R_WC
+  // turns with theta as R_z(theta) does, so o drops out.
   linearization.H_robot.col(2) = -R_CW * SkewZ() * (p_W - Vector3d(X_WF.x, X_WF.y, 0.0));
   linearization.noise =
-      R_CW * TriangulationCovarianceWorld(*view.camera, p_W - p_WH) * R_CW.transpose();
+      R_CW * TriangulationCovarianceWorld(*view.camera, p_W - X_WC.p_WC) * R_CW.transpose();
   return linearization;
 }
 

@@ -66,10 +66,7 @@ FilterState TrackerOf(const FilterState& joined, std::uint32_t object) {
 // ----------------------------------------------------------------------------- Estimator
 
 Estimator::Estimator(const Scenario& scenario, Strategy strategy)
-    : scenario_(scenario),
-      strategy_(strategy),
-      wide_(MakeIntrinsics(scenario.wide)),
-      tele_(MakeIntrinsics(scenario.tele)) {
+    : scenario_(scenario), strategy_(strategy), cameras_(CameraIntrinsics(scenario)) {
   const FilterConfig& filter = scenario.filter;
   Matrix3d robot = Matrix3d::Zero();
   robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,
@@ -123,14 +120,14 @@ void Estimator::Predict(const Instant& instant) {
   for (FilterState& tracker : object_trackers_) PredictState(tracker, scenario_, instant);
 }
 
-void Estimator::Correct(CameraRole role, const ViewDirection& direction,
+void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
                         const std::vector<Observation>& observations) {
-  const View view{role == CameraRole::kWide ? &wide_ : &tele_, direction.pan, direction.tilt};
+  const View view{&cameras_[camera], direction.pan, direction.tilt};
   if (strategy_ == Strategy::kS4) {
     CorrectEveryTracker(view, observations);
   } else if (!tracker_) {
     Update(localization_, scenario_.walk, view, observations);
-  } else if (role == CameraRole::kWide) {
+  } else if (camera == kWideCamera) {
     // Holds the landmarks and the static objects: what the wide camera sees of them.
     Update(localization_, scenario_.walk, view, observations);
   } else {

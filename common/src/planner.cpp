@@ -32,7 +32,7 @@ double MarginPx(const StereoIntrinsics& camera, double margin_deg, double range)
 
 /// What a view of the problem could observe: each usable feature by each of its cameras
 /// (the first camera's items, then the coupled camera's), with the feature's offset from
-/// the head in the body frame (heading removed).
+/// that camera's centre in the body frame (heading removed).
 struct PlanItems {
   std::vector<SeenFeature> seen;
   std::vector<Vector3d> p_BF;
@@ -52,7 +52,7 @@ PlanItems ItemsOf(const PlanningProblem& problem, double margin_deg) {
       const FeatureSlot& feature = state.features[i];
       if (problem.usable && !problem.usable(feature)) continue;
       items.seen.push_back({static_cast<int>(i), camera});
-      items.p_BF.push_back(R_BW * (state.position(feature) - p_WH));
+      items.p_BF.push_back(R_BW * (state.position(feature) - p_WH) - camera->mount_offset);
       items.margin_px.push_back(MarginPx(*camera, margin_deg, items.p_BF.back().norm()));
     }
   }

@@ -19,15 +19,15 @@ std::pair<const FilterState*, const FeatureSlot*> FindIn(
 
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization, const FilterState& objects,
-                            const Plan& plan, int wide_observations, int tele_observations) {
+                            const Plan& plan, const PerCamera<int>& observations) {
   return RecordInstant(walk, instant, truth, localization, std::vector{&objects}, plan,
-                       wide_observations, tele_observations);
+                       observations);
 }
 
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization,
                             const std::vector<const FilterState*>& object_states, const Plan& plan,
-                            int wide_observations, int tele_observations) {
+                            const PerCamera<int>& observations) {
   InstantRecord record;
   record.instant = instant.index;
   record.step = instant.step;
@@ -63,12 +63,10 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
       record.v_ot = ObjectTrackingMeasure(objects->position_covariance(*slot));
     }
   }
-  record.wide = plan.wide;
-  record.tele = plan.tele;
+  record.directions = plan.directions;
   record.task = plan.task;
   record.duties = DutiesOf(plan);
-  record.wide_observations = wide_observations;
-  record.tele_observations = tele_observations;
+  record.observations = observations;
   record.planner_updates = plan.filter_updates;
   return record;
 }

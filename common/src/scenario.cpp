@@ -1,5 +1,6 @@
 #include "viewplan/core/scenario.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace viewplan::core {
@@ -35,14 +36,59 @@ std::vector<std::uint32_t> MovingObjects(const Scenario& scenario) {
   return moving;
 }
 
-const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraRole role) {
-  return role == CameraRole::kWide ? scenario.wide : scenario.tele;
+bool ValidCameraName(const std::string& name) {
+  if (name.empty() || name.front() < 'a' || name.front() > 'z') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraIndex camera) {
+  return scenario.cameras.at(camera);
+}
+
+const std::string& CameraName(const Scenario& scenario, CameraIndex camera) {
+  return CameraConfigOf(scenario, camera).name;
+}
+
+std::optional<CameraIndex> CameraNamed(const Scenario& scenario, const std::string& name) {
+  for (const CameraIndex camera : CameraIndices(scenario.cameras.size())) {
+    if (scenario.cameras[camera].name == name) return camera;
+  }
+  return std::nullopt;
+}
+
+ViewGrid CameraGrid(const Scenario& scenario, CameraIndex camera) {
+  const PanTiltLimits& limits = CameraConfigOf(scenario, camera).limits;
+  ViewGrid grid = scenario.grid;
+  grid.pan_min_deg = limits.pan_min_deg.value_or(grid.pan_min_deg);
+  grid.pan_max_deg = limits.pan_max_deg.value_or(grid.pan_max_deg);
+  grid.tilt_min_deg = limits.tilt_min_deg.value_or(grid.tilt_min_deg);
+  grid.tilt_max_deg = limits.tilt_max_deg.value_or(grid.tilt_max_deg);
+  if (limits.max_slew_deg) grid.max_slew_deg = limits.max_slew_deg;
+  return grid;
+}
+
+PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario) {
+  return PerCamera<StereoIntrinsics>::Made(scenario.cameras.size(), [&](CameraIndex camera) {
+    return MakeIntrinsics(CameraConfigOf(scenario, camera));
+  });
 }
 
 std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy) {
-  if (strategy == Strategy::kS4 && scenario.grid.max_slew_deg) {
-    return "S4 plans each task from its own last bid and takes no slew limit "
-           "(planner.max_slew_deg is set)";
+  if (strategy != Strategy::kS4 && scenario.cameras.size() != 2) {
+    return std::string(StrategyName(strategy)) +
+           " takes the paper's two cameras (wide and tele); "
+           "the scenario has " +
+           std::to_string(scenario.cameras.size()) + ": only S4 takes more";
+  }
+  if (strategy != Strategy::kS4) return std::nullopt;
+  for (const CameraIndex camera : CameraIndices(scenario.cameras.size())) {
+    if (CameraGrid(scenario, camera).max_slew_deg) {
+      return "S4 plans each task from its own last bid and takes no slew limit (planner."
+             "max_slew_deg or cameras." +
+             scenario.cameras[camera].name + ".max_slew_deg is set)";
+    }
   }
   return std::nullopt;
 }

@@ -78,6 +78,21 @@ void ReadCameraModel(MapReader& reader, StereoCameraConfig& camera, const std::s
   }
 }
 
+// A camera's own pan/tilt range and slew limit, with the planner's key names.
+void ReadCameraLimits(MapReader& reader, PanTiltLimits& limits) {
+  if (reader.Has("pan_deg")) {
+    std::tie(limits.pan_min_deg, limits.pan_max_deg) =
+        reader.Interval("pan_deg", {0.0, 0.0}, -180.0, 180.0);
+  }
+  if (reader.Has("tilt_deg")) {
+    std::tie(limits.tilt_min_deg, limits.tilt_max_deg) =
+        reader.Interval("tilt_deg", {0.0, 0.0}, -90.0, 90.0);
+  }
+  if (reader.Has("max_slew_deg")) {
+    limits.max_slew_deg = reader.Number("max_slew_deg", 0.0, 0.0, 360.0, false);
+  }
+}
+
 void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string& source) {
   camera.aperture_deg = reader.Number("aperture_deg", camera.aperture_deg, 0.0, 180.0, false);
   const bool has_lens = reader.Has("focal_length") || reader.Has("pixel_pitch");
@@ -96,6 +111,8 @@ void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string
   camera.baseline = reader.Number("baseline", camera.baseline, 0.0, 100.0, false);
   camera.pixel_sigma = reader.Number("pixel_sigma", camera.pixel_sigma, 0.0, 1e4, false);
   camera.min_depth = reader.Number("min_depth", camera.min_depth, 0.0, 1e3);
+  camera.mount_offset = reader.Vector("mount_offset", camera.mount_offset, 10.0);
+  ReadCameraLimits(reader, camera.limits);
   ReadCameraModel(reader, camera, source);
   reader.RejectUnknownKeys();
   try {
@@ -103,6 +120,32 @@ void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string
   } catch (const std::invalid_argument& error) {
     // "cameras.wide: camera 'wide': focal_length and pixel_pitch go together"
     throw ScenarioError(source + ": " + reader.path() + ": " + error.what());
+  }
+}
+
+// The paper's wide and tele cameras come first, changed by their entries; every other
+// entry adds a camera, in the file's order, which must give its sizing.
+void ReadCameras(MapReader& cameras, std::vector<StereoCameraConfig>& configs,
+                 const std::string& source) {
+  for (const std::string& name : cameras.Keys()) {
+    const bool paper = name == "wide" || name == "tele";
+    if (!paper) {
+      if (!ValidCameraName(name)) {
+        cameras.Fail(cameras.Path(name), cameras.Child(name),
+                     "a camera's name is a lower-case letter, then lower-case letters, digits "
+                     "or '_' (it names topics, processes and ROS frames)");
+      }
+      if (configs.size() == kMaxCameras) {
+        cameras.Fail(cameras.Path(name), cameras.Child(name),
+                     "at most " + std::to_string(kMaxCameras) + " cameras");
+      }
+      configs.push_back(StereoCameraConfig{});  // no sizing: the entry must give it
+      configs.back().name = name;
+    }
+    StereoCameraConfig& camera =
+        paper ? configs[name == "wide" ? kWideCamera : kTeleCamera] : configs.back();
+    MapReader reader(cameras.Child(name), cameras.Path(name), source);
+    ReadCamera(reader, camera, source);
   }
 }
 
@@ -226,15 +269,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   }
   if (top.Has("cameras")) {
     MapReader cameras(top.Child("cameras"), "cameras", source);
-    if (cameras.Has("wide")) {
-      MapReader wide(cameras.Child("wide"), "cameras.wide", source);
-      ReadCamera(wide, scenario.wide, source);
-    }
-    if (cameras.Has("tele")) {
-      MapReader tele(cameras.Child("tele"), "cameras.tele", source);
-      ReadCamera(tele, scenario.tele, source);
-    }
-    cameras.RejectUnknownKeys();
+    ReadCameras(cameras, scenario.cameras, source);
   }
   std::set<std::uint32_t> ids;
   ReadFeatures(top, "landmarks", FeatureKind::kLandmark, source, scenario.features, ids);

@@ -7,19 +7,16 @@
 namespace viewplan::core {
 
 CameraObserver GeometricObserver(const Scenario& scenario) {
-  for (const StereoCameraConfig* camera : {&scenario.wide, &scenario.tele}) {
-    if (camera->model != CameraModel::kGeometric) {
-      throw std::invalid_argument("cameras." + camera->name +
-                                  ".model: " + CameraModelName(camera->model) +
+  for (const StereoCameraConfig& camera : scenario.cameras) {
+    if (camera.model != CameraModel::kGeometric) {
+      throw std::invalid_argument("cameras." + camera.name +
+                                  ".model: " + CameraModelName(camera.model) +
                                   " is not the geometric model (imaging::ObserverFor has it)");
     }
   }
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-  const StereoIntrinsics tele = MakeIntrinsics(scenario.tele);
-  return [wide, tele](CameraRole role, const Truth& truth, const ViewDirection& direction,
-                      std::mt19937_64& rng) {
-    return Observe(truth, role == CameraRole::kWide ? wide : tele, direction, rng);
-  };
+  return [cameras = CameraIntrinsics(scenario)](
+             CameraIndex camera, const Truth& truth, const ViewDirection& direction,
+             std::mt19937_64& rng) { return Observe(truth, cameras[camera], direction, rng); };
 }
 
 RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
@@ -28,26 +25,32 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
   World world(scenario, seed);
   Estimator estimator(scenario, strategy);
   ViewPlanner planner(scenario, strategy);
-  std::mt19937_64 wide_rng(StreamSeed(seed, kWideCameraStream));
-  std::mt19937_64 tele_rng(StreamSeed(seed, kTeleCameraStream));
+  const std::size_t count = scenario.cameras.size();
+  auto rngs = PerCamera<std::mt19937_64>::Made(count, [&](CameraIndex camera) {
+    return std::mt19937_64(StreamSeed(seed, CameraStream(camera)));
+  });
   const WalkConfig& walk = scenario.walk;
 
   RunResult result;
   const std::vector<Instant>& schedule = world.schedule();
-  Plan plan = planner.PlanFor(estimator, schedule.front(), Plan{});
+  Plan plan = planner.PlanFor(estimator, schedule.front(), Plan(count));
   for (const Instant& instant : schedule) {
     world.Advance();
     estimator.Predict(instant);
-    const std::vector<Observation> seen_wide =
-        cameras(CameraRole::kWide, world.truth(), plan.wide, wide_rng);
-    const std::vector<Observation> seen_tele =
-        cameras(CameraRole::kTele, world.truth(), plan.tele, tele_rng);
-    estimator.Correct(CameraRole::kWide, plan.wide, seen_wide);
-    estimator.Correct(CameraRole::kTele, plan.tele, seen_tele);
+    // Every camera measures the same truth; then the estimator takes each measurement, in
+    // the cameras' order.
+    PerCamera<std::vector<Observation>> seen(count);
+    PerCamera<int> observations(count);
+    for (const CameraIndex camera : CameraIndices(count)) {
+      seen[camera] = cameras(camera, world.truth(), plan.directions[camera], rngs[camera]);
+      observations[camera] = static_cast<int>(seen[camera].size());
+    }
+    for (const CameraIndex camera : CameraIndices(count)) {
+      estimator.Correct(camera, plan.directions[camera], seen[camera]);
+    }
 
-    result.instants.push_back(RecordInstant(
-        walk, instant, world.truth(), estimator.localization(), estimator.object_states(), plan,
-        static_cast<int>(seen_wide.size()), static_cast<int>(seen_tele.size())));
+    result.instants.push_back(RecordInstant(walk, instant, world.truth(), estimator.localization(),
+                                            estimator.object_states(), plan, observations));
 
     if (instant.index + 1 < static_cast<int>(schedule.size())) {
       plan =

@@ -77,6 +77,7 @@ StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   intrinsics.baseline = config.baseline;
   intrinsics.pixel_sigma = config.pixel_sigma;
   intrinsics.min_depth = config.min_depth;
+  intrinsics.mount_offset = config.mount_offset;
   if (config.model == CameraModel::kImage && config.image.plan_whole_tags) {
     intrinsics.feature_extent = config.image.marker_size / std::numbers::sqrt2;
   }
@@ -103,9 +104,11 @@ StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   return intrinsics;
 }
 
-CameraPose CameraPoseInWorld(const Vector3d& p_WH, double heading, double pan, double tilt) {
+CameraPose CameraPoseInWorld(const Vector3d& p_WH, double heading, double pan, double tilt,
+                             const Vector3d& mount_offset) {
   // Tilt up is a negative rotation about the body's y axis (left).
-  return {p_WH, RotationZ(heading + pan) * RotationY(-tilt) * OpticalInBody()};
+  return {p_WH + RotationZ(heading) * mount_offset,
+          RotationZ(heading + pan) * RotationY(-tilt) * OpticalInBody()};
 }
 
 Vector3d ToCamera(const CameraPose& X_WC, const Vector3d& p_W) {

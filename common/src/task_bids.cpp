@@ -9,33 +9,31 @@ namespace viewplan::core {
 
 namespace {
 
-constexpr int kCameras = static_cast<int>(kCameraRoles.size());
-
-// Every camera plans its own direction for `problem`; then the task's measure after each
-// subset of cameras looks, each in its direction (as S2's joint prediction).
-TaskBid BidWith(PlanningProblem problem, const ViewGrid& grid,
+// Every camera plans its own direction for `problem`, within its own limits; then the
+// task's measure after each subset of cameras looks, each in its direction (as S2's joint
+// prediction).
+TaskBid BidWith(PlanningProblem problem, const Scenario& scenario,
                 const PerCamera<StereoIntrinsics>& cameras,
                 const PerCamera<ViewDirection>& current) {
   TaskBid bid;
-  bid.relative_gains.assign(std::size_t{1} << kCameras, 0.0);
-  for (int c = 0; c < kCameras; ++c) {
-    const CameraRole role = kCameraRoles[static_cast<std::size_t>(c)];
-    problem.camera = &cameras[role];
-    const PlanResult result = PlanView(problem, grid, current[role]);
-    bid.directions[role] = result.direction;
+  bid.directions = PerCamera<ViewDirection>(cameras.size());
+  bid.relative_gains.assign(CameraSet{1} << cameras.size(), 0.0);
+  for (const CameraIndex c : cameras.cameras()) {
+    problem.camera = &cameras[c];
+    const PlanResult result = PlanView(problem, CameraGrid(scenario, c), current[c]);
+    bid.directions[c] = result.direction;
     bid.information_before = result.information_before;
     bid.filter_updates += result.covariance_updates;
-    bid.relative_gains[std::size_t{1} << c] = RelativeGain(result);
+    bid.relative_gains[CameraSet{1} << c] = RelativeGain(result);
   }
   const double before = bid.information_before;
   for (CameraSet set = 1; set < bid.relative_gains.size(); ++set) {
     if (std::popcount(set) < 2 || before <= 0.0) continue;
     std::vector<CameraView> views;
-    for (int c = 0; c < kCameras; ++c) {
-      const CameraRole role = kCameraRoles[static_cast<std::size_t>(c)];
-      if (set & (CameraSet{1} << c)) views.push_back({&cameras[role], bid.directions[role]});
+    for (const CameraIndex c : cameras.cameras()) {
+      if (set & (CameraSet{1} << c)) views.push_back({&cameras[c], bid.directions[c]});
     }
-    const double after = MeasureAfterViews(problem, views, grid.visibility_margin_deg);
+    const double after = MeasureAfterViews(problem, views, scenario.grid.visibility_margin_deg);
     bid.relative_gains[set] = std::max(0.0, (before - after) / before);
   }
   return bid;
@@ -43,18 +41,13 @@ TaskBid BidWith(PlanningProblem problem, const ViewGrid& grid,
 
 }  // namespace
 
-PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario) {
-  return PerCamera<StereoIntrinsics>::Made(
-      [&](CameraRole role) { return MakeIntrinsics(CameraConfigOf(scenario, role)); });
-}
-
 TaskBid BidForSelfLocalization(const Scenario& scenario, const PerCamera<StereoIntrinsics>& cameras,
                                const FilterState& localization, const Instant& next,
                                const PerCamera<ViewDirection>& current) {
   FilterState predicted = localization;
   PredictState(predicted, scenario, next);
   TaskBid bid =
-      BidWith(SelfLocalizationProblem(predicted, scenario.walk), scenario.grid, cameras, current);
+      BidWith(SelfLocalizationProblem(predicted, scenario.walk), scenario, cameras, current);
   bid.duty = {Task::kSelfLocalization, std::nullopt};
   return bid;
 }
@@ -67,7 +60,7 @@ TaskBid BidForObject(const Scenario& scenario, const PerCamera<StereoIntrinsics>
   const RobotPrior predicted_robot = PredictRobot(robot, scenario, next);
   const FeatureSlot& object = predicted.features.front();
   TaskBid bid = BidWith(ObjectTrackingProblem(predicted, scenario.walk, object.id, predicted_robot),
-                        scenario.grid, cameras, current);
+                        scenario, cameras, current);
   bid.duty = {Task::kObjectTracking, object.id};
   const Vector2d head =
       HeadInWorld(scenario.walk, predicted_robot.X_WF, predicted_robot.support).head<2>();
@@ -88,7 +81,7 @@ double ObjectWeight(const AssignmentConfig& config, double distance) {
 
 AssignmentProblem ProblemOf(const std::vector<TaskBid>& bids) {
   AssignmentProblem problem;
-  problem.cameras = kCameras;
+  problem.cameras = bids.empty() ? 0 : static_cast<int>(bids.front().directions.size());
   for (const TaskBid& bid : bids) {
     std::vector<double>& gains = problem.gains.emplace_back(bid.relative_gains);
     for (double& gain : gains) gain *= bid.weight;
@@ -102,18 +95,17 @@ namespace {
 // another object is nearer by more than `hysteresis` [m] (as NearestObjectSelector).
 std::vector<int> S3Wiring(const std::vector<TaskBid>& bids, const std::vector<int>& previous,
                           double hysteresis) {
-  const auto tele = static_cast<std::size_t>(CameraRole::kTele);
   std::size_t nearest = 0;
   for (std::size_t t = 1; t < bids.size(); ++t) {
     if (nearest == 0 || bids[t].distance < bids[nearest].distance) nearest = t;
   }
-  if (previous.size() == kCameraRoles.size() && previous[tele] > 0 &&
-      static_cast<std::size_t>(previous[tele]) < bids.size()) {
-    const auto kept = static_cast<std::size_t>(previous[tele]);
+  if (previous.size() > kTeleCamera && previous[kTeleCamera] > 0 &&
+      static_cast<std::size_t>(previous[kTeleCamera]) < bids.size()) {
+    const auto kept = static_cast<std::size_t>(previous[kTeleCamera]);
     if (bids[nearest].distance >= bids[kept].distance - hysteresis) nearest = kept;
   }
-  std::vector<int> task_of_camera(kCameraRoles.size(), 0);
-  task_of_camera[tele] = static_cast<int>(nearest);
+  std::vector<int> task_of_camera(bids.front().directions.size(), 0);
+  task_of_camera[kTeleCamera] = static_cast<int>(nearest);
   return task_of_camera;
 }
 
@@ -130,12 +122,13 @@ CameraAssignment AssignCameras(const std::vector<TaskBid>& bids, const std::vect
   CameraAssignment assignment;
   assignment.task_of_camera = chosen.task_of_camera;
   assignment.gain = TotalGain(problem, chosen.task_of_camera);
-  for (int c = 0; c < kCameras; ++c) {
-    const CameraRole role = kCameraRoles[static_cast<std::size_t>(c)];
-    const TaskBid& bid =
-        bids[static_cast<std::size_t>(chosen.task_of_camera[static_cast<std::size_t>(c)])];
-    assignment.duties[role] = bid.duty;
-    assignment.directions[role] = bid.directions[role];
+  const std::size_t cameras = static_cast<std::size_t>(problem.cameras);
+  assignment.duties = PerCamera<CameraDuty>(cameras);
+  assignment.directions = PerCamera<ViewDirection>(cameras);
+  for (const CameraIndex c : CameraIndices(cameras)) {
+    const TaskBid& bid = bids[static_cast<std::size_t>(chosen.task_of_camera[c])];
+    assignment.duties[c] = bid.duty;
+    assignment.directions[c] = bid.directions[c];
   }
   return assignment;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <list>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -20,33 +21,36 @@ Vector3d AxisOf(double pan, double tilt) {
 }  // namespace
 
 const GridGeometry& GeometryFor(const ViewGrid& grid) {
-  thread_local ViewGrid cached_grid{};
-  thread_local std::optional<GridGeometry> cached;
+  // The last few grids asked for: each camera of a scenario may have its own limits, and
+  // S4's bids plan every camera in turn. A list, so that an entry stays where it is.
+  constexpr std::size_t kGridsKept = 8;
+  thread_local std::list<std::pair<ViewGrid, GridGeometry>> cached;
   const auto same = [](const ViewGrid& a, const ViewGrid& b) {
     return a.pan_min_deg == b.pan_min_deg && a.pan_max_deg == b.pan_max_deg &&
            a.tilt_min_deg == b.tilt_min_deg && a.tilt_max_deg == b.tilt_max_deg &&
            a.resolution_deg == b.resolution_deg;
   };
-  if (!cached || !same(cached_grid, grid)) {
-    // Shared by every thread (the services of an in-process run plan on their own
-    // threads): a lost increment could give one thread the same number for two grids, and
-    // its cone cache would then answer for the wrong one. Found by the TSan tree.
-    static std::atomic<int> generations{0};
-    GridGeometry geometry;
-    geometry.generation = ++generations;
-    geometry.directions = GridDirections(grid);
-    geometry.tilts = static_cast<int>(
-        std::floor((grid.tilt_max_deg - grid.tilt_min_deg) / grid.resolution_deg + 1e-9) + 1);
-    geometry.pans = static_cast<int>(geometry.directions.size()) / geometry.tilts;
-    geometry.R_CB.reserve(geometry.directions.size());
-    for (const ViewDirection& direction : geometry.directions) {
-      geometry.R_CB.push_back(
-          CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose());
-    }
-    cached = std::move(geometry);
-    cached_grid = grid;
+  for (const auto& [kept_grid, geometry] : cached) {
+    if (same(kept_grid, grid)) return geometry;
   }
-  return *cached;
+  // Shared by every thread (the services of an in-process run plan on their own threads):
+  // a lost increment could give one thread the same number for two grids, and its cone
+  // cache would then answer for the wrong one. Found by the TSan tree.
+  static std::atomic<int> generations{0};
+  GridGeometry geometry;
+  geometry.generation = ++generations;
+  geometry.directions = GridDirections(grid);
+  geometry.tilts = static_cast<int>(
+      std::floor((grid.tilt_max_deg - grid.tilt_min_deg) / grid.resolution_deg + 1e-9) + 1);
+  geometry.pans = static_cast<int>(geometry.directions.size()) / geometry.tilts;
+  geometry.R_CB.reserve(geometry.directions.size());
+  for (const ViewDirection& direction : geometry.directions) {
+    geometry.R_CB.push_back(
+        CameraPoseInWorld(Vector3d::Zero(), 0.0, direction.pan, direction.tilt).R_WC.transpose());
+  }
+  if (cached.size() == kGridsKept) cached.pop_back();
+  cached.emplace_front(grid, std::move(geometry));
+  return cached.front().second;
 }
 
 VisibilityCone ConeOf(const GridGeometry& geometry, const CellRange& range,

@@ -34,8 +34,8 @@ CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, co
   FilterState predicted = localization;
   PredictState(predicted, scenario_, next);
   PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
-  sl.camera = &cameras_[CameraRole::kWide];
-  return CameraPlanOf(PlanView(sl, scenario_.grid, current));
+  sl.camera = &cameras_[kWideCamera];
+  return CameraPlanOf(PlanView(sl, CameraGrid(scenario_, kWideCamera), current));
 }
 
 CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const RobotPrior& robot,
@@ -48,8 +48,8 @@ CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const Rob
       HeadInWorld(scenario_.walk, predicted_robot.X_WF, predicted_robot.support).head<2>());
   if (!target) return {current, 0.0, 0.0, std::nullopt, 0};
   PlanningProblem ot = ObjectTrackingProblem(predicted, scenario_.walk, *target, predicted_robot);
-  ot.camera = &cameras_[CameraRole::kTele];
-  CameraPlan plan = CameraPlanOf(PlanView(ot, scenario_.grid, current));
+  ot.camera = &cameras_[kTeleCamera];
+  CameraPlan plan = CameraPlanOf(PlanView(ot, CameraGrid(scenario_, kTeleCamera), current));
   plan.target = target;
   return plan;
 }
@@ -60,19 +60,21 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   const WalkConfig& walk = scenario_.walk;
   const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);
 
-  Plan plan;
+  Plan plan(cameras_.size());
   plan.target = selector_.Select(predicted,
                                  HeadInWorld(walk, predicted.robot(), predicted.support).head<2>());
   std::optional<PlanningProblem> ot;
   if (plan.target) ot = ObjectTrackingProblem(predicted, walk, *plan.target, std::nullopt);
-  const ViewGrid& grid = scenario_.grid;
-  const StereoIntrinsics& wide_camera = cameras_[CameraRole::kWide];
-  const StereoIntrinsics& tele_camera = cameras_[CameraRole::kTele];
-  const auto plan_with = [&](PlanningProblem problem, const StereoIntrinsics& camera,
-                             const StereoIntrinsics* coupled, const ViewDirection& from) {
-    problem.camera = &camera;
-    problem.coupled_camera = coupled;
-    const PlanResult result = PlanView(problem, grid, from);
+  const StereoIntrinsics& wide_camera = cameras_[kWideCamera];
+  const StereoIntrinsics& tele_camera = cameras_[kTeleCamera];
+  const ViewDirection& current_wide = current.directions[kWideCamera];
+  const ViewDirection& current_tele = current.directions[kTeleCamera];
+  // S1's coupled cameras turn as the wide one does, within its limits.
+  const auto plan_with = [&](PlanningProblem problem, CameraIndex camera, bool coupled,
+                             const ViewDirection& from) {
+    problem.camera = &cameras_[camera];
+    problem.coupled_camera = coupled ? &tele_camera : nullptr;
+    const PlanResult result = PlanView(problem, CameraGrid(scenario_, camera), from);
     plan.filter_updates += result.covariance_updates;
     return result;
   };
@@ -86,22 +88,23 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
   };
   if (strategy_ == Strategy::kS1) {
     // Rigidly coupled: one direction, planned with both cameras' measurements.
-    const PlanResult for_sl = plan_with(sl, wide_camera, &tele_camera, current.wide);
+    const PlanResult for_sl = plan_with(sl, kWideCamera, true, current_wide);
     std::optional<PlanResult> for_ot;
-    if (ot) for_ot = plan_with(*ot, wide_camera, &tele_camera, current.wide);
+    if (ot) for_ot = plan_with(*ot, kWideCamera, true, current_wide);
     plan.sl_gain = for_sl.gain;
     plan.ot_gain = for_ot ? for_ot->gain : 0.0;
     plan.task = decide(RelativeGain(for_sl), for_ot ? RelativeGain(*for_ot) : 0.0);
-    plan.wide = plan.task == Task::kObjectTracking ? for_ot->direction : for_sl.direction;
-    plan.tele = plan.wide;
+    plan.directions[kWideCamera] =
+        plan.task == Task::kObjectTracking ? for_ot->direction : for_sl.direction;
+    plan.directions[kTeleCamera] = plan.directions[kWideCamera];
   } else {
     // S2: each camera plans its own direction for the task of the instant.
     const auto both_for = [&](const PlanningProblem& problem) {
-      const PlanResult wide = plan_with(problem, wide_camera, nullptr, current.wide);
-      const PlanResult tele = plan_with(problem, tele_camera, nullptr, current.tele);
+      const PlanResult wide = plan_with(problem, kWideCamera, false, current_wide);
+      const PlanResult tele = plan_with(problem, kTeleCamera, false, current_tele);
       const double after = MeasureAfterViews(
           problem, {{&wide_camera, wide.direction}, {&tele_camera, tele.direction}},
-          grid.visibility_margin_deg);
+          scenario_.grid.visibility_margin_deg);
       const double before = wide.information_before;
       return std::tuple{wide.direction, tele.direction, before - after,
                         before > 0.0 ? (before - after) / before : 0.0};
@@ -113,8 +116,8 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
     if (ot) std::tie(ot_wide, ot_tele, plan.ot_gain, ot_relative) = both_for(*ot);
     plan.task = decide(sl_relative, ot_relative);
     const bool tracking = plan.task == Task::kObjectTracking;
-    plan.wide = tracking ? ot_wide : sl_wide;
-    plan.tele = tracking ? ot_tele : sl_tele;
+    plan.directions[kWideCamera] = tracking ? ot_wide : sl_wide;
+    plan.directions[kTeleCamera] = tracking ? ot_tele : sl_tele;
   }
   ++decisions_;
   return plan;
@@ -123,7 +126,9 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
 Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next) {
   // Each task plans from its own last bid (task_bids.hpp): its planner knows nothing else.
   const std::size_t tasks = 1 + estimator.object_trackers().size();
-  if (bid_directions_.size() != tasks) bid_directions_.assign(tasks, PerCamera<ViewDirection>{});
+  if (bid_directions_.size() != tasks) {
+    bid_directions_.assign(tasks, PerCamera<ViewDirection>(cameras_.size()));
+  }
   std::vector<TaskBid> bids{BidForSelfLocalization(scenario_, cameras_, estimator.localization(),
                                                    next, bid_directions_[0])};
   for (std::size_t t = 1; t < tasks; ++t) {
@@ -134,8 +139,7 @@ Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next) 
   const CameraAssignment assigned = AssignCameras(bids, assignment_, scenario_);
   assignment_ = assigned.task_of_camera;
   Plan plan;
-  plan.wide = assigned.directions[CameraRole::kWide];
-  plan.tele = assigned.directions[CameraRole::kTele];
+  plan.directions = assigned.directions;
   plan.duties = assigned.duties;
   for (const TaskBid& bid : bids) plan.filter_updates += bid.filter_updates;
   return plan;
@@ -143,14 +147,14 @@ Plan ViewPlanner::PlanAssigned(const Estimator& estimator, const Instant& next) 
 
 PerCamera<CameraDuty> DutiesOf(const Plan& plan) {
   if (plan.duties) return *plan.duties;
-  PerCamera<CameraDuty> duties;
+  PerCamera<CameraDuty> duties(plan.directions.size());
   if (plan.task) {
     const CameraDuty both{*plan.task,
                           *plan.task == Task::kObjectTracking ? plan.target : std::nullopt};
-    duties[CameraRole::kWide] = both;
-    duties[CameraRole::kTele] = both;
+    duties[kWideCamera] = both;
+    duties[kTeleCamera] = both;
   } else {
-    duties[CameraRole::kTele] = {Task::kObjectTracking, plan.target};
+    duties[kTeleCamera] = {Task::kObjectTracking, plan.target};
   }
   return duties;
 }
@@ -159,13 +163,14 @@ Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const
   if (strategy_ == Strategy::kS4) return PlanAssigned(estimator, next);
   if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
   // Each planner alone, with its own criterion (eqs. 2 and 4).
-  const CameraPlan wide = PlanSelfLocalization(estimator.localization(), next, current.wide);
-  const CameraPlan tele =
-      PlanObjectTracking(*estimator.tracker(), estimator.robot(), next, current.tele);
-  Plan plan;
-  plan.wide = wide.direction;
+  const CameraPlan wide =
+      PlanSelfLocalization(estimator.localization(), next, current.directions[kWideCamera]);
+  const CameraPlan tele = PlanObjectTracking(*estimator.tracker(), estimator.robot(), next,
+                                             current.directions[kTeleCamera]);
+  Plan plan(cameras_.size());
+  plan.directions[kWideCamera] = wide.direction;
   plan.sl_gain = wide.gain;
-  plan.tele = tele.direction;
+  plan.directions[kTeleCamera] = tele.direction;
   plan.ot_gain = tele.gain;
   plan.target = tele.target;
   plan.filter_updates = wide.filter_updates + tele.filter_updates;

@@ -52,8 +52,8 @@ std::vector<Observation> World::Observe(const StereoIntrinsics& camera,
 
 std::vector<Observation> Observe(const Truth& truth, const StereoIntrinsics& camera,
                                  const ViewDirection& direction, std::mt19937_64& rng) {
-  const CameraPose X_WC =
-      CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  const CameraPose X_WC = CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan,
+                                            direction.tilt, camera.mount_offset);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::vector<Observation> observations;
   for (const TrueFeature& feature : truth.features) {

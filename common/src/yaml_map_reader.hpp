@@ -107,6 +107,13 @@ class YamlMapReader {
     return {low, high};
   }
 
+  /// The map's keys, in the file's order (none read by this).
+  std::vector<std::string> Keys() const {
+    std::vector<std::string> keys;
+    for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+    return keys;
+  }
+
   /// Throws for every key that was not read.
   void RejectUnknownKeys() const {
     for (const auto& entry : node_) {

@@ -56,7 +56,8 @@ std::array<cv::Vec3d, 2> ImageCamera::EyeOffsets() const {
 ImageCamera::Scene ImageCamera::SceneAt(const core::Truth& truth,
                                         const core::ViewDirection& direction) const {
   Scene scene;
-  scene.X_WC = core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  scene.X_WC = core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt,
+                                       intrinsics_.mount_offset);
   scene.markers = MarkersFacing(truth, scene.X_WC);
   return scene;
 }

@@ -1,5 +1,6 @@
 #include "viewplan/imaging/observer.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "viewplan/imaging/image_camera.hpp"
@@ -11,13 +12,13 @@ namespace {
 core::CameraObserver OneCamera(const core::StereoCameraConfig& config) {
   if (config.model == core::CameraModel::kImage) {
     auto camera = std::make_shared<const ImageCamera>(config);
-    return [camera](core::CameraRole, const core::Truth& truth,
+    return [camera](core::CameraIndex, const core::Truth& truth,
                     const core::ViewDirection& direction, std::mt19937_64& rng) {
       return camera->Observe(truth, direction, rng).observations;
     };
   }
   const core::StereoIntrinsics intrinsics = core::MakeIntrinsics(config);
-  return [intrinsics](core::CameraRole, const core::Truth& truth,
+  return [intrinsics](core::CameraIndex, const core::Truth& truth,
                       const core::ViewDirection& direction, std::mt19937_64& rng) {
     return core::Observe(truth, intrinsics, direction, rng);
   };
@@ -26,17 +27,18 @@ core::CameraObserver OneCamera(const core::StereoCameraConfig& config) {
 }  // namespace
 
 core::CameraObserver ObserverFor(const core::Scenario& scenario) {
-  if (scenario.wide.model == core::CameraModel::kImage ||
-      scenario.tele.model == core::CameraModel::kImage) {
+  const auto image_model = [](const core::StereoCameraConfig& camera) {
+    return camera.model == core::CameraModel::kImage;
+  };
+  if (std::any_of(scenario.cameras.begin(), scenario.cameras.end(), image_model)) {
     CheckMarkerIds(scenario.features);
   }
-  core::CameraObserver wide = OneCamera(scenario.wide);
-  core::CameraObserver tele = OneCamera(scenario.tele);
-  return [wide, tele](core::CameraRole role, const core::Truth& truth,
-                      const core::ViewDirection& direction, std::mt19937_64& rng) {
-    return role == core::CameraRole::kWide ? wide(role, truth, direction, rng)
-                                           : tele(role, truth, direction, rng);
-  };
+  auto cameras = core::PerCamera<core::CameraObserver>::Made(
+      scenario.cameras.size(),
+      [&](core::CameraIndex camera) { return OneCamera(scenario.cameras[camera]); });
+  return [cameras](core::CameraIndex camera, const core::Truth& truth,
+                   const core::ViewDirection& direction,
+                   std::mt19937_64& rng) { return cameras[camera](camera, truth, direction, rng); };
 }
 
 }  // namespace viewplan::imaging

@@ -30,9 +30,11 @@ AssignerService::AssignerService(transport::Participant& participant, const RunS
       tasks_(TasksOf(settings.scenario)),
       instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
       command_writers_(core::PerCamera<transport::Writer<msg::ViewCommand>>::Made(
-          [&participant](core::CameraRole role) {
-            return participant.CreateWriter<msg::ViewCommand>(topics::CameraCommand(role),
-                                                              topics::LockstepQos());
+          settings.scenario.cameras.size(),
+          [&](core::CameraIndex camera) {
+            return participant.CreateWriter<msg::ViewCommand>(
+                topics::CameraCommand(core::CameraName(settings.scenario, camera)),
+                topics::LockstepQos());
           })),
       bid_reader_(
           participant.CreateReader<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos(),
@@ -91,7 +93,7 @@ void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wir
   int filter_updates = 0;
   double planning_time = 0.0;
   for (const auto& bid : wire) {
-    bids.push_back(FromBid(*bid));  // checked in OnBid
+    bids.push_back(FromBid(settings_.scenario, *bid));  // checked in OnBid
     filter_updates += bids.back().filter_updates;
     planning_time += bid->planning_time;
   }
@@ -102,14 +104,14 @@ void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wir
   const auto stamp = StampFor(settings_, next_instant_);
   // Every command carries the instant's whole planning cost: the bids' and the assignment's
   // (the recorder counts it once, as S1/S2's coordinator's).
-  for (std::size_t c = 0; c < core::kCameraRoles.size(); ++c) {
-    const core::CameraRole role = core::kCameraRoles[c];
-    const core::TaskBid& bid = bids[static_cast<std::size_t>(assigned.task_of_camera[c])];
+  for (const core::CameraIndex camera : command_writers_.cameras()) {
+    const core::TaskBid& bid = bids[static_cast<std::size_t>(assigned.task_of_camera[camera])];
     msg::ViewCommand command =
-        ToCommand(role, next_instant_, assigned.directions[role], bid.duty.task, bid.duty.object,
-                  bid.information_before, assigned.gain, filter_updates, planning_time + elapsed);
+        ToCommand(settings_.scenario, camera, next_instant_, assigned.directions[camera],
+                  bid.duty.task, bid.duty.object, bid.information_before, assigned.gain,
+                  filter_updates, planning_time + elapsed);
     command.header.stamp = stamp;
-    command_writers_[role].Write(command);
+    command_writers_[camera].Write(command);
   }
   timing_.Computed(static_cast<std::uint32_t>(next_instant_), elapsed);
 }

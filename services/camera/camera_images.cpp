@@ -40,14 +40,14 @@ CompressedImage CompressedImageOf(const std::vector<std::uint8_t>& png, const st
 
 }  // namespace ros
 
-std::string ImageDumpPath(const std::string& dir, core::CameraRole role, int instant, bool left) {
-  return dir + "/" + topics::CameraName(role) + "-" + std::to_string(instant) +
-         (left ? "-left.png" : "-right.png");
+std::string ImageDumpPath(const std::string& dir, const std::string& camera, int instant,
+                          bool left) {
+  return dir + "/" + camera + "-" + std::to_string(instant) + (left ? "-left.png" : "-right.png");
 }
 
 CameraImages::CameraImages(transport::Participant& participant, const RunSettings& settings,
-                           core::CameraRole role)
-    : role_(role), dump_dir_(settings.image_dump_dir) {
+                           const std::string& camera)
+    : camera_(camera), dump_dir_(settings.image_dump_dir) {
   if (!dump_dir_.empty()) {
     std::error_code error;
     std::filesystem::create_directories(dump_dir_, error);
@@ -60,11 +60,11 @@ CameraImages::CameraImages(transport::Participant& participant, const RunSetting
   for (const bool left : {true, false}) {
     const int eye = left ? 0 : 1;
     if (settings.ros_images == RosImages::kRaw) {
-      raw_[eye].emplace(participant.CreateWriter<ros::Image>(ros::ImageTopic(ns, role, left, false),
-                                                             ros::SensorDataQos()));
+      raw_[eye].emplace(participant.CreateWriter<ros::Image>(
+          ros::ImageTopic(ns, camera, left, false), ros::SensorDataQos()));
     } else if (settings.ros_images == RosImages::kCompressed) {
       compressed_[eye].emplace(participant.CreateWriter<ros::CompressedImage>(
-          ros::ImageTopic(ns, role, left, true), ros::SensorDataQos()));
+          ros::ImageTopic(ns, camera, left, true), ros::SensorDataQos()));
     }
   }
 }
@@ -74,7 +74,7 @@ void CameraImages::Show(const cv::Mat& left, const cv::Mat& right, int instant,
   for (const bool is_left : {true, false}) {
     const cv::Mat& image = is_left ? left : right;
     const int eye = is_left ? 0 : 1;
-    const std::string frame = ros::EyeOpticalFrame(role_, is_left);
+    const std::string frame = ros::EyeOpticalFrame(camera_, is_left);
     if (raw_[eye]) {
       ros::Image message = ros::ImageOf(image, frame, stamp);
       raw_[eye]->Write(message);
@@ -85,7 +85,7 @@ void CameraImages::Show(const cv::Mat& left, const cv::Mat& right, int instant,
       ros::CompressedImage message = ros::CompressedImageOf(png, frame, stamp);
       compressed_[eye]->Write(message);
     }
-    if (!dump_dir_.empty()) WriteFile(png, ImageDumpPath(dump_dir_, role_, instant, is_left));
+    if (!dump_dir_.empty()) WriteFile(png, ImageDumpPath(dump_dir_, camera_, instant, is_left));
   }
 }
 

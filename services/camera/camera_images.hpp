@@ -27,14 +27,15 @@ CompressedImage CompressedImageOf(const std::vector<std::uint8_t>& png, const st
 }  // namespace ros
 
 /// DIR/<camera>-<instant>-<left|right>.png, e.g. "dump/tele-7-left.png".
-std::string ImageDumpPath(const std::string& dir, core::CameraRole role, int instant, bool left);
+std::string ImageDumpPath(const std::string& dir, const std::string& camera, int instant,
+                          bool left);
 
 class CameraImages {
  public:
   /// Writers for `settings.ros_images` (none: no writer); throws std::runtime_error if
   /// the dump directory cannot be made.
   CameraImages(transport::Participant& participant, const RunSettings& settings,
-               core::CameraRole role);
+               const std::string& camera);
 
   /// Publishes and dumps, as the settings ask, the images of `instant`.
   void Show(const cv::Mat& left, const cv::Mat& right, int instant, const ros::Time& stamp);
@@ -44,7 +45,7 @@ class CameraImages {
   const transport::Writer<ros::CompressedImage>* compressed(bool left) const;
 
  private:
-  core::CameraRole role_;
+  std::string camera_;
   std::string dump_dir_;
   std::optional<transport::Writer<ros::Image>> raw_[2];  // [0] left, [1] right
   std::optional<transport::Writer<ros::CompressedImage>> compressed_[2];

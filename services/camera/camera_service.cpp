@@ -4,8 +4,11 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
+#include "viewplan/services/joined.hpp"
+#include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
@@ -19,22 +22,21 @@ constexpr std::uint32_t kNoCommand = std::numeric_limits<std::uint32_t>::max();
 }  // namespace
 
 CameraService::CameraService(transport::Participant& participant, const RunSettings& settings,
-                             core::CameraRole role)
+                             core::CameraIndex camera)
     : settings_(settings),
       checks_(settings),
-      role_(role),
-      intrinsics_(core::MakeIntrinsics(core::CameraConfigOf(settings.scenario, role))),
-      rng_(core::StreamSeed(settings.seed, role == core::CameraRole::kWide
-                                               ? core::kWideCameraStream
-                                               : core::kTeleCameraStream)),
+      camera_(camera),
+      name_(core::CameraName(settings.scenario, camera)),
+      intrinsics_(core::MakeIntrinsics(core::CameraConfigOf(settings.scenario, camera))),
+      rng_(core::StreamSeed(settings.seed, core::CameraStream(camera))),
       instants_(static_cast<int>(core::Schedule(settings.scenario.walk).size())),
       // The command reader comes first, so that a dispatch round handles the commands that
       // have arrived before the truth they are for.
       command_reader_(participant.CreateReader<msg::ViewCommand>(
-          topics::CameraCommand(role), topics::LockstepQos(),
+          topics::CameraCommand(name_), topics::LockstepQos(),
           [this](const msg::ViewCommand& command) { OnCommand(command); })),
       measurement_writer_(participant.CreateWriter<msg::StereoMeasurement>(
-          topics::CameraMeasurement(role), topics::LockstepQos())),
+          topics::CameraMeasurement(name_), topics::LockstepQos())),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) { OnTruth(truth); })),
@@ -44,35 +46,33 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
       ros_joints_(participant.CreateWriter<ros::JointState>(
           ros::JointStatesTopic(settings.ros_namespace), ros::DefaultQos())),
       ros_left_info_(participant.CreateWriter<ros::CameraInfo>(
-          ros::CameraInfoTopic(settings.ros_namespace, role, true), ros::DefaultQos())),
+          ros::CameraInfoTopic(settings.ros_namespace, name_, true), ros::DefaultQos())),
       ros_right_info_(participant.CreateWriter<ros::CameraInfo>(
-          ros::CameraInfoTopic(settings.ros_namespace, role, false), ros::DefaultQos())),
+          ros::CameraInfoTopic(settings.ros_namespace, name_, false), ros::DefaultQos())),
       ros_markers_(participant.CreateWriter<ros::MarkerArray>(
-          ros::CameraMarkersTopic(settings.ros_namespace, role), ros::DefaultQos())) {
-  const core::StereoCameraConfig& config = core::CameraConfigOf(settings.scenario, role);
+          ros::CameraMarkersTopic(settings.ros_namespace, name_), ros::DefaultQos())) {
+  const core::StereoCameraConfig& config = core::CameraConfigOf(settings.scenario, camera);
   if (config.model == core::CameraModel::kImage) {
     imaging::CheckMarkerIds(settings.scenario.features);
     std::optional<core::StereoCalibration> calibration;
     if (!settings.calibration_dir.empty()) {
-      calibration = LoadCalibration(settings.calibration_dir, topics::CameraName(role));
+      calibration = LoadCalibration(settings.calibration_dir, name_);
     }
     image_camera_ = std::make_unique<const imaging::ImageCamera>(config, calibration);
     calibration_ = image_camera_->calibration();
-    image_source_ = OpenImageSource(settings.camera_source, role);
-    images_.emplace(participant, settings, role);
+    image_source_ = OpenImageSource(settings.camera_source, name_);
+    images_.emplace(participant, settings, name_);
     for (const bool left : {true, false}) {
       if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);
       if (const auto* writer = images_->compressed(left)) WatchRosWriter(*writer);
     }
   } else {
     // The paper's ideal pinhole.
-    const std::string camera = topics::CameraName(role);
-    calibration_ =
-        core::StereoCalibrationOf(intrinsics_, {}, {camera + "_left", camera + "_right"});
+    calibration_ = core::StereoCalibrationOf(intrinsics_, {}, {name_ + "_left", name_ + "_right"});
     if (settings.ros_images != RosImages::kNone || !settings.image_dump_dir.empty() ||
         settings.camera_source.kind != CameraSource::Kind::kRender ||
         !settings.calibration_dir.empty()) {
-      std::cerr << "camera/" << camera
+      std::cerr << "camera/" << name_
                 << ": the geometric model has no images; it publishes, dumps, reads and "
                    "calibrates none\n";
     }
@@ -83,11 +83,11 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
   WatchRosWriter(ros_left_info_);
   WatchRosWriter(ros_right_info_);
   WatchRosWriter(ros_markers_);
-  ros::TFMessage frames = ros::CameraStaticTransforms(role, intrinsics_);
+  ros::TFMessage frames = ros::CameraStaticTransforms(name_, intrinsics_);
   ros_tf_static_.Write(frames);
   if (settings.accept_external_commands) {
     external_commands_.emplace(participant.CreateReader<ros::JointState>(
-        ros::ExternalCommandTopic(settings.ros_namespace, role), ros::DefaultQos(),
+        ros::ExternalCommandTopic(settings.ros_namespace, name_), ros::DefaultQos(),
         [this](const ros::JointState& command) { OnExternalCommand(command); }));
   }
 }
@@ -95,20 +95,20 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
 void CameraService::OnExternalCommand(const ros::JointState& command) {
   // {name: [<cam>_pan, <cam>_tilt], position: [pan, tilt]} in radians, inside the planner's
   // grid; anything else is rejected and counted (ServiceStatus.rejected_samples).
-  const std::string camera = topics::CameraName(role_);
+  const std::string& camera = name_;
   std::optional<double> pan, tilt;
   for (std::size_t i = 0; i < command.name.size() && i < command.position.size(); ++i) {
     if (command.name[i] == camera + "_pan") pan = command.position[i];
     if (command.name[i] == camera + "_tilt") tilt = command.position[i];
   }
-  const core::ViewGrid& grid = settings_.scenario.grid;
+  const core::ViewGrid grid = core::CameraGrid(settings_.scenario, camera_);
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
   const auto inside = [](const std::optional<double>& value, double low, double high) {
     return value && std::isfinite(*value) && *value >= low * kDegree && *value <= high * kDegree;
   };
   if (!inside(pan, grid.pan_min_deg, grid.pan_max_deg) ||
       !inside(tilt, grid.tilt_min_deg, grid.tilt_max_deg)) {
-    Accept(ros::ExternalCommandTopic(settings_.ros_namespace, role_),
+    Accept(ros::ExternalCommandTopic(settings_.ros_namespace, name_),
            "no " + camera + "_pan and " + camera +
                "_tilt inside the head's limits (finite, in radians)");
     return;
@@ -118,8 +118,8 @@ void CameraService::OnExternalCommand(const ros::JointState& command) {
 
 void CameraService::OnCommand(const msg::ViewCommand& command) {
   RecordReceived(TimingEvent::kCommand, command);
-  const std::string topic = topics::CameraCommand(role_);
-  if (!Accept(topic, checks_.Command(command, role_))) return;
+  const std::string topic = topics::CameraCommand(name_);
+  if (!Accept(topic, checks_.Command(command, camera_))) return;
   if (commands_.count(command.instant) > 0) {
     // Real time: a restarted planner may plan an instant its first life had planned.
     if (settings_.mode == Mode::kRealtime) return;
@@ -177,7 +177,7 @@ void CameraService::MeasurePending() {
     const std::vector<core::Observation> seen =
         Observe(static_cast<int>(instant), truth, direction);
     msg::StereoMeasurement measurement = ToMeasurement(
-        role_, intrinsics_, static_cast<int>(instant), direction, command_instant, truth, seen);
+        name_, intrinsics_, static_cast<int>(instant), direction, command_instant, truth, seen);
     measurement.header.stamp = StampFor(settings_, static_cast<int>(instant));
     measurement.external_command = external_.has_value();
     measurement.compute_time =
@@ -222,16 +222,17 @@ void CameraService::Stop() {
 
 void CameraService::PublishForRos(const core::ViewDirection& direction, int instant,
                                   const ros::Time& stamp) {
-  ros::TFMessage transform = ros::CameraTransform(role_, direction, stamp);
+  ros::TFMessage transform =
+      ros::CameraTransform(name_, intrinsics_.mount_offset, direction, stamp);
   ros_tf_.Write(transform);
-  ros::JointState joints = ros::CameraJoints(role_, direction, stamp);
+  ros::JointState joints = ros::CameraJoints(name_, direction, stamp);
   ros_joints_.Write(joints);
-  ros::CameraInfo left = ros::CameraInfoOf(role_, calibration_.left, true, stamp);
+  ros::CameraInfo left = ros::CameraInfoOf(name_, calibration_.left, true, stamp);
   ros_left_info_.Write(left);
-  ros::CameraInfo right = ros::CameraInfoOf(role_, calibration_.right, false, stamp);
+  ros::CameraInfo right = ros::CameraInfoOf(name_, calibration_.right, false, stamp);
   ros_right_info_.Write(right);
   if (images_) images_->Show(left_image_, right_image_, instant, stamp);
-  ros::MarkerArray markers = ros::CameraMarkers(role_, intrinsics_, stamp);
+  ros::MarkerArray markers = ros::CameraMarkers(name_, intrinsics_, stamp);
   ros_markers_.Write(markers);
 }
 
@@ -243,20 +244,25 @@ std::optional<std::string> CameraService::WaitingFor() const {
   if (pending_truth_.count(next) == 0) {
     return std::string(topics::kTruth) + " of instant " + std::to_string(next) + " (from world)";
   }
-  return topics::CameraCommand(role_) + " for instant " + std::to_string(next) +
+  return topics::CameraCommand(name_) + " for instant " + std::to_string(next) +
          " (from its planner)";
 }
 
 namespace {
 
 std::unique_ptr<Service> MakeCamera(const ServiceContext& context) {
-  return std::make_unique<CameraService>(
-      context.participant, context.settings,
-      context.instance == "wide" ? core::CameraRole::kWide : core::CameraRole::kTele);
+  const core::Scenario& scenario = context.settings.scenario;
+  const std::optional<core::CameraIndex> camera = core::CameraNamed(scenario, context.instance);
+  if (!camera) {
+    throw std::invalid_argument("the scenario has no camera '" + context.instance +
+                                "' (it has: " + Joined(ros::CameraNames(scenario)) + ")");
+  }
+  return std::make_unique<CameraService>(context.participant, context.settings, *camera);
 }
 
-// Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"camera", {"wide", "tele"}, MakeCamera};
+// Runs when the executable that links this file starts (service_registry.hpp): one camera
+// process per camera of the scenario.
+const ServiceRegistration kRegistration{"camera", {"<name>"}, MakeCamera};
 
 }  // namespace
 

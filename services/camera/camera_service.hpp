@@ -28,7 +28,7 @@ namespace viewplan::services {
 class CameraService final : public Service {
  public:
   CameraService(transport::Participant& participant, const RunSettings& settings,
-                core::CameraRole role);
+                core::CameraIndex camera);
   bool Finished() const override;
   std::optional<std::string> WaitingFor() const override;
   int last_instant() const override { return last_instant_; }
@@ -49,7 +49,8 @@ class CameraService final : public Service {
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
-  core::CameraRole role_;
+  core::CameraIndex camera_;
+  std::string name_;  // the camera's: its topics, frames and files
   core::StereoIntrinsics intrinsics_;
   std::unique_ptr<const imaging::ImageCamera> image_camera_;  // the image model only
   core::StereoCalibration calibration_;        // what it measures with; published as camera_info

@@ -15,33 +15,34 @@ namespace {
 // DIR/<camera>-<instant>-{left,right}.png, the layout --image-dump writes.
 class PngSequence final : public ImageSource {
  public:
-  PngSequence(std::string dir, core::CameraRole role) : dir_(std::move(dir)), role_(role) {}
+  PngSequence(std::string dir, const std::string& camera) : dir_(std::move(dir)), camera_(camera) {}
   StereoImages Take(int instant) override {
     StereoImages images;
-    images.left = ReadPng(ImageDumpPath(dir_, role_, instant, true));  // left first
-    images.right = ReadPng(ImageDumpPath(dir_, role_, instant, false));
+    images.left = ReadPng(ImageDumpPath(dir_, camera_, instant, true));  // left first
+    images.right = ReadPng(ImageDumpPath(dir_, camera_, instant, false));
     return images;
   }
 
  private:
   std::string dir_;
-  core::CameraRole role_;
+  std::string camera_;
 };
 
 // `path` with every "{camera}" replaced by the camera's name.
-std::string ForCamera(std::string path, core::CameraRole role) {
+std::string ForCamera(std::string path, const std::string& camera) {
   const std::string placeholder = "{camera}";
   for (std::size_t at = path.find(placeholder); at != std::string::npos;
        at = path.find(placeholder, at)) {
-    path.replace(at, placeholder.size(), topics::CameraName(role));
+    path.replace(at, placeholder.size(), camera);
   }
   return path;
 }
 
 }  // namespace
 
-std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, core::CameraRole role) {
-  const std::string path = ForCamera(source.path, role);
+std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source,
+                                             const std::string& camera) {
+  const std::string path = ForCamera(source.path, camera);
   switch (source.kind) {
     case CameraSource::Kind::kRender:
       return nullptr;
@@ -49,7 +50,7 @@ std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, core::C
       if (!std::filesystem::exists(path)) {
         throw std::runtime_error("video:" + path + ": no such directory or file");
       }
-      if (std::filesystem::is_directory(path)) return std::make_unique<PngSequence>(path, role);
+      if (std::filesystem::is_directory(path)) return std::make_unique<PngSequence>(path, camera);
       return OpenVideoCapture(path, VideoCaptureKind::kFile);
     case CameraSource::Kind::kDevice:
       return OpenVideoCapture(path, VideoCaptureKind::kDevice);

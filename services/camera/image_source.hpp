@@ -13,11 +13,11 @@
 
 namespace viewplan::services {
 
-/// The source `source` names for the camera `role`; nullptr for "render". In a path,
+/// The source `source` names for the camera `camera`; nullptr for "render". In a path,
 /// "{camera}" stands for the camera's name (video:/data/{camera}.mkv). Throws
 /// std::invalid_argument for a video file or device in a build without them
 /// (VIEWPLAN_VIDEOIO=OFF, as the container image is), std::runtime_error when it cannot be
 /// opened.
-std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, core::CameraRole role);
+std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, const std::string& camera);
 
 }  // namespace viewplan::services

@@ -17,12 +17,13 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       estimator_(settings.scenario, settings.strategy),
       schedule_(core::Schedule(settings.scenario.walk)),
       instants_(static_cast<int>(schedule_.size())),
+      measurements_(settings.scenario.cameras.size()),
       tick_reader_(participant.CreateReader<msg::Tick>(
           topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); })),
       measurement_readers_(CameraReaders<msg::StereoMeasurement>(
-          participant, topics::CameraMeasurement, topics::LockstepQos(),
-          [this](core::CameraRole role, const msg::StereoMeasurement& measurement) {
-            OnMeasurement(role, measurement);
+          participant, settings.scenario, topics::CameraMeasurement, topics::LockstepQos(),
+          [this](core::CameraIndex camera, const msg::StereoMeasurement& measurement) {
+            OnMeasurement(camera, measurement);
           })),
       ros_pose_(participant.CreateWriter<ros::PoseWithCovarianceStamped>(
           ros::PoseTopic(settings.ros_namespace), ros::DefaultQos())),
@@ -106,20 +107,20 @@ void EstimatorService::OnTick(const msg::Tick& tick) {
   EstimatePending();
 }
 
-void EstimatorService::OnMeasurement(core::CameraRole role,
+void EstimatorService::OnMeasurement(core::CameraIndex camera,
                                      const msg::StereoMeasurement& measurement) {
   RecordReceived(TimingEvent::kMeasurement, measurement);
-  const std::string topic = topics::CameraMeasurement(role);
-  auto& pending = measurements_[role];
-  if (!Accept(topic, checks_.Measurement(measurement, role))) return;
+  const std::string topic = topics::CameraMeasurement(core::CameraName(settings_.scenario, camera));
+  auto& pending = measurements_[camera];
+  if (!Accept(topic, checks_.Measurement(measurement, camera))) return;
   if (!IsNew(topic, measurement.instant, pending)) return;
   pending[measurement.instant] = measurement;
   EstimatePending();
 }
 
 void EstimatorService::EstimatePending(bool overdue) {
-  // Instant k: the prediction of its tick, then the wide camera's and the tele camera's
-  // measurements, always in this order (as Simulate does).
+  // Instant k: the prediction of its tick, then each camera's measurement in the cameras'
+  // order (the paper's: wide, then tele), always in this order (as Simulate does).
   while (next_instant_ < instants_) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
@@ -136,11 +137,11 @@ void EstimatorService::EstimatePending(bool overdue) {
                    "walk's schedule, as is every other instant whose tick is lost\n";
     }
     estimator_.Predict(lost ? schedule_[k] : FromTick(tick->second));
-    for (const core::CameraRole role : core::kCameraRoles) {
-      auto& pending = measurements_[role];
+    for (const core::CameraIndex camera : measurements_.cameras()) {
+      auto& pending = measurements_[camera];
       const auto measurement = pending.find(k);
       if (measurement == pending.end()) continue;  // real time: that camera is down or late
-      estimator_.Correct(role, {measurement->second.pan, measurement->second.tilt},
+      estimator_.Correct(camera, {measurement->second.pan, measurement->second.tilt},
                          ObservationsOf(measurement->second));
       pending.erase(measurement);
     }
@@ -200,9 +201,10 @@ std::optional<std::string> EstimatorService::WaitingFor() const {
     missing += what;
   };
   if (ticks_.count(k) == 0) add(std::string(topics::kTick) + " (from world)");
-  for (const core::CameraRole role : core::kCameraRoles) {
-    if (measurements_[role].count(k) == 0) {
-      add(topics::CameraMeasurement(role) + " (from camera/" + topics::CameraName(role) + ")");
+  for (const core::CameraIndex camera : measurements_.cameras()) {
+    if (measurements_[camera].count(k) == 0) {
+      const std::string& name = core::CameraName(settings_.scenario, camera);
+      add(topics::CameraMeasurement(name) + " (from camera/" + name + ")");
     }
   }
   return missing + " of instant " + std::to_string(k);

@@ -38,7 +38,7 @@ class EstimatorService final : public Service {
 
  private:
   void OnTick(const msg::Tick& tick);
-  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  void OnMeasurement(core::CameraIndex camera, const msg::StereoMeasurement& measurement);
   /// Whether a sample of `instant` is not one it has (or has used) already; counts it if not.
   template <class Message>
   bool IsNew(const std::string& topic, std::uint32_t instant,

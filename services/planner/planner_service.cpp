@@ -107,7 +107,10 @@ PlannerService::PlannerService(transport::Participant& participant, const RunSet
       object_(object),
       planner_(settings.scenario, settings.strategy),
       schedule_(core::Schedule(settings.scenario.walk)),
+      current_(settings.scenario.cameras.size()),
+      command_writers_(settings.scenario.cameras.size()),
       cameras_(core::CameraIntrinsics(settings.scenario)),
+      last_bid_(settings.scenario.cameras.size()),
       estimate_topic_(EstimateTopicOf(task)),
       estimate_reader_(participant.CreateReader<msg::Estimate>(
           estimate_topic_, topics::LockstepQos(PartitionsOf(task)),
@@ -117,12 +120,13 @@ PlannerService::PlannerService(transport::Participant& participant, const RunSet
         participant.CreateWriter<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos()));
     return;  // the assignment commands the cameras
   }
-  for (const core::CameraRole role : core::kCameraRoles) {
-    const bool commands = role == core::CameraRole::kWide ? task != PlannerTask::kObjectTracking
-                                                          : task != PlannerTask::kSelfLocalization;
+  for (const core::CameraIndex camera : {core::kWideCamera, core::kTeleCamera}) {
+    const bool commands = camera == core::kWideCamera ? task != PlannerTask::kObjectTracking
+                                                      : task != PlannerTask::kSelfLocalization;
     if (commands) {
-      command_writers_[role].emplace(participant.CreateWriter<msg::ViewCommand>(
-          topics::CameraCommand(role), topics::LockstepQos()));
+      command_writers_[camera].emplace(participant.CreateWriter<msg::ViewCommand>(
+          topics::CameraCommand(core::CameraName(settings.scenario, camera)),
+          topics::LockstepQos()));
     }
   }
 }
@@ -177,28 +181,29 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
     return;
   }
   const auto stamp = StampFor(settings_, instant.index);
-  const auto send = [&](core::CameraRole role, msg::ViewCommand command) {
+  const auto send = [&](core::CameraIndex camera, msg::ViewCommand command) {
     command.header.stamp = stamp;
-    command_writers_[role]->Write(command);
+    command_writers_[camera]->Write(command);
   };
+  const core::Scenario& scenario = settings_.scenario;
+  core::ViewDirection& current_wide = current_.directions[core::kWideCamera];
+  core::ViewDirection& current_tele = current_.directions[core::kTeleCamera];
   switch (task_) {
     case PlannerTask::kSelfLocalization: {
-      const core::CameraPlan plan = planner_.PlanSelfLocalization(state, instant, current_.wide);
-      current_.wide = plan.direction;
-      send(core::CameraRole::kWide,
-           ToCommand(core::CameraRole::kWide, instant.index, plan.direction, std::nullopt,
-                     std::nullopt, plan.information_before, plan.gain, plan.filter_updates,
-                     elapsed()));
+      const core::CameraPlan plan = planner_.PlanSelfLocalization(state, instant, current_wide);
+      current_wide = plan.direction;
+      send(core::kWideCamera, ToCommand(scenario, core::kWideCamera, instant.index, plan.direction,
+                                        std::nullopt, std::nullopt, plan.information_before,
+                                        plan.gain, plan.filter_updates, elapsed()));
       break;
     }
     case PlannerTask::kObjectTracking: {
       const core::CameraPlan plan =
-          planner_.PlanObjectTracking(state, RobotOf(estimate), instant, current_.tele);
-      current_.tele = plan.direction;
-      send(core::CameraRole::kTele,
-           ToCommand(core::CameraRole::kTele, instant.index, plan.direction, std::nullopt,
-                     plan.target, plan.information_before, plan.gain, plan.filter_updates,
-                     elapsed()));
+          planner_.PlanObjectTracking(state, RobotOf(estimate), instant, current_tele);
+      current_tele = plan.direction;
+      send(core::kTeleCamera, ToCommand(scenario, core::kTeleCamera, instant.index, plan.direction,
+                                        std::nullopt, plan.target, plan.information_before,
+                                        plan.gain, plan.filter_updates, elapsed()));
       break;
     }
     case PlannerTask::kDecide: {
@@ -208,11 +213,9 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
       const bool tracking = plan.task == core::Task::kObjectTracking;
       const double gain = tracking ? plan.ot_gain : plan.sl_gain;
       // Both commands carry the one decision's cost (the recorder counts it once).
-      for (const core::CameraRole role : core::kCameraRoles) {
-        const core::ViewDirection& direction =
-            role == core::CameraRole::kWide ? plan.wide : plan.tele;
-        send(role, ToCommand(role, instant.index, direction, plan.task, plan.target, 0.0, gain,
-                             plan.filter_updates, time));
+      for (const core::CameraIndex camera : plan.directions.cameras()) {
+        send(camera, ToCommand(scenario, camera, instant.index, plan.directions[camera], plan.task,
+                               plan.target, 0.0, gain, plan.filter_updates, time));
       }
       break;
     }
@@ -232,7 +235,7 @@ void PlannerService::BidFrom(const msg::Estimate& estimate, const core::Instant&
   last_bid_ = bid.directions;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  msg::TaskBid wire = ToBid(bid, instant.index, elapsed);
+  msg::TaskBid wire = ToBid(settings_.scenario, bid, instant.index, elapsed);
   wire.header.stamp = StampFor(settings_, instant.index);
   bid_writer_->Write(wire);
   timing_.Computed(static_cast<std::uint32_t>(instant.index), elapsed);

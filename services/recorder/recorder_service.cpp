@@ -27,6 +27,9 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       checks_(settings),
       schedule_(core::Schedule(settings.scenario.walk)),
       files_(out_dir, settings),
+      gaps_{core::PerCamera<std::uint64_t>(settings.scenario.cameras.size()),
+            core::PerCamera<std::uint64_t>(settings.scenario.cameras.size())},
+      last_applied_(settings.scenario.cameras.size()),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
           [this](const msg::GroundTruth& truth) {
@@ -39,14 +42,14 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
             }
           })),
       command_readers_(CameraReaders<msg::ViewCommand>(
-          participant, topics::CameraCommand, topics::LockstepQos(),
-          [this](core::CameraRole role, const msg::ViewCommand& command) {
-            OnCommand(role, command);
+          participant, settings.scenario, topics::CameraCommand, topics::LockstepQos(),
+          [this](core::CameraIndex camera, const msg::ViewCommand& command) {
+            OnCommand(camera, command);
           })),
       measurement_readers_(CameraReaders<msg::StereoMeasurement>(
-          participant, topics::CameraMeasurement, topics::LockstepQos(),
-          [this](core::CameraRole role, const msg::StereoMeasurement& measurement) {
-            OnMeasurement(role, measurement);
+          participant, settings.scenario, topics::CameraMeasurement, topics::LockstepQos(),
+          [this](core::CameraIndex camera, const msg::StereoMeasurement& measurement) {
+            OnMeasurement(camera, measurement);
           })) {
   if (settings.record == Record::kMcap) {
     mcap_.emplace((std::filesystem::path(out_dir) / "runs" /
@@ -89,7 +92,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
 
 void RecorderService::RecordRosOutputs(transport::Participant& participant) {
   ros::ForEachRosOutput(
-      settings_.ros_namespace, settings_.ros_images,
+      settings_.ros_namespace, ros::CameraNames(settings_.scenario), settings_.ros_images,
       [&](const std::string& topic, const transport::Qos& qos, auto type) {
         using T = typename decltype(type)::Type;
         // Deeper than the writers' (as tf2's listener is, 100): /tf_static's depth is 1, and
@@ -111,7 +114,7 @@ RecorderService::InstantInputs* RecorderService::Pending(std::uint32_t instant) 
   // No entry for an instant already recorded (real time: a late sample, a restarted
   // service's backlog): nothing would ever erase it.
   if (instant < files_.instants()) return nullptr;
-  return &inputs_[instant];
+  return &inputs_.try_emplace(instant, settings_.scenario.cameras.size()).first->second;
 }
 
 template <class Slot>
@@ -124,24 +127,24 @@ bool RecorderService::Keep(const std::string& topic, std::uint32_t instant,
   return false;
 }
 
-void RecorderService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
-  const std::string topic = topics::CameraCommand(role);
+void RecorderService::OnCommand(core::CameraIndex camera, const msg::ViewCommand& command) {
+  const std::string topic = topics::CameraCommand(core::CameraName(settings_.scenario, camera));
   Recorded(topic, topics::LockstepQos(), command);
-  if (!Accept(topic, checks_.Command(command, role))) return;
+  if (!Accept(topic, checks_.Command(command, camera))) return;
   InstantInputs* inputs = Pending(command.instant);
-  auto* slot = inputs ? &inputs->command[role] : nullptr;
+  auto* slot = inputs ? &inputs->command[camera] : nullptr;
   if (!Keep(topic, command.instant, slot)) return;
   *slot = command;
   RecordPending();
 }
 
-void RecorderService::OnMeasurement(core::CameraRole role,
+void RecorderService::OnMeasurement(core::CameraIndex camera,
                                     const msg::StereoMeasurement& measurement) {
-  const std::string topic = topics::CameraMeasurement(role);
+  const std::string topic = topics::CameraMeasurement(core::CameraName(settings_.scenario, camera));
   Recorded(topic, topics::LockstepQos(), measurement);
-  if (!Accept(topic, checks_.Measurement(measurement, role))) return;
+  if (!Accept(topic, checks_.Measurement(measurement, camera))) return;
   InstantInputs* inputs = Pending(measurement.instant);
-  auto* slot = inputs ? &inputs->measurement[role] : nullptr;
+  auto* slot = inputs ? &inputs->measurement[camera] : nullptr;
   if (!Keep(topic, measurement.instant, slot)) return;
   *slot = measurement;
   RecordPending();
@@ -181,7 +184,7 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
 core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>& seen) {
   // The plan the views of the instant came from, as the commands tell it; a missing one
   // (real time, its planner down) as the camera kept it.
-  for (const core::CameraRole c : core::kCameraRoles) {
+  for (const core::CameraIndex c : in.command.cameras()) {
     if (in.measurement[c]) {
       last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
       seen[c] = static_cast<int>(in.measurement[c]->observations.size());
@@ -191,15 +194,14 @@ core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>
     }
     if (!in.command[c]) ++gaps_.without_command[c];
   }
-  const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
-  const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
+  const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
+  const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   core::Plan plan;
-  plan.wide = last_applied_[core::CameraRole::kWide];
-  plan.tele = last_applied_[core::CameraRole::kTele];
+  plan.directions = last_applied_;
   if (settings_.strategy == core::Strategy::kS4) {
     // The assignment's: each command its camera's task; each carries the whole cost.
     plan.duties = core::PerCamera<core::CameraDuty>::Made(
-        [&](core::CameraRole c) { return DutyOf(CommandOr(in, c)); });
+        in.command.size(), [&](core::CameraIndex c) { return DutyOf(CommandOr(in, c)); });
     plan.filter_updates = static_cast<int>(wide.filter_updates);
     return plan;
   }
@@ -214,9 +216,10 @@ core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>
   return plan;
 }
 
-const msg::ViewCommand& RecorderService::CommandOr(const InstantInputs& in, core::CameraRole role) {
+const msg::ViewCommand& RecorderService::CommandOr(const InstantInputs& in,
+                                                   core::CameraIndex camera) {
   static const msg::ViewCommand kNone;
-  return in.command[role] ? *in.command[role] : kNone;
+  return in.command[camera] ? *in.command[camera] : kNone;
 }
 
 void RecorderService::Record(const core::Instant& instant, const InstantInputs& in) {
@@ -226,11 +229,10 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   // filter, which holds the static objects.
   std::vector<const core::FilterState*> objects{in.tracker ? &tracker : &localization};
   if (settings_.strategy == core::Strategy::kS4) objects.push_back(&localization);
-  core::PerCamera<int> seen;
+  core::PerCamera<int> seen(in.command.size());
   const core::Plan plan = PlanOf(in, seen);
-  const core::InstantRecord record =
-      core::RecordInstant(settings_.scenario.walk, instant, *in.truth, localization, objects, plan,
-                          seen[core::CameraRole::kWide], seen[core::CameraRole::kTele]);
+  const core::InstantRecord record = core::RecordInstant(
+      settings_.scenario.walk, instant, *in.truth, localization, objects, plan, seen);
 
   std::vector<core::TrueFeature> estimated;
   // The tracker first: a static object is in both of S3's filters, and its estimate as a
@@ -241,8 +243,8 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
     }
   }
   files_.Add(record, in.truth->features, estimated);
-  const msg::ViewCommand& wide = CommandOr(in, core::CameraRole::kWide);
-  const msg::ViewCommand& tele = CommandOr(in, core::CameraRole::kTele);
+  const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
+  const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.
   const bool decoupled = settings_.strategy == core::Strategy::kS3;
   times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
@@ -269,7 +271,7 @@ std::optional<std::string> RecorderService::WaitingFor() const {
   if (written_) return std::nullopt;
   const auto k = static_cast<std::uint32_t>(files_.instants());
   const auto found = inputs_.find(k);
-  const InstantInputs empty;
+  const InstantInputs empty(settings_.scenario.cameras.size());
   const InstantInputs& in = found == inputs_.end() ? empty : found->second;
   std::string missing;
   const auto add = [&missing](bool have, const std::string& what) {
@@ -284,12 +286,14 @@ std::optional<std::string> RecorderService::WaitingFor() const {
           " (from estimator)");
   if (decoupled)
     add(in.tracker.has_value(), std::string(topics::kTrackerEstimate) + " (from estimator)");
-  for (const core::CameraRole role : core::kCameraRoles) {
-    add(in.command[role].has_value(), topics::CameraCommand(role) + " (from its planner)");
+  for (const core::CameraIndex camera : in.command.cameras()) {
+    const std::string& name = core::CameraName(settings_.scenario, camera);
+    add(in.command[camera].has_value(), topics::CameraCommand(name) + " (from its planner)");
   }
-  for (const core::CameraRole role : core::kCameraRoles) {
-    add(in.measurement[role].has_value(),
-        topics::CameraMeasurement(role) + " (from camera/" + topics::CameraName(role) + ")");
+  for (const core::CameraIndex camera : in.measurement.cameras()) {
+    const std::string& name = core::CameraName(settings_.scenario, camera);
+    add(in.measurement[camera].has_value(),
+        topics::CameraMeasurement(name) + " (from camera/" + name + ")");
   }
   return missing + " of instant " + std::to_string(k);
 }

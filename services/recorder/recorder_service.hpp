@@ -43,6 +43,7 @@ class RecorderService final : public Service {
 
  private:
   struct InstantInputs {
+    explicit InstantInputs(std::size_t cameras) : command(cameras), measurement(cameras) {}
     std::optional<core::Truth> truth;
     std::optional<msg::Estimate> localization;  // coupled or localization filter
     std::optional<msg::Estimate> tracker;
@@ -57,8 +58,8 @@ class RecorderService final : public Service {
   }
   /// Subscribes to every ROS 2 output of the services (ros::ForEachRosOutput) for run.mcap.
   void RecordRosOutputs(transport::Participant& participant);
-  void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
-  void OnMeasurement(core::CameraRole role, const msg::StereoMeasurement& measurement);
+  void OnCommand(core::CameraIndex camera, const msg::ViewCommand& command);
+  void OnMeasurement(core::CameraIndex camera, const msg::StereoMeasurement& measurement);
   /// The inputs of `instant`, or nullptr if it is recorded already.
   InstantInputs* Pending(std::uint32_t instant);
   /// Whether a sample of `instant` fills `slot`, still empty (nullptr: its instant is
@@ -72,7 +73,7 @@ class RecorderService final : public Service {
   /// The plan the instant's views came from; counts its gaps, and what each camera saw.
   core::Plan PlanOf(const InstantInputs& in, core::PerCamera<int>& seen);
   /// The camera's command of the instant, or an empty one when it never came.
-  static const msg::ViewCommand& CommandOr(const InstantInputs& in, core::CameraRole role);
+  static const msg::ViewCommand& CommandOr(const InstantInputs& in, core::CameraIndex camera);
   void WriteFiles();
   bool Complete(const InstantInputs& inputs) const;
   bool Estimated(const InstantInputs& inputs) const;

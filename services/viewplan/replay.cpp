@@ -66,7 +66,8 @@ std::map<std::string, Factory> ReplayableTypes() {
     };
   };
   for (const auto images : {services::RosImages::kRaw, services::RosImages::kCompressed}) {
-    ros::ForEachRosOutput("/viewplan", images,
+    // The type of each topic does not depend on the cameras' names.
+    ros::ForEachRosOutput("/viewplan", {"wide"}, images,
                           [&](const std::string&, const transport::Qos&, auto type) { add(type); });
   }
   add(ros::TypeTag<msg::GroundTruth>{});

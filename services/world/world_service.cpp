@@ -13,13 +13,14 @@ WorldService::WorldService(transport::Participant& participant, const RunSetting
     : settings_(settings),
       checks_(settings),
       world_(settings.scenario, settings.seed),
+      commands_(settings.scenario.cameras.size()),
       tick_writer_(participant.CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos())),
       truth_writer_(
           participant.CreateWriter<msg::GroundTruth>(topics::kTruth, topics::LockstepQos())),
       command_readers_(CameraReaders<msg::ViewCommand>(
-          participant, topics::CameraCommand, topics::LockstepQos(),
-          [this](core::CameraRole role, const msg::ViewCommand& command) {
-            OnCommand(role, command);
+          participant, settings.scenario, topics::CameraCommand, topics::LockstepQos(),
+          [this](core::CameraIndex camera, const msg::ViewCommand& command) {
+            OnCommand(camera, command);
           })),
       ros_true_pose_(participant.CreateWriter<ros::PoseStamped>(
           ros::TruePoseTopic(settings.ros_namespace), ros::DefaultQos())),
@@ -40,19 +41,20 @@ void WorldService::Start() {
   AdvanceLockstep();
 }
 
-void WorldService::OnCommand(core::CameraRole role, const msg::ViewCommand& command) {
-  if (!Accept(topics::CameraCommand(role), checks_.Command(command, role))) return;
+void WorldService::OnCommand(core::CameraIndex camera, const msg::ViewCommand& command) {
+  const std::string topic = topics::CameraCommand(core::CameraName(settings_.scenario, camera));
+  if (!Accept(topic, checks_.Command(command, camera))) return;
   // Real time keeps its pace whatever the planners send; an instant already begun needs
   // no command.
   if (settings_.mode != Mode::kLockstep) return;
   if (static_cast<int>(command.instant) <= world_.truth().instant) return;
-  commands_[role].insert(command.instant);
+  commands_[camera].insert(command.instant);
   AdvanceLockstep();
 }
 
 void WorldService::AdvanceLockstep() {
   if (!started_ || settings_.mode != Mode::kLockstep) return;
-  // Instant k starts when both cameras know where to look at k.
+  // Instant k starts when every camera knows where to look at k.
   while (!Finished()) {
     const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
     if (!commands_.All([next](const auto& commanded) { return commanded.count(next) > 0; })) {
@@ -109,10 +111,10 @@ std::optional<std::string> WorldService::WaitingFor() const {
   if (Finished() || settings_.mode != Mode::kLockstep) return std::nullopt;
   const auto next = static_cast<std::uint32_t>(world_.truth().instant + 1);
   std::string missing;
-  for (const core::CameraRole role : core::kCameraRoles) {
-    if (commands_[role].count(next) == 0) {
+  for (const core::CameraIndex camera : commands_.cameras()) {
+    if (commands_[camera].count(next) == 0) {
       if (!missing.empty()) missing += " and ";
-      missing += topics::CameraCommand(role);
+      missing += topics::CameraCommand(core::CameraName(settings_.scenario, camera));
     }
   }
   return missing + " for instant " + std::to_string(next) + " (from the planners)";

@@ -32,7 +32,7 @@ class WorldService final : public Service {
   int last_instant() const override { return world_.truth().instant; }
 
  private:
-  void OnCommand(core::CameraRole role, const msg::ViewCommand& command);
+  void OnCommand(core::CameraIndex camera, const msg::ViewCommand& command);
   void AdvanceLockstep();
   void Advance();
 

@@ -71,8 +71,8 @@ TEST(CameraImages, OnlyMono8IsTaken) {
 }
 
 TEST(CameraImages, DumpPathNamesCameraInstantAndEye) {
-  EXPECT_EQ(ImageDumpPath("d", core::CameraRole::kTele, 7, true), "d/tele-7-left.png");
-  EXPECT_EQ(ImageDumpPath("d", core::CameraRole::kWide, 0, false), "d/wide-0-right.png");
+  EXPECT_EQ(ImageDumpPath("d", "tele", 7, true), "d/tele-7-left.png");
+  EXPECT_EQ(ImageDumpPath("d", "wide", 0, false), "d/wide-0-right.png");
 }
 
 }  // namespace

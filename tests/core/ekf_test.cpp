@@ -43,6 +43,37 @@ TEST(Ekf, MeasurementJacobiansMatchFiniteDifferences) {
   }
 }
 
+// Issue 20: a camera mounted off the head measures from its mount; the heading turns the
+// mount with the body, and the Jacobians still match the model.
+TEST(Ekf, AMountedCameraMeasuresFromItsMountAndItsJacobiansMatch) {
+  const WalkConfig walk;
+  StereoCameraConfig config = PaperTeleCamera();
+  config.mount_offset = Vector3d(0.05, -0.25, -0.15);
+  const StereoIntrinsics mounted = MakeIntrinsics(config);
+  const StereoIntrinsics at_head = MakeIntrinsics(PaperTeleCamera());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const FilterState state = RandomState(rng, 1);
+    const View view{&mounted, angle(rng), angle(rng)};
+    const Pose2 X_WF = state.robot();
+    const Vector3d p_W = state.position(state.features[0]);
+    const Linearization lin = Linearize(walk, view, X_WF, state.support, p_W);
+    const CameraPose X_WC = CameraPoseInWorld(HeadInWorld(walk, X_WF, state.support), X_WF.theta,
+                                              view.pan, view.tilt, config.mount_offset);
+    EXPECT_TRUE(lin.predicted_p_C.isApprox(ToCamera(X_WC, p_W), 1e-12));
+    const View from_head{&at_head, view.pan, view.tilt};
+    EXPECT_GT(
+        (Linearize(walk, from_head, X_WF, state.support, p_W).predicted_p_C - lin.predicted_p_C)
+            .norm(),
+        0.1);
+    const auto of_robot = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+      return Linearize(walk, view, Pose2::FromVector(v), state.support, p_W).predicted_p_C;
+    };
+    EXPECT_TRUE(lin.H_robot.isApprox(NumericJacobian(of_robot, X_WF.AsVector()), 1e-6));
+  }
+}
+
 TEST(Ekf, FootChangeMovesTheFootAndGrowsItsUncertaintyOnly) {
   FilterState state = PaperState();
   const Eigen::MatrixXd before = state.covariance;

@@ -15,7 +15,7 @@ struct Sight {
   ViewDirection toward;
   std::vector<Observation> seen;
 };
-Sight LookAt(const Scenario& scenario, std::uint32_t id, CameraRole role) {
+Sight LookAt(const Scenario& scenario, std::uint32_t id, CameraIndex camera) {
   const World world(scenario, 1);
   const Truth& truth = world.truth();
   Sight sight;
@@ -25,9 +25,7 @@ Sight LookAt(const Scenario& scenario, std::uint32_t id, CameraRole role) {
     sight.toward = {std::atan2(offset.y(), offset.x()) - truth.X_WF.theta,
                     std::atan2(offset.z(), offset.head<2>().norm())};
     std::mt19937_64 rng(7);
-    const StereoIntrinsics camera =
-        MakeIntrinsics(role == CameraRole::kWide ? scenario.wide : scenario.tele);
-    sight.seen = Observe(truth, camera, sight.toward, rng);
+    sight.seen = Observe(truth, MakeIntrinsics(scenario.cameras[camera]), sight.toward, rng);
   }
   std::erase_if(sight.seen, [id](const Observation& seen) { return seen.feature_id != id; });
   return sight;
@@ -47,16 +45,16 @@ TEST(Estimator, AStaticObjectIsALandmarkToS3LocalizationAndAMovingOneNeverReache
     }
     ASSERT_NE(estimator.tracker()->Find(100), nullptr);  // the tracking target either way
     EXPECT_EQ(estimator.tracker()->Find(100)->still, !moving);
-    for (const CameraRole role : {CameraRole::kWide, CameraRole::kTele}) {
-      SCOPED_TRACE(role == CameraRole::kWide ? "wide camera" : "tele camera");
-      const Sight sight = LookAt(scenario, 100, role);
+    for (const CameraIndex camera : {kWideCamera, kTeleCamera}) {
+      SCOPED_TRACE(camera == kWideCamera ? "wide camera" : "tele camera");
+      const Sight sight = LookAt(scenario, 100, camera);
       ASSERT_EQ(sight.seen.size(), 1u) << "the camera must see the object";
       const Eigen::VectorXd localization_before = estimator.localization().mean;
       const Eigen::VectorXd tracker_before = estimator.tracker()->mean;
-      estimator.Correct(role, sight.toward, sight.seen);
+      estimator.Correct(camera, sight.toward, sight.seen);
       EXPECT_EQ(estimator.localization().mean != localization_before, !moving);
       // The tracker takes the tele camera's objects only (issue 20 would change that).
-      EXPECT_EQ(estimator.tracker()->mean != tracker_before, role == CameraRole::kTele);
+      EXPECT_EQ(estimator.tracker()->mean != tracker_before, camera == kTeleCamera);
     }
   }
 }
@@ -73,16 +71,15 @@ TEST(Estimator, S4TrackersTakeEveryCamerasObjectAndNeverCorrectTheRobot) {
   }
   EXPECT_EQ(estimator.localization().Find(100), nullptr);
   EXPECT_EQ(estimator.localization().Find(101), nullptr);
-  for (const CameraRole role : {CameraRole::kWide, CameraRole::kTele}) {
+  for (const CameraIndex camera : {kWideCamera, kTeleCamera}) {
     for (const auto& [object, tracker] : {std::pair{100u, 0u}, {101u, 1u}}) {
-      SCOPED_TRACE(testing::Message()
-                   << "object " << object << " seen by camera " << static_cast<int>(role));
-      const Sight sight = LookAt(scenario, object, role);
+      SCOPED_TRACE(testing::Message() << "object " << object << " seen by camera " << camera);
+      const Sight sight = LookAt(scenario, object, camera);
       ASSERT_EQ(sight.seen.size(), 1u) << "the camera must see the object";
       const FilterState localization_before = estimator.localization();
       const FilterState other_before = estimator.object_trackers()[1 - tracker];
       const Eigen::VectorXd mine_before = estimator.object_trackers()[tracker].mean;
-      estimator.Correct(role, sight.toward, sight.seen);
+      estimator.Correct(camera, sight.toward, sight.seen);
       // Bit for bit: the robot and the other object are not touched.
       EXPECT_EQ(estimator.localization().mean, localization_before.mean);
       EXPECT_EQ(estimator.localization().covariance, localization_before.covariance);
@@ -98,10 +95,10 @@ TEST(Estimator, S4TrackersJoinAndComeApartBitForBit) {
   Scenario scenario = PaperMultiObjectScenario();
   scenario.filter.object_motion.kind = ObjectMotionModel::Kind::kConstantVelocity;  // 6-dim
   Estimator estimator(scenario, Strategy::kS4);
-  for (const auto& [object, role] :
-       {std::pair{100u, CameraRole::kTele}, std::pair{101u, CameraRole::kWide}}) {
-    const Sight sight = LookAt(scenario, object, role);
-    estimator.Correct(role, sight.toward, sight.seen);
+  for (const auto& [object, camera] :
+       {std::pair{100u, kTeleCamera}, std::pair{101u, kWideCamera}}) {
+    const Sight sight = LookAt(scenario, object, camera);
+    estimator.Correct(camera, sight.toward, sight.seen);
   }
   const std::optional<FilterState> joined = estimator.tracker_estimate();
   ASSERT_TRUE(joined.has_value());
@@ -128,10 +125,10 @@ TEST(Estimator, S4LocalizationTakesEveryCamerasLandmarks) {
   const Scenario scenario = PaperDynamicScenario();
   for (const Strategy strategy : {Strategy::kS3, Strategy::kS4}) {
     Estimator estimator(scenario, strategy);
-    const Sight sight = LookAt(scenario, 3, CameraRole::kTele);
+    const Sight sight = LookAt(scenario, 3, kTeleCamera);
     ASSERT_EQ(sight.seen.size(), 1u) << "the tele camera must see landmark 3";
     const Eigen::VectorXd before = estimator.localization().mean;
-    estimator.Correct(CameraRole::kTele, sight.toward, sight.seen);
+    estimator.Correct(kTeleCamera, sight.toward, sight.seen);
     EXPECT_EQ(estimator.localization().mean != before, strategy == Strategy::kS4)
         << StrategyName(strategy);
   }

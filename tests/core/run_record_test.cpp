@@ -9,6 +9,13 @@
 namespace viewplan::core {
 namespace {
 
+PerCamera<int> Observations(int wide, int tele) {
+  PerCamera<int> observations(2);
+  observations[kWideCamera] = wide;
+  observations[kTeleCamera] = tele;
+  return observations;
+}
+
 TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   const Scenario scenario = PaperDynamicScenario();
   const WalkConfig& walk = scenario.walk;
@@ -26,16 +33,16 @@ TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   FilterState objects = FilterState::WithoutRobot();
   objects.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.2, 0.8),
                      Matrix3d::Identity() * 0.01);  // 0.2 m off in y: NEES 0.04 / 0.01 = 4
-  Plan plan;
+  Plan plan(2);
   plan.target = 100;
-  plan.wide = {0.1, -0.2};
+  plan.directions[kWideCamera] = {0.1, -0.2};
   plan.filter_updates = 17;
   Instant instant;
   instant.index = 4;
   instant.step = 1;
 
   const InstantRecord record =
-      RecordInstant(walk, instant, truth, localization, objects, plan, 5, 1);
+      RecordInstant(walk, instant, truth, localization, objects, plan, Observations(5, 1));
   EXPECT_EQ(record.instant, 4);
   EXPECT_NEAR(record.foot_error, 0.03, 1e-12);
   EXPECT_NEAR(record.foot_nees, 2.25, 1e-9);
@@ -44,27 +51,27 @@ TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   // The same foot offset moves the head by the same 0.03 m (a translation).
   EXPECT_NEAR(record.head_error, 0.03, 1e-12);
   EXPECT_NEAR(record.v_ot, 3 * std::sqrt(0.01), 1e-12);  // eq. (3): sum of sqrt(e_j)
-  EXPECT_EQ(record.wide.pan, 0.1);
-  EXPECT_EQ(record.wide_observations, 5);
-  EXPECT_EQ(record.tele_observations, 1);
+  EXPECT_EQ(record.directions[kWideCamera].pan, 0.1);
+  EXPECT_EQ(record.observations[kWideCamera], 5);
+  EXPECT_EQ(record.observations[kTeleCamera], 1);
   EXPECT_EQ(record.planner_updates, 17);
   // No task and a target: S3's wiring.
-  EXPECT_EQ(record.duties[CameraRole::kWide], CameraDuty{});
-  EXPECT_EQ(record.duties[CameraRole::kTele], (CameraDuty{Task::kObjectTracking, 100}));
+  EXPECT_EQ(record.duties[kWideCamera], CameraDuty{});
+  EXPECT_EQ(record.duties[kTeleCamera], (CameraDuty{Task::kObjectTracking, 100}));
 }
 
 TEST(RunRecord, DutiesFollowTheStrategysPlan) {
-  Plan coupled;  // S1/S2: both cameras on the task of the instant
+  Plan coupled(2);  // S1/S2: both cameras on the task of the instant
   coupled.task = Task::kObjectTracking;
   coupled.target = 100;
-  EXPECT_EQ(DutiesOf(coupled)[CameraRole::kWide], (CameraDuty{Task::kObjectTracking, 100}));
+  EXPECT_EQ(DutiesOf(coupled)[kWideCamera], (CameraDuty{Task::kObjectTracking, 100}));
   coupled.task = Task::kSelfLocalization;
-  EXPECT_EQ(DutiesOf(coupled)[CameraRole::kTele], CameraDuty{});
-  Plan assigned;  // S4: what the assignment said
-  assigned.duties.emplace();
-  (*assigned.duties)[CameraRole::kWide] = {Task::kObjectTracking, 101};
-  EXPECT_EQ(DutiesOf(assigned)[CameraRole::kWide], (CameraDuty{Task::kObjectTracking, 101}));
-  EXPECT_EQ(DutiesOf(assigned)[CameraRole::kTele], CameraDuty{});
+  EXPECT_EQ(DutiesOf(coupled)[kTeleCamera], CameraDuty{});
+  Plan assigned(2);  // S4: what the assignment said
+  assigned.duties.emplace(2);
+  (*assigned.duties)[kWideCamera] = {Task::kObjectTracking, 101};
+  EXPECT_EQ(DutiesOf(assigned)[kWideCamera], (CameraDuty{Task::kObjectTracking, 101}));
+  EXPECT_EQ(DutiesOf(assigned)[kTeleCamera], CameraDuty{});
   EXPECT_EQ(DutyName({Task::kObjectTracking, 101}), "ot:101");
   EXPECT_EQ(DutyName({Task::kObjectTracking, std::nullopt}), "ot");
   EXPECT_EQ(DutyName({}), "sl");
@@ -83,8 +90,8 @@ TEST(RunRecord, ObjectsAreFoundInAnyOfTheStates) {
   FilterState first = FilterState::WithoutRobot(), second = FilterState::WithoutRobot();
   first.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.1, 0.8), Matrix3d::Identity());
   second.AddFeature(101, FeatureKind::kObject, Vector3d(3.0, 1.3, 0.8), Matrix3d::Identity());
-  const InstantRecord record =
-      RecordInstant(walk, Instant{}, truth, localization, {&first, &second}, Plan{}, 0, 0);
+  const InstantRecord record = RecordInstant(walk, Instant{}, truth, localization,
+                                             {&first, &second}, Plan(2), Observations(0, 0));
   EXPECT_NEAR(record.object_error, (0.1 + 0.3) / 2, 1e-12);
 }
 

@@ -25,7 +25,8 @@ void ExpectSameScenario(const Scenario& loaded, const Scenario& built_in) {
   EXPECT_NEAR(loaded.walk.step_sigma_theta, built_in.walk.step_sigma_theta, 1e-9);
   EXPECT_DOUBLE_EQ(loaded.walk.head_height, built_in.walk.head_height);
   for (const auto& [file_camera, code_camera] :
-       {std::pair{loaded.wide, built_in.wide}, {loaded.tele, built_in.tele}}) {
+       {std::pair{loaded.cameras[kWideCamera], built_in.cameras[kWideCamera]},
+        {loaded.cameras[kTeleCamera], built_in.cameras[kTeleCamera]}}) {
     EXPECT_NEAR(MakeIntrinsics(file_camera).focal_px, MakeIntrinsics(code_camera).focal_px, 1e-9);
     EXPECT_NEAR(MakeIntrinsics(file_camera).image_size, MakeIntrinsics(code_camera).image_size,
                 1e-9);
@@ -123,6 +124,20 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
        {"cameras.wide.image.decimate", "must be in [1", "'0.5'"}},
       {"cameras: {wide: {image: {marker_size: 0.4}}}\n",
        {"cameras.wide.image", "model: image only"}},
+      // Issue 20: cameras beyond the paper's two.
+      {"cameras: {Rear: {resolution_px: 640}}\n", {"cameras.Rear", "lower-case letter"}},
+      {"cameras: {rear-left: {resolution_px: 640}}\n", {"cameras.rear-left", "lower-case"}},
+      {"cameras: {rear: {aperture_deg: 90}}\n", {"cameras.rear", "give focal_length"}},
+      {"cameras: {rear: {resolution_px: 640, pan_deg: [90, 30]}}\n",
+       {"cameras.rear.pan_deg", "min <= max"}},
+      {"cameras: {rear: {resolution_px: 640, mount_offset: [0, 1]}}\n",
+       {"cameras.rear.mount_offset", "[x, y, z]"}},
+      {"cameras: {rear: {resolution_px: 640, mount: [0, 1, 0]}}\n",
+       {"cameras.rear.mount", "unknown key", "mount_offset"}},
+      {"cameras: {c1: {resolution_px: 64}, c2: {resolution_px: 64}, c3: {resolution_px: 64}, "
+       "c4: {resolution_px: 64}, c5: {resolution_px: 64}, c6: {resolution_px: 64}, "
+       "c7: {resolution_px: 64}}\n",
+       {"cameras.c7", "at most 8 cameras"}},
       {"landmarks: [{id: 1, position: [1, 2]}]\n", {"landmarks[0].position", "[x, y, z]"}},
       {"landmarks: [{id: 1, position: [1, 2, 0]}, {id: 1, position: [3, 4, 0]}]\n",
        {"landmarks[1].id", "duplicates", "'1'"}},
@@ -155,13 +170,13 @@ TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
   const Scenario defaults;
   EXPECT_EQ(minimal.walk.steps, defaults.walk.steps);
   EXPECT_DOUBLE_EQ(minimal.walk.step_sigma_theta, defaults.walk.step_sigma_theta);
-  EXPECT_NEAR(MakeIntrinsics(minimal.wide).focal_px, MakeIntrinsics(PaperWideCamera()).focal_px,
-              1e-9);
+  EXPECT_NEAR(MakeIntrinsics(minimal.cameras[kWideCamera]).focal_px,
+              MakeIntrinsics(PaperWideCamera()).focal_px, 1e-9);
   ASSERT_EQ(minimal.features.size(), 1u);
   EXPECT_EQ(minimal.features[0].velocity_per_step, Vector3d::Zero());
   EXPECT_FALSE(minimal.grid.max_slew_deg.has_value());
-  EXPECT_EQ(minimal.wide.model, CameraModel::kGeometric);
-  EXPECT_EQ(minimal.tele.model, CameraModel::kGeometric);
+  EXPECT_EQ(minimal.cameras[kWideCamera].model, CameraModel::kGeometric);
+  EXPECT_EQ(minimal.cameras[kTeleCamera].model, CameraModel::kGeometric);
 }
 
 TEST(ScenarioYaml, S4sSettingsAreThePlanners) {
@@ -187,6 +202,53 @@ TEST(ScenarioYaml, S4sSettingsAreThePlanners) {
   EXPECT_EQ(plaza.walk.steps, PaperDynamicScenario().walk.steps);
 }
 
+// Issue 20: the paper's two cameras come first, as the file changes them; every other
+// name adds a camera, in the file's order, with its own mount and limits.
+TEST(ScenarioYaml, CamerasBeyondThePapersTwoComeInTheFilesOrder) {
+  const Scenario scenario = ParseScenario(
+      "cameras:\n"
+      "  rear: {aperture_deg: 90, resolution_px: 640, mount_offset: [-0.1, 0.0, 0.05],\n"
+      "         pan_deg: [-30, 170], tilt_deg: [-45, 10], max_slew_deg: 20}\n"
+      "  tele: {pixel_sigma: 0.8}\n"
+      "  side_2: {resolution_px: 320}\n"
+      "planner: {pan_deg: [-120, 120]}\n",
+      "cameras.yaml");
+  ASSERT_EQ(scenario.cameras.size(), 4u);
+  EXPECT_EQ(CameraName(scenario, kWideCamera), "wide");
+  EXPECT_EQ(CameraName(scenario, kTeleCamera), "tele");
+  EXPECT_EQ(CameraName(scenario, 2), "rear");
+  EXPECT_EQ(CameraName(scenario, 3), "side_2");
+  EXPECT_EQ(CameraNamed(scenario, "side_2"), CameraIndex{3});
+  EXPECT_EQ(CameraNamed(scenario, "front"), std::nullopt);
+  EXPECT_EQ(scenario.cameras[kTeleCamera].pixel_sigma, 0.8);
+  EXPECT_EQ(scenario.cameras[kTeleCamera].focal_length, PaperTeleCamera().focal_length);
+  EXPECT_EQ(scenario.cameras[2].mount_offset, Vector3d(-0.1, 0.0, 0.05));
+  EXPECT_EQ(MakeIntrinsics(scenario.cameras[2]).mount_offset, Vector3d(-0.1, 0.0, 0.05));
+  EXPECT_EQ(scenario.cameras[3].mount_offset, Vector3d::Zero());
+  // Each camera's directions: its own limits, the planner's where it gives none.
+  const ViewGrid rear = CameraGrid(scenario, 2);
+  EXPECT_EQ(rear.pan_min_deg, -30.0);
+  EXPECT_EQ(rear.pan_max_deg, 170.0);
+  EXPECT_EQ(rear.tilt_min_deg, -45.0);
+  EXPECT_EQ(rear.tilt_max_deg, 10.0);
+  EXPECT_EQ(rear.max_slew_deg, 20.0);
+  EXPECT_EQ(rear.resolution_deg, scenario.grid.resolution_deg);
+  const ViewGrid side = CameraGrid(scenario, 3);
+  EXPECT_EQ(side.pan_min_deg, -120.0);
+  EXPECT_EQ(side.tilt_max_deg, scenario.grid.tilt_max_deg);
+  EXPECT_FALSE(side.max_slew_deg.has_value());
+  // S1-S3 take the paper's two cameras; S4 takes more, but no slew limit.
+  EXPECT_NE(StrategyRefusal(scenario, Strategy::kS3).value_or("").find("has 4: only S4 takes more"),
+            std::string::npos);
+  EXPECT_NE(StrategyRefusal(scenario, Strategy::kS4).value_or("").find("cameras.rear.max_slew_deg"),
+            std::string::npos);
+  // The three-camera scene: the plaza's people, and a third camera on the right shoulder.
+  const Scenario plaza = ParseScenario(ReadFile("plaza_3_cameras.yaml"), "plaza_3_cameras.yaml");
+  ASSERT_EQ(plaza.cameras.size(), 3u);
+  EXPECT_EQ(StrategyRefusal(plaza, Strategy::kS4), std::nullopt);
+  EXPECT_EQ(MovingObjects(plaza).size(), 4u);
+}
+
 TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
   const Scenario scenario = ParseScenario(
       "cameras:\n"
@@ -197,17 +259,18 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
       "            max_row_difference: 1.5, decimate: 2, min_contrast: 25}\n"
       "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
       "image.yaml");
-  EXPECT_EQ(scenario.wide.model, CameraModel::kGeometric);
-  EXPECT_EQ(scenario.tele.model, CameraModel::kImage);
-  EXPECT_EQ(scenario.tele.distortion, (std::array<double, 5>{-0.25, 0.07, 0.001, -0.002, 0.01}));
-  EXPECT_DOUBLE_EQ(scenario.tele.image.marker_size, 0.3);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.blur_sigma, 0.0);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.noise_sigma, 4.0);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.background, 90.0);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.max_row_difference, 1.5);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.decimate, 2.0);
-  EXPECT_DOUBLE_EQ(scenario.tele.image.min_contrast, 25.0);
-  EXPECT_DOUBLE_EQ(scenario.wide.image.marker_size, ImageModelConfig{}.marker_size);
+  EXPECT_EQ(scenario.cameras[kWideCamera].model, CameraModel::kGeometric);
+  EXPECT_EQ(scenario.cameras[kTeleCamera].model, CameraModel::kImage);
+  EXPECT_EQ(scenario.cameras[kTeleCamera].distortion,
+            (std::array<double, 5>{-0.25, 0.07, 0.001, -0.002, 0.01}));
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.marker_size, 0.3);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.blur_sigma, 0.0);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.noise_sigma, 4.0);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.background, 90.0);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.max_row_difference, 1.5);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.decimate, 2.0);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kTeleCamera].image.min_contrast, 25.0);
+  EXPECT_DOUBLE_EQ(scenario.cameras[kWideCamera].image.marker_size, ImageModelConfig{}.marker_size);
 }
 
 }  // namespace

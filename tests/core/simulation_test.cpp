@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -32,9 +33,42 @@ TEST(Simulation, ARunIsDeterministicForItsSeed) {
   ASSERT_EQ(first.instants.size(), 71u);
   for (std::size_t i = 0; i < first.instants.size(); ++i) {
     EXPECT_EQ(first.instants[i].head_error, again.instants[i].head_error);
-    EXPECT_EQ(first.instants[i].wide.pan, again.instants[i].wide.pan);
+    EXPECT_EQ(first.instants[i].directions[kWideCamera].pan,
+              again.instants[i].directions[kWideCamera].pan);
   }
   EXPECT_NE(first.means.head_error, other.means.head_error);
+}
+
+// Issue 20: any number of cameras. Three cameras and two moving objects: every camera
+// serves a task, the shoulder camera only within its own limits, and the estimator takes
+// every camera's measurement.
+TEST(Simulation, S4WithThreeCamerasKeepsEachWithinItsOwnLimits) {
+  Scenario scenario = Coarse(PaperMultiObjectScenario());
+  StereoCameraConfig shoulder = PaperTeleCamera();
+  shoulder.name = "shoulder";
+  shoulder.mount_offset = Vector3d(0.0, -0.25, -0.15);
+  shoulder.limits.pan_min_deg = -150.0;
+  shoulder.limits.pan_max_deg = 0.0;  // to the right only
+  scenario.cameras.push_back(shoulder);
+  EXPECT_THROW(Simulate(scenario, Strategy::kS3, 3), std::invalid_argument);
+  const RunResult run = Simulate(scenario, Strategy::kS4, 3);
+  std::set<std::uint32_t> tracked;
+  int shoulder_seeing = 0;
+  for (const InstantRecord& record : run.instants) {
+    ASSERT_EQ(record.directions.size(), 3u);
+    ASSERT_EQ(record.duties.size(), 3u);
+    EXPECT_LE(record.directions[2].pan, 1e-12);
+    EXPECT_GE(record.directions[2].pan, -150.0 * std::numbers::pi / 180.0 - 1e-12);
+    for (const CameraDuty& duty : record.duties) {
+      if (duty.object) tracked.insert(*duty.object);
+    }
+    shoulder_seeing += record.observations[2] > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(tracked, (std::set<std::uint32_t>{100, 101}));
+  EXPECT_GT(shoulder_seeing, 10);
+  // A third camera helps: the objects are tracked better than with two.
+  scenario.cameras.pop_back();
+  EXPECT_LT(run.means.object_error, Simulate(scenario, Strategy::kS4, 3).means.object_error);
 }
 
 // Issue 20: in the multi-object scene S4 gives each moving object a camera at some
@@ -46,12 +80,12 @@ TEST(Simulation, S4AssignsACameraToEveryMovingObjectAndIsDeterministic) {
   std::set<std::uint32_t> tracked;
   int wide_on_objects = 0;
   for (const InstantRecord& record : run.instants) {
-    for (const CameraRole role : kCameraRoles) {
-      const CameraDuty& duty = record.duties[role];
+    for (const CameraIndex camera : record.duties.cameras()) {
+      const CameraDuty& duty = record.duties[camera];
       if (duty.task != Task::kObjectTracking) continue;
       ASSERT_TRUE(duty.object.has_value());
       tracked.insert(*duty.object);
-      wide_on_objects += role == CameraRole::kWide ? 1 : 0;
+      wide_on_objects += camera == kWideCamera ? 1 : 0;
     }
   }
   EXPECT_EQ(tracked, (std::set<std::uint32_t>{100, 101}));
@@ -61,8 +95,7 @@ TEST(Simulation, S4AssignsACameraToEveryMovingObjectAndIsDeterministic) {
   for (std::size_t i = 0; i < run.instants.size(); ++i) {
     EXPECT_EQ(again.instants[i].head_error, run.instants[i].head_error);
     EXPECT_EQ(again.instants[i].object_error, run.instants[i].object_error);
-    EXPECT_EQ(again.instants[i].duties[CameraRole::kTele],
-              run.instants[i].duties[CameraRole::kTele]);
+    EXPECT_EQ(again.instants[i].duties[kTeleCamera], run.instants[i].duties[kTeleCamera]);
   }
 }
 
@@ -104,8 +137,8 @@ TEST(Simulation, CamerasSeeWhatTheirTasksNeed) {
   int wide_seeing = 0;
   int tele_seeing = 0;
   for (const InstantRecord& record : run.instants) {
-    wide_seeing += record.wide_observations > 0 ? 1 : 0;
-    tele_seeing += record.tele_observations > 0 ? 1 : 0;
+    wide_seeing += record.observations[kWideCamera] > 0 ? 1 : 0;
+    tele_seeing += record.observations[kTeleCamera] > 0 ? 1 : 0;
     EXPECT_FALSE(record.task.has_value());  // S3 has no task decision
   }
   EXPECT_GT(wide_seeing, 60);  // of 71: landmarks are nearly always in reach
@@ -113,8 +146,9 @@ TEST(Simulation, CamerasSeeWhatTheirTasksNeed) {
   const RunResult s1 = Simulate(scenario, Strategy::kS1, 3);
   for (const InstantRecord& record : s1.instants) {
     ASSERT_TRUE(record.task.has_value());
-    EXPECT_EQ(record.wide.pan, record.tele.pan);  // rigidly coupled
-    EXPECT_EQ(record.wide.tilt, record.tele.tilt);
+    EXPECT_EQ(record.directions[kWideCamera].pan,
+              record.directions[kTeleCamera].pan);  // rigidly coupled
+    EXPECT_EQ(record.directions[kWideCamera].tilt, record.directions[kTeleCamera].tilt);
   }
 }
 

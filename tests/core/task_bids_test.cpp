@@ -13,7 +13,8 @@ TaskBid Bid(CameraDuty duty, std::vector<double> gains, double pan, double dista
   TaskBid bid;
   bid.duty = duty;
   bid.relative_gains = std::move(gains);
-  for (const CameraRole role : kCameraRoles) bid.directions[role] = {pan, 0.0};
+  bid.directions = PerCamera<ViewDirection>(2);
+  for (ViewDirection& direction : bid.directions) direction = {pan, 0.0};
   bid.distance = distance;
   return bid;
 }
@@ -45,10 +46,10 @@ TEST(TaskBids, EachCameraTakesItsTasksDirectionAndTheHysteresisHoldsTheLastAssig
                                   Bid({Task::kObjectTracking, 100}, {0.0, 0.9, 0.3, 0.95}, -0.5)};
   const CameraAssignment best = AssignCameras(bids, {}, scenario);
   EXPECT_EQ(best.task_of_camera, (std::vector<int>{1, 0}));
-  EXPECT_EQ(best.duties[CameraRole::kWide], (CameraDuty{Task::kObjectTracking, 100}));
-  EXPECT_EQ(best.duties[CameraRole::kTele], CameraDuty{});
-  EXPECT_EQ(best.directions[CameraRole::kWide].pan, -0.5);
-  EXPECT_EQ(best.directions[CameraRole::kTele].pan, 0.25);
+  EXPECT_EQ(best.duties[kWideCamera], (CameraDuty{Task::kObjectTracking, 100}));
+  EXPECT_EQ(best.duties[kTeleCamera], CameraDuty{});
+  EXPECT_EQ(best.directions[kWideCamera].pan, -0.5);
+  EXPECT_EQ(best.directions[kTeleCamera].pan, 0.25);
   EXPECT_DOUBLE_EQ(best.gain, 1.5);
   // S3's wiring (wide sl, tele ot) gains 0.1 + 0.3: kept only while within the margin.
   scenario.assignment.hysteresis = 10.0;
@@ -79,7 +80,7 @@ TEST(TaskBids, AnObjectsBidHoldsEachCamerasPlanAndTheJointGains) {
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const Instant next{};
   const TaskBid bid = BidForObject(scenario, cameras, estimator.object_trackers()[1],
-                                   estimator.robot(), next, PerCamera<ViewDirection>{});
+                                   estimator.robot(), next, PerCamera<ViewDirection>(2));
   EXPECT_EQ(bid.duty, (CameraDuty{Task::kObjectTracking, 101}));
   ASSERT_EQ(bid.relative_gains.size(), 4u);
   EXPECT_EQ(bid.relative_gains[0], 0.0);
@@ -96,10 +97,10 @@ TEST(TaskBids, AnObjectsBidHoldsEachCamerasPlanAndTheJointGains) {
   PredictState(predicted, scenario, next);
   PlanningProblem alone = ObjectTrackingProblem(predicted, scenario.walk, 101,
                                                 PredictRobot(estimator.robot(), scenario, next));
-  alone.camera = &cameras[CameraRole::kTele];
+  alone.camera = &cameras[kTeleCamera];
   const PlanResult tele = PlanView(alone, scenario.grid, {});
   EXPECT_EQ(bid.relative_gains[2], RelativeGain(tele));
-  EXPECT_EQ(bid.directions[CameraRole::kTele].pan, tele.direction.pan);
+  EXPECT_EQ(bid.directions[kTeleCamera].pan, tele.direction.pan);
 }
 
 }  // namespace

@@ -29,36 +29,42 @@ TEST(World, ACameraSeesExactlyTheFeaturesInItsFieldOfViewNearWhereTheyAre) {
   const Scenario scenario = PaperStaticScenario();
   const World world(scenario, 1);
   const Truth& truth = world.truth();
-  const StereoIntrinsics wide = MakeIntrinsics(scenario.wide);
-  std::mt19937_64 rng(9);
-  std::size_t seen_in_all = 0;
-  for (const double pan : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
-    SCOPED_TRACE("pan " + std::to_string(pan));
-    const ViewDirection direction{pan, -0.3};
-    const CameraPose X_WC =
-        CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
-    std::set<std::uint32_t> in_view;
-    for (const TrueFeature& feature : truth.features) {
-      if (InFieldOfView(wide, ToCamera(X_WC, feature.position))) in_view.insert(feature.id);
-    }
-    std::set<std::uint32_t> seen;
-    for (const Observation& observation : Observe(truth, wide, direction, rng)) {
-      seen.insert(observation.feature_id);
+  // The paper's wide camera at the head, and one mounted off it (issue 20).
+  StereoCameraConfig mounted = scenario.cameras[kWideCamera];
+  mounted.mount_offset = Vector3d(-0.2, 0.4, 0.1);
+  for (const StereoCameraConfig& config : {scenario.cameras[kWideCamera], mounted}) {
+    const StereoIntrinsics wide = MakeIntrinsics(config);
+    std::mt19937_64 rng(9);
+    std::size_t seen_in_all = 0;
+    for (const double pan : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
+      SCOPED_TRACE("pan " + std::to_string(pan) + ", mount y " +
+                   std::to_string(config.mount_offset.y()));
+      const ViewDirection direction{pan, -0.3};
+      const CameraPose X_WC = CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan,
+                                                direction.tilt, config.mount_offset);
+      std::set<std::uint32_t> in_view;
       for (const TrueFeature& feature : truth.features) {
-        if (feature.id != observation.feature_id) continue;
-        // The triangulation noise, in the camera frame: within its ellipsoid (a squared
-        // Mahalanobis distance of 30 has a chi-square(3) probability below 1e-5).
-        const Matrix3d noise = X_WC.R_WC.transpose() *
-                               TriangulationCovarianceWorld(wide, feature.position - X_WC.p_WC) *
-                               X_WC.R_WC;
-        const Vector3d error = observation.p_C - ToCamera(X_WC, feature.position);
-        EXPECT_LT(error.dot(noise.ldlt().solve(error)), 30.0);
+        if (InFieldOfView(wide, ToCamera(X_WC, feature.position))) in_view.insert(feature.id);
       }
+      std::set<std::uint32_t> seen;
+      for (const Observation& observation : Observe(truth, wide, direction, rng)) {
+        seen.insert(observation.feature_id);
+        for (const TrueFeature& feature : truth.features) {
+          if (feature.id != observation.feature_id) continue;
+          // The triangulation noise, in the camera frame: within its ellipsoid (a squared
+          // Mahalanobis distance of 30 has a chi-square(3) probability below 1e-5).
+          const Matrix3d noise = X_WC.R_WC.transpose() *
+                                 TriangulationCovarianceWorld(wide, feature.position - X_WC.p_WC) *
+                                 X_WC.R_WC;
+          const Vector3d error = observation.p_C - ToCamera(X_WC, feature.position);
+          EXPECT_LT(error.dot(noise.ldlt().solve(error)), 30.0);
+        }
+      }
+      EXPECT_EQ(seen, in_view);
+      seen_in_all += seen.size();
     }
-    EXPECT_EQ(seen, in_view);
-    seen_in_all += seen.size();
+    EXPECT_GE(seen_in_all, 4u);  // the test looks at something
   }
-  EXPECT_GE(seen_in_all, 4u);  // the test looks at something
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
   PlannerService planner(*planner_participant, settings, PlannerTask::kSelfLocalization);
   std::vector<std::uint32_t> commanded;
   auto commands = estimator_participant->CreateReader<msg::ViewCommand>(
-      topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos(),
+      topics::CameraCommand("wide"), topics::LockstepQos(),
       [&commanded](const msg::ViewCommand& command) { commanded.push_back(command.instant); });
   auto writer = estimator_participant->CreateWriter<msg::Estimate>(
       topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}));

@@ -101,12 +101,11 @@ int main(int argc, char** argv) {
       topics::kTrackerEstimate, RogueQos({topics::kObjectTrackingPartition}));
   std::vector<transport::Writer<msg::StereoMeasurement>> measurements;
   std::vector<transport::Writer<msg::ViewCommand>> commands;
-  const core::CameraRole roles[] = {core::CameraRole::kWide, core::CameraRole::kTele};
-  for (const core::CameraRole role : roles) {
+  for (const core::StereoCameraConfig& camera : scenario.cameras) {
     measurements.push_back(participant->CreateWriter<msg::StereoMeasurement>(
-        topics::CameraMeasurement(role), RogueQos()));
-    commands.push_back(
-        participant->CreateWriter<msg::ViewCommand>(topics::CameraCommand(role), RogueQos()));
+        topics::CameraMeasurement(camera.name), RogueQos()));
+    commands.push_back(participant->CreateWriter<msg::ViewCommand>(
+        topics::CameraCommand(camera.name), RogueQos()));
   }
 
   // The readers of an S3 run's services on each topic (the supervisor reads the status).
@@ -152,14 +151,13 @@ int main(int argc, char** argv) {
       send(truth_writer, truth, [](msg::GroundTruth& t) { t.features.resize(kHuge); });
     }
 
-    for (std::size_t c = 0; c < 2; ++c) {
-      const core::CameraRole role = roles[c];
-      const core::StereoIntrinsics camera =
-          core::MakeIntrinsics(role == core::CameraRole::kWide ? scenario.wide : scenario.tele);
+    for (const core::CameraIndex c : core::CameraIndices(scenario.cameras.size())) {
+      const std::string& name = scenario.cameras[c].name;
+      const core::StereoIntrinsics camera = core::MakeIntrinsics(scenario.cameras[c]);
       const core::Truth& seen_truth = truths[static_cast<std::size_t>(k)];
       const core::ViewDirection ahead{0.0, 0.0};
       msg::StereoMeasurement measurement =
-          services::ToMeasurement(role, camera, k, ahead, static_cast<std::uint32_t>(k), seen_truth,
+          services::ToMeasurement(name, camera, k, ahead, static_cast<std::uint32_t>(k), seen_truth,
                                   core::Observe(seen_truth, camera, ahead, rng));
       measurement.header.stamp = stamp;
       if (measurement.observations.empty()) {
@@ -170,9 +168,8 @@ int main(int argc, char** argv) {
         measurement.observations.push_back(one);
       }
       auto& to_estimator = measurements[c];
-      send(to_estimator, measurement, [role](msg::StereoMeasurement& m) {
-        m.camera = role == core::CameraRole::kWide ? "tele" : "wide";
-      });
+      send(to_estimator, measurement,
+           [&name](msg::StereoMeasurement& m) { m.camera = name == "wide" ? "tele" : "wide"; });
       send(to_estimator, measurement, [](msg::StereoMeasurement& m) { m.pan = kNaN; });
       send(to_estimator, measurement, [](msg::StereoMeasurement& m) { m.pan = 3.0; });
       send(to_estimator, measurement,
@@ -185,13 +182,12 @@ int main(int argc, char** argv) {
              [](msg::StereoMeasurement& m) { m.observations.resize(kHuge, m.observations.at(0)); });
       }
 
-      msg::ViewCommand command =
-          services::ToCommand(role, k, {0.1, -0.1}, std::nullopt, std::nullopt, 0.0, 0.0, 1, 0.0);
+      msg::ViewCommand command = services::ToCommand(scenario, c, k, {0.1, -0.1}, std::nullopt,
+                                                     std::nullopt, 0.0, 0.0, 1, 0.0);
       command.header.stamp = stamp;
       auto& to_camera = commands[c];
-      send(to_camera, command, [role](msg::ViewCommand& m) {
-        m.camera = role == core::CameraRole::kWide ? "tele" : "wide";
-      });
+      send(to_camera, command,
+           [&name](msg::ViewCommand& m) { m.camera = name == "wide" ? "tele" : "wide"; });
       send(to_camera, command, [](msg::ViewCommand& m) { m.pan = 3.0; });  // beyond 150 deg
       send(to_camera, command, [](msg::ViewCommand& m) { m.tilt = -kInf; });
       send(to_camera, command, [](msg::ViewCommand& m) { m.pan = kNaN; });

@@ -53,7 +53,7 @@ TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
     if (instant.index == 8) break;
     world.Advance();
     estimator.Predict(instant);
-    estimator.Correct(core::CameraRole::kWide, {0.3, -0.2}, world.Observe(wide, {0.3, -0.2}, rng));
+    estimator.Correct(core::kWideCamera, {0.3, -0.2}, world.Observe(wide, {0.3, -0.2}, rng));
   }
   const msg::Estimate localization =
       ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, 7, false,
@@ -125,12 +125,13 @@ class SampleChecksTest : public ::testing::Test {
     truth_.header.stamp = StampFor(settings_, 1);
     tick_ = ToTick(world.schedule()[1], false);
     tick_.header.stamp = truth_.header.stamp;
-    const core::StereoIntrinsics camera = core::MakeIntrinsics(settings_.scenario.wide);
-    measurement_ = ToMeasurement(core::CameraRole::kWide, camera, 1, {0.0, 0.0}, 1, world.truth(),
-                                 {{1, {0.1, 0.2, 3.0}}});
+    const core::StereoIntrinsics camera =
+        core::MakeIntrinsics(settings_.scenario.cameras[core::kWideCamera]);
+    measurement_ =
+        ToMeasurement("wide", camera, 1, {0.0, 0.0}, 1, world.truth(), {{1, {0.1, 0.2, 3.0}}});
     measurement_.header.stamp = truth_.header.stamp;
-    command_ = ToCommand(core::CameraRole::kWide, 1, {0.2, -0.1}, std::nullopt, std::nullopt, 0.0,
-                         0.5, 3, 0.001);
+    command_ = ToCommand(settings_.scenario, core::kWideCamera, 1, {0.2, -0.1}, std::nullopt,
+                         std::nullopt, 0.0, 0.5, 3, 0.001);
     command_.header.stamp = truth_.header.stamp;
     const core::Estimator estimator(settings_.scenario, settings_.strategy);
     estimate_ = ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION,
@@ -162,8 +163,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 TEST_F(SampleChecksTest, TheRunsOwnSamplesPass) {
   EXPECT_EQ(checks_.Tick(tick_), std::nullopt);
   EXPECT_EQ(checks_.Truth(truth_), std::nullopt);
-  EXPECT_EQ(checks_.Measurement(measurement_, core::CameraRole::kWide), std::nullopt);
-  EXPECT_EQ(checks_.Command(command_, core::CameraRole::kWide), std::nullopt);
+  EXPECT_EQ(checks_.Measurement(measurement_, core::kWideCamera), std::nullopt);
+  EXPECT_EQ(checks_.Command(command_, core::kWideCamera), std::nullopt);
   EXPECT_EQ(checks_.Estimate(estimate_, msg::Estimate_Constants::FILTER_LOCALIZATION),
             std::nullopt);
 }
@@ -175,7 +176,8 @@ TEST_F(SampleChecksTest, TheRunsOwnSamplesPass) {
 TEST_F(SampleChecksTest, EveryMeasurementTheCameraModelMakesPasses) {
   settings_.scenario = FarLandmarkScenario();
   const SampleChecks checks(settings_);
-  const core::StereoIntrinsics camera = core::MakeIntrinsics(settings_.scenario.wide);
+  const core::StereoIntrinsics camera =
+      core::MakeIntrinsics(settings_.scenario.cameras[core::kWideCamera]);
   int behind = 0;
   int measured = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
@@ -188,11 +190,10 @@ TEST_F(SampleChecksTest, EveryMeasurementTheCameraModelMakesPasses) {
                                        std::atan2(offset.z(), offset.head<2>().norm())};
       const std::vector<core::Observation> seen = core::Observe(truth, camera, toward, rng);
       for (const core::Observation& observation : seen) behind += observation.p_C.z() <= 0.0;
-      msg::StereoMeasurement measurement =
-          ToMeasurement(core::CameraRole::kWide, camera, 0, toward, 0, truth, seen);
+      msg::StereoMeasurement measurement = ToMeasurement("wide", camera, 0, toward, 0, truth, seen);
       measurement.header.stamp = StampFor(settings_, 0);
       measured += !seen.empty();
-      EXPECT_EQ(checks.Measurement(measurement, core::CameraRole::kWide), std::nullopt);
+      EXPECT_EQ(checks.Measurement(measurement, core::kWideCamera), std::nullopt);
     }
   }
   EXPECT_GT(measured, 500);
@@ -219,7 +220,7 @@ TEST_F(SampleChecksTest, EachDefectOfATickTruthOrMeasurementIsRejectedWithItsRea
               ::testing::HasSubstr("20000 features, the scenario has 5"));
 
   const auto seen = [this](const msg::StereoMeasurement& m) {
-    return checks_.Measurement(m, core::CameraRole::kWide);
+    return checks_.Measurement(m, core::kWideCamera);
   };
   EXPECT_THAT(Why(measurement_, seen, [](msg::StereoMeasurement& m) { m.camera = "tele"; }),
               ::testing::HasSubstr("camera 'tele' on camera wide's topic"));
@@ -245,7 +246,7 @@ TEST_F(SampleChecksTest, EachDefectOfATickTruthOrMeasurementIsRejectedWithItsRea
 
 TEST_F(SampleChecksTest, EachDefectOfACommandEstimateOrControlIsRejectedWithItsReason) {
   const auto command = [this](const msg::ViewCommand& c) {
-    return checks_.Command(c, core::CameraRole::kWide);
+    return checks_.Command(c, core::kWideCamera);
   };
   EXPECT_THAT(Why(command_, command, [](msg::ViewCommand& c) { c.pan = -2.7; }),
               ::testing::HasSubstr("outside the head's limits"));
@@ -293,17 +294,17 @@ TEST_F(SampleChecksTest, ABidCrossesTheWireExactlyAndEachDefectIsRejected) {
   const core::Estimator estimator(scenario, core::Strategy::kS4);
   const core::TaskBid bid = core::BidForObject(
       scenario, core::CameraIntrinsics(scenario), estimator.object_trackers()[1], estimator.robot(),
-      core::Schedule(scenario.walk)[1], core::PerCamera<core::ViewDirection>{});
-  msg::TaskBid wire = ToBid(bid, 1, 0.002);
+      core::Schedule(scenario.walk)[1], core::PerCamera<core::ViewDirection>(2));
+  msg::TaskBid wire = ToBid(scenario, bid, 1, 0.002);
   wire.header.stamp = truth_.header.stamp;
-  const core::TaskBid back = FromBid(wire);
+  const core::TaskBid back = FromBid(scenario, wire);
   EXPECT_EQ(back.duty, bid.duty);
   EXPECT_EQ(back.relative_gains, bid.relative_gains);
   EXPECT_EQ(back.weight, bid.weight);
   EXPECT_EQ(back.distance, bid.distance);
-  for (const core::CameraRole role : core::kCameraRoles) {
-    EXPECT_EQ(back.directions[role].pan, bid.directions[role].pan);
-    EXPECT_EQ(back.directions[role].tilt, bid.directions[role].tilt);
+  for (const core::CameraIndex camera : bid.directions.cameras()) {
+    EXPECT_EQ(back.directions[camera].pan, bid.directions[camera].pan);
+    EXPECT_EQ(back.directions[camera].tilt, bid.directions[camera].tilt);
   }
   const SampleChecks checks(settings_);  // the dynamic scene has object 100, not 101
   wire.object_id = 100;
@@ -330,15 +331,15 @@ TEST_F(SampleChecksTest, RealTimeStampsMayBeOffOnlyByTheClockTolerance) {
   const SampleChecks checks(settings_);
   msg::ViewCommand command = command_;
   command.header.stamp = transport::detail::WallClockNow();
-  EXPECT_EQ(checks.Command(command, core::CameraRole::kWide), std::nullopt);
+  EXPECT_EQ(checks.Command(command, core::kWideCamera), std::nullopt);
   command.header.stamp.sec += 60;
-  EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
+  EXPECT_THAT(checks.Command(command, core::kWideCamera).value_or(""),
               ::testing::HasSubstr("s in the future"));
   command.header.stamp.sec -= 60 + 10;  // the run lasts 0.71 s; then the clock tolerance
-  EXPECT_THAT(checks.Command(command, core::CameraRole::kWide).value_or(""),
+  EXPECT_THAT(checks.Command(command, core::kWideCamera).value_or(""),
               ::testing::HasSubstr("s in the past, before this run"));
   command.header.stamp.sec += 6;  // a backlog: from this run
-  EXPECT_EQ(checks.Command(command, core::CameraRole::kWide), std::nullopt);
+  EXPECT_EQ(checks.Command(command, core::kWideCamera), std::nullopt);
 }
 
 // A flood of bad samples is counted in full but logged at most once a second per topic.
@@ -409,8 +410,9 @@ TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   world.Advance();
   estimator.Predict(world.schedule()[0]);
   std::mt19937_64 rng(1);
-  const core::StereoIntrinsics tele = core::MakeIntrinsics(settings.scenario.tele);
-  estimator.Correct(core::CameraRole::kTele, {0.6, 0.0},
+  const core::StereoIntrinsics tele =
+      core::MakeIntrinsics(settings.scenario.cameras[core::kTeleCamera]);
+  estimator.Correct(core::kTeleCamera, {0.6, 0.0},
                     core::Observe(world.truth(), tele, {0.6, 0.0}, rng));
   const fs::path path = TemporaryDirectory("checkpoint");
   fs::create_directories(path);
@@ -454,7 +456,7 @@ TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {
   control.Write(start);
 
   CameraService camera(*camera_participant, PaperSettings(core::Strategy::kS3, 1),
-                       core::CameraRole::kTele);
+                       core::kTeleCamera);
   LoopOptions loop;
   loop.name = "camera/tele";
   loop.timeout = std::chrono::milliseconds(300);
@@ -535,7 +537,7 @@ TEST(Results, RunFilesStreamTheBytesOfTheWholeRunsCsv) {
     EXPECT_TRUE(HasTemporaryFile(dir));
     files.Finish({});
   }
-  EXPECT_EQ(ReadFile(csv), RunCsv(run));
+  EXPECT_EQ(ReadFile(csv), RunCsv(settings.scenario, run));
   EXPECT_FALSE(HasTemporaryFile(dir));
   const auto json =
       nlohmann::json::parse(ReadFile(dir / "runs" / (RunName(settings.strategy, 3) + ".json")));

@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   std::optional<transport::Writer<msg::ViewCommand>> writer;
   std::string refused;
   try {
-    writer.emplace(participant->CreateWriter<msg::ViewCommand>(
-        topics::CameraCommand(core::CameraRole::kWide), topics::LockstepQos()));
+    writer.emplace(participant->CreateWriter<msg::ViewCommand>(topics::CameraCommand("wide"),
+                                                               topics::LockstepQos()));
   } catch (const std::exception& error) {
     refused = error.what();
   }
@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
     if (writer) {
       // Well-formed commands, straight up: a camera that took one would say so.
       msg::ViewCommand command =
-          services::ToCommand(core::CameraRole::kWide, 1 + instant++ % 50, {0.0, 0.5}, std::nullopt,
-                              std::nullopt, 0.0, 0.0, 1, 0.0);
+          services::ToCommand(core::Scenario{}, core::kWideCamera, 1 + instant++ % 50, {0.0, 0.5},
+                              std::nullopt, std::nullopt, 0.0, 0.0, 1, 0.0);
       command.header.stamp = transport::detail::WallClockNow();
       writer->Write(command);
     }

@@ -56,7 +56,7 @@ std::string ExpectInProcessRunIsSimulate(const RunSettings& settings, const std:
       core::Simulate(settings.scenario, settings.strategy, settings.seed);
   const std::string run = RunName(settings.strategy, settings.seed);
   const std::string csv = ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv"));
-  EXPECT_EQ(csv, RunCsv(expected));
+  EXPECT_EQ(csv, RunCsv(settings.scenario, expected));
   EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
   fs::remove_all(options.out_dir);
   return csv;
@@ -118,7 +118,8 @@ TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
     EXPECT_EQ(report.at(gap).at("tele"), 0) << gap;
   }
   const core::RunResult lockstep = core::Simulate(settings.scenario, settings.strategy, 3);
-  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")), RunCsv(lockstep));
+  EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")),
+            RunCsv(settings.scenario, lockstep));
   fs::remove_all(options.out_dir);
 }
 
@@ -154,7 +155,7 @@ TEST(Timing, ARunRecordsEveryHopOfEveryInstantAndGivesTheSameResults) {
   ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
   const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 2);
   EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (RunName(settings.strategy, 2) + ".csv")),
-            RunCsv(expected));
+            RunCsv(settings.scenario, expected));
 
   const int instants = static_cast<int>(expected.instants.size());
   bool ordered = true;
@@ -194,9 +195,9 @@ TEST(Timing, AFullLogDropsRecordsInsteadOfGrowing) {
 // Each service registers itself from its own folder; this test links them all.
 TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
   EXPECT_THAT(RegisteredServices(),
-              ::testing::UnorderedElementsAre("world", "camera/wide", "camera/tele", "estimator",
-                                              "planner/sl", "planner/ot", "planner/decide",
-                                              "planner/object_<id>", "assigner", "recorder"));
+              ::testing::UnorderedElementsAre("world", "camera/<name>", "estimator", "planner/sl",
+                                              "planner/ot", "planner/decide", "planner/object_<id>",
+                                              "assigner", "recorder"));
   auto network = transport::CreateInProcessNetwork();
   auto participant = transport::CreateInProcessParticipant(network, {0, "camera/tele"});
   const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
@@ -204,15 +205,22 @@ TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
   // S4's object planners: "object_" and a number, nothing else.
   const RunSettings s4 = PaperSettings(core::Strategy::kS4, 1);
   EXPECT_EQ(MakeService("planner/object_100", *participant, s4, "")->name(), "planner/object_100");
-  for (const char* bad : {"camera/bogus", "camera", "world/wide", "bogus", "planner/object_",
+  for (const char* bad : {"camera/Wide", "camera", "world/wide", "bogus", "planner/object_",
                           "planner/object_1x", "planner/object_<id>"}) {
     try {
       MakeService(bad, *participant, settings, "");
       ADD_FAILURE() << bad << " was made";
     } catch (const std::invalid_argument& error) {
       EXPECT_THAT(error.what(), ::testing::HasSubstr(std::string("unknown service '") + bad));
-      EXPECT_THAT(error.what(), ::testing::HasSubstr("camera/wide, camera/tele"));
+      EXPECT_THAT(error.what(), ::testing::HasSubstr("camera/<name>, estimator"));
     }
+  }
+  // A camera's name is any the scenario gives one: a camera it lacks is named as such.
+  try {
+    MakeService("camera/rear", *participant, settings, "");
+    ADD_FAILURE() << "camera/rear was made";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("no camera 'rear' (it has: wide, tele)"));
   }
 }
 

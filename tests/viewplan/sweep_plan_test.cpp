@@ -61,7 +61,8 @@ TEST(SweepPlan, APointSetsItsValuesAndKeepsTheRest) {
   EXPECT_DOUBLE_EQ(scenario.filter.object_motion.random_walk_sigma, 0.003);
   EXPECT_EQ(scenario.walk.measurements_per_step, 6);  // set
   EXPECT_EQ(scenario.walk.steps, 4);                  // kept, in the same map
-  EXPECT_DOUBLE_EQ(scenario.wide.pixel_sigma, 0.8);   // a map that was not in the file
+  EXPECT_DOUBLE_EQ(scenario.cameras[core::kWideCamera].pixel_sigma,
+                   0.8);  // a map that was not in the file
   ASSERT_EQ(scenario.features.size(), 1u);
   EXPECT_EQ(scenario.name, "base");
 }

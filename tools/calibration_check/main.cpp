@@ -4,7 +4,7 @@
 // scenario's in the estimate's own standard deviations, and the largest pixel difference
 // between the two lenses where the views saw the board.
 //
-//   viewplan_calibration_check --scenario FILE [--camera wide|tele] [--views 30] [--seed 1]
+//   viewplan_calibration_check --scenario FILE [--camera NAME] [--views 30] [--seed 1]
 //                              [--against FILE] [--sigmas 3] [--k-coefficients 2|3]
 //                              [--write DIR]
 //
@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -61,7 +62,9 @@ CameraOfScenario LoadCamera(const std::string& path, const std::string& camera) 
   std::stringstream text;
   text << file.rdbuf();
   const core::Scenario scenario = core::ParseScenario(text.str(), path);
-  const core::StereoCameraConfig& config = camera == "wide" ? scenario.wide : scenario.tele;
+  const std::optional<core::CameraIndex> index = core::CameraNamed(scenario, camera);
+  if (!index) throw std::runtime_error(path + " has no camera '" + camera + "'");
+  const core::StereoCameraConfig& config = scenario.cameras[*index];
   return {imaging::LensOf(core::MakeIntrinsics(config), config.distortion), config.image,
           config.baseline};
 }
@@ -150,8 +153,7 @@ int main(int argc, char** argv) {
       "(cv::calibrateCamera) and compares them with the scenario's"};
   app.add_option("--scenario", options.scenario, "scenario YAML whose camera renders the views")
       ->required();
-  app.add_option("--camera", options.camera, "which camera of it")
-      ->check(CLI::IsMember({"wide", "tele"}))
+  app.add_option("--camera", options.camera, "which camera of it (wide, tele, or one it adds)")
       ->capture_default_str();
   app.add_option("--against", options.against,
                  "compare with this scenario's camera instead (default: the same scenario)");

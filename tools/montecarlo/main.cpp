@@ -36,8 +36,8 @@ struct Outcome {
 std::map<std::string, double> DutyShares(const Scenario& scenario, const RunResult& run) {
   std::map<std::string, double> shares;
   for (const InstantRecord& record : run.instants) {
-    for (const CameraRole role : kCameraRoles) {
-      shares[CameraConfigOf(scenario, role).name + " " + DutyName(record.duties[role])] +=
+    for (const CameraIndex camera : record.duties.cameras()) {
+      shares[CameraName(scenario, camera) + " " + DutyName(record.duties[camera])] +=
           1.0 / static_cast<double>(run.instants.size());
     }
   }

@@ -141,6 +141,11 @@ def over_instants(runs, names, titles, ylabels, suptitle, path, log=False):
     save(figure, path)
 
 
+def cameras_of(rows):
+    """The run's cameras, in the CSV's order: one <name>_pan column each."""
+    return [key[:-len("_pan")] for key in rows[0] if key.endswith("_pan")]
+
+
 def view_directions(runs, path):
     strategies = sorted(runs)
     figure, axes = plt.subplots(2, len(strategies), figsize=(5.2 * len(strategies), 5.5),
@@ -149,8 +154,9 @@ def view_directions(runs, path):
         rows = runs[strategy][0]["instants"]
         for row, angle in enumerate(["pan", "tilt"]):
             axis = axes[row][index]
-            axis.plot(np.degrees(column(rows, f"wide_{angle}")), ".-", ms=3, label="wide")
-            axis.plot(np.degrees(column(rows, f"tele_{angle}")), ".-", ms=3, label="tele")
+            for camera in cameras_of(rows):
+                axis.plot(np.degrees(column(rows, f"{camera}_{angle}")), ".-", ms=3,
+                          label=camera)
             axis.set_ylabel(f"{angle} [deg]")
             axis.grid(alpha=0.3)
             if row == 0:
@@ -163,24 +169,28 @@ def view_directions(runs, path):
 
 
 def duties(runs, path):
-    """Each camera's task per instant (the run CSV's wide_task and tele_task), first seed."""
+    """Each camera's task per instant (the run CSV's <camera>_task columns), first seed."""
     strategies = sorted(runs)
+    cameras = cameras_of(runs[strategies[0]][0]["instants"])
     names = sorted({row[f"{camera}_task"] for strategy in strategies
-                    for row in runs[strategy][0]["instants"] for camera in ("wide", "tele")},
+                    for row in runs[strategy][0]["instants"] for camera in cameras},
                    key=lambda name: (name != "sl", name))
-    palette = ["0.7"] + [plt.cm.tab10(i % 10) for i in range(len(names))]
-    colour = {name: palette[i] for i, name in enumerate(names)}
-    figure, axes = plt.subplots(len(strategies), 1, figsize=(9, 1.3 + 0.9 * len(strategies)),
+    # Localization grey whether or not a camera served it; each object its own colour.
+    objects = [name for name in names if name != "sl"]
+    colour = {"sl": "0.7"} | {name: plt.cm.tab10(i % 10) for i, name in enumerate(objects)}
+    height = 0.45 * len(cameras)
+    figure, axes = plt.subplots(len(strategies), 1,
+                                figsize=(9, 1.3 + height * len(strategies)),
                                 squeeze=False, sharex=True)
     for index, strategy in enumerate(strategies):
         axis = axes[index][0]
         rows = runs[strategy][0]["instants"]
-        for level, camera in enumerate(("tele", "wide")):
+        for level, camera in enumerate(reversed(cameras)):
             for name in names:
                 spans = [(int(row["instant"]) - 0.5, 1.0) for row in rows
                          if row[f"{camera}_task"] == name]
                 axis.broken_barh(spans, (level - 0.4, 0.8), color=colour[name])
-        axis.set_yticks([0, 1], ["tele", "wide"])
+        axis.set_yticks(range(len(cameras)), list(reversed(cameras)))
         axis.set_title(f"{strategy}, seed {runs[strategy][0]['seed']}", fontsize=9)
     axes[-1][0].set_xlabel("measurement instant")
     handles = [matplotlib.patches.Patch(color=colour[name], label=name) for name in names]

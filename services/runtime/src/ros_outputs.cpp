@@ -35,8 +35,6 @@ geometry::TransformStamped Transform(const std::string& parent, const std::strin
   return transform;
 }
 
-std::string Name(core::CameraRole role) { return topics::CameraName(role); }
-
 wire::std_msgs::msg::ColorRGBA Colour(float r, float g, float b, float a = 1.0f) {
   return {r, g, b, a};
 }
@@ -56,10 +54,12 @@ visualization::Marker MarkerAt(const std::string& frame, const std::string& ns, 
 
 }  // namespace
 
-std::string CameraLinkFrame(core::CameraRole role) { return Name(role) + "_camera_link"; }
-std::string CameraOpticalFrame(core::CameraRole role) { return Name(role) + "_camera_optical"; }
-std::string EyeOpticalFrame(core::CameraRole role, bool left) {
-  return Name(role) + (left ? "_left_optical" : "_right_optical");
+std::string CameraLinkFrame(const std::string& camera_name) { return camera_name + "_camera_link"; }
+std::string CameraOpticalFrame(const std::string& camera_name) {
+  return camera_name + "_camera_optical";
+}
+std::string EyeOpticalFrame(const std::string& camera_name, bool left) {
+  return camera_name + (left ? "_left_optical" : "_right_optical");
 }
 
 void CheckNamespace(const std::string& ros_namespace) {
@@ -93,18 +93,19 @@ std::string JointStatesTopic(const std::string& ns) { return Topic(ns, "joint_st
 std::string TruthMarkersTopic(const std::string& ns) { return Topic(ns, "markers/truth"); }
 std::string EstimateMarkersTopic(const std::string& ns) { return Topic(ns, "markers/estimate"); }
 
-std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role) {
-  return Topic(ns, "markers/camera/" + Name(role));
+std::string CameraMarkersTopic(const std::string& ns, const std::string& camera_name) {
+  return Topic(ns, "markers/camera/" + camera_name);
 }
-std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left) {
-  return Topic(ns, "camera/" + Name(role) + (left ? "/left" : "/right") + "/camera_info");
+std::string CameraInfoTopic(const std::string& ns, const std::string& camera_name, bool left) {
+  return Topic(ns, "camera/" + camera_name + (left ? "/left" : "/right") + "/camera_info");
 }
-std::string ImageTopic(const std::string& ns, core::CameraRole role, bool left, bool compressed) {
-  return Topic(ns, "camera/" + Name(role) + (left ? "/left" : "/right") + "/image_raw" +
+std::string ImageTopic(const std::string& ns, const std::string& camera_name, bool left,
+                       bool compressed) {
+  return Topic(ns, "camera/" + camera_name + (left ? "/left" : "/right") + "/image_raw" +
                        (compressed ? "/compressed" : ""));
 }
-std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role) {
-  return Topic(ns, "camera/" + Name(role) + "/external_command");
+std::string ExternalCommandTopic(const std::string& ns, const std::string& camera_name) {
+  return Topic(ns, "camera/" + camera_name + "/external_command");
 }
 
 transport::Qos DefaultQos() { return transport::QosFor(transport::QosProfile::kRosDefault); }
@@ -123,6 +124,12 @@ transport::Qos TfStaticQos() { return transport::QosFor(transport::QosProfile::k
 
 Matrix3d CameraLinkRotation(const core::ViewDirection& direction) {
   return core::RotationZ(direction.pan) * core::RotationY(-direction.tilt);
+}
+
+std::vector<std::string> CameraNames(const core::Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const core::StereoCameraConfig& camera : scenario.cameras) names.push_back(camera.name);
+  return names;
 }
 
 Matrix3d LinkToOptical() {
@@ -173,41 +180,44 @@ PoseStamped TrueHeadPose(const core::Truth& truth, const Time& stamp) {
   return pose;
 }
 
-TFMessage CameraTransform(core::CameraRole role, const core::ViewDirection& direction,
-                          const Time& stamp) {
+TFMessage CameraTransform(const std::string& camera_name, const Vector3d& mount_offset,
+                          const core::ViewDirection& direction, const Time& stamp) {
   TFMessage message;
-  message.transforms.push_back(Transform(kHeadFrame, CameraLinkFrame(role), Vector3d::Zero(),
+  message.transforms.push_back(Transform(kHeadFrame, CameraLinkFrame(camera_name), mount_offset,
                                          CameraLinkRotation(direction), stamp));
   return message;
 }
 
-TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrinsics& camera) {
+TFMessage CameraStaticTransforms(const std::string& camera_name,
+                                 const core::StereoIntrinsics& camera) {
   TFMessage message;
   const Time zero{};
-  message.transforms.push_back(Transform(CameraLinkFrame(role), CameraOpticalFrame(role),
-                                         Vector3d::Zero(), LinkToOptical(), zero));
+  message.transforms.push_back(Transform(CameraLinkFrame(camera_name),
+                                         CameraOpticalFrame(camera_name), Vector3d::Zero(),
+                                         LinkToOptical(), zero));
   for (const bool left : {true, false}) {
     const double x = (left ? -0.5 : 0.5) * camera.baseline;
-    message.transforms.push_back(Transform(CameraOpticalFrame(role), EyeOpticalFrame(role, left),
-                                           {x, 0.0, 0.0}, Matrix3d::Identity(), zero));
+    message.transforms.push_back(Transform(CameraOpticalFrame(camera_name),
+                                           EyeOpticalFrame(camera_name, left), {x, 0.0, 0.0},
+                                           Matrix3d::Identity(), zero));
   }
   return message;
 }
 
-JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
+JointState CameraJoints(const std::string& camera_name, const core::ViewDirection& direction,
                         const Time& stamp) {
   JointState joints;
   joints.header.stamp = stamp;
-  joints.name = {Name(role) + "_pan", Name(role) + "_tilt"};
+  joints.name = {camera_name + "_pan", camera_name + "_tilt"};
   joints.position = {direction.pan, direction.tilt};
   return joints;
 }
 
-CameraInfo CameraInfoOf(core::CameraRole role, const core::EyeCalibration& eye, bool left,
+CameraInfo CameraInfoOf(const std::string& camera_name, const core::EyeCalibration& eye, bool left,
                         const Time& stamp) {
   CameraInfo info;
   info.header.stamp = stamp;
-  info.header.frame_id = EyeOpticalFrame(role, left);
+  info.header.frame_id = EyeOpticalFrame(camera_name, left);
   info.width = static_cast<std::uint32_t>(eye.width);
   info.height = static_cast<std::uint32_t>(eye.height);
   info.distortion_model = "plumb_bob";
@@ -260,15 +270,16 @@ MarkerArray EstimateMarkers(const core::FilterState& localization, const core::F
   return markers;
 }
 
-MarkerArray CameraMarkers(core::CameraRole role, const core::StereoIntrinsics& camera,
+MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
                           const Time& stamp, double range) {
   MarkerArray markers;
-  const std::string frame = CameraOpticalFrame(role);
-  auto frustum = MarkerAt(frame, Name(role) + "/frustum", 0,
+  const std::string frame = CameraOpticalFrame(camera_name);
+  auto frustum = MarkerAt(frame, camera_name + "/frustum", 0,
                           visualization::Marker_Constants::LINE_LIST, stamp);
   frustum.scale.x = 0.01;
-  frustum.color =
-      role == core::CameraRole::kWide ? Colour(0.0f, 0.7f, 0.0f) : Colour(0.6f, 0.0f, 0.8f);
+  frustum.color = camera_name == "wide"   ? Colour(0.0f, 0.7f, 0.0f)
+                  : camera_name == "tele" ? Colour(0.6f, 0.0f, 0.8f)
+                                          : Colour(0.9f, 0.5f, 0.0f);
   const double half = range * (camera.image_size / 2.0) / camera.focal_px;
   const geometry::Point apex{0.0, 0.0, 0.0};
   const geometry::Point corners[] = {
@@ -281,7 +292,7 @@ MarkerArray CameraMarkers(core::CameraRole role, const core::StereoIntrinsics& c
   }
   markers.markers.push_back(frustum);
   auto arrow =
-      MarkerAt(frame, Name(role) + "/direction", 1, visualization::Marker_Constants::ARROW, stamp);
+      MarkerAt(frame, camera_name + "/direction", 1, visualization::Marker_Constants::ARROW, stamp);
   arrow.points = {apex, {0.0, 0.0, range}};
   arrow.scale = {0.02, 0.05, 0.1};
   arrow.color = frustum.color;

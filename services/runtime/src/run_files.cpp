@@ -21,12 +21,27 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kRunCsvHeader =
-    "instant,step,foot_change,true_foot_x,true_foot_y,true_foot_theta,est_foot_x,"
-    "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
-    "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees,"
-    "wide_pan,wide_tilt,tele_pan,tele_tilt,task,wide_observations,tele_observations,"
-    "planner_updates,wide_task,tele_task\n";
+// With the paper's two cameras: ...,wide_pan,wide_tilt,tele_pan,tele_tilt,task,
+// wide_observations,tele_observations,planner_updates,wide_task,tele_task.
+std::string RunCsvHeader(const core::Scenario& scenario) {
+  std::string header =
+      "instant,step,foot_change,true_foot_x,true_foot_y,true_foot_theta,est_foot_x,"
+      "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
+      "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees";
+  const auto per_camera = [&](const char* column) {
+    for (const core::StereoCameraConfig& camera : scenario.cameras) {
+      header += "," + camera.name + column;
+    }
+  };
+  for (const core::StereoCameraConfig& camera : scenario.cameras) {
+    header += "," + camera.name + "_pan," + camera.name + "_tilt";
+  }
+  header += ",task";
+  per_camera("_observations");
+  header += ",planner_updates";
+  per_camera("_task");
+  return header + "\n";
+}
 constexpr const char* kFeaturesCsvHeader =
     "instant,id,kind,true_x,true_y,true_z,est_x,est_y,est_z\n";
 
@@ -62,17 +77,16 @@ void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
                            r.v_sl,
                            r.v_ot,
                            r.foot_nees,
-                           r.object_nees,
-                           r.wide.pan,
-                           r.wide.tilt,
-                           r.tele.pan,
-                           r.tele.tilt};
+                           r.object_nees};
   csv << r.instant << ',' << r.step << ',' << (r.foot_change ? 1 : 0);
   for (const double value : values) csv << ',' << Number(value);
-  csv << ',' << TaskName(r.task) << ',' << r.wide_observations << ',' << r.tele_observations << ','
-      << r.planner_updates;
-  for (const core::CameraRole role : core::kCameraRoles)
-    csv << ',' << core::DutyName(r.duties[role]);
+  for (const core::ViewDirection& direction : r.directions) {
+    csv << ',' << Number(direction.pan) << ',' << Number(direction.tilt);
+  }
+  csv << ',' << TaskName(r.task);
+  for (const int observations : r.observations) csv << ',' << observations;
+  csv << ',' << r.planner_updates;
+  for (const core::CameraDuty& duty : r.duties) csv << ',' << core::DutyName(duty);
   csv << '\n';
 }
 
@@ -92,10 +106,10 @@ void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::Tr
 }
 
 // {"tele": n, "wide": n}: one count per camera, by the camera's name.
-json PerCameraJson(const core::PerCamera<std::uint64_t>& counts) {
+json PerCameraJson(const core::Scenario& scenario, const core::PerCamera<std::uint64_t>& counts) {
   json object = json::object();
-  for (const core::CameraRole role : core::kCameraRoles)
-    object[topics::CameraName(role)] = counts[role];
+  for (const core::CameraIndex camera : counts.cameras())
+    object[core::CameraName(scenario, camera)] = counts[camera];
   return object;
 }
 
@@ -108,9 +122,9 @@ json StageJson(const StageTime& time) {
 
 }  // namespace
 
-std::string RunCsv(const core::RunResult& result) {
+std::string RunCsv(const core::Scenario& scenario, const core::RunResult& result) {
   std::ostringstream csv;
-  csv << kRunCsvHeader;
+  csv << RunCsvHeader(scenario);
   for (const core::InstantRecord& record : result.instants) WriteRunRow(csv, record);
   return csv.str();
 }
@@ -119,7 +133,7 @@ RunFiles::RunFiles(const std::string& out_dir, const RunSettings& settings)
     : settings_(settings),
       base_((fs::path(out_dir) / "runs" / RunName(settings.strategy, settings.seed)).string()) {
   fs::create_directories(fs::path(base_).parent_path());
-  Open(csv_, base_ + ".csv", kRunCsvHeader);
+  Open(csv_, base_ + ".csv", RunCsvHeader(settings.scenario));
   Open(features_, base_ + "-features.csv", kFeaturesCsvHeader);
 }
 
@@ -131,7 +145,7 @@ RunFiles::~RunFiles() {
   }
 }
 
-void RunFiles::Open(Stream& stream, const std::string& path, const char* header) {
+void RunFiles::Open(Stream& stream, const std::string& path, const std::string& header) {
   stream.path = path;
   stream.temporary = path + ".tmp." + std::to_string(getpid());
   stream.file.open(stream.temporary, std::ios::binary | std::ios::trunc);
@@ -175,8 +189,10 @@ void RunFiles::Finish(const RunStatistics& statistics) {
       {"mean_foot_nees", means.foot_nees},
       {"mean_object_nees", means.object_nees},
       {"deadline_misses", statistics.deadline_misses},
-      {"instants_without_measurement", PerCameraJson(statistics.gaps.without_measurement)},
-      {"instants_without_command", PerCameraJson(statistics.gaps.without_command)},
+      {"instants_without_measurement",
+       PerCameraJson(settings_.scenario, statistics.gaps.without_measurement)},
+      {"instants_without_command",
+       PerCameraJson(settings_.scenario, statistics.gaps.without_command)},
       {"compute",
        {{"planning", StageJson(statistics.planning)},
         {"estimation", StageJson(statistics.estimation)},

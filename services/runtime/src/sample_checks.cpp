@@ -96,8 +96,8 @@ Rejection SampleChecks::InstantAndStamp(std::uint32_t instant, const Time& stamp
   return std::nullopt;
 }
 
-Rejection SampleChecks::Direction(double pan, double tilt) const {
-  const core::ViewGrid& grid = settings_.scenario.grid;
+Rejection SampleChecks::Direction(double pan, double tilt, core::CameraIndex camera) const {
+  const core::ViewGrid grid = core::CameraGrid(settings_.scenario, camera);
   constexpr double kDegree = std::numbers::pi / 180.0;
   constexpr double kSlack = 1e-9;  // radians: rounding of the grid's own directions
   if (!Finite(pan) || !Finite(tilt)) {
@@ -169,12 +169,12 @@ Rejection SampleChecks::Truth(const msg::GroundTruth& truth) const {
 }
 
 Rejection SampleChecks::Measurement(const msg::StereoMeasurement& measurement,
-                                    core::CameraRole role) const {
-  if (measurement.camera != topics::CameraName(role)) {
-    return "camera '" + measurement.camera + "' on camera " + topics::CameraName(role) + "'s topic";
-  }
+                                    core::CameraIndex camera) const {
+  const std::string& name = core::CameraName(settings_.scenario, camera);
+  if (measurement.camera != name)
+    return "camera '" + measurement.camera + "' on camera " + name + "'s topic";
   if (Rejection why = InstantAndStamp(measurement.instant, measurement.header.stamp)) return why;
-  if (Rejection why = Direction(measurement.pan, measurement.tilt)) return why;
+  if (Rejection why = Direction(measurement.pan, measurement.tilt, camera)) return why;
   if (!Finite(measurement.compute_time)) return "compute_time is not finite";
   if (measurement.observations.size() > feature_kinds_.size()) {
     return std::to_string(measurement.observations.size()) + " observations, the scenario has " +
@@ -198,12 +198,12 @@ Rejection SampleChecks::Measurement(const msg::StereoMeasurement& measurement,
   return std::nullopt;
 }
 
-Rejection SampleChecks::Command(const msg::ViewCommand& command, core::CameraRole role) const {
-  if (command.camera != topics::CameraName(role)) {
-    return "camera '" + command.camera + "' on camera " + topics::CameraName(role) + "'s topic";
-  }
+Rejection SampleChecks::Command(const msg::ViewCommand& command, core::CameraIndex camera) const {
+  const std::string& name = core::CameraName(settings_.scenario, camera);
+  if (command.camera != name)
+    return "camera '" + command.camera + "' on camera " + name + "'s topic";
   if (Rejection why = InstantAndStamp(command.instant, command.header.stamp)) return why;
-  if (Rejection why = Direction(command.pan, command.tilt)) return why;
+  if (Rejection why = Direction(command.pan, command.tilt, camera)) return why;
   if (command.task != msg::ViewCommand_Constants::TASK_SL &&
       command.task != msg::ViewCommand_Constants::TASK_OT) {
     return "task code " + std::to_string(command.task) + " is neither task";
@@ -232,12 +232,13 @@ Rejection SampleChecks::Bid(const msg::TaskBid& bid) const {
   }
   core::TaskBid parsed;
   try {
-    parsed = FromBid(bid);
+    parsed = FromBid(settings_.scenario, bid);
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
-  for (const core::ViewDirection& direction : parsed.directions) {
-    if (Rejection why = Direction(direction.pan, direction.tilt)) return why;
+  for (const core::CameraIndex camera : parsed.directions.cameras()) {
+    const core::ViewDirection& direction = parsed.directions[camera];
+    if (Rejection why = Direction(direction.pan, direction.tilt, camera)) return why;
   }
   for (const double gain : bid.relative_gains) {
     if (!(gain >= 0.0 && gain <= 1.0)) return "a relative gain outside [0, 1]";

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "viewplan/core/scenario.hpp"
 #include "viewplan/core/walking.hpp"
 #include "viewplan/services/joined.hpp"
 
@@ -24,10 +25,12 @@ std::vector<Kind>& Kinds() {
   return kinds;
 }
 
-// Whether `instance` is one `pattern` names: itself, or for a pattern ending in "<id>"
-// (planner's "object_<id>") its prefix followed by a number.
+// Whether `instance` is one `pattern` names: itself; for "<name>" (a camera's) any name a
+// scenario may give a camera; for a pattern ending in "<id>" (planner's "object_<id>") its
+// prefix followed by a number.
 bool Names(const std::string& pattern, const std::string& instance) {
   static const std::string kId = "<id>";
+  if (pattern == "<name>") return core::ValidCameraName(instance);
   if (pattern.size() <= kId.size() ||
       pattern.compare(pattern.size() - kId.size(), kId.size(), kId) != 0) {
     return pattern == instance;

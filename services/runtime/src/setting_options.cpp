@@ -230,11 +230,10 @@ void LoadAndCheckSettings(RunSettings& settings) {
     refuse("mode", "S4 runs in lockstep only so far");
   }
   if (settings.calibration_dir.empty()) return;
-  for (const core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
-    const core::StereoCameraConfig& camera = core::CameraConfigOf(settings.scenario, role);
+  for (const core::StereoCameraConfig& camera : settings.scenario.cameras) {
     if (camera.model != core::CameraModel::kImage) continue;
     try {
-      LoadCalibration(settings.calibration_dir, topics::CameraName(role));
+      LoadCalibration(settings.calibration_dir, camera.name);
     } catch (const core::CalibrationError& error) {
       refuse("calibration", error.what());
     }

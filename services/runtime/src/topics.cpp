@@ -2,16 +2,12 @@
 
 namespace viewplan::services::topics {
 
-const char* CameraName(core::CameraRole role) {
-  return role == core::CameraRole::kWide ? "wide" : "tele";
+std::string CameraCommand(const std::string& camera) {
+  return "rt/viewplan/camera/" + camera + "/command";
 }
 
-std::string CameraCommand(core::CameraRole role) {
-  return std::string("rt/viewplan/camera/") + CameraName(role) + "/command";
-}
-
-std::string CameraMeasurement(core::CameraRole role) {
-  return std::string("rt/viewplan/camera/") + CameraName(role) + "/measurement";
+std::string CameraMeasurement(const std::string& camera) {
+  return "rt/viewplan/camera/" + camera + "/measurement";
 }
 
 // The QoS values are transport's table (QosFor); here only which topic takes which.
@@ -38,12 +34,11 @@ namespace viewplan::services {
 std::string ObjectPlannerName(std::uint32_t object) { return "object_" + std::to_string(object); }
 
 std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario) {
-  std::vector<ServiceSpec> services = {
-      {"world", "viewplan_world", {}},
-      {"camera/wide", "viewplan_camera", {"--name", "wide"}},
-      {"camera/tele", "viewplan_camera", {"--name", "tele"}},
-      {"estimator", "viewplan_estimator", {}},
-  };
+  std::vector<ServiceSpec> services = {{"world", "viewplan_world", {}}};
+  for (const core::StereoCameraConfig& camera : scenario.cameras) {
+    services.push_back({"camera/" + camera.name, "viewplan_camera", {"--name", camera.name}});
+  }
+  services.push_back({"estimator", "viewplan_estimator", {}});
   if (strategy == core::Strategy::kS3) {
     services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
     services.push_back({"planner/ot", "viewplan_planner", {"--task", "ot"}});

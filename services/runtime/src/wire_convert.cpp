@@ -239,19 +239,19 @@ core::RobotPrior RobotOf(const msg::Estimate& estimate) {
   return robot;
 }
 
-msg::StereoMeasurement ToMeasurement(core::CameraRole role, const core::StereoIntrinsics& camera,
+msg::StereoMeasurement ToMeasurement(const std::string& name, const core::StereoIntrinsics& camera,
                                      int instant, const core::ViewDirection& direction,
                                      std::uint32_t command_instant, const core::Truth& truth,
                                      const std::vector<core::Observation>& observations) {
   msg::StereoMeasurement measurement;
-  measurement.header.frame_id = std::string(topics::CameraName(role)) + "_optical";
-  measurement.camera = topics::CameraName(role);
+  measurement.header.frame_id = name + "_optical";
+  measurement.camera = name;
   measurement.instant = static_cast<std::uint32_t>(instant);
   measurement.pan = direction.pan;
   measurement.tilt = direction.tilt;
   measurement.command_instant = command_instant;
-  const core::CameraPose X_WC =
-      core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan, direction.tilt);
+  const core::CameraPose X_WC = core::CameraPoseInWorld(truth.head, truth.X_WF.theta, direction.pan,
+                                                        direction.tilt, camera.mount_offset);
   for (const core::Observation& observation : observations) {
     msg::FeatureObservation feature;
     feature.feature_id = observation.feature_id;
@@ -296,19 +296,18 @@ core::Task TaskOfCode(std::uint8_t code) {
                                                      : core::Task::kSelfLocalization;
 }
 
-msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
-                           std::optional<core::Task> task, std::optional<std::uint32_t> target,
-                           double information_before, double gain, int filter_updates,
-                           double planning_time) {
+msg::ViewCommand ToCommand(const core::Scenario& scenario, core::CameraIndex camera, int instant,
+                           const core::ViewDirection& direction, std::optional<core::Task> task,
+                           std::optional<std::uint32_t> target, double information_before,
+                           double gain, int filter_updates, double planning_time) {
   msg::ViewCommand command;
   command.header.frame_id = "base_link";
-  command.camera = topics::CameraName(role);
+  command.camera = core::CameraName(scenario, camera);
   command.instant = static_cast<std::uint32_t>(instant);
   command.pan = direction.pan;
   command.tilt = direction.tilt;
-  command.task =
-      TaskCode(task.value_or(role == core::CameraRole::kWide ? core::Task::kSelfLocalization
-                                                             : core::Task::kObjectTracking));
+  command.task = TaskCode(task.value_or(camera == core::kWideCamera ? core::Task::kSelfLocalization
+                                                                    : core::Task::kObjectTracking));
   command.has_target = target.has_value();
   command.target_id = target.value_or(0);
   command.information_before = information_before;
@@ -327,7 +326,8 @@ core::CameraDuty DutyOf(const msg::ViewCommand& command) {
           command.has_target ? std::optional<std::uint32_t>(command.target_id) : std::nullopt};
 }
 
-msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time) {
+msg::TaskBid ToBid(const core::Scenario& scenario, const core::TaskBid& bid, int instant,
+                   double planning_time) {
   msg::TaskBid wire;
   wire.header.frame_id = "base_link";
   wire.instant = static_cast<std::uint32_t>(instant);
@@ -337,10 +337,10 @@ msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time) 
   wire.weight = bid.weight;
   wire.distance = bid.distance;
   wire.information_before = bid.information_before;
-  for (const core::CameraRole role : core::kCameraRoles) {
-    wire.cameras.push_back(topics::CameraName(role));
-    wire.pan.push_back(bid.directions[role].pan);
-    wire.tilt.push_back(bid.directions[role].tilt);
+  for (const core::CameraIndex camera : bid.directions.cameras()) {
+    wire.cameras.push_back(core::CameraName(scenario, camera));
+    wire.pan.push_back(bid.directions[camera].pan);
+    wire.tilt.push_back(bid.directions[camera].tilt);
   }
   wire.relative_gains = bid.relative_gains;
   wire.filter_updates = static_cast<std::uint32_t>(bid.filter_updates);
@@ -348,8 +348,8 @@ msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time) 
   return wire;
 }
 
-core::TaskBid FromBid(const msg::TaskBid& wire) {
-  const std::size_t cameras = core::kCameraRoles.size();
+core::TaskBid FromBid(const core::Scenario& scenario, const msg::TaskBid& wire) {
+  const std::size_t cameras = scenario.cameras.size();
   if (wire.cameras.size() != cameras || wire.pan.size() != cameras || wire.tilt.size() != cameras ||
       wire.relative_gains.size() != std::size_t{1} << cameras) {
     throw std::invalid_argument("a bid of " + std::to_string(wire.cameras.size()) + " cameras, " +
@@ -362,13 +362,13 @@ core::TaskBid FromBid(const msg::TaskBid& wire) {
   bid.weight = wire.weight;
   bid.distance = wire.distance;
   bid.information_before = wire.information_before;
-  for (std::size_t c = 0; c < cameras; ++c) {
-    const core::CameraRole role = core::kCameraRoles[c];
-    if (wire.cameras[c] != topics::CameraName(role)) {
+  bid.directions = core::PerCamera<core::ViewDirection>(cameras);
+  for (const core::CameraIndex c : core::CameraIndices(cameras)) {
+    if (wire.cameras[c] != core::CameraName(scenario, c)) {
       throw std::invalid_argument("a bid's camera " + std::to_string(c) + " is '" +
-                                  wire.cameras[c] + "', not " + topics::CameraName(role));
+                                  wire.cameras[c] + "', not " + core::CameraName(scenario, c));
     }
-    bid.directions[role] = {wire.pan[c], wire.tilt[c]};
+    bid.directions[c] = {wire.pan[c], wire.tilt[c]};
   }
   bid.relative_gains = wire.relative_gains;
   bid.filter_updates = static_cast<int>(wire.filter_updates);

@@ -42,7 +42,7 @@ class Estimator {
   /// landmarks seen by the tele camera) is unused. S4: every camera's landmarks and static
   /// objects correct the localization filter, then each moving object's observation its
   /// own tracker (robot as a consider parameter): nothing is unused.
-  void Correct(CameraRole role, const ViewDirection& direction,
+  void Correct(CameraIndex camera, const ViewDirection& direction,
                const std::vector<Observation>& observations);
 
   /// S3's decoupling: a localization filter and one object tracker.
@@ -77,8 +77,7 @@ class Estimator {
 
   Scenario scenario_;
   Strategy strategy_;
-  StereoIntrinsics wide_;
-  StereoIntrinsics tele_;
+  PerCamera<StereoIntrinsics> cameras_;
   FilterState localization_;
   std::optional<FilterState> tracker_;
   std::vector<FilterState> object_trackers_;

@@ -19,18 +19,17 @@ struct InstantRecord {
   bool foot_change = false;
   Vector3d true_head = Vector3d::Zero(), estimated_head = Vector3d::Zero();
   Pose2 true_foot, estimated_foot;
-  double head_error = 0.0;    ///< |estimated - true| head position [m]
-  double foot_error = 0.0;    ///< support foot position [m]
-  double object_error = 0.0;  ///< mean over moving-or-not objects [m]; 0 without objects
-  double v_sl = 0.0;          ///< eq. (1) after the update
-  double v_ot = 0.0;          ///< eq. (3) of the plan's target after the update (S1-S3)
-  double foot_nees = 0.0;     ///< e^T P^-1 e of the foot position (2 dof)
-  double object_nees = 0.0;   ///< e^T P^-1 e of each object's position (3 dof), mean
-  ViewDirection wide, tele;
+  double head_error = 0.0;              ///< |estimated - true| head position [m]
+  double foot_error = 0.0;              ///< support foot position [m]
+  double object_error = 0.0;            ///< mean over moving-or-not objects [m]; 0 without objects
+  double v_sl = 0.0;                    ///< eq. (1) after the update
+  double v_ot = 0.0;                    ///< eq. (3) of the plan's target after the update (S1-S3)
+  double foot_nees = 0.0;               ///< e^T P^-1 e of the foot position (2 dof)
+  double object_nees = 0.0;             ///< e^T P^-1 e of each object's position (3 dof), mean
+  PerCamera<ViewDirection> directions;  ///< where each camera looked
   std::optional<Task> task;
   PerCamera<CameraDuty> duties;  ///< what each camera served (DutiesOf the plan)
-  int wide_observations = 0;
-  int tele_observations = 0;
+  PerCamera<int> observations;   ///< how many features each camera measured
   int planner_updates = 0;
 };
 
@@ -66,13 +65,13 @@ class RunTotals {
 /// the plan its views came from. The recorder service calls this with what it received.
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization, const FilterState& objects,
-                            const Plan& plan, int wide_observations, int tele_observations);
+                            const Plan& plan, const PerCamera<int>& observations);
 /// The same, with the objects looked up in `object_states` in turn (S4's trackers and its
 /// localization filter: Estimator::object_states).
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization,
                             const std::vector<const FilterState*>& object_states, const Plan& plan,
-                            int wide_observations, int tele_observations);
+                            const PerCamera<int>& observations);
 
 /// Fills the run's means from its instants.
 void SummarizeRun(RunResult& result);

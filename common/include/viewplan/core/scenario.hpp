@@ -3,6 +3,7 @@
 // loading them from YAML is scenario_file.hpp's job.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -94,8 +95,9 @@ bool ClassifiedStatic(const FeatureSpec& feature);
 struct Scenario {
   std::string name = "unnamed";
   WalkConfig walk;
-  StereoCameraConfig wide = PaperWideCamera();
-  StereoCameraConfig tele = PaperTeleCamera();
+  /// The cameras, each with its name, optics, mount and limits: the paper's wide and tele
+  /// cameras, and any others the scenario adds (S4 only).
+  std::vector<StereoCameraConfig> cameras{PaperWideCamera(), PaperTeleCamera()};
   std::vector<FeatureSpec> features;
   FilterConfig filter;
   PerceptionConfig perception;
@@ -118,11 +120,26 @@ Strategy ParseStrategy(const std::string& name);
 /// tracking tasks (and trackers, and object planners).
 std::vector<std::uint32_t> MovingObjects(const Scenario& scenario);
 
-/// The scenario's configuration of the camera of `role`.
-const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraRole role);
+/// A camera's name names its topics, its process and its ROS frames: a lower-case letter,
+/// then lower-case letters, digits or '_'.
+bool ValidCameraName(const std::string& name);
 
-/// Why `strategy` cannot run `scenario`, or nothing: S4 takes no slew limit
-/// (task_bids.hpp).
+/// The most cameras a scenario has: S4's assignment enumerates their subsets.
+inline constexpr std::size_t kMaxCameras = 8;
+
+/// The scenario's configuration of `camera`; throws std::out_of_range for one it lacks.
+const StereoCameraConfig& CameraConfigOf(const Scenario& scenario, CameraIndex camera);
+/// The name of `camera` ("wide", "tele", or one the scenario adds).
+const std::string& CameraName(const Scenario& scenario, CameraIndex camera);
+/// The camera named `name`, or nothing.
+std::optional<CameraIndex> CameraNamed(const Scenario& scenario, const std::string& name);
+/// The directions `camera` may take: the planner grid within the camera's own limits.
+ViewGrid CameraGrid(const Scenario& scenario, CameraIndex camera);
+/// Every camera's intrinsics, in the scenario's order.
+PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario);
+
+/// Why `strategy` cannot run `scenario`, or nothing: S1-S3 take the paper's two cameras;
+/// S4 takes no slew limit (task_bids.hpp).
 std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy);
 
 /// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.

@@ -17,11 +17,11 @@
 
 namespace viewplan::core {
 
-/// What the camera of `role` measures of `truth` from `direction`, drawing its noise from
+/// What `camera` measures of `truth` from `direction`, drawing its noise from
 /// `rng`. The image model's comes from the imaging library (imaging::ObserverFor), which the
 /// core does not link.
 using CameraObserver = std::function<std::vector<Observation>(
-    CameraRole role, const Truth& truth, const ViewDirection& direction, std::mt19937_64& rng)>;
+    CameraIndex camera, const Truth& truth, const ViewDirection& direction, std::mt19937_64& rng)>;
 
 /// core::Observe with each camera's intrinsics: the geometric model. Throws
 /// std::invalid_argument when a camera of `scenario` has another model.

@@ -41,6 +41,14 @@ struct ImageModelConfig {
   bool plan_whole_tags = true;
 };
 
+/// How far one camera turns, where it is not as far as the planner grid's directions
+/// (scenario `cameras.<name>`: issue 20); each bound not given is the grid's [deg].
+struct PanTiltLimits {
+  std::optional<double> pan_min_deg, pan_max_deg;
+  std::optional<double> tilt_min_deg, tilt_max_deg;
+  std::optional<double> max_slew_deg;
+};
+
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size
 /// then follows from the aperture), or the resolution (the focal length in pixels then
 /// follows from the aperture), or all three: then they must agree (MakeIntrinsics).
@@ -58,6 +66,10 @@ struct StereoCameraConfig {
   /// model only: the geometric one is the paper's ideal lens.
   std::array<double, 5> distortion{};
   ImageModelConfig image;  ///< the image model only
+  /// Where the camera's pan/tilt centre sits, from the head position, in the body frame (x
+  /// forward, y left, z up) [m]. The paper's cameras sit at the head: zero.
+  Vector3d mount_offset = Vector3d::Zero();
+  PanTiltLimits limits;
 };
 
 /// The paper's cameras: wide 60° / 2 mm, tele 30° / 20 mm, both with a 6 µm pitch.
@@ -74,6 +86,9 @@ struct StereoIntrinsics {
   /// planners assume: 0 for the geometric model's points; the image model's tag
   /// half-diagonal when it plans for whole tags (ImageModelConfig::plan_whole_tags).
   double feature_extent = 0.0;
+  /// StereoCameraConfig::mount_offset: where the camera sits, which every model of what it
+  /// measures needs beside its optics [m].
+  Vector3d mount_offset = Vector3d::Zero();
 };
 
 /// Intrinsics from either parametrization. Throws std::invalid_argument naming the camera
@@ -92,9 +107,11 @@ struct CameraPose {
   Matrix3d R_WC;
 };
 
-/// The camera at head position `p_WH` with body heading `heading`, panned by `pan` (+ to
-/// the left) and tilted by `tilt` (+ up), both relative to the body [rad].
-CameraPose CameraPoseInWorld(const Vector3d& p_WH, double heading, double pan, double tilt);
+/// The camera mounted at `mount_offset` (body frame) from head position `p_WH`, with body
+/// heading `heading`, panned by `pan` (+ to the left) and tilted by `tilt` (+ up), both
+/// relative to the body [rad]. It turns about its own centre.
+CameraPose CameraPoseInWorld(const Vector3d& p_WH, double heading, double pan, double tilt,
+                             const Vector3d& mount_offset = Vector3d::Zero());
 
 /// A point's position in the optical frame.
 Vector3d ToCamera(const CameraPose& X_WC, const Vector3d& p_W);

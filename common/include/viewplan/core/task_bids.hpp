@@ -31,13 +31,10 @@ struct TaskBid {
   double distance = 0.0;  ///< ot: the object's predicted distance from the head, ground plane [m]
   double information_before = 0.0;      ///< v^s of the task, predicted to the instant
   PerCamera<ViewDirection> directions;  ///< where the task would point each camera
-  /// (v - v')/v from each subset of cameras (bit c: kCameraRoles[c]); [0] is 0.
+  /// (v - v')/v from each subset of cameras (bit c: camera c); [0] is 0.
   std::vector<double> relative_gains;
   int filter_updates = 0;  ///< covariance updates computed
 };
-
-/// The cameras' intrinsics, by role.
-PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario);
 
 /// The sl planner's bid for `next`, from the localization filter (predicted here).
 TaskBid BidForSelfLocalization(const Scenario& scenario, const PerCamera<StereoIntrinsics>& cameras,

@@ -21,7 +21,7 @@ struct GridGeometry {
   int Cell(int pan_index, int tilt_index) const { return pan_index * tilts + tilt_index; }
 };
 
-/// The geometry of `grid`, cached per thread for the last grid asked for.
+/// The geometry of `grid`, cached per thread for the last 8 grids asked for.
 const GridGeometry& GeometryFor(const ViewGrid& grid);
 
 /// A rectangle of grid cells, inclusive.

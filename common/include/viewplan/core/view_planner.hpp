@@ -26,8 +26,11 @@ struct CameraPlan {
 
 /// The directions planned for the next instant.
 struct Plan {
-  ViewDirection wide;
-  ViewDirection tele;
+  Plan() = default;
+  /// `cameras` cameras, each looking straight ahead: where a run starts.
+  explicit Plan(std::size_t cameras) : directions(cameras) {}
+
+  PerCamera<ViewDirection> directions;  ///< each camera's
   std::optional<Task> task;             ///< S1/S2: the task both cameras serve
   std::optional<std::uint32_t> target;  ///< the object the ot task looks after
   double sl_gain = 0.0;                 ///< predicted decrease of v_sl
@@ -38,7 +41,7 @@ struct Plan {
 };
 
 /// What each camera serves under `plan`: S4's assignment, S1/S2's task of the instant for
-/// both, or S3's wiring (wide: sl; tele: ot of the plan's target).
+/// both, or S3's wiring (wide: sl; tele: ot of the plan's target), for `plan`'s cameras.
 PerCamera<CameraDuty> DutiesOf(const Plan& plan);
 
 /// The view planners. Each entry point sees only what its process receives: in S3 the sl
@@ -58,9 +61,9 @@ class ViewPlanner {
                                 const Instant& next, const ViewDirection& current);
   /// S1/S2's task-decision coordinator: one task for both cameras, and their views.
   Plan PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current);
-  /// S4: every task's bid (localization and each of `estimator`'s object trackers), each
-  /// planned from that task's own last bid, and the cameras assigned to them, with
-  /// hysteresis against the last call's assignment.
+  /// S4: every task's bid, for each of the scenario's cameras (localization and each of
+  /// `estimator`'s object trackers), each planned from that task's own last bid, and the cameras
+  /// assigned to them, with hysteresis against the last call's assignment.
   Plan PlanAssigned(const Estimator& estimator, const Instant& next);
 
   /// Whichever of the above the strategy uses, from an estimator in this process.

@@ -16,8 +16,8 @@ namespace viewplan::core {
 /// camera's, so that a camera in its own process draws the same noise.
 std::uint64_t StreamSeed(std::uint64_t run_seed, std::uint64_t stream);
 inline constexpr std::uint64_t kWalkStream = 1;
-inline constexpr std::uint64_t kWideCameraStream = 2;
-inline constexpr std::uint64_t kTeleCameraStream = 3;
+/// Camera c's stream: 2 + c (the paper's wide camera 2, its tele camera 3).
+inline constexpr std::uint64_t CameraStream(CameraIndex camera) { return 2 + camera; }
 
 struct TrueFeature {
   std::uint32_t id;

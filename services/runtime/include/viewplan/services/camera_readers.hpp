@@ -4,21 +4,25 @@
 
 #include <string>
 
-#include "viewplan/core/roles.hpp"
+#include "viewplan/core/scenario.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
 
-/// Readers of `topic_of(role)` for every camera; `on_sample(role, sample)` gets each sample.
+/// Readers of `topic_of(name)` for every camera of `scenario`, by the camera's name;
+/// `on_sample(camera, sample)` gets each sample.
 template <class Message, class TopicOf, class Handler>
 core::PerCamera<transport::Reader<Message>> CameraReaders(transport::Participant& participant,
+                                                          const core::Scenario& scenario,
                                                           TopicOf topic_of,
                                                           const transport::Qos& qos,
                                                           Handler on_sample) {
-  return core::PerCamera<transport::Reader<Message>>::Made([&](core::CameraRole role) {
-    return participant.CreateReader<Message>(
-        topic_of(role), qos, [on_sample, role](const Message& sample) { on_sample(role, sample); });
-  });
+  return core::PerCamera<transport::Reader<Message>>::Made(
+      scenario.cameras.size(), [&](core::CameraIndex camera) {
+        return participant.CreateReader<Message>(
+            topic_of(core::CameraName(scenario, camera)), qos,
+            [on_sample, camera](const Message& sample) { on_sample(camera, sample); });
+      });
 }
 
 }  // namespace viewplan::services

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/roles.hpp"
@@ -43,9 +44,9 @@ using Clock = wire::rosgraph_msgs::msg::Clock;
 inline constexpr const char* kWorldFrame = "world";
 inline constexpr const char* kFootFrame = "base_footprint";
 inline constexpr const char* kHeadFrame = "head";
-std::string CameraLinkFrame(core::CameraRole role);             // "wide_camera_link"
-std::string CameraOpticalFrame(core::CameraRole role);          // "wide_camera_optical"
-std::string EyeOpticalFrame(core::CameraRole role, bool left);  // "wide_left_optical"
+std::string CameraLinkFrame(const std::string& camera_name);             // "wide_camera_link"
+std::string CameraOpticalFrame(const std::string& camera_name);          // "wide_camera_optical"
+std::string EyeOpticalFrame(const std::string& camera_name, bool left);  // "wide_left_optical"
 
 /// "rt/tf", "rt/tf_static" (no namespace, as ROS 2 has them), and "rt" + ns + "/" + name.
 inline constexpr const char* kTfTopic = "rt/tf";
@@ -62,12 +63,13 @@ std::string TruePoseTopic(const std::string& ns);         // robot/true_pose
 std::string JointStatesTopic(const std::string& ns);      // joint_states
 std::string TruthMarkersTopic(const std::string& ns);     // markers/truth
 std::string EstimateMarkersTopic(const std::string& ns);  // markers/estimate
-std::string CameraMarkersTopic(const std::string& ns, core::CameraRole role);
-std::string CameraInfoTopic(const std::string& ns, core::CameraRole role, bool left);
+std::string CameraMarkersTopic(const std::string& ns, const std::string& camera_name);
+std::string CameraInfoTopic(const std::string& ns, const std::string& camera_name, bool left);
 /// camera/<name>/{left,right}/image_raw (sensor_msgs/Image), and image_transport's
 /// .../image_raw/compressed (sensor_msgs/CompressedImage) with `compressed`.
-std::string ImageTopic(const std::string& ns, core::CameraRole role, bool left, bool compressed);
-std::string ExternalCommandTopic(const std::string& ns, core::CameraRole role);
+std::string ImageTopic(const std::string& ns, const std::string& camera_name, bool left,
+                       bool compressed);
+std::string ExternalCommandTopic(const std::string& ns, const std::string& camera_name);
 
 /// ROS 2's default QoS (reliable, volatile, keep-last 10).
 transport::Qos DefaultQos();
@@ -89,9 +91,11 @@ struct TypeTag {
 };
 /// Every topic the services publish for ROS 2, once each, with its type and QoS:
 /// visit(topic, qos, TypeTag<Type>{}) (the recorder subscribes to all of them). The
-/// cameras' images are among them as `images` (--ros-images) has them.
+/// cameras' images are among them as `images` (--ros-images) has them; `cameras` are their
+/// names.
 template <class Visitor>
-void ForEachRosOutput(const std::string& ns, RosImages images, Visitor&& visit) {
+void ForEachRosOutput(const std::string& ns, const std::vector<std::string>& cameras,
+                      RosImages images, Visitor&& visit) {
   visit(PoseTopic(ns), DefaultQos(), TypeTag<PoseWithCovarianceStamped>{});
   visit(TruePoseTopic(ns), DefaultQos(), TypeTag<PoseStamped>{});
   visit(std::string(kTfTopic), TfQos(), TypeTag<TFMessage>{});
@@ -100,18 +104,21 @@ void ForEachRosOutput(const std::string& ns, RosImages images, Visitor&& visit) 
   visit(JointStatesTopic(ns), DefaultQos(), TypeTag<JointState>{});
   visit(TruthMarkersTopic(ns), DefaultQos(), TypeTag<MarkerArray>{});
   visit(EstimateMarkersTopic(ns), DefaultQos(), TypeTag<MarkerArray>{});
-  for (core::CameraRole role : {core::CameraRole::kWide, core::CameraRole::kTele}) {
-    visit(CameraMarkersTopic(ns, role), DefaultQos(), TypeTag<MarkerArray>{});
+  for (const std::string& camera_name : cameras) {
+    visit(CameraMarkersTopic(ns, camera_name), DefaultQos(), TypeTag<MarkerArray>{});
     for (bool left : {true, false}) {
-      visit(CameraInfoTopic(ns, role, left), DefaultQos(), TypeTag<CameraInfo>{});
+      visit(CameraInfoTopic(ns, camera_name, left), DefaultQos(), TypeTag<CameraInfo>{});
       if (images == RosImages::kRaw) {
-        visit(ImageTopic(ns, role, left, false), SensorDataQos(), TypeTag<Image>{});
+        visit(ImageTopic(ns, camera_name, left, false), SensorDataQos(), TypeTag<Image>{});
       } else if (images == RosImages::kCompressed) {
-        visit(ImageTopic(ns, role, left, true), SensorDataQos(), TypeTag<CompressedImage>{});
+        visit(ImageTopic(ns, camera_name, left, true), SensorDataQos(), TypeTag<CompressedImage>{});
       }
     }
   }
 }
+
+/// The names of `scenario`'s cameras, in its order.
+std::vector<std::string> CameraNames(const core::Scenario& scenario);
 
 /// head -> <cam>_camera_link: pan about z, then tilt (up is a negative pitch).
 core::Matrix3d CameraLinkRotation(const core::ViewDirection& direction);
@@ -129,17 +136,18 @@ PoseWithCovarianceStamped HeadPose(const core::WalkConfig& walk, const core::Fil
 PoseStamped TrueHeadPose(const core::Truth& truth, const Time& stamp);
 
 /// head -> <cam>_camera_link for the direction applied.
-TFMessage CameraTransform(core::CameraRole role, const core::ViewDirection& direction,
-                          const Time& stamp);
+TFMessage CameraTransform(const std::string& camera_name, const core::Vector3d& mount_offset,
+                          const core::ViewDirection& direction, const Time& stamp);
 /// <cam>_camera_link -> optical -> left/right optical (static).
-TFMessage CameraStaticTransforms(core::CameraRole role, const core::StereoIntrinsics& camera);
+TFMessage CameraStaticTransforms(const std::string& camera_name,
+                                 const core::StereoIntrinsics& camera);
 /// <cam>_pan and <cam>_tilt [rad].
-JointState CameraJoints(core::CameraRole role, const core::ViewDirection& direction,
+JointState CameraJoints(const std::string& camera_name, const core::ViewDirection& direction,
                         const Time& stamp);
 /// The left or right camera of a stereo head: its calibration (core::StereoCalibrationOf
 /// of the scenario's lens, or a camera's --calibration) as plumb_bob camera_info; the right
 /// camera's projection has Tx = -f' * baseline, as ROS stereo expects.
-CameraInfo CameraInfoOf(core::CameraRole role, const core::EyeCalibration& eye, bool left,
+CameraInfo CameraInfoOf(const std::string& camera_name, const core::EyeCalibration& eye, bool left,
                         const Time& stamp);
 
 /// Landmarks (cubes) and objects (spheres) where they truly are.
@@ -148,7 +156,7 @@ MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
                             const Time& stamp);
 /// The camera's field-of-view frustum (to `range` metres) and its view direction.
-MarkerArray CameraMarkers(core::CameraRole role, const core::StereoIntrinsics& camera,
+MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
                           const Time& stamp, double range = 3.0);
 
 }  // namespace viewplan::services::ros

@@ -23,7 +23,7 @@
 namespace viewplan::services {
 
 /// Real time: instants recorded without a camera's measurement or a planner's command
-/// (per camera), because the service was down or late.
+/// (per camera, sized by the recorder), because the service was down or late.
 struct GapCounts {
   core::PerCamera<std::uint64_t> without_measurement;
   core::PerCamera<std::uint64_t> without_command;
@@ -38,7 +38,8 @@ struct RunStatistics {
 
 /// The per-instant CSV of a whole run: the same bytes for the same run, whatever the
 /// transport (RunFiles writes these bytes row by row).
-std::string RunCsv(const core::RunResult& result);
+/// Its columns name `scenario`'s cameras.
+std::string RunCsv(const core::Scenario& scenario, const core::RunResult& result);
 
 class RunFiles {
  public:
@@ -62,7 +63,7 @@ class RunFiles {
     std::string path, temporary;
     std::ofstream file;
   };
-  void Open(Stream& stream, const std::string& path, const char* header);
+  void Open(Stream& stream, const std::string& path, const std::string& header);
   void Close(Stream& stream);
 
   RunSettings settings_;

@@ -34,8 +34,8 @@ class SampleChecks {
 
   Rejection Tick(const msg::Tick& tick) const;
   Rejection Truth(const msg::GroundTruth& truth) const;
-  Rejection Measurement(const msg::StereoMeasurement& measurement, core::CameraRole role) const;
-  Rejection Command(const msg::ViewCommand& command, core::CameraRole role) const;
+  Rejection Measurement(const msg::StereoMeasurement& measurement, core::CameraIndex camera) const;
+  Rejection Command(const msg::ViewCommand& command, core::CameraIndex camera) const;
   /// S4: a task planner's bid (directions within the head's limits, gains in [0, 1]).
   Rejection Bid(const msg::TaskBid& bid) const;
   /// `filter` is the Estimate_Constants filter the topic carries.
@@ -49,7 +49,8 @@ class SampleChecks {
  private:
   Rejection InstantAndStamp(std::uint32_t instant, const wire::builtin_interfaces::msg::Time& stamp,
                             bool may_be_last = true) const;
-  Rejection Direction(double pan, double tilt) const;
+  /// Within `camera`'s limits (core::CameraGrid).
+  Rejection Direction(double pan, double tilt, core::CameraIndex camera) const;
   Rejection Feature(std::uint32_t id, std::uint8_t kind) const;
 
   RunSettings settings_;

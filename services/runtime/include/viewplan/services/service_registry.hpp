@@ -1,9 +1,9 @@
 // The registry of the run's service classes. Each service's own .cpp registers its kind
-// ("camera") with the instances a run can have ("wide", "tele") and a factory, as
+// ("camera") with the instances a run can have ("sl", "ot", ...) and a factory, as
 // rclcpp_components do, so an executable knows exactly the services it links: a camera
 // process can make only cameras, `viewplan` (which runs them all as threads with
 // `--transport inproc`) every one. A new service is one new folder whose .cpp ends with
-//   const ServiceRegistration kRegistration{"camera", {"wide", "tele"}, MakeCamera};
+//   const ServiceRegistration kRegistration{"camera", {"<name>"}, MakeCamera};
 // nothing here names a service. The service libraries are CMake OBJECT libraries, so the
 // linker keeps that object even though no code refers to it.
 #pragma once
@@ -29,7 +29,8 @@ using ServiceFactory = std::unique_ptr<Service> (*)(const ServiceContext& contex
 
 /// Registers `kind` with its instances (none: the kind is one service named `kind`; else
 /// services "kind/instance"; an instance ending in "<id>" names every instance of its
-/// prefix followed by a number, S4's "object_<id>" planners) when the static object is
+/// prefix followed by a number, S4's "object_<id>" planners; "<name>" every name a camera
+/// may have, which the factory checks against the scenario) when the static object is
 /// constructed. Registering a kind twice throws std::logic_error.
 class ServiceRegistration {
  public:

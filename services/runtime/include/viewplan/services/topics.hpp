@@ -31,11 +31,10 @@ inline constexpr const char* kTaskBids = "rt/viewplan/plan/bids";
 inline constexpr const char* kSelfLocalizationPartition = "sl";
 inline constexpr const char* kObjectTrackingPartition = "ot";
 
-/// "wide" or "tele".
-const char* CameraName(core::CameraRole role);
-/// viewplan/camera/<name>/command and .../measurement.
-std::string CameraCommand(core::CameraRole role);
-std::string CameraMeasurement(core::CameraRole role);
+/// viewplan/camera/<name>/command and .../measurement, `camera` a camera's name
+/// (core::CameraName).
+std::string CameraCommand(const std::string& camera);
+std::string CameraMeasurement(const std::string& camera);
 
 /// Lockstep topics: reliable, transient-local, deep enough for a whole run, so that a
 /// reader that matches late still receives everything (no start-up race).
@@ -62,7 +61,7 @@ struct ServiceSpec {
 /// S4's planner instance of moving object `object`: "object_<id>".
 std::string ObjectPlannerName(std::uint32_t object);
 
-/// The services of a run of `strategy` on `scenario`: world, both cameras, estimator, the
+/// The services of a run of `strategy` on `scenario`: world, every camera, estimator, the
 /// planners (sl and ot for S3; the task-decision coordinator for S1/S2; sl and one
 /// "object_<id>" per moving object, with the assignment, for S4) and the recorder.
 std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario);

@@ -51,7 +51,8 @@ core::RobotPrior RobotOf(const msg::Estimate& estimate);
 
 /// A camera's measurement: the triangulated observations with their noise, and the
 /// stereo pixels they come from.
-msg::StereoMeasurement ToMeasurement(core::CameraRole role, const core::StereoIntrinsics& camera,
+/// `name` is the camera's (core::CameraName).
+msg::StereoMeasurement ToMeasurement(const std::string& name, const core::StereoIntrinsics& camera,
                                      int instant, const core::ViewDirection& direction,
                                      std::uint32_t command_instant, const core::Truth& truth,
                                      const std::vector<core::Observation>& observations);
@@ -62,19 +63,21 @@ std::vector<core::Observation> ObservationsOf(const msg::StereoMeasurement& meas
 std::uint8_t TaskCode(core::Task task);
 core::Task TaskOfCode(std::uint8_t code);
 
-/// A planner's command for `instant`.
-msg::ViewCommand ToCommand(core::CameraRole role, int instant, const core::ViewDirection& direction,
-                           std::optional<core::Task> task, std::optional<std::uint32_t> target,
-                           double information_before, double gain, int filter_updates,
-                           double planning_time);
+/// A planner's command to `scenario`'s `camera` for `instant`. Without a task the camera
+/// serves S3's: the wide camera self-localization, any other object tracking.
+msg::ViewCommand ToCommand(const core::Scenario& scenario, core::CameraIndex camera, int instant,
+                           const core::ViewDirection& direction, std::optional<core::Task> task,
+                           std::optional<std::uint32_t> target, double information_before,
+                           double gain, int filter_updates, double planning_time);
 core::ViewDirection DirectionOf(const msg::ViewCommand& command);
 /// The task and object a command sends its camera to.
 core::CameraDuty DutyOf(const msg::ViewCommand& command);
 
-/// An S4 task planner's bid for `instant` (its cameras in kCameraRoles' order).
-msg::TaskBid ToBid(const core::TaskBid& bid, int instant, double planning_time);
+/// An S4 task planner's bid for `instant`, its cameras named in `scenario`'s order.
+msg::TaskBid ToBid(const core::Scenario& scenario, const core::TaskBid& bid, int instant,
+                   double planning_time);
 /// The bid a TaskBid carries. Throws std::invalid_argument unless it has one direction per
-/// camera, named in kCameraRoles' order, and one gain per subset of them.
-core::TaskBid FromBid(const msg::TaskBid& bid);
+/// camera of `scenario`, named in its order, and one gain per subset of them.
+core::TaskBid FromBid(const core::Scenario& scenario, const msg::TaskBid& bid);
 
 }  // namespace viewplan::services
