@@ -82,6 +82,17 @@ std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy st
            "the scenario has " +
            std::to_string(scenario.cameras.size()) + ": only S4 takes more";
   }
+  if (strategy == Strategy::kS1) {
+    // S1's cameras are fixed to each other: they turn as one, within one range.
+    const ViewGrid wide = CameraGrid(scenario, kWideCamera);
+    const ViewGrid tele = CameraGrid(scenario, kTeleCamera);
+    if (wide.pan_min_deg != tele.pan_min_deg || wide.pan_max_deg != tele.pan_max_deg ||
+        wide.tilt_min_deg != tele.tilt_min_deg || wide.tilt_max_deg != tele.tilt_max_deg ||
+        wide.max_slew_deg != tele.max_slew_deg) {
+      return "S1 couples the two cameras: they take one pan/tilt range and slew limit "
+             "(cameras.wide and cameras.tele give different ones)";
+    }
+  }
   if (strategy != Strategy::kS4) return std::nullopt;
   for (const CameraIndex camera : CameraIndices(scenario.cameras.size())) {
     if (CameraGrid(scenario, camera).max_slew_deg) {

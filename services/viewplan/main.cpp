@@ -313,6 +313,13 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
     std::cerr << "viewplan compare: " << error.what() << "\n";
     return 2;
   }
+  for (const std::string& name : strategies) {
+    // Before any run: a strategy the scenario cannot take would fail every one of its runs.
+    if (const auto refusal = core::StrategyRefusal(scenario, core::ParseStrategy(name))) {
+      std::cerr << "viewplan compare: --strategies: " << *refusal << "\n";
+      return 2;
+    }
+  }
   const std::string out_dir =
       common.out_dir.empty() ? "results/" + scenario.name + "-compare" : common.out_dir;
   if (const auto why_not = CannotWriteInto(out_dir)) {

@@ -67,9 +67,10 @@ TEST(RunRecord, DutiesFollowTheStrategysPlan) {
   EXPECT_EQ(DutiesOf(coupled)[kWideCamera], (CameraDuty{Task::kObjectTracking, 100}));
   coupled.task = Task::kSelfLocalization;
   EXPECT_EQ(DutiesOf(coupled)[kTeleCamera], CameraDuty{});
+  PerCamera<CameraDuty> duties(2);
+  duties[kWideCamera] = {Task::kObjectTracking, 101};
   Plan assigned(2);  // S4: what the assignment said
-  assigned.duties.emplace(2);
-  (*assigned.duties)[kWideCamera] = {Task::kObjectTracking, 101};
+  assigned.duties = duties;
   EXPECT_EQ(DutiesOf(assigned)[kWideCamera], (CameraDuty{Task::kObjectTracking, 101}));
   EXPECT_EQ(DutiesOf(assigned)[kTeleCamera], CameraDuty{});
   EXPECT_EQ(DutyName({Task::kObjectTracking, 101}), "ot:101");

@@ -242,6 +242,11 @@ TEST(ScenarioYaml, CamerasBeyondThePapersTwoComeInTheFilesOrder) {
             std::string::npos);
   EXPECT_NE(StrategyRefusal(scenario, Strategy::kS4).value_or("").find("cameras.rear.max_slew_deg"),
             std::string::npos);
+  // S1's coupled cameras take one range: a tele camera with its own is refused.
+  const Scenario uneven = ParseScenario("cameras: {tele: {tilt_deg: [-30, 30]}}\n", "s1.yaml");
+  EXPECT_NE(StrategyRefusal(uneven, Strategy::kS1).value_or("").find("S1 couples"),
+            std::string::npos);
+  EXPECT_EQ(StrategyRefusal(uneven, Strategy::kS2), std::nullopt);
   // The three-camera scene: the plaza's people, and a third camera on the right shoulder.
   const Scenario plaza = ParseScenario(ReadFile("plaza_3_cameras.yaml"), "plaza_3_cameras.yaml");
   ASSERT_EQ(plaza.cameras.size(), 3u);

@@ -199,7 +199,13 @@ int main(int argc, char** argv) {
   try {
     const Scenario scenario = LoadScenario(options);
     std::vector<Strategy> strategies;
-    for (const std::string& name : options.strategies) strategies.push_back(ParseStrategy(name));
+    for (const std::string& name : options.strategies) {
+      strategies.push_back(ParseStrategy(name));
+      if (const auto refusal = StrategyRefusal(scenario, strategies.back())) {
+        std::fprintf(stderr, "viewplan_montecarlo: --strategies: %s\n", refusal->c_str());
+        return 2;
+      }
+    }
     const std::vector<Outcome> outcomes = RunAll(scenario, strategies, options);
     PrintTable(scenario, strategies, options, outcomes);
     PrintDutyShares(strategies, options, outcomes);

@@ -138,8 +138,8 @@ ViewGrid CameraGrid(const Scenario& scenario, CameraIndex camera);
 /// Every camera's intrinsics, in the scenario's order.
 PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario);
 
-/// Why `strategy` cannot run `scenario`, or nothing: S1-S3 take the paper's two cameras;
-/// S4 takes no slew limit (task_bids.hpp).
+/// Why `strategy` cannot run `scenario`, or nothing: S1-S3 take the paper's two cameras,
+/// S1 with one range of directions for both; S4 takes no slew limit (task_bids.hpp).
 std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy);
 
 /// The paper's scenarios (§4.2). `measurements_per_step` is 3, or 6 for Figs. 14/15.
