@@ -48,6 +48,12 @@ include(ViewplanTransport)
 
 message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 
+# Before every add_subdirectory: a folder's add_test (bench/'s smokes) registers only once
+# testing is enabled.
+if(VIEWPLAN_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(mcap)
@@ -57,6 +63,5 @@ add_subdirectory(tools)
 add_subdirectory(bench)
 
 if(VIEWPLAN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

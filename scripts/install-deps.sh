@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build git python3 pkg-config clang-format clang-tidy procps
+  ccache mold                   # test-all.sh: one compile of the vendor-neutral code, fast links
   cyclonedds-dev cyclonedds-tools                                 # Cyclone DDS 0.10, idlc, ddsperf
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools         # Fast DDS 2.9, fastddsgen 2.3
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
@@ -43,11 +44,14 @@ else
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The npm packages of tests/mcap/package.json (exact versions), into tests/mcap/node_modules:
-# the MCAP test's reader. Again only when one is missing or of another version.
-mcap_tests="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
-if ! node "$mcap_tests/installed.cjs" 2>/dev/null; then
-  echo "install-deps: npm packages for tests/mcap"
-  (cd "$mcap_tests" && npm install --no-package-lock --no-audit --no-fund --loglevel=error)
-  node "$mcap_tests/installed.cjs"
-fi
+# The npm packages of each test folder's package.json (exact versions), into its
+# node_modules: tests/mcap's, the MCAP test's reader; tests/ros2/upstream's, ROS 2's
+# upstream message definitions. Again only when one is missing or of another version.
+top="$(cd "$(dirname "$0")/.." && pwd)"
+for folder in "$top/tests/mcap" "$top/tests/ros2/upstream"; do
+  if ! node "$top/scripts/npm-installed.cjs" "$folder" 2>/dev/null; then
+    echo "install-deps: npm packages for ${folder#"$top"/}"
+    (cd "$folder" && npm install --no-package-lock --no-audit --no-fund --loglevel=error)
+    node "$top/scripts/npm-installed.cjs" "$folder"
+  fi
+done

@@ -5,34 +5,77 @@
 #   build/ci-cyclonedds Cyclone DDS: every test but known_failure, with the cross-vendor
 #                       tests against the Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
-#                       unit, dds and robustness tests
-# and then the compose smoke test with Podman for both vendors (tests/compose/).
+#                       unit, dds and robustness tests (only what they need is built)
+# and then the compose smoke test with Podman for both vendors (tests/compose/), on images
+# that carry the executables of the first two trees.
 # Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
+#
+# For its time (issue 37) the trees share one compiler cache (ccache in build/ccache, empty
+# in a fresh clone): the Cyclone tree's vendor-neutral objects (the core, the services, the
+# tests: all but the transport and the generated type support) are the Fast DDS tree's,
+# compiled once. Debug information is line tables only (-g1), links use mold. Each step's
+# time is printed, with a warning where it is over README's recorded time by more than 10 %.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
 start=$(date +%s)
 
-bash scripts/install-deps.sh || exit 1
+export CCACHE_DIR="$top/build/ccache" CCACHE_BASEDIR="$top" CCACHE_NOHASHDIR=true \
+  CCACHE_MAXSIZE=8G
+ci_flags=(-DVIEWPLAN_WERROR=ON
+  -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+  -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=mold -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=mold
+  -DCMAKE_MODULE_LINKER_FLAGS=-fuse-ld=mold)
 
-step() { echo; echo "=== $* ($(( $(date +%s) - start )) s)"; }
+# ---- steps, timed against README's table "CI time per step" (between its ci-steps marks)
+step_name=""
+step_start=$start
+step_report=()
+recorded_seconds() {  # the seconds README records for step $1, or nothing
+  awk -F'|' -v step="$1" '/<!-- ci-steps -->/ {on = !on; next}
+    on { name = $2; gsub(/^ +| +$/, "", name); if (name == step) { gsub(/[^0-9]/, "", $3); print $3; exit } }' \
+    "$top/README.md"
+}
+end_step() {
+  [ -n "$step_name" ] || return 0
+  local took=$(( $(date +%s) - step_start )) recorded
+  recorded=$(recorded_seconds "$step_name")
+  step_report+=("$(printf '| %s | %d | %s |' "$step_name" "$took" "${recorded:-none}")")
+  if [ -n "$recorded" ] && [ $((took * 10)) -gt $((recorded * 11)) ]; then
+    echo "test-all: WARNING: step '$step_name' took $took s, more than 10 % over README's $recorded s"
+  fi
+}
+step() {  # step NAME: ends the step before it and starts NAME
+  end_step
+  step_name=$1
+  step_start=$(date +%s)
+  echo; echo "=== $step_name ($(( step_start - start )) s)"
+}
+
+step "install"
+bash scripts/install-deps.sh || exit 1
+ccache --zero-stats >/dev/null
 
 step "build: Fast DDS"
-bash scripts/build.sh fastdds build/ci-fastdds -DVIEWPLAN_WERROR=ON \
+bash scripts/build.sh fastdds build/ci-fastdds "${ci_flags[@]}" \
   -DVIEWPLAN_TEST_DOMAIN_BASE=10 || exit 1
-step "build: Cyclone DDS (cross-vendor peer: build/ci-fastdds)"
-bash scripts/build.sh cyclonedds build/ci-cyclonedds -DVIEWPLAN_WERROR=ON \
+step "build: Cyclone DDS"
+bash scripts/build.sh cyclonedds build/ci-cyclonedds "${ci_flags[@]}" \
   -DVIEWPLAN_TEST_DOMAIN_BASE=30 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
-step "build: Cyclone DDS with ASan+UBSan"
-bash scripts/build.sh cyclonedds build/ci-asan -DVIEWPLAN_WERROR=ON \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=50 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
+echo "test-all: compiler cache after the two vendors' trees:"
+ccache --show-stats | grep -E "Hits|Misses" | sed 's/^/  /'
+step "build: ASan+UBSan"
+bash scripts/build.sh cyclonedds build/ci-asan --for-labels "unit|dds|robustness" \
+  "${ci_flags[@]}" -DVIEWPLAN_TEST_DOMAIN_BASE=50 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
 
 passed=0
 failed=0
-run_ctest() {  # run_ctest DIR CTEST_ARGS...
-  local dir=$1
-  shift
-  step "tests: $dir $*"
+run_ctest() {  # run_ctest STEP DIR CTEST_ARGS...
+  local dir=$2
+  step "$1"
+  shift 2
+  echo "test-all: ctest in $dir: $*"
   local log smoke="$dir/bench_latency_smoke/report.md"
   rm -f "$smoke"  # a report of an earlier run is not shown as this one's
   log=$(mktemp)
@@ -63,22 +106,27 @@ say_known() {  # the tests of DIR labelled known_failure, which are not run
   known=$(cd "$1" && ctest -N -L known_failure | grep -E "^ +Test +#" | sed 's/.*: //' | tr '\n' ' ')
   [ -z "$known" ] || echo "test-all: known failures in $1, not run (docs/reliability.md, docs/results.md): $known"
 }
-run_ctest build/ci-fastdds -LE "lint|statistical|known_failure"
+run_ctest "tests: Fast DDS" build/ci-fastdds -LE "lint|statistical|known_failure"
 say_known build/ci-fastdds
-run_ctest build/ci-cyclonedds -LE known_failure
+run_ctest "tests: Cyclone DDS" build/ci-cyclonedds -LE known_failure
 say_known build/ci-cyclonedds
 # LeakSanitizer is off for the DDS tests: the vendors' libraries are not instrumented and
 # keep process-wide state alive until exit. Memory errors in our code still abort. The
 # robustness tests feed bad input to every service: under the sanitizers too.
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L "dds|robustness"
-UBSAN_OPTIONS=print_stacktrace=1 run_ctest build/ci-asan -L unit
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  run_ctest "tests: ASan+UBSan, dds and robustness" build/ci-asan -L "dds|robustness"
+UBSAN_OPTIONS=print_stacktrace=1 run_ctest "tests: ASan+UBSan, unit" build/ci-asan -L unit
 
-# The compose stack for real, with Podman: each vendor's image built from docker/Dockerfile,
-# a whole S3 run in eight containers, its results checked on the host.
-step "compose: Podman, both vendors' images (tests/compose/compose_smoke.sh)"
+# The compose stack for real, with Podman: each vendor's image made of the executables its
+# tree above has built and tested (docker/Dockerfile's "prebuilt" target, checked by
+# SHA-256), a whole S3 run in eight containers, its results checked on the host against
+# the same run as plain processes. The self-contained image (the Dockerfile's default) is
+# checked by lint_dockerfile (its build stage against install-deps.sh and the tree).
+step "compose: Podman, both vendors"
 if bash scripts/prepare-podman.sh; then
   for vendor in cyclonedds fastdds; do
-    if bash tests/compose/compose_smoke.sh "$vendor" "$top/build/ci-cyclonedds/bin/viewplan"; then
+    if bash tests/compose/compose_smoke.sh "$vendor" "$top/build/ci-cyclonedds/bin/viewplan" \
+         --prebuilt "$top/build/ci-$vendor/bin"; then
       passed=$((passed + 1))
     else
       echo "test-all: compose smoke test FAILED for $vendor"
@@ -89,8 +137,10 @@ else
   echo "test-all: could not prepare Podman"
   failed=$((failed + 2))
 fi
+end_step
 
 echo
-echo "test-all: $(( $(date +%s) - start )) s"
+echo "test-all: $(( $(date +%s) - start )) s; per step (s; README's recorded time):"
+printf '%s\n' "${step_report[@]}"
 echo "all trees: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -7,7 +7,7 @@
 # Linux's ephemeral range (32768-60999), where any socket may already hold them.
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)  # test programs with options, with or without ../shared
+find_package(CLI11 REQUIRED)  # test programs with options
 
 set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BASE})
 # viewplan_test_domain(<var>): the next free test domain id.
@@ -169,8 +169,13 @@ add_test(NAME lint_unknown_vendor_fails_configure
 add_test(NAME lint_idlgen_rejects_unsupported_idl
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tests/idl/idlgen_test.py"
           "${VIEWPLAN_IDLGEN}")
+# docker/Dockerfile's self-contained build (users' default) would build: the compose test
+# builds its "prebuilt" target from CI's executables instead (tests/compose/).
+add_test(NAME lint_dockerfile
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/compose/dockerfile_check.py"
+          "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_vendor_fails_configure
-  lint_idlgen_rejects_unsupported_idl PROPERTIES LABELS lint TIMEOUT 120
+  lint_idlgen_rejects_unsupported_idl lint_dockerfile PROPERTIES LABELS lint TIMEOUT 120
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # ---------------------------------------------------------------- services
@@ -440,136 +445,154 @@ set_tests_properties(sweep_dds_small PROPERTIES LABELS dds TIMEOUT 300)
 # ---------------------------------------------------------------- ROS 2 on the wire
 # ros2_listener uses types generated from the upstream ROS 2 .msg files (not from idl/),
 # with a second build of the transport around them, and checks a run's ROS 2 topics.
-set(ros2_interfaces "${PROJECT_SOURCE_DIR}/../shared/ros2_interfaces")
-if(EXISTS "${ros2_interfaces}")
-  set(ros2_reference_idl "${CMAKE_CURRENT_BINARY_DIR}/ros2_reference_idl")
-  file(GLOB_RECURSE upstream_msgs CONFIGURE_DEPENDS "${ros2_interfaces}/*.msg")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-               "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py")
-  execute_process(
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py"
-            "${ros2_interfaces}" "${ros2_reference_idl}"
-            geometry_msgs/PoseWithCovarianceStamped geometry_msgs/PoseStamped tf2_msgs/TFMessage
-            sensor_msgs/JointState sensor_msgs/CameraInfo sensor_msgs/CompressedImage
-            visualization_msgs/MarkerArray
-    OUTPUT_VARIABLE ros2_reference_files OUTPUT_STRIP_TRAILING_WHITESPACE
-    RESULT_VARIABLE ros2_reference_result)
-  if(NOT ros2_reference_result EQUAL 0)
-    message(FATAL_ERROR "tests/ros2/msg_to_idl.py failed on ${ros2_interfaces}")
-  endif()
-  viewplan_add_wire_types(PREFIX ros2ref_wire IDL_ROOT "${ros2_reference_idl}"
-                          FILES ${ros2_reference_files})
-  viewplan_add_transport(ros2ref_transport WIRE ros2ref_wire)
-
-  find_package(Eigen3 REQUIRED NO_MODULE)
-  include(ViewplanOpenCV)
-  viewplan_find_opencv(core imgcodecs)
-  add_executable(ros2_listener ros2/ros2_listener.cpp)
-  target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11
-                                              viewplan::opencv_core viewplan::opencv_imgcodecs)
-  viewplan_set_warnings(ros2_listener)
-  foreach(strategy S1 S3)
-    viewplan_test_domain(domain)
-    add_test(NAME ros2_topics_${strategy}
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
-              "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${strategy}
-              ${domain})
-    set_tests_properties(ros2_topics_${strategy} PROPERTIES LABELS dds TIMEOUT 180)
-  endforeach()
-  # The image model's images as a ROS 2 viewer receives them (PNG, sensor-data QoS): each
-  # equals the camera's own PNG dump of its instant; the wide lens's distortion in its
-  # camera_info (tests/integration/image_model_short.yaml).
-  viewplan_test_domain(domain)
-  add_test(NAME ros2_images
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
-            "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}"
-            "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 ${domain} images
-            "wide=-0.15,0.03,0.0005,-0.0005,0.0")
-  set_tests_properties(ros2_images PROPERTIES LABELS dds TIMEOUT 180)
-  # A replay of a run's run.mcap, received by the same listener (tests/mcap/replay_test.sh).
-  viewplan_test_domain(domain)
-  add_test(NAME ros2_replay
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay_test.sh"
-            "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
-  set_tests_properties(ros2_replay PROPERTIES LABELS dds TIMEOUT 180)
-  add_executable(ros2_teleop ros2/ros2_teleop.cpp)
-  target_link_libraries(ros2_teleop PRIVATE ros2ref_transport CLI11::CLI11)
-  viewplan_set_warnings(ros2_teleop)
-  viewplan_test_domain(domain)
-  add_test(NAME ros2_external_commands
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_teleop_test.sh"
-            "$<TARGET_FILE:ros2_teleop>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
-  set_tests_properties(ros2_external_commands PROPERTIES LABELS dds TIMEOUT 120)
-
-  # A run as a ROS 2 graph, read as ROS 2's tools read it, by a program on Cyclone's own
-  # API (tests/foreign/): the type hashes in the endpoints' USER_DATA against its table from
-  # the upstream .msg files, and the nodes in ros_discovery_info against the built-in topics,
-  # once per Gid layout (its types from rmw_dds_common's .msg files: foreign/<distro>/). A
-  # Cyclone build checks its own runs and, with a peer, the Fast DDS build's.
-  if(VIEWPLAN_DDS STREQUAL "cyclonedds")
-    set(graph_checkers "")
-    foreach(distro humble jazzy)
-      set(out "${CMAKE_CURRENT_BINARY_DIR}/generated/ros2_graph_${distro}")
-      set(idl "${CMAKE_CURRENT_SOURCE_DIR}/foreign/${distro}/ParticipantEntitiesInfo.idl")
-      add_custom_command(
-        OUTPUT "${out}/ParticipantEntitiesInfo.c" "${out}/ParticipantEntitiesInfo.h"
-        COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
-        COMMAND "${VIEWPLAN_IDLC}" -o "${out}" "${idl}"
-        DEPENDS "${idl}"
-        COMMENT "idlc ${distro}'s ros_discovery_info type (tests/foreign)"
-        VERBATIM)
-      add_executable(ros2_graph_check_${distro} foreign/ros2_graph_check.cpp
-                     "${out}/ParticipantEntitiesInfo.c")
-      target_include_directories(ros2_graph_check_${distro} PRIVATE "${out}")
-      target_link_libraries(ros2_graph_check_${distro}
-        PRIVATE ros2ref_wire CycloneDDS::ddsc CLI11::CLI11)
-      set_source_files_properties("${out}/ParticipantEntitiesInfo.c" PROPERTIES COMPILE_OPTIONS -w)
-      viewplan_set_warnings(ros2_graph_check_${distro})
-      list(APPEND graph_checkers "${distro}=$<TARGET_FILE:ros2_graph_check_${distro}>")
-    endforeach()
-    set(graph_runs "${viewplan_exe}")
-    set(graph_labels dds)
-    if(VIEWPLAN_PEER_BUILD)
-      list(APPEND graph_runs "${VIEWPLAN_PEER_BUILD}/bin/viewplan")
-      list(APPEND graph_labels cross_vendor)
-    endif()
-    viewplan_test_domain(domain)
-    add_test(NAME ros2_graph
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/ros2_graph_test.sh"
-              "${paper_dynamic}" ${domain} ${graph_checkers} -- ${graph_runs})
-    set_tests_properties(ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
-
-    # ROS 2's discovery variables honoured by the same runs (root: ip netns): LOCALHOST
-    # with ROS_DOMAIN_ID in a network namespace with only loopback up, and OFF.
-    viewplan_test_domain(domain)
-    add_test(NAME ros2_discovery_settings
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/ros_discovery_settings.sh"
-              "$<TARGET_FILE:ros2_graph_check_jazzy>" "${paper_dynamic}" ${domain} ${domain}
-              ${graph_runs})
-    set_tests_properties(ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
-                         TIMEOUT 400)
-
-    # run.mcap of S1 and S3 runs of both vendors' builds, read in Node by @mcap/core and
-    # @foxglove's ROS 2 decoders, checked against the runs' CSVs (tests/mcap/).
-    viewplan_test_domain(domain)
-    add_test(NAME ros2_mcap_recording
-      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/mcap_recording_test.sh"
-              "${paper_dynamic}" ${domain} ${graph_runs})
-    set_tests_properties(ros2_mcap_recording PROPERTIES LABELS "${graph_labels}" TIMEOUT 300)
+# ROS 2's upstream .msg definitions, which these tests check the project's types against:
+# npm's @foxglove/rosmsg-msgs-common (Jazzy's; tests/ros2/upstream/, installed by
+# scripts/install-deps.sh) written out as <pkg>/msg/<Type>.msg, or a tree of that layout
+# given as VIEWPLAN_ROS2_INTERFACES (an /opt/ros/<distro>/share, say). Without either the
+# configure fails: a clone never runs fewer tests than CI without being told.
+set(VIEWPLAN_ROS2_INTERFACES "" CACHE PATH
+    "Upstream ROS 2 .msg tree (<pkg>/msg/<Type>.msg); empty: npm's, from tests/ros2/upstream")
+if(VIEWPLAN_ROS2_INTERFACES)
+  set(ros2_interfaces "${VIEWPLAN_ROS2_INTERFACES}")
+  if(NOT EXISTS "${ros2_interfaces}/std_msgs/msg/Header.msg")
+    message(FATAL_ERROR "VIEWPLAN_ROS2_INTERFACES='${ros2_interfaces}' has no std_msgs/msg/Header.msg")
   endif()
 else()
-  message(WARNING "${ros2_interfaces} not found: the ROS 2 listener tests are not built")
+  set(ros2_interfaces "${CMAKE_CURRENT_BINARY_DIR}/ros2_interfaces")
+  set(upstream_package "${CMAKE_CURRENT_SOURCE_DIR}/ros2/upstream/node_modules/@foxglove/rosmsg-msgs-common")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               "${CMAKE_CURRENT_SOURCE_DIR}/ros2/upstream_msgs.py"
+               "${CMAKE_CURRENT_SOURCE_DIR}/ros2/upstream/package.json")
+  execute_process(
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ros2/upstream_msgs.py"
+            "${upstream_package}" ros2jazzy "${ros2_interfaces}"
+    OUTPUT_QUIET ERROR_VARIABLE upstream_error RESULT_VARIABLE upstream_result)
+  if(NOT upstream_result EQUAL 0)
+    message(FATAL_ERROR "ROS 2's upstream message definitions are missing: ${upstream_error}")
+  endif()
+endif()
+
+set(ros2_reference_idl "${CMAKE_CURRENT_BINARY_DIR}/ros2_reference_idl")
+file(GLOB_RECURSE upstream_msgs CONFIGURE_DEPENDS "${ros2_interfaces}/*.msg")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py")
+execute_process(
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ros2/msg_to_idl.py"
+          "${ros2_interfaces}" "${ros2_reference_idl}"
+          geometry_msgs/PoseWithCovarianceStamped geometry_msgs/PoseStamped tf2_msgs/TFMessage
+          sensor_msgs/JointState sensor_msgs/CameraInfo sensor_msgs/CompressedImage
+          visualization_msgs/MarkerArray
+  OUTPUT_VARIABLE ros2_reference_files OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE ros2_reference_result)
+if(NOT ros2_reference_result EQUAL 0)
+  message(FATAL_ERROR "tests/ros2/msg_to_idl.py failed on ${ros2_interfaces}")
+endif()
+viewplan_add_wire_types(PREFIX ros2ref_wire IDL_ROOT "${ros2_reference_idl}"
+                        FILES ${ros2_reference_files})
+viewplan_add_transport(ros2ref_transport WIRE ros2ref_wire)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+include(ViewplanOpenCV)
+viewplan_find_opencv(core imgcodecs)
+add_executable(ros2_listener ros2/ros2_listener.cpp)
+target_link_libraries(ros2_listener PRIVATE ros2ref_transport Eigen3::Eigen CLI11::CLI11
+                                            viewplan::opencv_core viewplan::opencv_imgcodecs)
+viewplan_set_warnings(ros2_listener)
+foreach(strategy S1 S3)
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_topics_${strategy}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
+            "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${strategy}
+            ${domain})
+  set_tests_properties(ros2_topics_${strategy} PROPERTIES LABELS dds TIMEOUT 180)
+endforeach()
+# The image model's images as a ROS 2 viewer receives them (PNG, sensor-data QoS): each
+# equals the camera's own PNG dump of its instant; the wide lens's distortion in its
+# camera_info (tests/integration/image_model_short.yaml).
+viewplan_test_domain(domain)
+add_test(NAME ros2_images
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_topics_test.sh"
+          "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 ${domain} images
+          "wide=-0.15,0.03,0.0005,-0.0005,0.0")
+set_tests_properties(ros2_images PROPERTIES LABELS dds TIMEOUT 180)
+# A replay of a run's run.mcap, received by the same listener (tests/mcap/replay_test.sh).
+viewplan_test_domain(domain)
+add_test(NAME ros2_replay
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay_test.sh"
+          "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(ros2_replay PROPERTIES LABELS dds TIMEOUT 180)
+add_executable(ros2_teleop ros2/ros2_teleop.cpp)
+target_link_libraries(ros2_teleop PRIVATE ros2ref_transport CLI11::CLI11)
+viewplan_set_warnings(ros2_teleop)
+viewplan_test_domain(domain)
+add_test(NAME ros2_external_commands
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_teleop_test.sh"
+          "$<TARGET_FILE:ros2_teleop>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(ros2_external_commands PROPERTIES LABELS dds TIMEOUT 120)
+
+# A run as a ROS 2 graph, read as ROS 2's tools read it, by a program on Cyclone's own
+# API (tests/foreign/): the type hashes in the endpoints' USER_DATA against its table from
+# the upstream .msg files, and the nodes in ros_discovery_info against the built-in topics,
+# once per Gid layout (its types from rmw_dds_common's .msg files: foreign/<distro>/). A
+# Cyclone build checks its own runs and, with a peer, the Fast DDS build's.
+if(VIEWPLAN_DDS STREQUAL "cyclonedds")
+  set(graph_checkers "")
+  foreach(distro humble jazzy)
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/generated/ros2_graph_${distro}")
+    set(idl "${CMAKE_CURRENT_SOURCE_DIR}/foreign/${distro}/ParticipantEntitiesInfo.idl")
+    add_custom_command(
+      OUTPUT "${out}/ParticipantEntitiesInfo.c" "${out}/ParticipantEntitiesInfo.h"
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${out}"
+      COMMAND "${VIEWPLAN_IDLC}" -o "${out}" "${idl}"
+      DEPENDS "${idl}"
+      COMMENT "idlc ${distro}'s ros_discovery_info type (tests/foreign)"
+      VERBATIM)
+    add_executable(ros2_graph_check_${distro} foreign/ros2_graph_check.cpp
+                   "${out}/ParticipantEntitiesInfo.c")
+    target_include_directories(ros2_graph_check_${distro} PRIVATE "${out}")
+    target_link_libraries(ros2_graph_check_${distro}
+      PRIVATE ros2ref_wire CycloneDDS::ddsc CLI11::CLI11)
+    set_source_files_properties("${out}/ParticipantEntitiesInfo.c" PROPERTIES COMPILE_OPTIONS -w)
+    viewplan_set_warnings(ros2_graph_check_${distro})
+    list(APPEND graph_checkers "${distro}=$<TARGET_FILE:ros2_graph_check_${distro}>")
+  endforeach()
+  set(graph_runs "${viewplan_exe}")
+  set(graph_labels dds)
+  if(VIEWPLAN_PEER_BUILD)
+    list(APPEND graph_runs "${VIEWPLAN_PEER_BUILD}/bin/viewplan")
+    list(APPEND graph_labels cross_vendor)
+  endif()
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_graph
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/ros2_graph_test.sh"
+            "${paper_dynamic}" ${domain} ${graph_checkers} -- ${graph_runs})
+  set_tests_properties(ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
+
+  # ROS 2's discovery variables honoured by the same runs (root: ip netns): LOCALHOST
+  # with ROS_DOMAIN_ID in a network namespace with only loopback up, and OFF.
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_discovery_settings
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/ros_discovery_settings.sh"
+            "$<TARGET_FILE:ros2_graph_check_jazzy>" "${paper_dynamic}" ${domain} ${domain}
+            ${graph_runs})
+  set_tests_properties(ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
+                       TIMEOUT 400)
+
+  # run.mcap of S1 and S3 runs of both vendors' builds, read in Node by @mcap/core and
+  # @foxglove's ROS 2 decoders, checked against the runs' CSVs (tests/mcap/).
+  viewplan_test_domain(domain)
+  add_test(NAME ros2_mcap_recording
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/mcap_recording_test.sh"
+            "${paper_dynamic}" ${domain} ${graph_runs})
+  set_tests_properties(ros2_mcap_recording PROPERTIES LABELS "${graph_labels}" TIMEOUT 300)
 endif()
 
 # The ROS 2 type hashes generated from idl/ are ROS 2's: its published values, and an
-# independent computation from the upstream .msg files where they are beside the checkout.
-set(type_hash_upstream "")
-if(EXISTS "${ros2_interfaces}")
-  set(type_hash_upstream "${ros2_interfaces}")
-endif()
+# independent computation from the upstream .msg files.
 add_test(NAME lint_ros2_type_hashes
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/idl/type_hash_test.py"
-          "${PROJECT_SOURCE_DIR}" ${type_hash_upstream})
+          "${PROJECT_SOURCE_DIR}" "${ros2_interfaces}")
 set_tests_properties(lint_ros2_type_hashes PROPERTIES LABELS lint TIMEOUT 60)
 
 # The ROS 2 interface package and idl/ agree field for field (both parsed).
@@ -581,12 +604,10 @@ set_tests_properties(lint_ros2_interface_package_matches_idl PROPERTIES LABELS l
 # ROS 2's own IDL tooling (Debian's python3-rosidl, rosidl-generator-c-cpp: Humble's 3.3.1)
 # on the interface package: rosidl's .msg -> IDL and parser against idl/, and its C
 # generator's code compiled and run. Debian's python3, where python3-rosidl is installed.
-if(EXISTS "${ros2_interfaces}")
-  add_test(NAME lint_ros2_rosidl_tooling
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ros2/rosidl_check.py"
-            "${PROJECT_SOURCE_DIR}" "${ros2_interfaces}")
-  set_tests_properties(lint_ros2_rosidl_tooling PROPERTIES LABELS lint TIMEOUT 120)
-endif()
+add_test(NAME lint_ros2_rosidl_tooling
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ros2/rosidl_check.py"
+          "${PROJECT_SOURCE_DIR}" "${ros2_interfaces}")
+set_tests_properties(lint_ros2_rosidl_tooling PROPERTIES LABELS lint TIMEOUT 120)
 
 # The RViz 2 and Foxglove configurations (ros2/) look at what a run publishes.
 add_test(NAME lint_ros2_viewer_configs

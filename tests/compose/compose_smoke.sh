@@ -5,14 +5,27 @@
 # 50-seed statistics give, and, with REFERENCE (a `viewplan` built on this host), the run's
 # CSV equal byte for byte to the same lockstep run as plain processes.
 #
-#   tests/compose/compose_smoke.sh VENDOR [REFERENCE]
+#   tests/compose/compose_smoke.sh VENDOR [REFERENCE] [--prebuilt BIN_DIR]
+#
+# With --prebuilt the image is docker/Dockerfile's "prebuilt" target: the executables of
+# docker/executables.txt copied from BIN_DIR (a host build tree of VENDOR) instead of
+# compiled in the image, and checked by SHA-256 to be the same files inside the image.
+# Without it the image is the self-contained default, compiled in its build stage.
 #
 # Engine: podman-compose and podman by default; VIEWPLAN_COMPOSE="docker compose" and
 # VIEWPLAN_ENGINE=docker for Docker. The image must build from debian:bookworm, which
 # scripts/prepare-podman.sh makes where no registry is reachable.
 set -euo pipefail
 vendor=$1
-reference=${2:-}
+shift
+reference=""
+prebuilt=""
+while [ $# -gt 0 ]; do
+  case $1 in
+    --prebuilt) prebuilt=${2:?--prebuilt needs a bin folder}; shift 2 ;;
+    *) reference=$1; shift ;;
+  esac
+done
 top=$(cd "$(dirname "$0")/../.." && pwd)
 engine=${VIEWPLAN_ENGINE:-podman}
 read -r -a compose <<<"${VIEWPLAN_COMPOSE:-podman-compose}"
@@ -27,10 +40,34 @@ cleanup() {
 }
 trap cleanup EXIT
 
+image="localhost/viewplan:$vendor"
+mapfile -t executables < <(grep -v '^#' "$top/docker/executables.txt")
 start=$(date +%s)
-echo "compose_smoke: building localhost/viewplan:$vendor"
-"$engine" build -q -f "$top/docker/Dockerfile" --build-arg VIEWPLAN_DDS="$vendor" \
-  -t "localhost/viewplan:$vendor" "$top" >/dev/null
+if [ -n "$prebuilt" ]; then
+  # The build context: the executables and the scenarios, nothing else.
+  context="$work/context"
+  mkdir -p "$context/bin"
+  for exe in "${executables[@]}"; do
+    cp "$prebuilt/$exe" "$context/bin/" || { echo "FAIL: no $exe in $prebuilt"; exit 1; }
+  done
+  cp -r "$top/scenarios" "$context/scenarios"
+  echo "compose_smoke: building $image from the executables in $prebuilt"
+  "$engine" build -q -f "$top/docker/Dockerfile" --target prebuilt \
+    --build-arg VIEWPLAN_DDS="$vendor" -t "$image" "$context" >/dev/null
+  (cd "$prebuilt" && sha256sum "${executables[@]}") >"$work/host.sha256"
+  "$engine" run --rm --workdir /opt/viewplan/bin "$image" sha256sum "${executables[@]}" \
+    >"$work/image.sha256"
+  if ! cmp -s "$work/host.sha256" "$work/image.sha256"; then
+    diff "$work/host.sha256" "$work/image.sha256"
+    echo "FAIL: the image's executables are not those of $prebuilt"
+    exit 1
+  fi
+  echo "compose_smoke: the image carries the ${#executables[@]} executables of $prebuilt (SHA-256)"
+else
+  echo "compose_smoke: building $image (self-contained: compiled in the image)"
+  "$engine" build -q -f "$top/docker/Dockerfile" --build-arg VIEWPLAN_DDS="$vendor" \
+    -t "$image" "$top" >/dev/null
+fi
 echo "compose_smoke: image built ($(( $(date +%s) - start )) s); running the stack"
 
 export VIEWPLAN_DDS=$vendor VIEWPLAN_RESULTS=$results VIEWPLAN_STRATEGY=S3 VIEWPLAN_SEED=1

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """The ROS 2 type hashes the build generates (cmake/viewplan_typehash.py) are ROS 2's.
 
-    type_hash_test.py TOP [ROS2_INTERFACES]
+    type_hash_test.py TOP ROS2_INTERFACES
 
 1. Hashes that ROS 2 itself published, from its generated code (rosidl_generator_c's
    *__description.c of Jazzy and later): those of idl/'s Time, Header, Vector3 and
    Twist, of ros_discovery_info's type and the two it uses (rmw_dds_common: bounded
    strings, char arrays), and of std_msgs/msg/String from a one-line IDL written here.
-2. With ROS2_INTERFACES (the upstream .msg files, ../shared/ros2_interfaces): every
+2. Against ROS2_INTERFACES (the upstream .msg files: tests/ros2/upstream_msgs.py): every
    standard type of idl/ hashes as an independent computation from the upstream .msg
    does. That computation is written here again from REP 2011 on purpose, reading .msg
    types (uint8, float64, ...) instead of idl/'s, so that neither a slip in the
@@ -34,16 +34,14 @@ PUBLISHED = {
         "RIHS01_8ffef65ee2d088c63b1e8fcd31e800ba9fc8dbe0ee15ca60d1676de5218087a7",
     "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_":
         "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e",
-    # Jazzy's sensor_msgs/msg/Image (its Image__description.c); the .msg is not among the
-    # upstream files beside the checkout, so this is its only check.
+    # Jazzy's sensor_msgs/msg/Image (its Image__description.c); also checked against the
+    # upstream .msg below.
     "sensor_msgs::msg::dds_::Image_":
         "RIHS01_d31d41a9a4c4bc8eae9be757b0beed306564f7526c88ea6a4588fb9582527d47",
 }
-# Not among the upstream .msg files beside the checkout (ROS 2's middleware types, not
-# interfaces; rosgraph_msgs/Clock, whose one field is the Time above): checked against the
-# published hashes above only, or not at all. sensor_msgs/Image: its .msg is missing there.
-NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::", "rosgraph_msgs::",
-                "sensor_msgs::msg::dds_::Image_")
+# Not among the upstream interface .msg files (the project's own, and ROS 2's middleware
+# types): checked against the published hashes above only.
+NOT_UPSTREAM = ("viewplan_msgs::", "rmw_dds_common::", "rmw_dds_common_humble::")
 STRING_IDL = "module std_msgs { module msg { module dds_ { @final struct String_ { string data; }; }; }; };\n"
 STRING_HASH = "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
 
@@ -85,6 +83,9 @@ def upstream_hash(root, full_name, msg_to_idl):
 
 
 def main(argv):
+    if len(argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
     top = argv[1]
     sys.path.insert(0, os.path.join(top, "cmake"))
     sys.path.insert(0, os.path.join(top, "tests", "ros2"))
@@ -110,15 +111,16 @@ def main(argv):
             problems.append(f"std_msgs/msg/String: {got}, ROS 2 published {STRING_HASH}")
 
     compared = 0
-    if len(argv) > 2:
-        for name, struct in structs.items():
-            if name.startswith(NOT_UPSTREAM):
-                continue
-            full = viewplan_typehash.ros_type_name(name).replace("/msg/", "/")
-            expected = upstream_hash(argv[2], full, msg_to_idl)
-            compared += 1
-            if ours[name] != expected:
-                problems.append(f"{full}: {ours[name]} from idl/, {expected} from the upstream .msg")
+    for name, struct in structs.items():
+        if name.startswith(NOT_UPSTREAM):
+            continue
+        full = viewplan_typehash.ros_type_name(name).replace("/msg/", "/")
+        expected = upstream_hash(argv[2], full, msg_to_idl)
+        compared += 1
+        if ours[name] != expected:
+            problems.append(f"{full}: {ours[name]} from idl/, {expected} from the upstream .msg")
+    if compared == 0:
+        problems.append(f"no type of idl/ compared with the upstream .msg files in {argv[2]}")
     for problem in problems:
         print("FAIL", problem)
     print(f"{len(PUBLISHED) + 1} published hashes checked, {compared} types compared with upstream")

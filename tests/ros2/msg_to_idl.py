@@ -3,7 +3,8 @@
 
     msg_to_idl.py MSG_ROOT OUT_DIR pkg/Type [pkg/Type ...]
 
-MSG_ROOT holds <pkg>/msg/<Type>.msg (here ../shared/ros2_interfaces, the upstream
+MSG_ROOT holds <pkg>/msg/<Type>.msg (the build tree's tests/ros2_interfaces, written by
+upstream_msgs.py from npm's @foxglove/rosmsg-msgs-common: the upstream
 definitions). Each requested type and everything it uses is written to
 OUT_DIR/<pkg>/msg/<Type>.idl as `module pkg { module msg { module dds_ { struct Type_ }}}`,
 with constants in `module Type_Constants`. This is written from the .msg files alone and
