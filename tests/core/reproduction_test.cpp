@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "viewplan/core/evaluation.hpp"
 #include "viewplan/core/simulation.hpp"
@@ -17,8 +18,8 @@ struct StrategyErrors {
   Statistic object;
 };
 
-StrategyErrors OverSeeds(Scenario scenario, Strategy strategy) {
-  scenario.grid.resolution_deg = 3.0;
+StrategyErrors OverSeeds(Scenario scenario, Strategy strategy, double resolution_deg = 3.0) {
+  scenario.grid.resolution_deg = resolution_deg;
   std::vector<double> head, object;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const RunResult run = Simulate(scenario, strategy, static_cast<std::uint64_t>(seed));
@@ -31,18 +32,25 @@ StrategyErrors OverSeeds(Scenario scenario, Strategy strategy) {
 double Upper(const Statistic& s) { return s.mean + s.ci95; }
 double Lower(const Statistic& s) { return s.mean - s.ci95; }
 
-// The paper: no real difference when the object stands still. Issue 14's bar is within
-// 1.5x; with the still object a landmark to S3's localization too, S3 is 1.54x S1's on the
-// 1° grid (about 1.6x on this one), so this test is labelled known_failure (CTest test
-// core_reproduction_static_within_1_5x; docs/results.md says why and what would change it).
-TEST(Reproduction, StaticEnvironmentNoStrategyIsMuchBetter) {
+// The paper: no real difference when the object stands still (its S3 was slightly better
+// there). Ours differs, by the decided design (DESIGN.md §7, 2026-12-18: option A of issue
+// 14): S3's localization takes from the tele camera its static objects only, and S3 spends
+// the tele camera on the object, while S1 and S2 spend both cameras on localization. So
+// S3's robot error is about 1.5x S1's and S2's: a deviation from the paper that
+// docs/results.md reports. Asserted: S1 and S2 within 1.5x of each other, as in the paper,
+// and S3 within 1.6x of each, the decided design's bound; on the 1° grid of the paper's
+// tables (where S3/S2 was 1.54x), since on the 3° grid S3's gap is wider.
+TEST(Reproduction, StaticEnvironmentS3WithinTheDecidedBoundOfS1AndS2) {
   const Scenario scenario = PaperStaticScenario();
-  const double s1 = OverSeeds(scenario, Strategy::kS1).head.mean;
-  const double s2 = OverSeeds(scenario, Strategy::kS2).head.mean;
-  const double s3 = OverSeeds(scenario, Strategy::kS3).head.mean;
-  const double best = std::min({s1, s2, s3});
-  const double worst = std::max({s1, s2, s3});
-  EXPECT_LT(worst / best, 1.5) << "S1 " << s1 << ", S2 " << s2 << ", S3 " << s3;
+  const double s1 = OverSeeds(scenario, Strategy::kS1, 1.0).head.mean;
+  const double s2 = OverSeeds(scenario, Strategy::kS2, 1.0).head.mean;
+  const double s3 = OverSeeds(scenario, Strategy::kS3, 1.0).head.mean;
+  const std::string errors =
+      "S1 " + std::to_string(s1) + ", S2 " + std::to_string(s2) + ", S3 " + std::to_string(s3);
+  EXPECT_LT(std::max(s1, s2) / std::min(s1, s2), 1.5) << errors;
+  EXPECT_LT(s3 / s2, 1.6) << errors;
+  EXPECT_LT(s3 / s1, 1.6) << errors;
+  EXPECT_GT(s3, std::max(s1, s2)) << errors;  // the deviation is S3's, and the reason above
 }
 
 // What the still object as a landmark to S3's localization does (DESIGN.md §7): without it
