@@ -20,10 +20,15 @@ viewplan = os.path.join(bin_dir, "viewplan")
 failures = []
 
 
-def check(name, command, code, mentions=(), absent=(), cwd=None):
-    """Runs `command`; its exit code must be `code` and its stderr name every mention."""
+def check(name, command, code, mentions=(), absent=(), cwd=None, env=None, unmentioned=()):
+    """Runs `command` (with `env` added to a clean copy of this environment); its exit code
+    must be `code` and its stderr name every mention and none of `unmentioned`."""
+    environment = {k: v for k, v in os.environ.items()
+                   if not k.startswith("VIEWPLAN_") and k != "ROS_DOMAIN_ID"}
+    environment.update(env or {})
     try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=cwd)
+        done = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=cwd,
+                              env=environment)
     except subprocess.TimeoutExpired:
         failures.append(f"{name}: did not exit within 60 s")
         return
@@ -33,6 +38,9 @@ def check(name, command, code, mentions=(), absent=(), cwd=None):
     for mention in mentions:
         if mention not in done.stderr:
             problems.append(f"stderr does not mention '{mention}'")
+    for mention in unmentioned:
+        if mention in done.stderr:
+            problems.append(f"stderr mentions '{mention}'")
     for path in absent:
         if os.path.exists(path):
             problems.append(f"{path} was created")
@@ -65,6 +73,26 @@ with tempfile.TemporaryDirectory() as work:
               ["--bogus"])
     check("viewplan_camera: missing option", [os.path.join(bin_dir, "viewplan_camera")], 2,
           ["--name"])
+
+    # A bad value read from the environment names the variable, not the option it stands
+    # for (issue 41): the user set the variable, and may never have seen the option.
+    world = os.path.join(bin_dir, "viewplan_world")
+    check("ROS_DOMAIN_ID out of range", [world], 2, ["ROS_DOMAIN_ID", "300"],
+          env={"ROS_DOMAIN_ID": "300"}, unmentioned=["--domain"])
+    check("VIEWPLAN_DOMAIN out of range", [world], 2, ["VIEWPLAN_DOMAIN", "500"],
+          env={"VIEWPLAN_DOMAIN": "500", "ROS_DOMAIN_ID": "7"}, unmentioned=["--domain"])
+    check("VIEWPLAN_SEED negative", [world], 2, ["VIEWPLAN_SEED", "-3"],
+          env={"VIEWPLAN_SEED": "-3"}, unmentioned=["--seed"])
+    check("VIEWPLAN_SEED not a number", [world], 2, ["VIEWPLAN_SEED", "one"],
+          env={"VIEWPLAN_SEED": "one"}, unmentioned=["--seed"])
+    check("VIEWPLAN_RATE not a number", [world], 2, ["VIEWPLAN_RATE"],
+          env={"VIEWPLAN_RATE": "fast"}, unmentioned=["--rate"])
+    # The command line wins over the variable, and its errors name the option.
+    check("--domain on the command line over VIEWPLAN_DOMAIN", [world, "--domain", "500"], 2,
+          ["--domain"], env={"VIEWPLAN_DOMAIN": "3"}, unmentioned=["VIEWPLAN_DOMAIN"])
+    check("--seed on the command line, VIEWPLAN_SEED not read",
+          [world, "--seed", "3", "--domain", "500"], 2, ["--domain"],
+          env={"VIEWPLAN_SEED": "one"}, unmentioned=["VIEWPLAN_SEED"])
 
     check("--bin-dir-for an unknown service", dds + ["--bin-dir-for", "bogus=/tmp"], 2,
           ["bogus", "camera/wide", "planner/sl", "kind"], [out])

@@ -109,6 +109,20 @@ std::string EnvironmentNameOf(const std::string& setting) {
   return own;
 }
 
+// The command line RememberCommandLine saw: the process's own, one per process.
+std::vector<std::string>& RememberedArguments() {
+  static std::vector<std::string> arguments;
+  return arguments;
+}
+
+// Whether the remembered command line gives `option` ("--seed 3" or "--seed=3").
+bool OnCommandLine(const std::string& option) {
+  for (const std::string& argument : RememberedArguments()) {
+    if (argument == option || argument.rfind(option + "=", 0) == 0) return true;
+  }
+  return false;
+}
+
 bool Wanted(const SettingNames& names, const char* name) {
   return std::find(names.begin(), names.end(), Primary(name)) != names.end();
 }
@@ -134,6 +148,18 @@ SettingNames CompareCommandSettings() {
   return {"scenario", "mode", "rate", "timeout", "ros-namespace", "record"};
 }
 
+void RememberCommandLine(int argc, const char* const* argv) {
+  RememberedArguments().assign(argv, argv + argc);
+}
+
+std::string SourceOf(const std::string& setting) {
+  const std::string option = "--" + setting;
+  const std::string variable = EnvironmentNameOf(setting);
+  const char* value = std::getenv(variable.c_str());
+  if (OnCommandLine(option) || value == nullptr || *value == '\0') return option;
+  return variable;
+}
+
 std::string EnvironmentName(const std::string& setting) {
   std::string name = "VIEWPLAN_";
   for (const char c : setting) {
@@ -147,7 +173,7 @@ void AddSettingOptions(CLI::App& app, RunSettings& settings, const SettingNames&
   settings.VisitSettings([&](const char* name, auto& member, const char* help) {
     if (!Wanted(names, name)) return;
     using Member = std::decay_t<decltype(member)>;
-    const std::string option = "--" + Primary(name);
+    const std::string setting = Primary(name);
     CLI::Option* added = nullptr;
     if constexpr (std::is_same_v<Member, bool>) {
       added = app.add_flag_function(
@@ -155,11 +181,11 @@ void AddSettingOptions(CLI::App& app, RunSettings& settings, const SettingNames&
     } else {
       added = app.add_option_function<std::string>(
           OptionNames(name),
-          [&member, option](const std::string& text) {
+          [&member, setting](const std::string& text) {
             try {
               FromText(text, member);
             } catch (const std::invalid_argument& error) {
-              throw CLI::ValidationError(option, error.what());
+              throw CLI::ValidationError(SourceOf(setting), error.what());
             }
           },
           help);
@@ -203,8 +229,8 @@ std::map<std::string, std::string> SettingValues(const RunSettings& settings) {
 }
 
 void LoadAndCheckSettings(RunSettings& settings) {
-  const auto refuse = [](const std::string& option, const std::string& why) {
-    throw std::invalid_argument("--" + option + ": " + why);
+  const auto refuse = [](const std::string& setting, const std::string& why) {
+    throw std::invalid_argument(SourceOf(setting) + ": " + why);
   };
   if (settings.domain > 232) refuse("domain", "want 0-232, got " + ToText(settings.domain));
   if (!(settings.rate_hz > 0.0))

@@ -11,6 +11,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "viewplan/services/setting_options.hpp"
+
 namespace viewplan::services {
 
 /// What a parse error exits with: 0 for --help (CLI11 prints it), 2 for every usage
@@ -33,10 +35,12 @@ inline CLI::Validator NotNegative() {
 
 }  // namespace viewplan::services
 
-/// CLI11_PARSE with usage errors exiting 2 (see above); returns from the calling main().
+/// CLI11_PARSE with usage errors exiting 2 (see above), and errors about a setting read
+/// from the environment naming the variable (SourceOf); returns from the calling main().
 #define VIEWPLAN_CLI_PARSE(app, argc, argv)                         \
   do {                                                              \
     try {                                                           \
+      ::viewplan::services::RememberCommandLine((argc), (argv));    \
       (app).parse((argc), (argv));                                  \
     } catch (const CLI::ParseError& parse_error) {                  \
       return ::viewplan::services::ExitCodeFor((app), parse_error); \

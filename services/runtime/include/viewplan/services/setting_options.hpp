@@ -45,7 +45,18 @@ std::map<std::string, std::string> SettingValues(const RunSettings& settings);
 
 /// Loads the scenario of `settings.scenario_path` and checks the values no option type
 /// can (domain 0-232, rate and timeout above 0, 0-1000 subscribers, a valid ROS
-/// namespace). Throws std::invalid_argument naming the option, or core::ScenarioError.
+/// namespace). Throws std::invalid_argument naming where the value came from (SourceOf),
+/// or core::ScenarioError.
 void LoadAndCheckSettings(RunSettings& settings);
+
+/// Remembers this process's command line, so that an error about a setting can name where
+/// its value came from (VIEWPLAN_CLI_PARSE calls it before parsing).
+void RememberCommandLine(int argc, const char* const* argv);
+
+/// Where a setting's value came from, as an error should name it: its option ("--seed")
+/// when the command line gives it or nothing else does, else the environment variable a
+/// service read it from ("VIEWPLAN_SEED"; for the domain, ROS_DOMAIN_ID where
+/// VIEWPLAN_DOMAIN is not set).
+std::string SourceOf(const std::string& setting);
 
 }  // namespace viewplan::services
