@@ -5,9 +5,10 @@
 
 Reads the configured tree's CTestTestfile.cmake files (as ctest would) and prints, one a
 line, every Ninja output that a test whose labels match LABEL_REGEX (as `ctest -L` matches
-them) names on its command line, and every executable in BUILD_DIR/bin: a test that runs
-`viewplan` runs the services beside it. Ninja builds what those link. scripts/test-all.sh
-builds the ASan tree so: `cmake --build DIR --target $(scripts/test-targets.py DIR REGEX)`.
+them) names on its command line, and the executables of BUILD_DIR/bin that a test names
+as a folder. Ninja builds what those link and depend on (`viewplan` depends on the
+services it starts). scripts/test-all.sh builds the ASan tree so:
+`cmake --build DIR --target $(scripts/test-targets.py DIR REGEX)`.
 """
 import pathlib
 import re
@@ -46,7 +47,8 @@ def main(argv):
         return 2
     build, wanted = pathlib.Path(argv[1]).resolve(), re.compile(argv[2])
     outputs = ninja_outputs(build)
-    targets = {out for out in outputs if out.startswith("bin/") and "/" not in out[4:]}
+    in_bin = {out for out in outputs if out.startswith("bin/") and "/" not in out[4:]}
+    targets = set()
     selected = 0
     for words, labels in read_tests(build).values():
         if not any(wanted.search(label) for label in labels):
@@ -59,6 +61,8 @@ def main(argv):
                     relative = str(path.relative_to(build))
                     if relative in outputs:
                         targets.add(relative)
+                    elif relative == "bin":  # a test given the folder runs what is in it
+                        targets |= in_bin
     if selected == 0:
         print(f"test-targets: no test of {build} has a label matching '{argv[2]}'", file=sys.stderr)
         return 1

@@ -19,6 +19,10 @@ target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan
                                        ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
 viewplan_set_warnings(viewplan)
+# `viewplan run` starts the services' executables beside it: building it builds them.
+foreach(service IN LISTS VIEWPLAN_SERVICES)
+  add_dependencies(viewplan viewplan_${service})
+endforeach()
 # The figures scripts, beside the executables, where `viewplan` looks for them.
 configure_file(${PROJECT_SOURCE_DIR}/tools/report/viewplan_figures.py
                ${VIEWPLAN_BIN_DIR}/viewplan_figures.py COPYONLY)
