@@ -3,6 +3,7 @@
 // can be cut off from outside (bench/scaling.sh runs them all under `timeout`).
 //
 //   viewplan_scaling_bench --landmarks 256 --objects 16 --part s3_planners
+//   viewplan_scaling_bench --scenario scenarios/floor_1000.yaml --part s3_planners
 //
 // Prints one CSV line: landmarks,objects,part,reps,median_ms,p90_ms,min_ms. The state is
 // that of a run after `--warm` instants (the map is correlated with the robot by then);
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "scenes.hpp"
+#include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/core/simulation.hpp"
 
 namespace {
@@ -124,6 +127,21 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
   throw CLI::ValidationError("--part", "unknown part '" + part + "'");
 }
 
+/// The scene of a file (issue 38's floors, say) on the grid of `resolution`.
+Scenario SceneOfFile(const std::string& path, double resolution) {
+  std::ifstream file(path);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  Scenario scenario = ParseScenario(text, path);
+  scenario.grid.resolution_deg = resolution;
+  return scenario;
+}
+
+int CountOf(const Scenario& scenario, FeatureKind kind) {
+  return static_cast<int>(
+      std::count_if(scenario.features.begin(), scenario.features.end(),
+                    [kind](const auto& feature) { return feature.kind == kind; }));
+}
+
 double Percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const std::size_t at =
@@ -137,7 +155,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Per-instant time of one part of the science core on a scaled scene (issue 15)"};
   int landmarks = 4, objects = 1, warm = 12, reps = 9;
   double resolution = 1.0, max_seconds = 30.0;
-  std::string part = "s3_planners";
+  std::string part = "s3_planners", scenario_file;
   app.add_option("--landmarks", landmarks, "landmarks in the scene")->check(CLI::Range(1, 100000));
   app.add_option("--objects", objects, "objects in the scene")->check(CLI::Range(0, 10000));
   app.add_option("--part", part, "s3_planners, s3_estimator, s1_coordinator or s2_coordinator")
@@ -149,9 +167,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--max-seconds", max_seconds, "stop repeating after this long")
       ->check(CLI::PositiveNumber);
+  app.add_option("--scenario", scenario_file,
+                 "a scenario file instead of the scaled scene (its counts then label the line)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
-  const Scenario scenario = viewplan::bench::ScaledScene(landmarks, objects, resolution);
+  const Scenario scenario = scenario_file.empty()
+                                ? viewplan::bench::ScaledScene(landmarks, objects, resolution)
+                                : SceneOfFile(scenario_file, resolution);
+  if (!scenario_file.empty()) {
+    landmarks = CountOf(scenario, FeatureKind::kLandmark);
+    objects = CountOf(scenario, FeatureKind::kObject);
+  }
   WarmState state = Warm(scenario, warm);
   const TimedPart timed = Part(part, scenario, state);
   std::vector<double> times_ms;

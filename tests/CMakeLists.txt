@@ -42,7 +42,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
     world estimator run_record evaluation simulation scenario_yaml camera_calibration
-    camera_assignment task_bids)
+    camera_assignment task_bids active_set)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
@@ -64,15 +64,8 @@ set_tests_properties(core_ekf_large PROPERTIES LABELS statistical TIMEOUT 900)
 add_executable(reproduction_test core/reproduction_test.cpp)
 target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main)
 viewplan_set_warnings(reproduction_test)
-add_test(NAME core_reproduction
-  COMMAND reproduction_test --gtest_filter=-Reproduction.StaticEnvironmentNoStrategyIsMuchBetter)
+add_test(NAME core_reproduction COMMAND reproduction_test)
 set_tests_properties(core_reproduction PROPERTIES LABELS statistical TIMEOUT 600)
-# Issue 14's static bar (the three robot errors within 1.5x): not met by the decided design
-# (1.54x on the 1° grid); the options are in docs/results.md.
-add_test(NAME core_reproduction_static_within_1_5x
-  COMMAND reproduction_test --gtest_filter=Reproduction.StaticEnvironmentNoStrategyIsMuchBetter)
-set_tests_properties(core_reproduction_static_within_1_5x PROPERTIES
-  LABELS "statistical;known_failure" TIMEOUT 600)
 
 target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

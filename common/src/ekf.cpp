@@ -44,6 +44,34 @@ FeatureSlot& FilterState::AddFeature(std::uint32_t id, FeatureKind kind, const V
   return features.back();
 }
 
+FilterState MarginalOf(const FilterState& state, const std::vector<int>& feature_indices) {
+  FilterState marginal;
+  marginal.has_robot = state.has_robot;
+  marginal.support = state.support;
+  std::vector<int> rows;  // the state's indices that the marginal keeps, in its order
+  if (state.has_robot) {
+    for (int i = 0; i < FilterState::kRobotDimension; ++i) rows.push_back(i);
+  }
+  for (const int index : feature_indices) {
+    FeatureSlot slot = state.features.at(static_cast<std::size_t>(index));
+    const int from = slot.offset;
+    slot.offset = static_cast<int>(rows.size());
+    for (int i = 0; i < slot.dimension; ++i) rows.push_back(from + i);
+    marginal.features.push_back(slot);
+  }
+  const auto size = static_cast<Eigen::Index>(rows.size());
+  marginal.mean.resize(size);
+  marginal.covariance.resize(size, size);
+  for (Eigen::Index r = 0; r < size; ++r) {
+    marginal.mean(r) = state.mean(rows[static_cast<std::size_t>(r)]);
+    for (Eigen::Index c = 0; c < size; ++c) {
+      marginal.covariance(r, c) =
+          state.covariance(rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(c)]);
+    }
+  }
+  return marginal;
+}
+
 void FilterState::AddFeatures(const std::vector<NewFeature>& added) {
   int grown_dimension = dimension();
   std::unordered_set<std::uint32_t> ids;

@@ -51,9 +51,12 @@ PlanItems ItemsOf(const PlanningProblem& problem, double margin_deg) {
     for (std::size_t i = 0; i < state.features.size(); ++i) {
       const FeatureSlot& feature = state.features[i];
       if (problem.usable && !problem.usable(feature)) continue;
+      const Vector3d p_BF = R_BW * (state.position(feature) - p_WH) - camera->mount_offset;
+      // Beyond the camera's range in every direction (InFieldOfView would refuse it in each).
+      if (p_BF.squaredNorm() > camera->max_range * camera->max_range) continue;
       items.seen.push_back({static_cast<int>(i), camera});
-      items.p_BF.push_back(R_BW * (state.position(feature) - p_WH) - camera->mount_offset);
-      items.margin_px.push_back(MarginPx(*camera, margin_deg, items.p_BF.back().norm()));
+      items.p_BF.push_back(p_BF);
+      items.margin_px.push_back(MarginPx(*camera, margin_deg, p_BF.norm()));
     }
   }
   return items;

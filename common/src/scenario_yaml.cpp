@@ -111,6 +111,7 @@ void ReadCamera(MapReader& reader, StereoCameraConfig& camera, const std::string
   camera.baseline = reader.Number("baseline", camera.baseline, 0.0, 100.0, false);
   camera.pixel_sigma = reader.Number("pixel_sigma", camera.pixel_sigma, 0.0, 1e4, false);
   camera.min_depth = reader.Number("min_depth", camera.min_depth, 0.0, 1e3);
+  if (reader.Has("max_range")) camera.max_range = reader.Number("max_range", 0.0, 0.0, 1e6, false);
   camera.mount_offset = reader.Vector("mount_offset", camera.mount_offset, 10.0);
   ReadCameraLimits(reader, camera.limits);
   ReadCameraModel(reader, camera, source);

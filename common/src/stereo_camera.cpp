@@ -64,6 +64,11 @@ StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   if (!(config.min_depth >= 0.0) || !std::isfinite(config.min_depth)) {
     Reject(config, "min_depth must be >= 0, not " + std::to_string(config.min_depth));
   }
+  if (config.max_range &&
+      !(*config.max_range > config.min_depth && std::isfinite(*config.max_range))) {
+    Reject(config, "max_range must be finite and beyond min_depth, not " +
+                       std::to_string(*config.max_range));
+  }
   const double tan_half = std::tan(Radians(config.aperture_deg) / 2.0);
   const bool has_lens = config.focal_length.has_value() || config.pixel_pitch.has_value();
   if (has_lens && !(config.focal_length && config.pixel_pitch)) {
@@ -77,6 +82,7 @@ StereoIntrinsics MakeIntrinsics(const StereoCameraConfig& config) {
   intrinsics.baseline = config.baseline;
   intrinsics.pixel_sigma = config.pixel_sigma;
   intrinsics.min_depth = config.min_depth;
+  if (config.max_range) intrinsics.max_range = *config.max_range;
   intrinsics.mount_offset = config.mount_offset;
   if (config.model == CameraModel::kImage && config.image.plan_whole_tags) {
     intrinsics.feature_extent = config.image.marker_size / std::numbers::sqrt2;
@@ -139,6 +145,7 @@ Eigen::Matrix<double, 4, 3> ProjectStereoJacobian(const StereoIntrinsics& camera
 
 bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C, double margin_px) {
   if (!(p_C.z() > camera.min_depth) || p_C.z() <= 0.0) return false;
+  if (p_C.squaredNorm() > camera.max_range * camera.max_range) return false;
   const Eigen::Vector4d pixels = ProjectStereo(camera, p_C);
   return (pixels.array() >= margin_px).all() &&
          (pixels.array() <= camera.image_size - margin_px).all();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/core/task_problems.hpp"
 
 namespace viewplan::core {
@@ -44,7 +45,7 @@ TaskBid BidWith(PlanningProblem problem, const Scenario& scenario,
 TaskBid BidForSelfLocalization(const Scenario& scenario, const PerCamera<StereoIntrinsics>& cameras,
                                const FilterState& localization, const Instant& next,
                                const PerCamera<ViewDirection>& current) {
-  FilterState predicted = localization;
+  FilterState predicted = ActiveBlockOf(localization, scenario.walk, ReachOf(cameras));
   PredictState(predicted, scenario, next);
   TaskBid bid =
       BidWith(SelfLocalizationProblem(predicted, scenario.walk), scenario, cameras, current);

@@ -1,5 +1,6 @@
 #include "viewplan/core/view_planner.hpp"
 
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/core/task_bids.hpp"
 #include "viewplan/core/task_problems.hpp"
 
@@ -14,6 +15,7 @@ ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
       strategy_(strategy),
       cameras_(CameraIntrinsics(scenario)),
+      reach_(ReachOf(cameras_)),
       selector_(scenario.nearest_object_hysteresis) {
   if (const auto refusal = StrategyRefusal(scenario, strategy)) {
     throw std::invalid_argument(*refusal);
@@ -31,7 +33,7 @@ CameraPlan CameraPlanOf(const PlanResult& result) {
 
 CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, const Instant& next,
                                              const ViewDirection& current) const {
-  FilterState predicted = localization;
+  FilterState predicted = ActiveBlockOf(localization, scenario_.walk, reach_);
   PredictState(predicted, scenario_, next);
   PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
   sl.camera = &cameras_[kWideCamera];
@@ -55,7 +57,7 @@ CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const Rob
 }
 
 Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current) {
-  FilterState predicted = joint;
+  FilterState predicted = ActiveBlockOf(joint, scenario_.walk, reach_);
   PredictState(predicted, scenario_, next);
   const WalkConfig& walk = scenario_.walk;
   const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);

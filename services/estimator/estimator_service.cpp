@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/services/camera_readers.hpp"
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/service_registry.hpp"
@@ -15,6 +16,7 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
     : settings_(settings),
       checks_(settings),
       estimator_(settings.scenario, settings.strategy),
+      reach_(core::ReachOf(core::CameraIntrinsics(settings.scenario))),
       schedule_(core::Schedule(settings.scenario.walk)),
       instants_(static_cast<int>(schedule_.size())),
       measurements_(settings.scenario.cameras.size()),
@@ -179,13 +181,13 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
   };
   if (coupled_writer_) {
     send(*coupled_writer_,
-         ToEstimate(estimator_.localization(), msg::Estimate_Constants::FILTER_COUPLED, instant,
-                    prior, std::nullopt));
+         ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
+                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior));
     return;
   }
   send(*localization_writer_,
-       ToEstimate(estimator_.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,
-                  prior, std::nullopt));
+       ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
+                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior));
   send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
                                     prior, estimator_.robot()));
 }

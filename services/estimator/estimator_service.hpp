@@ -55,6 +55,8 @@ class EstimatorService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::Estimator estimator_;
+  /// What the estimate carries the covariance of: the active block (core/active_set.hpp).
+  double reach_;
   std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;
   int next_instant_ = 0;

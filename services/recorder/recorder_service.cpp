@@ -242,6 +242,10 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
       estimated.push_back({slot.id, slot.kind, state->position(slot)});
     }
   }
+  // The landmarks beyond every camera's reach, whose covariance the estimate leaves out.
+  for (core::TrueFeature& passive : PassiveFeaturesOf(*in.localization)) {
+    estimated.push_back(std::move(passive));
+  }
   files_.Add(record, in.truth->features, estimated);
   const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);

@@ -112,5 +112,59 @@ TEST(PlannerExactness, BranchAndBoundEqualsTheFullPerDirectionUpdate) {
   }
 }
 
+/// The indices of `state`'s objects and of its landmarks no farther than `reach` from the
+/// head: the features that cameras of that range could measure (the estimator's active set).
+std::vector<int> InReach(const FilterState& state, const Vector3d& p_WH, double reach) {
+  std::vector<int> kept;
+  for (std::size_t i = 0; i < state.features.size(); ++i) {
+    const FeatureSlot& feature = state.features[i];
+    if (feature.kind == FeatureKind::kObject || (state.position(feature) - p_WH).norm() <= reach)
+      kept.push_back(static_cast<int>(i));
+  }
+  return kept;
+}
+
+TEST(PlannerExactness, RangeLimitedCamerasPlanTheSameOverTheFeaturesInReach) {
+  // Issue 38: cameras with a max_range, on 120 random scenes (6° grid). The exact planner
+  // equals the per-visible-set reference on the whole state; and planning over the marginal
+  // of the robot, the objects and the landmarks in reach (the estimator's active block)
+  // gives the same direction and the same gain, to 1e-9 relative.
+  const WalkConfig walk;
+  std::mt19937_64 rng(1502);
+  std::uniform_real_distribution<double> wide_range(1.5, 6.0), tele_range(3.0, 10.0);
+  std::size_t dropped = 0;
+  for (int scene = 0; scene < 120; ++scene) {
+    Cameras cameras;
+    cameras.wide.max_range = wide_range(rng);
+    cameras.tele.max_range = tele_range(rng);
+    const int landmarks = 1 + static_cast<int>(rng() % 300);
+    const int objects = static_cast<int>(rng() % 11);
+    RandomProblem made = MakeProblem(rng, cameras, walk, landmarks, objects, 6.0);
+    CompareWith(PlannerMode::kGroupByVisibleSet, made, scene);
+    const PlanResult whole =
+        PlanView(made.problem, made.grid, made.current, PlannerMode::kBranchAndBound);
+
+    const FilterState& state = made.state;
+    const Pose2 X_WF = state.has_robot ? state.robot() : made.problem.consider->X_WF;
+    const Foot support = state.has_robot ? state.support : made.problem.consider->support;
+    double reach = made.problem.camera->max_range;
+    if (made.problem.coupled_camera)
+      reach = std::max(reach, made.problem.coupled_camera->max_range);
+    const std::vector<int> kept = InReach(state, HeadInWorld(walk, X_WF, support), reach);
+    dropped += state.features.size() - kept.size();
+    const FilterState active = MarginalOf(state, kept);
+    PlanningProblem problem = made.problem;
+    problem.predicted = &active;
+    if (made.problem.measured_offset != 0) problem.measured_offset = active.features.back().offset;
+    const PlanResult over_active =
+        PlanView(problem, made.grid, made.current, PlannerMode::kBranchAndBound);
+    const std::string label = "scene " + std::to_string(scene) + ": " + made.label;
+    EXPECT_EQ(over_active.direction.pan, whole.direction.pan) << label;
+    EXPECT_EQ(over_active.direction.tilt, whole.direction.tilt) << label;
+    EXPECT_NEAR(over_active.gain, whole.gain, 1e-9 * std::abs(whole.gain) + 1e-15) << label;
+  }
+  EXPECT_GT(dropped, 1000u);  // most scenes have landmarks out of reach
+}
+
 }  // namespace
 }  // namespace viewplan::core

@@ -177,6 +177,27 @@ TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
   EXPECT_FALSE(minimal.grid.max_slew_deg.has_value());
   EXPECT_EQ(minimal.cameras[kWideCamera].model, CameraModel::kGeometric);
   EXPECT_EQ(minimal.cameras[kTeleCamera].model, CameraModel::kGeometric);
+  EXPECT_FALSE(minimal.cameras[kWideCamera].max_range.has_value());  // every distance
+}
+
+TEST(ScenarioYaml, ACameraTakesItsRange) {
+  const Scenario ranged = ParseScenario(
+      "name: ranged\ncameras: {wide: {max_range: 4.9}, tele: {max_range: 15.4}}\n"
+      "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
+      "ranged.yaml");
+  EXPECT_EQ(ranged.cameras[kWideCamera].max_range, 4.9);
+  EXPECT_EQ(MakeIntrinsics(ranged.cameras[kTeleCamera]).max_range, 15.4);
+  for (const char* bad : {"-1", "0", "far", ".inf", "[1, 2]"}) {
+    try {
+      ParseScenario(std::string("name: bad\ncameras: {tele: {max_range: ") + bad +
+                        "}}\nlandmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
+                    "bad.yaml");
+      FAIL() << "accepted max_range " << bad;
+    } catch (const ScenarioError& error) {
+      EXPECT_NE(std::string(error.what()).find("cameras.tele.max_range"), std::string::npos)
+          << error.what();
+    }
+  }
 }
 
 TEST(ScenarioYaml, S4sSettingsAreThePlanners) {

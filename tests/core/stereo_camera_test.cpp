@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -84,6 +86,25 @@ TEST(StereoCamera, FieldOfViewFollowsTheAperture) {
   EXPECT_FALSE(InFieldOfView(wide, Vector3d(0, 0, 0.1)));  // nearer than min_depth
   const StereoIntrinsics tele = MakeIntrinsics(PaperTeleCamera());
   EXPECT_FALSE(InFieldOfView(tele, at_angle(20, 20)));
+}
+
+TEST(StereoCamera, NothingBeyondTheRangeIsInViewInAnyDirection) {
+  StereoCameraConfig config = PaperWideCamera();
+  config.max_range = 4.0;
+  const StereoIntrinsics wide = MakeIntrinsics(config);
+  EXPECT_EQ(wide.max_range, 4.0);
+  EXPECT_TRUE(InFieldOfView(wide, Vector3d(0.0, 0.0, 3.99)));
+  EXPECT_TRUE(InFieldOfView(wide, Vector3d(1.0, 0.5, 3.8)));  // range 3.96
+  EXPECT_FALSE(InFieldOfView(wide, Vector3d(0.0, 0.0, 4.01)));
+  EXPECT_FALSE(InFieldOfView(wide, Vector3d(1.5, 0.5, 3.8)));  // depth 3.8, range 4.12
+  // The paper's camera has none: every distance.
+  EXPECT_TRUE(std::isinf(MakeIntrinsics(PaperWideCamera()).max_range));
+  EXPECT_TRUE(InFieldOfView(MakeIntrinsics(PaperWideCamera()), Vector3d(0.0, 0.0, 1e4)));
+  for (const double bad : {0.0, -1.0, 0.2, std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    config.max_range = bad;  // 0.2 is nearer than min_depth (0.3)
+    EXPECT_THROW(MakeIntrinsics(config), std::invalid_argument) << bad;
+  }
 }
 
 TEST(StereoCamera, PanAndTiltTurnTheOpticalAxis) {

@@ -22,6 +22,7 @@
 #include "recorder_service.hpp"
 #include "service_test_support.hpp"
 #include "supervisor.hpp"
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
 #include "viewplan/services/checkpoint.hpp"
@@ -90,8 +91,55 @@ TEST(WireConvert, AnInconsistentEstimateIsRefused) {
   estimate =
       ToEstimate(core::FilterState::WithRobot({}, core::Foot::kLeft, core::Matrix3d::Identity()),
                  msg::Estimate_Constants::FILTER_COUPLED, 0, true, std::nullopt);
-  estimate.features.push_back({});  // claims a feature the state has no room for
+  msg::FeatureEstimate extra;  // claims a feature the state has no room for
+  extra.state_offset = 3;
+  extra.state_dimension = 3;
+  estimate.features.push_back(extra);
   EXPECT_THROW(FromEstimate(estimate), std::invalid_argument);
+  estimate.features.back() = {};  // outside the covariance: a landmark's mean only
+  EXPECT_NO_THROW(FromEstimate(estimate));
+  estimate.features.back().kind = msg::FeatureState_Constants::KIND_OBJECT;  // objects never are
+  EXPECT_THROW(FromEstimate(estimate), std::invalid_argument);
+}
+
+TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
+  // Issue 38: the paper's dynamic world with ranges on the cameras; after some instants the
+  // estimate carries the covariance of the robot, the object and the landmarks in reach,
+  // bit for bit the filter's, and the others' means.
+  core::Scenario scenario = core::PaperDynamicScenario();
+  scenario.cameras[core::kWideCamera].max_range = 2.0;
+  scenario.cameras[core::kTeleCamera].max_range = 2.5;
+  core::Estimator estimator(scenario, core::Strategy::kS1);
+  const double reach = core::ReachOf(core::CameraIntrinsics(scenario));
+  EXPECT_DOUBLE_EQ(reach, 2.5 + core::kActiveSetMargin);
+  const core::FilterState& full = estimator.localization();
+  const msg::Estimate estimate = ToActiveEstimate(full, scenario.walk, reach,
+                                                  msg::Estimate_Constants::FILTER_COUPLED, 0, true);
+  const core::FilterState block = FromEstimate(estimate);
+  const std::vector<int> active = core::ActiveFeatures(full, scenario.walk, reach);
+  ASSERT_EQ(block.features.size(), active.size());
+  ASSERT_LT(active.size(), full.features.size());  // the far landmarks are out of reach
+  const core::FilterState expected = core::MarginalOf(full, active);
+  EXPECT_EQ(block.mean, expected.mean);
+  EXPECT_EQ(block.covariance, expected.covariance);
+  const std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate);
+  EXPECT_EQ(block.features.size() + passive.size(), full.features.size());
+  for (const core::TrueFeature& feature : passive) {
+    const core::FeatureSlot* slot = full.Find(feature.id);
+    ASSERT_NE(slot, nullptr);
+    EXPECT_EQ(slot->kind, core::FeatureKind::kLandmark);
+    EXPECT_EQ(feature.position, full.position(*slot));
+  }
+  // Without ranges every feature is active: the estimate is ToEstimate's, to the byte.
+  core::Estimator paper(core::PaperDynamicScenario(), core::Strategy::kS1);
+  const double unlimited = core::ReachOf(core::CameraIntrinsics(core::PaperDynamicScenario()));
+  const msg::Estimate whole = ToActiveEstimate(paper.localization(), scenario.walk, unlimited,
+                                               msg::Estimate_Constants::FILTER_COUPLED, 0, true);
+  const msg::Estimate reference = ToEstimate(
+      paper.localization(), msg::Estimate_Constants::FILTER_COUPLED, 0, true, std::nullopt);
+  EXPECT_EQ(whole.dimension, reference.dimension);
+  EXPECT_EQ(whole.covariance, reference.covariance);
+  EXPECT_EQ(whole.features.size(), reference.features.size());
 }
 
 TEST(WireConvert, GroundTruthKeepsTheHeadingExactly) {

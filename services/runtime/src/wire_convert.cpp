@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::services {
@@ -170,6 +172,34 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
   return estimate;
 }
 
+msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
+                               double reach, std::uint8_t filter, int instant, bool prior) {
+  const core::FilterState block = core::ActiveBlockOf(state, walk, reach);
+  msg::Estimate estimate = ToEstimate(block, filter, instant, prior, std::nullopt);
+  if (block.features.size() == state.features.size()) return estimate;
+  std::unordered_set<std::uint32_t> active;
+  for (const core::FeatureSlot& slot : block.features) active.insert(slot.id);
+  for (const core::FeatureSlot& slot : state.features) {
+    if (active.count(slot.id) != 0) continue;
+    msg::FeatureEstimate feature;  // a landmark: no velocity, not still
+    feature.id = slot.id;
+    feature.kind = KindCode(slot.kind);
+    feature.position = PointOf(state.position(slot));
+    estimate.features.push_back(feature);
+  }
+  return estimate;
+}
+
+std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate) {
+  std::vector<core::TrueFeature> passive;
+  for (const msg::FeatureEstimate& feature : estimate.features) {
+    if (feature.state_dimension == 0) {
+      passive.push_back({feature.id, KindOf(feature.kind), VectorOf(feature.position)});
+    }
+  }
+  return passive;
+}
+
 core::FilterState FromEstimate(const msg::Estimate& estimate) {
   const bool has_robot = estimate.filter != msg::Estimate_Constants::FILTER_TRACKER;
   if (estimate.filter > msg::Estimate_Constants::FILTER_TRACKER) {
@@ -193,6 +223,13 @@ core::FilterState FromEstimate(const msg::Estimate& estimate) {
   for (const msg::FeatureEstimate& feature : estimate.features) {
     const int offset = static_cast<int>(feature.state_offset);
     const int dimension = feature.state_dimension;
+    if (dimension == 0) {  // a passive landmark: its mean only (PassiveFeaturesOf)
+      if (KindOf(feature.kind) != core::FeatureKind::kLandmark || offset != 0 || feature.still) {
+        throw std::invalid_argument("estimate feature " + std::to_string(feature.id) +
+                                    " is outside the covariance but not a landmark");
+      }
+      continue;
+    }
     if (offset != expected_offset || (dimension != 3 && dimension != 6) || offset + dimension > n) {
       throw std::invalid_argument(
           "estimate feature " + std::to_string(feature.id) + " has state offset " +

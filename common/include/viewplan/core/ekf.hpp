@@ -79,6 +79,13 @@ struct FilterState {
   int dimension() const { return static_cast<int>(mean.size()); }
 };
 
+/// The marginal of `state` over its robot (when it has one) and the features at
+/// `feature_indices` (indices into state.features, in the order given): their means and
+/// covariance blocks, cross-covariances included, copied exactly. A Gaussian's marginal is
+/// its sub-block, so whatever only these features and the robot see (a planner's view, an
+/// update that measures only them) is the same on it as on the whole state.
+FilterState MarginalOf(const FilterState& state, const std::vector<int>& feature_indices);
+
 /// Object motion between instants, as the filter models it.
 struct ObjectMotionModel {
   enum class Kind { kRandomWalk, kConstantVelocity };

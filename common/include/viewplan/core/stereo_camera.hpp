@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -61,6 +62,10 @@ struct StereoCameraConfig {
   double baseline = 0.20;               ///< [m] (assumption)
   double pixel_sigma = 0.5;             ///< per pixel coordinate [px] (assumption)
   double min_depth = 0.3;               ///< nothing closer is measured [m] (assumption)
+  /// Nothing farther from the stereo centre is measured [m]: the range over which the
+  /// pair still matches (scenario `cameras.<name>.max_range`; docs/model.md has a rule for
+  /// choosing it from the optics). None, as in the paper: every distance.
+  std::optional<double> max_range;
   CameraModel model = CameraModel::kGeometric;
   /// Lens distortion [k1, k2, p1, p2, k3] (OpenCV's order, ROS's plumb_bob); the image
   /// model only: the geometric one is the paper's ideal lens.
@@ -82,6 +87,8 @@ struct StereoIntrinsics {
   double baseline = 0.0;     ///< [m]
   double pixel_sigma = 0.0;  ///< [px]
   double min_depth = 0.0;    ///< [m]
+  /// [m] StereoCameraConfig::max_range; infinite where it has none.
+  double max_range = std::numeric_limits<double>::infinity();
   /// [m] How far around a feature must be in the image for the camera to measure it, as the
   /// planners assume: 0 for the geometric model's points; the image model's tag
   /// half-diagonal when it plans for whole tags (ImageModelConfig::plan_whole_tags).
@@ -124,7 +131,8 @@ Eigen::Matrix<double, 4, 3> ProjectStereoJacobian(const StereoIntrinsics& camera
                                                   const Vector3d& p_C);
 
 /// True when both images contain the point, at least `margin_px` inside their borders,
-/// and it is at least min_depth ahead.
+/// it is at least min_depth ahead and at most max_range from the stereo centre. The range
+/// does not depend on where the camera points (it turns about that centre).
 bool InFieldOfView(const StereoIntrinsics& camera, const Vector3d& p_C, double margin_px = 0.0);
 
 /// Covariance, in W, of the position the stereo pair triangulates for a point at

@@ -73,6 +73,7 @@ class ViewPlanner {
   Scenario scenario_;
   Strategy strategy_;
   PerCamera<StereoIntrinsics> cameras_;
+  double reach_;  ///< ReachOf(cameras_): the planners plan over the active block (active_set.hpp)
   NearestObjectSelector selector_;
   int decisions_ = 0;
   std::vector<int> assignment_;  ///< S4: the last instant's task of each camera

@@ -43,9 +43,19 @@ core::Truth FromGroundTruth(const msg::GroundTruth& truth);
 /// Estimate_Constants; a tracker carries the robot pose `consider` with it.
 msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, int instant,
                          bool prior, const std::optional<core::RobotPrior>& consider);
-/// The filter state an Estimate describes. Throws std::invalid_argument if it is
-/// inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.
+/// The Estimate of a filter with a robot as the wire carries it (issue 38): the covariance
+/// of its active block only (core::ActiveBlockOf with `reach`), and every feature's mean;
+/// a landmark outside the block has state_dimension 0 (and state_offset 0). Where every
+/// feature is active (no camera has a max_range) it is ToEstimate(state, ...).
+msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
+                               double reach, std::uint8_t filter, int instant, bool prior);
+/// The filter state an Estimate describes: its covariance's block (the features with a
+/// state_dimension; PassiveFeaturesOf gives the others). Throws std::invalid_argument if it
+/// is inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.
 core::FilterState FromEstimate(const msg::Estimate& estimate);
+/// The landmarks an Estimate carries outside its covariance (state_dimension 0): their
+/// means only, for the recorder's full-map errors.
+std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate);
 /// The robot pose an Estimate carries (a tracker's consider parameter).
 core::RobotPrior RobotOf(const msg::Estimate& estimate);
 

@@ -1,0 +1,40 @@
+// The active set of a filter (issue 38, DESIGN.md §7 "scale comes from locality"): the
+// robot, every object, and the landmarks that some camera could measure at the next
+// instant, given the cameras' ranges. Its marginal, the active block, is what the planners
+// plan over and what the estimate carries on the wire: a Gaussian's marginal is its
+// sub-block, and no camera can measure a landmark beyond its range in any direction
+// (InFieldOfView), so planning over the active block is exactly planning over the whole
+// state (tests/core/planner_exactness_test.cpp) at a cost set by what is in reach, not by
+// the map. Where a camera has no max_range (the paper's files), everything is active and
+// nothing changes.
+#pragma once
+
+#include <vector>
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/roles.hpp"
+#include "viewplan/core/stereo_camera.hpp"
+#include "viewplan/core/walking.hpp"
+
+namespace viewplan::core {
+
+/// [m] What the active set's reach adds to the cameras' own, for the next instant's head:
+/// a step moves the support foot by 0.30 m ahead and 0.20 m across (the paper's walk), and
+/// the planners plan from the state before that step.
+inline constexpr double kActiveSetMargin = 1.0;
+
+/// How far from the head any of `cameras` may measure at the next instant: the largest
+/// max_range plus the length of its mount offset, plus kActiveSetMargin; infinite when a
+/// camera has no max_range.
+double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
+
+/// The indices (into state.features, in order) of its active features: every object, and
+/// each landmark no farther than `reach` from the head of the state's robot. Every feature
+/// for a state without the robot (a tracker holds objects only) or an infinite reach.
+std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach);
+
+/// The marginal over the robot and ActiveFeatures (MarginalOf), or `state` itself, copied,
+/// when every feature is active.
+FilterState ActiveBlockOf(const FilterState& state, const WalkConfig& walk, double reach);
+
+}  // namespace viewplan::core

@@ -1,0 +1,40 @@
+#include "viewplan/core/active_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace viewplan::core {
+
+double ReachOf(const PerCamera<StereoIntrinsics>& cameras) {
+  double reach = 0.0;
+  for (const StereoIntrinsics& camera : cameras) {
+    if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
+    reach = std::max(reach, camera.max_range + camera.mount_offset.norm());
+  }
+  return reach + kActiveSetMargin;
+}
+
+std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach) {
+  std::vector<int> active;
+  active.reserve(state.features.size());
+  const bool every = !state.has_robot || !std::isfinite(reach);
+  const Vector3d p_WH =
+      state.has_robot ? HeadInWorld(walk, state.robot(), state.support) : Vector3d::Zero();
+  for (std::size_t i = 0; i < state.features.size(); ++i) {
+    const FeatureSlot& feature = state.features[i];
+    if (every || feature.kind == FeatureKind::kObject ||
+        (state.position(feature) - p_WH).squaredNorm() <= reach * reach) {
+      active.push_back(static_cast<int>(i));
+    }
+  }
+  return active;
+}
+
+FilterState ActiveBlockOf(const FilterState& state, const WalkConfig& walk, double reach) {
+  const std::vector<int> active = ActiveFeatures(state, walk, reach);
+  if (active.size() == state.features.size()) return state;
+  return MarginalOf(state, active);
+}
+
+}  // namespace viewplan::core
