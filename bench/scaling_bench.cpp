@@ -100,7 +100,7 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
     return {[] {},
             [&scenario, &state, next, strategy] {
               ViewPlanner planner(scenario, strategy);
-              const Plan plan = planner.PlanFor(state.coupled, next, Plan{});
+              const Plan plan = planner.PlanFor(state.coupled, next, Plan(scenario.cameras.size()));
               Diagnose("sl gain %.6g, ot gain %.6g (%d updates)\n", plan.sl_gain, plan.ot_gain,
                        plan.filter_updates);
             }};

@@ -5,7 +5,8 @@
 #   build/ci-cyclonedds Cyclone DDS: every test but known_failure, with the cross-vendor
 #                       tests against the Fast DDS tree
 #   build/ci-asan       Cyclone DDS under AddressSanitizer + UndefinedBehaviorSanitizer:
-#                       unit, dds and robustness tests (only what they need is built)
+#                       unit, dds and robustness tests but the large maps' (label scale),
+#                       only what they need built
 # and then the compose smoke test with Podman for both vendors (tests/compose/), on images
 # that carry the executables of the first two trees.
 # Each tree's tests use their own DDS domain ids. Exits non-zero if anything fails.
@@ -117,7 +118,7 @@ say_known build/ci-cyclonedds
 # keep process-wide state alive until exit. Memory errors in our code still abort. The
 # robustness tests feed bad input to every service: under the sanitizers too.
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_ctest "tests: ASan+UBSan, dds and robustness" build/ci-asan -L "dds|robustness"
+  run_ctest "tests: ASan+UBSan, dds and robustness" build/ci-asan -L "dds|robustness" -LE scale
 UBSAN_OPTIONS=print_stacktrace=1 run_ctest "tests: ASan+UBSan, unit" build/ci-asan -L unit
 
 # The compose stack for real, with Podman: each vendor's image made of the executables its

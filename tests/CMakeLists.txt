@@ -241,6 +241,20 @@ add_test(NAME run_image_model_dds_matches_inproc
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 1
           ${domain})
 set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
+# Issue 38: a map of 1 000 landmarks with ranged cameras, whose estimates carry the active
+# block's covariance only: the coupled filter's (S1) and the localization filter's (S3) DDS
+# runs equal their in-process ones (tests/integration/floor_1000_short.yaml: 12 steps).
+# Label scale too: the ASan tree leaves them out (its dense 3 000-dimensional filter takes
+# longer than lockstep's 10 s a hop there).
+foreach(strategy S1 S3)
+  viewplan_test_domain(domain)
+  add_test(NAME run_${strategy}_large_map_dds_matches_inproc
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+            "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/floor_1000_short.yaml"
+            ${strategy} 1 ${domain})
+  set_tests_properties(run_${strategy}_large_map_dds_matches_inproc PROPERTIES
+                       LABELS "dds;scale" TIMEOUT 300)
+endforeach()
 # --source video:DIR and video:FILE: a run that measures the images another run dumped, or
 # a lossless video made of them, gives its results.
 if(VIEWPLAN_VIDEOIO)

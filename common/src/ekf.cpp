@@ -62,11 +62,14 @@ FilterState MarginalOf(const FilterState& state, const std::vector<int>& feature
   const auto size = static_cast<Eigen::Index>(rows.size());
   marginal.mean.resize(size);
   marginal.covariance.resize(size, size);
-  for (Eigen::Index r = 0; r < size; ++r) {
+  for (Eigen::Index r = 0; r < size; ++r)
     marginal.mean(r) = state.mean(rows[static_cast<std::size_t>(r)]);
-    for (Eigen::Index c = 0; c < size; ++c) {
-      marginal.covariance(r, c) =
-          state.covariance(rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(c)]);
+  // Column by column, down each column (Eigen is column-major): a map's covariance is
+  // gigabytes, and reading it across rows misses the cache on every entry.
+  for (Eigen::Index c = 0; c < size; ++c) {
+    const auto column = state.covariance.col(rows[static_cast<std::size_t>(c)]);
+    for (Eigen::Index r = 0; r < size; ++r) {
+      marginal.covariance(r, c) = column(rows[static_cast<std::size_t>(r)]);
     }
   }
   return marginal;

@@ -4,10 +4,11 @@ with a landmark map on every wall and people walking where the robot walks (issu
 
     python3 tools/scenarios/floor_scene.py --landmarks 1000 > scenarios/floor_1000.yaml
 
-The floor has corridors 4 m wide along x, one every --spacing metres across (the rooms in
-between), each as long as it takes to hold --landmarks at --density landmarks per metre of
-wall (two walls a corridor), --corridor-length metres at most: a larger map adds
-corridors, not landmarks per metre. The robot walks --steps steps down the first corridor
+The floor has corridors 4 m wide and --corridor-length long along x, one every --spacing
+metres across (the rooms in between), with --density landmarks per metre of wall (two walls
+a corridor) until --landmarks are placed: a larger map adds corridors, not landmarks per
+metre, and maps of one seed share their first corridors landmark for landmark, so that
+what the robot can reach is the same in each. The robot walks --steps steps down the first corridor
 (y = 0.9, the paper's start). --people walk along it and across it near the robot, at 1 to
 4 cm per step; the filters' random walk is matched to them. The cameras get the range of
 docs/model.md's rule (depth sigma 0.25 m: wide 4.9 m, tele 15.4 m), which with the default
@@ -21,25 +22,26 @@ import random
 WIDTH = 4.0  # corridor width [m]
 
 
-def corridor_lines(args, rng):
-    """The landmark lines: corridor k has its centre at y = 0.9 + k * spacing (k = 0, 1,
-    -1, 2, ...), walls at +-WIDTH/2, from x = -5 m on."""
+def corridor_lines(args):
+    """The landmark lines: corridor k has its centre at y = 0.9 + lane * spacing (lanes 0, 1,
+    -1, 2, ...), walls at +-WIDTH/2, from x = -5 m, --corridor-length long, each drawn from
+    its own seeded stream: every map of the same seed has the same first corridors, and a
+    larger one only adds corridors (the last one may be partly filled)."""
     per_corridor = int(2 * args.density * args.corridor_length)
     corridors = math.ceil(args.landmarks / per_corridor)
-    length = args.landmarks / (2 * args.density * corridors)  # every corridor alike
     lines, placed = [], 0
     for k in range(corridors):
+        rng = random.Random(args.seed * 1000 + k)
         lane = (k + 1) // 2 * (1 if k % 2 else -1)
         centre = 0.9 + lane * args.spacing
-        count = min(per_corridor, args.landmarks - placed)
-        for i in range(count):
+        for i in range(min(per_corridor, args.landmarks - placed)):
             wall = centre + (WIDTH / 2 if i % 2 == 0 else -WIDTH / 2)
-            x = rng.uniform(-5.0, -5.0 + length)
+            x = rng.uniform(-5.0, -5.0 + args.corridor_length)
             y = wall + rng.uniform(-0.05, 0.05)
             z = rng.uniform(0.1, 2.5)
             placed += 1
             lines.append(f"  - {{id: {placed}, position: [{x:.3f}, {y:.3f}, {z:.3f}]}}")
-    return lines, corridors, length
+    return lines, corridors
 
 
 def people_lines(args, rng):
@@ -63,20 +65,20 @@ def main():
     parser.add_argument("--landmarks", type=int, default=1000)
     parser.add_argument("--people", type=int, default=8)
     parser.add_argument("--density", type=float, default=4.0, help="landmarks per metre of wall")
-    parser.add_argument("--corridor-length", type=float, default=40.0, help="[m], at most")
+    parser.add_argument("--corridor-length", type=float, default=40.0, help="[m]")
     parser.add_argument("--spacing", type=float, default=18.0, help="between corridors [m]")
     parser.add_argument("--steps", type=int, default=60, help="the robot's steps (0.3 m each)")
     parser.add_argument("--seed", type=int, default=38)
     parser.add_argument("--name", default=None)
     args = parser.parse_args()
-    rng = random.Random(args.seed)
-    landmarks, corridors, length = corridor_lines(args, rng)
-    people = people_lines(args, rng)
+    landmarks, corridors = corridor_lines(args)
+    people = people_lines(args, random.Random(args.seed))
     command = (f"tools/scenarios/floor_scene.py --landmarks {args.landmarks} --people {args.people} "
                f"--density {args.density:g} --corridor-length {args.corridor_length:g} "
-               f"--spacing {args.spacing:g} --steps {args.steps} --seed {args.seed}")
+               f"--spacing {args.spacing:g} --steps {args.steps} --seed {args.seed}"
+               + (f" --name {args.name}" if args.name else ""))
     lines = [
-        f"# A building floor (issue 38): {corridors} corridors of {length:.1f} m, {args.spacing:g} m",
+        f"# A building floor (issue 38): {corridors} corridors of {args.corridor_length:g} m, {args.spacing:g} m",
         f"# apart, {args.landmarks} landmarks ({args.density:g} per metre of wall), {args.people} people",
         "# walking. Written by", f"#   {command}",
         "# edit that, not this. Keys not set take their defaults (scenarios/README.md).",
