@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "scenes.hpp"
+#include "viewplan/core/active_set.hpp"
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/core/simulation.hpp"
 
@@ -180,6 +181,11 @@ int main(int argc, char** argv) {
     objects = CountOf(scenario, FeatureKind::kObject);
   }
   WarmState state = Warm(scenario, warm);
+  // What the planners plan over at this instant (bench/locality.sh reads it).
+  std::fprintf(stderr, "active features: %zu\n",
+               ActiveFeatures(state.coupled.localization(), scenario.walk,
+                              ReachOf(CameraIntrinsics(scenario)))
+                   .size());
   const TimedPart timed = Part(part, scenario, state);
   std::vector<double> times_ms;
   const auto start = std::chrono::steady_clock::now();

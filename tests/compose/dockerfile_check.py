@@ -9,7 +9,8 @@ checked here without building it.
   tree builds with those on Debian 12: CI builds it so), for each vendor;
 - it copies every folder the top-level CMakeLists.txt adds, but tests/ (off there), and
   the files CMake reads beside them;
-- docker/executables.txt names executables that the tree defines;
+- docker/executables.txt names executables that the tree defines, among them `viewplan`
+  and every service of services/CMakeLists.txt's VIEWPLAN_SERVICES;
 - both stages that install packages know both vendors.
 Exit 0 when all hold; 1 naming each that does not.
 """
@@ -87,6 +88,10 @@ def problems_of(top):
               if line.strip() and not line.startswith("#")]
     for name in sorted(set(listed) - defined_executables(top)):
         problems.append(f"docker/executables.txt names {name}, which no CMakeLists.txt defines")
+    services = re.search(r"set\(VIEWPLAN_SERVICES ([^)]*)\)",
+                         (top / "services" / "CMakeLists.txt").read_text()).group(1).split()
+    for name in sorted({"viewplan", *(f"viewplan_{service}" for service in services)} - set(listed)):
+        problems.append(f"docker/executables.txt lacks {name}, which a run in containers needs")
     return problems
 
 

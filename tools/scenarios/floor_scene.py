@@ -70,13 +70,17 @@ def main():
     parser.add_argument("--steps", type=int, default=60, help="the robot's steps (0.3 m each)")
     parser.add_argument("--seed", type=int, default=38)
     parser.add_argument("--name", default=None)
+    parser.add_argument("--wide-range", type=float, default=4.9, help="[m] (docs/model.md's rule)")
+    parser.add_argument("--tele-range", type=float, default=15.4, help="[m] (docs/model.md's rule)")
     args = parser.parse_args()
     landmarks, corridors = corridor_lines(args)
     people = people_lines(args, random.Random(args.seed))
     command = (f"tools/scenarios/floor_scene.py --landmarks {args.landmarks} --people {args.people} "
                f"--density {args.density:g} --corridor-length {args.corridor_length:g} "
                f"--spacing {args.spacing:g} --steps {args.steps} --seed {args.seed}"
-               + (f" --name {args.name}" if args.name else ""))
+               + (f" --name {args.name}" if args.name else "")
+               + (f" --wide-range {args.wide_range:g}" if args.wide_range != 4.9 else "")
+               + (f" --tele-range {args.tele_range:g}" if args.tele_range != 15.4 else ""))
     lines = [
         f"# A building floor (issue 38): {corridors} corridors of {args.corridor_length:g} m, {args.spacing:g} m",
         f"# apart, {args.landmarks} landmarks ({args.density:g} per metre of wall), {args.people} people",
@@ -86,8 +90,8 @@ def main():
         "walk:",
         f"  steps: {args.steps}",
         "cameras:",
-        "  wide: {max_range: 4.9}    # docs/model.md's rule: depth sigma 0.25 m",
-        "  tele: {max_range: 15.4}",
+        f"  wide: {{max_range: {args.wide_range:g}}}    # docs/model.md's rule: depth sigma 0.25 m",
+        f"  tele: {{max_range: {args.tele_range:g}}}",
         "filter:",
         "  random_walk_sigma: 0.03   # matched to the people (up to 4 cm per step)",
         "landmarks:",
