@@ -24,6 +24,9 @@ set_tests_properties(bench_scaling_smoke PROPERTIES LABELS bench TIMEOUT 120)
 add_executable(viewplan_image_bench image_bench.cpp)
 target_link_libraries(viewplan_image_bench PRIVATE viewplan::imaging benchmark::benchmark)
 viewplan_set_warnings(viewplan_image_bench)
+# Each stage once, at the detector's fast settings (the whole wide camera's list, with
+# libapriltag's slow min_contrast 5, took 25 s of CI in each tree; this takes 6).
 add_test(NAME bench_image_smoke
-  COMMAND viewplan_image_bench --benchmark_min_time=0.001 "--benchmark_filter=tele:0")
+  COMMAND viewplan_image_bench --benchmark_min_time=0.001
+          "--benchmark_filter=BM_Geometric/tele:0|BM_ImageStage/tele:0/stage:[0-3]/decimate:1/min_contrast:40")
 set_tests_properties(bench_image_smoke PROPERTIES LABELS bench TIMEOUT 120)
