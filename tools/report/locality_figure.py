@@ -19,14 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-PARTS = {
-    "s3_planners": ("both S3 planners", "tab:green"),
-    "s3_estimator": ("S3 estimator (dense EKF)", "tab:purple"),
-    "s1_coordinator": ("S1 coordinator", "tab:blue"),
-    "s2_coordinator": ("S2 coordinator", "tab:orange"),
-}
-
+from scaling_figure import PARTS  # noqa: E402  (the same parts, labels and colours)
 
 def draw(axis, rows, x_key, x_label):
     for part, (label, colour) in PARTS.items():

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "viewplan/core/active_set.hpp"
 #include "viewplan/services/topics.hpp"
@@ -174,13 +173,17 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
 
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
                                double reach, std::uint8_t filter, int instant, bool prior) {
-  const core::FilterState block = core::ActiveBlockOf(state, walk, reach);
-  msg::Estimate estimate = ToEstimate(block, filter, instant, prior, std::nullopt);
-  if (block.features.size() == state.features.size()) return estimate;
-  std::unordered_set<std::uint32_t> active;
-  for (const core::FeatureSlot& slot : block.features) active.insert(slot.id);
-  for (const core::FeatureSlot& slot : state.features) {
-    if (active.count(slot.id) != 0) continue;
+  const std::vector<int> active = core::ActiveFeatures(state, walk, reach);
+  if (active.size() == state.features.size()) {
+    return ToEstimate(state, filter, instant, prior, std::nullopt);  // no copy of the state
+  }
+  msg::Estimate estimate =
+      ToEstimate(core::MarginalOf(state, active), filter, instant, prior, std::nullopt);
+  std::vector<bool> in_block(state.features.size(), false);
+  for (const int index : active) in_block[static_cast<std::size_t>(index)] = true;
+  for (std::size_t i = 0; i < state.features.size(); ++i) {
+    if (in_block[i]) continue;
+    const core::FeatureSlot& slot = state.features[i];
     msg::FeatureEstimate feature;  // a landmark: no velocity, not still
     feature.id = slot.id;
     feature.kind = KindCode(slot.kind);

@@ -44,7 +44,7 @@ core::Truth FromGroundTruth(const msg::GroundTruth& truth);
 msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, int instant,
                          bool prior, const std::optional<core::RobotPrior>& consider);
 /// The Estimate of a filter with a robot as the wire carries it (issue 38): the covariance
-/// of its active block only (core::ActiveBlockOf with `reach`), and every feature's mean;
+/// of its active block only (core::ActiveFeatures with `reach`), and every feature's mean;
 /// a landmark outside the block has state_dimension 0 (and state_offset 0). Where every
 /// feature is active (no camera has a max_range) it is ToEstimate(state, ...).
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
