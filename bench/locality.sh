@@ -9,19 +9,8 @@
 # (active: the features of the coupled filter's active block at the measured instant).
 # tools/report/locality_figure.py OUT.png OUT.csv draws it.
 set -euo pipefail
-usage="usage: bench/locality.sh BUILD_DIR OUT.csv [--timeout S] [--cpu N] [--parts \"...\"]"
-[ $# -ge 2 ] || { echo "$usage" >&2; exit 2; }
-build=$1 out=$2
-shift 2
-timeout_s=300 cpu=1 parts="s3_planners s3_estimator s1_coordinator"
-while [ $# -gt 0 ]; do
-  case $1 in
-    --timeout) timeout_s=$2; shift 2 ;;
-    --cpu) cpu=$2; shift 2 ;;
-    --parts) parts=$2; shift 2 ;;
-    *) echo "bench/locality.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+source "$(dirname "$0")/bench_options.sh"
+bench_options bench/locality.sh 300 "s3_planners s3_estimator s1_coordinator" "$@"
 top=$(cd "$(dirname "$0")/.." && pwd)
 bench=$build/bench/viewplan_scaling_bench
 [ -x "$bench" ] || { echo "bench/locality.sh: $bench not built" >&2; exit 2; }

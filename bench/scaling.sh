@@ -5,18 +5,8 @@
 # Writes OUT.csv (landmarks,objects,part,reps,median_ms,p90_ms,min_ms; a case that did not
 # finish has reps 0 and the timeout as its times). tools/report/scaling_figure.py plots it.
 set -euo pipefail
-[ $# -ge 2 ] || { echo "usage: bench/scaling.sh BUILD_DIR OUT.csv [--timeout S] [--cpu N] [--parts \"...\"]" >&2; exit 2; }
-build=$1 out=$2
-shift 2
-timeout_s=120 cpu=1 parts="s3_planners s3_estimator s1_coordinator s2_coordinator"
-while [ $# -gt 0 ]; do
-  case $1 in
-    --timeout) timeout_s=$2; shift 2 ;;
-    --cpu) cpu=$2; shift 2 ;;
-    --parts) parts=$2; shift 2 ;;
-    *) echo "bench/scaling.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+source "$(dirname "$0")/bench_options.sh"
+bench_options bench/scaling.sh 120 "s3_planners s3_estimator s1_coordinator s2_coordinator" "$@"
 bench=$build/bench/viewplan_scaling_bench
 [ -x "$bench" ] || { echo "bench/scaling.sh: $bench not built" >&2; exit 2; }
 scenes="4:1 16:2 64:4 256:16 1000:32"
