@@ -22,6 +22,9 @@ set(VIEWPLAN_SANITIZE "" CACHE STRING
     "Sanitizers for the whole build, as for -fsanitize= (e.g. address,undefined); empty for none")
 set(VIEWPLAN_PEER_BUILD "" CACHE PATH
     "Build tree of the other DDS vendor; when set, the cross-vendor tests are added")
+option(VIEWPLAN_GLUE_O0
+       "Compile the services, tools and their tests at -O0, the science libraries and the transport as the build type says: a faster build for a sanitizer tree, its computations still optimized"
+       OFF)
 set(VIEWPLAN_TEST_DOMAIN_BASE "10" CACHE STRING
     "First DDS domain id the tests of this build tree use (each test takes its own)")
 
@@ -45,6 +48,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ViewplanWarnings)
 include(ViewplanIdl)
 include(ViewplanTransport)
+include(ViewplanGlueOptimization)
 
 message(STATUS "viewplan: DDS vendor ${VIEWPLAN_DDS}")
 

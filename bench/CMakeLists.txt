@@ -1,5 +1,6 @@
 # Benchmarks (issue 7): speed is measured here, as ratios within one invocation, never
 # asserted in tests. CTest only runs a short smoke to keep them working.
+viewplan_glue_optimization()  # cmake/ViewplanGlueOptimization.cmake
 find_package(benchmark REQUIRED)
 add_executable(viewplan_compute_bench compute_bench.cpp)
 target_link_libraries(viewplan_compute_bench PRIVATE viewplan::core benchmark::benchmark)

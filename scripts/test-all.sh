@@ -67,10 +67,12 @@ bash scripts/build.sh cyclonedds build/ci-cyclonedds "${ci_flags[@]}" \
 echo "test-all: compiler cache after the two vendors' trees:"
 ccache --show-stats | grep -E "Hits|Misses" | sed 's/^/  /'
 step "build: ASan+UBSan"
-# -O1, the sanitizers' own advice: it compiles 29 % faster than -O2 under them (issue 37).
+# -O1, the sanitizers' own advice: it compiles 29 % faster than -O2 under them; the
+# programs (services, tools and their tests) at -O0, the science and the transport still
+# at -O1: cmake/ViewplanGlueOptimization.cmake (issue 37).
 bash scripts/build.sh cyclonedds build/ci-asan --for-labels "unit|dds|robustness" \
   "${ci_flags[@]}" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DVIEWPLAN_GLUE_O0=ON \
   -DVIEWPLAN_TEST_DOMAIN_BASE=50 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
 
 passed=0

@@ -1,3 +1,4 @@
+viewplan_glue_optimization()  # cmake/ViewplanGlueOptimization.cmake
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 

@@ -85,6 +85,9 @@ add_test(NAME calibration_check
 set_tests_properties(calibration_check PROPERTIES LABELS unit TIMEOUT 120)
 
 # ---------------------------------------------------------------- transport
+# The tests above are the science's, whose time is their own computing; those below test
+# programs and transports (cmake/ViewplanGlueOptimization.cmake).
+viewplan_glue_optimization()
 add_executable(mcap_writer_test mcap/mcap_writer_test.cpp)
 target_link_libraries(mcap_writer_test PRIVATE viewplan::mcap viewplan::transport GTest::gtest_main)
 viewplan_set_warnings(mcap_writer_test)

@@ -391,6 +391,11 @@ class Supervision {
   /// Running: STOP once the recorder is DONE, and the progress line.
   void StopWhenRecorded(Clock::time_point now);
   RunOutcome Completed() const;
+  /// The instants the recorder has recorded so far.
+  int Recorded() const;
+  /// Why the run ended on a signal, with how far it had got (what a user who pressed
+  /// Ctrl-C wants to know, and what tests that end a run early check).
+  std::string Interrupted() const;
 
   const SupervisorOptions& options_;
   RunSettings settings_;  // the run's, and what the supervisor adds (udp_only)
@@ -578,12 +583,23 @@ void Supervision::StopWhenRecorded(Clock::time_point now) {
     stop_sent_ = now;
   }
   if (options_.progress && now - last_print_ > std::chrono::milliseconds(250)) {
-    const int done =
-        recorder == states_.end() ? 0 : static_cast<int>(recorder->second.last_instant) + 1;
-    std::fprintf(stderr, "\r%s: instant %d/%d", run_name_.c_str(),
-                 phase_ == Phase::kStopping ? instants_ : std::min(done, instants_), instants_);
+    std::fprintf(stderr, "\r%s: instant %d/%d", run_name_.c_str(), Recorded(), instants_);
     last_print_ = now;
   }
+}
+
+int Supervision::Recorded() const {
+  if (phase_ == Phase::kStarting) return 0;
+  if (phase_ == Phase::kStopping) return instants_;
+  const auto recorder = states_.find("recorder");
+  if (recorder == states_.end()) return 0;
+  return std::min(static_cast<int>(recorder->second.last_instant) + 1, instants_);
+}
+
+std::string Supervision::Interrupted() const {
+  if (phase_ == Phase::kStarting) return "interrupted while starting (not every service READY)";
+  return "interrupted with " + std::to_string(Recorded()) + " of " + std::to_string(instants_) +
+         " instants recorded";
 }
 
 RunOutcome Supervision::Run() {
@@ -595,7 +611,7 @@ RunOutcome Supervision::Run() {
   started_ = last_print_ = stop_sent_ = Clock::now();
   while (true) {
     participant_->Dispatch(std::chrono::milliseconds(20));
-    if (interrupted_) return Abort("interrupted");
+    if (interrupted_) return Abort(Interrupted());
     if (!failure_.empty()) return Abort(failure_);
     for (const Ended& ended : launcher_->Reap()) {
       if (const auto why = OnEnded(ended)) return Abort(*why);

@@ -4,7 +4,9 @@
 # (ros2_graph_check_<distro>: Cyclone's C API, its types and hash table from upstream
 # definitions) watches DDS discovery while an S3 run with `--ros-distro <distro>` goes in
 # real time at 5 instants a second (long enough for discovery on any vendor; a lockstep
-# run can end first), and checks the type hashes and the nodes.
+# run can end first), and checks the type hashes and the nodes. Once the checker has its
+# answer the run is ended as Ctrl-C would (SIGTERM), and must end as interrupted, not
+# otherwise: the rest of it would prove nothing here (issue 37).
 #   ros2_graph_test.sh SCENARIO DOMAIN DISTRO=CHECKER [...] -- VIEWPLAN [VIEWPLAN ...]
 set -euo pipefail
 scenario=$1 domain=$2
@@ -26,11 +28,14 @@ for viewplan in "$@"; do
     for _ in $(seq 100); do grep -q ready "$work/checker.out" && break; sleep 0.1; done
     "$viewplan" run --scenario "$scenario" --strategy S3 --mode realtime --rate 5 \
       --ros-distro "$distro" --domain "$domain" --out "$work/run" --no-figures --quiet \
-      >/dev/null &
+      >"$work/run.out" 2>&1 &
     run_pid=$!
     wait "$checker_pid" || status=1
     checker_pid=
-    wait "$run_pid" || { echo "the run failed"; status=1; }
+    kill -TERM "$run_pid" 2>/dev/null
+    if ! wait "$run_pid" && ! grep -q "FAILED: interrupted" "$work/run.out"; then
+      echo "the run failed:"; cat "$work/run.out"; status=1
+    fi
     cat "$work/checker.out"
   done
 done

@@ -123,6 +123,23 @@ TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
   fs::remove_all(options.out_dir);
 }
 
+// Ctrl-C (SIGINT or SIGTERM to viewplan) before every service is READY: the run fails,
+// says so, and leaves no results behind. (Later, it says how many instants it had
+// recorded: tests/network/ros_discovery_settings.sh.)
+TEST(Interrupt, BeforeTheStartTheRunFailsAndSaysItWasStarting) {
+  SupervisorOptions options;
+  options.settings = PaperSettings(core::Strategy::kS1, 1);
+  options.transport = TransportKind::kInProcess;
+  options.out_dir = TemporaryDirectory("interrupted").string();
+  const std::atomic<bool> interrupted{true};
+  const RunOutcome outcome = SuperviseRun(options, interrupted);
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_EQ(outcome.message, "interrupted while starting (not every service READY)");
+  const std::string run = RunName(options.settings.strategy, options.settings.seed);
+  EXPECT_FALSE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".csv")));
+  fs::remove_all(options.out_dir);
+}
+
 std::map<std::string, int> CountEvents(const fs::path& csv, bool* receive_after_send) {
   std::map<std::string, int> counts;
   std::ifstream file(csv);
