@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,17 +37,21 @@ struct WarmState {
   Estimator decoupled;
   Estimator coupled;
   Instant next;
+  /// S3's estimator without deferred landmarks (the dense reference), when asked for.
+  std::optional<Estimator> dense;
 };
 
 ViewDirection SweepDirection(int instant, double phase) {
   return {0.9 * std::sin(0.7 * instant + phase), -0.25 + 0.15 * std::cos(0.5 * instant)};
 }
 
-WarmState Warm(const Scenario& scenario, int warm) {
+WarmState Warm(const Scenario& scenario, int warm, bool with_dense) {
   WarmState state{World(scenario, 11),
                   Estimator(scenario, Strategy::kS3),
                   Estimator(scenario, Strategy::kS1),
-                  {}};
+                  {},
+                  std::nullopt};
+  if (with_dense) state.dense.emplace(scenario, Strategy::kS3, LandmarkDeferral::kNone);
   const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
   const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
   std::mt19937_64 rng(5);
@@ -58,7 +63,9 @@ WarmState Warm(const Scenario& scenario, int warm) {
     const ViewDirection wide_view = SweepDirection(k, 0.0), tele_view = SweepDirection(k, 2.0);
     const std::vector<Observation> seen_wide = state.world.Observe(wide, wide_view, rng);
     const std::vector<Observation> seen_tele = state.world.Observe(tele, tele_view, rng);
-    for (Estimator* estimator : {&state.decoupled, &state.coupled}) {
+    for (Estimator* estimator :
+         {&state.decoupled, &state.coupled, state.dense ? &*state.dense : nullptr}) {
+      if (estimator == nullptr) continue;
       estimator->Predict(instant);
       estimator->Correct(kWideCamera, wide_view, seen_wide);
       estimator->Correct(kTeleCamera, tele_view, seen_tele);
@@ -106,7 +113,9 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
                        plan.filter_updates);
             }};
   }
-  if (part == "s3_estimator") {
+  if (part == "s3_estimator" || part == "s3_estimator_dense") {
+    // The dense reference holds every landmark from the start (LandmarkDeferral::kNone).
+    const Estimator* warm = part == "s3_estimator" ? &state.decoupled : &*state.dense;
     const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
     const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
     std::mt19937_64 rng(6);
@@ -117,8 +126,8 @@ TimedPart Part(const std::string& part, const Scenario& scenario, WarmState& sta
     const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
     Diagnose("%zu wide and %zu tele observations\n", seen_wide.size(), seen_tele.size());
     // Each repetition filters a fresh copy of the warm estimator; the copy is not timed.
-    auto estimator = std::make_shared<Estimator>(state.decoupled);
-    return {[&state, estimator] { *estimator = state.decoupled; },
+    auto estimator = std::make_shared<Estimator>(*warm);
+    return {[warm, estimator] { *estimator = *warm; },
             [estimator, next, seen_wide, seen_tele, wide_view, tele_view] {
               estimator->Predict(next);
               estimator->Correct(kWideCamera, wide_view, seen_wide);
@@ -159,8 +168,11 @@ int main(int argc, char** argv) {
   std::string part = "s3_planners", scenario_file;
   app.add_option("--landmarks", landmarks, "landmarks in the scene")->check(CLI::Range(1, 100000));
   app.add_option("--objects", objects, "objects in the scene")->check(CLI::Range(0, 10000));
-  app.add_option("--part", part, "s3_planners, s3_estimator, s1_coordinator or s2_coordinator")
-      ->check(CLI::IsMember({"s3_planners", "s3_estimator", "s1_coordinator", "s2_coordinator"}));
+  app.add_option("--part", part,
+                 "s3_planners, s3_estimator, s3_estimator_dense (every landmark in the filter "
+                 "from the start: the reference), s1_coordinator or s2_coordinator")
+      ->check(CLI::IsMember({"s3_planners", "s3_estimator", "s3_estimator_dense", "s1_coordinator",
+                             "s2_coordinator"}));
   app.add_option("--resolution", resolution, "grid step [deg]")->check(CLI::PositiveNumber);
   app.add_option("--warm", warm, "instants run before the measured one")
       ->check(CLI::Range(0, 1000));
@@ -180,7 +192,7 @@ int main(int argc, char** argv) {
     landmarks = CountOf(scenario, FeatureKind::kLandmark);
     objects = CountOf(scenario, FeatureKind::kObject);
   }
-  WarmState state = Warm(scenario, warm);
+  WarmState state = Warm(scenario, warm, part == "s3_estimator_dense");
   // What the planners plan over at this instant (bench/locality.sh reads it).
   std::fprintf(stderr, "active features: %zu\n",
                ActiveFeatures(state.coupled.localization(), scenario.walk,

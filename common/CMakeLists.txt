@@ -9,6 +9,7 @@ add_library(viewplan_core STATIC
   src/camera_assignment.cpp
   src/ekf.cpp
   src/active_set.cpp
+  src/deferred_landmarks.cpp
   src/information.cpp
   src/block_posterior.cpp
   src/view_grid_geometry.cpp

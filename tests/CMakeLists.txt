@@ -42,7 +42,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
     world estimator run_record evaluation simulation scenario_yaml camera_calibration
-    camera_assignment task_bids active_set)
+    camera_assignment task_bids active_set deferred_landmarks)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
@@ -53,6 +53,13 @@ endforeach()
 # normal build, many minutes under ASan, so labelled exactness (not unit) and left out of
 # the sanitizer tree, which runs -L unit.
 set_tests_properties(core_planner_exactness PROPERTIES LABELS exactness TIMEOUT 300)
+# Landmarks held out of the filter against the dense filter: 12 short walks in the unit
+# test, issue 38's 200 walks of 2 000 instants each labelled statistical (one CI tree).
+set_tests_properties(core_deferred_landmarks PROPERTIES
+                     ENVIRONMENT "GTEST_FILTER=-*Statistical*")
+add_test(NAME core_deferred_landmarks_long COMMAND deferred_landmarks_test
+                                            --gtest_filter=*Statistical*)
+set_tests_properties(core_deferred_landmarks_long PROPERTIES LABELS statistical TIMEOUT 600)
 # The estimator at 1 000 landmarks over 10 000 instants: minutes, so not in the sanitizer
 # tree either.
 add_executable(ekf_large_test core/ekf_large_test.cpp)

@@ -24,7 +24,7 @@ std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk
   for (std::size_t i = 0; i < state.features.size(); ++i) {
     const FeatureSlot& feature = state.features[i];
     if (every || feature.kind == FeatureKind::kObject ||
-        (state.position(feature) - p_WH).squaredNorm() <= reach * reach) {
+        WithinReach(state.position(feature), p_WH, reach)) {
       active.push_back(static_cast<int>(i));
     }
   }

@@ -105,6 +105,69 @@ void FilterState::AddFeatures(const std::vector<NewFeature>& added) {
   covariance = std::move(grown);
 }
 
+void FilterState::InsertFeatures(const std::vector<NewFeature>& added, const std::vector<int>& at) {
+  const std::size_t count = features.size() + added.size();
+  if (at.size() != added.size() || !std::is_sorted(at.begin(), at.end()) ||
+      std::adjacent_find(at.begin(), at.end()) != at.end() ||
+      (!at.empty() && (at.front() < 0 || static_cast<std::size_t>(at.back()) >= count))) {
+    throw std::invalid_argument("InsertFeatures: the positions are not ascending within the state");
+  }
+  std::unordered_set<std::uint32_t> ids;
+  for (const FeatureSlot& feature : features) ids.insert(feature.id);
+  for (const NewFeature& feature : added) {
+    if (!ids.insert(feature.id).second) {
+      throw std::invalid_argument("feature " + std::to_string(feature.id) +
+                                  " is already in the state");
+    }
+  }
+  // from[i]: the old index of the new state's entry i, or -1 for an inserted feature's.
+  std::vector<int> from;
+  for (int i = 0; i < (has_robot ? kRobotDimension : 0); ++i) from.push_back(i);
+  std::vector<FeatureSlot> merged;
+  merged.reserve(count);
+  std::size_t next_added = 0, next_old = 0;
+  for (std::size_t index = 0; index < count; ++index) {
+    FeatureSlot slot;
+    if (next_added < at.size() && static_cast<std::size_t>(at[next_added]) == index) {
+      const NewFeature& feature = added[next_added++];
+      slot = {feature.id, feature.kind, static_cast<int>(from.size()),
+              feature.velocity_covariance ? 6 : 3, feature.still};
+      from.insert(from.end(), static_cast<std::size_t>(slot.dimension), -1);
+    } else {
+      slot = features[next_old++];
+      const int old_offset = slot.offset;
+      slot.offset = static_cast<int>(from.size());
+      for (int i = 0; i < slot.dimension; ++i) from.push_back(old_offset + i);
+    }
+    merged.push_back(slot);
+  }
+  const auto size = static_cast<Eigen::Index>(from.size());
+  Eigen::VectorXd grown_mean = Eigen::VectorXd::Zero(size);
+  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(size, size);
+  for (Eigen::Index c = 0; c < size; ++c) {  // down each column, as MarginalOf
+    const int old_c = from[static_cast<std::size_t>(c)];
+    if (old_c < 0) continue;
+    grown_mean(c) = mean(old_c);
+    const auto column = covariance.col(old_c);
+    for (Eigen::Index r = 0; r < size; ++r) {
+      const int old_r = from[static_cast<std::size_t>(r)];
+      if (old_r >= 0) grown(r, c) = column(old_r);
+    }
+  }
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const NewFeature& feature = added[i];
+    const int offset = merged[static_cast<std::size_t>(at[i])].offset;
+    grown_mean.segment<3>(offset) = feature.p_W;
+    grown.block<3, 3>(offset, offset) = feature.position_covariance;
+    if (feature.velocity_covariance) {
+      grown.block<3, 3>(offset + 3, offset + 3) = *feature.velocity_covariance;
+    }
+  }
+  mean = std::move(grown_mean);
+  covariance = std::move(grown);
+  features = std::move(merged);
+}
+
 const FeatureSlot* FilterState::Find(std::uint32_t id) const {
   for (const FeatureSlot& feature : features) {
     if (feature.id == id) return &feature;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "viewplan/core/active_set.hpp"
+
 namespace viewplan::core {
 
 void PredictState(FilterState& state, const Scenario& scenario, const Instant& instant) {
@@ -65,7 +67,28 @@ FilterState TrackerOf(const FilterState& joined, std::uint32_t object) {
 
 // ----------------------------------------------------------------------------- Estimator
 
-Estimator::Estimator(const Scenario& scenario, Strategy strategy)
+namespace {
+
+/// A landmark as the localization filter takes it in, with its prior.
+FilterState::NewFeature LandmarkPrior(const FeatureSpec& landmark, const FilterConfig& filter) {
+  return {landmark.id,       landmark.kind,
+          landmark.position, filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity(),
+          std::nullopt,      false};
+}
+
+/// Every landmark of `scenario` so, in its order.
+std::vector<FilterState::NewFeature> LandmarkPriors(const Scenario& scenario) {
+  std::vector<FilterState::NewFeature> landmarks;
+  for (const FeatureSpec& feature : scenario.features) {
+    if (feature.kind == FeatureKind::kLandmark)
+      landmarks.push_back(LandmarkPrior(feature, scenario.filter));
+  }
+  return landmarks;
+}
+
+}  // namespace
+
+Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferral deferral)
     : scenario_(scenario), strategy_(strategy), cameras_(CameraIntrinsics(scenario)) {
   const FilterConfig& filter = scenario.filter;
   Matrix3d robot = Matrix3d::Zero();
@@ -79,13 +102,10 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
   const bool constant_velocity =
       filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
   const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
-  const Matrix3d landmark_prior =
-      filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity();
   std::vector<FilterState::NewFeature> to_localization, to_tracker;
   for (const FeatureSpec& feature : scenario.features) {
     if (feature.kind == FeatureKind::kLandmark) {
-      to_localization.push_back(
-          {feature.id, feature.kind, feature.position, landmark_prior, std::nullopt, false});
+      to_localization.push_back(LandmarkPrior(feature, filter));
       continue;
     }
     // A static object is a landmark to localization, with the object's prior and no
@@ -110,12 +130,16 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy)
     }
     (tracker_ ? to_tracker : to_localization).push_back(moving);
   }
+  if (deferral == LandmarkDeferral::kOutOfReach) {
+    deferred_ = DeferredLandmarks(to_localization, localization_, scenario.walk, ReachOf(cameras_));
+  }
   localization_.AddFeatures(to_localization);
   if (tracker_) tracker_->AddFeatures(to_tracker);
 }
 
 void Estimator::Predict(const Instant& instant) {
   PredictState(localization_, scenario_, instant);
+  deferred_.BringIn(localization_, scenario_.walk);  // the head has moved
   if (tracker_) PredictState(*tracker_, scenario_, instant);
   for (FilterState& tracker : object_trackers_) PredictState(tracker, scenario_, instant);
 }
@@ -126,18 +150,24 @@ void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
   if (strategy_ == Strategy::kS4) {
     CorrectEveryTracker(view, observations);
   } else if (!tracker_) {
-    Update(localization_, scenario_.walk, view, observations);
+    UpdateLocalization(view, observations);
   } else if (camera == kWideCamera) {
     // Holds the landmarks and the static objects: what the wide camera sees of them.
-    Update(localization_, scenario_.walk, view, observations);
+    UpdateLocalization(view, observations);
   } else {
     // S3's tele camera serves the tracker, but a static object is a landmark to every
     // localization filter from every camera that sees it (DESIGN.md §7); a moving object
     // never reaches localization. The tracker then takes every object it sees, with the
     // robot so corrected as its consider parameter.
-    Update(localization_, scenario_.walk, view, StaticObjectsOf(observations));
+    UpdateLocalization(view, StaticObjectsOf(observations));
     Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
   }
+  deferred_.BringIn(localization_, scenario_.walk);  // the head's estimate has moved
+}
+
+void Estimator::UpdateLocalization(const View& view, const std::vector<Observation>& observations) {
+  deferred_.BringIn(localization_, scenario_.walk, observations);
+  Update(localization_, scenario_.walk, view, observations);
 }
 
 void Estimator::CorrectEveryTracker(const View& view,
@@ -145,7 +175,7 @@ void Estimator::CorrectEveryTracker(const View& view,
   // The localization filter holds only landmarks and static objects: Update skips the
   // moving objects. The trackers then take the robot so corrected as their consider
   // parameter; a tracker never changes the robot.
-  Update(localization_, scenario_.walk, view, observations);
+  UpdateLocalization(view, observations);
   const RobotPrior corrected = robot();
   for (FilterState& tracker : object_trackers_) {
     const std::uint32_t object = tracker.features.front().id;
@@ -182,6 +212,7 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
                                         : "no tracker to restore, but the strategy is decoupled");
   }
   localization_ = std::move(localization);
+  deferred_.HoldAllBut(LandmarkPriors(scenario_), localization_);
   if (strategy_ != Strategy::kS4) {
     tracker_ = std::move(tracker);
     return;

@@ -171,7 +171,8 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
       ros::RobotTransforms(settings_.scenario.walk, robot.robot(), robot.support, stamp);
   ros_tf_.Write(transforms);
   const std::optional<core::FilterState> tracker = estimator_.tracker_estimate();
-  ros::MarkerArray markers = ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, stamp);
+  ros::MarkerArray markers = ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, stamp,
+                                                  estimator_.deferred().held());
   ros_markers_.Write(markers);
 
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {
@@ -179,15 +180,16 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
     estimate.compute_time = compute_time;
     writer.Write(estimate);
   };
+  const std::vector<core::TrueFeature> held = estimator_.deferred().Means();
   if (coupled_writer_) {
     send(*coupled_writer_,
          ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior));
+                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior, held));
     return;
   }
   send(*localization_writer_,
        ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior));
+                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior, held));
   send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
                                     prior, estimator_.robot()));
 }

@@ -109,12 +109,17 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   core::Scenario scenario = core::PaperDynamicScenario();
   scenario.cameras[core::kWideCamera].max_range = 2.0;
   scenario.cameras[core::kTeleCamera].max_range = 2.5;
+  // The estimator holds the far landmarks out (core::DeferredLandmarks); the dense one is
+  // the reference: the same block, and the same means of every feature.
   core::Estimator estimator(scenario, core::Strategy::kS1);
+  ASSERT_GT(estimator.deferred().size(), 0U);
+  core::Estimator dense(scenario, core::Strategy::kS1, core::LandmarkDeferral::kNone);
   const double reach = core::ReachOf(core::CameraIntrinsics(scenario));
   EXPECT_DOUBLE_EQ(reach, 2.5 + core::kActiveSetMargin);
-  const core::FilterState& full = estimator.localization();
-  const msg::Estimate estimate = ToActiveEstimate(full, scenario.walk, reach,
-                                                  msg::Estimate_Constants::FILTER_COUPLED, 0, true);
+  const core::FilterState& full = dense.localization();
+  const msg::Estimate estimate = ToActiveEstimate(estimator.localization(), scenario.walk, reach,
+                                                  msg::Estimate_Constants::FILTER_COUPLED, 0, true,
+                                                  estimator.deferred().Means());
   const core::FilterState block = FromEstimate(estimate);
   const std::vector<int> active = core::ActiveFeatures(full, scenario.walk, reach);
   ASSERT_EQ(block.features.size(), active.size());

@@ -244,27 +244,42 @@ MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp) {
   return markers;
 }
 
+namespace {
+
+/// A feature's estimate as its 2-sigma ellipsoid: axes along the covariance's eigenvectors.
+visualization::Marker EllipsoidOf(std::uint32_t id, core::FeatureKind kind, const Vector3d& p,
+                                  const Matrix3d& covariance, const Time& stamp) {
+  const bool landmark = kind == core::FeatureKind::kLandmark;
+  auto marker = MarkerAt(kWorldFrame, landmark ? "estimate/landmarks" : "estimate/objects",
+                         static_cast<int>(id), visualization::Marker_Constants::SPHERE, stamp);
+  marker.pose.position = {p.x(), p.y(), p.z()};
+  const Eigen::SelfAdjointEigenSolver<Matrix3d> eigen(covariance);
+  Matrix3d axes = eigen.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  marker.pose.orientation = QuaternionOf(axes);
+  const Vector3d sigma = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  marker.scale = {4.0 * sigma.x(), 4.0 * sigma.y(), 4.0 * sigma.z()};
+  marker.color = landmark ? Colour(0.2f, 0.4f, 1.0f, 0.6f) : Colour(1.0f, 0.5f, 0.0f, 0.6f);
+  return marker;
+}
+
+}  // namespace
+
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
-                            const Time& stamp) {
+                            const Time& stamp,
+                            const std::vector<core::FilterState::NewFeature>& held) {
   MarkerArray markers;
   for (const core::FilterState* state : {&localization, tracker}) {
     if (state == nullptr) continue;
     for (const core::FeatureSlot& slot : state->features) {
-      const bool landmark = slot.kind == core::FeatureKind::kLandmark;
-      auto marker =
-          MarkerAt(kWorldFrame, landmark ? "estimate/landmarks" : "estimate/objects",
-                   static_cast<int>(slot.id), visualization::Marker_Constants::SPHERE, stamp);
-      const Vector3d p = state->position(slot);
-      marker.pose.position = {p.x(), p.y(), p.z()};
-      // The 2-sigma ellipsoid: axes along the covariance's eigenvectors.
-      const Eigen::SelfAdjointEigenSolver<Matrix3d> eigen(state->position_covariance(slot));
-      Matrix3d axes = eigen.eigenvectors();
-      if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-      marker.pose.orientation = QuaternionOf(axes);
-      const Vector3d sigma = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-      marker.scale = {4.0 * sigma.x(), 4.0 * sigma.y(), 4.0 * sigma.z()};
-      marker.color = landmark ? Colour(0.2f, 0.4f, 1.0f, 0.6f) : Colour(1.0f, 0.5f, 0.0f, 0.6f);
-      markers.markers.push_back(marker);
+      markers.markers.push_back(EllipsoidOf(slot.id, slot.kind, state->position(slot),
+                                            state->position_covariance(slot), stamp));
+    }
+    if (state == &localization) {
+      for (const core::FilterState::NewFeature& landmark : held) {
+        markers.markers.push_back(EllipsoidOf(landmark.id, landmark.kind, landmark.p_W,
+                                              landmark.position_covariance, stamp));
+      }
     }
   }
   return markers;

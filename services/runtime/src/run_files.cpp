@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/setting_options.hpp"
@@ -93,10 +94,15 @@ void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
 // One row per true feature that has an estimate.
 void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::TrueFeature>& truth,
                       const std::vector<core::TrueFeature>& estimated) {
+  // By id, the first of each (a static object in two filters: the tracker's comes first);
+  // a search per feature would cost O(n^2) an instant on a large map.
+  std::unordered_map<std::uint32_t, const core::TrueFeature*> by_id;
+  by_id.reserve(estimated.size());
+  for (const core::TrueFeature& e : estimated) by_id.emplace(e.id, &e);
   for (const core::TrueFeature& feature : truth) {
-    const auto found = std::find_if(estimated.begin(), estimated.end(),
-                                    [&](const core::TrueFeature& e) { return e.id == feature.id; });
-    if (found == estimated.end()) continue;
+    const auto entry = by_id.find(feature.id);
+    if (entry == by_id.end()) continue;
+    const core::TrueFeature* found = entry->second;
     csv << instant << ',' << feature.id << ','
         << (feature.kind == core::FeatureKind::kLandmark ? "landmark" : "object");
     for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(feature.position[axis]);

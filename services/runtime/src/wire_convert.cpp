@@ -171,24 +171,39 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
   return estimate;
 }
 
+namespace {
+
+/// A landmark outside the estimate's block: its mean only (no velocity, not still).
+msg::FeatureEstimate PassiveFeature(std::uint32_t id, core::FeatureKind kind,
+                                    const core::Vector3d& position) {
+  msg::FeatureEstimate feature;
+  feature.id = id;
+  feature.kind = KindCode(kind);
+  feature.position = PointOf(position);
+  return feature;
+}
+
+}  // namespace
+
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior) {
+                               double reach, std::uint8_t filter, int instant, bool prior,
+                               const std::vector<core::TrueFeature>& held) {
   const std::vector<int> active = core::ActiveFeatures(state, walk, reach);
+  msg::Estimate estimate;
   if (active.size() == state.features.size()) {
-    return ToEstimate(state, filter, instant, prior, std::nullopt);  // no copy of the state
+    estimate = ToEstimate(state, filter, instant, prior, std::nullopt);  // no copy of the state
+  } else {
+    estimate = ToEstimate(core::MarginalOf(state, active), filter, instant, prior, std::nullopt);
+    std::vector<bool> in_block(state.features.size(), false);
+    for (const int index : active) in_block[static_cast<std::size_t>(index)] = true;
+    for (std::size_t i = 0; i < state.features.size(); ++i) {
+      if (in_block[i]) continue;
+      const core::FeatureSlot& slot = state.features[i];
+      estimate.features.push_back(PassiveFeature(slot.id, slot.kind, state.position(slot)));
+    }
   }
-  msg::Estimate estimate =
-      ToEstimate(core::MarginalOf(state, active), filter, instant, prior, std::nullopt);
-  std::vector<bool> in_block(state.features.size(), false);
-  for (const int index : active) in_block[static_cast<std::size_t>(index)] = true;
-  for (std::size_t i = 0; i < state.features.size(); ++i) {
-    if (in_block[i]) continue;
-    const core::FeatureSlot& slot = state.features[i];
-    msg::FeatureEstimate feature;  // a landmark: no velocity, not still
-    feature.id = slot.id;
-    feature.kind = KindCode(slot.kind);
-    feature.position = PointOf(state.position(slot));
-    estimate.features.push_back(feature);
+  for (const core::TrueFeature& landmark : held) {
+    estimate.features.push_back(PassiveFeature(landmark.id, landmark.kind, landmark.position));
   }
   return estimate;
 }

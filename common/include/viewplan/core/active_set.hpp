@@ -28,6 +28,12 @@ inline constexpr double kActiveSetMargin = 1.0;
 /// camera has no max_range.
 double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
 
+/// Whether a landmark at `p_W` is within `reach` of the head at `p_WH`: the one test of
+/// the active set and of the landmarks held out of the filter (deferred_landmarks.hpp).
+inline bool WithinReach(const Vector3d& p_W, const Vector3d& p_WH, double reach) {
+  return (p_W - p_WH).squaredNorm() <= reach * reach;
+}
+
 /// The indices (into state.features, in order) of its active features: every object, and
 /// each landmark no farther than `reach` from the head of the state's robot. Every feature
 /// for a state without the robot (a tracker holds objects only) or an infinite reach.

@@ -69,6 +69,12 @@ struct FilterState {
   /// one copies it every time: O(n^3) for a map of n).
   void AddFeatures(const std::vector<NewFeature>& added);
 
+  /// Inserts features as AddFeatures does, the i-th of `added` so that it is the `at[i]`-th
+  /// of the features after (`at` ascending), the others keeping their order: a filter
+  /// that takes a feature in late holds it where one that had it from the start does, so
+  /// the two compute alike (deferred_landmarks.hpp). O(n^2), as AddFeatures.
+  void InsertFeatures(const std::vector<NewFeature>& added, const std::vector<int>& at);
+
   /// The feature with this id, or nullptr.
   const FeatureSlot* Find(std::uint32_t id) const;
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "viewplan/core/deferred_landmarks.hpp"
 #include "viewplan/core/ekf.hpp"
 #include "viewplan/core/planner.hpp"
 #include "viewplan/core/roles.hpp"
@@ -28,9 +29,14 @@ FilterState JoinTrackers(const std::vector<FilterState>& trackers);
 /// std::invalid_argument when `joined` does not hold it.
 FilterState TrackerOf(const FilterState& joined, std::uint32_t object);
 
+/// Whether the localization filter holds out the landmarks no camera can reach yet
+/// (deferred_landmarks.hpp): exact either way; kNone is the dense reference.
+enum class LandmarkDeferral { kOutOfReach, kNone };
+
 class Estimator {
  public:
-  Estimator(const Scenario& scenario, Strategy strategy);
+  Estimator(const Scenario& scenario, Strategy strategy,
+            LandmarkDeferral deferral = LandmarkDeferral::kOutOfReach);
 
   /// The prediction of eq. (5) for `instant`: the foot change with the nominal step, if
   /// any, and one instant of object motion.
@@ -47,8 +53,11 @@ class Estimator {
 
   /// S3's decoupling: a localization filter and one object tracker.
   bool decoupled() const { return tracker_.has_value(); }
-  /// The state with the robot: the joint state (coupled) or the localization filter.
+  /// The state with the robot: the joint state (coupled) or the localization filter. It
+  /// lacks the landmarks deferred() holds, which are exactly at their priors.
   const FilterState& localization() const { return localization_; }
+  /// The landmarks no camera has reached yet, held out of localization().
+  const DeferredLandmarks& deferred() const { return deferred_; }
   /// S3's object tracker (S3 only).
   const FilterState* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
   /// S4's trackers, one per moving object, each holding that object alone, in the
@@ -69,6 +78,8 @@ class Estimator {
   void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:
+  /// Corrects the localization filter, bringing in first the held landmarks observed.
+  void UpdateLocalization(const View& view, const std::vector<Observation>& observations);
   /// The observations of features the localization filter holds as static objects.
   std::vector<Observation> StaticObjectsOf(const std::vector<Observation>& observations) const;
 
@@ -79,6 +90,7 @@ class Estimator {
   Strategy strategy_;
   PerCamera<StereoIntrinsics> cameras_;
   FilterState localization_;
+  DeferredLandmarks deferred_;
   std::optional<FilterState> tracker_;
   std::vector<FilterState> object_trackers_;
 };

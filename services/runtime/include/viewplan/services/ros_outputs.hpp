@@ -152,9 +152,11 @@ CameraInfo CameraInfoOf(const std::string& camera_name, const core::EyeCalibrati
 
 /// Landmarks (cubes) and objects (spheres) where they truly are.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
-/// Estimated landmarks and objects, each a 2-sigma covariance ellipsoid.
+/// Estimated landmarks and objects, each a 2-sigma covariance ellipsoid; the landmarks
+/// the localization filter holds out (`held`), at their priors, after its own.
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
-                            const Time& stamp);
+                            const Time& stamp,
+                            const std::vector<core::FilterState::NewFeature>& held = {});
 /// The camera's field-of-view frustum (to `range` metres) and its view direction.
 MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
                           const Time& stamp, double range = 3.0);

@@ -46,9 +46,12 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
 /// The Estimate of a filter with a robot as the wire carries it (issue 38): the covariance
 /// of its active block only (core::ActiveFeatures with `reach`), and every feature's mean;
 /// a landmark outside the block has state_dimension 0 (and state_offset 0). Where every
-/// feature is active (no camera has a max_range) it is ToEstimate(state, ...).
+/// feature is active (no camera has a max_range) it is ToEstimate(state, ...). The
+/// landmarks the filter holds out (`held`: core::DeferredLandmarks::Means) come last, as
+/// means too.
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior);
+                               double reach, std::uint8_t filter, int instant, bool prior,
+                               const std::vector<core::TrueFeature>& held = {});
 /// The filter state an Estimate describes: its covariance's block (the features with a
 /// state_dimension; PassiveFeaturesOf gives the others). Throws std::invalid_argument if it
 /// is inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.
