@@ -198,6 +198,8 @@ int main(int argc, char** argv) {
                ActiveFeatures(state.coupled.localization(), scenario.walk,
                               ReachOf(CameraIntrinsics(scenario)))
                    .size());
+  std::fprintf(stderr, "S3 localization filter: %zu features in, %zu held out\n",
+               state.decoupled.localization().features.size(), state.decoupled.deferred().size());
   const TimedPart timed = Part(part, scenario, state);
   std::vector<double> times_ms;
   const auto start = std::chrono::steady_clock::now();

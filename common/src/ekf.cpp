@@ -141,17 +141,29 @@ void FilterState::InsertFeatures(const std::vector<NewFeature>& added, const std
     }
     merged.push_back(slot);
   }
+  // The old entries in runs that stay together (between the inserted features): each pair
+  // of runs one block copy, not an index lookup per entry.
+  struct Run {
+    Eigen::Index to, from, length;
+  };
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    if (from[i] < 0) continue;
+    if (!runs.empty() && runs.back().to + runs.back().length == static_cast<Eigen::Index>(i) &&
+        runs.back().from + runs.back().length == from[i]) {
+      ++runs.back().length;
+    } else {
+      runs.push_back({static_cast<Eigen::Index>(i), from[i], 1});
+    }
+  }
   const auto size = static_cast<Eigen::Index>(from.size());
   Eigen::VectorXd grown_mean = Eigen::VectorXd::Zero(size);
   Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(size, size);
-  for (Eigen::Index c = 0; c < size; ++c) {  // down each column, as MarginalOf
-    const int old_c = from[static_cast<std::size_t>(c)];
-    if (old_c < 0) continue;
-    grown_mean(c) = mean(old_c);
-    const auto column = covariance.col(old_c);
-    for (Eigen::Index r = 0; r < size; ++r) {
-      const int old_r = from[static_cast<std::size_t>(r)];
-      if (old_r >= 0) grown(r, c) = column(old_r);
+  for (const Run& columns : runs) {
+    grown_mean.segment(columns.to, columns.length) = mean.segment(columns.from, columns.length);
+    for (const Run& rows : runs) {
+      grown.block(rows.to, columns.to, rows.length, columns.length) =
+          covariance.block(rows.from, columns.from, rows.length, columns.length);
     }
   }
   for (std::size_t i = 0; i < added.size(); ++i) {
