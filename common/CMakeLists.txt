@@ -15,6 +15,7 @@ add_library(viewplan_core STATIC
   src/view_grid_geometry.cpp
   src/planner.cpp
   src/scenario.cpp
+  src/strategy.cpp
   src/world.cpp
   src/estimator.cpp
   src/task_problems.cpp

@@ -42,7 +42,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
     world estimator run_record evaluation simulation scenario_yaml camera_calibration
-    camera_assignment task_bids active_set deferred_landmarks)
+    camera_assignment task_bids active_set deferred_landmarks strategy)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)

@@ -98,7 +98,8 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferr
   // The estimate starts at the true start (as the paper's figures do), with the priors'
   // uncertainty.
   localization_ = FilterState::WithRobot(scenario.walk.start_foot, scenario.walk.start_side, robot);
-  if (strategy == Strategy::kS3) tracker_ = FilterState::WithoutRobot();
+  const ObjectFilters object_filters = TraitsOf(strategy).object_filters;
+  if (object_filters == ObjectFilters::kOneTracker) tracker_ = FilterState::WithoutRobot();
   const bool constant_velocity =
       filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
   const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
@@ -123,7 +124,7 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferr
     }
     const FilterState::NewFeature moving{feature.id, feature.kind, feature.position, object_prior,
                                          velocity};
-    if (strategy == Strategy::kS4) {
+    if (object_filters == ObjectFilters::kOnePerObject) {
       object_trackers_.push_back(FilterState::WithoutRobot());
       object_trackers_.back().AddFeatures({moving});
       continue;
@@ -147,7 +148,7 @@ void Estimator::Predict(const Instant& instant) {
 void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
                         const std::vector<Observation>& observations) {
   const View view{&cameras_[camera], direction.pan, direction.tilt};
-  if (strategy_ == Strategy::kS4) {
+  if (TrackerPerObject()) {
     CorrectEveryTracker(view, observations);
   } else if (!tracker_) {
     UpdateLocalization(view, observations);
@@ -188,7 +189,7 @@ void Estimator::CorrectEveryTracker(const View& view,
 }
 
 std::vector<const FilterState*> Estimator::object_states() const {
-  if (strategy_ != Strategy::kS4) return {&objects()};
+  if (!TrackerPerObject()) return {&objects()};
   std::vector<const FilterState*> states;
   for (const FilterState& tracker : object_trackers_) states.push_back(&tracker);
   states.push_back(&localization_);
@@ -206,14 +207,14 @@ std::vector<Observation> Estimator::StaticObjectsOf(
 }
 
 void Estimator::Restore(FilterState localization, std::optional<FilterState> tracker) {
-  const bool decoupled = tracker_.has_value() || strategy_ == Strategy::kS4;
+  const bool decoupled = TraitsOf(strategy_).decoupled();
   if (tracker.has_value() != decoupled) {
     throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
                                         : "no tracker to restore, but the strategy is decoupled");
   }
   localization_ = std::move(localization);
   deferred_.HoldAllBut(LandmarkPriors(scenario_), localization_);
-  if (strategy_ != Strategy::kS4) {
+  if (!TrackerPerObject()) {
     tracker_ = std::move(tracker);
     return;
   }
@@ -223,7 +224,7 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
 }
 
 std::optional<FilterState> Estimator::tracker_estimate() const {
-  if (strategy_ == Strategy::kS4) return JoinTrackers(object_trackers_);
+  if (TrackerPerObject()) return JoinTrackers(object_trackers_);
   return tracker_;
 }
 

@@ -5,28 +5,6 @@
 
 namespace viewplan::core {
 
-const char* StrategyName(Strategy strategy) {
-  switch (strategy) {
-    case Strategy::kS1:
-      return "S1";
-    case Strategy::kS2:
-      return "S2";
-    case Strategy::kS3:
-      return "S3";
-    case Strategy::kS4:
-      return "S4";
-  }
-  return "?";
-}
-
-Strategy ParseStrategy(const std::string& name) {
-  if (name == "S1") return Strategy::kS1;
-  if (name == "S2") return Strategy::kS2;
-  if (name == "S3") return Strategy::kS3;
-  if (name == "S4") return Strategy::kS4;
-  throw std::invalid_argument("unknown strategy '" + name + "' (S1, S2, S3 or S4)");
-}
-
 std::vector<std::uint32_t> MovingObjects(const Scenario& scenario) {
   std::vector<std::uint32_t> moving;
   for (const FeatureSpec& feature : scenario.features) {
@@ -76,13 +54,14 @@ PerCamera<StereoIntrinsics> CameraIntrinsics(const Scenario& scenario) {
 }
 
 std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy strategy) {
-  if (strategy != Strategy::kS4 && scenario.cameras.size() != 2) {
+  const StrategyTraits& traits = TraitsOf(strategy);
+  if (!traits.any_camera_count && scenario.cameras.size() != 2) {
     return std::string(StrategyName(strategy)) +
            " takes the paper's two cameras (wide and tele); "
            "the scenario has " +
            std::to_string(scenario.cameras.size()) + ": only S4 takes more";
   }
-  if (strategy == Strategy::kS1) {
+  if (traits.rigid_cameras) {
     // S1's cameras are fixed to each other: they turn as one, within one range.
     const ViewGrid wide = CameraGrid(scenario, kWideCamera);
     const ViewGrid tele = CameraGrid(scenario, kTeleCamera);
@@ -93,7 +72,7 @@ std::optional<std::string> StrategyRefusal(const Scenario& scenario, Strategy st
              "(cameras.wide and cameras.tele give different ones)";
     }
   }
-  if (strategy != Strategy::kS4) return std::nullopt;
+  if (traits.planning != Planning::kAssigned) return std::nullopt;
   for (const CameraIndex camera : CameraIndices(scenario.cameras.size())) {
     if (CameraGrid(scenario, camera).max_slew_deg) {
       return "S4 plans each task from its own last bid and takes no slew limit (planner."

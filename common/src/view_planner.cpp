@@ -88,7 +88,7 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
     }
     return ot_relative > sl_relative ? Task::kObjectTracking : Task::kSelfLocalization;
   };
-  if (strategy_ == Strategy::kS1) {
+  if (TraitsOf(strategy_).rigid_cameras) {
     // Rigidly coupled: one direction, planned with both cameras' measurements.
     const PlanResult for_sl = plan_with(sl, kWideCamera, true, current_wide);
     std::optional<PlanResult> for_ot;
@@ -162,8 +162,9 @@ PerCamera<CameraDuty> DutiesOf(const Plan& plan) {
 }
 
 Plan ViewPlanner::PlanFor(const Estimator& estimator, const Instant& next, const Plan& current) {
-  if (strategy_ == Strategy::kS4) return PlanAssigned(estimator, next);
-  if (strategy_ != Strategy::kS3) return PlanCoupled(estimator.localization(), next, current);
+  const Planning planning = TraitsOf(strategy_).planning;
+  if (planning == Planning::kAssigned) return PlanAssigned(estimator, next);
+  if (planning == Planning::kCoupled) return PlanCoupled(estimator.localization(), next, current);
   // Each planner alone, with its own criterion (eqs. 2 and 4).
   const CameraPlan wide =
       PlanSelfLocalization(estimator.localization(), next, current.directions[kWideCamera]);

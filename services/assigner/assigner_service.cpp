@@ -39,7 +39,7 @@ AssignerService::AssignerService(transport::Participant& participant, const RunS
       bid_reader_(
           participant.CreateReader<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos(),
                                                  [this](const msg::TaskBid& bid) { OnBid(bid); })) {
-  if (settings.strategy != core::Strategy::kS4) {
+  if (core::TraitsOf(settings.strategy).planning != core::Planning::kAssigned) {
     throw std::invalid_argument(std::string("the assigner is S4's; this run is ") +
                                 core::StrategyName(settings.strategy));
   }

@@ -44,8 +44,11 @@ namespace {
 void CheckStrategy(PlannerTask task, std::optional<std::uint32_t> object,
                    const RunSettings& settings) {
   const core::Strategy strategy = settings.strategy;
-  const bool decoupled = strategy == core::Strategy::kS3 || strategy == core::Strategy::kS4;
-  const bool s4_object = strategy == core::Strategy::kS4 && task == PlannerTask::kObjectTracking;
+  const core::StrategyTraits& traits = core::TraitsOf(strategy);
+  const bool decoupled = traits.decoupled();
+  // S4's object planners are one per object (object_<id>), S3's one of them all (ot).
+  const bool s4_object = traits.object_filters == core::ObjectFilters::kOnePerObject &&
+                         task == PlannerTask::kObjectTracking;
   if (decoupled == (task == PlannerTask::kDecide) || s4_object != object.has_value()) {
     throw std::invalid_argument(
         std::string("planner task '") +
@@ -115,7 +118,7 @@ PlannerService::PlannerService(transport::Participant& participant, const RunSet
       estimate_reader_(participant.CreateReader<msg::Estimate>(
           estimate_topic_, topics::LockstepQos(PartitionsOf(task)),
           [this](const msg::Estimate& estimate) { OnEstimate(estimate); })) {
-  if (settings.strategy == core::Strategy::kS4) {
+  if (core::TraitsOf(settings.strategy).planning == core::Planning::kAssigned) {
     bid_writer_.emplace(
         participant.CreateWriter<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos()));
     return;  // the assignment commands the cameras

@@ -15,9 +15,7 @@ namespace viewplan::services {
 namespace {
 
 // Whether the run's estimator publishes a localization filter and a tracker (S3, S4).
-bool Decoupled(core::Strategy strategy) {
-  return strategy == core::Strategy::kS3 || strategy == core::Strategy::kS4;
-}
+bool Decoupled(core::Strategy strategy) { return core::TraitsOf(strategy).decoupled(); }
 
 }  // namespace
 
@@ -198,21 +196,22 @@ core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   core::Plan plan;
   plan.directions = last_applied_;
-  if (settings_.strategy == core::Strategy::kS4) {
+  const core::Planning planning = core::TraitsOf(settings_.strategy).planning;
+  if (planning == core::Planning::kAssigned) {
     // The assignment's: each command its camera's task; each carries the whole cost.
     plan.duties = core::PerCamera<core::CameraDuty>::Made(
         in.command.size(), [&](core::CameraIndex c) { return DutyOf(CommandOr(in, c)); });
     plan.filter_updates = static_cast<int>(wide.filter_updates);
     return plan;
   }
-  const bool decoupled = settings_.strategy == core::Strategy::kS3;
-  if (!decoupled) {
+  const bool per_camera = planning == core::Planning::kPerCamera;  // S3's sl and ot planners
+  if (!per_camera) {
     plan.task = TaskOfCode(wide.task);
   }
-  const msg::ViewCommand& tracking = decoupled ? tele : wide;
+  const msg::ViewCommand& tracking = per_camera ? tele : wide;
   if (tracking.has_target) plan.target = tracking.target_id;
-  plan.filter_updates =
-      static_cast<int>(decoupled ? wide.filter_updates + tele.filter_updates : wide.filter_updates);
+  plan.filter_updates = static_cast<int>(per_camera ? wide.filter_updates + tele.filter_updates
+                                                    : wide.filter_updates);
   return plan;
 }
 
@@ -228,7 +227,9 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   // As core::Estimator::object_states: S4's trackers (joined), then its localization
   // filter, which holds the static objects.
   std::vector<const core::FilterState*> objects{in.tracker ? &tracker : &localization};
-  if (settings_.strategy == core::Strategy::kS4) objects.push_back(&localization);
+  if (core::TraitsOf(settings_.strategy).object_filters == core::ObjectFilters::kOnePerObject) {
+    objects.push_back(&localization);
+  }
   core::PerCamera<int> seen(in.command.size());
   const core::Plan plan = PlanOf(in, seen);
   const core::InstantRecord record = core::RecordInstant(
@@ -250,7 +251,7 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.
-  const bool decoupled = settings_.strategy == core::Strategy::kS3;
+  const bool decoupled = core::TraitsOf(settings_.strategy).planning == core::Planning::kPerCamera;
   times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
   times_.estimation.Add(in.localization->compute_time);
   for (const auto& measurement : in.measurement) {

@@ -252,8 +252,9 @@ void LoadAndCheckSettings(RunSettings& settings) {
   }
   // S4's assignment waits for every task's bid of an instant; real time would need it to
   // decide without a late one (issue 20).
-  if (settings.strategy == core::Strategy::kS4 && settings.mode == Mode::kRealtime) {
-    refuse("mode", "S4 runs in lockstep only so far");
+  if (!core::TraitsOf(settings.strategy).real_time && settings.mode == Mode::kRealtime) {
+    refuse("mode",
+           std::string(core::StrategyName(settings.strategy)) + " runs in lockstep only so far");
   }
   if (settings.calibration_dir.empty()) return;
   for (const core::StereoCameraConfig& camera : settings.scenario.cameras) {

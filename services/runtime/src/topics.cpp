@@ -39,10 +39,11 @@ std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenari
     services.push_back({"camera/" + camera.name, "viewplan_camera", {"--name", camera.name}});
   }
   services.push_back({"estimator", "viewplan_estimator", {}});
-  if (strategy == core::Strategy::kS3) {
+  const core::Planning planning = core::TraitsOf(strategy).planning;
+  if (planning == core::Planning::kPerCamera) {
     services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
     services.push_back({"planner/ot", "viewplan_planner", {"--task", "ot"}});
-  } else if (strategy == core::Strategy::kS4) {
+  } else if (planning == core::Planning::kAssigned) {
     services.push_back({"planner/sl", "viewplan_planner", {"--task", "sl"}});
     for (const std::uint32_t object : core::MovingObjects(scenario)) {
       const std::string task = ObjectPlannerName(object);

@@ -78,6 +78,10 @@ class Estimator {
   void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:
+  /// S4's kind: a tracker per moving object.
+  bool TrackerPerObject() const {
+    return TraitsOf(strategy_).object_filters == ObjectFilters::kOnePerObject;
+  }
   /// Corrects the localization filter, bringing in first the held landmarks observed.
   void UpdateLocalization(const View& view, const std::vector<Observation>& observations);
   /// The observations of features the localization filter holds as static objects.

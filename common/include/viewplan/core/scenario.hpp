@@ -13,6 +13,7 @@
 #include "viewplan/core/planner.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/stereo_camera.hpp"
+#include "viewplan/core/strategy.hpp"
 #include "viewplan/core/walking.hpp"
 
 namespace viewplan::core {
@@ -106,15 +107,6 @@ struct Scenario {
   TaskPolicy task_policy = TaskPolicy::kRelativeGain;
   AssignmentConfig assignment;
 };
-
-/// The paper's S1 (rigidly coupled cameras), S2 (independent cameras, one task an
-/// instant) and S3 (decoupled: wide for localization, tele for the nearest object), and
-/// issue 20's S4 (decoupled, one tracker per moving object, cameras assigned to tasks
-/// each instant).
-enum class Strategy { kS1, kS2, kS3, kS4 };
-const char* StrategyName(Strategy strategy);
-/// "S1" .. "S4" -> the strategy; throws std::invalid_argument otherwise.
-Strategy ParseStrategy(const std::string& name);
 
 /// The ids of the objects the filters take as moving, in the scenario's order: S4's
 /// tracking tasks (and trackers, and object planners).
