@@ -29,12 +29,18 @@ std::size_t DeferredLandmarks::BringIn(FilterState& state, const WalkConfig& wal
   std::unordered_set<std::uint32_t> observed;
   for (const Observation& observation : observations) observed.insert(observation.feature_id);
   const Vector3d p_WH = HeadInWorld(walk, state.robot(), state.support);
-  std::vector<FilterState::NewFeature> coming, still_held;
+  // The coming ones out, the rest kept in order in place (this runs a few times an instant).
+  std::vector<FilterState::NewFeature> coming;
+  std::size_t kept = 0;
   for (FilterState::NewFeature& feature : held_) {
-    const bool comes = observed.count(feature.id) > 0 || WithinReach(feature.p_W, p_WH, reach_);
-    (comes ? coming : still_held).push_back(std::move(feature));
+    if (observed.count(feature.id) > 0 || WithinReach(feature.p_W, p_WH, reach_)) {
+      coming.push_back(std::move(feature));
+    } else {
+      if (&held_[kept] != &feature) held_[kept] = std::move(feature);
+      ++kept;
+    }
   }
-  held_ = std::move(still_held);
+  held_.resize(kept);
   if (coming.empty()) return 0;
   // Merge by rank: the state's features (a restored state's unknown ones keep their place
   // after the one before) and the coming ones, both in rank order.

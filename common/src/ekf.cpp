@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_set>
 #include <utility>
@@ -76,33 +77,9 @@ FilterState MarginalOf(const FilterState& state, const std::vector<int>& feature
 }
 
 void FilterState::AddFeatures(const std::vector<NewFeature>& added) {
-  int grown_dimension = dimension();
-  std::unordered_set<std::uint32_t> ids;
-  for (const FeatureSlot& feature : features) ids.insert(feature.id);
-  for (const NewFeature& feature : added) {
-    if (!ids.insert(feature.id).second) {
-      throw std::invalid_argument("feature " + std::to_string(feature.id) +
-                                  " is already in the state");
-    }
-    grown_dimension += feature.velocity_covariance ? 6 : 3;
-  }
-  const int old_dimension = dimension();
-  mean.conservativeResize(grown_dimension);
-  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(grown_dimension, grown_dimension);
-  grown.topLeftCorner(old_dimension, old_dimension) = covariance;
-  for (const NewFeature& feature : added) {
-    const int offset = features.empty() ? (has_robot ? kRobotDimension : 0)
-                                        : features.back().offset + features.back().dimension;
-    const int size = feature.velocity_covariance ? 6 : 3;
-    mean.segment<3>(offset) = feature.p_W;
-    grown.block<3, 3>(offset, offset) = feature.position_covariance;
-    if (feature.velocity_covariance) {
-      mean.segment<3>(offset + 3).setZero();
-      grown.block<3, 3>(offset + 3, offset + 3) = *feature.velocity_covariance;
-    }
-    features.push_back(FeatureSlot{feature.id, feature.kind, offset, size, feature.still});
-  }
-  covariance = std::move(grown);
+  std::vector<int> at(added.size());  // after every feature there is, in their order
+  std::iota(at.begin(), at.end(), static_cast<int>(features.size()));
+  InsertFeatures(added, at);
 }
 
 void FilterState::InsertFeatures(const std::vector<NewFeature>& added, const std::vector<int>& at) {
