@@ -27,6 +27,10 @@ option(VIEWPLAN_GLUE_O0
        OFF)
 set(VIEWPLAN_TEST_DOMAIN_BASE "10" CACHE STRING
     "First DDS domain id the tests of this build tree use (each test takes its own)")
+# `viewplan run` without --domain leases a free id from here to 101 (a lock file each, so
+# runs never share one); a test's fixed id stays below it, or a run that a test starts
+# could lease the domain another test is using (tests/CMakeLists.txt checks).
+set(VIEWPLAN_FIRST_LEASED_DOMAIN 70)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

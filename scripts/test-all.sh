@@ -69,11 +69,13 @@ ccache --show-stats | grep -E "Hits|Misses" | sed 's/^/  /'
 step "build: ASan+UBSan"
 # -O1, the sanitizers' own advice: it compiles 29 % faster than -O2 under them; the
 # programs (services, tools and their tests) at -O0, the science and the transport still
-# at -O1: cmake/ViewplanGlueOptimization.cmake (issue 37).
+# at -O1: cmake/ViewplanGlueOptimization.cmake (issue 37). Its tests' domain ids are the
+# Fast DDS tree's (whose tests are over when these run): every tree's stay below 70, where
+# the ids that `viewplan run` leases begin (tests/CMakeLists.txt).
 bash scripts/build.sh cyclonedds build/ci-asan --for-labels "unit|dds|robustness" \
   "${ci_flags[@]}" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DVIEWPLAN_GLUE_O0=ON \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=50 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
+  -DVIEWPLAN_TEST_DOMAIN_BASE=10 -DVIEWPLAN_SANITIZE=address,undefined || exit 1
 
 passed=0
 failed=0

@@ -2,9 +2,12 @@
 # seeds), dds (talks through the configured vendor), cross_vendor (this build with the
 # other vendor's, VIEWPLAN_PEER_BUILD), lint.
 # Every test that touches DDS gets its own domain id, from VIEWPLAN_TEST_DOMAIN_BASE up,
-# so that tests and build trees run in parallel never cross-talk. Keep ids at or below
-# 101: RTPS ports are 7400 + 250 * id + small offsets, and above that they fall inside
-# Linux's ephemeral range (32768-60999), where any socket may already hold them.
+# so that tests and build trees run in parallel never cross-talk. Keep ids below
+# VIEWPLAN_FIRST_LEASED_DOMAIN (70): from there to 101 are the ids that `viewplan run`
+# leases when no --domain is given (a sweep's or compare's runs inside a test), and a
+# fixed id among them is shared, now and then, with a run that another test started (the
+# ASan tree's ids 70-85 once did: two tests failed together, 1 CI step in 5). Above 101
+# RTPS ports (7400 + 250 * id + small offsets) fall inside Linux's ephemeral range.
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)  # test programs with options
@@ -13,9 +16,10 @@ set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${VIEWPLAN_TEST_DOMAIN_BA
 # viewplan_test_domain(<var>): the next free test domain id.
 function(viewplan_test_domain out)
   get_property(domain GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN)
-  if(domain GREATER 101)
-    message(FATAL_ERROR "test domain id ${domain} is above 101 (ports in the ephemeral range); "
-                        "lower VIEWPLAN_TEST_DOMAIN_BASE")
+  if(NOT domain LESS VIEWPLAN_FIRST_LEASED_DOMAIN)
+    message(FATAL_ERROR "test domain id ${domain} is not below ${VIEWPLAN_FIRST_LEASED_DOMAIN}, "
+                        "where the ids that `viewplan run` leases begin: lower "
+                        "VIEWPLAN_TEST_DOMAIN_BASE (${VIEWPLAN_TEST_DOMAIN_BASE})")
   endif()
   math(EXPR next "${domain} + 1")
   set_property(GLOBAL PROPERTY VIEWPLAN_NEXT_TEST_DOMAIN ${next})

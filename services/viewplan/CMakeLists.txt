@@ -12,6 +12,9 @@ add_library(viewplan_supervisor STATIC supervisor.cpp process.cpp)
 add_library(viewplan::supervisor ALIAS viewplan_supervisor)
 target_include_directories(viewplan_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(viewplan_supervisor PUBLIC viewplan::runtime)
+# The first id it leases, below which the tests' fixed ids stay (the top CMakeLists.txt).
+target_compile_definitions(viewplan_supervisor
+  PRIVATE VIEWPLAN_FIRST_LEASED_DOMAIN=${VIEWPLAN_FIRST_LEASED_DOMAIN})
 viewplan_set_warnings(viewplan_supervisor)
 
 add_executable(viewplan main.cpp bench_latency.cpp sweep.cpp replay.cpp bin_dirs.cpp)

@@ -685,7 +685,7 @@ DomainLease::~DomainLease() {
 }
 
 DomainLease LeaseFreeDomain() {
-  constexpr std::uint32_t kFirst = 70;
+  constexpr std::uint32_t kFirst = VIEWPLAN_FIRST_LEASED_DOMAIN;  // tests' fixed ids are below
   constexpr std::uint32_t kLast = 101;  // ids above 101 have ports in the ephemeral range
   std::random_device random;
   const std::uint32_t offset = random() % (kLast - kFirst + 1);
@@ -702,7 +702,8 @@ DomainLease LeaseFreeDomain() {
     }
     close(fd);
   }
-  throw std::runtime_error("every DDS domain id from 70 to 101 is held by another viewplan run");
+  throw std::runtime_error("every DDS domain id from " + std::to_string(kFirst) + " to " +
+                           std::to_string(kLast) + " is held by another viewplan run");
 }
 
 }  // namespace viewplan::services
