@@ -1,5 +1,6 @@
 #include "estimator_service.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -120,16 +121,51 @@ void EstimatorService::OnMeasurement(core::CameraIndex camera,
   EstimatePending();
 }
 
+int EstimatorService::NewestInput() const {
+  int newest = ticks_.empty() ? -1 : static_cast<int>(ticks_.rbegin()->first);
+  for (const core::CameraIndex camera : measurements_.cameras()) {
+    const auto& pending = measurements_[camera];
+    if (!pending.empty()) newest = std::max(newest, static_cast<int>(pending.rbegin()->first));
+  }
+  return newest;
+}
+
+void EstimatorService::SkipWhenBehind() {
+  const int newest = NewestInput();
+  if (newest - next_instant_ <= topics::LockstepHistory()) return;
+  // The robot walked those steps: the filter predicts through them, without their
+  // measurements, and publishes none of them (the recorder counts them as not estimated).
+  const int first = next_instant_;
+  for (; next_instant_ < newest; ++next_instant_) {
+    const auto k = static_cast<std::uint32_t>(next_instant_);
+    const auto tick = ticks_.find(k);
+    estimator_.Predict(tick == ticks_.end() ? schedule_[k] : FromTick(tick->second));
+    if (tick != ticks_.end()) ticks_.erase(tick);
+    for (const core::CameraIndex camera : measurements_.cameras()) measurements_[camera].erase(k);
+  }
+  skipped_ += newest - first;
+  std::cerr << "estimator: " << newest - first << " instants behind its newest input (instant "
+            << newest << "), more than its topics' history of " << topics::LockstepHistory()
+            << ": predicted through instants " << first << "-" << newest - 1
+            << " without their measurements and published none of them (" << skipped_
+            << " skipped in this run)\n";
+}
+
 void EstimatorService::EstimatePending(bool overdue) {
+  const bool realtime = settings_.mode == Mode::kRealtime;
   // Instant k: the prediction of its tick, then each camera's measurement in the cameras'
   // order (the paper's: wide, then tele), always in this order (as Simulate does).
   while (next_instant_ < instants_) {
+    if (realtime) SkipWhenBehind();
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
     const bool lost = tick == ticks_.end();
     if (lost && !(overdue && TickLost(k))) return;
-    const bool complete =
-        measurements_.All([k](const auto& pending) { return pending.count(k) > 0; });
+    // Real time: a camera's later measurement come means that k's is not coming (one
+    // writer, in order); it was lost from the history or never made (the camera was down).
+    const bool complete = measurements_.All([k, realtime](const auto& pending) {
+      return pending.count(k) > 0 || (realtime && pending.upper_bound(k) != pending.end());
+    });
     if (!complete && !overdue) return;
     overdue = false;  // only the instant that was due goes without
     const auto started = std::chrono::steady_clock::now();

@@ -50,6 +50,11 @@ class EstimatorService final : public Service {
   /// come (one writer, in order): it left the world's history before this estimator's
   /// reader matched, after a restart slower than that history (256 instants) lasts.
   bool TickLost(std::uint32_t instant) const;
+  /// The newest instant of any tick or measurement it holds (-1: none).
+  int NewestInput() const;
+  /// Real time: more than LockstepHistory() instants behind its newest input, it predicts
+  /// through to that instant without measurements and publishes none of them.
+  void SkipWhenBehind();
   void Publish(int instant, bool prior, double compute_time);
 
   RunSettings settings_;
@@ -61,6 +66,7 @@ class EstimatorService final : public Service {
   int instants_ = 0;
   int next_instant_ = 0;
   int lost_ticks_ = 0;  // instants estimated without their tick (TickLost)
+  int skipped_ = 0;     // instants predicted through, unpublished (SkipWhenBehind)
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
   bool resumed_ = false;  // from its checkpoint: a restart

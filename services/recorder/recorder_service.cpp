@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       const bool tracker = filter == msg::Estimate_Constants::FILTER_TRACKER;
       auto* slot = inputs ? (tracker ? &inputs->tracker : &inputs->localization) : nullptr;
       if (Keep(topic, estimate.instant, slot)) {
+        if (!tracker) newest_estimate_ = std::max<std::int64_t>(newest_estimate_, estimate.instant);
         *slot = estimate;
         if (!inputs->estimated_at) inputs->estimated_at = std::chrono::steady_clock::now();
         RecordPending();
@@ -111,7 +113,7 @@ void RecorderService::Stop() {
 RecorderService::InstantInputs* RecorderService::Pending(std::uint32_t instant) {
   // No entry for an instant already recorded (real time: a late sample, a restarted
   // service's backlog): nothing would ever erase it.
-  if (instant < files_.instants()) return nullptr;
+  if (instant < next_) return nullptr;
   return &inputs_.try_emplace(instant, settings_.scenario.cameras.size()).first->second;
 }
 
@@ -163,20 +165,90 @@ void RecorderService::Poll(std::chrono::steady_clock::time_point now) {
 }
 
 void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::time_point> now) {
+  const bool realtime = settings_.mode == Mode::kRealtime;
   while (!written_) {
-    const auto k = static_cast<std::uint32_t>(files_.instants());
+    if (realtime) SkipWhenBehind();
+    const std::uint32_t k = next_;
     const auto found = inputs_.find(k);
+    if (realtime && EstimateNotComing(k)) {
+      // Nothing to record an instant by: the estimator skipped it, or a sample was lost.
+      if (found != inputs_.end()) inputs_.erase(found);
+      ++skipped_.without_estimate;
+      Advance();
+      continue;
+    }
     if (found == inputs_.end()) return;
     const InstantInputs& in = found->second;
     if (!Complete(in)) {
-      // Real time: what has not come within StaleAfter of the estimate is not coming.
+      // Real time: what has not come within StaleAfter of the estimate is not coming, nor
+      // what a later instant's sample on its topic has overtaken.
       const bool overdue = now && Estimated(in) && *in.estimated_at + StaleAfter(settings_) <= *now;
-      if (!overdue) return;
+      if (!overdue && !(realtime && Estimated(in) && ViewsHereOrLost(k, in))) return;
     }
     Record(schedule_[k], in);
     inputs_.erase(found);
-    if (files_.instants() == schedule_.size()) WriteFiles();
+    Advance();
   }
+}
+
+void RecorderService::Advance() {
+  ++next_;
+  if (next_ == schedule_.size()) WriteFiles();
+}
+
+template <class Slot>
+bool RecorderService::Lost(std::uint32_t instant, Slot slot) const {
+  const auto here = inputs_.find(instant);
+  if (here != inputs_.end() && slot(here->second).has_value()) return false;
+  // One writer per topic, in order: a later instant's sample means this one is not coming.
+  for (auto later = inputs_.upper_bound(instant); later != inputs_.end(); ++later) {
+    if (slot(later->second).has_value()) return true;
+  }
+  return false;
+}
+
+bool RecorderService::EstimateNotComing(std::uint32_t instant) const {
+  return Lost(
+             instant, [](const InstantInputs& in) -> const auto& { return in.truth; }) ||
+         Lost(
+             instant, [](const InstantInputs& in) -> const auto& { return in.localization; }) ||
+         (Decoupled(settings_.strategy) &&
+          Lost(
+              instant, [](const InstantInputs& in) -> const auto& { return in.tracker; }));
+}
+
+bool RecorderService::ViewsHereOrLost(std::uint32_t instant, const InstantInputs& in) const {
+  for (const core::CameraIndex c : in.command.cameras()) {
+    const auto command = [c](const InstantInputs& i) -> const auto& { return i.command[c]; };
+    const auto measurement = [c](const InstantInputs& i) -> const auto& {
+      return i.measurement[c];
+    };
+    if (!in.command[c] && !Lost(instant, command)) return false;
+    if (!in.measurement[c] && !Lost(instant, measurement)) return false;
+  }
+  return true;
+}
+
+void RecorderService::SkipWhenBehind() {
+  const std::int64_t behind = newest_estimate_ - static_cast<std::int64_t>(next_);
+  if (behind <= topics::LockstepHistory()) return;
+  // More estimates waiting than their topic's history holds: it skips to the newest, so
+  // that it never waits for a sample that has left the history.
+  const auto newest = static_cast<std::uint32_t>(newest_estimate_);
+  // Those the estimator had skipped itself (no estimate of them came) count as such.
+  std::uint64_t estimated = 0;
+  for (auto in = inputs_.begin(); in != inputs_.end() && in->first < newest;) {
+    if (in->second.localization) ++estimated;
+    in = inputs_.erase(in);
+  }
+  skipped_.recorder_behind += estimated;
+  skipped_.without_estimate += newest - next_ - estimated;
+  std::cerr << "recorder: " << behind << " instants behind the newest estimate, more than its "
+            << "topics' history of " << topics::LockstepHistory() << ": skipped instants " << next_
+            << "-" << newest - 1 << ", " << estimated << " of them estimated ("
+            << skipped_.recorder_behind + skipped_.without_estimate
+            << " skipped so far; the run's .json counts them)\n";
+  next_ = newest;
 }
 
 core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>& seen) {
@@ -265,6 +337,7 @@ void RecorderService::WriteFiles() {
   RunStatistics statistics;
   statistics.deadline_misses = deadline_misses_;
   statistics.gaps = gaps_;
+  statistics.skipped = skipped_;
   statistics.planning = times_.planning.Describe();
   statistics.estimation = times_.estimation.Describe();
   statistics.measurement = times_.measurement.Describe();
@@ -274,7 +347,7 @@ void RecorderService::WriteFiles() {
 
 std::optional<std::string> RecorderService::WaitingFor() const {
   if (written_) return std::nullopt;
-  const auto k = static_cast<std::uint32_t>(files_.instants());
+  const std::uint32_t k = next_;
   const auto found = inputs_.find(k);
   const InstantInputs empty(settings_.scenario.cameras.size());
   const InstantInputs& in = found == inputs_.end() ? empty : found->second;

@@ -39,7 +39,7 @@ class RecorderService final : public Service {
   std::optional<std::string> WaitingFor() const override;
   /// Finishes run.mcap: at STOP, when every service has published all it will.
   void Stop() override;
-  int last_instant() const override { return static_cast<int>(files_.instants()) - 1; }
+  int last_instant() const override { return static_cast<int>(next_) - 1; }
 
  private:
   struct InstantInputs {
@@ -74,6 +74,19 @@ class RecorderService final : public Service {
   core::Plan PlanOf(const InstantInputs& in, core::PerCamera<int>& seen);
   /// The camera's command of the instant, or an empty one when it never came.
   static const msg::ViewCommand& CommandOr(const InstantInputs& in, core::CameraIndex camera);
+  /// The next instant, past `next_`; the last one written finishes the files.
+  void Advance();
+  /// Real time: whether `instant`'s sample in `slot` is not coming: it has not come and a
+  /// later instant's has (one writer per topic, in order).
+  template <class Slot>
+  bool Lost(std::uint32_t instant, Slot slot) const;
+  /// Real time: whether the instant's truth or an estimate of it is not coming.
+  bool EstimateNotComing(std::uint32_t instant) const;
+  /// Real time: whether each camera's command and measurement of the instant came or is lost.
+  bool ViewsHereOrLost(std::uint32_t instant, const InstantInputs& in) const;
+  /// Real time: more than LockstepHistory() instants behind the newest estimate, it skips
+  /// to that instant (its results count the instants skipped).
+  void SkipWhenBehind();
   void WriteFiles();
   bool Complete(const InstantInputs& inputs) const;
   bool Estimated(const InstantInputs& inputs) const;
@@ -82,6 +95,9 @@ class RecorderService final : public Service {
   SampleChecks checks_;  // of every sample it takes in
   std::vector<core::Instant> schedule_;
   std::map<std::uint32_t, InstantInputs> inputs_;  // of instants not yet recorded
+  std::uint32_t next_ = 0;                         // the next instant to record or skip
+  std::int64_t newest_estimate_ = -1;              // the newest instant estimated
+  SkipCounts skipped_;
   RunFiles files_;
   struct StageTimes {
     StageSamples planning, estimation, measurement;

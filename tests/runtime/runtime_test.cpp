@@ -23,8 +23,10 @@
 #include "service_test_support.hpp"
 #include "supervisor.hpp"
 #include "viewplan/core/active_set.hpp"
+#include "viewplan/core/estimator.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
+#include "viewplan/core/world.hpp"
 #include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
@@ -452,6 +454,185 @@ TEST(Estimator, InRealTimeALostTickIsTakenFromTheSchedule) {
       EXPECT_EQ(log, "");
     }
   }
+}
+
+// Issue 38, item 5: an estimator more than its topics' history behind its newest input
+// predicts through to it and publishes none of the instants it skipped; in lockstep it
+// never skips (it waits for every measurement).
+TEST(Estimator, InRealTimeOneFallenBehindItsHistorySkipsToTheNewestInstant) {
+  for (const Mode mode : {Mode::kRealtime, Mode::kLockstep}) {
+    RunSettings settings = PaperSettings(core::Strategy::kS1, 1);
+    settings.scenario = core::PaperDynamicScenario(6);
+    settings.scenario.walk.steps = 60;  // 359 instants, more than the history (256)
+    settings.scenario.grid.resolution_deg = 3.0;
+    settings.mode = mode;
+    settings.rate_hz = 100.0;
+    auto network = transport::CreateInProcessNetwork();
+    auto own = transport::CreateInProcessParticipant(network, {0, "estimator"});
+    auto peer = transport::CreateInProcessParticipant(network, {0, "world"});
+    EstimatorService estimator(*own, settings);
+    auto ticks = peer->CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos());
+    std::vector<int> published;
+    auto estimates = peer->CreateReader<msg::Estimate>(
+        topics::kCoupledEstimate, topics::LockstepQos(), [&](const msg::Estimate& estimate) {
+          if (!estimate.prior) published.push_back(static_cast<int>(estimate.instant));
+        });
+    estimator.Start();
+    const std::vector<core::Instant> schedule = core::Schedule(settings.scenario.walk);
+    const int newest = 299;
+    ASSERT_GT(static_cast<int>(schedule.size()), newest);
+    ::testing::internal::CaptureStderr();
+    for (int k = 0; k <= newest; ++k) {  // no camera measures: every instant waits for them
+      msg::Tick tick = ToTick(schedule[static_cast<std::size_t>(k)], false);
+      tick.header.stamp = StampFor(settings, k);
+      ticks.Write(tick);
+      if (k % 50 == 0) own->Dispatch(std::chrono::milliseconds(0));  // none left in a queue
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    while (std::chrono::steady_clock::now() < until) {
+      own->Dispatch(std::chrono::milliseconds(10));
+      estimator.Poll(std::chrono::steady_clock::now());
+      peer->Dispatch(std::chrono::milliseconds(0));
+    }
+    const std::string log = ::testing::internal::GetCapturedStderr();
+    if (mode == Mode::kRealtime) {
+      // Tick 257 came with 0 next: 257 instants behind, it predicted through 0-256.
+      EXPECT_EQ(estimator.last_instant(), newest);
+      EXPECT_THAT(log, ::testing::HasSubstr("predicted through instants 0-256 without their "
+                                            "measurements and published none of them"));
+      ASSERT_FALSE(published.empty());
+      EXPECT_EQ(published.front(), 257);
+      EXPECT_EQ(published.back(), newest);
+      EXPECT_EQ(published.size(), static_cast<std::size_t>(newest - 257 + 1));
+    } else {
+      EXPECT_EQ(estimator.last_instant(), -1);
+      EXPECT_TRUE(published.empty());
+      EXPECT_EQ(log.find("published none"), std::string::npos);
+    }
+  }
+}
+
+// A recorder fed truths and (coupled) estimates in real time, no camera or planner up, so
+// that each instant is recorded StaleAfter after its estimate, without views.
+struct RealTimeRecorderFeed {
+  explicit RealTimeRecorderFeed(int steps, const fs::path& out)
+      : settings(Settings(steps)),
+        network(transport::CreateInProcessNetwork()),
+        own(transport::CreateInProcessParticipant(network, {0, "recorder"})),
+        peer(transport::CreateInProcessParticipant(network, {0, "estimator"})),
+        recorder(*own, settings, out.string()),
+        truths(peer->CreateWriter<msg::GroundTruth>(topics::kTruth, topics::LockstepQos())),
+        estimates(
+            peer->CreateWriter<msg::Estimate>(topics::kCoupledEstimate, topics::LockstepQos())),
+        world(settings.scenario, 5),
+        filter(settings.scenario, core::Strategy::kS1) {
+    recorder.Start();
+  }
+  static RunSettings Settings(int steps) {
+    RunSettings settings = PaperSettings(core::Strategy::kS1, 1);
+    settings.scenario = core::PaperDynamicScenario(6);
+    settings.scenario.walk.steps = steps;
+    settings.mode = Mode::kRealtime;
+    settings.rate_hz = 100.0;  // StaleAfter: 50 ms
+    return settings;
+  }
+  int instants() const { return static_cast<int>(world.schedule().size()); }
+  void Truth(int k) {
+    while (advanced <= k) {
+      world.Advance();
+      ++advanced;
+    }
+    msg::GroundTruth truth = ToGroundTruth(world.truth());
+    truth.header.stamp = StampFor(settings, k);
+    truths.Write(truth);
+  }
+  void Estimate(int k) {
+    msg::Estimate estimate = ToEstimate(
+        filter.localization(), msg::Estimate_Constants::FILTER_COUPLED, k, false, std::nullopt);
+    estimate.header.stamp = StampFor(settings, k);
+    estimates.Write(estimate);
+  }
+  void RunFor(std::chrono::milliseconds time) {
+    const auto until = std::chrono::steady_clock::now() + time;
+    while (std::chrono::steady_clock::now() < until && !recorder.Finished()) {
+      own->Dispatch(std::chrono::milliseconds(10));
+      recorder.Poll(std::chrono::steady_clock::now());
+    }
+  }
+  RunSettings settings;
+  std::shared_ptr<transport::InProcessNetwork> network;
+  std::unique_ptr<transport::Participant> own, peer;
+  RecorderService recorder;
+  transport::Writer<msg::GroundTruth> truths;
+  transport::Writer<msg::Estimate> estimates;
+  core::World world;
+  int advanced = 0;
+  core::Estimator filter;
+};
+
+std::vector<int> RecordedInstants(const fs::path& csv) {
+  std::istringstream rows(ReadFile(csv));
+  std::string row;
+  std::getline(rows, row);  // the header
+  std::vector<int> instants;
+  while (std::getline(rows, row)) instants.push_back(std::stoi(row.substr(0, row.find(','))));
+  return instants;
+}
+
+TEST(Recorder, InRealTimeAnInstantWhoseEstimateIsOvertakenIsNotRecordedAndIsCounted) {
+  const fs::path dir = TemporaryDirectory("recorder-lost-estimate");
+  RealTimeRecorderFeed feed(24, dir);  // 143 instants
+  for (int k = 0; k < feed.instants(); ++k) {
+    feed.Truth(k);
+    if (k != 2) feed.Estimate(k);  // the estimate of instant 2 is lost
+    if (k % 50 == 0) feed.own->Dispatch(std::chrono::milliseconds(0));
+  }
+  ::testing::internal::CaptureStderr();
+  feed.RunFor(std::chrono::seconds(5));
+  ::testing::internal::GetCapturedStderr();
+  ASSERT_TRUE(feed.recorder.Finished()) << feed.recorder.WaitingFor().value_or("");
+  const std::string run = RunName(core::Strategy::kS1, 1);
+  const std::vector<int> recorded = RecordedInstants(dir / "runs" / (run + ".csv"));
+  ASSERT_EQ(recorded.size(), static_cast<std::size_t>(feed.instants() - 1));
+  EXPECT_EQ(recorded[1], 1);
+  EXPECT_EQ(recorded[2], 3);  // 2 is not there
+  const auto json = nlohmann::json::parse(ReadFile(dir / "runs" / (run + ".json")));
+  EXPECT_EQ(json.at("instants"), feed.instants() - 1);
+  EXPECT_EQ(json.at("instants_not_recorded").at("without_estimate"), 1);
+  EXPECT_EQ(json.at("instants_not_recorded").at("recorder_behind"), 0);
+  EXPECT_THAT(WriteSummary(dir.string()), ::testing::HasSubstr("S1: 1 instant(s) not recorded"));
+  fs::remove_all(dir);
+}
+
+TEST(Recorder, InRealTimeOneFallenBehindItsHistorySkipsToTheNewestEstimate) {
+  const fs::path dir = TemporaryDirectory("recorder-behind");
+  RealTimeRecorderFeed feed(60, dir);  // 359 instants
+  // Instant 0's truth never comes and none after it: the recorder waits at 0 while the
+  // estimates pile up, until 257 of them are more than the history.
+  ::testing::internal::CaptureStderr();
+  for (int k = 0; k < feed.instants(); ++k) {
+    if (k > 300) feed.Truth(k);
+    feed.Estimate(k);
+    if (k % 50 == 0) feed.own->Dispatch(std::chrono::milliseconds(0));
+  }
+  feed.RunFor(std::chrono::seconds(5));
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  ASSERT_TRUE(feed.recorder.Finished()) << feed.recorder.WaitingFor().value_or("");
+  EXPECT_THAT(log, ::testing::HasSubstr("recorder: 257 instants behind the newest estimate, more "
+                                        "than its topics' history of 256: skipped instants "
+                                        "0-256, 257 of them estimated"));
+  const std::string run = RunName(core::Strategy::kS1, 1);
+  const std::vector<int> recorded = RecordedInstants(dir / "runs" / (run + ".csv"));
+  ASSERT_FALSE(recorded.empty());
+  EXPECT_EQ(recorded.front(), 301);
+  EXPECT_EQ(recorded.back(), feed.instants() - 1);
+  const auto json = nlohmann::json::parse(ReadFile(dir / "runs" / (run + ".json")));
+  const auto& skipped = json.at("instants_not_recorded");
+  // 0-256 skipped by the recorder itself; 257-300 had no truth, a later one having come.
+  EXPECT_EQ(skipped.at("recorder_behind"), 257);
+  EXPECT_EQ(skipped.at("without_estimate"), 300 - 257 + 1);
+  EXPECT_EQ(json.at("instants"), feed.instants() - 301);
+  fs::remove_all(dir);
 }
 
 // A restarted estimator resumes from its checkpoint: the same filters, bit for bit.

@@ -102,8 +102,12 @@ json StrategySummary(std::vector<json> list) {
             [](const json& a, const json& b) { return a.at("seed") < b.at("seed"); });
   std::vector<double> head, foot, object, foot_nees, object_nees, planning, estimation;
   std::vector<std::uint64_t> seeds;
-  std::uint64_t misses = 0;
+  std::uint64_t misses = 0, not_recorded = 0;
   for (const json& run : list) {
+    // Real time: instants skipped (run_files.hpp's SkipCounts); absent in older runs' files.
+    if (const auto skipped = run.find("instants_not_recorded"); skipped != run.end()) {
+      for (const json& count : *skipped) not_recorded += count.get<std::uint64_t>();
+    }
     head.push_back(run.at("mean_head_error"));
     foot.push_back(run.at("mean_foot_error"));
     object.push_back(run.at("mean_object_error"));
@@ -123,6 +127,7 @@ json StrategySummary(std::vector<json> list) {
       {"foot_nees", StatisticJson(foot_nees)},
       {"object_nees", StatisticJson(object_nees)},
       {"deadline_misses", misses},
+      {"instants_not_recorded", not_recorded},
       {"compute_median_s",
        {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
   };
@@ -196,7 +201,14 @@ std::string WriteSummary(const std::string& out_dir) {
     summary["strategies"][strategy] = StrategySummary(list);
   }
   WriteFileAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
-  const std::string table = SummaryTable(summary);
+  std::string table = SummaryTable(summary);
+  for (const auto& [strategy, entry] : summary.at("strategies").items()) {
+    if (const auto skipped = entry.at("instants_not_recorded").get<std::uint64_t>()) {
+      table += strategy + ": " + std::to_string(skipped) +
+               " instant(s) not recorded, a service having fallen behind (its means are of the "
+               "others; runs/*.json's instants_not_recorded)\n";
+    }
+  }
   WriteFileAtomically((fs::path(out_dir) / "report.md").string(), ReportText(summary, table));
   return table;
 }

@@ -15,6 +15,8 @@ transport::Qos LockstepQos(std::vector<std::string> partitions) {
   return transport::QosFor(transport::QosProfile::kLockstep, std::move(partitions));
 }
 
+int LockstepHistory() { return LockstepQos().depth; }
+
 transport::Qos ControlQos() { return transport::QosFor(transport::QosProfile::kLatched); }
 
 transport::Qos ControlReaderQos() {

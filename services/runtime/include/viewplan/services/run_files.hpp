@@ -29,10 +29,19 @@ struct GapCounts {
   core::PerCamera<std::uint64_t> without_command;
 };
 
+/// Real time: instants not recorded at all (the run's means are of the others), because
+/// no estimate or truth of them came (the estimator skipped them, being behind, or a
+/// sample left the history), or because the recorder itself fell behind.
+struct SkipCounts {
+  std::uint64_t without_estimate = 0;
+  std::uint64_t recorder_behind = 0;
+};
+
 /// What a run's .json tells beside its means, known at the run's end.
 struct RunStatistics {
   std::uint64_t deadline_misses = 0;
   GapCounts gaps;
+  SkipCounts skipped;
   StageTime planning, estimation, measurement;
 };
 

@@ -39,6 +39,10 @@ std::string CameraMeasurement(const std::string& camera);
 /// Lockstep topics: reliable, transient-local, deep enough for a whole run, so that a
 /// reader that matches late still receives everything (no start-up race).
 transport::Qos LockstepQos(std::vector<std::string> partitions = {});
+/// Real time: how many instants a service may fall behind its newest input before older
+/// samples leave the writers' histories (LockstepQos's depth); one further behind skips
+/// to the newest instant (issue 38, item 5).
+int LockstepHistory();
 /// Run control (latched: a late joiner sees the last command).
 transport::Qos ControlQos();
 /// A service's reader of run control: room for other writers' samples beside START.
