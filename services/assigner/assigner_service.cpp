@@ -137,8 +137,15 @@ std::unique_ptr<Service> MakeAssigner(const ServiceContext& context) {
   return std::make_unique<AssignerService>(context.participant, context.settings);
 }
 
+// S4's assignment of the cameras to the planners' tasks, in the runs whose cameras are assigned.
+std::vector<ServiceSpec> AssignerRoster(core::Strategy strategy, const core::Scenario&) {
+  if (core::TraitsOf(strategy).planning != core::Planning::kAssigned) return {};
+  return {{"assigner", "viewplan_assigner", {}}};
+}
+
 // Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"assigner", {}, MakeAssigner};
+const ServiceRegistration kRegistration{
+    "assigner", {}, MakeAssigner, RunStage::kAssignment, AssignerRoster};
 
 }  // namespace
 

@@ -260,9 +260,18 @@ std::unique_ptr<Service> MakeCamera(const ServiceContext& context) {
   return std::make_unique<CameraService>(context.participant, context.settings, *camera);
 }
 
-// Runs when the executable that links this file starts (service_registry.hpp): one camera
-// process per camera of the scenario.
-const ServiceRegistration kRegistration{"camera", {"<name>"}, MakeCamera};
+// One camera process per camera of the scenario, whatever the strategy.
+std::vector<ServiceSpec> CameraRoster(core::Strategy, const core::Scenario& scenario) {
+  std::vector<ServiceSpec> cameras;
+  for (const core::StereoCameraConfig& camera : scenario.cameras) {
+    cameras.push_back({"camera/" + camera.name, "viewplan_camera", {"--name", camera.name}});
+  }
+  return cameras;
+}
+
+// Runs when the executable that links this file starts (service_registry.hpp).
+const ServiceRegistration kRegistration{
+    "camera", {"<name>"}, MakeCamera, RunStage::kSensing, CameraRoster};
 
 }  // namespace
 

@@ -256,8 +256,12 @@ std::unique_ptr<Service> MakeEstimator(const ServiceContext& context) {
   return std::make_unique<EstimatorService>(context.participant, context.settings);
 }
 
-// Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"estimator", {}, MakeEstimator};
+constexpr char kKind[] = "estimator";
+
+// Runs when the executable that links this file starts (service_registry.hpp): one in
+// every run.
+const ServiceRegistration kRegistration{
+    kKind, {}, MakeEstimator, RunStage::kEstimation, EveryRun<kKind>};
 
 }  // namespace
 

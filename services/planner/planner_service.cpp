@@ -271,9 +271,35 @@ std::unique_ptr<Service> MakePlanner(const ServiceContext& context) {
                                           instance.object);
 }
 
+// The planners of the strategy's planning: sl and ot (S3); the task-decision coordinator
+// (S1/S2); sl and one "object_<id>" per moving object (S4, whose assignment is the
+// assigner's).
+std::vector<ServiceSpec> PlannerRoster(core::Strategy strategy, const core::Scenario& scenario) {
+  const auto planner = [](const std::string& task) -> ServiceSpec {
+    return {"planner/" + task, "viewplan_planner", {"--task", task}};
+  };
+  switch (core::TraitsOf(strategy).planning) {
+    case core::Planning::kPerCamera:
+      return {planner("sl"), planner("ot")};
+    case core::Planning::kAssigned: {
+      std::vector<ServiceSpec> planners = {planner("sl")};
+      for (const std::uint32_t object : core::MovingObjects(scenario)) {
+        planners.push_back(planner(ObjectPlannerName(object)));
+      }
+      return planners;
+    }
+    case core::Planning::kCoupled:
+      break;
+  }
+  return {planner("decide")};
+}
+
 // Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{
-    "planner", {"sl", "ot", "decide", "object_<id>"}, MakePlanner};
+const ServiceRegistration kRegistration{"planner",
+                                        {"sl", "ot", "decide", "object_<id>"},
+                                        MakePlanner,
+                                        RunStage::kPlanning,
+                                        PlannerRoster};
 
 }  // namespace
 

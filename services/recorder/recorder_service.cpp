@@ -382,8 +382,12 @@ std::unique_ptr<Service> MakeRecorder(const ServiceContext& context) {
   return std::make_unique<RecorderService>(context.participant, context.settings, context.out_dir);
 }
 
-// Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"recorder", {}, MakeRecorder};
+constexpr char kKind[] = "recorder";
+
+// Runs when the executable that links this file starts (service_registry.hpp): one in
+// every run.
+const ServiceRegistration kRegistration{
+    kKind, {}, MakeRecorder, RunStage::kRecording, EveryRun<kKind>};
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "viewplan/services/joined.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 
 namespace viewplan::cli {

@@ -34,10 +34,12 @@
 #include "bin_dirs.hpp"
 #include "process.hpp"
 #include "replay.hpp"
+#include "services_list.hpp"
 #include "supervisor.hpp"
 #include "sweep.hpp"
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
+#include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/topics.hpp"
 #include "viewplan/transport/ros_discovery.hpp"
@@ -467,6 +469,8 @@ int main(int argc, char** argv) {
   CLI::App* latency = viewplan::cli::AddBenchLatencyCommand(app, bench_options);
   viewplan::cli::ReplayOptions replay_options;
   CLI::App* replay = viewplan::cli::AddReplayCommand(app, replay_options);
+  viewplan::cli::ServicesListOptions services_options;
+  CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
@@ -476,6 +480,7 @@ int main(int argc, char** argv) {
     return viewplan::cli::BenchLatency(bench_options, g_interrupted);
   }
   if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
+  if (*services_command) return viewplan::cli::ListServices(services_options);
   if (*compare_command) {
     return Compare(compare.common, compare.strategies, compare.seeds, compare.first_seed,
                    compare.jobs);

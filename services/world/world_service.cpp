@@ -126,8 +126,11 @@ std::unique_ptr<Service> MakeWorld(const ServiceContext& context) {
   return std::make_unique<WorldService>(context.participant, context.settings);
 }
 
-// Runs when the executable that links this file starts (service_registry.hpp).
-const ServiceRegistration kRegistration{"world", {}, MakeWorld};
+constexpr char kKind[] = "world";
+
+// Runs when the executable that links this file starts (service_registry.hpp): one in
+// every run.
+const ServiceRegistration kRegistration{kKind, {}, MakeWorld, RunStage::kTruth, EveryRun<kKind>};
 
 }  // namespace
 

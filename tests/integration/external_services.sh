@@ -20,13 +20,15 @@ start() {  # start NAME EXECUTABLE ARGS...
   "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-start world "$bin/viewplan_world"
-start camera-wide "$bin/viewplan_camera" --name wide
-start camera-tele "$bin/viewplan_camera" --name tele
-start estimator "$bin/viewplan_estimator"
-start planner-sl "$bin/viewplan_planner" --task sl
-start planner-ot "$bin/viewplan_planner" --task ot
-start recorder "$bin/viewplan_recorder" --out "$work/external"
+# The run's services as `viewplan services` lists them (NAME EXECUTABLE ARGS... a line).
+mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
+[ "${#services[@]}" -eq 7 ] || { echo "FAIL: viewplan services listed ${#services[@]}"; exit 1; }
+for line in "${services[@]}"; do
+  read -r name executable arguments <<<"$line"
+  out=(); [ "$name" = recorder ] && out=(--out "$work/external")
+  # shellcheck disable=SC2086  # the arguments are words without spaces
+  start "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
+done
 "$viewplan" run --external-services "${common[@]}" --out "$work/external" --no-figures --quiet \
   >/dev/null
 for pid in "${pids[@]}"; do
@@ -35,7 +37,7 @@ done
 pids=()
 cmp "$work/inproc/runs/S3-seed5.csv" "$work/external/runs/S3-seed5.csv"
 [ -s "$work/external/summary.json" ] || { echo "FAIL: no summary.json"; exit 1; }
-echo "7 services started by hand, supervised from outside: the same bytes as in process"
+echo "7 services started from \`viewplan services\`, supervised from outside: the same bytes as in process"
 
 if "$viewplan" run --external-services "${common[@]}" --start-timeout 2 --out "$work/missing" \
   --no-figures --quiet 2>"$work/missing.err" >/dev/null; then

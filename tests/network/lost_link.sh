@@ -17,7 +17,11 @@ mode=${5:-cut}
 bin=$(dirname "$viewplan")
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
-names=(supervisor world camera-wide camera-tele estimator planner-sl planner-ot recorder)
+# A namespace for the supervisor and each of the run's services (`viewplan services`).
+mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
+names=(supervisor)
+for line in "${services[@]}"; do read -r name _ <<<"$line"; names+=("${name//\//-}"); done
+[ "${#names[@]}" -gt 1 ] || { echo "FAIL: viewplan services listed none"; exit 1; }
 hub="vp$tag-hub"
 pids=()
 cleanup() {
@@ -68,13 +72,12 @@ start() {  # NAME EXECUTABLE ARGS...
   ip netns exec "vp$tag-$name" "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-start world "$bin/viewplan_world"
-start camera-wide "$bin/viewplan_camera" --name wide
-start camera-tele "$bin/viewplan_camera" --name tele
-start estimator "$bin/viewplan_estimator"
-start planner-sl "$bin/viewplan_planner" --task sl
-start planner-ot "$bin/viewplan_planner" --task ot
-start recorder "$bin/viewplan_recorder" --out "$work/out"
+for line in "${services[@]}"; do
+  read -r name executable arguments <<<"$line"
+  out=(); [ "$name" = recorder ] && out=(--out "$work/out")
+  # shellcheck disable=SC2086  # the arguments are words without spaces
+  start "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
+done
 ip netns exec "vp$tag-supervisor" "$viewplan" run --external-services "${common[@]}" \
   --out "$work/out" --no-figures >"$work/supervisor.out" 2>&1 &
 supervisor=$!

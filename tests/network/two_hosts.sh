@@ -76,13 +76,17 @@ start() {  # HOST NAME EXECUTABLE ARGS...
   ip netns exec "$host" "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-start "$a" world "$bin/viewplan_world"
-start "$a" estimator "$bin/viewplan_estimator"
-start "$a" recorder "$bin/viewplan_recorder" --out "$work/out"
-start "$b" camera-wide "$bin/viewplan_camera" --name wide
-start "$b" camera-tele "$bin/viewplan_camera" --name tele
-start "$b" planner-sl "$bin/viewplan_planner" --task sl
-start "$b" planner-ot "$bin/viewplan_planner" --task ot
+# The run's services (`viewplan services`): the world, estimator and recorder on host A,
+# the cameras and planners on host B.
+mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
+[ "${#services[@]}" -gt 0 ] || fail "viewplan services listed none"
+for line in "${services[@]}"; do
+  read -r name executable arguments <<<"$line"
+  host=$b out=()
+  case $name in world | estimator) host=$a ;; recorder) host=$a out=(--out "$work/out") ;; esac
+  # shellcheck disable=SC2086  # the arguments are words without spaces
+  start "$host" "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
+done
 ip netns exec "$a" "$viewplan" run --external-services "${common[@]}" --out "$work/out" \
   --no-figures >"$work/supervisor.out" 2>&1
 code=$?

@@ -28,13 +28,14 @@ start() {  # NAME EXECUTABLE ARGS...
   "$@" "${common[@]}" >"$logs/${name//\//-}.log" 2>&1 &
   pids+=($!)
 }
-start world "$bin/viewplan_world"
-start camera/wide "$bin/viewplan_camera" --name wide
-start camera/tele "$bin/viewplan_camera" --name tele
-start estimator "$bin/viewplan_estimator"
-start planner/sl "$bin/viewplan_planner" --task sl
-start planner/ot "$bin/viewplan_planner" --task ot
-start recorder "$bin/viewplan_recorder" --out "$work/dds"
+mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
+[ "${#services[@]}" -gt 0 ] || { echo "FAIL: viewplan services listed none"; exit 1; }
+for line in "${services[@]}"; do
+  read -r name executable arguments <<<"$line"
+  out=(); [ "$name" = recorder ] && out=(--out "$work/dds")
+  # shellcheck disable=SC2086  # the arguments are words without spaces
+  start "$name" "$bin/$executable" $arguments "${out[@]}"
+done
 "$rogue" --domain "$domain" --scenario "$scenario" --rate 50 --duration 300 >"$work/rogue.log" 2>&1 &
 rogue_pid=$!
 for _ in $(seq 600); do grep -q "reaches every reader" "$work/rogue.log" && break; sleep 0.1; done

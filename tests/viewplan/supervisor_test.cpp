@@ -25,6 +25,7 @@
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
 #include "viewplan/services/checkpoint.hpp"
+#include "viewplan/services/joined.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/run_files.hpp"
@@ -239,6 +240,51 @@ TEST(ServiceRegistry, KnowsEveryLinkedServiceAndNamesThemForAnUnknownOne) {
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), ::testing::HasSubstr("no camera 'rear' (it has: wide, tele)"));
   }
+}
+
+// Each kind's registration says which of its services a run has (issue 43, item 2): the
+// list `viewplan run` starts and `viewplan services` prints, in data-flow order.
+std::vector<std::string> NamesOf(core::Strategy strategy, const core::Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const ServiceSpec& spec : ServicesOf(strategy, scenario)) {
+    names.push_back(spec.name + " " + spec.executable +
+                    (spec.arguments.empty() ? "" : " " + Joined(spec.arguments, " ")));
+  }
+  return names;
+}
+
+TEST(ServiceRegistry, EachRunsServicesComeFromTheRegisteredKindsInDataFlowOrder) {
+  const core::Scenario paper = core::PaperDynamicScenario();
+  const std::vector<std::string> head = {
+      "world viewplan_world", "camera/wide viewplan_camera --name wide",
+      "camera/tele viewplan_camera --name tele", "estimator viewplan_estimator"};
+  const auto run = [&head](std::vector<std::string> planners) {
+    std::vector<std::string> all = head;
+    all.insert(all.end(), planners.begin(), planners.end());
+    all.push_back("recorder viewplan_recorder");
+    return all;
+  };
+  for (const core::Strategy coupled : {core::Strategy::kS1, core::Strategy::kS2}) {
+    EXPECT_EQ(NamesOf(coupled, paper), run({"planner/decide viewplan_planner --task decide"}));
+  }
+  EXPECT_EQ(NamesOf(core::Strategy::kS3, paper), run({"planner/sl viewplan_planner --task sl",
+                                                      "planner/ot viewplan_planner --task ot"}));
+  const core::Scenario objects = core::PaperMultiObjectScenario();
+  std::vector<std::string> s4 = {"planner/sl viewplan_planner --task sl"};
+  for (const std::uint32_t object : core::MovingObjects(objects)) {
+    const std::string task = ObjectPlannerName(object);
+    s4.push_back("planner/" + task + " viewplan_planner --task " + task);
+  }
+  ASSERT_EQ(s4.size(), 3u);  // two moving objects
+  s4.push_back("assigner viewplan_assigner");
+  EXPECT_EQ(NamesOf(core::Strategy::kS4, objects), run(s4));
+  // A camera service per camera of the scenario, in its order.
+  core::Scenario three = paper;
+  three.cameras.push_back(three.cameras.back());
+  three.cameras.back().name = "rear";
+  const std::vector<std::string> names = NamesOf(core::Strategy::kS3, three);
+  EXPECT_EQ(names.at(3), "camera/rear viewplan_camera --name rear");
+  EXPECT_EQ(names.at(4), "estimator viewplan_estimator");
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ struct Kind {
   std::string name;
   std::vector<std::string> instances;
   ServiceFactory factory;
+  RunStage stage;
+  ServiceRoster roster;
 };
 
 // A function-local static: registrations run during static initialisation of other
@@ -45,11 +47,25 @@ bool Names(const std::string& pattern, const std::string& instance) {
 }  // namespace
 
 ServiceRegistration::ServiceRegistration(std::string kind, std::vector<std::string> instances,
-                                         ServiceFactory factory) {
+                                         ServiceFactory factory, RunStage stage,
+                                         ServiceRoster roster) {
   for (const Kind& known : Kinds()) {
     if (known.name == kind) throw std::logic_error("service kind '" + kind + "' registered twice");
   }
-  Kinds().push_back({std::move(kind), std::move(instances), factory});
+  Kinds().push_back({std::move(kind), std::move(instances), factory, stage, roster});
+}
+
+std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario) {
+  if (Kinds().empty()) throw std::logic_error("ServicesOf: this executable links no service");
+  std::vector<const Kind*> kinds;
+  for (const Kind& kind : Kinds()) kinds.push_back(&kind);
+  std::stable_sort(kinds.begin(), kinds.end(),
+                   [](const Kind* a, const Kind* b) { return a->stage < b->stage; });
+  std::vector<ServiceSpec> services;
+  for (const Kind* kind : kinds) {
+    for (ServiceSpec& spec : kind->roster(strategy, scenario)) services.push_back(std::move(spec));
+  }
+  return services;
 }
 
 std::vector<std::string> RegisteredServices() {

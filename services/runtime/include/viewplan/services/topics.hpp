@@ -55,19 +55,7 @@ transport::Qos StatusReaderQos();
 
 namespace viewplan::services {
 
-/// One service of a run, as `viewplan run` starts it.
-struct ServiceSpec {
-  std::string name;                    ///< "camera/wide": also its participant and status name
-  std::string executable;              ///< "viewplan_camera"
-  std::vector<std::string> arguments;  ///< its own, e.g. {"--name", "wide"}
-};
-
 /// S4's planner instance of moving object `object`: "object_<id>".
 std::string ObjectPlannerName(std::uint32_t object);
-
-/// The services of a run of `strategy` on `scenario`: world, every camera, estimator, the
-/// planners (sl and ot for S3; the task-decision coordinator for S1/S2; sl and one
-/// "object_<id>" per moving object, with the assignment, for S4) and the recorder.
-std::vector<ServiceSpec> ServicesOf(core::Strategy strategy, const core::Scenario& scenario);
 
 }  // namespace viewplan::services
