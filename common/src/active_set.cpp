@@ -6,13 +6,20 @@
 
 namespace viewplan::core {
 
+double ReachOf(const StereoIntrinsics& camera) {
+  if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
+  return camera.max_range + camera.mount_offset.norm() + kActiveSetMargin;
+}
+
 double ReachOf(const PerCamera<StereoIntrinsics>& cameras) {
   double reach = 0.0;
-  for (const StereoIntrinsics& camera : cameras) {
-    if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
-    reach = std::max(reach, camera.max_range + camera.mount_offset.norm());
-  }
-  return reach + kActiveSetMargin;
+  for (const StereoIntrinsics& camera : cameras) reach = std::max(reach, ReachOf(camera));
+  return reach;
+}
+
+double LocalizationPlanningReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy) {
+  if (TraitsOf(strategy).planning == Planning::kPerCamera) return ReachOf(cameras[kWideCamera]);
+  return ReachOf(cameras);
 }
 
 std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach) {

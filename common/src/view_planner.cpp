@@ -15,7 +15,7 @@ ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
       strategy_(strategy),
       cameras_(CameraIntrinsics(scenario)),
-      reach_(ReachOf(cameras_)),
+      localization_reach_(LocalizationPlanningReach(cameras_, strategy)),
       selector_(scenario.nearest_object_hysteresis) {
   if (const auto refusal = StrategyRefusal(scenario, strategy)) {
     throw std::invalid_argument(*refusal);
@@ -33,7 +33,7 @@ CameraPlan CameraPlanOf(const PlanResult& result) {
 
 CameraPlan ViewPlanner::PlanSelfLocalization(const FilterState& localization, const Instant& next,
                                              const ViewDirection& current) const {
-  FilterState predicted = ActiveBlockOf(localization, scenario_.walk, reach_);
+  FilterState predicted = ActiveBlockOf(localization, scenario_.walk, localization_reach_);
   PredictState(predicted, scenario_, next);
   PlanningProblem sl = SelfLocalizationProblem(predicted, scenario_.walk);
   sl.camera = &cameras_[kWideCamera];
@@ -57,7 +57,7 @@ CameraPlan ViewPlanner::PlanObjectTracking(const FilterState& tracker, const Rob
 }
 
 Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, const Plan& current) {
-  FilterState predicted = ActiveBlockOf(joint, scenario_.walk, reach_);
+  FilterState predicted = ActiveBlockOf(joint, scenario_.walk, localization_reach_);
   PredictState(predicted, scenario_, next);
   const WalkConfig& walk = scenario_.walk;
   const PlanningProblem sl = SelfLocalizationProblem(predicted, walk);

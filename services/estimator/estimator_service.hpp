@@ -60,7 +60,8 @@ class EstimatorService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::Estimator estimator_;
-  /// What the estimate carries the covariance of: the active block (core/active_set.hpp).
+  /// What the localization (or coupled) estimate carries the covariance of: the active block
+  /// of what its planner plans (core::LocalizationPlanningReach).
   double reach_;
   std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;

@@ -24,8 +24,10 @@ for line in "${services[@]}"; do read -r name _ <<<"$line"; names+=("${name//\//
 [ "${#names[@]}" -gt 1 ] || { echo "FAIL: viewplan services listed none"; exit 1; }
 hub="vp$tag-hub"
 pids=()
+# shellcheck source=stop_processes.sh
+. "$here/stop_processes.sh"
 cleanup() {
-  kill "${pids[@]}" 2>/dev/null
+  stop_processes "${pids[@]}"  # before their namespaces go (stop_processes.sh)
   for name in "${names[@]}"; do ip netns del "vp$tag-$name" 2>/dev/null; done
   ip netns del "$hub" 2>/dev/null
   rm -rf "$work"

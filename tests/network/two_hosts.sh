@@ -16,8 +16,10 @@ work=$(mktemp -d)
 a="vp$tag-host-a" b="vp$tag-host-b" router="vp$tag-router"
 address_a="10.$tag.1.10" address_b="10.$tag.2.10"
 pids=()
+# shellcheck source=stop_processes.sh
+. "$(dirname "$0")/stop_processes.sh"
 cleanup() {
-  kill "${pids[@]}" 2>/dev/null
+  stop_processes "${pids[@]}"  # before their namespaces go (stop_processes.sh)
   for ns in "$a" "$b" "$router"; do ip netns del "$ns" 2>/dev/null; done
   rm -rf "$work"
 }

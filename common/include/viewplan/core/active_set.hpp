@@ -14,6 +14,7 @@
 #include "viewplan/core/ekf.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/stereo_camera.hpp"
+#include "viewplan/core/strategy.hpp"
 #include "viewplan/core/walking.hpp"
 
 namespace viewplan::core {
@@ -23,10 +24,19 @@ namespace viewplan::core {
 /// the planners plan from the state before that step.
 inline constexpr double kActiveSetMargin = 1.0;
 
-/// How far from the head any of `cameras` may measure at the next instant: the largest
-/// max_range plus the length of its mount offset, plus kActiveSetMargin; infinite when a
-/// camera has no max_range.
+/// How far from the head `camera` may measure at the next instant: its max_range plus the
+/// length of its mount offset, plus kActiveSetMargin; infinite without a max_range.
+double ReachOf(const StereoIntrinsics& camera);
+/// How far from the head any of `cameras` may measure at the next instant (the largest of
+/// their ReachOf).
 double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
+
+/// The reach of what the localization (or coupled) filter's planner plans: S3's sl planner
+/// points the wide camera only, so the wide camera's; S1/S2's coordinator and S4's bids
+/// plan every camera, so all of theirs. The estimate on the wire carries the active block
+/// of this reach: a landmark no camera of the planner can measure changes none of its
+/// gains (its rows of the update are those of a feature not seen).
+double LocalizationPlanningReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy);
 
 /// Whether a landmark at `p_W` is within `reach` of the head at `p_WH`: the one test of
 /// the active set and of the landmarks held out of the filter (deferred_landmarks.hpp).

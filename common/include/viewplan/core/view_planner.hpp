@@ -73,7 +73,9 @@ class ViewPlanner {
   Scenario scenario_;
   Strategy strategy_;
   PerCamera<StereoIntrinsics> cameras_;
-  double reach_;  ///< ReachOf(cameras_): the planners plan over the active block (active_set.hpp)
+  /// LocalizationPlanningReach: the sl planner and the coordinator plan over the active
+  /// block of this reach (active_set.hpp)
+  double localization_reach_;
   NearestObjectSelector selector_;
   int decisions_ = 0;
   std::vector<int> assignment_;  ///< S4: the last instant's task of each camera
