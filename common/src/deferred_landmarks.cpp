@@ -29,17 +29,11 @@ std::size_t DeferredLandmarks::BringIn(FilterState& state, const WalkConfig& wal
   std::unordered_set<std::uint32_t> observed;
   for (const Observation& observation : observations) observed.insert(observation.feature_id);
   const Vector3d p_WH = HeadInWorld(walk, state.robot(), state.support);
-  // Due once one is observed or within reach; then the batch, with the look-ahead.
-  const bool due = std::any_of(held_.begin(), held_.end(), [&](const auto& feature) {
-    return observed.count(feature.id) > 0 || WithinReach(feature.p_W, p_WH, reach_);
-  });
-  if (!due) return 0;
   // The coming ones out, the rest kept in order in place (this runs a few times an instant).
-  const double batch = reach_ + kBringInLookahead;
   std::vector<FilterState::NewFeature> coming;
   std::size_t kept = 0;
   for (FilterState::NewFeature& feature : held_) {
-    if (observed.count(feature.id) > 0 || WithinReach(feature.p_W, p_WH, batch)) {
+    if (observed.count(feature.id) > 0 || WithinReach(feature.p_W, p_WH, reach_)) {
       coming.push_back(std::move(feature));
     } else {
       if (&held_[kept] != &feature) held_[kept] = std::move(feature);

@@ -236,38 +236,6 @@ void ExpectDeferringEqualsDense(const Comparison& how) {
   EXPECT_GT(most_held, 0U) << "no scene held a landmark out: the test tests nothing";
 }
 
-TEST(DeferredLandmarks, OneComingWithinReachBringsInTheBatchWithinTheLookAhead) {
-  // The covariance grows once for a batch: when a landmark comes within reach, every held
-  // one within reach + kBringInLookahead comes with it; farther ones stay held.
-  const WalkConfig walk;
-  const FilterState start =
-      FilterState::WithRobot({0.0, 0.0, 0.0}, Foot::kRight, Matrix3d::Identity() * 1e-4);
-  const Vector3d p_WH = HeadInWorld(walk, start.robot(), start.support);
-  const double reach = 5.0;
-  const auto at = [&](std::uint32_t id, double distance) {
-    FilterState::NewFeature landmark;
-    landmark.id = id;
-    landmark.p_W = p_WH + Vector3d(distance, 0.0, 0.0);
-    landmark.position_covariance = Matrix3d::Identity();
-    return landmark;
-  };
-
-  const double near = reach + 0.5 * kBringInLookahead, far = reach + 1.5 * kBringInLookahead;
-  std::vector<FilterState::NewFeature> features = {at(1, reach + 0.2), at(2, near), at(3, far)};
-  FilterState state = start;
-  DeferredLandmarks deferred(features, state, walk, reach);
-  ASSERT_TRUE(features.empty());
-  EXPECT_EQ(deferred.BringIn(state, walk), 0u);  // none within reach: none comes
-  // The robot 0.3 m on: landmark 1 is within reach, 2 within the look-ahead, 3 beyond.
-  state.mean(0) = 0.3;  // the robot's x
-  EXPECT_EQ(deferred.BringIn(state, walk), 2u);
-  ASSERT_EQ(state.features.size(), 2u);
-  EXPECT_EQ(state.features[0].id, 1u);
-  EXPECT_EQ(state.features[1].id, 2u);
-  ASSERT_EQ(deferred.size(), 1u);
-  EXPECT_EQ(deferred.held().front().id, 3u);
-}
-
 TEST(DeferredLandmarks, ShortWalksGiveTheDenseFilter) {
   ExpectDeferringEqualsDense({.scenes = 12, .steps = 50, .landmarks = 40});
 }

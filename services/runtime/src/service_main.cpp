@@ -1,5 +1,7 @@
 #include "viewplan/services/service_main.hpp"
 
+#include <malloc.h>
+
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -20,6 +22,16 @@ std::atomic<int> g_signal{0};
 extern "C" void OnServiceSignal(int signal_number) {
   g_signal = signal_number;
   g_stop = true;
+}
+
+/// Real-time Linux practice for the heap: large blocks (a covariance of a large map is
+/// megabytes, copied as the filter grows, an estimate on the wire too) come from the heap,
+/// not from a fresh mmap each, and freed memory is kept, not trimmed: otherwise every such
+/// allocation faults its pages in again (a third of the live estimator's time on floor_1000
+/// at 100 Hz, docs/benchmarks.md). The process keeps its peak heap.
+void KeepHeapPagesMapped() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
 }
 
 }  // namespace
@@ -55,6 +67,7 @@ int RunServiceProcess(const std::string& name, const ProcessOptions& options) {
   }
   std::signal(SIGINT, OnServiceSignal);
   std::signal(SIGTERM, OnServiceSignal);
+  KeepHeapPagesMapped();
   try {
     std::unique_ptr<transport::Participant> participant =
         transport::CreateDdsParticipant({settings.domain, name, !settings.udp_only});

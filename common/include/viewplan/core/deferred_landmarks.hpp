@@ -27,13 +27,6 @@
 
 namespace viewplan::core {
 
-/// [m] How far beyond the reach BringIn takes landmarks in once one has come within it: in
-/// batches, so that the covariance grows (a copy of all of it, O(k²)) once every few metres
-/// walked rather than at every step. On floor_1000 at 100 Hz that growth at every step was
-/// most of the estimator's time (docs/benchmarks.md). Exact all the same: a landmark in the
-/// filter and not yet measured is at its prior, uncorrelated, whenever it came in.
-inline constexpr double kBringInLookahead = 2.0;
-
 class DeferredLandmarks {
  public:
   /// Holds nothing (every landmark is in the filter: a camera without max_range).
@@ -43,11 +36,10 @@ class DeferredLandmarks {
   DeferredLandmarks(std::vector<FilterState::NewFeature>& features, const FilterState& state,
                     const WalkConfig& walk, double reach);
 
-  /// Brings into `state`, at their priors, each held landmark that `observations` names and,
-  /// once one is within reach of its robot's head (ActiveFeatures' test), each within reach
-  /// plus kBringInLookahead, where a filter that had them from the start holds them (the
-  /// order of `features` at construction), so that the two compute alike. Returns how many
-  /// came in.
+  /// Brings into `state`, at their priors, each held landmark that `observations` names and
+  /// each within reach of its robot's head (ActiveFeatures' test), where a filter that had
+  /// them from the start holds them (the order of `features` at construction), so that the
+  /// two compute alike. Returns how many came in.
   std::size_t BringIn(FilterState& state, const WalkConfig& walk,
                       const std::vector<Observation>& observations = {});
 
