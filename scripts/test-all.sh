@@ -63,15 +63,16 @@ bash scripts/build.sh fastdds build/ci-fastdds "${ci_flags[@]}" \
   -DVIEWPLAN_TEST_DOMAIN_BASE=10 || exit 1
 step "build: Cyclone DDS"
 bash scripts/build.sh cyclonedds build/ci-cyclonedds "${ci_flags[@]}" \
-  -DVIEWPLAN_TEST_DOMAIN_BASE=30 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
+  -DVIEWPLAN_TEST_DOMAIN_BASE=20 -DVIEWPLAN_PEER_BUILD="$top/build/ci-fastdds" || exit 1
 echo "test-all: compiler cache after the two vendors' trees:"
 ccache --show-stats | grep -E "Hits|Misses" | sed 's/^/  /'
 step "build: ASan+UBSan"
 # -O1, the sanitizers' own advice: it compiles 29 % faster than -O2 under them; the
 # programs (services, tools and their tests) at -O0, the science and the transport still
-# at -O1: cmake/ViewplanGlueOptimization.cmake (issue 37). Its tests' domain ids are the
-# Fast DDS tree's (whose tests are over when these run): every tree's stay below 70, where
-# the ids that `viewplan run` leases begin (tests/CMakeLists.txt).
+# at -O1: cmake/ViewplanGlueOptimization.cmake (issue 37). The trees' tests run one tree
+# after the other, so their domain ids may overlap (Fast DDS and ASan 10-45, Cyclone with
+# the cross-vendor tests 20-61); every tree's stay below 70, where the ids that `viewplan
+# run` leases begin (tests/CMakeLists.txt fails the configure otherwise).
 bash scripts/build.sh cyclonedds build/ci-asan --for-labels "unit|dds|robustness" \
   "${ci_flags[@]}" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DVIEWPLAN_GLUE_O0=ON \
