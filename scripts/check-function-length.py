@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Fails if a function body outside tests/ is longer than the limit (issue 18: 80 lines).
+"""Fails if a function body is longer than the limit (issue 18: 80 lines; tests included
+since issue 43).
 
 A brace counter, not a parser: a '{' whose preceding text ends in ')' (with const,
 noexcept, override or a trailing return type after it) and that is not an if/for/while/
@@ -67,14 +68,14 @@ def main():
     limit = int(sys.argv[1]) if len(sys.argv) > 1 else 80
     files = subprocess.run(["git", "ls-files", "*.cpp", "*.hpp", "*.cc", "*.h"], check=True,
                            capture_output=True, text=True).stdout.split()
-    found = [(path, start, length) for path in files if not path.startswith("tests/")
+    found = [(path, start, length) for path in files
              for start, length in long_functions(path, limit)]
     for path, start, length in found:
         print(f"{path}:{start}: a function of {length} lines (limit {limit})")
     if found:
         print("split it into named steps (docs/architecture.md, STYLE.md)")
         return 1
-    print(f"function length ok: none over {limit} lines outside tests/")
+    print(f"function length ok: none over {limit} lines")
     return 0
 
 
