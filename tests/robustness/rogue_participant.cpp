@@ -226,7 +226,7 @@ class Rogue {
     if (huge) {
       Send(writer, estimate, [](msg::Estimate& e) {
         e.dimension = 300;
-        e.covariance.assign(300 * 300, 0.0);
+        e.covariance.assign(300 * 301 / 2, 0.0);  // a whole one, of that dimension
       });
     }
   }

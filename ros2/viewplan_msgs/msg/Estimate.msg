@@ -1,7 +1,8 @@
 # A filter's estimate at an instant (topics viewplan/estimate/<filter>).
 # The state is the support foot pose (x, y, theta) in the world followed by the features'
-# states; `covariance` is its full row-major joint covariance, which is what a planner
-# needs to predict the effect of a measurement.
+# states; `covariance` is its joint covariance, which is what a planner needs to predict
+# the effect of a measurement: the upper triangle, row by row (the filter keeps it exactly
+# symmetric), half the bytes of the whole matrix.
 # Generated from idl/viewplan_msgs/msg/Estimate.idl by tools/ros2/idl_to_msg.py.
 
 uint8 FILTER_COUPLED=0

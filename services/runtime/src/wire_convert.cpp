@@ -11,6 +11,12 @@ namespace viewplan::services {
 
 namespace {
 
+/// The entries of an n x n symmetric matrix's upper triangle, the estimate's covariance.
+std::size_t PackedSize(int n) {
+  const auto size = static_cast<std::size_t>(n);
+  return size * (size + 1) / 2;
+}
+
 std::uint8_t FootCode(core::Foot foot) {
   return foot == core::Foot::kLeft ? msg::Tick_Constants::LEFT_FOOT
                                    : msg::Tick_Constants::RIGHT_FOOT;
@@ -161,11 +167,12 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
   }
   const int n = state.dimension();
   estimate.dimension = static_cast<std::uint32_t>(n);
-  estimate.covariance.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  // The upper triangle, row by row: the filter's covariance is exactly symmetric.
+  estimate.covariance.clear();
+  estimate.covariance.reserve(PackedSize(n));
   for (int row = 0; row < n; ++row) {
-    for (int column = 0; column < n; ++column) {
-      estimate.covariance[static_cast<std::size_t>(row * n + column)] =
-          state.covariance(row, column);
+    for (int column = row; column < n; ++column) {
+      estimate.covariance.push_back(state.covariance(row, column));
     }
   }
   return estimate;
@@ -225,8 +232,7 @@ core::FilterState FromEstimate(const msg::Estimate& estimate) {
                                 " is unknown");
   }
   const int n = static_cast<int>(estimate.dimension);
-  if (n < 0 || n > 3000 ||
-      estimate.covariance.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n)) {
+  if (n < 0 || n > 3000 || estimate.covariance.size() != PackedSize(n)) {
     throw std::invalid_argument("estimate of dimension " + std::to_string(estimate.dimension) +
                                 " carries " + std::to_string(estimate.covariance.size()) +
                                 " covariance entries");
@@ -272,12 +278,15 @@ core::FilterState FromEstimate(const msg::Estimate& estimate) {
                                 " of its " + std::to_string(n) + " state entries");
   }
   state.covariance.resize(n, n);
+  std::size_t entry = 0;
   for (int row = 0; row < n; ++row) {
-    for (int column = 0; column < n; ++column) {
-      state.covariance(row, column) =
-          estimate.covariance[static_cast<std::size_t>(row * n + column)];
+    for (int column = row; column < n; ++column) {
+      state.covariance(row, column) = state.covariance(column, row) = estimate.covariance[entry++];
     }
   }
+  // The one block the filter does not keep exactly symmetric is the robot's (a prediction's
+  // F P F^T + G Q G^T, to the last bit): robot_covariance carries it whole.
+  if (has_robot) state.covariance.topLeftCorner<3, 3>() = RobotOf(estimate).covariance;
   return state;
 }
 
