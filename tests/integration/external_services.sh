@@ -6,7 +6,6 @@
 #   external_services.sh VIEWPLAN SCENARIO DOMAIN
 set -euo pipefail
 viewplan=$1 scenario=$2 domain=$3
-bin=$(dirname "$viewplan")
 work=$(mktemp -d)
 pids=()
 trap 'kill "${pids[@]}" 2>/dev/null || true; rm -rf "$work"' EXIT
@@ -20,15 +19,10 @@ start() {  # start NAME EXECUTABLE ARGS...
   "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-# The run's services as `viewplan services` lists them (NAME EXECUTABLE ARGS... a line).
-mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
-[ "${#services[@]}" -eq 7 ] || { echo "FAIL: viewplan services listed ${#services[@]}"; exit 1; }
-for line in "${services[@]}"; do
-  read -r name executable arguments <<<"$line"
-  out=(); [ "$name" = recorder ] && out=(--out "$work/external")
-  # shellcheck disable=SC2086  # the arguments are words without spaces
-  start "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
-done
+# shellcheck source=../support/run_services.sh
+. "$(dirname "$0")/../support/run_services.sh"
+run_services "$viewplan" "$scenario" S3 "$work/external" start
+[ "${#pids[@]}" -eq 7 ] || { echo "FAIL: viewplan services listed ${#pids[@]}"; exit 1; }
 "$viewplan" run --external-services "${common[@]}" --out "$work/external" --no-figures --quiet \
   >/dev/null
 for pid in "${pids[@]}"; do

@@ -14,14 +14,15 @@
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3 tag=$4  # tag: keeps the namespaces of parallel runs apart
 mode=${5:-cut}
-bin=$(dirname "$viewplan")
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
-# A namespace for the supervisor and each of the run's services (`viewplan services`).
-mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
+# shellcheck source=../support/run_services.sh
+. "$here/../support/run_services.sh"
+# A namespace for the supervisor and each of the run's services.
 names=(supervisor)
-for line in "${services[@]}"; do read -r name _ <<<"$line"; names+=("${name//\//-}"); done
-[ "${#names[@]}" -gt 1 ] || { echo "FAIL: viewplan services listed none"; exit 1; }
+add_name() { names+=("$1"); }
+run_services "$viewplan" "$scenario" S3 "$work/out" add_name ||
+  { echo "FAIL: viewplan services listed none"; exit 1; }
 hub="vp$tag-hub"
 pids=()
 # shellcheck source=stop_processes.sh
@@ -74,12 +75,7 @@ start() {  # NAME EXECUTABLE ARGS...
   ip netns exec "vp$tag-$name" "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-for line in "${services[@]}"; do
-  read -r name executable arguments <<<"$line"
-  out=(); [ "$name" = recorder ] && out=(--out "$work/out")
-  # shellcheck disable=SC2086  # the arguments are words without spaces
-  start "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
-done
+run_services "$viewplan" "$scenario" S3 "$work/out" start
 ip netns exec "vp$tag-supervisor" "$viewplan" run --external-services "${common[@]}" \
   --out "$work/out" --no-figures >"$work/supervisor.out" 2>&1 &
 supervisor=$!

@@ -10,7 +10,6 @@
 #   two_hosts.sh VIEWPLAN SCENARIO DOMAIN TAG cyclonedds|fastdds
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3 tag=$4 vendor=$5  # tag: keeps parallel runs' names apart
-bin=$(dirname "$viewplan")
 dds=$(cd "$(dirname "$0")/../../deploy/dds" && pwd)
 work=$(mktemp -d)
 a="vp$tag-host-a" b="vp$tag-host-b" router="vp$tag-router"
@@ -78,17 +77,15 @@ start() {  # HOST NAME EXECUTABLE ARGS...
   ip netns exec "$host" "$@" "${common[@]}" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
-# The run's services (`viewplan services`): the world, estimator and recorder on host A,
-# the cameras and planners on host B.
-mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
-[ "${#services[@]}" -gt 0 ] || fail "viewplan services listed none"
-for line in "${services[@]}"; do
-  read -r name executable arguments <<<"$line"
-  host=$b out=()
-  case $name in world | estimator) host=$a ;; recorder) host=$a out=(--out "$work/out") ;; esac
-  # shellcheck disable=SC2086  # the arguments are words without spaces
-  start "$host" "${name//\//-}" "$bin/$executable" $arguments "${out[@]}"
-done
+# The run's services: the world, estimator and recorder on host A, the cameras and
+# planners on host B.
+start_on_its_host() {  # NAME EXECUTABLE ARGS...
+  case $1 in world | estimator | recorder) start "$a" "$@" ;; *) start "$b" "$@" ;; esac
+}
+# shellcheck source=../support/run_services.sh
+. "$(dirname "$0")/../support/run_services.sh"
+run_services "$viewplan" "$scenario" S3 "$work/out" start_on_its_host ||
+  fail "viewplan services listed none"
 ip netns exec "$a" "$viewplan" run --external-services "${common[@]}" --out "$work/out" \
   --no-figures >"$work/supervisor.out" 2>&1
 code=$?

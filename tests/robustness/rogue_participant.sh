@@ -19,23 +19,18 @@ run=S3-seed1
 # The services first (started here, as the compose stack's containers are), then the
 # rogue; the run only once the rogue reaches every service's readers, so that each of them
 # gets its samples whatever the host's load (a lockstep run takes about a second).
-bin=$(dirname "$viewplan")
 logs="$work/services"
 mkdir -p "$logs"
 common=(--scenario "$scenario" --strategy S3 --domain "$domain")
 start() {  # NAME EXECUTABLE ARGS...
   local name=$1; shift
-  "$@" "${common[@]}" >"$logs/${name//\//-}.log" 2>&1 &
+  "$@" "${common[@]}" >"$logs/$name.log" 2>&1 &
   pids+=($!)
 }
-mapfile -t services < <("$viewplan" services --scenario "$scenario" --strategy S3)
-[ "${#services[@]}" -gt 0 ] || { echo "FAIL: viewplan services listed none"; exit 1; }
-for line in "${services[@]}"; do
-  read -r name executable arguments <<<"$line"
-  out=(); [ "$name" = recorder ] && out=(--out "$work/dds")
-  # shellcheck disable=SC2086  # the arguments are words without spaces
-  start "$name" "$bin/$executable" $arguments "${out[@]}"
-done
+# shellcheck source=../support/run_services.sh
+. "$(dirname "$0")/../support/run_services.sh"
+run_services "$viewplan" "$scenario" S3 "$work/dds" start ||
+  { echo "FAIL: viewplan services listed none"; exit 1; }
 "$rogue" --domain "$domain" --scenario "$scenario" --rate 50 --duration 300 >"$work/rogue.log" 2>&1 &
 rogue_pid=$!
 for _ in $(seq 600); do grep -q "reaches every reader" "$work/rogue.log" && break; sleep 0.1; done
