@@ -208,13 +208,11 @@ bool RecorderService::Lost(std::uint32_t instant, Slot slot) const {
 }
 
 bool RecorderService::EstimateNotComing(std::uint32_t instant) const {
-  return Lost(
-             instant, [](const InstantInputs& in) -> const auto& { return in.truth; }) ||
-         Lost(
-             instant, [](const InstantInputs& in) -> const auto& { return in.localization; }) ||
-         (Decoupled(settings_.strategy) &&
-          Lost(
-              instant, [](const InstantInputs& in) -> const auto& { return in.tracker; }));
+  const auto truth = [](const InstantInputs& in) -> const auto& { return in.truth; };
+  const auto localization = [](const InstantInputs& in) -> const auto& { return in.localization; };
+  const auto tracker = [](const InstantInputs& in) -> const auto& { return in.tracker; };
+  return Lost(instant, truth) || Lost(instant, localization) ||
+         (Decoupled(settings_.strategy) && Lost(instant, tracker));
 }
 
 bool RecorderService::ViewsHereOrLost(std::uint32_t instant, const InstantInputs& in) const {

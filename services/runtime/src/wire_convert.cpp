@@ -167,7 +167,8 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
   }
   const int n = state.dimension();
   estimate.dimension = static_cast<std::uint32_t>(n);
-  // The upper triangle, row by row: the filter's covariance is exactly symmetric.
+  // The upper triangle, row by row: the filter keeps its covariance exactly symmetric but
+  // for the robot's block, which robot_covariance carries whole (FromEstimate).
   estimate.covariance.clear();
   estimate.covariance.reserve(PackedSize(n));
   for (int row = 0; row < n; ++row) {
