@@ -17,8 +17,10 @@ double ReachOf(const PerCamera<StereoIntrinsics>& cameras) {
   return reach;
 }
 
-double LocalizationPlanningReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy) {
-  if (TraitsOf(strategy).planning == Planning::kPerCamera) return ReachOf(cameras[kWideCamera]);
+double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy) {
+  if (TraitsOf(strategy).landmark_cameras == LandmarkCameras::kWideOnly) {
+    return ReachOf(cameras[kWideCamera]);
+  }
   return ReachOf(cameras);
 }
 

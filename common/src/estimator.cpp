@@ -132,7 +132,9 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferr
     (tracker_ ? to_tracker : to_localization).push_back(moving);
   }
   if (deferral == LandmarkDeferral::kOutOfReach) {
-    deferred_ = DeferredLandmarks(to_localization, localization_, scenario.walk, ReachOf(cameras_));
+    // Beyond the reach of the cameras whose landmarks it takes, a landmark stays at its prior.
+    deferred_ = DeferredLandmarks(to_localization, localization_, scenario.walk,
+                                  LocalizationReach(cameras_, strategy));
   }
   localization_.AddFeatures(to_localization);
   if (tracker_) tracker_->AddFeatures(to_tracker);

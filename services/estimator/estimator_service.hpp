@@ -61,7 +61,7 @@ class EstimatorService final : public Service {
   SampleChecks checks_;  // of every sample it takes in
   core::Estimator estimator_;
   /// What the localization (or coupled) estimate carries the covariance of: the active block
-  /// of what its planner plans (core::LocalizationPlanningReach).
+  /// of what its planner plans (core::LocalizationReach).
   double reach_;
   std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;

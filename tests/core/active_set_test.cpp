@@ -28,14 +28,14 @@ TEST(ActiveSet, TheLocalizationEstimateKeepsWhatItsPlannerCanMeasure) {
   // S3's sl planner points the wide camera only: its estimate needs no landmark beyond the
   // wide camera's reach. The coordinator (S1/S2) and S4's bids plan both cameras.
   PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(PaperDynamicScenario());
-  EXPECT_TRUE(std::isinf(LocalizationPlanningReach(cameras, Strategy::kS3)));
+  EXPECT_TRUE(std::isinf(LocalizationReach(cameras, Strategy::kS3)));
   cameras[kWideCamera].max_range = 4.9;
   cameras[kTeleCamera].max_range = 15.4;
   const double wide = 4.9 + cameras[kWideCamera].mount_offset.norm() + kActiveSetMargin;
   EXPECT_DOUBLE_EQ(ReachOf(cameras[kWideCamera]), wide);
-  EXPECT_DOUBLE_EQ(LocalizationPlanningReach(cameras, Strategy::kS3), wide);
+  EXPECT_DOUBLE_EQ(LocalizationReach(cameras, Strategy::kS3), wide);
   for (const Strategy both : {Strategy::kS1, Strategy::kS2, Strategy::kS4}) {
-    EXPECT_DOUBLE_EQ(LocalizationPlanningReach(cameras, both), ReachOf(cameras));
+    EXPECT_DOUBLE_EQ(LocalizationReach(cameras, both), ReachOf(cameras));
   }
   EXPECT_GT(ReachOf(cameras), wide);
 }

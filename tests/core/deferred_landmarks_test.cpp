@@ -182,7 +182,7 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
   Estimator dense(scenario, strategy, LandmarkDeferral::kNone);
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const std::size_t restart_at = world.schedule().size() / 2;
-  const double reach = ReachOf(cameras);
+  const double reach = LocalizationReach(cameras, strategy);  // what its planners plan over
   *most_held = std::max(*most_held, lazy.deferred().size());
   for (const Instant& instant : world.schedule()) {
     world.Advance();
@@ -238,6 +238,26 @@ void ExpectDeferringEqualsDense(const Comparison& how) {
 
 TEST(DeferredLandmarks, ShortWalksGiveTheDenseFilter) {
   ExpectDeferringEqualsDense({.scenes = 12, .steps = 50, .landmarks = 40});
+}
+
+// S3's localization filter takes the wide camera's landmarks only (the tele gives it
+// static objects), so a landmark only the tele could reach stays at its prior there; S1's
+// joint state takes both cameras' and brings it in.
+TEST(DeferredLandmarks, S3HoldsWhatOnlyTheTeleCouldReach) {
+  Scenario scenario = PaperDynamicScenario();
+  scenario.cameras[kWideCamera].max_range = 2.0;
+  scenario.cameras[kTeleCamera].max_range = 6.0;
+  const Estimator unlimited(PaperDynamicScenario(), Strategy::kS1);
+  const Vector3d p_WH = HeadInWorld(scenario.walk, unlimited.localization().robot(),
+                                    unlimited.localization().support);
+  scenario.features = {
+      {1, FeatureKind::kLandmark, p_WH + Vector3d(5.0, 0.0, 0.0), Vector3d::Zero()}};
+  const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
+  ASSERT_GT(5.0, ReachOf(cameras[kWideCamera]));
+  ASSERT_LT(5.0, ReachOf(cameras));
+  EXPECT_EQ(Estimator(scenario, Strategy::kS3).deferred().size(), 1U);
+  EXPECT_EQ(Estimator(scenario, Strategy::kS1).deferred().size(), 0U);
+  EXPECT_EQ(Estimator(scenario, Strategy::kS4).deferred().size(), 0U);
 }
 
 // Issue 38's bar: 200 random scenes of 2 000 instants each (ctest label statistical), each

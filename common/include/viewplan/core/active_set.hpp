@@ -31,12 +31,16 @@ double ReachOf(const StereoIntrinsics& camera);
 /// their ReachOf).
 double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
 
-/// The reach of what the localization (or coupled) filter's planner plans: S3's sl planner
-/// points the wide camera only, so the wide camera's; S1/S2's coordinator and S4's bids
-/// plan every camera, so all of theirs. The estimate on the wire carries the active block
-/// of this reach: a landmark no camera of the planner can measure changes none of its
-/// gains (its rows of the update are those of a feature not seen).
-double LocalizationPlanningReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy);
+/// How far from the head the localization (or coupled) filter may take a landmark's
+/// measurement at the next instant: the reach of the cameras whose landmarks it takes
+/// (StrategyTraits::landmark_cameras). In S3 that is the wide camera's (the tele gives it
+/// static objects only), which is also the one camera its sl planner points; S1/S2's
+/// coordinator and S4 take and plan every camera. So this one reach bounds both what the
+/// estimator takes in (DeferredLandmarks: a landmark beyond it stays at its prior) and what
+/// the estimate on the wire carries the covariance of: a landmark no camera of the planner
+/// can measure changes none of its gains (its rows of the update are those of a feature not
+/// seen).
+double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy);
 
 /// Whether a landmark at `p_W` is within `reach` of the head at `p_WH`: the one test of
 /// the active set and of the landmarks held out of the filter (deferred_landmarks.hpp).

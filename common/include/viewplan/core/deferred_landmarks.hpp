@@ -1,7 +1,8 @@
-// Landmarks held out of the localization filter until some camera could reach them (issue
-// 38, item 2: the first half of Guivant & Nebot's compressed EKF). Every landmark enters
-// the filter with its prior, uncorrelated with the rest. Until a camera measures it, the
-// dense filter leaves it exactly so: its rows of P H^T are zero, so its gain is zero, so
+// Landmarks held out of the localization filter until a camera whose landmarks it takes
+// could reach them (issue 38, item 2: the first half of Guivant & Nebot's compressed EKF;
+// LocalizationReach: in S3 the wide camera's, since the tele gives it static objects only). Every
+// landmark enters the filter with its prior, uncorrelated with the rest. Until a camera measures
+// it, the dense filter leaves it exactly so: its rows of P H^T are zero, so its gain is zero, so
 // neither its mean, its covariance nor its cross-covariances ever change (ekf.cpp's
 // Correct adds W W^T with those rows of W zero; a prediction moves only the robot and the
 // objects). Holding it outside and bringing it in at its prior when it first comes within
@@ -31,7 +32,7 @@ class DeferredLandmarks {
  public:
   /// Holds nothing (every landmark is in the filter: a camera without max_range).
   DeferredLandmarks() = default;
-  /// Holds each landmark of `features` farther than `reach` (ReachOf) from the head of
+  /// Holds each landmark of `features` farther than `reach` (LocalizationReach) from the head of
   /// `state`'s robot, and leaves the others (and every object) in `features`, in order.
   DeferredLandmarks(std::vector<FilterState::NewFeature>& features, const FilterState& state,
                     const WalkConfig& walk, double reach);

@@ -29,8 +29,9 @@ FilterState JoinTrackers(const std::vector<FilterState>& trackers);
 /// std::invalid_argument when `joined` does not hold it.
 FilterState TrackerOf(const FilterState& joined, std::uint32_t object);
 
-/// Whether the localization filter holds out the landmarks no camera can reach yet
-/// (deferred_landmarks.hpp): exact either way; kNone is the dense reference.
+/// Whether the localization filter holds out the landmarks that no camera whose landmarks
+/// it takes (LocalizationReach) can reach yet (deferred_landmarks.hpp): exact either way; kNone is
+/// the dense reference.
 enum class LandmarkDeferral { kOutOfReach, kNone };
 
 class Estimator {
@@ -56,7 +57,8 @@ class Estimator {
   /// The state with the robot: the joint state (coupled) or the localization filter. It
   /// lacks the landmarks deferred() holds, which are exactly at their priors.
   const FilterState& localization() const { return localization_; }
-  /// The landmarks no camera has reached yet, held out of localization().
+  /// The landmarks no camera whose landmarks it takes has reached yet, held out of
+  /// localization().
   const DeferredLandmarks& deferred() const { return deferred_; }
   /// S3's object tracker (S3 only).
   const FilterState* tracker() const { return tracker_ ? &*tracker_ : nullptr; }

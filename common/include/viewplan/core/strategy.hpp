@@ -33,11 +33,18 @@ enum class Planning {
   kAssigned,   ///< a bid per task (sl and one per object), the cameras assigned to tasks
 };
 
+/// Which cameras' landmark measurements the localization (or coupled) filter takes.
+enum class LandmarkCameras {
+  kEvery,     ///< every camera's
+  kWideOnly,  ///< the wide camera's; the tele gives it static objects only (DESIGN.md §7)
+};
+
 struct StrategyTraits {
   Strategy strategy;
   const char* name;  ///< "S1" .. "S4"
   ObjectFilters object_filters;
   Planning planning;
+  LandmarkCameras landmark_cameras;
   /// The cameras turn as one (S1): one pan/tilt range and slew limit for both.
   bool rigid_cameras;
   /// Takes any number of cameras; the others take the paper's two (wide and tele).
@@ -50,10 +57,14 @@ struct StrategyTraits {
 };
 
 inline constexpr std::array<StrategyTraits, 4> kStrategies{{
-    {Strategy::kS1, "S1", ObjectFilters::kJointState, Planning::kCoupled, true, false, true},
-    {Strategy::kS2, "S2", ObjectFilters::kJointState, Planning::kCoupled, false, false, true},
-    {Strategy::kS3, "S3", ObjectFilters::kOneTracker, Planning::kPerCamera, false, false, true},
-    {Strategy::kS4, "S4", ObjectFilters::kOnePerObject, Planning::kAssigned, false, true, false},
+    {Strategy::kS1, "S1", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
+     true, false, true},
+    {Strategy::kS2, "S2", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
+     false, false, true},
+    {Strategy::kS3, "S3", ObjectFilters::kOneTracker, Planning::kPerCamera,
+     LandmarkCameras::kWideOnly, false, false, true},
+    {Strategy::kS4, "S4", ObjectFilters::kOnePerObject, Planning::kAssigned,
+     LandmarkCameras::kEvery, false, true, false},
 }};
 
 /// The row of `strategy`.

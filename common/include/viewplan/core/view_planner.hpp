@@ -73,7 +73,7 @@ class ViewPlanner {
   Scenario scenario_;
   Strategy strategy_;
   PerCamera<StereoIntrinsics> cameras_;
-  /// LocalizationPlanningReach: the sl planner and the coordinator plan over the active
+  /// LocalizationReach: the sl planner and the coordinator plan over the active
   /// block of this reach (active_set.hpp)
   double localization_reach_;
   NearestObjectSelector selector_;
