@@ -22,7 +22,24 @@ using MapReader = YamlMapReader<ScenarioError>;
 
 constexpr double kLarge = 1e6;
 
-void ReadWalk(MapReader& reader, WalkConfig& walk) {
+// walk.route: [{steps: N, turn_deg: A}, ...], each leg N steps, its last turning A degrees.
+std::vector<RouteLeg> ReadRoute(MapReader& walk, const std::string& source) {
+  const YAML::Node list = walk.Child("route");
+  if (!list.IsSequence()) walk.Fail(walk.Path("route"), list, "must be a list");
+  std::vector<RouteLeg> route;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader reader(list[i], walk.Path("route") + "[" + std::to_string(i) + "]", source);
+    reader.Require("steps");
+    RouteLeg leg;
+    leg.steps = reader.Integer("steps", 1, 1, 100000);
+    leg.turn = Radians(reader.Number("turn_deg", 0.0, -180.0, 180.0));
+    reader.RejectUnknownKeys();
+    route.push_back(leg);
+  }
+  return route;
+}
+
+void ReadWalk(MapReader& reader, WalkConfig& walk, const std::string& source) {
   walk.steps = reader.Integer("steps", walk.steps, 1, 100000);
   walk.step_length = reader.Number("step_length", walk.step_length, 0.0, 10.0);
   walk.foot_separation = reader.Number("foot_separation", walk.foot_separation, 0.0, 10.0);
@@ -38,6 +55,7 @@ void ReadWalk(MapReader& reader, WalkConfig& walk) {
   walk.step_sigma_theta = Radians(reader.Number(
       "step_sigma_theta_deg", walk.step_sigma_theta * 180.0 / std::numbers::pi, 0.0, 180.0));
   walk.head_height = reader.Number("head_height", walk.head_height, 0.0, 100.0, false);
+  if (reader.Has("route")) walk.route = ReadRoute(reader, source);
   reader.RejectUnknownKeys();
 }
 
@@ -266,7 +284,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   }
   if (top.Has("walk")) {
     MapReader walk(top.Child("walk"), "walk", source);
-    ReadWalk(walk, scenario.walk);
+    ReadWalk(walk, scenario.walk, source);
   }
   if (top.Has("cameras")) {
     MapReader cameras(top.Child("cameras"), "cameras", source);

@@ -17,7 +17,7 @@ std::vector<Instant> Schedule(const WalkConfig& config) {
     instant.phase = (index + 1) % per_step;
     instant.foot_change = instant.phase == 0;
     if (instant.foot_change) {
-      instant.control = NominalStep(config, support);
+      instant.control = NominalStep(config, support, TurnOfStep(config, instant.step));
       support = OtherFoot(support);
     }
     instant.support = support;
@@ -26,10 +26,23 @@ std::vector<Instant> Schedule(const WalkConfig& config) {
   return instants;
 }
 
-Pose2 NominalStep(const WalkConfig& config, Foot from) {
+Pose2 NominalStep(const WalkConfig& config, Foot from, double turn) {
   // From the right foot the left one lands to the left (+y), and the other way round.
   const double lateral = from == Foot::kRight ? config.foot_separation : -config.foot_separation;
-  return {config.step_length, lateral, 0.0};
+  return {config.step_length, lateral, turn};
+}
+
+double TurnOfStep(const WalkConfig& config, int step) {
+  int lap = 0;
+  for (const RouteLeg& leg : config.route) lap += leg.steps;
+  if (lap == 0 || step < 1) return 0.0;
+  int within = (step - 1) % lap;  // 0 .. lap - 1
+  for (const RouteLeg& leg : config.route) {
+    if (within == leg.steps - 1) return leg.turn;
+    within -= leg.steps;
+    if (within < 0) return 0.0;
+  }
+  return 0.0;
 }
 
 Vector3d HeadInFoot(const WalkConfig& config, Foot support) {

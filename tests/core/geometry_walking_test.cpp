@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "numeric.hpp"
@@ -98,6 +99,41 @@ TEST(Walking, TheSameSeedGivesTheSameWalkAndAnotherSeedAnother) {
   EXPECT_EQ(final_foot(7).x, final_foot(7).x);
   EXPECT_EQ(final_foot(7).theta, final_foot(7).theta);
   EXPECT_NE(final_foot(7).x, final_foot(8).x);
+}
+
+// A route of four legs with a left turn at each corner (issue 38's corridor loops): the
+// feet go round a rectangle and back to the start, lap after lap, while a walk without a
+// route goes straight (the paper's).
+TEST(Walking, ARouteTurnsAtTheEndOfEachLegAndClosesItsLoop) {
+  WalkConfig walk;
+  walk.step_sigma_xy = 0.0;
+  walk.step_sigma_theta = 0.0;
+  const double quarter = std::numbers::pi / 2.0;
+  walk.route = {{10, quarter}, {4, quarter}, {10, quarter}, {4, quarter}};
+  EXPECT_EQ(TurnOfStep(walk, 1), 0.0);
+  EXPECT_EQ(TurnOfStep(walk, 10), quarter);
+  EXPECT_EQ(TurnOfStep(walk, 11), 0.0);
+  EXPECT_EQ(TurnOfStep(walk, 14), quarter);
+  EXPECT_EQ(TurnOfStep(walk, 28), quarter);
+  EXPECT_EQ(TurnOfStep(walk, 38), quarter);  // the second lap's first corner
+  walk.steps = 2 * 28 + 1;                   // two laps: an even number of foot changes
+  TrueWalk truth(walk);
+  std::mt19937_64 rng(3);
+  int turns = 0;
+  for (const Instant& instant : Schedule(walk)) {
+    truth.Advance(instant, rng);
+    if (instant.foot_change && instant.control.theta != 0.0) ++turns;
+    if (instant.foot_change && instant.step == 10) {  // the first corner: 10 steps ahead
+      EXPECT_NEAR(truth.support_foot().x, 10 * 0.30, 1e-12);
+      EXPECT_NEAR(truth.support_foot().theta, quarter, 1e-12);
+    }
+  }
+  EXPECT_EQ(turns, 8);
+  EXPECT_NEAR(truth.support_foot().x, walk.start_foot.x, 1e-9);  // back at the start
+  EXPECT_NEAR(truth.support_foot().y, walk.start_foot.y, 1e-9);
+  EXPECT_NEAR(std::abs(truth.support_foot().theta), 0.0, 1e-9);
+  walk.route.clear();
+  EXPECT_EQ(TurnOfStep(walk, 10), 0.0);
 }
 
 }  // namespace

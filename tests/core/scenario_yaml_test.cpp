@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "viewplan/core/scenario_yaml.hpp"
@@ -86,12 +87,24 @@ std::string ErrorFor(const std::string& text) {
 // Binary garbage with NUL bytes in it (sizeof, not strlen, gives its length).
 constexpr char kGarbage[] = "\x00\x01\xff\xfe garbage";
 
+/// A scenario text and the parts its error must name.
+struct ErrorCase {
+  std::string text;
+  std::vector<std::string> expected;
+};
+
+void ExpectErrors(const std::vector<ErrorCase>& cases) {
+  for (const ErrorCase& test : cases) {
+    const std::string error = ErrorFor(test.text);
+    ASSERT_FALSE(error.empty()) << "accepted: " << test.text;
+    for (const std::string& part : test.expected) {
+      EXPECT_NE(error.find(part), std::string::npos) << "'" << part << "' not in: " << error;
+    }
+  }
+}
+
 TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
-  struct Case {
-    std::string text;
-    std::vector<std::string> expected;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<ErrorCase> cases = {
       {"planner: {object_weighting: nearest}\n", {"planner.object_weighting", "'nearest'"}},
       {"planner: {weight_distance: 0}\n", {"planner.weight_distance", "'0'"}},
       {"planner: {camera_assignment: hungarian}\n", {"planner.camera_assignment", "'hungarian'"}},
@@ -155,13 +168,17 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
       {std::string(kGarbage, sizeof kGarbage - 1), {"bad.yaml"}},
       {"- just\n- a list\n", {"the document", "must be a mapping"}},
   };
-  for (const Case& test : cases) {
-    const std::string error = ErrorFor(test.text);
-    ASSERT_FALSE(error.empty()) << "accepted: " << test.text;
-    for (const std::string& part : test.expected) {
-      EXPECT_NE(error.find(part), std::string::npos) << "'" << part << "' not in: " << error;
-    }
-  }
+  ExpectErrors(cases);
+}
+
+TEST(ScenarioYaml, RouteErrorsNameTheLegAndTheKey) {
+  ExpectErrors({
+      {"walk: {route: {steps: 3}}\n", {"walk.route", "must be a list"}},
+      {"walk: {route: [{turn_deg: 90}]}\n", {"walk.route[0].steps", "required"}},
+      {"walk: {route: [{steps: 0, turn_deg: 90}]}\n", {"walk.route[0].steps", "'0'"}},
+      {"walk: {route: [{steps: 4, turn_deg: 270}]}\n", {"walk.route[0].turn_deg", "'270'"}},
+      {"walk: {route: [{steps: 4, turn: 90}]}\n", {"walk.route[0].turn", "unknown key"}},
+  });
 }
 
 TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
@@ -178,6 +195,18 @@ TEST(ScenarioYaml, LeftOutKeysTakeTheDocumentedDefaults) {
   EXPECT_EQ(minimal.cameras[kWideCamera].model, CameraModel::kGeometric);
   EXPECT_EQ(minimal.cameras[kTeleCamera].model, CameraModel::kGeometric);
   EXPECT_FALSE(minimal.cameras[kWideCamera].max_range.has_value());  // every distance
+}
+
+TEST(ScenarioYaml, AWalkTakesItsRoute) {
+  const Scenario loop = ParseScenario(
+      "walk: {route: [{steps: 134, turn_deg: 90}, {steps: 75, turn_deg: -45}, {steps: 2}]}\n"
+      "landmarks: [{id: 7, position: [1, 2, 0.5]}]\n",
+      "loop.yaml");
+  ASSERT_EQ(loop.walk.route.size(), 3U);
+  EXPECT_EQ(loop.walk.route[1].steps, 75);
+  EXPECT_NEAR(loop.walk.route[1].turn, -std::numbers::pi / 4.0, 1e-15);
+  EXPECT_EQ(loop.walk.route[2].turn, 0.0);
+  EXPECT_TRUE(ParseScenario("name: straight\n", "straight.yaml").walk.route.empty());
 }
 
 TEST(ScenarioYaml, ACameraTakesItsRange) {

@@ -13,6 +13,13 @@ enum class Foot { kLeft, kRight };
 
 inline Foot OtherFoot(Foot foot) { return foot == Foot::kLeft ? Foot::kRight : Foot::kLeft; }
 
+/// One leg of a route: `steps` steps straight ahead, the last of which also turns the
+/// heading by `turn` (issue 38's corridor loops; the paper walks straight).
+struct RouteLeg {
+  int steps = 1;
+  double turn = 0.0;  ///< [rad], to the left positive
+};
+
 /// The walk. Defaults are the paper's values; the ones marked "assumption" fill its gaps
 /// (DESIGN.md §2, docs/model.md).
 struct WalkConfig {
@@ -35,6 +42,9 @@ struct WalkConfig {
   double step_sigma_theta = 0.030229989403903633;  // sqrt(3) deg
   /// Height of the camera head above the support foot [m] (assumption).
   double head_height = 1.5;
+  /// The legs walked in order, again from the first after the last, so that a walk of any
+  /// length stays on a closed route; empty: straight ahead (the paper's).
+  std::vector<RouteLeg> route;
 };
 
 /// One measurement instant.
@@ -52,8 +62,12 @@ struct Instant {
 std::vector<Instant> Schedule(const WalkConfig& config);
 
 /// The nominal step from support foot `from` to the other foot, in `from`'s frame: the
-/// control u of eq. (5).
-Pose2 NominalStep(const WalkConfig& config, Foot from);
+/// control u of eq. (5), turning the heading by `turn` [rad].
+Pose2 NominalStep(const WalkConfig& config, Foot from, double turn = 0.0);
+
+/// The turn of the walk's `step`-th step (1 for the first foot change): the route's leg's
+/// turn on its last step, else 0.
+double TurnOfStep(const WalkConfig& config, int step);
 
 /// The camera head's position in the support foot's frame: above the body centre line,
 /// half the foot separation towards the other foot (assumption).
