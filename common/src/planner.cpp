@@ -210,8 +210,13 @@ Scores EveryVisibleSet(const PlanItems& items, const GridGeometry& geometry, con
 
 namespace {
 
-constexpr int kRootSide = 16;    // cells per side of the first rectangles
-constexpr int kScoredCells = 4;  // rectangles this small are scored cell by cell
+// The search's shape, not its result: any sizes give the same direction and gain (every
+// direction that could tie is scored either way). Rectangles of up to 64 cells scored cell
+// by cell (the distinct visible sets of neighbouring cells are few, and a bound costs an
+// update of the cone's larger set) took the S3 planners 1.03-2.2x less time than 4 over the
+// paper's scenes, plaza_4_people, floor_1000 and corridor_256 (docs/benchmarks.md, issue 38).
+constexpr int kRootSide = 16;     // cells per side of the first rectangles
+constexpr int kScoredCells = 64;  // rectangles this small are scored cell by cell
 
 /// Below this bound no direction can be within the tie tolerance of `best` (with room for
 /// the rounding of two different computations of nearly equal gains).

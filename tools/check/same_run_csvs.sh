@@ -9,7 +9,9 @@
 # e.g. with a worktree of the commit before: git worktree add /tmp/old HEAD~1 &&
 # cmake -S /tmp/old -B /tmp/old/build -G Ninja && cmake --build /tmp/old/build --target viewplan
 # then tools/check/same_run_csvs.sh /tmp/old/build/bin build/cyclonedds/bin
-# Exit 0 if all are identical, 1 if any differs (with the largest relative difference).
+# Exit 0 if all are identical, 1 if any differs (with the largest relative difference and
+# the columns that differ: a change to the planner's search alone changes planner_updates,
+# the count of its covariance updates, and nothing else).
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: tools/check/same_run_csvs.sh OLD_BIN_DIR NEW_BIN_DIR [WORK_DIR]" >&2; exit 2; }
 old=$1 new=$2 work=${3:-$(mktemp -d)}
@@ -38,7 +40,7 @@ fi
 python3 - "$work/old" "$work/new" <<'PY'
 import csv, os, sys
 old, new = sys.argv[1], sys.argv[2]
-worst, where, differing = 0.0, "", 0
+worst, where, differing, columns = 0.0, "", 0, set()
 for name in sorted(os.listdir(old)):
     a = list(csv.reader(open(os.path.join(old, name))))
     b = list(csv.reader(open(os.path.join(new, name))))
@@ -51,6 +53,7 @@ for name in sorted(os.listdir(old)):
         for column, x, y in zip(a[0], row_a, row_b):
             if x == y:
                 continue
+            columns.add(column)
             try:
                 rel = abs(float(x) - float(y)) / max(abs(float(x)), abs(float(y)), 1e-300)
             except ValueError:
@@ -58,6 +61,7 @@ for name in sorted(os.listdir(old)):
             if rel > worst:
                 worst, where = rel, f"{name}, column {column}: {x} against {y}"
 print(f"same_run_csvs.sh: {differing} of {len(os.listdir(old))} CSVs differ; "
-      f"largest relative difference {worst:.3g} ({where})")
+      f"largest relative difference {worst:.3g} ({where}); columns that differ: "
+      f"{', '.join(sorted(columns))}")
 PY
 exit 1
