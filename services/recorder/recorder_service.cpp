@@ -313,11 +313,9 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
       estimated.push_back({slot.id, slot.kind, state->position(slot)});
     }
   }
-  // The landmarks beyond every camera's reach, whose covariance the estimate leaves out.
-  for (core::TrueFeature& passive : PassiveFeaturesOf(*in.localization)) {
-    estimated.push_back(std::move(passive));
-  }
-  files_.Add(record, in.truth->features, estimated);
+  // The landmarks beyond reach, whose covariance the estimate leaves out: a row each only
+  // when it changes (RunFiles::Add).
+  files_.Add(record, in.truth->features, estimated, PassiveFeaturesOf(*in.localization));
   const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.

@@ -780,6 +780,36 @@ TEST(Results, RunFilesStreamTheBytesOfTheWholeRunsCsv) {
   fs::remove_all(dir);
 }
 
+// Issue 38's maps: a landmark outside the estimate's active block gets a row only where it
+// changes (one held at its prior: its first instant's), every other feature a row each
+// instant.
+TEST(Results, APassiveLandmarkHasARowOnlyWhereItChanges) {
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  const fs::path dir = TemporaryDirectory("passive_rows");
+  const core::TrueFeature object{7, core::FeatureKind::kObject, {1.0, 2.0, 1.5}};
+  const core::TrueFeature landmark{9, core::FeatureKind::kLandmark, {5.0, 0.0, 1.0}};
+  {
+    RunFiles files(dir.string(), settings);
+    for (int instant = 0; instant < 4; ++instant) {
+      core::InstantRecord record;
+      record.instant = instant;
+      core::TrueFeature estimate = landmark;
+      if (instant == 3) estimate.position.x() += 0.01;  // a correction reached it
+      files.Add(record, {object, landmark}, {object}, {estimate});
+    }
+    files.Finish({});
+  }
+  std::istringstream rows(
+      ReadFile(dir / "runs" / (RunName(settings.strategy, 1) + "-features.csv")));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(rows, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1U + 4U + 2U);  // the header, the object's 4, the landmark's 2
+  EXPECT_EQ(lines[2].rfind("0,9,landmark,", 0), 0U) << lines[2];
+  EXPECT_EQ(lines[6].rfind("3,9,landmark,", 0), 0U) << lines[6];
+  EXPECT_NE(lines[6].find(",5.0099999999999998,"), std::string::npos) << lines[6];
+  fs::remove_all(dir);
+}
+
 TEST(Results, AnUnfinishedRunLeavesNoFile) {
   const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
   const fs::path dir = TemporaryDirectory("unfinished");

@@ -92,22 +92,46 @@ void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
 }
 
 // One row per true feature that has an estimate.
-void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::TrueFeature>& truth,
-                      const std::vector<core::TrueFeature>& estimated) {
-  // By id, the first of each (a static object in two filters: the tracker's comes first);
-  // a search per feature would cost O(n^2) an instant on a large map.
+using LastRows = std::unordered_map<std::uint32_t, std::pair<core::Vector3d, core::Vector3d>>;
+
+void WriteFeatureRow(std::ostream& csv, int instant, const core::TrueFeature& feature,
+                     const core::Vector3d& estimate) {
+  csv << instant << ',' << feature.id << ','
+      << (feature.kind == core::FeatureKind::kLandmark ? "landmark" : "object");
+  for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(feature.position[axis]);
+  for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(estimate[axis]);
+  csv << '\n';
+}
+
+/// By id, the first of each (a static object in two filters: the tracker's comes first);
+/// a search per feature would cost O(n^2) an instant on a large map.
+std::unordered_map<std::uint32_t, const core::TrueFeature*> ById(
+    const std::vector<core::TrueFeature>& features) {
   std::unordered_map<std::uint32_t, const core::TrueFeature*> by_id;
-  by_id.reserve(estimated.size());
-  for (const core::TrueFeature& e : estimated) by_id.emplace(e.id, &e);
+  by_id.reserve(features.size());
+  for (const core::TrueFeature& feature : features) by_id.emplace(feature.id, &feature);
+  return by_id;
+}
+
+/// Every truth feature's row, in the truth's order: those of `estimated` each instant,
+/// those of `passive` only where a position differs from their row in `last`.
+void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::TrueFeature>& truth,
+                      const std::vector<core::TrueFeature>& estimated,
+                      const std::vector<core::TrueFeature>& passive, LastRows& last) {
+  const auto estimated_by_id = ById(estimated);
+  const auto passive_by_id = ById(passive);
   for (const core::TrueFeature& feature : truth) {
-    const auto entry = by_id.find(feature.id);
-    if (entry == by_id.end()) continue;
-    const core::TrueFeature* found = entry->second;
-    csv << instant << ',' << feature.id << ','
-        << (feature.kind == core::FeatureKind::kLandmark ? "landmark" : "object");
-    for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(feature.position[axis]);
-    for (int axis = 0; axis < 3; ++axis) csv << ',' << Number(found->position[axis]);
-    csv << '\n';
+    if (const auto entry = estimated_by_id.find(feature.id); entry != estimated_by_id.end()) {
+      WriteFeatureRow(csv, instant, feature, entry->second->position);
+      continue;
+    }
+    const auto entry = passive_by_id.find(feature.id);
+    if (entry == passive_by_id.end()) continue;
+    const std::pair<core::Vector3d, core::Vector3d> row{feature.position, entry->second->position};
+    const auto [at, first] = last.emplace(feature.id, row);
+    if (!first && at->second == row) continue;  // unchanged since its last row
+    at->second = row;
+    WriteFeatureRow(csv, instant, feature, row.second);
   }
 }
 
@@ -160,9 +184,10 @@ void RunFiles::Open(Stream& stream, const std::string& path, const std::string& 
 }
 
 void RunFiles::Add(const core::InstantRecord& record, const std::vector<core::TrueFeature>& truth,
-                   const std::vector<core::TrueFeature>& estimated) {
+                   const std::vector<core::TrueFeature>& estimated,
+                   const std::vector<core::TrueFeature>& passive) {
   WriteRunRow(csv_.file, record);
-  WriteFeatureRows(features_.file, record.instant, truth, estimated);
+  WriteFeatureRows(features_.file, record.instant, truth, estimated, passive, passive_rows_);
   totals_.Add(record);
   for (const Stream* stream : {&csv_, &features_}) {
     if (!stream->file) throw std::runtime_error("cannot write " + stream->path);

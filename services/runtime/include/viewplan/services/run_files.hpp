@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "viewplan/core/roles.hpp"
@@ -60,9 +62,14 @@ class RunFiles {
   RunFiles& operator=(const RunFiles&) = delete;
 
   /// Appends the next instant: its record, and the true and the estimated features
-  /// (an estimated feature of an id listed twice: the first counts).
+  /// (an estimated feature of an id listed twice: the first counts). The landmarks in
+  /// `passive` (estimated outside the estimate's active block: the maps of issue 38) get a
+  /// row only where their true or estimated position differs from their last row, so a
+  /// landmark held at its prior has one row until it comes within reach; every other
+  /// feature a row each instant.
   void Add(const core::InstantRecord& record, const std::vector<core::TrueFeature>& truth,
-           const std::vector<core::TrueFeature>& estimated);
+           const std::vector<core::TrueFeature>& estimated,
+           const std::vector<core::TrueFeature>& passive = {});
   /// Renames the CSVs and writes the .json. Throws std::runtime_error on a write failure.
   void Finish(const RunStatistics& statistics);
   std::size_t instants() const { return totals_.instants(); }
@@ -79,6 +86,8 @@ class RunFiles {
   std::string base_;  // DIR/runs/<strategy>-seed<N>
   Stream csv_, features_;
   core::RunTotals totals_;
+  /// Each passive landmark's last row: its true and estimated position.
+  std::unordered_map<std::uint32_t, std::pair<core::Vector3d, core::Vector3d>> passive_rows_;
   bool finished_ = false;
 };
 
