@@ -74,13 +74,4 @@ void DeferredLandmarks::HoldAllBut(const std::vector<FilterState::NewFeature>& l
   }
 }
 
-std::vector<TrueFeature> DeferredLandmarks::Means() const {
-  std::vector<TrueFeature> means;
-  means.reserve(held_.size());
-  for (const FilterState::NewFeature& feature : held_) {
-    means.push_back({feature.id, feature.kind, feature.p_W});
-  }
-  return means;
-}
-
 }  // namespace viewplan::core

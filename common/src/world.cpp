@@ -1,6 +1,11 @@
 #include "viewplan/core/world.hpp"
 
 #include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "viewplan/core/active_set.hpp"
 
 namespace viewplan::core {
 
@@ -66,6 +71,39 @@ std::vector<Observation> Observe(const Truth& truth, const StereoIntrinsics& cam
     observations.push_back({feature.id, p_C + L * Vector3d(normal(rng), normal(rng), normal(rng))});
   }
   return observations;
+}
+
+double TruthReach(const Scenario& scenario) {
+  for (const StereoCameraConfig& camera : scenario.cameras) {
+    if (camera.model == CameraModel::kImage) return std::numeric_limits<double>::infinity();
+  }
+  return ReachOf(CameraIntrinsics(scenario));
+}
+
+Truth TruthWithinReach(const Truth& truth, double reach) {
+  if (!std::isfinite(reach)) return truth;
+  Truth local = truth;
+  local.features.clear();
+  for (const TrueFeature& feature : truth.features) {
+    if (feature.kind == FeatureKind::kObject || WithinReach(feature.position, truth.head, reach)) {
+      local.features.push_back(feature);
+    }
+  }
+  return local;
+}
+
+Truth CompletedTruth(const Truth& local, const Scenario& scenario) {
+  if (local.features.size() == scenario.features.size()) return local;
+  std::unordered_map<std::uint32_t, const TrueFeature*> sent;
+  for (const TrueFeature& feature : local.features) sent.emplace(feature.id, &feature);
+  Truth whole = local;
+  whole.features.clear();
+  for (const FeatureSpec& spec : scenario.features) {
+    const auto found = sent.find(spec.id);
+    whole.features.push_back(found != sent.end() ? *found->second
+                                                 : TrueFeature{spec.id, spec.kind, spec.position});
+  }
+  return whole;
 }
 
 }  // namespace viewplan::core

@@ -216,16 +216,15 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
     estimate.compute_time = compute_time;
     writer.Write(estimate);
   };
-  const std::vector<core::TrueFeature> held = estimator_.deferred().Means();
   if (coupled_writer_) {
     send(*coupled_writer_,
          ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior, held));
+                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior));
     return;
   }
   send(*localization_writer_,
        ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior, held));
+                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior));
   send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
                                     prior, estimator_.robot()));
 }

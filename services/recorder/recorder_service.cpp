@@ -36,7 +36,8 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
             if (!Accept(topics::kTruth, checks_.Truth(truth))) return;
             InstantInputs* inputs = Pending(truth.instant);
             if (Keep(topics::kTruth, truth.instant, inputs ? &inputs->truth : nullptr)) {
-              inputs->truth = FromGroundTruth(truth);
+              // The world leaves out the landmarks beyond every camera's reach.
+              inputs->truth = core::CompletedTruth(FromGroundTruth(truth), settings_.scenario);
               RecordPending();
             }
           })),
@@ -313,9 +314,10 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
       estimated.push_back({slot.id, slot.kind, state->position(slot)});
     }
   }
-  // The landmarks beyond reach, whose covariance the estimate leaves out: a row each only
-  // when it changes (RunFiles::Add).
-  files_.Add(record, in.truth->features, estimated, PassiveFeaturesOf(*in.localization));
+  // The landmarks beyond reach, whose covariance the estimate leaves out, and those held out
+  // of the filter at their priors: a row each only when it changes (RunFiles::Add).
+  files_.Add(record, in.truth->features, estimated,
+             PassiveFeaturesOf(*in.localization, settings_.scenario));
   const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.

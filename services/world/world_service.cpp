@@ -13,6 +13,7 @@ WorldService::WorldService(transport::Participant& participant, const RunSetting
     : settings_(settings),
       checks_(settings),
       world_(settings.scenario, settings.seed),
+      truth_reach_(core::TruthReach(settings.scenario)),
       commands_(settings.scenario.cameras.size()),
       tick_writer_(participant.CreateWriter<msg::Tick>(topics::kTick, topics::LockstepQos())),
       truth_writer_(
@@ -85,7 +86,9 @@ void WorldService::Advance() {
   const core::Truth& truth = world_.truth();
   const auto index = static_cast<std::size_t>(truth.instant);
   const bool last = index + 1 == world_.schedule().size();
-  msg::GroundTruth truth_message = ToGroundTruth(truth);
+  // Only what a camera could measure: the landmarks beyond every camera's reach are the
+  // scenario's, which the recorder takes (core::CompletedTruth).
+  msg::GroundTruth truth_message = ToGroundTruth(core::TruthWithinReach(truth, truth_reach_));
   truth_message.header.stamp = StampFor(settings_, truth.instant);
   // Lockstep: the simulation's clock moves first, so that a use_sim_time node has reached
   // instant k when the data of k comes.

@@ -39,6 +39,8 @@ class WorldService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   core::World world_;
+  /// The truth message carries the landmarks within this of the head (core::TruthReach).
+  double truth_reach_;
   core::PerCamera<std::set<std::uint32_t>> commands_;  // lockstep: instants commanded, to come
   bool started_ = false;
   std::chrono::steady_clock::time_point start_time_;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -65,6 +66,48 @@ TEST(World, ACameraSeesExactlyTheFeaturesInItsFieldOfViewNearWhereTheyAre) {
     }
     EXPECT_GE(seen_in_all, 4u);  // the test looks at something
   }
+}
+
+// Issue 38: the world's truth message carries what a camera could measure (every object,
+// the landmarks within reach of the head); what any camera observes from it, in any
+// direction, is what it observes from the whole truth, noise draw for noise draw; and the
+// recorder's completion gives the whole truth back, in order.
+TEST(World, TheTruthWithinReachGivesTheSameObservationsAndCompletesToTheWhole) {
+  Scenario scenario = PaperDynamicScenario();
+  scenario.cameras[kWideCamera].max_range = 2.0;
+  scenario.cameras[kTeleCamera].max_range = 3.0;
+  for (std::uint32_t k = 0; k < 40; ++k) {  // a row of landmarks, from near to far
+    scenario.features.push_back(
+        {1000 + k, FeatureKind::kLandmark, {0.5 * k - 4.0, 2.0, 1.2}, Vector3d::Zero()});
+  }
+  World world(scenario, 5);
+  for (int i = 0; i < 30; ++i) world.Advance();
+  const double reach = TruthReach(scenario);
+  ASSERT_TRUE(std::isfinite(reach));
+  const Truth local = TruthWithinReach(world.truth(), reach);
+  ASSERT_LT(local.features.size(), world.truth().features.size());
+  const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
+  for (const CameraIndex camera : CameraIndices(cameras.size())) {
+    for (double pan = -2.5; pan <= 2.5; pan += 0.25) {
+      std::mt19937_64 whole_rng(11), local_rng(11);
+      const std::vector<Observation> whole =
+          Observe(world.truth(), cameras[camera], {pan, -0.1}, whole_rng);
+      const std::vector<Observation> seen = Observe(local, cameras[camera], {pan, -0.1}, local_rng);
+      ASSERT_EQ(whole.size(), seen.size());
+      for (std::size_t k = 0; k < whole.size(); ++k) {
+        EXPECT_EQ(whole[k].feature_id, seen[k].feature_id);
+        EXPECT_EQ(whole[k].p_C, seen[k].p_C);
+      }
+    }
+  }
+  const Truth completed = CompletedTruth(local, scenario);
+  ASSERT_EQ(completed.features.size(), world.truth().features.size());
+  for (std::size_t k = 0; k < completed.features.size(); ++k) {
+    EXPECT_EQ(completed.features[k].id, world.truth().features[k].id);
+    EXPECT_EQ(completed.features[k].position, world.truth().features[k].position);
+  }
+  // The paper's cameras see every distance: the message is the whole truth.
+  EXPECT_TRUE(std::isinf(TruthReach(PaperDynamicScenario())));
 }
 
 }  // namespace

@@ -120,8 +120,7 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   EXPECT_DOUBLE_EQ(reach, 2.5 + core::kActiveSetMargin);
   const core::FilterState& full = dense.localization();
   const msg::Estimate estimate = ToActiveEstimate(estimator.localization(), scenario.walk, reach,
-                                                  msg::Estimate_Constants::FILTER_COUPLED, 0, true,
-                                                  estimator.deferred().Means());
+                                                  msg::Estimate_Constants::FILTER_COUPLED, 0, true);
   const core::FilterState block = FromEstimate(estimate);
   const std::vector<int> active = core::ActiveFeatures(full, scenario.walk, reach);
   ASSERT_EQ(block.features.size(), active.size());
@@ -129,7 +128,12 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   const core::FilterState expected = core::MarginalOf(full, active);
   EXPECT_EQ(block.mean, expected.mean);
   EXPECT_EQ(block.covariance, expected.covariance);
-  const std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate);
+  // The held landmarks are not sent (at their priors: the scenario's positions), and the
+  // scenario gives them back.
+  EXPECT_EQ(
+      block.features.size() + PassiveFeaturesOf(estimate).size() + estimator.deferred().size(),
+      full.features.size());
+  const std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate, scenario);
   EXPECT_EQ(block.features.size() + passive.size(), full.features.size());
   for (const core::TrueFeature& feature : passive) {
     const core::FeatureSlot* slot = full.Find(feature.id);
@@ -273,6 +277,21 @@ TEST_F(SampleChecksTest, EachDefectOfATickTruthOrMeasurementIsRejectedWithItsRea
               ::testing::HasSubstr("feature id 999 is not in the scenario"));
   EXPECT_THAT(Why(truth_, truth, [](msg::GroundTruth& t) { t.features.resize(20000); }),
               ::testing::HasSubstr("20000 features, the scenario has 5"));
+  // A truth within the cameras' reach leaves landmarks out (core::TruthWithinReach), never
+  // an object.
+  const auto without = [](msg::GroundTruth t, std::uint8_t kind) {
+    const auto at = std::find_if(t.features.begin(), t.features.end(),
+                                 [kind](const msg::FeatureState& f) { return f.kind == kind; });
+    if (at != t.features.end()) t.features.erase(at);
+    return t;
+  };
+  const msg::GroundTruth no_landmark = without(truth_, msg::FeatureState_Constants::KIND_LANDMARK);
+  ASSERT_LT(no_landmark.features.size(), truth_.features.size());
+  EXPECT_EQ(checks_.Truth(no_landmark), std::nullopt);
+  const msg::GroundTruth no_object = without(truth_, msg::FeatureState_Constants::KIND_OBJECT);
+  ASSERT_LT(no_object.features.size(), truth_.features.size());
+  EXPECT_THAT(checks_.Truth(no_object).value_or(""),
+              ::testing::HasSubstr("0 objects, the scenario has 1"));
 
   const auto seen = [this](const msg::StereoMeasurement& m) {
     return checks_.Measurement(m, core::kWideCamera);

@@ -58,6 +58,7 @@ SampleChecks::SampleChecks(const RunSettings& settings)
                                      ? msg::FeatureState_Constants::KIND_LANDMARK
                                      : msg::FeatureState_Constants::KIND_OBJECT;
     largest_state_ += 6;  // an object with its velocity is the largest slot
+    if (feature.kind == core::FeatureKind::kObject) ++objects_;
   }
 }
 
@@ -151,11 +152,13 @@ Rejection SampleChecks::Truth(const msg::GroundTruth& truth) const {
       !Finite(truth.support_foot_heading)) {
     return "a pose is not finite";
   }
-  if (truth.features.size() != feature_kinds_.size()) {
+  // Every object, and the landmarks a camera could reach (core::TruthWithinReach).
+  if (truth.features.size() > feature_kinds_.size()) {
     return std::to_string(truth.features.size()) + " features, the scenario has " +
            std::to_string(feature_kinds_.size());
   }
   std::set<std::uint32_t> seen;
+  std::size_t objects = 0;
   for (const msg::FeatureState& feature : truth.features) {
     if (Rejection why = Feature(feature.id, feature.kind)) return why;
     if (!seen.insert(feature.id).second) {
@@ -164,6 +167,10 @@ Rejection SampleChecks::Truth(const msg::GroundTruth& truth) const {
     if (!FinitePoint(feature.position)) {
       return "feature " + std::to_string(feature.id) + " position is not finite";
     }
+    if (feature.kind == msg::FeatureState_Constants::KIND_OBJECT) ++objects;
+  }
+  if (objects != objects_) {
+    return std::to_string(objects) + " objects, the scenario has " + std::to_string(objects_);
   }
   return std::nullopt;
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "viewplan/core/active_set.hpp"
 #include "viewplan/services/topics.hpp"
@@ -194,8 +195,7 @@ msg::FeatureEstimate PassiveFeature(std::uint32_t id, core::FeatureKind kind,
 }  // namespace
 
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior,
-                               const std::vector<core::TrueFeature>& held) {
+                               double reach, std::uint8_t filter, int instant, bool prior) {
   const std::vector<int> active = core::ActiveFeatures(state, walk, reach);
   msg::Estimate estimate;
   if (active.size() == state.features.size()) {
@@ -210,9 +210,6 @@ msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkC
       estimate.features.push_back(PassiveFeature(slot.id, slot.kind, state.position(slot)));
     }
   }
-  for (const core::TrueFeature& landmark : held) {
-    estimate.features.push_back(PassiveFeature(landmark.id, landmark.kind, landmark.position));
-  }
   return estimate;
 }
 
@@ -221,6 +218,19 @@ std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate) 
   for (const msg::FeatureEstimate& feature : estimate.features) {
     if (feature.state_dimension == 0) {
       passive.push_back({feature.id, KindOf(feature.kind), VectorOf(feature.position)});
+    }
+  }
+  return passive;
+}
+
+std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate,
+                                                 const core::Scenario& scenario) {
+  std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate);
+  std::unordered_set<std::uint32_t> sent;
+  for (const msg::FeatureEstimate& feature : estimate.features) sent.insert(feature.id);
+  for (const core::FeatureSpec& spec : scenario.features) {
+    if (spec.kind == core::FeatureKind::kLandmark && sent.count(spec.id) == 0) {
+      passive.push_back({spec.id, spec.kind, spec.position});  // held at its prior
     }
   }
   return passive;

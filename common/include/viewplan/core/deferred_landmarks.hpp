@@ -48,8 +48,6 @@ class DeferredLandmarks {
   /// what an estimator resumed from `state` (its checkpoint) defers.
   void HoldAllBut(const std::vector<FilterState::NewFeature>& landmarks, const FilterState& state);
 
-  /// Their means (their priors'), for whoever needs the whole map's estimate.
-  std::vector<TrueFeature> Means() const;
   /// The landmarks held, in order, with their priors.
   const std::vector<FilterState::NewFeature>& held() const { return held_; }
   std::size_t size() const { return held_.size(); }

@@ -54,6 +54,20 @@ class World {
   Truth truth_;
 };
 
+/// How far from the true head a camera of `scenario` could measure (ReachOf of its
+/// cameras); infinite where one has no max_range or renders images (the image model draws
+/// every tag in view, near or far).
+double TruthReach(const Scenario& scenario);
+
+/// What the world's truth message carries (issue 38): every object, and each landmark
+/// within `reach` of the head, in `truth`'s order; `truth` itself for an infinite reach.
+/// No camera measures anything beyond it, so the cameras' observations are the same.
+Truth TruthWithinReach(const Truth& truth, double reach);
+
+/// `local` (TruthWithinReach's) with every landmark it left out back at its scenario
+/// position (a landmark never moves), in the scenario's order: the whole truth again.
+Truth CompletedTruth(const Truth& local, const Scenario& scenario);
+
 /// What `camera` sees of `truth` from `direction` (relative to the true body heading),
 /// with the line-of-sight noise drawn from `rng`. A camera service calls this with the
 /// truth it received; the in-process World with its own.

@@ -57,6 +57,7 @@ class SampleChecks {
   std::uint32_t instants_ = 0;
   std::map<std::uint32_t, std::uint8_t> feature_kinds_;  // id -> FeatureState kind code
   std::uint32_t largest_state_ = 0;                      // robot and every feature
+  std::size_t objects_ = 0;                              // the scenario's objects
 };
 
 }  // namespace viewplan::services

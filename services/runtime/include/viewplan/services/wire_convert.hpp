@@ -44,14 +44,14 @@ core::Truth FromGroundTruth(const msg::GroundTruth& truth);
 msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, int instant,
                          bool prior, const std::optional<core::RobotPrior>& consider);
 /// The Estimate of a filter with a robot as the wire carries it (issue 38): the covariance
-/// of its active block only (core::ActiveFeatures with `reach`), and every feature's mean;
-/// a landmark outside the block has state_dimension 0 (and state_offset 0). Where every
-/// feature is active (no camera has a max_range) it is ToEstimate(state, ...). The
-/// landmarks the filter holds out (`held`: core::DeferredLandmarks::Means) come last, as
-/// means too.
+/// of its active block only (core::ActiveFeatures with `reach`), and the mean of every
+/// feature the filter holds; a landmark outside the block has state_dimension 0 (and
+/// state_offset 0). The landmarks the filter holds out (core::DeferredLandmarks) are not
+/// sent: they are at their priors, the scenario's positions (PassiveFeaturesOf with the
+/// scenario gives them back). Where every feature is active (no camera has a max_range) it
+/// is ToEstimate(state, ...).
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior,
-                               const std::vector<core::TrueFeature>& held = {});
+                               double reach, std::uint8_t filter, int instant, bool prior);
 /// The filter state an Estimate describes: its covariance's block (the features with a
 /// state_dimension; PassiveFeaturesOf gives the others). Throws std::invalid_argument if it
 /// is inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.
@@ -59,6 +59,10 @@ core::FilterState FromEstimate(const msg::Estimate& estimate);
 /// The landmarks an Estimate carries outside its covariance (state_dimension 0): their
 /// means only, for the recorder's full-map errors.
 std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate);
+/// Those, and every landmark of `scenario` the estimate lacks (held out of the filter at
+/// its prior: its scenario position): the whole map's estimate outside the block.
+std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate,
+                                                 const core::Scenario& scenario);
 /// The robot pose an Estimate carries (a tracker's consider parameter).
 core::RobotPrior RobotOf(const msg::Estimate& estimate);
 
