@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +35,31 @@ TEST(Crc32, IsTheIeeeCrcOfTheCheckString) {
   EXPECT_EQ(mcap::Crc32(check.data(), check.size()), 0xCBF43926u);
   // In two parts, continued.
   EXPECT_EQ(mcap::Crc32(check.data() + 4, 5, mcap::Crc32(check.data(), 4)), 0xCBF43926u);
+}
+
+// Eight bytes a step gives the byte-at-a-time CRC (the definition, here) of every length,
+// alignment and split.
+TEST(Crc32, EightBytesAStepIsTheByteAtATimeCrc) {
+  const auto bitwise = [](const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (const char c : bytes) {
+      crc ^= static_cast<std::uint8_t>(c);
+      for (int bit = 0; bit < 8; ++bit) crc = (crc & 1) ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+    }
+    return ~crc;
+  };
+  std::mt19937 rng(38);
+  std::string bytes(300, '\0');
+  for (char& c : bytes) c = static_cast<char>(rng());
+  for (std::size_t begin = 0; begin < 9; ++begin) {
+    for (std::size_t length = 0; begin + length <= bytes.size(); length += 7) {
+      const std::string part = bytes.substr(begin, length);
+      ASSERT_EQ(mcap::Crc32(part.data(), part.size()), bitwise(part)) << begin << " " << length;
+      const std::size_t split = length / 3;
+      EXPECT_EQ(mcap::Crc32(part.data() + split, length - split, mcap::Crc32(part.data(), split)),
+                bitwise(part));
+    }
+  }
 }
 
 TEST(McapWriter, FramesTheFileWithMagicAndAFooterThatFindsTheSummary) {
