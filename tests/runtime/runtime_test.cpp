@@ -829,6 +829,33 @@ TEST(Results, APassiveLandmarkHasARowOnlyWhereItChanges) {
   fs::remove_all(dir);
 }
 
+// A landmark that was in the block and leaves it again gets a row then, even where its
+// estimate is that of its last passive row: a reader carries the last row forward.
+TEST(Results, ALandmarkLeavingTheBlockGetsARowAgain) {
+  const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  const fs::path dir = TemporaryDirectory("passive_again");
+  const core::TrueFeature landmark{9, core::FeatureKind::kLandmark, {5.0, 0.0, 1.0}};
+  core::TrueFeature moved = landmark;
+  moved.position.x() += 0.01;
+  {
+    RunFiles files(dir.string(), settings);
+    core::InstantRecord record;
+    files.Add(record, {landmark}, {}, {landmark});  // passive
+    record.instant = 1;
+    files.Add(record, {landmark}, {moved}, {});  // in the block, corrected
+    record.instant = 2;
+    files.Add(record, {landmark}, {}, {landmark});  // passive, back where it was
+    files.Finish({});
+  }
+  std::istringstream rows(
+      ReadFile(dir / "runs" / (RunName(settings.strategy, 1) + "-features.csv")));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(rows, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1U + 3U);
+  EXPECT_EQ(lines[3].rfind("2,9,landmark,", 0), 0U) << lines[3];
+  fs::remove_all(dir);
+}
+
 TEST(Results, AnUnfinishedRunLeavesNoFile) {
   const RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
   const fs::path dir = TemporaryDirectory("unfinished");

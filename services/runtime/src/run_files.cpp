@@ -123,6 +123,7 @@ void WriteFeatureRows(std::ostream& csv, int instant, const std::vector<core::Tr
   for (const core::TrueFeature& feature : truth) {
     if (const auto entry = estimated_by_id.find(feature.id); entry != estimated_by_id.end()) {
       WriteFeatureRow(csv, instant, feature, entry->second->position);
+      last.erase(feature.id);  // passive again later: its first row then is written
       continue;
     }
     const auto entry = passive_by_id.find(feature.id);
