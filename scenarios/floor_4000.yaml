@@ -1,11 +1,11 @@
 # A building floor (issue 38): 4 corridor loops of 40.2 m by 22.5 m, 18 m apart,
-# 4000 landmarks (4 per metre of wall), 8 people walking; the robot follows the first loop. Written by
+# 4000 landmarks (4 per metre of wall), 8 people walking; the robot's route is the first loop. Written by
 #   tools/scenarios/floor_scene.py --landmarks 4000 --people 8 --density 4 --loop-steps 134 75 --spacing 18 --steps 60 --seed 38
 # edit that, not this. Keys not set take their defaults (scenarios/README.md).
 name: floor_4000
 walk:
   steps: 60
-  route:  # the first loop, anticlockwise: a walk of any length stays on it
+  route:  # the first loop, anticlockwise, round and round (the true walk drifts off it)
     - {steps: 134, turn_deg: 90}
     - {steps: 75, turn_deg: 90}
     - {steps: 134, turn_deg: 90}
