@@ -36,13 +36,12 @@ double TurnOfStep(const WalkConfig& config, int step) {
   int lap = 0;
   for (const RouteLeg& leg : config.route) lap += leg.steps;
   if (lap == 0 || step < 1) return 0.0;
-  int within = (step - 1) % lap;  // 0 .. lap - 1
+  int within = (step - 1) % lap;  // the step's place in the lap, 0 .. lap - 1
   for (const RouteLeg& leg : config.route) {
-    if (within == leg.steps - 1) return leg.turn;
+    if (within < leg.steps) return within == leg.steps - 1 ? leg.turn : 0.0;
     within -= leg.steps;
-    if (within < 0) return 0.0;
   }
-  return 0.0;
+  return 0.0;  // not reached: within < lap
 }
 
 Vector3d HeadInFoot(const WalkConfig& config, Foot support) {

@@ -80,10 +80,18 @@ double TruthReach(const Scenario& scenario) {
   return ReachOf(CameraIntrinsics(scenario));
 }
 
+namespace {
+
+/// `truth` without its features: what both of the next two fill in.
+Truth PoseOf(const Truth& truth) {
+  return {truth.instant, truth.X_WF, truth.support, truth.head, {}};
+}
+
+}  // namespace
+
 Truth TruthWithinReach(const Truth& truth, double reach) {
   if (!std::isfinite(reach)) return truth;
-  Truth local = truth;
-  local.features.clear();
+  Truth local = PoseOf(truth);
   for (const TrueFeature& feature : truth.features) {
     if (feature.kind == FeatureKind::kObject || WithinReach(feature.position, truth.head, reach)) {
       local.features.push_back(feature);
@@ -96,8 +104,8 @@ Truth CompletedTruth(const Truth& local, const Scenario& scenario) {
   if (local.features.size() == scenario.features.size()) return local;
   std::unordered_map<std::uint32_t, const TrueFeature*> sent;
   for (const TrueFeature& feature : local.features) sent.emplace(feature.id, &feature);
-  Truth whole = local;
-  whole.features.clear();
+  Truth whole = PoseOf(local);
+  whole.features.reserve(scenario.features.size());
   for (const FeatureSpec& spec : scenario.features) {
     const auto found = sent.find(spec.id);
     whole.features.push_back(found != sent.end() ? *found->second

@@ -92,7 +92,7 @@ void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
 }
 
 // One row per true feature that has an estimate.
-using LastRows = std::unordered_map<std::uint32_t, std::pair<core::Vector3d, core::Vector3d>>;
+using LastRows = RunFiles::LastRows;
 
 void WriteFeatureRow(std::ostream& csv, int instant, const core::TrueFeature& feature,
                      const core::Vector3d& estimate) {

@@ -54,6 +54,9 @@ std::string RunCsv(const core::Scenario& scenario, const core::RunResult& result
 
 class RunFiles {
  public:
+  /// By feature id: the true and the estimated position of its last row.
+  using LastRows = std::unordered_map<std::uint32_t, std::pair<core::Vector3d, core::Vector3d>>;
+
   /// Opens the CSVs' temporary files in `out_dir`/runs and writes their headers. Throws
   /// std::runtime_error naming the file if it cannot.
   RunFiles(const std::string& out_dir, const RunSettings& settings);
@@ -87,7 +90,7 @@ class RunFiles {
   Stream csv_, features_;
   core::RunTotals totals_;
   /// Each passive landmark's last row: its true and estimated position.
-  std::unordered_map<std::uint32_t, std::pair<core::Vector3d, core::Vector3d>> passive_rows_;
+  LastRows passive_rows_;
   bool finished_ = false;
 };
 
