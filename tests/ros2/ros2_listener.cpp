@@ -47,6 +47,7 @@ using Joints = wire::sensor_msgs::msg::JointState;
 using Info = wire::sensor_msgs::msg::CameraInfo;
 using Compressed = wire::sensor_msgs::msg::CompressedImage;
 using Markers = wire::visualization_msgs::msg::MarkerArray;
+using Marker = wire::visualization_msgs::msg::Marker;
 
 int failures = 0;
 void Check(bool ok, const std::string& what) {
@@ -90,7 +91,9 @@ struct Received {
   std::set<std::pair<std::string, std::string>> edges, static_edges;
   std::map<std::string, std::map<int, double>> joints;  // joint -> instant -> position
   std::map<std::string, Info> infos;
-  std::map<std::string, Markers> markers;
+  // What a viewer shows of each marker topic: the newest marker of each namespace and id
+  // (the map's markers do not come every instant: ros_outputs.hpp's kMapMarkersEvery).
+  std::map<std::string, std::map<std::pair<std::string, int>, Marker>> markers;
   std::map<std::string, std::map<int, Compressed>> images;  // "wide/left" -> instant -> image
   // The instants of the pose samples in the order they came.
   std::vector<int> pose_order, true_pose_order;
@@ -215,9 +218,9 @@ void CheckFramesAndCameras(const Received& got, const std::vector<Row>& rows) {
       Check(static_edges.count(edge) == 1, "tf_static " + edge.first + " -> " + edge.second);
     }
     CheckCamera(got, rows, camera);
-    const auto frustum = markers.find("camera/" + camera);
-    Check(frustum != markers.end() && !frustum->second.markers.empty() &&
-              frustum->second.markers[0].points.size() == 16,
+    const auto shown = markers.find("camera/" + camera);
+    const bool has = shown != markers.end() && shown->second.count({camera + "/frustum", 0}) == 1;
+    Check(has && shown->second.at({camera + "/frustum", 0}).points.size() == 16,
           "markers/camera/" + camera + ": frustum of 8 lines");
   }
 }
@@ -227,11 +230,15 @@ void CheckMarkers(const Received& got) {
   const auto& markers = got.markers;
   const auto truth = markers.find("truth");
   const auto estimate = markers.find("estimate");
-  Check(truth != markers.end() && truth->second.markers.size() >= 5,
+  std::map<std::string, int> truth_kinds;  // namespace -> markers
+  if (truth != markers.end()) {
+    for (const auto& [key, marker] : truth->second) ++truth_kinds[key.first];
+  }
+  Check(truth_kinds["truth/landmarks"] >= 4 && truth_kinds["truth/objects"] >= 1,
         "markers/truth: landmarks and objects");
-  bool ellipsoids = estimate != markers.end() && estimate->second.markers.size() >= 5;
+  bool ellipsoids = estimate != markers.end() && estimate->second.size() >= 5;
   if (ellipsoids) {
-    for (const auto& marker : estimate->second.markers) {
+    for (const auto& [key, marker] : estimate->second) {
       ellipsoids = ellipsoids && marker.scale.x > 0 && marker.scale.y > 0 && marker.scale.z > 0;
     }
   }
@@ -376,7 +383,9 @@ void Subscribe(transport::Participant& participant, const std::string& ns, doubl
   }
   for (const std::string name : {"truth", "estimate", "camera/wide", "camera/tele"}) {
     subscriptions.markers.push_back(participant.CreateReader<Markers>(
-        topic("markers/" + name), ros, [&got, name](const Markers& m) { got.markers[name] = m; }));
+        topic("markers/" + name), ros, [&got, name](const Markers& m) {
+          for (const Marker& marker : m.markers) got.markers[name][{marker.ns, marker.id}] = marker;
+        }));
   }
 }
 

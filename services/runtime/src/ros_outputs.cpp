@@ -228,10 +228,14 @@ CameraInfo CameraInfoOf(const std::string& camera_name, const core::EyeCalibrati
   return info;
 }
 
+bool MapMarkersAt(int instant) { return instant % kMapMarkersEvery == 0; }
+
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp) {
   MarkerArray markers;
+  const bool with_landmarks = MapMarkersAt(truth.instant);
   for (const core::TrueFeature& feature : truth.features) {
     const bool landmark = feature.kind == core::FeatureKind::kLandmark;
+    if (landmark && !with_landmarks) continue;
     auto marker = MarkerAt(
         kWorldFrame, landmark ? "truth/landmarks" : "truth/objects", static_cast<int>(feature.id),
         landmark ? visualization::Marker_Constants::CUBE : visualization::Marker_Constants::SPHERE,

@@ -150,10 +150,21 @@ JointState CameraJoints(const std::string& camera_name, const core::ViewDirectio
 CameraInfo CameraInfoOf(const std::string& camera_name, const core::EyeCalibration& eye, bool left,
                         const Time& stamp);
 
-/// Landmarks (cubes) and objects (spheres) where they truly are.
+/// Instants between two repetitions of the markers that do not change: the true landmarks
+/// and the landmarks the localization filter holds at their priors. A viewer keeps a marker
+/// until one of the same namespace and id replaces it, so a live viewer needs them once; the
+/// repetition is for one that joins late (these topics keep no history). Sent every instant,
+/// they were most of run.mcap on a 1 000-landmark map (about 600 kB an instant).
+inline constexpr int kMapMarkersEvery = 100;
+/// Whether the markers of `instant` repeat those that do not change (kMapMarkersEvery).
+bool MapMarkersAt(int instant);
+
+/// Objects (spheres) where they truly are, and at MapMarkersAt(truth.instant) the
+/// landmarks (cubes) too.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
 /// Estimated landmarks and objects, each a 2-sigma covariance ellipsoid; the landmarks
-/// the localization filter holds out (`held`), at their priors, after its own.
+/// the localization filter holds out (`held`: pass them at MapMarkersAt instants), at their
+/// priors, after its own.
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
                             const Time& stamp,
                             const std::vector<core::FilterState::NewFeature>& held = {});
