@@ -26,7 +26,7 @@ Scenario Scene(int landmarks, int objects, double resolution_deg) {
 /// (one covariance update per distinct visible set) or naive (one per direction).
 void PlannerDecision(benchmark::State& state, PlannerMode mode) {
   const Scenario scenario = Scene(4, 1, 1.0);
-  const Estimator estimator(scenario, Strategy::kS3);
+  const Estimator estimator(scenario, Strategy::kS3, 1);
   const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
   const FilterState& robot = estimator.localization();
   PlanningProblem problem;
@@ -64,7 +64,7 @@ void BM_S3PlannersPerInstant(benchmark::State& state) {
   const Scenario scenario =
       Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
             static_cast<double>(state.range(2)) / 10.0);
-  const Estimator estimator(scenario, Strategy::kS3);
+  const Estimator estimator(scenario, Strategy::kS3, 1);
   ViewPlanner planner(scenario, Strategy::kS3);
   const std::vector<Instant> schedule = Schedule(scenario.walk);
   for (auto _ : state) {
@@ -102,7 +102,7 @@ void BM_EstimatorInstant(benchmark::State& state) {
   const Strategy strategy = state.range(2) == 3 ? Strategy::kS3 : Strategy::kS1;
   for (auto _ : state) {
     state.PauseTiming();
-    Estimator estimator(scenario, strategy);
+    Estimator estimator(scenario, strategy, 1);
     state.ResumeTiming();
     estimator.Predict(instant);
     estimator.Correct(kWideCamera, wide_view, seen_wide);

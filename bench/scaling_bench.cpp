@@ -47,11 +47,11 @@ ViewDirection SweepDirection(int instant, double phase) {
 
 WarmState Warm(const Scenario& scenario, int warm, bool with_dense) {
   WarmState state{World(scenario, 11),
-                  Estimator(scenario, Strategy::kS3),
-                  Estimator(scenario, Strategy::kS1),
+                  Estimator(scenario, Strategy::kS3, 1),
+                  Estimator(scenario, Strategy::kS1, 1),
                   {},
                   std::nullopt};
-  if (with_dense) state.dense.emplace(scenario, Strategy::kS3, LandmarkDeferral::kNone);
+  if (with_dense) state.dense.emplace(scenario, Strategy::kS3, 1, LandmarkDeferral::kNone);
   const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
   const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
   std::mt19937_64 rng(5);

@@ -17,6 +17,7 @@ add_library(viewplan_core STATIC
   src/scenario.cpp
   src/strategy.cpp
   src/world.cpp
+  src/prior_means.cpp
   src/estimator.cpp
   src/task_problems.cpp
   src/view_planner.cpp

@@ -46,7 +46,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
     world estimator run_record evaluation simulation scenario_yaml camera_calibration
-    camera_assignment task_bids active_set deferred_landmarks strategy)
+    camera_assignment task_bids active_set deferred_landmarks strategy prior_means)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
@@ -77,6 +77,12 @@ target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main
 viewplan_set_warnings(reproduction_test)
 add_test(NAME core_reproduction COMMAND reproduction_test)
 set_tests_properties(core_reproduction PROPERTIES LABELS statistical TIMEOUT 600)
+# The robot filter's consistency over 50 seeds, with sampled and with zero initial errors.
+add_executable(consistency_test core/consistency_test.cpp)
+target_link_libraries(consistency_test PRIVATE viewplan::core GTest::gtest_main)
+viewplan_set_warnings(consistency_test)
+add_test(NAME core_consistency COMMAND consistency_test)
+set_tests_properties(core_consistency PROPERTIES LABELS statistical TIMEOUT 600)
 
 target_compile_definitions(scenario_yaml_test PRIVATE
   VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -69,50 +69,59 @@ FilterState TrackerOf(const FilterState& joined, std::uint32_t object) {
 
 namespace {
 
-/// A landmark as the localization filter takes it in, with its prior.
-FilterState::NewFeature LandmarkPrior(const FeatureSpec& landmark, const FilterConfig& filter) {
-  return {landmark.id,       landmark.kind,
-          landmark.position, filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity(),
-          std::nullopt,      false};
+/// A landmark as the localization filter takes it in, with its prior about `mean`.
+FilterState::NewFeature LandmarkPrior(const FeatureSpec& landmark, const Vector3d& mean,
+                                      const FilterConfig& filter) {
+  return {landmark.id,  landmark.kind,
+          mean,         filter.landmark_sigma * filter.landmark_sigma * Matrix3d::Identity(),
+          std::nullopt, false};
 }
 
 /// Every landmark of `scenario` so, in its order.
-std::vector<FilterState::NewFeature> LandmarkPriors(const Scenario& scenario) {
+std::vector<FilterState::NewFeature> LandmarkPriors(const Scenario& scenario,
+                                                    const PriorMeans& priors) {
   std::vector<FilterState::NewFeature> landmarks;
-  for (const FeatureSpec& feature : scenario.features) {
+  for (std::size_t i = 0; i < scenario.features.size(); ++i) {
+    const FeatureSpec& feature = scenario.features[i];
     if (feature.kind == FeatureKind::kLandmark)
-      landmarks.push_back(LandmarkPrior(feature, scenario.filter));
+      landmarks.push_back(LandmarkPrior(feature, priors.features[i], scenario.filter));
   }
   return landmarks;
 }
 
 }  // namespace
 
-Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferral deferral)
-    : scenario_(scenario), strategy_(strategy), cameras_(CameraIntrinsics(scenario)) {
+Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
+                     LandmarkDeferral deferral)
+    : scenario_(scenario),
+      strategy_(strategy),
+      cameras_(CameraIntrinsics(scenario)),
+      priors_(PriorMeansOf(scenario, seed)) {
   const FilterConfig& filter = scenario.filter;
   Matrix3d robot = Matrix3d::Zero();
   robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,
       filter.robot_position_sigma * filter.robot_position_sigma,
       filter.robot_heading_sigma * filter.robot_heading_sigma;
-  // The estimate starts at the true start (as the paper's figures do), with the priors'
-  // uncertainty.
-  localization_ = FilterState::WithRobot(scenario.walk.start_foot, scenario.walk.start_side, robot);
+  // The estimate starts at the true start (as the paper's figures do) or at a draw of
+  // the priors about it (filter.initial_error), with the priors' uncertainty.
+  localization_ = FilterState::WithRobot(priors_.start_foot, scenario.walk.start_side, robot);
   const ObjectFilters object_filters = TraitsOf(strategy).object_filters;
   if (object_filters == ObjectFilters::kOneTracker) tracker_ = FilterState::WithoutRobot();
   const bool constant_velocity =
       filter.object_motion.kind == ObjectMotionModel::Kind::kConstantVelocity;
   const Matrix3d object_prior = filter.object_sigma * filter.object_sigma * Matrix3d::Identity();
   std::vector<FilterState::NewFeature> to_localization, to_tracker;
-  for (const FeatureSpec& feature : scenario.features) {
+  for (std::size_t i = 0; i < scenario.features.size(); ++i) {
+    const FeatureSpec& feature = scenario.features[i];
+    const Vector3d& mean = priors_.features[i];
     if (feature.kind == FeatureKind::kLandmark) {
-      to_localization.push_back(LandmarkPrior(feature, filter));
+      to_localization.push_back(LandmarkPrior(feature, mean, filter));
       continue;
     }
     // A static object is a landmark to localization, with the object's prior and no
     // motion model, and in S3 also the tracker's, which keeps it as a tracking target.
     if (ClassifiedStatic(feature)) {
-      const FilterState::NewFeature still{feature.id,   feature.kind, feature.position,
+      const FilterState::NewFeature still{feature.id,   feature.kind, mean,
                                           object_prior, std::nullopt, true};
       to_localization.push_back(still);
       if (tracker_) to_tracker.push_back(still);
@@ -122,8 +131,7 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, LandmarkDeferr
     if (constant_velocity) {
       velocity = filter.object_velocity_sigma * filter.object_velocity_sigma * Matrix3d::Identity();
     }
-    const FilterState::NewFeature moving{feature.id, feature.kind, feature.position, object_prior,
-                                         velocity};
+    const FilterState::NewFeature moving{feature.id, feature.kind, mean, object_prior, velocity};
     if (object_filters == ObjectFilters::kOnePerObject) {
       object_trackers_.push_back(FilterState::WithoutRobot());
       object_trackers_.back().AddFeatures({moving});
@@ -215,7 +223,7 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
                                         : "no tracker to restore, but the strategy is decoupled");
   }
   localization_ = std::move(localization);
-  deferred_.HoldAllBut(LandmarkPriors(scenario_), localization_);
+  deferred_.HoldAllBut(LandmarkPriors(scenario_, priors_), localization_);
   if (!TrackerPerObject()) {
     tracker_ = std::move(tracker);
     return;

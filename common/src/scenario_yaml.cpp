@@ -198,6 +198,11 @@ void ReadFilter(MapReader& filter, FilterConfig& f) {
       filter.Number("robot_position_sigma", f.robot_position_sigma, 0.0, 100.0);
   f.robot_heading_sigma = Radians(filter.Number(
       "robot_heading_sigma_deg", f.robot_heading_sigma * 180.0 / std::numbers::pi, 0.0, 180.0));
+  f.initial_error =
+      filter.Choice("initial_error", f.initial_error == InitialError::kZero ? "zero" : "sampled",
+                    {"zero", "sampled"}) == "zero"
+          ? InitialError::kZero
+          : InitialError::kSampled;
   f.landmark_sigma = filter.Number("landmark_sigma", f.landmark_sigma, 0.0, 100.0);
   f.object_sigma = filter.Number("object_sigma", f.object_sigma, 0.0, 100.0);
   const bool random_walk = f.object_motion.kind == ObjectMotionModel::Kind::kRandomWalk;

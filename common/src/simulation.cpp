@@ -23,7 +23,7 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
                    const CameraObserver& observe) {
   const CameraObserver cameras = observe ? observe : GeometricObserver(scenario);
   World world(scenario, seed);
-  Estimator estimator(scenario, strategy);
+  Estimator estimator(scenario, strategy, seed);
   ViewPlanner planner(scenario, strategy);
   const std::size_t count = scenario.cameras.size();
   auto rngs = PerCamera<std::mt19937_64>::Made(count, [&](CameraIndex camera) {

@@ -16,7 +16,7 @@ namespace viewplan::services {
 EstimatorService::EstimatorService(transport::Participant& participant, const RunSettings& settings)
     : settings_(settings),
       checks_(settings),
-      estimator_(settings.scenario, settings.strategy),
+      estimator_(settings.scenario, settings.strategy, settings.seed),
       reach_(core::LocalizationReach(core::CameraIntrinsics(settings.scenario), settings.strategy)),
       schedule_(core::Schedule(settings.scenario.walk)),
       instants_(static_cast<int>(schedule_.size())),

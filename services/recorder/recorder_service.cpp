@@ -25,6 +25,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
     : settings_(settings),
       checks_(settings),
       schedule_(core::Schedule(settings.scenario.walk)),
+      priors_(core::PriorMeansOf(settings.scenario, settings.seed)),
       files_(out_dir, settings),
       gaps_{core::PerCamera<std::uint64_t>(settings.scenario.cameras.size()),
             core::PerCamera<std::uint64_t>(settings.scenario.cameras.size())},
@@ -317,7 +318,7 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   // The landmarks beyond reach, whose covariance the estimate leaves out, and those held out
   // of the filter at their priors: a row each only when it changes (RunFiles::Add).
   files_.Add(record, in.truth->features, estimated,
-             PassiveFeaturesOf(*in.localization, settings_.scenario));
+             PassiveFeaturesOf(*in.localization, settings_.scenario, priors_));
   const msg::ViewCommand& wide = CommandOr(in, core::kWideCamera);
   const msg::ViewCommand& tele = CommandOr(in, core::kTeleCamera);
   // S3's two planners each their own; S1/S2's and S4's commands each carry the whole.

@@ -94,6 +94,7 @@ class RecorderService final : public Service {
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
   std::vector<core::Instant> schedule_;
+  core::PriorMeans priors_;  // where the filters started: the held landmarks' means
   std::map<std::uint32_t, InstantInputs> inputs_;  // of instants not yet recorded
   std::uint32_t next_ = 0;                         // the next instant to record or skip
   std::int64_t newest_estimate_ = -1;              // the newest instant estimated

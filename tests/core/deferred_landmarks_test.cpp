@@ -178,8 +178,8 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
   std::mt19937_64 rng(seed);
   const Scenario scenario = RandomScene(rng, how.steps, how.landmarks);
   World world(scenario, seed);
-  Estimator lazy(scenario, strategy);
-  Estimator dense(scenario, strategy, LandmarkDeferral::kNone);
+  Estimator lazy(scenario, strategy, 1);
+  Estimator dense(scenario, strategy, 1, LandmarkDeferral::kNone);
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const std::size_t restart_at = world.schedule().size() / 2;
   const double reach = LocalizationReach(cameras, strategy);  // what its planners plan over
@@ -195,7 +195,7 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
       dense.Correct(camera, direction, seen);
     }
     if (static_cast<std::size_t>(instant.index) == restart_at) {
-      Estimator restarted(scenario, strategy);
+      Estimator restarted(scenario, strategy, 1);
       restarted.Restore(lazy.localization(), lazy.tracker_estimate());
       lazy = std::move(restarted);
     }
@@ -247,7 +247,7 @@ TEST(DeferredLandmarks, S3HoldsWhatOnlyTheTeleCouldReach) {
   Scenario scenario = PaperDynamicScenario();
   scenario.cameras[kWideCamera].max_range = 2.0;
   scenario.cameras[kTeleCamera].max_range = 6.0;
-  const Estimator unlimited(PaperDynamicScenario(), Strategy::kS1);
+  const Estimator unlimited(PaperDynamicScenario(), Strategy::kS1, 1);
   const Vector3d p_WH = HeadInWorld(scenario.walk, unlimited.localization().robot(),
                                     unlimited.localization().support);
   scenario.features = {
@@ -255,9 +255,9 @@ TEST(DeferredLandmarks, S3HoldsWhatOnlyTheTeleCouldReach) {
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   ASSERT_GT(5.0, ReachOf(cameras[kWideCamera]));
   ASSERT_LT(5.0, ReachOf(cameras));
-  EXPECT_EQ(Estimator(scenario, Strategy::kS3).deferred().size(), 1U);
-  EXPECT_EQ(Estimator(scenario, Strategy::kS1).deferred().size(), 0U);
-  EXPECT_EQ(Estimator(scenario, Strategy::kS4).deferred().size(), 0U);
+  EXPECT_EQ(Estimator(scenario, Strategy::kS3, 1).deferred().size(), 1U);
+  EXPECT_EQ(Estimator(scenario, Strategy::kS1, 1).deferred().size(), 0U);
+  EXPECT_EQ(Estimator(scenario, Strategy::kS4, 1).deferred().size(), 0U);
 }
 
 // Issue 38's bar: 200 random scenes of 2 000 instants each (ctest label statistical), each

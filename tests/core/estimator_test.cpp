@@ -37,7 +37,7 @@ TEST(Estimator, AStaticObjectIsALandmarkToS3LocalizationAndAMovingOneNeverReache
   for (const bool moving : {false, true}) {
     SCOPED_TRACE(moving ? "moving object" : "static object");
     const Scenario scenario = moving ? PaperDynamicScenario() : PaperStaticScenario();
-    Estimator estimator(scenario, Strategy::kS3);
+    Estimator estimator(scenario, Strategy::kS3, 1);
     const FeatureSlot* in_localization = estimator.localization().Find(100);
     ASSERT_EQ(in_localization != nullptr, !moving);
     if (in_localization) {
@@ -63,7 +63,7 @@ TEST(Estimator, AStaticObjectIsALandmarkToS3LocalizationAndAMovingOneNeverReache
 // camera's sighting of an object reaches its tracker, and never the robot.
 TEST(Estimator, S4TrackersTakeEveryCamerasObjectAndNeverCorrectTheRobot) {
   const Scenario scenario = PaperMultiObjectScenario();
-  Estimator estimator(scenario, Strategy::kS4);
+  Estimator estimator(scenario, Strategy::kS4, 1);
   ASSERT_EQ(estimator.object_trackers().size(), 2u);
   for (const FilterState& tracker : estimator.object_trackers()) {
     EXPECT_FALSE(tracker.has_robot);
@@ -94,7 +94,7 @@ TEST(Estimator, S4TrackersTakeEveryCamerasObjectAndNeverCorrectTheRobot) {
 TEST(Estimator, S4TrackersJoinAndComeApartBitForBit) {
   Scenario scenario = PaperMultiObjectScenario();
   scenario.filter.object_motion.kind = ObjectMotionModel::Kind::kConstantVelocity;  // 6-dim
-  Estimator estimator(scenario, Strategy::kS4);
+  Estimator estimator(scenario, Strategy::kS4, 1);
   for (const auto& [object, camera] :
        {std::pair{100u, kTeleCamera}, std::pair{101u, kWideCamera}}) {
     const Sight sight = LookAt(scenario, object, camera);
@@ -111,7 +111,7 @@ TEST(Estimator, S4TrackersJoinAndComeApartBitForBit) {
     EXPECT_EQ(apart.features.front().dimension, tracker.features.front().dimension);
   }
   EXPECT_THROW(TrackerOf(*joined, 1), std::invalid_argument);  // a landmark
-  Estimator resumed(scenario, Strategy::kS4);
+  Estimator resumed(scenario, Strategy::kS4, 1);
   resumed.Restore(estimator.localization(), joined);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(resumed.object_trackers()[k].covariance, estimator.object_trackers()[k].covariance);
@@ -124,7 +124,7 @@ TEST(Estimator, S4TrackersJoinAndComeApartBitForBit) {
 TEST(Estimator, S4LocalizationTakesEveryCamerasLandmarks) {
   const Scenario scenario = PaperDynamicScenario();
   for (const Strategy strategy : {Strategy::kS3, Strategy::kS4}) {
-    Estimator estimator(scenario, strategy);
+    Estimator estimator(scenario, strategy, 1);
     const Sight sight = LookAt(scenario, 3, kTeleCamera);
     ASSERT_EQ(sight.seen.size(), 1u) << "the tele camera must see landmark 3";
     const Eigen::VectorXd before = estimator.localization().mean;

@@ -156,6 +156,7 @@ TEST(ScenarioYaml, ErrorsNameTheFileTheKeyAndTheValue) {
        {"landmarks[1].id", "duplicates", "'1'"}},
       {"objects: [{position: [1, 2, 0]}]\n", {"objects[0].id", "is required"}},
       {"landmarks: [{id: 1, position: [0.0, 1.0, 1.5]}]\n", {"feature 1", "at the camera head"}},
+      {"filter: {initial_error: random}\n", {"filter.initial_error", "zero, sampled", "'random'"}},
       {"filter: {object_model: kalman}\n",
        {"filter.object_model", "random_walk, constant_velocity", "'kalman'"}},
       {"planner: {pan_deg: [30, -30]}\n", {"planner.pan_deg", "min <= max"}},

@@ -76,7 +76,7 @@ TEST(TaskBids, S3WiringSendsTheTeleCameraToTheNearestObjectWithHysteresis) {
 // what either gains alone.
 TEST(TaskBids, AnObjectsBidHoldsEachCamerasPlanAndTheJointGains) {
   const Scenario scenario = PaperMultiObjectScenario();
-  const Estimator estimator(scenario, Strategy::kS4);
+  const Estimator estimator(scenario, Strategy::kS4, 1);
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const Instant next{};
   const TaskBid bid = BidForObject(scenario, cameras, estimator.object_trackers()[1],

@@ -83,7 +83,7 @@ TEST(Planner, EstimatesThatComeOutOfOrderArePlannedInOrder) {
       [&commanded](const msg::ViewCommand& command) { commanded.push_back(command.instant); });
   auto writer = estimator_participant->CreateWriter<msg::Estimate>(
       topics::kLocalizationEstimate, topics::LockstepQos({topics::kSelfLocalizationPartition}));
-  const core::Estimator estimator(settings.scenario, settings.strategy);
+  const core::Estimator estimator(settings.scenario, settings.strategy, settings.seed);
   const auto estimate = [&](int instant, bool prior) {
     msg::Estimate sample =
         ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION, instant,

@@ -64,8 +64,8 @@ class Rogue {
         world_(scenario_, 987654321),  // not the run's seed: other numbers
         schedule_(world_.schedule()),
         truths_(TruthsOf(world_)),
-        decoupled_(scenario_, core::Strategy::kS3),
-        coupled_(scenario_, core::Strategy::kS1),
+        decoupled_(scenario_, core::Strategy::kS3, 1),
+        coupled_(scenario_, core::Strategy::kS1, 1),
         rate_hz_(rate_hz),
         participant_(transport::CreateDdsParticipant({domain, "rogue"})),
         ticks_(participant_->CreateWriter<msg::Tick>(topics::kTick, RogueQos())),

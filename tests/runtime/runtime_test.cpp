@@ -48,7 +48,7 @@ namespace fs = std::filesystem;
 
 TEST(WireConvert, AnEstimateCarriesTheFilterStateBitForBit) {
   // The static scenario: S3's localization filter holds the still object too.
-  core::Estimator estimator(core::PaperStaticScenario(), core::Strategy::kS3);
+  core::Estimator estimator(core::PaperStaticScenario(), core::Strategy::kS3, 1);
   core::World world(core::PaperStaticScenario(), 3);
   std::mt19937_64 rng(5);
   const core::StereoIntrinsics wide = core::MakeIntrinsics(core::PaperWideCamera());
@@ -113,9 +113,9 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   scenario.cameras[core::kTeleCamera].max_range = 2.5;
   // The estimator holds the far landmarks out (core::DeferredLandmarks); the dense one is
   // the reference: the same block, and the same means of every feature.
-  core::Estimator estimator(scenario, core::Strategy::kS1);
+  core::Estimator estimator(scenario, core::Strategy::kS1, 1);
   ASSERT_GT(estimator.deferred().size(), 0U);
-  core::Estimator dense(scenario, core::Strategy::kS1, core::LandmarkDeferral::kNone);
+  core::Estimator dense(scenario, core::Strategy::kS1, 1, core::LandmarkDeferral::kNone);
   const double reach = core::ReachOf(core::CameraIntrinsics(scenario));
   EXPECT_DOUBLE_EQ(reach, 2.5 + core::kActiveSetMargin);
   const core::FilterState& full = dense.localization();
@@ -133,7 +133,8 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   EXPECT_EQ(
       block.features.size() + PassiveFeaturesOf(estimate).size() + estimator.deferred().size(),
       full.features.size());
-  const std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate, scenario);
+  const std::vector<core::TrueFeature> passive =
+      PassiveFeaturesOf(estimate, scenario, estimator.priors());
   EXPECT_EQ(block.features.size() + passive.size(), full.features.size());
   for (const core::TrueFeature& feature : passive) {
     const core::FeatureSlot* slot = full.Find(feature.id);
@@ -142,7 +143,7 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
     EXPECT_EQ(feature.position, full.position(*slot));
   }
   // Without ranges every feature is active: the estimate is ToEstimate's, to the byte.
-  core::Estimator paper(core::PaperDynamicScenario(), core::Strategy::kS1);
+  core::Estimator paper(core::PaperDynamicScenario(), core::Strategy::kS1, 1);
   const double unlimited = core::ReachOf(core::CameraIntrinsics(core::PaperDynamicScenario()));
   const msg::Estimate whole = ToActiveEstimate(paper.localization(), scenario.walk, unlimited,
                                                msg::Estimate_Constants::FILTER_COUPLED, 0, true);
@@ -192,7 +193,7 @@ class SampleChecksTest : public ::testing::Test {
     command_ = ToCommand(settings_.scenario, core::kWideCamera, 1, {0.2, -0.1}, std::nullopt,
                          std::nullopt, 0.0, 0.5, 3, 0.001);
     command_.header.stamp = truth_.header.stamp;
-    const core::Estimator estimator(settings_.scenario, settings_.strategy);
+    const core::Estimator estimator(settings_.scenario, settings_.strategy, settings_.seed);
     estimate_ = ToEstimate(estimator.localization(), msg::Estimate_Constants::FILTER_LOCALIZATION,
                            1, false, std::nullopt);
     estimate_.header.stamp = truth_.header.stamp;
@@ -365,7 +366,7 @@ TEST_F(SampleChecksTest, EachDefectOfACommandEstimateOrControlIsRejectedWithItsR
 // rejected with its reason.
 TEST_F(SampleChecksTest, ABidCrossesTheWireExactlyAndEachDefectIsRejected) {
   const core::Scenario scenario = core::PaperMultiObjectScenario();
-  const core::Estimator estimator(scenario, core::Strategy::kS4);
+  const core::Estimator estimator(scenario, core::Strategy::kS4, 1);
   const core::TaskBid bid = core::BidForObject(
       scenario, core::CameraIntrinsics(scenario), estimator.object_trackers()[1], estimator.robot(),
       core::Schedule(scenario.walk)[1], core::PerCamera<core::ViewDirection>(2));
@@ -544,7 +545,7 @@ struct RealTimeRecorderFeed {
         estimates(
             peer->CreateWriter<msg::Estimate>(topics::kCoupledEstimate, topics::LockstepQos())),
         world(settings.scenario, 5),
-        filter(settings.scenario, core::Strategy::kS1) {
+        filter(settings.scenario, core::Strategy::kS1, settings.seed) {
     recorder.Start();
   }
   static RunSettings Settings(int steps) {
@@ -658,7 +659,7 @@ TEST(Recorder, InRealTimeOneFallenBehindItsHistorySkipsToTheNewestEstimate) {
 TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   RunSettings settings = PaperSettings(core::Strategy::kS3, 4);
   settings.scenario = core::PaperStaticScenario();  // a still object in both filters
-  core::Estimator estimator(settings.scenario, settings.strategy);
+  core::Estimator estimator(settings.scenario, settings.strategy, settings.seed);
   core::World world(settings.scenario, 4);
   world.Advance();
   estimator.Predict(world.schedule()[0]);

@@ -86,6 +86,20 @@ TEST(InProcessRunS4, TwoObjectsGiveExactlyWhatSimulateGives) {
   EXPECT_NE(csv.find("ot:101"), std::string::npos) << "the second object was never assigned";
 }
 
+// filter.initial_error: sampled (prior_means.hpp): the estimator service and the recorder
+// draw the filters' initial means from the run's seed, as core::Simulate does; with ranged
+// cameras, so that landmarks wait out of the filter at their drawn priors.
+TEST(InProcessRun, WithSampledInitialErrorsGivesExactlyWhatSimulateGives) {
+  for (const core::Strategy strategy : {core::Strategy::kS1, core::Strategy::kS3}) {
+    RunSettings settings = PaperSettings(strategy, 6);
+    settings.scenario.filter.initial_error = core::InitialError::kSampled;
+    settings.scenario.grid.resolution_deg = 3.0;
+    settings.scenario.cameras[core::kWideCamera].max_range = 2.0;
+    settings.scenario.cameras[core::kTeleCamera].max_range = 2.5;
+    ExpectInProcessRunIsSimulate(settings, std::string("sampled-") + core::StrategyName(strategy));
+  }
+}
+
 // Real time, with services that take no time against the period: every instant's commands
 // reach the cameras before the instant is due, so no deadline is missed, no sample is
 // rejected, no instant goes without a measurement or a command, and the run is exactly the

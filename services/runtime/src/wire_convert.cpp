@@ -224,13 +224,15 @@ std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate) 
 }
 
 std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate,
-                                                 const core::Scenario& scenario) {
+                                                 const core::Scenario& scenario,
+                                                 const core::PriorMeans& priors) {
   std::vector<core::TrueFeature> passive = PassiveFeaturesOf(estimate);
   std::unordered_set<std::uint32_t> sent;
   for (const msg::FeatureEstimate& feature : estimate.features) sent.insert(feature.id);
-  for (const core::FeatureSpec& spec : scenario.features) {
+  for (std::size_t i = 0; i < scenario.features.size(); ++i) {
+    const core::FeatureSpec& spec = scenario.features[i];
     if (spec.kind == core::FeatureKind::kLandmark && sent.count(spec.id) == 0) {
-      passive.push_back({spec.id, spec.kind, spec.position});  // held at its prior
+      passive.push_back({spec.id, spec.kind, priors.features[i]});  // held at its prior
     }
   }
   return passive;

@@ -3,12 +3,14 @@
 // S4), and the prediction every filter shares (eq. 5).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "viewplan/core/deferred_landmarks.hpp"
 #include "viewplan/core/ekf.hpp"
 #include "viewplan/core/planner.hpp"
+#include "viewplan/core/prior_means.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/scenario.hpp"
 
@@ -36,7 +38,9 @@ enum class LandmarkDeferral { kOutOfReach, kNone };
 
 class Estimator {
  public:
-  Estimator(const Scenario& scenario, Strategy strategy,
+  /// `seed`: the run's, which filter.initial_error's kSampled draws the initial means
+  /// from (prior_means.hpp); kZero starts them at the truth whatever it is.
+  Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
             LandmarkDeferral deferral = LandmarkDeferral::kOutOfReach);
 
   /// The prediction of eq. (5) for `instant`: the foot change with the nominal step, if
@@ -60,6 +64,8 @@ class Estimator {
   /// The landmarks no camera whose landmarks it takes has reached yet, held out of
   /// localization().
   const DeferredLandmarks& deferred() const { return deferred_; }
+  /// Where the filters started (filter.initial_error).
+  const PriorMeans& priors() const { return priors_; }
   /// S3's object tracker (S3 only).
   const FilterState* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
   /// S4's trackers, one per moving object, each holding that object alone, in the
@@ -95,6 +101,7 @@ class Estimator {
   Scenario scenario_;
   Strategy strategy_;
   PerCamera<StereoIntrinsics> cameras_;
+  PriorMeans priors_;
   FilterState localization_;
   DeferredLandmarks deferred_;
   std::optional<FilterState> tracker_;

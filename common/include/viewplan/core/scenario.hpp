@@ -26,8 +26,19 @@ struct FeatureSpec {
   Vector3d velocity_per_step = Vector3d::Zero();  ///< true motion [m per robot step]
 };
 
+/// Where the filters' means start (prior_means.hpp).
+enum class InitialError {
+  /// At the truth, as the paper's figures do: the initial error is zero, whatever the
+  /// priors say (so the filters start conservative).
+  kZero,
+  /// At a draw of each prior about the truth, from the run's seed: the initial error is
+  /// what the priors say it is.
+  kSampled,
+};
+
 /// What the filters assume.
 struct FilterConfig {
+  InitialError initial_error = InitialError::kZero;
   double robot_position_sigma = 0.02;  ///< prior, x and y of the start foot [m] (paper)
   /// Prior heading uncertainty [rad]. The paper gives none; the robot is taken to know
   /// the heading it starts with (assumption).

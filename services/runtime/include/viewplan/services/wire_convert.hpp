@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/prior_means.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/task_bids.hpp"
 #include "viewplan/core/world.hpp"
@@ -47,9 +48,8 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
 /// of its active block only (core::ActiveFeatures with `reach`), and the mean of every
 /// feature the filter holds; a landmark outside the block has state_dimension 0 (and
 /// state_offset 0). The landmarks the filter holds out (core::DeferredLandmarks) are not
-/// sent: they are at their priors, the scenario's positions (PassiveFeaturesOf with the
-/// scenario gives them back). Where every feature is active (no camera has a max_range) it
-/// is ToEstimate(state, ...).
+/// sent: they are at their priors (PassiveFeaturesOf with the priors gives them back). Where every
+/// feature is active (no camera has a max_range) it is ToEstimate(state, ...).
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
                                double reach, std::uint8_t filter, int instant, bool prior);
 /// The filter state an Estimate describes: its covariance's block (the features with a
@@ -60,9 +60,11 @@ core::FilterState FromEstimate(const msg::Estimate& estimate);
 /// means only, for the recorder's full-map errors.
 std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate);
 /// Those, and every landmark of `scenario` the estimate lacks (held out of the filter at
-/// its prior: its scenario position): the whole map's estimate outside the block.
+/// its prior: its mean in `priors`, core::PriorMeansOf of the run): the whole map's
+/// estimate outside the block.
 std::vector<core::TrueFeature> PassiveFeaturesOf(const msg::Estimate& estimate,
-                                                 const core::Scenario& scenario);
+                                                 const core::Scenario& scenario,
+                                                 const core::PriorMeans& priors);
 /// The robot pose an Estimate carries (a tracker's consider parameter).
 core::RobotPrior RobotOf(const msg::Estimate& estimate);
 
