@@ -31,3 +31,11 @@ add_test(NAME bench_image_smoke
   COMMAND viewplan_image_bench --benchmark_min_time=0.001
           "--benchmark_filter=BM_Geometric/tele:0|BM_ImageStage/tele:0/stage:[0-3]/decimate:1/min_contrast:40")
 set_tests_properties(bench_image_smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# The raw-DDS baseline of `viewplan bench latency` (latency_probe/main.cpp), beside the
+# services' executables, where `viewplan` finds it.
+add_executable(viewplan_latency_probe latency_probe/main.cpp)
+target_link_libraries(viewplan_latency_probe PRIVATE viewplan::runtime)
+set_target_properties(viewplan_latency_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
+viewplan_set_warnings(viewplan_latency_probe)
+add_dependencies(viewplan viewplan_latency_probe)

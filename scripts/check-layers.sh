@@ -4,9 +4,12 @@
 #    (transport/src/cyclonedds, transport/src/fastdds), and in tests/foreign/: test tools
 #    that stand for another DDS application (a ROS 2 tool) and so use a vendor's API;
 #  - the layers import only downwards (docs/architecture.md): the science core (common/)
-#    nothing of transport, wire types or services; the transport nothing of the core or
-#    services; the services' runtime no service; a service folder no other service and not
-#    the supervisor (services/viewplan/);
+#    nothing of transport, wire types or services; the image model (imaging/) nothing but
+#    the core; MCAP (mcap/) nothing of the project's other libraries; the transport nothing
+#    of the core or services; the services' runtime no service; a service folder no other
+#    service and not the supervisor (services/viewplan/); the tools and benchmarks (tools/,
+#    bench/) stand on the libraries and the runtime, never inside a service or the
+#    supervisor;
 #  - no generated type-support code is tracked by git (it is made at build time).
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
@@ -36,6 +39,12 @@ upward() {  # upward <what> <include regex> <pathspec>...
 upward "the core (common/) imports transport, wire types or services" \
   'viewplan/(transport|wire|services)/' 'common/'
 upward "the transport imports the core or the services" 'viewplan/(core|services)/' 'transport/'
+upward "the image model (imaging/) imports transport, wire types or services" \
+  'viewplan/(transport|wire|services)/' 'imaging/'
+upward "MCAP (mcap/) imports the core, the image model, transport, wire types or services" \
+  'viewplan/(core|imaging|transport|wire|services)/' 'mcap/'
+upward "a tool or benchmark (tools/, bench/) imports a service or the supervisor" \
+  '[a-z_/]*(_service|supervisor)\.hpp' 'tools/' 'bench/'
 upward "the runtime (services/runtime/) imports a service or the supervisor" \
   '[a-z_/]*(_service|supervisor)\.hpp' 'services/runtime/'
 for folder in services/*/; do

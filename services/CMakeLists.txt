@@ -8,7 +8,6 @@ add_library(viewplan_runtime STATIC
   runtime/src/run_settings.cpp
   runtime/src/topics.cpp
   runtime/src/wire_convert.cpp
-  runtime/src/checkpoint.cpp
   runtime/src/sample_checks.cpp
   runtime/src/service.cpp
   runtime/src/service_main.cpp
@@ -16,7 +15,6 @@ add_library(viewplan_runtime STATIC
   runtime/src/service_registry.cpp
   runtime/src/setting_options.cpp
   runtime/src/results.cpp
-  runtime/src/run_files.cpp
   runtime/src/stage_times.cpp
   runtime/src/ros_outputs.cpp
   runtime/src/timing_log.cpp)
@@ -58,11 +56,3 @@ set(VIEWPLAN_SERVICE_LIBRARIES ${VIEWPLAN_SERVICE_LIBRARIES} CACHE INTERNAL "")
 
 add_subdirectory(viewplan)
 
-# The raw-DDS baseline of `viewplan bench latency`.
-add_executable(viewplan_latency_probe latency_probe/main.cpp)
-target_link_libraries(viewplan_latency_probe PRIVATE viewplan::runtime)
-set_target_properties(viewplan_latency_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})
-viewplan_set_warnings(viewplan_latency_probe)
-add_dependencies(viewplan viewplan_latency_probe)
-
-add_subdirectory(transport_demo)

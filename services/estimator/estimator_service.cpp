@@ -5,9 +5,9 @@
 #include <iostream>
 #include <string>
 
+#include "estimator_checkpoint.hpp"
 #include "viewplan/core/active_set.hpp"
 #include "viewplan/services/camera_readers.hpp"
-#include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
 

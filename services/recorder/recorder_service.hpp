@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "mcap_recording.hpp"
+#include "run_files.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
 #include "viewplan/services/ros_outputs.hpp"
-#include "viewplan/services/run_files.hpp"
 #include "viewplan/services/run_settings.hpp"
 #include "viewplan/services/sample_checks.hpp"
 #include "viewplan/services/service.hpp"

@@ -23,7 +23,6 @@
 #include "supervisor.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
-#include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/ros_outputs.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/timing_log.hpp"

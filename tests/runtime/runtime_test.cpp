@@ -17,9 +17,11 @@
 #include <nlohmann/json.hpp>
 
 #include "camera_service.hpp"
+#include "estimator_checkpoint.hpp"
 #include "estimator_service.hpp"
 #include "planner_service.hpp"
 #include "recorder_service.hpp"
+#include "run_files.hpp"
 #include "service_test_support.hpp"
 #include "supervisor.hpp"
 #include "viewplan/core/active_set.hpp"
@@ -27,10 +29,8 @@
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/simulation.hpp"
 #include "viewplan/core/world.hpp"
-#include "viewplan/services/checkpoint.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/ros_outputs.hpp"
-#include "viewplan/services/run_files.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/stage_times.hpp"
 #include "viewplan/services/timing_log.hpp"

@@ -7,9 +7,9 @@
 //   DIR/report.md                             the table next to the paper's numbers
 //   DIR/figures/*.png                         made by tools/report/viewplan_figures.py
 //
-// A run's three files are written as it goes by RunFiles (run_files.hpp). Every file
-// gets its final name by a rename, so a reader never sees half a file, and a run that
-// failed leaves no file that looks complete.
+// A run's three files are written as it goes by the recorder's RunFiles
+// (services/recorder/run_files.hpp). Every file gets its final name by a rename, so a
+// reader never sees half a file, and a run that failed leaves no file that looks complete.
 #pragma once
 
 #include <cstdint>

@@ -81,7 +81,8 @@ struct RunSettings {
   /// Every service records its receive and compute times and writes them to
   /// <timing_dir>/<service>.csv when the run stops (`viewplan bench latency`); empty: off.
   std::string timing_dir;
-  /// The estimator's checkpoint file (real time with restarts, checkpoint.hpp); empty: none.
+  /// The estimator's checkpoint file (real time with restarts,
+  /// services/estimator/estimator_checkpoint.hpp); empty: none.
   std::string checkpoint_path;
   /// DDS between the processes over UDP only, never shared memory (Fast DDS: a service
   /// restarted after a kill could otherwise be left deaf; `viewplan run --restarts` sets it).

@@ -1,4 +1,4 @@
-#include "viewplan/services/run_files.hpp"
+#include "run_files.hpp"
 
 #include <unistd.h>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "viewplan/services/checkpoint.hpp"
+#include "estimator_checkpoint.hpp"
 
 #include <cstdio>
 #include <filesystem>
