@@ -1,6 +1,7 @@
 #include "viewplan/core/run_record.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 
 namespace viewplan::core {
 
@@ -15,19 +16,31 @@ std::pair<const FilterState*, const FeatureSlot*> FindIn(
   return {nullptr, nullptr};
 }
 
+// Whether a camera whose object measurements the objects' filter takes measured `id`.
+bool Measured(const MeasuredIds& measured, ObjectCameras object_cameras, std::uint32_t id) {
+  for (const CameraIndex camera : measured.cameras()) {
+    if (object_cameras == ObjectCameras::kTeleOnly && camera != kTeleCamera) continue;
+    for (const std::uint32_t seen : measured[camera]) {
+      if (seen == id) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization, const FilterState& objects,
-                            const Plan& plan, const PerCamera<int>& observations) {
-  return RecordInstant(walk, instant, truth, localization, std::vector{&objects}, plan,
-                       observations);
+                            const Plan& plan, const MeasuredIds& measured,
+                            ObjectCameras object_cameras) {
+  return RecordInstant(walk, instant, truth, localization, std::vector{&objects}, plan, measured,
+                       object_cameras);
 }
 
 InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, const Truth& truth,
                             const FilterState& localization,
                             const std::vector<const FilterState*>& object_states, const Plan& plan,
-                            const PerCamera<int>& observations) {
+                            const MeasuredIds& measured, ObjectCameras object_cameras) {
   InstantRecord record;
   record.instant = instant.index;
   record.step = instant.step;
@@ -50,8 +63,13 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
     const auto [objects, slot] = FindIn(object_states, feature.id);
     if (slot == nullptr) continue;
     const Vector3d error = objects->position(*slot) - feature.position;
-    record.object_error += error.norm();
-    record.object_nees += error.dot(objects->position_covariance(*slot).ldlt().solve(error));
+    ObjectRecord& object = record.objects.emplace_back();
+    object.id = feature.id;
+    object.error = error.norm();
+    object.nees = error.dot(objects->position_covariance(*slot).ldlt().solve(error));
+    object.measured = Measured(measured, object_cameras, feature.id);
+    record.object_error += object.error;
+    record.object_nees += object.nees;
     ++counted;
   }
   if (counted > 0) {
@@ -66,7 +84,10 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
   record.directions = plan.directions;
   record.task = plan.task;
   record.duties = DutiesOf(plan);
-  record.observations = observations;
+  record.observations = PerCamera<int>(measured.size());
+  for (const CameraIndex camera : measured.cameras()) {
+    record.observations[camera] = static_cast<int>(measured[camera].size());
+  }
   record.planner_updates = plan.filter_updates;
   return record;
 }
@@ -77,14 +98,29 @@ void RunTotals::Add(const InstantRecord& record) {
   sums_.object_error += record.object_error;
   sums_.foot_nees += record.foot_nees;
   sums_.object_nees += record.object_nees;
+  for (const ObjectRecord& object : record.objects) {
+    auto sums = std::find_if(objects_.begin(), objects_.end(),
+                             [&object](const ObjectSums& s) { return s.id == object.id; });
+    if (sums == objects_.end()) sums = objects_.insert(objects_.end(), ObjectSums{object.id});
+    sums->error += object.error;
+    sums->nees += object.nees;
+    ++sums->instants;
+    sums->measured += object.measured ? 1 : 0;
+  }
   ++instants_;
 }
 
 RunMeans RunTotals::Means() const {
   if (instants_ == 0) return {};
   const double count = static_cast<double>(instants_);
-  return {sums_.head_error / count, sums_.foot_error / count, sums_.object_error / count,
-          sums_.foot_nees / count, sums_.object_nees / count};
+  RunMeans means{sums_.head_error / count, sums_.foot_error / count,  sums_.object_error / count,
+                 sums_.foot_nees / count,  sums_.object_nees / count, {}};
+  for (const ObjectSums& object : objects_) {
+    const double held = static_cast<double>(object.instants);
+    means.objects.push_back({object.id, object.error / held, object.nees / held,
+                             static_cast<double>(object.measured) / count});
+  }
+  return means;
 }
 
 void SummarizeRun(RunResult& result) {

@@ -40,17 +40,20 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
     // Every camera measures the same truth; then the estimator takes each measurement, in
     // the cameras' order.
     PerCamera<std::vector<Observation>> seen(count);
-    PerCamera<int> observations(count);
+    MeasuredIds measured(count);
     for (const CameraIndex camera : CameraIndices(count)) {
       seen[camera] = cameras(camera, world.truth(), plan.directions[camera], rngs[camera]);
-      observations[camera] = static_cast<int>(seen[camera].size());
+      for (const Observation& observation : seen[camera]) {
+        measured[camera].push_back(observation.feature_id);
+      }
     }
     for (const CameraIndex camera : CameraIndices(count)) {
       estimator.Correct(camera, plan.directions[camera], seen[camera]);
     }
 
     result.instants.push_back(RecordInstant(walk, instant, world.truth(), estimator.localization(),
-                                            estimator.object_states(), plan, observations));
+                                            estimator.object_states(), plan, measured,
+                                            TraitsOf(strategy).object_cameras));
 
     if (instant.index + 1 < static_cast<int>(schedule.size())) {
       plan =

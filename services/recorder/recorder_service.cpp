@@ -251,13 +251,15 @@ void RecorderService::SkipWhenBehind() {
   next_ = newest;
 }
 
-core::Plan RecorderService::PlanOf(const InstantInputs& in, core::PerCamera<int>& seen) {
+core::Plan RecorderService::PlanOf(const InstantInputs& in, core::MeasuredIds& seen) {
   // The plan the views of the instant came from, as the commands tell it; a missing one
   // (real time, its planner down) as the camera kept it.
   for (const core::CameraIndex c : in.command.cameras()) {
     if (in.measurement[c]) {
       last_applied_[c] = {in.measurement[c]->pan, in.measurement[c]->tilt};  // applied
-      seen[c] = static_cast<int>(in.measurement[c]->observations.size());
+      for (const msg::FeatureObservation& observation : in.measurement[c]->observations) {
+        seen[c].push_back(observation.feature_id);
+      }
     } else {
       ++gaps_.without_measurement[c];
       if (in.command[c]) last_applied_[c] = DirectionOf(*in.command[c]);
@@ -302,10 +304,11 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   if (core::TraitsOf(settings_.strategy).object_filters == core::ObjectFilters::kOnePerObject) {
     objects.push_back(&localization);
   }
-  core::PerCamera<int> seen(in.command.size());
+  core::MeasuredIds seen(in.command.size());
   const core::Plan plan = PlanOf(in, seen);
-  const core::InstantRecord record = core::RecordInstant(
-      settings_.scenario.walk, instant, *in.truth, localization, objects, plan, seen);
+  const core::InstantRecord record =
+      core::RecordInstant(settings_.scenario.walk, instant, *in.truth, localization, objects, plan,
+                          seen, core::TraitsOf(settings_.strategy).object_cameras);
 
   std::vector<core::TrueFeature> estimated;
   // The tracker first: a static object is in both of S3's filters, and its estimate as a

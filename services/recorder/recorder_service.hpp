@@ -71,7 +71,7 @@ class RecorderService final : public Service {
   /// Records instant `instant` from its inputs: its rows, and its stage times.
   void Record(const core::Instant& instant, const InstantInputs& in);
   /// The plan the instant's views came from; counts its gaps, and what each camera saw.
-  core::Plan PlanOf(const InstantInputs& in, core::PerCamera<int>& seen);
+  core::Plan PlanOf(const InstantInputs& in, core::MeasuredIds& seen);
   /// The camera's command of the instant, or an empty one when it never came.
   static const msg::ViewCommand& CommandOr(const InstantInputs& in, core::CameraIndex camera);
   /// The next instant, past `next_`; the last one written finishes the files.

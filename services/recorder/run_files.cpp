@@ -205,6 +205,22 @@ void RunFiles::Close(Stream& stream) {
   }
 }
 
+namespace {
+
+/// Each object's means over the run (core::ObjectMeans), in the order they first came.
+json ObjectsJson(const core::RunMeans& means) {
+  json objects = json::array();
+  for (const core::ObjectMeans& object : means.objects) {
+    objects.push_back({{"id", object.id},
+                       {"mean_error", object.error},
+                       {"mean_nees", object.nees},
+                       {"measured_fraction", object.measured_fraction}});
+  }
+  return objects;
+}
+
+}  // namespace
+
 void RunFiles::Finish(const RunStatistics& statistics) {
   const core::RunMeans means = totals_.Means();
   const json run = {
@@ -220,6 +236,7 @@ void RunFiles::Finish(const RunStatistics& statistics) {
       {"mean_object_error", means.object_error},
       {"mean_foot_nees", means.foot_nees},
       {"mean_object_nees", means.object_nees},
+      {"objects", ObjectsJson(means)},
       {"deadline_misses", statistics.deadline_misses},
       {"instants_without_measurement",
        PerCameraJson(settings_.scenario, statistics.gaps.without_measurement)},

@@ -9,11 +9,14 @@
 namespace viewplan::core {
 namespace {
 
-PerCamera<int> Observations(int wide, int tele) {
-  PerCamera<int> observations(2);
-  observations[kWideCamera] = wide;
-  observations[kTeleCamera] = tele;
-  return observations;
+/// What the two cameras measured: `wide` features by the wide camera (ids 1, 2, ...) and
+/// `tele` by the tele (ids 100, 101, ...).
+MeasuredIds Observations(int wide, int tele) {
+  MeasuredIds measured(2);
+  for (int i = 0; i < wide; ++i) measured[kWideCamera].push_back(static_cast<std::uint32_t>(1 + i));
+  for (int i = 0; i < tele; ++i)
+    measured[kTeleCamera].push_back(static_cast<std::uint32_t>(100 + i));
+  return measured;
 }
 
 TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
@@ -41,8 +44,8 @@ TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   instant.index = 4;
   instant.step = 1;
 
-  const InstantRecord record =
-      RecordInstant(walk, instant, truth, localization, objects, plan, Observations(5, 1));
+  const InstantRecord record = RecordInstant(walk, instant, truth, localization, objects, plan,
+                                             Observations(5, 1), ObjectCameras::kTeleOnly);
   EXPECT_EQ(record.instant, 4);
   EXPECT_NEAR(record.foot_error, 0.03, 1e-12);
   EXPECT_NEAR(record.foot_nees, 2.25, 1e-9);
@@ -55,6 +58,11 @@ TEST(RunRecord, ErrorsAndNeesAreThoseOfTheEstimateAgainstTheTruth) {
   EXPECT_EQ(record.observations[kWideCamera], 5);
   EXPECT_EQ(record.observations[kTeleCamera], 1);
   EXPECT_EQ(record.planner_updates, 17);
+  ASSERT_EQ(record.objects.size(), 1U);  // per object: the tele camera measured 100
+  EXPECT_EQ(record.objects[0].id, 100U);
+  EXPECT_NEAR(record.objects[0].error, 0.2, 1e-12);
+  EXPECT_NEAR(record.objects[0].nees, 4.0, 1e-9);
+  EXPECT_TRUE(record.objects[0].measured);
   // No task and a target: S3's wiring.
   EXPECT_EQ(record.duties[kWideCamera], CameraDuty{});
   EXPECT_EQ(record.duties[kTeleCamera], (CameraDuty{Task::kObjectTracking, 100}));
@@ -91,9 +99,35 @@ TEST(RunRecord, ObjectsAreFoundInAnyOfTheStates) {
   FilterState first = FilterState::WithoutRobot(), second = FilterState::WithoutRobot();
   first.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.1, 0.8), Matrix3d::Identity());
   second.AddFeature(101, FeatureKind::kObject, Vector3d(3.0, 1.3, 0.8), Matrix3d::Identity());
-  const InstantRecord record = RecordInstant(walk, Instant{}, truth, localization,
-                                             {&first, &second}, Plan(2), Observations(0, 0));
+  const InstantRecord record =
+      RecordInstant(walk, Instant{}, truth, localization, {&first, &second}, Plan(2),
+                    Observations(0, 0), ObjectCameras::kEvery);
   EXPECT_NEAR(record.object_error, (0.1 + 0.3) / 2, 1e-12);
+  ASSERT_EQ(record.objects.size(), 2U);
+  EXPECT_NEAR(record.objects[1].error, 0.3, 1e-12);
+  EXPECT_FALSE(record.objects[0].measured || record.objects[1].measured);  // nothing measured
+}
+
+// An object counts as measured when a camera whose object measurements its filter takes
+// measured it: in S3 the tele camera's (ObjectCameras::kTeleOnly), not the wide camera's.
+TEST(RunRecord, AnObjectIsMeasuredByTheCamerasItsFilterTakes) {
+  WalkConfig walk;
+  Truth truth;
+  truth.X_WF = walk.start_foot;
+  truth.features = {{100, FeatureKind::kObject, Vector3d(2.0, 1.0, 0.8)}};
+  const FilterState localization =
+      FilterState::WithRobot(truth.X_WF, truth.support, Matrix3d::Identity() * 1e-4);
+  FilterState objects = FilterState::WithoutRobot();
+  objects.AddFeature(100, FeatureKind::kObject, Vector3d(2.0, 1.1, 0.8), Matrix3d::Identity());
+  MeasuredIds by_wide(2);
+  by_wide[kWideCamera] = {3, 100};
+  for (const auto& [cameras, measured] :
+       {std::pair{ObjectCameras::kEvery, true}, std::pair{ObjectCameras::kTeleOnly, false}}) {
+    const InstantRecord record =
+        RecordInstant(walk, Instant{}, truth, localization, objects, Plan(2), by_wide, cameras);
+    EXPECT_EQ(record.objects.at(0).measured, measured);
+    EXPECT_EQ(record.observations[kWideCamera], 2);
+  }
 }
 
 TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {
@@ -112,6 +146,27 @@ TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {
   RunResult empty;
   SummarizeRun(empty);
   EXPECT_EQ(empty.means.head_error, 0.0);
+}
+
+// Each object's means are over the instants a filter held it; its measured fraction is of
+// all the run's instants. An object no filter held is not among them.
+TEST(RunRecord, EachObjectsMeansAreOverTheInstantsAFilterHeldIt) {
+  RunResult run;
+  run.instants.resize(4);
+  run.instants[0].objects = {{100, 0.4, 2.0, true}};
+  run.instants[1].objects = {{100, 0.2, 4.0, false}, {101, 1.0, 9.0, false}};
+  run.instants[2].objects = {{101, 3.0, 3.0, true}, {100, 0.3, 3.0, true}};
+  SummarizeRun(run);
+  ASSERT_EQ(run.means.objects.size(), 2U);
+  const ObjectMeans& first = run.means.objects[0];
+  EXPECT_EQ(first.id, 100U);
+  EXPECT_NEAR(first.error, 0.3, 1e-12);
+  EXPECT_NEAR(first.nees, 3.0, 1e-12);
+  EXPECT_NEAR(first.measured_fraction, 0.5, 1e-12);  // 2 of 4 instants
+  const ObjectMeans& second = run.means.objects[1];
+  EXPECT_EQ(second.id, 101U);
+  EXPECT_NEAR(second.error, 2.0, 1e-12);
+  EXPECT_NEAR(second.measured_fraction, 0.25, 1e-12);
 }
 
 }  // namespace

@@ -800,6 +800,48 @@ TEST(Results, RunFilesStreamTheBytesOfTheWholeRunsCsv) {
   fs::remove_all(dir);
 }
 
+// Issue 39: each object's error is the mean over the runs in which its filter took a
+// measurement of it; one that no run measured is reported as never measured, not averaged.
+TEST(Results, TheSummaryGivesEachObjectsErrorOverTheRunsThatMeasuredIt) {
+  const fs::path dir = TemporaryDirectory("per-object");
+  fs::create_directories(dir / "runs");
+  const double errors[] = {0.1, 0.3, 0.9};  // object 100's; run 3 never measured it
+  for (int seed = 1; seed <= 3; ++seed) {
+    const nlohmann::json run = {
+        {"scenario", "s"},
+        {"scenario_file", "s.yaml"},
+        {"mode", "lockstep"},
+        {"strategy", "S3"},
+        {"seed", seed},
+        {"instants", 10},
+        {"deadline_misses", 0},
+        {"mean_head_error", 0.01},
+        {"mean_foot_error", 0.01},
+        {"mean_object_error", 0.5},
+        {"mean_foot_nees", 2.0},
+        {"mean_object_nees", 3.0},
+        {"compute", {{"planning", {{"median_s", 0.001}}}, {"estimation", {{"median_s", 0.001}}}}},
+        {"objects",
+         {{{"id", 100},
+           {"mean_error", errors[seed - 1]},
+           {"mean_nees", 3.0},
+           {"measured_fraction", seed == 3 ? 0.0 : 0.5}},
+          {{"id", 101}, {"mean_error", 2.0}, {"mean_nees", 90.0}, {"measured_fraction", 0.0}}}}};
+    std::ofstream(dir / "runs" / ("S3-seed" + std::to_string(seed) + ".json")) << run.dump();
+  }
+  WriteSummary(dir.string());
+  const auto summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));
+  const auto& objects = summary.at("strategies").at("S3").at("objects");
+  EXPECT_EQ(objects.at("100").at("runs_measured"), 2);
+  EXPECT_NEAR(objects.at("100").at("error").at("mean").get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(objects.at("100").at("measured_fraction").at("mean").get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_EQ(objects.at("101").at("runs_measured"), 0);
+  EXPECT_TRUE(objects.at("101").at("error").is_null());
+  EXPECT_THAT(ReadFile(dir / "report.md"),
+              ::testing::HasSubstr("| S3 | 101 | 0 of 3 | never measured | never measured |"));
+  fs::remove_all(dir);
+}
+
 // Issue 38's maps: a landmark outside the estimate's active block gets a row only where it
 // changes (one held at its prior: its first instant's), every other feature a row each
 // instant.

@@ -96,6 +96,41 @@ std::vector<json> ReadRuns(const fs::path& runs) {
   return all;
 }
 
+// Each object's entry of a strategy's summary, from its runs' "objects" (older runs' files
+// have none): its error and NEES over the runs in which a camera measured it at least once,
+// with how many those were, and its measured fraction over every run. An object no camera
+// ever measured in any run is reported as such ("error": null): its error is its prior's
+// drift, not an estimate (issue 39).
+json ObjectSummaries(const std::vector<json>& runs) {
+  struct Values {
+    std::vector<double> error, nees, measured_fraction;
+  };
+  std::map<std::uint32_t, Values> by_id;
+  for (const json& run : runs) {
+    const auto objects = run.find("objects");
+    if (objects == run.end()) continue;
+    for (const json& object : *objects) {
+      Values& values = by_id[object.at("id").get<std::uint32_t>()];
+      const double fraction = object.at("measured_fraction");
+      values.measured_fraction.push_back(fraction);
+      if (fraction == 0.0) continue;  // never measured in this run: left out of its error
+      values.error.push_back(object.at("mean_error"));
+      values.nees.push_back(object.at("mean_nees"));
+    }
+  }
+  json summaries = json::object();
+  for (const auto& [id, values] : by_id) {
+    const bool measured = !values.error.empty();
+    summaries[std::to_string(id)] = {
+        {"runs_measured", values.error.size()},
+        {"error", measured ? StatisticJson(values.error) : json(nullptr)},
+        {"nees", measured ? StatisticJson(values.nees) : json(nullptr)},
+        {"measured_fraction", StatisticJson(values.measured_fraction)},
+    };
+  }
+  return summaries;
+}
+
 // One strategy's entry of summary.json, from its runs.
 json StrategySummary(std::vector<json> list) {
   std::sort(list.begin(), list.end(),
@@ -131,7 +166,33 @@ json StrategySummary(std::vector<json> list) {
       {"instants_not_recorded", not_recorded},
       {"compute_median_s",
        {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
+      {"objects", ObjectSummaries(list)},
   };
+}
+
+// report.md's second table: a row per strategy and object.
+std::string ObjectTable(const json& summary) {
+  std::ostringstream table;
+  table << "| strategy | object | runs measuring it | error [m] | NEES (3 dof) | instants "
+           "measured |\n|---|---|---|---|---|---|\n";
+  for (const auto& [strategy, entry] : summary.at("strategies").items()) {
+    for (const auto& [id, object] : entry.at("objects").items()) {
+      const auto cell = [&object](const char* key, const char* format) {
+        const json& value = object.at(key);
+        if (value.is_null()) return std::string("never measured");
+        const json& interval = value.at("ci95");
+        return Format(format, value.at("mean")) +
+               (interval.is_null() ? std::string()
+                                   : " ± " + Format(format, interval.get<double>()));
+      };
+      table << "| " << strategy << " | " << id << " | " << object.at("runs_measured").get<int>()
+            << " of " << entry.at("runs").get<int>() << " | " << cell("error", "%.4f") << " | "
+            << cell("nees", "%.2f") << " | "
+            << Format("%.1f %%", 100.0 * object.at("measured_fraction").at("mean").get<double>())
+            << " |\n";
+    }
+  }
+  return table.str();
 }
 
 // report.md's table: a row per strategy, with the paper's numbers for its scenarios.
@@ -168,6 +229,15 @@ std::string SummaryTable(const json& summary) {
   return table.str();
 }
 
+// Whether any strategy of `summary` has an object (runs' files older than per-object
+// errors, and scenarios without objects, have none).
+bool HasObjects(const json& summary) {
+  for (const auto& [strategy, entry] : summary.at("strategies").items()) {
+    if (!entry.at("objects").empty()) return true;
+  }
+  return false;
+}
+
 std::string ReportText(const json& summary, const std::string& table) {
   const std::string scenario = summary.at("scenario");
   std::ostringstream report;
@@ -177,6 +247,14 @@ std::string ReportText(const json& summary, const std::string& table) {
          << ". Errors are each run's mean over its instants, then the mean over runs ± the 95 % "
             "confidence interval of that mean (Student t).\n\n"
          << table << "\n";
+  if (HasObjects(summary)) {
+    report << "Per object: its error and NEES are the mean over the runs in which a camera "
+              "measured it at least once (of each run's instants that a filter held it), ± "
+              "the 95 % interval; an object no camera measured in any run is left out as "
+              "never measured. Instants measured: the share of each run's instants at which "
+              "a camera measured it, mean over all runs.\n\n"
+           << ObjectTable(summary) << "\n";
+  }
   if (PaperNumbers().count(scenario) > 0) {
     report << "The paper's walking error comes from a real robot, ours from Gaussian step noise, "
               "so only the ordering and the size of the gaps can be compared; docs/results.md "

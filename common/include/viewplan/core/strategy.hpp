@@ -39,12 +39,20 @@ enum class LandmarkCameras {
   kWideOnly,  ///< the wide camera's; the tele gives it static objects only (DESIGN.md §7)
 };
 
+/// Which cameras' object measurements the filters that track the objects take.
+enum class ObjectCameras {
+  kEvery,     ///< every camera's
+  kTeleOnly,  ///< the tele camera's (S3's tracker); the wide serves localization, which takes
+              ///< its sightings of static objects only
+};
+
 struct StrategyTraits {
   Strategy strategy;
   const char* name;  ///< "S1" .. "S4"
   ObjectFilters object_filters;
   Planning planning;
   LandmarkCameras landmark_cameras;
+  ObjectCameras object_cameras;
   /// The cameras turn as one (S1): one pan/tilt range and slew limit for both.
   bool rigid_cameras;
   /// Takes any number of cameras; the others take the paper's two (wide and tele).
@@ -58,13 +66,13 @@ struct StrategyTraits {
 
 inline constexpr std::array<StrategyTraits, 4> kStrategies{{
     {Strategy::kS1, "S1", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
-     true, false, true},
+     ObjectCameras::kEvery, true, false, true},
     {Strategy::kS2, "S2", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
-     false, false, true},
+     ObjectCameras::kEvery, false, false, true},
     {Strategy::kS3, "S3", ObjectFilters::kOneTracker, Planning::kPerCamera,
-     LandmarkCameras::kWideOnly, false, false, true},
+     LandmarkCameras::kWideOnly, ObjectCameras::kTeleOnly, false, false, true},
     {Strategy::kS4, "S4", ObjectFilters::kOnePerObject, Planning::kAssigned,
-     LandmarkCameras::kEvery, false, true, false},
+     LandmarkCameras::kEvery, ObjectCameras::kEvery, false, true, false},
 }};
 
 /// The row of `strategy`.
