@@ -158,20 +158,24 @@ void Estimator::Predict(const Instant& instant) {
 void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
                         const std::vector<Observation>& observations) {
   const View view{&cameras_[camera], direction.pan, direction.tilt};
+  const StrategyTraits& traits = TraitsOf(strategy_);
   if (TrackerPerObject()) {
     CorrectEveryTracker(view, observations);
   } else if (!tracker_) {
     UpdateLocalization(view, observations);
-  } else if (camera == kWideCamera) {
-    // Holds the landmarks and the static objects: what the wide camera sees of them.
-    UpdateLocalization(view, observations);
   } else {
-    // S3's tele camera serves the tracker, but a static object is a landmark to every
-    // localization filter from every camera that sees it (DESIGN.md §7); a moving object
-    // never reaches localization. The tracker then takes every object it sees, with the
-    // robot so corrected as its consider parameter.
-    UpdateLocalization(view, StaticObjectsOf(observations));
-    Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
+    // S3: the localization filter holds the landmarks and the static objects, and takes
+    // a camera's landmarks only if landmark_cameras says so (the wide camera's); a static
+    // object is a landmark to it from every camera that sees it (DESIGN.md §7), and a
+    // moving one never reaches it (Update skips what the state lacks). The tracker then
+    // takes every object that a camera of object_cameras (the tele) sees, with the robot
+    // so corrected as its consider parameter.
+    const bool landmarks =
+        traits.landmark_cameras == LandmarkCameras::kEvery || camera == kWideCamera;
+    UpdateLocalization(view, landmarks ? observations : StaticObjectsOf(observations));
+    if (traits.object_cameras == ObjectCameras::kEvery || camera == kTeleCamera) {
+      Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
+    }
   }
   deferred_.BringIn(localization_, scenario_.walk);  // the head's estimate has moved
 }
