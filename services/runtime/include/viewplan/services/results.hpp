@@ -2,9 +2,12 @@
 //
 //   DIR/runs/<strategy>-seed<N>.csv           one row per instant (deterministic)
 //   DIR/runs/<strategy>-seed<N>-features.csv  true and estimated feature positions
-//   DIR/runs/<strategy>-seed<N>.json          the run's settings, means, deadline misses, compute
-//   DIR/summary.json                          per strategy: means, 95 % intervals, counts
-//   DIR/report.md                             the table next to the paper's numbers
+//   DIR/runs/<strategy>-seed<N>.json          the run's settings, means (per object too),
+//                                             deadline misses, compute
+//   DIR/summary.json                          per strategy: means, 95 % intervals, counts;
+//                                             per object over the runs that measured it
+//   DIR/report.md                             the table next to the paper's numbers, and
+//                                             the per-object one
 //   DIR/figures/*.png                         made by tools/report/viewplan_figures.py
 //
 // A run's three files are written as it goes by the recorder's RunFiles
