@@ -66,7 +66,9 @@ InstantRecord RecordInstant(const WalkConfig& walk, const Instant& instant, cons
     ObjectRecord& object = record.objects.emplace_back();
     object.id = feature.id;
     object.error = error.norm();
-    object.nees = error.dot(objects->position_covariance(*slot).ldlt().solve(error));
+    const Matrix3d covariance = objects->position_covariance(*slot);
+    object.nees = error.dot(covariance.ldlt().solve(error));
+    object.v_ot = ObjectTrackingMeasure(covariance);
     object.measured = Measured(measured, object_cameras, feature.id);
     record.object_error += object.error;
     record.object_nees += object.nees;

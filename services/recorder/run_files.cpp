@@ -22,13 +22,24 @@ using nlohmann::json;
 
 namespace {
 
+/// The objects that get a v_ot column each: S4's moving objects (a tracker each, no one
+/// tracked object); none for S1-S3, whose one v_ot is the plan's target's.
+std::vector<std::uint32_t> PerObjectVot(const core::Scenario& scenario, core::Strategy strategy) {
+  if (core::TraitsOf(strategy).object_filters != core::ObjectFilters::kOnePerObject) return {};
+  return core::MovingObjects(scenario);
+}
+
 // With the paper's two cameras: ...,wide_pan,wide_tilt,tele_pan,tele_tilt,task,
 // wide_observations,tele_observations,planner_updates,wide_task,tele_task.
-std::string RunCsvHeader(const core::Scenario& scenario) {
+std::string RunCsvHeader(const core::Scenario& scenario,
+                         const std::vector<std::uint32_t>& per_object_v_ot) {
   std::string header =
       "instant,step,foot_change,true_foot_x,true_foot_y,true_foot_theta,est_foot_x,"
       "est_foot_y,est_foot_theta,true_head_x,true_head_y,true_head_z,est_head_x,est_head_y,"
-      "est_head_z,head_error,foot_error,object_error,v_sl,v_ot,foot_nees,object_nees";
+      "est_head_z,head_error,foot_error,object_error,v_sl";
+  if (per_object_v_ot.empty()) header += ",v_ot";
+  for (const std::uint32_t object : per_object_v_ot) header += ",v_ot_" + std::to_string(object);
+  header += ",foot_nees,object_nees";
   const auto per_camera = [&](const char* column) {
     for (const core::StereoCameraConfig& camera : scenario.cameras) {
       header += "," + camera.name + column;
@@ -59,28 +70,30 @@ const char* TaskName(const std::optional<core::Task>& task) {
   return *task == core::Task::kSelfLocalization ? "sl" : "ot";
 }
 
-void WriteRunRow(std::ostream& csv, const core::InstantRecord& r) {
-  const double values[] = {r.true_foot.x,
-                           r.true_foot.y,
-                           r.true_foot.theta,
-                           r.estimated_foot.x,
-                           r.estimated_foot.y,
-                           r.estimated_foot.theta,
-                           r.true_head.x(),
-                           r.true_head.y(),
-                           r.true_head.z(),
-                           r.estimated_head.x(),
-                           r.estimated_head.y(),
-                           r.estimated_head.z(),
-                           r.head_error,
-                           r.foot_error,
-                           r.object_error,
-                           r.v_sl,
-                           r.v_ot,
-                           r.foot_nees,
-                           r.object_nees};
+/// v_ot's cells: the plan's target's, or each of `per_object_v_ot`'s (empty where no filter
+/// holds it).
+void WriteVot(std::ostream& csv, const core::InstantRecord& r,
+              const std::vector<std::uint32_t>& per_object_v_ot) {
+  if (per_object_v_ot.empty()) csv << ',' << Number(r.v_ot);
+  for (const std::uint32_t id : per_object_v_ot) {
+    csv << ',';
+    for (const core::ObjectRecord& object : r.objects) {
+      if (object.id == id) csv << Number(object.v_ot);
+    }
+  }
+}
+
+void WriteRunRow(std::ostream& csv, const core::InstantRecord& r,
+                 const std::vector<std::uint32_t>& per_object_v_ot) {
+  const double before_v_ot[] = {
+      r.true_foot.x,      r.true_foot.y,          r.true_foot.theta,    r.estimated_foot.x,
+      r.estimated_foot.y, r.estimated_foot.theta, r.true_head.x(),      r.true_head.y(),
+      r.true_head.z(),    r.estimated_head.x(),   r.estimated_head.y(), r.estimated_head.z(),
+      r.head_error,       r.foot_error,           r.object_error,       r.v_sl};
   csv << r.instant << ',' << r.step << ',' << (r.foot_change ? 1 : 0);
-  for (const double value : values) csv << ',' << Number(value);
+  for (const double value : before_v_ot) csv << ',' << Number(value);
+  WriteVot(csv, r, per_object_v_ot);
+  csv << ',' << Number(r.foot_nees) << ',' << Number(r.object_nees);
   for (const core::ViewDirection& direction : r.directions) {
     csv << ',' << Number(direction.pan) << ',' << Number(direction.tilt);
   }
@@ -153,18 +166,23 @@ json StageJson(const StageTime& time) {
 
 }  // namespace
 
-std::string RunCsv(const core::Scenario& scenario, const core::RunResult& result) {
+std::string RunCsv(const core::Scenario& scenario, core::Strategy strategy,
+                   const core::RunResult& result) {
+  const std::vector<std::uint32_t> per_object_v_ot = PerObjectVot(scenario, strategy);
   std::ostringstream csv;
-  csv << RunCsvHeader(scenario);
-  for (const core::InstantRecord& record : result.instants) WriteRunRow(csv, record);
+  csv << RunCsvHeader(scenario, per_object_v_ot);
+  for (const core::InstantRecord& record : result.instants) {
+    WriteRunRow(csv, record, per_object_v_ot);
+  }
   return csv.str();
 }
 
 RunFiles::RunFiles(const std::string& out_dir, const RunSettings& settings)
     : settings_(settings),
+      per_object_v_ot_(PerObjectVot(settings.scenario, settings.strategy)),
       base_((fs::path(out_dir) / "runs" / RunName(settings.strategy, settings.seed)).string()) {
   fs::create_directories(fs::path(base_).parent_path());
-  Open(csv_, base_ + ".csv", RunCsvHeader(settings.scenario));
+  Open(csv_, base_ + ".csv", RunCsvHeader(settings.scenario, per_object_v_ot_));
   Open(features_, base_ + "-features.csv", kFeaturesCsvHeader);
 }
 
@@ -187,7 +205,7 @@ void RunFiles::Open(Stream& stream, const std::string& path, const std::string& 
 void RunFiles::Add(const core::InstantRecord& record, const std::vector<core::TrueFeature>& truth,
                    const std::vector<core::TrueFeature>& estimated,
                    const std::vector<core::TrueFeature>& passive) {
-  WriteRunRow(csv_.file, record);
+  WriteRunRow(csv_.file, record, per_object_v_ot_);
   WriteFeatureRows(features_.file, record.instant, truth, estimated, passive, passive_rows_);
   totals_.Add(record);
   for (const Stream* stream : {&csv_, &features_}) {

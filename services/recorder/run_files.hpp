@@ -49,8 +49,11 @@ struct RunStatistics {
 
 /// The per-instant CSV of a whole run: the same bytes for the same run, whatever the
 /// transport (RunFiles writes these bytes row by row).
-/// Its columns name `scenario`'s cameras.
-std::string RunCsv(const core::Scenario& scenario, const core::RunResult& result);
+/// Its columns name `scenario`'s cameras. A strategy with a tracker per object (S4) has no
+/// one tracked object: instead of `v_ot` it has `v_ot_<id>`, eq. (3) of each moving
+/// object's tracker, in the scenario's order.
+std::string RunCsv(const core::Scenario& scenario, core::Strategy strategy,
+                   const core::RunResult& result);
 
 class RunFiles {
  public:
@@ -86,6 +89,8 @@ class RunFiles {
   void Close(Stream& stream);
 
   RunSettings settings_;
+  /// The objects with a v_ot column each (S4's moving objects); empty: the one v_ot column.
+  std::vector<std::uint32_t> per_object_v_ot_;
   std::string base_;  // DIR/runs/<strategy>-seed<N>
   Stream csv_, features_;
   core::RunTotals totals_;

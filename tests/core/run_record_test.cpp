@@ -153,9 +153,11 @@ TEST(RunRecord, TheRunsMeansAreTheMeansOfItsInstants) {
 TEST(RunRecord, EachObjectsMeansAreOverTheInstantsAFilterHeldIt) {
   RunResult run;
   run.instants.resize(4);
-  run.instants[0].objects = {{100, 0.4, 2.0, true}};
-  run.instants[1].objects = {{100, 0.2, 4.0, false}, {101, 1.0, 9.0, false}};
-  run.instants[2].objects = {{101, 3.0, 3.0, true}, {100, 0.3, 3.0, true}};
+  run.instants[0].objects = {{.id = 100, .error = 0.4, .nees = 2.0, .measured = true}};
+  run.instants[1].objects = {{.id = 100, .error = 0.2, .nees = 4.0, .measured = false},
+                             {.id = 101, .error = 1.0, .nees = 9.0, .measured = false}};
+  run.instants[2].objects = {{.id = 101, .error = 3.0, .nees = 3.0, .measured = true},
+                             {.id = 100, .error = 0.3, .nees = 3.0, .measured = true}};
   SummarizeRun(run);
   ASSERT_EQ(run.means.objects.size(), 2U);
   const ObjectMeans& first = run.means.objects[0];

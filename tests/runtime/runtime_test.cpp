@@ -791,13 +791,33 @@ TEST(Results, RunFilesStreamTheBytesOfTheWholeRunsCsv) {
     EXPECT_TRUE(HasTemporaryFile(dir));
     files.Finish({});
   }
-  EXPECT_EQ(ReadFile(csv), RunCsv(settings.scenario, run));
+  EXPECT_EQ(ReadFile(csv), RunCsv(settings.scenario, settings.strategy, run));
   EXPECT_FALSE(HasTemporaryFile(dir));
   const auto json =
       nlohmann::json::parse(ReadFile(dir / "runs" / (RunName(settings.strategy, 3) + ".json")));
   EXPECT_EQ(json.at("instants"), run.instants.size());
   EXPECT_EQ(json.at("mean_head_error").get<double>(), run.means.head_error);  // the same sums
   fs::remove_all(dir);
+}
+
+// Issue 39: S4 has a tracker per object and no one tracked object, so its CSV has a v_ot
+// column per moving object (eq. 3 of its tracker) instead of v_ot; S1-S3 keep the one.
+TEST(Results, S4sCsvHasAVotColumnPerMovingObject) {
+  RunSettings settings = PaperSettings(core::Strategy::kS4, 2);
+  settings.scenario = core::PaperMultiObjectScenario();
+  settings.scenario.grid.resolution_deg = 5.0;
+  settings.scenario.walk.steps = 3;
+  const core::RunResult run = core::Simulate(settings.scenario, settings.strategy, 2);
+  const std::string csv = RunCsv(settings.scenario, settings.strategy, run);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",v_sl,v_ot_100,v_ot_101,foot_nees,"), std::string::npos) << header;
+  EXPECT_EQ(header.find(",v_ot,"), std::string::npos) << header;
+  const std::string first_row = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1));
+  char v_ot_100[32];
+  std::snprintf(v_ot_100, sizeof v_ot_100, ",%.17g,", run.instants[0].objects.at(0).v_ot);
+  EXPECT_NE(first_row.find(v_ot_100), std::string::npos) << first_row;
+  EXPECT_NE(RunCsv(settings.scenario, core::Strategy::kS3, run).find(",v_sl,v_ot,foot_nees,"),
+            std::string::npos);
 }
 
 // Issue 39: each object's error is the mean over the runs in which its filter took a

@@ -56,7 +56,7 @@ std::string ExpectInProcessRunIsSimulate(const RunSettings& settings, const std:
       core::Simulate(settings.scenario, settings.strategy, settings.seed);
   const std::string run = RunName(settings.strategy, settings.seed);
   const std::string csv = ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv"));
-  EXPECT_EQ(csv, RunCsv(settings.scenario, expected));
+  EXPECT_EQ(csv, RunCsv(settings.scenario, settings.strategy, expected));
   EXPECT_TRUE(fs::exists(fs::path(options.out_dir) / "runs" / (run + ".json")));
   fs::remove_all(options.out_dir);
   return csv;
@@ -133,7 +133,7 @@ TEST(RealTime, WithTimeToSpareNoCommandIsLateAndTheRunIsTheLockstepOne) {
   }
   const core::RunResult lockstep = core::Simulate(settings.scenario, settings.strategy, 3);
   EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (run + ".csv")),
-            RunCsv(settings.scenario, lockstep));
+            RunCsv(settings.scenario, settings.strategy, lockstep));
   fs::remove_all(options.out_dir);
 }
 
@@ -186,7 +186,7 @@ TEST(Timing, ARunRecordsEveryHopOfEveryInstantAndGivesTheSameResults) {
   ASSERT_EQ(outcome.exit_code, 0) << outcome.message;
   const core::RunResult expected = core::Simulate(settings.scenario, settings.strategy, 2);
   EXPECT_EQ(ReadFile(fs::path(options.out_dir) / "runs" / (RunName(settings.strategy, 2) + ".csv")),
-            RunCsv(settings.scenario, expected));
+            RunCsv(settings.scenario, settings.strategy, expected));
 
   const int instants = static_cast<int>(expected.instants.size());
   bool ordered = true;

@@ -40,7 +40,8 @@ def read_csv(path):
 
 
 def column(rows, name):
-    return np.array([float(row[name]) for row in rows])
+    """A CSV column as numbers; an empty cell (no filter held the object) is NaN."""
+    return np.array([float(row[name]) if row[name] != "" else np.nan for row in rows])
 
 
 def load(directory):
@@ -119,7 +120,7 @@ def top_view(runs, path):
 def mean_over_seeds(runs_of_strategy, name):
     values = [column(run["instants"], name) for run in runs_of_strategy]
     length = min(len(v) for v in values)
-    return np.mean([v[:length] for v in values], axis=0)
+    return np.nanmean([v[:length] for v in values], axis=0)
 
 
 def over_instants(runs, names, titles, ylabels, suptitle, path, log=False):
@@ -128,8 +129,16 @@ def over_instants(runs, names, titles, ylabels, suptitle, path, log=False):
     for axis, name, title, ylabel in zip(axes[:, 0], names, titles, ylabels):
         for strategy in sorted(runs):
             count = len(runs[strategy])
-            axis.plot(mean_over_seeds(runs[strategy], name), color=COLOURS.get(strategy),
-                      label=f"{strategy} ({count} seed{'s' if count > 1 else ''})")
+            seeds = f"{count} seed{'s' if count > 1 else ''}"
+            first = runs[strategy][0]["instants"][0]
+            if name in first:
+                axis.plot(mean_over_seeds(runs[strategy], name), color=COLOURS.get(strategy),
+                          label=f"{strategy} ({seeds})")
+                continue
+            # A column per object instead (S4's v_ot_<id>: a tracker each, no one target).
+            for key in [key for key in first if key.startswith(name + "_")]:
+                axis.plot(mean_over_seeds(runs[strategy], key), color=COLOURS.get(strategy),
+                          linestyle=":", label=f"{strategy} {key[len(name) + 1:]} ({seeds})")
         axis.set_title(title)
         axis.set_ylabel(ylabel)
         if log:

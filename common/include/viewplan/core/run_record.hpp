@@ -17,6 +17,7 @@ struct ObjectRecord {
   std::uint32_t id = 0;
   double error = 0.0;     ///< |estimated - true| position [m]
   double nees = 0.0;      ///< e^T P^-1 e of its position (3 dof)
+  double v_ot = 0.0;      ///< eq. (3) of its estimate after the update
   bool measured = false;  ///< a camera whose object measurements its filter takes measured it
 };
 
