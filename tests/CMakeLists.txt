@@ -195,6 +195,7 @@ set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_v
 # The services' unit tests, by the part they test; each runs services as threads over the
 # in-memory transport, so each links every service.
 foreach(unit runtime/runtime_test planner/planner_service_test world/world_service_test
+    estimator/estimator_service_test recorder/recorder_service_test
     assigner/assigner_service_test viewplan/supervisor_test)
   get_filename_component(name ${unit} NAME)
   add_executable(${name} ${unit}.cpp)
