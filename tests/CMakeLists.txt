@@ -261,6 +261,15 @@ foreach(strategy S1 S2 S3)
             "${viewplan_exe}" "${paper_dynamic}" ${strategy} 2 ${domain})
   set_tests_properties(run_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 endforeach()
+# Issue 39: the filters started at a draw of their priors, with landmarks held out at them:
+# the estimator and the recorder draw them from the run's seed in their own processes.
+viewplan_test_domain(domain)
+add_test(NAME run_sampled_initial_error_dds_matches_inproc
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
+          "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/sampled_initial_error.yaml"
+          S3 2 ${domain})
+set_tests_properties(run_sampled_initial_error_dds_matches_inproc PROPERTIES LABELS dds
+                     TIMEOUT 180)
 # The image model (issue 17): rendering and detection are deterministic, so its DDS run
 # too equals the in-process one byte for byte.
 viewplan_test_domain(domain)
