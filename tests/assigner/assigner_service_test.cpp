@@ -18,12 +18,10 @@ namespace {
 
 constexpr std::uint32_t kObject = 100;  // the paper's dynamic scene's walking person
 
-struct AssignerUnderTest {
+struct AssignerUnderTest : ServiceAndSpy {
   explicit AssignerUnderTest(const RunSettings& run_settings)
-      : settings(run_settings),
-        network(transport::CreateInProcessNetwork()),
-        own(transport::CreateInProcessParticipant(network, {0, "assigner"})),
-        spy(transport::CreateInProcessParticipant(network, {0, "spy"})),
+      : ServiceAndSpy("assigner"),
+        settings(run_settings),
         assigner(*own, settings),
         bid_writer(spy->CreateWriter<msg::TaskBid>(topics::kTaskBids, topics::LockstepQos())) {
     for (const core::CameraIndex camera : core::CameraIndices(settings.scenario.cameras.size())) {
@@ -49,15 +47,10 @@ struct AssignerUnderTest {
     msg::TaskBid wire = ToBid(settings.scenario, bid, instant, 0.0);
     wire.header.stamp = StampFor(settings, instant);
     bid_writer.Write(wire);
-    for (int i = 0; i < 3; ++i) {
-      own->Dispatch(std::chrono::milliseconds(1));
-      spy->Dispatch(std::chrono::milliseconds(1));
-    }
+    Exchange();
   }
 
   RunSettings settings;
-  std::shared_ptr<transport::InProcessNetwork> network;
-  std::unique_ptr<transport::Participant> own, spy;
   AssignerService assigner;
   transport::Writer<msg::TaskBid> bid_writer;
   std::map<core::CameraIndex, std::vector<msg::ViewCommand>> commands;

@@ -4,13 +4,16 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/transport/transport.hpp"
 
 namespace viewplan::services {
 
@@ -36,6 +39,26 @@ inline core::Scenario FarLandmarkScenario() {
   }
   return scenario;
 }
+
+/// A service's participant and a spy's beside it on one in-memory network: the spy feeds
+/// the service and keeps what it sends (a service's unit test derives its fixture from this,
+/// then constructs the service on `own`).
+struct ServiceAndSpy {
+  explicit ServiceAndSpy(const std::string& service_name)
+      : network(transport::CreateInProcessNetwork()),
+        own(transport::CreateInProcessParticipant(network, {0, service_name})),
+        spy(transport::CreateInProcessParticipant(network, {0, "spy"})) {}
+  /// Lets what either side wrote reach the other's handlers: a few dispatch rounds each.
+  void Exchange() const {
+    for (int i = 0; i < 3; ++i) {
+      own->Dispatch(std::chrono::milliseconds(1));
+      spy->Dispatch(std::chrono::milliseconds(1));
+    }
+  }
+
+  std::shared_ptr<transport::InProcessNetwork> network;
+  std::unique_ptr<transport::Participant> own, spy;
+};
 
 inline std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream file(path);

@@ -19,12 +19,10 @@ namespace viewplan::services {
 namespace {
 
 /// A world service with a spy beside it that commands its cameras and keeps what it sends.
-struct WorldUnderTest {
+struct WorldUnderTest : ServiceAndSpy {
   explicit WorldUnderTest(const RunSettings& run_settings)
-      : settings(run_settings),
-        network(transport::CreateInProcessNetwork()),
-        own(transport::CreateInProcessParticipant(network, {0, "world"})),
-        spy(transport::CreateInProcessParticipant(network, {0, "spy"})),
+      : ServiceAndSpy("world"),
+        settings(run_settings),
         world(*own, settings),
         truth_reader(spy->CreateReader<msg::GroundTruth>(
             topics::kTruth, topics::LockstepQos(),
@@ -45,16 +43,8 @@ struct WorldUnderTest {
     command_writers[camera].Write(command);
     Exchange();
   }
-  void Exchange() {
-    for (int i = 0; i < 3; ++i) {
-      own->Dispatch(std::chrono::milliseconds(1));
-      spy->Dispatch(std::chrono::milliseconds(1));
-    }
-  }
 
   RunSettings settings;
-  std::shared_ptr<transport::InProcessNetwork> network;
-  std::unique_ptr<transport::Participant> own, spy;
   WorldService world;
   std::vector<msg::GroundTruth> truths;
   std::vector<ros::MarkerArray> marker_arrays;
