@@ -18,10 +18,13 @@ double ReachOf(const PerCamera<StereoIntrinsics>& cameras) {
 }
 
 double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy) {
-  if (TraitsOf(strategy).landmark_cameras == LandmarkCameras::kWideOnly) {
-    return ReachOf(cameras[kWideCamera]);
+  double reach = 0.0;  // the farthest of the cameras whose landmarks it takes
+  for (const CameraIndex camera : cameras.cameras()) {
+    if (TakesLandmarksOf(TraitsOf(strategy).landmark_cameras, camera)) {
+      reach = std::max(reach, ReachOf(cameras[camera]));
+    }
   }
-  return ReachOf(cameras);
+  return reach;
 }
 
 std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach) {

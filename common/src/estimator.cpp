@@ -170,10 +170,9 @@ void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
     // moving one never reaches it (Update skips what the state lacks). The tracker then
     // takes every object that a camera of object_cameras (the tele) sees, with the robot
     // so corrected as its consider parameter.
-    const bool landmarks =
-        traits.landmark_cameras == LandmarkCameras::kEvery || camera == kWideCamera;
+    const bool landmarks = TakesLandmarksOf(traits.landmark_cameras, camera);
     UpdateLocalization(view, landmarks ? observations : StaticObjectsOf(observations));
-    if (traits.object_cameras == ObjectCameras::kEvery || camera == kTeleCamera) {
+    if (TakesObjectsOf(traits.object_cameras, camera)) {
       Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
     }
   }

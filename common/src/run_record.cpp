@@ -19,7 +19,7 @@ std::pair<const FilterState*, const FeatureSlot*> FindIn(
 // Whether a camera whose object measurements the objects' filter takes measured `id`.
 bool Measured(const MeasuredIds& measured, ObjectCameras object_cameras, std::uint32_t id) {
   for (const CameraIndex camera : measured.cameras()) {
-    if (object_cameras == ObjectCameras::kTeleOnly && camera != kTeleCamera) continue;
+    if (!TakesObjectsOf(object_cameras, camera)) continue;
     for (const std::uint32_t seen : measured[camera]) {
       if (seen == id) return true;
     }

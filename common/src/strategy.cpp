@@ -13,6 +13,14 @@ const StrategyTraits& TraitsOf(Strategy strategy) {
 
 const char* StrategyName(Strategy strategy) { return TraitsOf(strategy).name; }
 
+bool TakesLandmarksOf(LandmarkCameras cameras, CameraIndex camera) {
+  return cameras == LandmarkCameras::kEvery || camera == kWideCamera;
+}
+
+bool TakesObjectsOf(ObjectCameras cameras, CameraIndex camera) {
+  return cameras == ObjectCameras::kEvery || camera == kTeleCamera;
+}
+
 Strategy ParseStrategy(const std::string& name) {
   for (const StrategyTraits& traits : kStrategies) {
     if (name == traits.name) return traits.strategy;

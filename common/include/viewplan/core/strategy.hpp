@@ -11,6 +11,8 @@
 #include <array>
 #include <string>
 
+#include "viewplan/core/roles.hpp"
+
 namespace viewplan::core {
 
 /// The paper's S1 (rigidly coupled cameras), S2 (independent cameras, one task an
@@ -74,6 +76,11 @@ inline constexpr std::array<StrategyTraits, 4> kStrategies{{
     {Strategy::kS4, "S4", ObjectFilters::kOnePerObject, Planning::kAssigned,
      LandmarkCameras::kEvery, ObjectCameras::kEvery, false, true, false},
 }};
+
+/// Whether the localization (or coupled) filter takes `camera`'s landmark measurements.
+bool TakesLandmarksOf(LandmarkCameras cameras, CameraIndex camera);
+/// Whether the filters that track the objects take `camera`'s object measurements.
+bool TakesObjectsOf(ObjectCameras cameras, CameraIndex camera);
 
 /// The row of `strategy`.
 const StrategyTraits& TraitsOf(Strategy strategy);
