@@ -207,10 +207,8 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
       ros::RobotTransforms(settings_.scenario.walk, robot.robot(), robot.support, stamp);
   ros_tf_.Write(transforms);
   const std::optional<core::FilterState> tracker = estimator_.tracker_estimate();
-  static const std::vector<core::FilterState::NewFeature> kNoneHeld;
-  ros::MarkerArray markers =
-      ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, stamp,
-                           ros::MapMarkersAt(instant) ? estimator_.deferred().held() : kNoneHeld);
+  ros::MarkerArray markers = ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, instant,
+                                                  stamp, estimator_.deferred().held());
   ros_markers_.Write(markers);
 
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {

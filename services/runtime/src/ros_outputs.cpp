@@ -270,8 +270,9 @@ visualization::Marker EllipsoidOf(std::uint32_t id, core::FeatureKind kind, cons
 }  // namespace
 
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
-                            const Time& stamp,
+                            int instant, const Time& stamp,
                             const std::vector<core::FilterState::NewFeature>& held) {
+  const bool with_held = MapMarkersAt(instant);
   MarkerArray markers;
   for (const core::FilterState* state : {&localization, tracker}) {
     if (state == nullptr) continue;
@@ -279,7 +280,7 @@ MarkerArray EstimateMarkers(const core::FilterState& localization, const core::F
       markers.markers.push_back(EllipsoidOf(slot.id, slot.kind, state->position(slot),
                                             state->position_covariance(slot), stamp));
     }
-    if (state == &localization) {
+    if (state == &localization && with_held) {
       for (const core::FilterState::NewFeature& landmark : held) {
         markers.markers.push_back(EllipsoidOf(landmark.id, landmark.kind, landmark.p_W,
                                               landmark.position_covariance, stamp));

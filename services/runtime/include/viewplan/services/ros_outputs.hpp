@@ -162,11 +162,11 @@ bool MapMarkersAt(int instant);
 /// Objects (spheres) where they truly are, and at MapMarkersAt(truth.instant) the
 /// landmarks (cubes) too.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
-/// Estimated landmarks and objects, each a 2-sigma covariance ellipsoid; the landmarks
-/// the localization filter holds out (`held`: pass them at MapMarkersAt instants), at their
+/// Estimated landmarks and objects of `instant`, each a 2-sigma covariance ellipsoid, and at
+/// MapMarkersAt(instant) the landmarks the localization filter holds out (`held`), at their
 /// priors, after its own.
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
-                            const Time& stamp,
+                            int instant, const Time& stamp,
                             const std::vector<core::FilterState::NewFeature>& held = {});
 /// The camera's field-of-view frustum (to `range` metres) and its view direction.
 MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
