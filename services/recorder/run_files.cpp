@@ -157,6 +157,18 @@ json PerCameraJson(const core::Scenario& scenario, const core::PerCamera<std::ui
   return object;
 }
 
+/// Each object's means over the run (core::ObjectMeans), in the order they first came.
+json ObjectsJson(const core::RunMeans& means) {
+  json objects = json::array();
+  for (const core::ObjectMeans& object : means.objects) {
+    objects.push_back({{"id", object.id},
+                       {"mean_error", object.error},
+                       {"mean_nees", object.nees},
+                       {"measured_fraction", object.measured_fraction}});
+  }
+  return objects;
+}
+
 json StageJson(const StageTime& time) {
   return {{"median_s", time.median},
           {"p90_s", time.p90},
@@ -222,22 +234,6 @@ void RunFiles::Close(Stream& stream) {
                              std::strerror(errno));
   }
 }
-
-namespace {
-
-/// Each object's means over the run (core::ObjectMeans), in the order they first came.
-json ObjectsJson(const core::RunMeans& means) {
-  json objects = json::array();
-  for (const core::ObjectMeans& object : means.objects) {
-    objects.push_back({{"id", object.id},
-                       {"mean_error", object.error},
-                       {"mean_nees", object.nees},
-                       {"measured_fraction", object.measured_fraction}});
-  }
-  return objects;
-}
-
-}  // namespace
 
 void RunFiles::Finish(const RunStatistics& statistics) {
   const core::RunMeans means = totals_.Means();

@@ -75,6 +75,14 @@ std::string Format(const char* format, double value) {
   return text;
 }
 
+// A StatisticJson as a table cell: "mean ± ci95", or "mean (1 run)" without an interval.
+std::string StatisticCell(const json& statistic, const char* format) {
+  const json& interval = statistic.at("ci95");
+  return Format(format, statistic.at("mean")) +
+         (interval.is_null() ? std::string(" (1 run)")
+                             : " ± " + Format(format, interval.get<double>()));
+}
+
 // Every runs/*.json of `runs`, all of one scenario.
 std::vector<json> ReadRuns(const fs::path& runs) {
   std::vector<json> all;
@@ -179,11 +187,7 @@ std::string ObjectTable(const json& summary) {
     for (const auto& [id, object] : entry.at("objects").items()) {
       const auto cell = [&object](const char* key, const char* format) {
         const json& value = object.at(key);
-        if (value.is_null()) return std::string("never measured");
-        const json& interval = value.at("ci95");
-        return Format(format, value.at("mean")) +
-               (interval.is_null() ? std::string()
-                                   : " ± " + Format(format, interval.get<double>()));
+        return value.is_null() ? std::string("never measured") : StatisticCell(value, format);
       };
       table << "| " << strategy << " | " << id << " | " << object.at("runs_measured").get<int>()
             << " of " << entry.at("runs").get<int>() << " | " << cell("error", "%.4f") << " | "
@@ -205,12 +209,7 @@ std::string SummaryTable(const json& summary) {
         << (has_paper ? " paper: robot / object [m] |" : "") << "\n"
         << "|---|---|---|---|---|---|" << (has_paper ? "---|" : "") << "\n";
   for (const auto& [strategy, entry] : summary.at("strategies").items()) {
-    const auto cell = [&entry](const char* key) {
-      const json& interval = entry.at(key).at("ci95");
-      return Format("%.4f", entry.at(key).at("mean")) +
-             (interval.is_null() ? std::string(" (1 run)")
-                                 : " ± " + Format("%.4f", interval.get<double>()));
-    };
+    const auto cell = [&entry](const char* key) { return StatisticCell(entry.at(key), "%.4f"); };
     table << "| " << strategy << " | " << entry.at("runs").get<int>() << " | "
           << cell("robot_head_error") << " | " << cell("object_error") << " | "
           << Format("%.2f", entry.at("foot_nees").at("mean")) << " | "
