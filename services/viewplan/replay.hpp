@@ -21,6 +21,8 @@ struct ReplayOptions {
   std::string file;
   double rate = 1.0;     ///< times faster than recorded
   double delay_s = 0.0;  ///< to wait after the writers are made, for subscribers to match
+  /// To wait at most after the last message for reliable subscribers' acknowledgments.
+  double ack_timeout_s = 5.0;
   std::optional<std::uint32_t> domain;  ///< default ROS_DOMAIN_ID, else 0
   std::string ros_distro = "jazzy";     ///< the layout of its node on ros_discovery_info
   bool quiet = false;

@@ -305,6 +305,34 @@ TEST_P(TransportContract, PartitionsIsolateTopicsOfTheSameName) {
   EXPECT_EQ(sl_writer.Status().matched, 1);
 }
 
+// What a participant's writers wrote is in every matched reliable reader's history once
+// WaitForAcknowledgments() returns true: a service says DONE only then (service.cpp), so
+// that the STOP it brings cannot overtake a sample the network dropped and the writer has
+// yet to resend. A writer moved or gone is handled; a best-effort reader is not waited for.
+TEST_P(TransportContract, WhatIsAcknowledgedIsInTheReadersHistory) {
+  auto sender = MakeParticipant("sender");
+  auto receiver = MakeParticipant("receiver");
+  Qos qos = QosFor(QosProfile::kRosDefault);
+  qos.depth = 200;
+  Qos best_effort = QosFor(QosProfile::kSensorData);
+  auto reader = receiver->CreateReader<JointState>(TopicPrefix(), qos);
+  auto unacknowledging = receiver->CreateReader<JointState>(TopicPrefix(), best_effort);
+  std::optional<Writer<JointState>> writer;
+  writer.emplace(sender->CreateWriter<JointState>(TopicPrefix(), qos));
+  Writer<JointState> moved = std::move(*writer);
+  writer.reset();
+  auto gone = std::make_optional(sender->CreateWriter<JointState>(TopicPrefix() + "/gone", qos));
+  gone.reset();
+  ASSERT_TRUE(WaitForMatched(moved, 2, kMatchTimeout));
+  ASSERT_TRUE(WaitForMatched(reader, 1, kMatchTimeout));
+  for (std::uint32_t seed = 1; seed <= 150; ++seed) moved.WriteAsIs(MakeSample<JointState>(seed));
+  ASSERT_TRUE(sender->WaitForAcknowledgments(10s));
+  std::size_t taken = 0;
+  while (reader.Take()) ++taken;  // no wait: what was acknowledged has arrived
+  EXPECT_EQ(taken, 150u);
+  EXPECT_TRUE(moved.WaitForAcknowledgments(0s));  // nothing new to acknowledge
+}
+
 TEST_P(TransportContract, LateTransientLocalReaderGetsTheLastSampleVolatileGetsNone) {
   auto sender = MakeParticipant("sender");
   auto writer = sender->CreateWriter<JointState>(TopicPrefix(), QosFor(QosProfile::kLatched));

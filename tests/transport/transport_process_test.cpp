@@ -135,6 +135,29 @@ TEST_F(EchoPeerTest, EveryWireTypeTravelsToThePeerAndBackUnchanged) {
 #undef VIEWPLAN_ECHOED
 }
 
+// A reader in another process that does not acknowledge (stopped) keeps the writers'
+// WaitForAcknowledgments() false until its timeout; once it runs again, it acknowledges
+// and the wait ends true. What a service waits for before it says DONE (service.cpp).
+TEST_F(EchoPeerTest, AStoppedReaderDoesNotAcknowledgeUntilItRunsAgain) {
+  const Qos qos = QosFor(QosProfile::kRosDefault);
+  auto reader = participant_->CreateReader<Tick>(prefix_ + "/out/" + TypeLabel<Tick>(), qos);
+  auto writer = participant_->CreateWriter<Tick>(prefix_ + "/in/" + TypeLabel<Tick>(), qos);
+  ASSERT_TRUE(WaitForMatched(writer, 1, kMatchTimeout)) << "peer's reader never matched";
+  ASSERT_TRUE(WaitForMatched(reader, 1, kMatchTimeout)) << "peer's writer never matched";
+  ASSERT_TRUE(ProbeUntilEchoed(writer, reader, MakeSample<Tick>(99))) << "no echo of a probe";
+  ASSERT_TRUE(participant_->WaitForAcknowledgments(10s)) << "the probes were never acknowledged";
+
+  ASSERT_EQ(kill(peer_pid_, SIGSTOP), 0);
+  writer.WriteAsIs(MakeSample<Tick>(11));
+  const auto before = std::chrono::steady_clock::now();
+  const bool acknowledged_while_stopped = participant_->WaitForAcknowledgments(500ms);
+  const auto waited = std::chrono::steady_clock::now() - before;
+  kill(peer_pid_, SIGCONT);  // before any assertion: TearDown cannot stop a stopped peer
+  EXPECT_FALSE(acknowledged_while_stopped);
+  EXPECT_GE(waited, 450ms);
+  EXPECT_TRUE(participant_->WaitForAcknowledgments(20s));
+}
+
 TEST_F(EchoPeerTest, QosMismatchWithThePeerIsReportedAndNothingMatches) {
   // The peer's endpoints are reliable and volatile.
   auto best_effort = participant_->CreateWriter<Tick>(prefix_ + "/in/" + TypeLabel<Tick>(),

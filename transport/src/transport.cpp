@@ -1,6 +1,7 @@
 // The vendor-independent half of the transport: the QoS table and Dispatch().
 #include "viewplan/transport/transport.hpp"
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <utility>
@@ -156,6 +157,46 @@ void Participant::Register(const std::shared_ptr<detail::ReaderState>& state) {
 }
 
 void Participant::Wake() { registry_->notifier->RequestWake(); }
+
+bool Participant::WaitForAcknowledgments(std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::lock_guard lock(writers_->mutex);  // no writer goes while it is waited on
+  bool all = true;
+  for (detail::WriterBackend* writer : writers_->writers) {
+    const auto left = std::max(std::chrono::steady_clock::duration::zero(),
+                               deadline - std::chrono::steady_clock::now());
+    all = writer->WaitForAcknowledgments(left) && all;
+  }
+  return all;
+}
+
+namespace detail {
+
+WriterEntry::WriterEntry(std::shared_ptr<WriterSet> set, WriterBackend* writer)
+    : set_(std::move(set)), writer_(writer) {
+  std::lock_guard lock(set_->mutex);
+  set_->writers.push_back(writer_);
+}
+
+WriterEntry& WriterEntry::operator=(WriterEntry&& other) noexcept {
+  if (this != &other) {
+    Leave();
+    set_ = std::exchange(other.set_, nullptr);
+    writer_ = std::exchange(other.writer_, nullptr);
+  }
+  return *this;
+}
+
+WriterEntry::~WriterEntry() { Leave(); }
+
+void WriterEntry::Leave() noexcept {
+  if (!set_) return;
+  std::lock_guard lock(set_->mutex);
+  std::erase(set_->writers, writer_);
+  set_.reset();
+}
+
+}  // namespace detail
 
 void Participant::SetEndpointObserver(std::function<void(const EndpointEvent&)> observer) {
   std::lock_guard lock(endpoint_observer_->mutex);

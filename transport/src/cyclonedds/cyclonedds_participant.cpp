@@ -183,6 +183,13 @@ class CycloneWriter final : public detail::WriterBackend {
 
   Guid guid() const override { return GuidOf(writer_.get()); }
 
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
+    const dds_return_t result = dds_wait_for_acks(writer_.get(), timeout.count());
+    if (result == DDS_RETCODE_TIMEOUT) return false;
+    Check(result, "dds_wait_for_acks");
+    return true;
+  }
+
  private:
   mutable IncompatibleQosCount incompatible_qos_;
   const CycloneType& type_;

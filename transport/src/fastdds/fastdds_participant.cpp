@@ -302,6 +302,17 @@ class FastDdsWriter final : public detail::WriterBackend {
 
   Guid guid() const override { return GuidOf(writer_->guid()); }
 
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const eprosima::fastrtps::Duration_t max_wait(
+        static_cast<std::int32_t>(seconds.count()),
+        static_cast<std::uint32_t>((timeout - seconds).count()));
+    const auto result = writer_->wait_for_acknowledgments(max_wait);
+    if (result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_TIMEOUT) return false;
+    CheckReturn(result, "wait_for_acknowledgments");
+    return true;
+  }
+
  private:
   std::shared_ptr<Core> core_;
   const FastDdsType& type_;

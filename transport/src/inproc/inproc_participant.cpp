@@ -146,6 +146,9 @@ class InProcessWriter final : public detail::WriterBackend {
 
   Guid guid() const override { return guid_; }
 
+  /// Write() puts each sample in the matched readers' queues before it returns.
+  bool WaitForAcknowledgments(std::chrono::nanoseconds /*timeout*/) override { return true; }
+
  private:
   bool Matches(const ReaderEndpoint& reader) const {
     return PartitionsIntersect(endpoint_.qos, reader.qos) &&

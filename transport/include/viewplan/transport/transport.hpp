@@ -146,6 +146,9 @@ class WriterBackend {
   virtual void Write(const void* sample) = 0;
   virtual EndpointStatus Status() const = 0;
   virtual Guid guid() const = 0;
+  /// Blocks until every matched reliable reader acknowledged all written samples, or until
+  /// `timeout`; false on the timeout.
+  virtual bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) = 0;
 };
 
 class ReaderBackend {
@@ -199,6 +202,30 @@ concept HasMessageInfo = requires(T message) {
 
 wire::builtin_interfaces::msg::Time WallClockNow();
 
+/// A participant's live writers, for Participant::WaitForAcknowledgments().
+struct WriterSet {
+  std::mutex mutex;
+  std::vector<WriterBackend*> writers;
+};
+
+/// Keeps one writer in its participant's WriterSet while it lives (a Writer's member).
+class WriterEntry {
+ public:
+  WriterEntry() = default;
+  WriterEntry(std::shared_ptr<WriterSet> set, WriterBackend* writer);
+  WriterEntry(WriterEntry&& other) noexcept { *this = std::move(other); }
+  WriterEntry& operator=(WriterEntry&& other) noexcept;
+  WriterEntry(const WriterEntry&) = delete;
+  WriterEntry& operator=(const WriterEntry&) = delete;
+  ~WriterEntry();
+
+ private:
+  void Leave() noexcept;
+
+  std::shared_ptr<WriterSet> set_;
+  WriterBackend* writer_ = nullptr;
+};
+
 }  // namespace detail
 
 template <class T>
@@ -227,14 +254,23 @@ class Writer {
   const std::string& topic() const { return topic_; }
   Guid guid() const { return backend_->guid(); }
 
+  /// Waits until every matched reliable reader has acknowledged all that this writer wrote
+  /// (a process about to exit, whose last samples would otherwise go with it), at most
+  /// `timeout`; false if some were still unacknowledged then. Best-effort readers never
+  /// acknowledge and are not waited for.
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) {
+    return backend_->WaitForAcknowledgments(timeout);
+  }
+
  private:
   friend class Participant;
   Writer(std::string topic, std::string source, std::unique_ptr<detail::WriterBackend> backend,
-         detail::EndpointTicket ticket)
+         detail::EndpointTicket ticket, std::shared_ptr<detail::WriterSet> writers)
       : topic_(std::move(topic)),
         source_(std::move(source)),
         backend_(std::move(backend)),
-        ticket_(std::move(ticket)) {}
+        ticket_(std::move(ticket)),
+        entry_(std::move(writers), backend_.get()) {}
 
   std::string topic_;
   std::string source_;
@@ -242,6 +278,7 @@ class Writer {
   // Declared after the backend, so it goes first: the deletion is reported just before the
   // entity is deleted, as the rmw layers update the graph.
   detail::EndpointTicket ticket_;
+  detail::WriterEntry entry_;  // after the backend too: out of the set before it goes
   std::uint64_t last_sequence_ = 0;
 };
 
@@ -304,7 +341,7 @@ class Participant {
     CheckWireType(detail::PlainTypeOf<T>());
     auto backend = CreateWriterBackend(topic, detail::PlainTypeOf<T>(), qos);
     detail::EndpointTicket ticket = Announce(EndpointEvent::Kind::kWriter, topic, backend->guid());
-    return Writer<T>(topic, options_.name, std::move(backend), std::move(ticket));
+    return Writer<T>(topic, options_.name, std::move(backend), std::move(ticket), writers_);
   }
 
   /// A reader of T on `topic`. With a handler, Dispatch() calls it for each sample and
@@ -333,6 +370,12 @@ class Participant {
 
   /// Makes a Dispatch() that is waiting in another thread return. Thread-safe.
   void Wake();
+
+  /// Waits until every matched reliable reader has acknowledged all that this participant's
+  /// writers wrote, at most `timeout` in all; false if some were still unacknowledged then.
+  /// A service calls it before it says it is done: the run's end (STOP) may otherwise reach
+  /// a reader before a last sample that the network lost and the writer has yet to resend.
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout);
 
   const ParticipantOptions& options() const { return options_; }
   /// "cyclonedds", "fastdds" or "inproc".
@@ -372,6 +415,7 @@ class Participant {
   std::shared_ptr<detail::Registry> registry_;
   std::shared_ptr<detail::EndpointObserverSlot> endpoint_observer_ =
       std::make_shared<detail::EndpointObserverSlot>();
+  std::shared_ptr<detail::WriterSet> writers_ = std::make_shared<detail::WriterSet>();
   std::mutex wire_types_mutex_;
   std::map<std::string, std::string, std::less<>> wire_types_;  // wire name -> IDL name
 };
