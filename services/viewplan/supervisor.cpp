@@ -40,6 +40,10 @@ using Control = wire::viewplan_msgs::msg::RunControl;
 namespace StatusCode = wire::viewplan_msgs::msg::ServiceStatus_Constants;
 namespace ControlCode = wire::viewplan_msgs::msg::RunControl_Constants;
 
+/// How long after the recorder's DONE the run stops without every other service's: more
+/// than a service waits for its acknowledgments before its DONE (service.cpp's 2 s).
+constexpr std::chrono::seconds kStopGrace{3};
+
 /// How a service ended, once it has.
 struct Ended {
   std::string name;
@@ -367,7 +371,7 @@ std::unique_ptr<transport::Participant> CreateSupervisorParticipant(const std::s
 }
 
 /// One run from the supervisor's side of the run protocol (docs/architecture.md): start
-/// the services, START when all are READY, STOP when the recorder is DONE, wait for them
+/// the services, START when all are READY, STOP when all are DONE, wait for them
 /// to exit; restart a dead one if allowed, else stop them all and say why.
 class Supervision {
  public:
@@ -388,8 +392,11 @@ class Supervision {
   std::optional<std::string> StartDueRestarts(Clock::time_point now);
   /// Starting: START once every service is READY (or fail after the start timeout).
   std::optional<std::string> StartWhenReady(Clock::time_point now);
-  /// Running: STOP once the recorder is DONE, and the progress line.
-  void StopWhenRecorded(Clock::time_point now);
+  /// Running: STOP once the recorder is DONE and every other service too (or kStopGrace
+  /// after the recorder), and the progress line.
+  void StopWhenDone(Clock::time_point now);
+  /// Every service has said DONE, or is dead and waiting for its restart.
+  bool AllDone() const;
   RunOutcome Completed() const;
   /// The instants the recorder has recorded so far.
   int Recorded() const;
@@ -417,6 +424,7 @@ class Supervision {
   Phase phase_ = Phase::kStarting;
   Clock::time_point started_;
   Clock::time_point stop_sent_;
+  std::optional<Clock::time_point> recorded_;  // when the recorder said DONE
   Clock::time_point last_print_;
   bool hung_at_stop_ = false;
   std::map<std::string, int> restarted_;
@@ -575,9 +583,24 @@ std::optional<std::string> Supervision::StartWhenReady(Clock::time_point now) {
   return std::nullopt;
 }
 
-void Supervision::StopWhenRecorded(Clock::time_point now) {
+bool Supervision::AllDone() const {
+  return std::all_of(services_.begin(), services_.end(), [this](const ServiceSpec& spec) {
+    const auto state = states_.find(spec.name);
+    return (state != states_.end() && state->second.state == StatusCode::DONE) ||
+           restart_due_.count(spec.name) > 0;
+  });
+}
+
+void Supervision::StopWhenDone(Clock::time_point now) {
   const auto recorder = states_.find("recorder");
-  if (recorder != states_.end() && recorder->second.state == StatusCode::DONE) {
+  if (!recorded_ && recorder != states_.end() && recorder->second.state == StatusCode::DONE) {
+    recorded_ = now;
+  }
+  // A service says DONE once its samples are acknowledged (service.cpp), so a STOP after
+  // every DONE reaches the recorder after every sample of the run: its run.mcap is
+  // complete. In real time a service may never be done (a planner whose last estimate
+  // was skipped): the results are, so the run stops kStopGrace after the recorder's DONE.
+  if (recorded_ && (AllDone() || now - *recorded_ > kStopGrace)) {
     Send(ControlCode::STOP, "");
     phase_ = Phase::kStopping;
     stop_sent_ = now;
@@ -621,7 +644,7 @@ RunOutcome Supervision::Run() {
     if (phase_ == Phase::kStarting) {
       if (const auto why = StartWhenReady(now)) return Abort(*why);
     } else if (phase_ == Phase::kRunning) {
-      StopWhenRecorded(now);
+      StopWhenDone(now);
     } else if (!launcher_->AnyRunning()) {
       if (options_.progress) {
         std::fprintf(stderr, "\r%s: instant %d/%d\n", run_name_.c_str(), instants_, instants_);

@@ -1,6 +1,6 @@
 // Runs one strategy on one seed: starts every service (as OS processes over DDS, or as
 // threads over the in-memory transport), waits until all are READY, sends START, shows
-// progress, and sends STOP when the recorder is DONE. If a service fails, times out or
+// progress, and sends STOP when every service is DONE. If a service fails, times out or
 // dies, it stops the others, names the service, and leaves no run file that looks
 // complete.
 #pragma once

@@ -106,10 +106,14 @@ void CheckOrder(const std::vector<int>& order, const std::string& topic, int ins
         topic + ": " + std::to_string(order.size()) + " samples in the order of their instants");
   if (!every) return;
   const std::set<int> seen(order.begin(), order.end());
+  std::string missing;  // which instants did not come, for a reader of a failure
+  for (int k = 0; k < instants; ++k) {
+    if (seen.count(k) == 0) missing += (missing.empty() ? "; missing " : ", ") + std::to_string(k);
+  }
   Check(static_cast<int>(seen.size()) == instants && !seen.empty() && *seen.begin() == 0 &&
             *seen.rbegin() == instants - 1,
         topic + ": every instant of the CSV (" + std::to_string(seen.size()) + " of " +
-            std::to_string(instants) + ")");
+            std::to_string(instants) + missing + ")");
 }
 
 // The estimated and the true head pose, and the pose covariance, against the run's CSV.

@@ -16,6 +16,9 @@ namespace {
 namespace msg = wire::viewplan_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
+/// How long a finished service waits for its samples to be acknowledged before DONE.
+constexpr std::chrono::seconds kDoneAcknowledgmentTimeout{2};
+
 class StatusReporter {
  public:
   StatusReporter(transport::Participant& participant, std::string name, const Service& service)
@@ -201,6 +204,9 @@ class ServiceLoop {
       const auto now = Clock::now();
       service_.Poll(now);
       if (Said(msg::RunControl_Constants::STOP)) {
+        // What came before the STOP and this round had not yet taken (the readers are taken
+        // in turn) is the run's too: the recorder's run.mcap must hold it.
+        participant_.Dispatch(std::chrono::milliseconds(0));
         // The run is over: now, off the hot path, the timing records go to their file.
         if (!options_.timing_path.empty()) service_.timing().WriteCsv(options_.timing_path);
         service_.Stop();
@@ -213,6 +219,10 @@ class ServiceLoop {
                                       (waiting ? "; it was waiting for " + *waiting : ""));
       }
       if (service_.Finished() && !reported_done) {
+        // Every sample of the run delivered before DONE, which brings the STOP: a recorder
+        // that stops before a lost sample is resent records a run without its last
+        // instant's poses. A reader that died keeps its writers waiting the whole timeout.
+        participant_.WaitForAcknowledgments(kDoneAcknowledgmentTimeout);
         status_.Report(msg::ServiceStatus_Constants::DONE);
         reported_done = true;
       }
