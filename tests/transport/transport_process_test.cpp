@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -147,12 +148,18 @@ TEST_F(EchoPeerTest, AStoppedReaderDoesNotAcknowledgeUntilItRunsAgain) {
   ASSERT_TRUE(ProbeUntilEchoed(writer, reader, MakeSample<Tick>(99))) << "no echo of a probe";
   ASSERT_TRUE(participant_->WaitForAcknowledgments(10s)) << "the probes were never acknowledged";
 
-  ASSERT_EQ(kill(peer_pid_, SIGSTOP), 0);
-  writer.WriteAsIs(MakeSample<Tick>(11));
-  const auto before = std::chrono::steady_clock::now();
-  const bool acknowledged_while_stopped = participant_->WaitForAcknowledgments(500ms);
-  const auto waited = std::chrono::steady_clock::now() - before;
-  kill(peer_pid_, SIGCONT);  // before any assertion: TearDown cannot stop a stopped peer
+  bool acknowledged_while_stopped = true;
+  std::chrono::steady_clock::duration waited{};
+  {
+    ASSERT_EQ(kill(peer_pid_, SIGSTOP), 0);
+    // Resumed whatever happens here: TearDown's SIGTERM would never end a stopped peer.
+    const std::unique_ptr<pid_t, void (*)(pid_t*)> resume(&peer_pid_,
+                                                          [](pid_t* pid) { kill(*pid, SIGCONT); });
+    writer.WriteAsIs(MakeSample<Tick>(11));
+    const auto before = std::chrono::steady_clock::now();
+    acknowledged_while_stopped = participant_->WaitForAcknowledgments(500ms);
+    waited = std::chrono::steady_clock::now() - before;
+  }
   EXPECT_FALSE(acknowledged_while_stopped);
   EXPECT_GE(waited, 450ms);
   EXPECT_TRUE(participant_->WaitForAcknowledgments(20s));

@@ -307,8 +307,10 @@ class FastDdsWriter final : public detail::WriterBackend {
     const eprosima::fastrtps::Duration_t max_wait(
         static_cast<std::int32_t>(seconds.count()),
         static_cast<std::uint32_t>((timeout - seconds).count()));
-    const auto result = writer_->wait_for_acknowledgments(max_wait);
-    if (result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_TIMEOUT) return false;
+    using Code = eprosima::fastrtps::types::ReturnCode_t;
+    const Code result = writer_->wait_for_acknowledgments(max_wait);
+    // Fast DDS 2.9 reports the timeout as RETCODE_ERROR (seen with a stopped reader).
+    if (result == Code::RETCODE_TIMEOUT || result == Code::RETCODE_ERROR) return false;
     CheckReturn(result, "wait_for_acknowledgments");
     return true;
   }
