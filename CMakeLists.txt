@@ -67,6 +67,7 @@ add_subdirectory(transport)
 add_subdirectory(mcap)
 add_subdirectory(imaging)
 add_subdirectory(services)
+add_subdirectory(cli)
 add_subdirectory(tools)
 add_subdirectory(bench)
 

@@ -64,6 +64,7 @@ COPY transport transport
 COPY mcap mcap
 COPY imaging imaging
 COPY services services
+COPY cli cli
 COPY tools tools
 COPY bench bench
 COPY scenarios scenarios

@@ -7,9 +7,9 @@
 #    nothing of transport, wire types or services; the image model (imaging/) nothing but
 #    the core; MCAP (mcap/) nothing of the project's other libraries; the transport nothing
 #    of the core or services; the services' runtime no service; a service folder no other
-#    service and not the supervisor (services/viewplan/); the tools and benchmarks (tools/,
-#    bench/) stand on the libraries and the runtime, never inside a service or the
-#    supervisor;
+#    service and not the CLI's supervisor (cli/), and no service or runtime file includes
+#    anything of cli/; the tools and benchmarks (tools/, bench/) stand on the libraries and
+#    the runtime, never inside a service or the supervisor;
 #  - no generated type-support code is tracked by git (it is made at build time).
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
@@ -47,6 +47,9 @@ upward "a tool or benchmark (tools/, bench/) imports a service or the supervisor
   '[a-z_/]*(_service|supervisor)\.hpp' 'tools/' 'bench/'
 upward "the runtime (services/runtime/) imports a service or the supervisor" \
   '[a-z_/]*(_service|supervisor)\.hpp' 'services/runtime/'
+# The CLI's headers are included by their bare names (cli/ is their include folder).
+cli_headers=$(git ls-files 'cli/*.hpp' | xargs -n1 basename | sed 's/\./\\./g' | paste -sd'|')
+upward "a service or the runtime (services/) imports the CLI (cli/)" "($cli_headers)\"" 'services/'
 for folder in services/*/; do
   service=$(basename "$folder")
   [ -f "$folder${service}_service.cpp" ] || continue

@@ -53,6 +53,6 @@ endforeach()
 # For targets that run every service in one process (`viewplan`, the unit tests): each
 # must link these itself, since an OBJECT library's objects reach direct consumers only.
 set(VIEWPLAN_SERVICE_LIBRARIES ${VIEWPLAN_SERVICE_LIBRARIES} CACHE INTERNAL "")
-
-add_subdirectory(viewplan)
+# The service kinds, for the CLI (cli/: `viewplan` builds them all).
+set(VIEWPLAN_SERVICES ${VIEWPLAN_SERVICES} CACHE INTERNAL "")
 

@@ -196,7 +196,7 @@ set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_v
 # in-memory transport, so each links every service.
 foreach(unit runtime/runtime_test planner/planner_service_test world/world_service_test
     estimator/estimator_service_test recorder/recorder_service_test
-    assigner/assigner_service_test viewplan/supervisor_test)
+    assigner/assigner_service_test cli/supervisor_test)
   get_filename_component(name ${unit} NAME)
   add_executable(${name} ${unit}.cpp)
   target_link_libraries(${name} PRIVATE viewplan_test_support viewplan::supervisor
@@ -225,7 +225,7 @@ viewplan_set_warnings(camera_images_test)
 add_test(NAME camera_images COMMAND camera_images_test)
 set_tests_properties(camera_images PROPERTIES LABELS unit TIMEOUT 60)
 
-add_executable(sweep_test viewplan/sweep_plan_test.cpp)
+add_executable(sweep_test cli/sweep_plan_test.cpp)
 target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(sweep_test)
 add_test(NAME sweep_plan COMMAND sweep_test)

@@ -3,7 +3,7 @@
 
     viewplan_sweep_figures.py DIR
 
-reads DIR/summary.json (services/viewplan/sweep.hpp) and writes DIR/figures/:
+reads DIR/summary.json (cli/sweep.hpp) and writes DIR/figures/:
 
     sweep_robot_head_error.png   robot head error (log y) against the first swept key
     sweep_object_error.png       object error (log y) against the first swept key

@@ -1,4 +1,6 @@
-# What `viewplan sweep` runs (pure, unit-tested: tests/viewplan/sweep_plan_test.cpp).
+find_package(nlohmann_json REQUIRED)
+
+# What `viewplan sweep` runs (pure, unit-tested: tests/cli/sweep_plan_test.cpp).
 add_library(viewplan_sweep_plan STATIC sweep_plan.cpp)
 add_library(viewplan::sweep_plan ALIAS viewplan_sweep_plan)
 target_include_directories(viewplan_sweep_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

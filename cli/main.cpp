@@ -52,8 +52,16 @@ namespace {
 namespace fs = std::filesystem;
 namespace services = viewplan::services;
 namespace core = viewplan::core;
+using viewplan::cli::DomainLease;
+using viewplan::cli::LeaseFreeDomain;
+using viewplan::cli::RunOutcome;
+using viewplan::cli::SecurityEnvironment;
+using viewplan::cli::SecurityIdentity;
 using viewplan::cli::SelfDirectory;
 using viewplan::cli::Spawn;
+using viewplan::cli::SuperviseRun;
+using viewplan::cli::SupervisorOptions;
+using viewplan::cli::TransportKind;
 using viewplan::cli::WaitFor;
 
 std::atomic<bool> g_interrupted{false};
@@ -107,7 +115,7 @@ std::optional<std::string> CannotWriteInto(const std::string& dir) {
 
 /// Every identity of the run must be in the DDS Security profile in `dir`.
 void CheckSecurityProfile(const std::string& dir, const services::RunSettings& settings) {
-  services::SecurityEnvironment(dir, "supervisor");
+  SecurityEnvironment(dir, "supervisor");
   // Fast DDS 2.9.1 authenticates reliably only with all discovery on one receive thread,
   // the layout make-security.sh makes by default (docs/reliability.md, "Security").
   std::string layout = "network (made before make-security.sh had --layout)";
@@ -120,7 +128,7 @@ void CheckSecurityProfile(const std::string& dir, const services::RunSettings& s
   }
   for (const services::ServiceSpec& spec :
        services::ServicesOf(settings.strategy, settings.scenario)) {
-    services::SecurityEnvironment(dir, services::SecurityIdentity(spec.name));
+    SecurityEnvironment(dir, SecurityIdentity(spec.name));
   }
 }
 
@@ -145,7 +153,7 @@ std::string VendorOf(const std::string& executable) {
 
 /// A secure run takes every service from builds of this build's vendor: Cyclone DDS 0.10
 /// and Fast DDS 2.9.1 fail each other's DDS Security handshake (docs/reliability.md).
-void CheckSecureVendors(const services::SupervisorOptions& options) {
+void CheckSecureVendors(const SupervisorOptions& options) {
   const std::string own(viewplan::transport::DdsVendorName());
   std::map<std::string, std::string> vendors;  // by executable: both cameras ask one
   for (const services::ServiceSpec& spec :
@@ -167,19 +175,17 @@ void CheckSecureVendors(const services::SupervisorOptions& options) {
 
 /// The supervisor's options for `viewplan run`, checked before anything runs. Throws for
 /// a usage error (a bad scenario, option or combination), which ends the run with 2.
-services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
-                                           std::optional<std::uint32_t> domain,
-                                           const std::vector<std::string>& bin_dir_for,
-                                           bool quiet) {
-  services::SupervisorOptions options;
+SupervisorOptions RunOptionsFrom(const CommonOptions& common, std::optional<std::uint32_t> domain,
+                                 const std::vector<std::string>& bin_dir_for, bool quiet) {
+  SupervisorOptions options;
   options.settings = common.settings;
   if (domain) options.settings.domain = *domain;
   services::LoadAndCheckSettings(options.settings);
   options.bin_dir_for =
       viewplan::cli::BinDirsFor(options.settings.strategy, options.settings.scenario, bin_dir_for);
-  options.transport = common.transport == "inproc" ? services::TransportKind::kInProcess
-                                                   : services::TransportKind::kDds;
-  const bool dds = options.transport == services::TransportKind::kDds;
+  options.transport =
+      common.transport == "inproc" ? TransportKind::kInProcess : TransportKind::kDds;
+  const bool dds = options.transport == TransportKind::kDds;
   if (!bin_dir_for.empty() && (!dds || common.external_services)) {
     throw std::invalid_argument(
         "--bin-dir-for is for runs that start their services as processes (--transport dds, "
@@ -218,7 +224,7 @@ services::SupervisorOptions RunOptionsFrom(const CommonOptions& common,
 
 int Run(const CommonOptions& common, std::optional<std::uint32_t> domain,
         const std::vector<std::string>& bin_dir_for, bool no_report, bool quiet) {
-  services::SupervisorOptions options;
+  SupervisorOptions options;
   try {
     if (!domain) domain = viewplan::transport::RosDomainIdFromEnvironment();  // docs/ros2.md
     options = RunOptionsFrom(common, domain, bin_dir_for, quiet);
@@ -226,10 +232,10 @@ int Run(const CommonOptions& common, std::optional<std::uint32_t> domain,
     std::cerr << "viewplan run: " << error.what() << "\n";
     return 2;
   }
-  std::optional<services::DomainLease> lease;
-  if (!domain && options.transport == services::TransportKind::kDds) {
+  std::optional<DomainLease> lease;
+  if (!domain && options.transport == TransportKind::kDds) {
     try {
-      lease.emplace(services::LeaseFreeDomain());
+      lease.emplace(LeaseFreeDomain());
     } catch (const std::exception& error) {
       std::cerr << "viewplan run: " << error.what() << "\n";
       return 1;
@@ -241,14 +247,14 @@ int Run(const CommonOptions& common, std::optional<std::uint32_t> domain,
     std::cerr << "viewplan run: " << settings.scenario.name << ", "
               << core::StrategyName(settings.strategy) << ", seed " << settings.seed << ", "
               << services::ModeName(settings.mode) << ", "
-              << (options.transport == services::TransportKind::kDds
+              << (options.transport == TransportKind::kDds
                       ? "DDS domain " + std::to_string(settings.domain)
                       : std::string("in-process"))
               << "\n";
   }
-  services::RunOutcome outcome;
+  RunOutcome outcome;
   try {
-    outcome = services::SuperviseRun(options, g_interrupted);
+    outcome = SuperviseRun(options, g_interrupted);
   } catch (const std::exception& error) {  // e.g. its own participant (a bad DDS profile)
     outcome = {1, error.what(), {}};
   }

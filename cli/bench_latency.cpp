@@ -322,8 +322,8 @@ namespace {
 // The run the benchmark measures: the scenario's walk lengthened to --warmup + --duration
 // at --rate, real time, every service timing its messages. Throws std::invalid_argument
 // for bad options.
-services::SupervisorOptions BenchRun(const LatencyBenchOptions& options, const fs::path& out) {
-  services::SupervisorOptions run;
+SupervisorOptions BenchRun(const LatencyBenchOptions& options, const fs::path& out) {
+  SupervisorOptions run;
   run.settings.scenario_path = (out / "scenario.yaml").string();
   const core::Scenario original = services::LoadScenarioFile(options.scenario);
   const int wanted = std::max(
@@ -341,7 +341,7 @@ services::SupervisorOptions BenchRun(const LatencyBenchOptions& options, const f
   run.settings.record = services::Record::kNone;
   run.settings.rate_hz = options.rate_hz;
   run.settings.timing_dir = (out / "timing").string();
-  run.transport = services::TransportKind::kDds;
+  run.transport = TransportKind::kDds;
   run.out_dir = (out / "run").string();
   run.bin_dir = options.bin_dir;
   std::error_code ignored;
@@ -490,7 +490,7 @@ std::string Report(const LatencyBenchOptions& options, const Conditions& c, Meas
 
 // The benchmark after its options are checked: the run, its hops, the baseline, the report.
 int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>& cpus,
-                     services::SupervisorOptions& run, const fs::path& out,
+                     SupervisorOptions& run, const fs::path& out,
                      const std::atomic<bool>& interrupted) {
   Conditions c;
   c.vendor = transport::DdsVendorName();
@@ -503,15 +503,15 @@ int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>&
     c.load_cpu = cpus.back();
   }
   c.scheduling = options.fifo ? TryFifo() : "SCHED_OTHER";
-  std::optional<services::DomainLease> lease;
-  if (!options.domain) lease.emplace(services::LeaseFreeDomain());
+  std::optional<DomainLease> lease;
+  if (!options.domain) lease.emplace(LeaseFreeDomain());
   run.settings.domain = options.domain ? *options.domain : lease->domain;
   std::cerr << "viewplan bench latency: " << c.vendor << ", " << options.strategy << ", "
             << c.instants << " instants at " << options.rate_hz << " Hz, CPUs " << options.cpus
             << (c.load_cpu ? " with a busy loop on CPU " + std::to_string(*c.load_cpu) : "") << ", "
             << c.scheduling << ", DDS domain " << run.settings.domain << "\n";
   const auto started = std::chrono::steady_clock::now();
-  const services::RunOutcome outcome = services::SuperviseRun(run, interrupted);
+  const RunOutcome outcome = SuperviseRun(run, interrupted);
   c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (outcome.exit_code != 0) throw std::runtime_error("the run FAILED: " + outcome.message);
 
@@ -541,7 +541,7 @@ int BenchLatency(const LatencyBenchOptions& options, const std::atomic<bool>& in
       options.out_dir.empty()
           ? fs::path("results") / ("bench-latency-" + std::string(transport::DdsVendorName()))
           : fs::path(options.out_dir);
-  services::SupervisorOptions run;
+  SupervisorOptions run;
   std::vector<int> cpus;
   try {
     cpus = ParseCpuList(options.cpus);

@@ -29,11 +29,22 @@
 #include "viewplan/wire/viewplan_msgs/msg/RunControl.hpp"
 #include "viewplan/wire/viewplan_msgs/msg/ServiceStatus.hpp"
 
-namespace viewplan::services {
+namespace viewplan::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
+// The run protocol it speaks is the services' (services/runtime/).
+namespace topics = services::topics;
+using services::AllSettings;
+using services::kExitFailed;
+using services::Mode;
+using services::RunName;
+using services::RunSettings;
+using services::ServiceFileStem;
+using services::ServicesOf;
+using services::ServiceSpec;
+using services::SettingArguments;
 using Clock = std::chrono::steady_clock;
 using Status = wire::viewplan_msgs::msg::ServiceStatus;
 using Control = wire::viewplan_msgs::msg::RunControl;
@@ -729,4 +740,4 @@ DomainLease LeaseFreeDomain() {
                            std::to_string(kLast) + " is held by another viewplan run");
 }
 
-}  // namespace viewplan::services
+}  // namespace viewplan::cli

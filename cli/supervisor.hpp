@@ -13,12 +13,12 @@
 
 #include "viewplan/services/run_settings.hpp"
 
-namespace viewplan::services {
+namespace viewplan::cli {
 
 enum class TransportKind { kDds, kInProcess };
 
 struct SupervisorOptions {
-  RunSettings settings;
+  services::RunSettings settings;
   TransportKind transport = TransportKind::kDds;
   std::string out_dir;
   /// Where the service executables are (DDS runs): by default the supervisor's own folder.
@@ -76,4 +76,4 @@ struct DomainLease {
 };
 DomainLease LeaseFreeDomain();
 
-}  // namespace viewplan::services
+}  // namespace viewplan::cli

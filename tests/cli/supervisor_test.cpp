@@ -41,6 +41,10 @@ namespace viewplan::services {
 namespace {
 
 namespace fs = std::filesystem;
+using cli::RunOutcome;
+using cli::SuperviseRun;
+using cli::SupervisorOptions;
+using cli::TransportKind;
 
 /// Runs `settings` with every service a thread over the in-memory transport, checks that
 /// its run CSV is exactly core::Simulate's, and returns that CSV.

@@ -1,5 +1,5 @@
 // What `viewplan sweep` runs: the --set values, their cross product, and each point's
-// scenario, checked strictly before anything runs (services/viewplan/sweep_plan.hpp).
+// scenario, checked strictly before anything runs (cli/sweep_plan.hpp).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
