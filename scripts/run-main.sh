@@ -4,6 +4,7 @@
 # DDS (world, 2 cameras, estimator, planners, recorder):
 #   paper_dynamic   the object moves; the paper's filter takes it as static
 #   paper_static    the object stands still: a landmark to every filter
+#   paper_multi_object  two moving people: S1, S2, S3 and S4 (the camera assignment)
 #   the robustness sweep: the paper's dynamic world with the filters' random walk at
 #                   0, 0.001, 0.003, 0.01 (matched to the true motion), 0.03 m per instant,
 #                   and the constant-velocity model beside it (DESIGN.md §7: the headline)
@@ -28,6 +29,10 @@ for scenario in paper_dynamic paper_static; do
   "$viewplan" compare --scenario "scenarios/$scenario.yaml" --seeds "$seeds" --jobs 2 \
     --out "results/$scenario-compare"
 done
+echo
+echo "== paper_multi_object: S1, S2, S3, S4 over $seeds seeds, each run as separate processes over DDS"
+"$viewplan" compare --scenario scenarios/paper_multi_object.yaml --strategies S1 S2 S3 S4 \
+  --seeds "$seeds" --jobs 2 --out results/paper_multi_object-compare
 echo
 echo "== robustness to the filters' object model: paper_dynamic, random walk swept"
 "$viewplan" sweep --scenario scenarios/paper_dynamic.yaml \

@@ -3,8 +3,9 @@
 
     main_report.py RESULTS_DIR
 
-reads RESULTS_DIR/paper_dynamic-compare/summary.json, paper_static-compare/summary.json
-and paper_dynamic-sweep/summary.json (scripts/run-main.sh makes them) and writes
+reads RESULTS_DIR/paper_dynamic-compare/summary.json, paper_static-compare/summary.json,
+paper_multi_object-compare/summary.json and paper_dynamic-sweep/summary.json
+(scripts/run-main.sh makes them) and writes
 RESULTS_DIR/report.md. The two sentences are made from these numbers, so they say what
 this run found, whatever it found.
 """
@@ -41,6 +42,30 @@ def compare_table(summary):
         lines.append(f"| {strategy} | {entry['runs']} | {cell(entry['robot_head_error'])} | "
                      f"{cell(entry['object_error'])} | {entry['foot_nees']['mean']:.2f} | "
                      + (f"{paper[0]:.4f} / {paper[1]:.4f} |" if paper else "|"))
+    return "\n".join(lines)
+
+
+def object_cell(entry, runs):
+    """One object's error over the runs whose filter measured it, and how often it was."""
+    if entry["error"] is None:
+        return f"never measured (0 of {runs} runs)"
+    return (f"{cell(entry['error'])}, measured {100 * entry['measured_fraction']['mean']:.0f} %"
+            + ("" if entry["runs_measured"] == runs else
+               f" ({entry['runs_measured']} of {runs} runs)"))
+
+
+def objects_table(summary):
+    """Every strategy's robot error and each object's error (summary.json's `objects`)."""
+    strategies = summary["strategies"]
+    objects = sorted({int(o) for entry in strategies.values() for o in entry["objects"]})
+    lines = ["| strategy | runs | robot head error [m] | "
+             + " | ".join(f"object {o} error [m]" for o in objects) + " |",
+             "|---|---|---|" + "---|" * len(objects)]
+    for strategy, entry in sorted(strategies.items()):
+        cells = [object_cell(entry["objects"][str(o)], entry["runs"])
+                 if str(o) in entry["objects"] else "–" for o in objects]
+        lines.append(f"| {strategy} | {entry['runs']} | {cell(entry['robot_head_error'])} | "
+                     + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -88,6 +113,7 @@ def finding(sweep):
 def main(results):
     dynamic = load(os.path.join(results, "paper_dynamic-compare", "summary.json"))
     static = load(os.path.join(results, "paper_static-compare", "summary.json"))
+    multi = load(os.path.join(results, "paper_multi_object-compare", "summary.json"))
     sweep = load(os.path.join(results, "paper_dynamic-sweep", "summary.json"))
     text = f"""# viewplan main job
 
@@ -105,6 +131,14 @@ about 3x smaller than the paper's; the orderings and gaps are what compare (docs
 ## The paper's static scenario (`paper_static-compare/`)
 
 {compare_table(static)}
+
+## Two moving people, every strategy (`paper_multi_object-compare/`)
+
+The paper's dynamic world with a second moving person. S1-S3 track the nearest one; S4
+(DESIGN.md §7) assigns each camera a task from every task's bid, so it can track both. An
+object's error is over the runs whose filter measured it (the fraction: of their instants).
+
+{objects_table(multi)}
 
 ## Robustness to the filters' object model (`paper_dynamic-sweep/`)
 
