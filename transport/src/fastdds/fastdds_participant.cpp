@@ -266,6 +266,8 @@ class Core {
   std::set<std::string> registered_types_;
 };
 
+constexpr std::uint32_t kHeartbeatPeriodNs = 100'000'000;
+
 class FastDdsWriter final : public detail::WriterBackend {
  public:
   FastDdsWriter(std::shared_ptr<Core> core, const std::string& topic, const FastDdsType& type,
@@ -274,8 +276,13 @@ class FastDdsWriter final : public detail::WriterBackend {
     dds::Topic* dds_topic = core_->TopicFor(topic, type);
     publisher_ = core_->participant()->create_publisher(PublisherQosFor(qos));
     if (publisher_ == nullptr) Fail("create_publisher for topic '" + topic + "'");
-    writer_ = publisher_->create_datawriter(
-        dds_topic, EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos, type.idl_name));
+    dds::DataWriterQos writer_qos = EndpointQosFor(dds::DATAWRITER_QOS_DEFAULT, qos, type.idl_name);
+    // Cyclone's heartbeat interval (100 ms), not Fast DDS's 3 s: a reader acknowledges (and
+    // asks again for a lost sample) when a heartbeat comes, and a service waits for the
+    // acknowledgments before it says DONE (Participant::WaitForAcknowledgments).
+    writer_qos.reliable_writer_qos().times.heartbeatPeriod =
+        eprosima::fastrtps::Duration_t(0, kHeartbeatPeriodNs);
+    writer_ = publisher_->create_datawriter(dds_topic, writer_qos);
     if (writer_ == nullptr) {
       Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
     }
