@@ -35,8 +35,6 @@ class Republisher {
   virtual ~Republisher() = default;
   /// Throws std::invalid_argument for bytes that are not a sample of the type.
   virtual void Publish(const std::uint8_t* data, std::size_t size) = 0;
-  /// False if a reliable subscriber had not acknowledged everything after `timeout`.
-  virtual bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) = 0;
 };
 
 template <class T>
@@ -48,9 +46,6 @@ class TypedRepublisher final : public Republisher {
   void Publish(const std::uint8_t* data, std::size_t size) override {
     T sample = transport::CdrDeserialize<T>(data, size);
     writer_.Write(sample);
-  }
-  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
-    return writer_.WaitForAcknowledgments(timeout);
   }
 
  private:
@@ -140,9 +135,6 @@ class Replayer {
   void MakeWriters();
   /// Publishes every message at its time; false if interrupted.
   bool Play(const std::atomic<bool>& interrupted);
-  /// Waits, within one `timeout` in all, until the reliable subscribers acknowledged every
-  /// message (else the last ones would go with this process); how many topics were not.
-  std::size_t WaitForAcknowledgments(std::chrono::nanoseconds timeout);
 
   std::uint64_t published() const { return published_; }
   std::uint64_t rejected() const { return rejected_; }
@@ -186,16 +178,6 @@ bool Replayer::Play(const std::atomic<bool>& interrupted) {
     Publish(message);
   });
   return !stopped;
-}
-
-std::size_t Replayer::WaitForAcknowledgments(std::chrono::nanoseconds timeout) {
-  const Clock::time_point deadline = Clock::now() + timeout;
-  std::size_t unacknowledged = 0;
-  for (auto& [id, writer] : writers_) {
-    const auto left = std::max(Clock::duration::zero(), deadline - Clock::now());
-    if (!writer->WaitForAcknowledgments(left)) ++unacknowledged;
-  }
-  return unacknowledged;
 }
 
 void Replayer::MakeWriter(const std::map<std::string, Factory>& types,
@@ -290,15 +272,12 @@ int Replay(const ReplayOptions& options, const std::atomic<bool>& interrupted) {
     const auto start = Clock::now();
     std::this_thread::sleep_for(std::chrono::duration<double>(options.delay_s));
     const bool finished = replayer.Play(interrupted);
-    if (finished && options.ack_timeout_s > 0) {
-      const std::size_t unacknowledged =
-          replayer.WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(
-              std::chrono::duration<double>(options.ack_timeout_s)));
-      if (unacknowledged > 0) {
-        std::cerr << "viewplan replay: on " << unacknowledged << " of " << replayer.channels()
-                  << " topics a subscriber had not acknowledged every message after "
-                  << options.ack_timeout_s << " s\n";
-      }
+    // Else the last messages would go with this process (the writers resend what is lost).
+    if (finished && options.ack_timeout_s > 0 &&
+        !participant->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(
+            std::chrono::duration<double>(options.ack_timeout_s)))) {
+      std::cerr << "viewplan replay: a subscriber had not acknowledged every message after "
+                << options.ack_timeout_s << " s\n";
     }
     if (!options.quiet) {
       const double took = std::chrono::duration<double>(Clock::now() - start).count();

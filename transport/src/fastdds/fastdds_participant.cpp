@@ -266,7 +266,13 @@ class Core {
   std::set<std::string> registered_types_;
 };
 
-constexpr std::uint32_t kHeartbeatPeriodNs = 100'000'000;
+constexpr std::chrono::milliseconds kHeartbeatPeriod{100};
+
+eprosima::fastrtps::Duration_t DurationOf(std::chrono::nanoseconds duration) {
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(duration);
+  return {static_cast<std::int32_t>(seconds.count()),
+          static_cast<std::uint32_t>((duration - seconds).count())};
+}
 
 class FastDdsWriter final : public detail::WriterBackend {
  public:
@@ -280,8 +286,7 @@ class FastDdsWriter final : public detail::WriterBackend {
     // Cyclone's heartbeat interval (100 ms), not Fast DDS's 3 s: a reader acknowledges (and
     // asks again for a lost sample) when a heartbeat comes, and a service waits for the
     // acknowledgments before it says DONE (Participant::WaitForAcknowledgments).
-    writer_qos.reliable_writer_qos().times.heartbeatPeriod =
-        eprosima::fastrtps::Duration_t(0, kHeartbeatPeriodNs);
+    writer_qos.reliable_writer_qos().times.heartbeatPeriod = DurationOf(kHeartbeatPeriod);
     writer_ = publisher_->create_datawriter(dds_topic, writer_qos);
     if (writer_ == nullptr) {
       Fail("create_datawriter on topic '" + topic + "' with QoS " + Describe(qos));
@@ -310,12 +315,8 @@ class FastDdsWriter final : public detail::WriterBackend {
   Guid guid() const override { return GuidOf(writer_->guid()); }
 
   bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
-    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
-    const eprosima::fastrtps::Duration_t max_wait(
-        static_cast<std::int32_t>(seconds.count()),
-        static_cast<std::uint32_t>((timeout - seconds).count()));
     using Code = eprosima::fastrtps::types::ReturnCode_t;
-    const Code result = writer_->wait_for_acknowledgments(max_wait);
+    const Code result = writer_->wait_for_acknowledgments(DurationOf(timeout));
     // Fast DDS 2.9 reports the timeout as RETCODE_ERROR (seen with a stopped reader).
     if (result == Code::RETCODE_TIMEOUT || result == Code::RETCODE_ERROR) return false;
     CheckReturn(result, "wait_for_acknowledgments");
