@@ -10,6 +10,7 @@ add_library(viewplan_core STATIC
   src/ekf.cpp
   src/active_set.cpp
   src/deferred_landmarks.cpp
+  src/passive_landmarks.cpp
   src/information.cpp
   src/block_posterior.cpp
   src/view_grid_geometry.cpp

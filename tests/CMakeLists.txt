@@ -46,7 +46,7 @@ target_link_libraries(viewplan_test_support INTERFACE viewplan::transport)
 # ---------------------------------------------------------------- science core
 foreach(name geometry_walking stereo_camera ekf block_posterior planner planner_exactness
     world estimator run_record evaluation simulation scenario_yaml camera_calibration
-    camera_assignment task_bids active_set deferred_landmarks strategy prior_means)
+    camera_assignment task_bids active_set deferred_landmarks passive_landmarks strategy prior_means)
   add_executable(${name}_test core/${name}_test.cpp)
   target_link_libraries(${name}_test PRIVATE viewplan::core GTest::gtest_main)
   viewplan_set_warnings(${name}_test)
@@ -64,6 +64,11 @@ set_tests_properties(core_deferred_landmarks PROPERTIES
 add_test(NAME core_deferred_landmarks_long COMMAND deferred_landmarks_test
                                             --gtest_filter=*Statistical*)
 set_tests_properties(core_deferred_landmarks_long PROPERTIES LABELS statistical TIMEOUT 600)
+# Landmarks parked with a ghost block against the dense filter: likewise.
+set_tests_properties(core_passive_landmarks PROPERTIES ENVIRONMENT "GTEST_FILTER=-*Statistical*")
+add_test(NAME core_passive_landmarks_long COMMAND passive_landmarks_test
+                                           --gtest_filter=*Statistical*)
+set_tests_properties(core_passive_landmarks_long PROPERTIES LABELS statistical TIMEOUT 600)
 # The estimator at 1 000 landmarks over 10 000 instants: minutes, so not in the sanitizer
 # tree either.
 add_executable(ekf_large_test core/ekf_large_test.cpp)

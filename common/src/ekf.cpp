@@ -118,6 +118,7 @@ void FilterState::InsertFeatures(const std::vector<NewFeature>& added, const std
     }
     merged.push_back(slot);
   }
+  for (int i = owned_dimension(); i < dimension(); ++i) from.push_back(i);  // a ghost, last
   // The old entries in runs that stay together (between the inserted features): each pair
   // of runs one block copy, not an index lookup per entry.
   struct Run {

@@ -83,6 +83,13 @@ struct FilterState {
   Vector3d position(const FeatureSlot& feature) const;
   Matrix3d position_covariance(const FeatureSlot& feature) const;
   int dimension() const { return static_cast<int>(mean.size()); }
+  /// The rows the robot and the features own (their slots are in offset order). The rows
+  /// after them, if any, are a compressed filter's ghost block (passive_landmarks.hpp):
+  /// predictions and corrections carry them along, and InsertFeatures keeps them last.
+  int owned_dimension() const {
+    return features.empty() ? (has_robot ? kRobotDimension : 0)
+                            : features.back().offset + features.back().dimension;
+  }
 };
 
 /// The marginal of `state` over its robot (when it has one) and the features at
