@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,40 @@ double Percentile(std::vector<double> values, double q) {
   return values[std::min(at, values.size() - 1)];
 }
 
+/// `--part s3_estimator_walk`: S3's estimator with `deferral` filtering each of the walk's
+/// first `instants` instants in turn (the cameras swept as in Warm), each instant timed; the
+/// times of the instants after the first 12. A dense filter grows along the walk with what
+/// it has seen; one that parks stays bounded but pays its folds at a few instants (p99, max).
+std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDeferral deferral) {
+  World world(scenario, 11);
+  Estimator estimator(scenario, Strategy::kS3, 1, deferral);
+  const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
+  const StereoIntrinsics tele = MakeIntrinsics(scenario.cameras[kTeleCamera]);
+  std::mt19937_64 rng(5);
+  const std::vector<Instant>& schedule = world.schedule();
+  instants = std::min(instants, static_cast<int>(schedule.size()));
+  std::vector<double> times_ms;
+  for (int k = 0; k < instants; ++k) {
+    world.Advance();
+    const ViewDirection wide_view = SweepDirection(k, 0.0), tele_view = SweepDirection(k, 2.0);
+    const std::vector<Observation> seen_wide = world.Observe(wide, wide_view, rng);
+    const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
+    const auto begin = std::chrono::steady_clock::now();
+    estimator.Predict(schedule[static_cast<std::size_t>(k)]);
+    estimator.Correct(kWideCamera, wide_view, seen_wide);
+    estimator.Correct(kTeleCamera, tele_view, seen_tele);
+    const auto end = std::chrono::steady_clock::now();
+    if (k >= 12) times_ms.push_back(std::chrono::duration<double, std::milli>(end - begin).count());
+  }
+  std::fprintf(stderr,
+               "after %d instants: %zu features in, %zu parked, %zu held out, dimension %d, "
+               "%d epochs\n",
+               instants, estimator.localization().features.size(), estimator.parked().size(),
+               estimator.deferred().size(), estimator.localization().dimension(),
+               estimator.parked().epochs());
+  return times_ms;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -170,9 +205,10 @@ int main(int argc, char** argv) {
   app.add_option("--objects", objects, "objects in the scene")->check(CLI::Range(0, 10000));
   app.add_option("--part", part,
                  "s3_planners, s3_estimator, s3_estimator_dense (every landmark in the filter "
-                 "from the start: the reference), s1_coordinator or s2_coordinator")
-      ->check(CLI::IsMember({"s3_planners", "s3_estimator", "s3_estimator_dense", "s1_coordinator",
-                             "s2_coordinator"}));
+                 "from the start: the reference), s3_estimator_walk (each instant of a walk, "
+                 "--instants, --deferral), s1_coordinator or s2_coordinator")
+      ->check(CLI::IsMember({"s3_planners", "s3_estimator", "s3_estimator_dense",
+                             "s3_estimator_walk", "s1_coordinator", "s2_coordinator"}));
   app.add_option("--resolution", resolution, "grid step [deg]")->check(CLI::PositiveNumber);
   app.add_option("--warm", warm, "instants run before the measured one")
       ->check(CLI::Range(0, 1000));
@@ -180,6 +216,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--max-seconds", max_seconds, "stop repeating after this long")
       ->check(CLI::PositiveNumber);
+  int instants = 2000;
+  std::string deferral = "compressed";
+  app.add_option("--instants", instants, "s3_estimator_walk: instants walked")
+      ->check(CLI::Range(13, 1000000));
+  app.add_option("--deferral", deferral,
+                 "s3_estimator_walk: compressed (landmarks parked once out of reach: the "
+                 "estimator's), out_of_reach (held until in reach, then kept) or none (dense)")
+      ->check(CLI::IsMember({"compressed", "out_of_reach", "none"}));
   app.add_option("--scenario", scenario_file,
                  "a scenario file instead of the scaled scene (its counts then label the line)")
       ->check(CLI::ExistingFile);
@@ -191,6 +235,18 @@ int main(int argc, char** argv) {
   if (!scenario_file.empty()) {
     landmarks = CountOf(scenario, FeatureKind::kLandmark);
     objects = CountOf(scenario, FeatureKind::kObject);
+  }
+  if (part == "s3_estimator_walk") {
+    const LandmarkDeferral kind = deferral == "compressed"     ? LandmarkDeferral::kCompressed
+                                  : deferral == "out_of_reach" ? LandmarkDeferral::kOutOfReach
+                                                               : LandmarkDeferral::kNone;
+    const std::vector<double> times_ms = WalkTimes(scenario, instants, kind);
+    std::fprintf(stderr, "p99 %.6g ms, max %.6g ms\n", Percentile(times_ms, 0.99),
+                 *std::max_element(times_ms.begin(), times_ms.end()));
+    std::printf("%d,%d,%s_%s,%zu,%.6g,%.6g,%.6g\n", landmarks, objects, part.c_str(),
+                deferral.c_str(), times_ms.size(), Percentile(times_ms, 0.5),
+                Percentile(times_ms, 0.9), *std::min_element(times_ms.begin(), times_ms.end()));
+    return 0;
   }
   WarmState state = Warm(scenario, warm, part == "s3_estimator_dense");
   // What the planners plan over at this instant (bench/locality.sh reads it).

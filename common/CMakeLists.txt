@@ -11,6 +11,7 @@ add_library(viewplan_core STATIC
   src/active_set.cpp
   src/deferred_landmarks.cpp
   src/passive_landmarks.cpp
+  src/landmark_parking.cpp
   src/information.cpp
   src/block_posterior.cpp
   src/view_grid_geometry.cpp

@@ -45,7 +45,9 @@ std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk
 
 FilterState ActiveBlockOf(const FilterState& state, const WalkConfig& walk, double reach) {
   const std::vector<int> active = ActiveFeatures(state, walk, reach);
-  if (active.size() == state.features.size()) return state;
+  if (active.size() == state.features.size() && state.dimension() == state.owned_dimension()) {
+    return state;  // no copy of a marginal that is the whole (a ghost block is not part of it)
+  }
   return MarginalOf(state, active);
 }
 

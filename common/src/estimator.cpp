@@ -92,11 +92,15 @@ std::vector<FilterState::NewFeature> LandmarkPriors(const Scenario& scenario,
 }  // namespace
 
 Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
-                     LandmarkDeferral deferral)
+                     LandmarkDeferral deferral, const ParkingPolicy& parking)
     : scenario_(scenario),
       strategy_(strategy),
       cameras_(CameraIntrinsics(scenario)),
-      priors_(PriorMeansOf(scenario, seed)) {
+      priors_(PriorMeansOf(scenario, seed)),
+      deferral_(deferral),
+      parking_policy_(parking),
+      parking_(parking),
+      reach_(LocalizationReach(cameras_, strategy)) {
   const FilterConfig& filter = scenario.filter;
   Matrix3d robot = Matrix3d::Zero();
   robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,
@@ -139,10 +143,9 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t 
     }
     (tracker_ ? to_tracker : to_localization).push_back(moving);
   }
-  if (deferral == LandmarkDeferral::kOutOfReach) {
+  if (deferral != LandmarkDeferral::kNone) {
     // Beyond the reach of the cameras whose landmarks it takes, a landmark stays at its prior.
-    deferred_ = DeferredLandmarks(to_localization, localization_, scenario.walk,
-                                  LocalizationReach(cameras_, strategy));
+    deferred_ = DeferredLandmarks(to_localization, localization_, scenario.walk, reach_);
   }
   localization_.AddFeatures(to_localization);
   if (tracker_) tracker_->AddFeatures(to_tracker);
@@ -150,7 +153,7 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t 
 
 void Estimator::Predict(const Instant& instant) {
   PredictState(localization_, scenario_, instant);
-  deferred_.BringIn(localization_, scenario_.walk);  // the head has moved
+  FollowReach(/*may_park=*/true);  // the head has moved
   if (tracker_) PredictState(*tracker_, scenario_, instant);
   for (FilterState& tracker : object_trackers_) PredictState(tracker, scenario_, instant);
 }
@@ -176,12 +179,28 @@ void Estimator::Correct(CameraIndex camera, const ViewDirection& direction,
       Update(*tracker_, scenario_.walk, view, observations, robot());  // holds only objects
     }
   }
-  deferred_.BringIn(localization_, scenario_.walk);  // the head's estimate has moved
+  FollowReach(/*may_park=*/false);  // the head's estimate has moved
 }
 
 void Estimator::UpdateLocalization(const View& view, const std::vector<Observation>& observations) {
   deferred_.BringIn(localization_, scenario_.walk, observations);
+  std::vector<std::uint32_t> observed;
+  for (const Observation& observation : observations) observed.push_back(observation.feature_id);
+  parked_.Recall(localization_, observed);
   Update(localization_, scenario_.walk, view, observations);
+}
+
+void Estimator::FollowReach(bool may_park) {
+  deferred_.BringIn(localization_, scenario_.walk);
+  if (deferral_ != LandmarkDeferral::kCompressed) return;
+  const Vector3d p_WH = HeadInWorld(scenario_.walk, localization_.robot(), localization_.support);
+  parking_.RecallWithinReach(parked_, localization_, p_WH, reach_);
+  if (may_park) parking_.StartEpochIfDue(parked_, localization_, p_WH, reach_);
+}
+
+FilterState Estimator::unparked_localization() const {
+  return parked_.size() == 0 && parked_.ghost_dimension() == 0 ? localization_
+                                                               : parked_.Dense(localization_);
 }
 
 void Estimator::CorrectEveryTracker(const View& view,
@@ -225,7 +244,12 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
     throw std::invalid_argument(tracker ? "a tracker to restore, but the strategy is coupled"
                                         : "no tracker to restore, but the strategy is decoupled");
   }
+  if (localization.dimension() != localization.owned_dimension()) {
+    throw std::invalid_argument("a localization filter to restore with a ghost block");
+  }
   localization_ = std::move(localization);
+  parked_ = PassiveLandmarks();
+  parking_ = LandmarkParking(parking_policy_);
   deferred_.HoldAllBut(LandmarkPriors(scenario_, priors_), localization_);
   if (!TrackerPerObject()) {
     tracker_ = std::move(tracker);

@@ -73,6 +73,7 @@ void PassiveLandmarks::Park(FilterState& state, const std::vector<std::uint32_t>
     parked_mean_(static_cast<Eigen::Index>(i)) = state.mean(parked_rows[i]);
   }
   for (std::size_t j = 0; j < parked.size(); ++j) column_[parked[j].id] = 3 * static_cast<int>(j);
+  ++epochs_;
   // [S; G] with P_SG = I, P_GG = 0, x_G = 0.
   const int n = active.dimension();
   state = std::move(active);
@@ -153,15 +154,16 @@ FilterState PassiveLandmarks::Dense(const FilterState& state) const {
 }
 
 std::vector<Vector3d> PassiveLandmarks::Means(const FilterState& state) const {
-  CheckGhost(state);
   std::vector<Vector3d> means;
-  const Eigen::VectorXd x_G = state.mean.tail(ghost_dimension());
-  for (const std::uint32_t id : ids()) {
-    const int column = column_.at(id);
-    means.push_back(parked_mean_.segment<3>(column) +
-                    coefficients_.middleCols<3>(column).transpose() * x_G);
-  }
+  for (const std::uint32_t id : ids()) means.push_back(Mean(state, id));
   return means;
+}
+
+Vector3d PassiveLandmarks::Mean(const FilterState& state, std::uint32_t id) const {
+  CheckGhost(state);
+  const int column = column_.at(id);
+  return parked_mean_.segment<3>(column) +
+         coefficients_.middleCols<3>(column).transpose() * state.mean.tail(ghost_dimension());
 }
 
 std::vector<std::uint32_t> PassiveLandmarks::ids() const {

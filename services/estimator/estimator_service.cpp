@@ -69,7 +69,7 @@ void EstimatorService::Start() {
 void EstimatorService::WriteCheckpointOf(int instant) {
   EstimatorCheckpoint checkpoint;
   checkpoint.instant = instant;
-  checkpoint.localization = estimator_.localization();
+  checkpoint.localization = estimator_.unparked_localization();
   checkpoint.tracker = estimator_.tracker_estimate();
   WriteCheckpoint(settings_.checkpoint_path, settings_, checkpoint);
 }
@@ -217,14 +217,14 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
     writer.Write(estimate);
   };
   if (coupled_writer_) {
-    send(*coupled_writer_,
-         ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                          msg::Estimate_Constants::FILTER_COUPLED, instant, prior));
+    send(*coupled_writer_, ToActiveEstimate(estimator_.localization(), settings_.scenario.walk,
+                                            reach_, msg::Estimate_Constants::FILTER_COUPLED,
+                                            instant, prior, estimator_.parked()));
     return;
   }
-  send(*localization_writer_,
-       ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
-                        msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior));
+  send(*localization_writer_, ToActiveEstimate(estimator_.localization(), settings_.scenario.walk,
+                                               reach_, msg::Estimate_Constants::FILTER_LOCALIZATION,
+                                               instant, prior, estimator_.parked()));
   send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
                                     prior, estimator_.robot()));
 }

@@ -23,12 +23,17 @@ namespace {
 
 /// A straight walk of `steps` steps past `landmarks` landmarks within 4 m of its line, a
 /// static object and a moving one, both cameras with ranges of a few metres; the object
-/// model random walk or constant velocity.
-Scenario RandomScene(std::mt19937_64& rng, int steps, int landmarks) {
+/// model random walk or constant velocity. `loops`: the walk goes out 30 steps (9 m) and back
+/// 0.6 m beside, round and round, so that what left reach comes back into it.
+Scenario RandomScene(std::mt19937_64& rng, int steps, int landmarks, bool loops = false) {
   Scenario scenario = PaperDynamicScenario();
   scenario.name = "random_walk_past_landmarks";
   scenario.walk.steps = steps;
-  std::uniform_real_distribution<double> along(-2.0, steps * scenario.walk.step_length + 2.0),
+  const double half_turn = std::acos(0.0);
+  if (loops)
+    scenario.walk.route = {{30, half_turn}, {2, half_turn}, {30, half_turn}, {2, half_turn}};
+  const int farthest = loops ? 30 : steps;
+  std::uniform_real_distribution<double> along(-2.0, farthest * scenario.walk.step_length + 2.0),
       across(-4.0, 4.0), height(0.0, 2.5), wide_range(1.5, 4.0), tele_range(3.0, 8.0);
   scenario.cameras[kWideCamera].max_range = wide_range(rng);
   scenario.cameras[kTeleCamera].max_range = tele_range(rng);
@@ -170,22 +175,60 @@ struct Comparison {
   int landmarks = 0;
   bool resync = false;
   double tolerance = 1e-9;  ///< of the covariance's largest entry, and of a mean (or 1 m)
+  /// kCompressed also parks the landmarks that left reach (passive_landmarks.hpp), with
+  /// `parking`; a resync (which folds them back) then comes every `resync_every` instants
+  /// only, so that parked landmarks' ghost carries them over many instants.
+  LandmarkDeferral deferral = LandmarkDeferral::kOutOfReach;
+  ParkingPolicy parking = {};
+  int resync_every = 1;
+  bool loops = false;     ///< RandomScene's
+  int compare_every = 1;  ///< instants between comparisons (the last compared too)
 };
+
+/// How much a comparison exercised: the most landmarks held at their priors at once, and
+/// how many were parked and recalled over all its scenes.
+struct Exercised {
+  std::size_t most_held = 0;
+  std::size_t parked = 0;
+  std::size_t recalled = 0;
+};
+
+/// Whether `lazy`'s filters hold `dense`'s (SameFilter), and its active set is the dense
+/// one's (what the planners plan over). Fails the test at the first difference.
+bool SameEstimators(const Estimator& lazy, const Estimator& dense, const Scenario& scenario,
+                    double reach, double tolerance, const std::string& what) {
+  if (!SameFilter(lazy.unparked_localization(), dense.localization(), lazy.deferred(), tolerance,
+                  what)) {
+    return false;
+  }
+  const std::optional<FilterState> tracker = lazy.tracker_estimate();
+  if (tracker &&
+      !SameFilter(*tracker, *dense.tracker_estimate(), {}, tolerance, what + ", tracker")) {
+    return false;
+  }
+  if (ActiveIds(lazy.localization(), scenario, reach) !=
+      ActiveIds(dense.localization(), scenario, reach)) {
+    ADD_FAILURE() << what << ": the active set is not the dense filter's";
+    return false;
+  }
+  return true;
+}
 
 /// One random scene, strategy and seed: false at the first difference.
 bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Comparison& how,
-                          std::size_t* most_held) {
+                          Exercised& exercised) {
   std::mt19937_64 rng(seed);
-  const Scenario scenario = RandomScene(rng, how.steps, how.landmarks);
+  const Scenario scenario = RandomScene(rng, how.steps, how.landmarks, how.loops);
   World world(scenario, seed);
-  Estimator lazy(scenario, strategy, 1);
+  Estimator lazy(scenario, strategy, 1, how.deferral, how.parking);
   Estimator dense(scenario, strategy, 1, LandmarkDeferral::kNone);
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const std::size_t restart_at = world.schedule().size() / 2;
   const double reach = LocalizationReach(cameras, strategy);  // what its planners plan over
-  *most_held = std::max(*most_held, lazy.deferred().size());
+  exercised.most_held = std::max(exercised.most_held, lazy.deferred().size());
   for (const Instant& instant : world.schedule()) {
     world.Advance();
+    const std::vector<std::uint32_t> parked_before = lazy.parked().ids();
     lazy.Predict(instant);
     dense.Predict(instant);
     for (const CameraIndex camera : CameraIndices(cameras.size())) {
@@ -194,30 +237,27 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
       lazy.Correct(camera, direction, seen);
       dense.Correct(camera, direction, seen);
     }
+    for (const std::uint32_t id : lazy.parked().ids()) {
+      exercised.parked += std::count(parked_before.begin(), parked_before.end(), id) == 0 ? 1 : 0;
+    }
+    for (const std::uint32_t id : parked_before) {
+      exercised.recalled += lazy.parked().Parks(id) ? 0 : 1;
+    }
     if (static_cast<std::size_t>(instant.index) == restart_at) {
-      Estimator restarted(scenario, strategy, 1);
-      restarted.Restore(lazy.localization(), lazy.tracker_estimate());
+      Estimator restarted(scenario, strategy, 1, how.deferral, how.parking);
+      restarted.Restore(lazy.unparked_localization(), lazy.tracker_estimate());
       lazy = std::move(restarted);
     }
+    const bool last = static_cast<std::size_t>(instant.index) + 1 == world.schedule().size();
     const std::string what = std::string(StrategyName(strategy)) + ", seed " +
                              std::to_string(seed) + ", instant " + std::to_string(instant.index);
-    if (!SameFilter(lazy.localization(), dense.localization(), lazy.deferred(), how.tolerance,
-                    what)) {
+    if (((instant.index + 1) % how.compare_every == 0 || last) &&
+        !SameEstimators(lazy, dense, scenario, reach, how.tolerance, what)) {
       return false;
     }
-    const std::optional<FilterState> tracker = lazy.tracker_estimate();
-    if (tracker &&
-        !SameFilter(*tracker, *dense.tracker_estimate(), {}, how.tolerance, what + ", tracker")) {
-      return false;
-    }
-    // What the planners plan over (the active block) is the dense filter's too.
-    if (ActiveIds(lazy.localization(), scenario, reach) !=
-        ActiveIds(dense.localization(), scenario, reach)) {
-      ADD_FAILURE() << what << ": the active set is not the dense filter's";
-      return false;
-    }
-    if (how.resync) {
-      lazy.Restore(DenseOver(dense.localization(), lazy.localization()), dense.tracker_estimate());
+    if (how.resync && (instant.index + 1) % how.resync_every == 0) {
+      lazy.Restore(DenseOver(dense.localization(), lazy.unparked_localization()),
+                   dense.tracker_estimate());
     }
   }
   return true;
@@ -225,19 +265,36 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
 
 void ExpectDeferringEqualsDense(const Comparison& how) {
   const Strategy strategies[] = {Strategy::kS1, Strategy::kS2, Strategy::kS3, Strategy::kS4};
-  std::size_t most_held = 0;
+  Exercised exercised;
   for (int scene = 0; scene < how.scenes; ++scene) {
     const Strategy strategy = strategies[scene % 4];
-    if (!DeferringEqualsDense(1000 + static_cast<std::uint64_t>(scene), strategy, how,
-                              &most_held)) {
+    if (!DeferringEqualsDense(1000 + static_cast<std::uint64_t>(scene), strategy, how, exercised)) {
       return;
     }
   }
-  EXPECT_GT(most_held, 0U) << "no scene held a landmark out: the test tests nothing";
+  EXPECT_GT(exercised.most_held, 0U) << "no scene held a landmark out: the test tests nothing";
+  if (how.deferral == LandmarkDeferral::kCompressed) {
+    EXPECT_GT(exercised.parked, 0U) << "no scene parked a landmark";
+    EXPECT_GT(exercised.recalled, 0U) << "no scene recalled a parked landmark";
+  }
 }
 
 TEST(DeferredLandmarks, ShortWalksGiveTheDenseFilter) {
   ExpectDeferringEqualsDense({.scenes = 12, .steps = 50, .landmarks = 40});
+}
+
+// Landmarks parked once they leave reach, and recalled when they come back or are seen
+// (kCompressed, the estimator's default): the dense filter's too. An eager policy (an epoch
+// as soon as the filter outgrows the one it would start) parks and folds often; the
+// default one waits for a filter three times what it would start, which these small
+// scenes seldom reach.
+TEST(DeferredLandmarks, ParkedLandmarksGiveTheDenseFilter) {
+  ExpectDeferringEqualsDense({.scenes = 12,
+                              .steps = 80,
+                              .landmarks = 40,
+                              .deferral = LandmarkDeferral::kCompressed,
+                              .parking = {.growth = 1.0, .fold_weight = 0.0},
+                              .loops = true});
 }
 
 // S3's localization filter takes the wide camera's landmarks only (the tele gives it
@@ -264,6 +321,20 @@ TEST(DeferredLandmarks, S3HoldsWhatOnlyTheTeleCouldReach) {
 // instant from the dense filter's state (Comparison).
 TEST(DeferredLandmarksStatistical, TwoHundredLongWalksGiveTheDenseFilterAtEveryInstant) {
   ExpectDeferringEqualsDense({.scenes = 200, .steps = 667, .landmarks = 60, .resync = true});
+}
+
+// The same with landmarks parked, leaving reach and coming back into it on a walk out and
+// back, each 100 instants from the dense filter's state, compared every 10th.
+TEST(DeferredLandmarksStatistical, TwoHundredLongWalksWithParkedLandmarksGiveTheDenseFilter) {
+  ExpectDeferringEqualsDense({.scenes = 200,
+                              .steps = 667,
+                              .landmarks = 60,
+                              .resync = true,
+                              .deferral = LandmarkDeferral::kCompressed,
+                              .parking = {.growth = 1.0, .fold_weight = 0.0},
+                              .resync_every = 100,
+                              .loops = true,
+                              .compare_every = 10});
 }
 
 }  // namespace

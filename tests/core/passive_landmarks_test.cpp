@@ -244,11 +244,13 @@ TEST(PassiveLandmarks, TheGhostIsNoFeatureAndAnEpochStartsDense) {
   EXPECT_NO_THROW(passive.Park(state, {4}));
 }
 
-// Issue 38's bar: 200 random filters of 2 000 instants each (ctest label statistical),
-// each epoch from the dense filter's state (Walk::resync_at_fold).
-TEST(PassiveLandmarksStatistical, TwoHundredLongWalksGiveTheDenseFilter) {
+// Long walks (ctest label statistical), each epoch from the dense filter's state
+// (Walk::resync_at_fold). Issue 38's bar of 200 scenes of 2 000 instants is the estimator's
+// (deferred_landmarks_test.cpp, with every strategy and a restart); these are the algebra's,
+// with recalls at random and of observed landmarks, which a walk seldom makes.
+TEST(PassiveLandmarksStatistical, FiftyLongWalksGiveTheDenseFilter) {
   ExpectCompressedEqualsDense(
-      200, {.instants = 2000, .landmarks = 24, .compare_every = 10, .resync_at_fold = true});
+      50, {.instants = 2000, .landmarks = 24, .compare_every = 10, .resync_at_fold = true});
 }
 
 }  // namespace

@@ -195,10 +195,11 @@ msg::FeatureEstimate PassiveFeature(std::uint32_t id, core::FeatureKind kind,
 }  // namespace
 
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior) {
+                               double reach, std::uint8_t filter, int instant, bool prior,
+                               const core::PassiveLandmarks& parked) {
   const std::vector<int> active = core::ActiveFeatures(state, walk, reach);
   msg::Estimate estimate;
-  if (active.size() == state.features.size()) {
+  if (active.size() == state.features.size() && state.dimension() == state.owned_dimension()) {
     estimate = ToEstimate(state, filter, instant, prior, std::nullopt);  // no copy of the state
   } else {
     estimate = ToEstimate(core::MarginalOf(state, active), filter, instant, prior, std::nullopt);
@@ -209,6 +210,11 @@ msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkC
       const core::FeatureSlot& slot = state.features[i];
       estimate.features.push_back(PassiveFeature(slot.id, slot.kind, state.position(slot)));
     }
+  }
+  const std::vector<std::uint32_t> ids = parked.ids();
+  const std::vector<core::Vector3d> means = parked.Means(state);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    estimate.features.push_back(PassiveFeature(ids[i], core::FeatureKind::kLandmark, means[i]));
   }
   return estimate;
 }

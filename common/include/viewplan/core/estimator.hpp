@@ -9,6 +9,8 @@
 
 #include "viewplan/core/deferred_landmarks.hpp"
 #include "viewplan/core/ekf.hpp"
+#include "viewplan/core/landmark_parking.hpp"
+#include "viewplan/core/passive_landmarks.hpp"
 #include "viewplan/core/planner.hpp"
 #include "viewplan/core/prior_means.hpp"
 #include "viewplan/core/roles.hpp"
@@ -31,17 +33,20 @@ FilterState JoinTrackers(const std::vector<FilterState>& trackers);
 /// std::invalid_argument when `joined` does not hold it.
 FilterState TrackerOf(const FilterState& joined, std::uint32_t object);
 
-/// Whether the localization filter holds out the landmarks that no camera whose landmarks
-/// it takes (LocalizationReach) can reach yet (deferred_landmarks.hpp): exact either way; kNone is
-/// the dense reference.
-enum class LandmarkDeferral { kOutOfReach, kNone };
+/// What the localization filter holds out of its update, exactly either way (kNone is the
+/// dense reference): kCompressed the landmarks no camera whose landmarks it takes
+/// (LocalizationReach) can reach yet, at their priors (deferred_landmarks.hpp), and those
+/// that left that reach, parked (passive_landmarks.hpp, landmark_parking.hpp); kOutOfReach
+/// only the former (a landmark once in stays in).
+enum class LandmarkDeferral { kCompressed, kOutOfReach, kNone };
 
 class Estimator {
  public:
   /// `seed`: the run's, which filter.initial_error's kSampled draws the initial means
   /// from (prior_means.hpp); kZero starts them at the truth whatever it is.
   Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t seed,
-            LandmarkDeferral deferral = LandmarkDeferral::kOutOfReach);
+            LandmarkDeferral deferral = LandmarkDeferral::kCompressed,
+            const ParkingPolicy& parking = {});
 
   /// The prediction of eq. (5) for `instant`: the foot change with the nominal step, if
   /// any, and one instant of object motion.
@@ -59,8 +64,15 @@ class Estimator {
   /// S3's decoupling: a localization filter and one object tracker.
   bool decoupled() const { return tracker_.has_value(); }
   /// The state with the robot: the joint state (coupled) or the localization filter. It
-  /// lacks the landmarks deferred() holds, which are exactly at their priors.
+  /// lacks the landmarks deferred() holds, which are exactly at their priors, and those
+  /// parked() parks, and then has the ghost block after its features: its marginal over its
+  /// features (MarginalOf, ActiveBlockOf) is a covariance, the whole is not.
   const FilterState& localization() const { return localization_; }
+  /// localization() with the parked landmarks folded back (O(parked² · dim G)): the dense
+  /// filter's but for the landmarks deferred() holds; what a checkpoint keeps.
+  FilterState unparked_localization() const;
+  /// The landmarks parked out of localization() (kCompressed).
+  const PassiveLandmarks& parked() const { return parked_; }
   /// The landmarks no camera whose landmarks it takes has reached yet, held out of
   /// localization().
   const DeferredLandmarks& deferred() const { return deferred_; }
@@ -81,8 +93,8 @@ class Estimator {
   std::optional<FilterState> tracker_estimate() const;
   RobotPrior robot() const;
   /// Takes up the filters where an earlier estimator of the same run left them (its
-  /// checkpoint). The tracker (tracker_estimate()) must be given exactly when the strategy
-  /// is decoupled (S3, S4).
+  /// checkpoint: unparked_localization()). The tracker (tracker_estimate()) must be given
+  /// exactly when the strategy is decoupled (S3, S4).
   void Restore(FilterState localization, std::optional<FilterState> tracker);
 
  private:
@@ -90,8 +102,12 @@ class Estimator {
   bool TrackerPerObject() const {
     return TraitsOf(strategy_).object_filters == ObjectFilters::kOnePerObject;
   }
-  /// Corrects the localization filter, bringing in first the held landmarks observed.
+  /// Corrects the localization filter, bringing in first the held and parked landmarks
+  /// observed.
   void UpdateLocalization(const View& view, const std::vector<Observation>& observations);
+  /// Brings in the held and parked landmarks now within reach of the head's estimate, and
+  /// (after a prediction, `may_park`) parks those far behind when an epoch is due.
+  void FollowReach(bool may_park);
   /// The observations of features the localization filter holds as static objects.
   std::vector<Observation> StaticObjectsOf(const std::vector<Observation>& observations) const;
 
@@ -104,6 +120,11 @@ class Estimator {
   PriorMeans priors_;
   FilterState localization_;
   DeferredLandmarks deferred_;
+  LandmarkDeferral deferral_;
+  ParkingPolicy parking_policy_;
+  LandmarkParking parking_;
+  double reach_;  // LocalizationReach
+  PassiveLandmarks parked_;
   std::optional<FilterState> tracker_;
   std::vector<FilterState> object_trackers_;
 };

@@ -56,12 +56,19 @@ class PassiveLandmarks {
 
   /// The mean of each parked landmark now, in ids()'s order (O(parked · dim G)).
   std::vector<Vector3d> Means(const FilterState& state) const;
+  /// The mean of parked landmark `id` now (O(dim G)); throws std::out_of_range if it is
+  /// not parked.
+  Vector3d Mean(const FilterState& state, std::uint32_t id) const;
+  /// Its mean when it was parked.
+  Vector3d ParkedMean(std::uint32_t id) const { return parked_mean_.segment<3>(column_.at(id)); }
 
   /// Whether landmark `id` is parked.
   bool Parks(std::uint32_t id) const { return column_.count(id) > 0; }
   /// The parked landmarks' ids, in the order they were parked.
   std::vector<std::uint32_t> ids() const;
   std::size_t size() const { return column_.size(); }
+  /// How many epochs began: Park calls that parked something.
+  int epochs() const { return epochs_; }
   /// The ghost block's dimension: the rows of `state` after its features'.
   int ghost_dimension() const { return static_cast<int>(coefficients_.rows()); }
 
@@ -75,6 +82,7 @@ class PassiveLandmarks {
   Eigen::VectorXd parked_mean_;        // x_B(t0)
   Eigen::MatrixXd parked_covariance_;  // P_BB(t0)
   Eigen::MatrixXd coefficients_;       // C = [c_b ...], dim G × dim B
+  int epochs_ = 0;
 };
 
 }  // namespace viewplan::core

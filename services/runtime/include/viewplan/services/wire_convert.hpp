@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "viewplan/core/passive_landmarks.hpp"
 #include "viewplan/core/prior_means.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/task_bids.hpp"
@@ -48,10 +49,12 @@ msg::Estimate ToEstimate(const core::FilterState& state, std::uint8_t filter, in
 /// of its active block only (core::ActiveFeatures with `reach`), and the mean of every
 /// feature the filter holds; a landmark outside the block has state_dimension 0 (and
 /// state_offset 0). The landmarks the filter holds out (core::DeferredLandmarks) are not
-/// sent: they are at their priors (PassiveFeaturesOf with the priors gives them back). Where every
+/// sent: they are at their priors (PassiveFeaturesOf with the priors gives them back); those
+/// `parked` parks out of `state` are sent with their means (state_dimension 0). Where every
 /// feature is active (no camera has a max_range) it is ToEstimate(state, ...).
 msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkConfig& walk,
-                               double reach, std::uint8_t filter, int instant, bool prior);
+                               double reach, std::uint8_t filter, int instant, bool prior,
+                               const core::PassiveLandmarks& parked = {});
 /// The filter state an Estimate describes: its covariance's block (the features with a
 /// state_dimension; PassiveFeaturesOf gives the others). Throws std::invalid_argument if it
 /// is inconsistent (sizes, offsets), so a bad sample is rejected, not planned on.

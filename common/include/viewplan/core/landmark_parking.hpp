@@ -1,0 +1,60 @@
+// When the localization filter parks landmarks and brings them back (the policy; the
+// algebra, exact whatever the policy, is passive_landmarks.hpp). A landmark is parked once
+// it is farther from the head than the filter's reach (LocalizationReach) plus a margin, and
+// recalled when its mean comes within the reach again or a camera measures it: so the
+// filter always holds every landmark within reach, as the dense filter's active set does,
+// and the planners' active block is the same.
+//
+// A new epoch (a fold, then a park) costs O(parked² · dim G) at one instant (the fold is
+// not spread yet: docs/benchmarks.md), and the ghost doubles the filter it starts. So one
+// starts only when (1) the filter with its ghost has grown well beyond the one a new epoch
+// would start, and (2) what the instants since the last epoch paid for that growth, the sum
+// of dim² − (2 · staying)², has reached the fold's cost (a rent-or-buy rule: the folds
+// never cost more than the growth they end).
+#pragma once
+
+#include "viewplan/core/ekf.hpp"
+#include "viewplan/core/passive_landmarks.hpp"
+
+namespace viewplan::core {
+
+struct ParkingPolicy {
+  /// [m] How far beyond the reach a landmark must be to be parked (hysteresis: one parked
+  /// at the reach's edge would come back the next step).
+  double margin = 1.0;
+  /// (1): a new epoch once the filter with its ghost is more than this many times the one
+  /// a new epoch would start, twice the dimensions within reach and margin (the ghost is
+  /// as large as the state it is made over).
+  double growth = 1.5;
+  /// (2): a fold's cost, in units of the growth's: (3 · parked)² · dim G times this against
+  /// the sum of dim² − (2 · staying)². An instant's correction costs dim² · q / 2 for its q
+  /// measurement rows (about 30 on the floor scenes), a fold (3 · parked)² · dim G: 2 / q.
+  /// 0: fold whenever (1) holds.
+  double fold_weight = 0.07;
+  /// [m] How far a parked landmark's mean may move while parked for the recall test to see it
+  /// (which tests only those parked within reach + slack: the rest cost nothing to skip).
+  /// Means move by their corrections' share, centimetres, never metres.
+  double slack = 2.0;
+};
+
+class LandmarkParking {
+ public:
+  explicit LandmarkParking(const ParkingPolicy& policy = {}) : policy_(policy) {}
+
+  /// Brings back into `state` every landmark `passive` parks whose mean is within `reach` of
+  /// the head at `p_WH`. Returns how many came back.
+  std::size_t RecallWithinReach(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
+                                double reach) const;
+
+  /// Called once an instant: folds everything back and parks the landmarks farther than
+  /// `reach` + margin from the head at `p_WH` when an epoch is due (the rules above).
+  /// Returns whether it started one.
+  bool StartEpochIfDue(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
+                       double reach);
+
+ private:
+  ParkingPolicy policy_;
+  double growth_paid_ = 0.0;  // (2)'s sum since the last epoch
+};
+
+}  // namespace viewplan::core
