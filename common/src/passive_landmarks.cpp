@@ -18,16 +18,27 @@ std::vector<int> RowsOf(const std::vector<FeatureSlot>& slots) {
   return rows;
 }
 
-/// matrix(rows, columns), gathered column by column (Eigen is column-major).
+/// matrix(rows, columns), gathered column by column (Eigen is column-major), the rows in
+/// runs of consecutive indices (a parked landmark's 3, or a whole store's).
 Eigen::MatrixXd Gather(const Eigen::MatrixXd& matrix, const std::vector<int>& rows,
                        const std::vector<int>& columns) {
+  struct Run {
+    Eigen::Index to, from, length;
+  };
+  std::vector<Run> runs;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (!runs.empty() && runs.back().from + runs.back().length == rows[r]) {
+      ++runs.back().length;
+    } else {
+      runs.push_back({static_cast<Eigen::Index>(r), rows[r], 1});
+    }
+  }
   Eigen::MatrixXd block(static_cast<Eigen::Index>(rows.size()),
                         static_cast<Eigen::Index>(columns.size()));
   for (std::size_t c = 0; c < columns.size(); ++c) {
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      block(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-          matrix(rows[r], columns[c]);
-    }
+    const auto from = matrix.col(columns[c]);
+    auto to = block.col(static_cast<Eigen::Index>(c));
+    for (const Run& run : runs) to.segment(run.to, run.length) = from.segment(run.from, run.length);
   }
   return block;
 }
@@ -86,6 +97,19 @@ void PassiveLandmarks::Park(FilterState& state, const std::vector<std::uint32_t>
 }
 
 std::size_t PassiveLandmarks::Recall(FilterState& state, const std::vector<std::uint32_t>& ids) {
+  return Unpark(state, ids, /*drop_ghost=*/false);
+}
+
+void PassiveLandmarks::Fold(FilterState& state) {
+  Unpark(state, ids(), /*drop_ghost=*/true);
+  column_.clear();
+  parked_mean_.resize(0);
+  parked_covariance_.resize(0, 0);
+  coefficients_.resize(0, 0);
+}
+
+std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::uint32_t>& ids,
+                                     bool drop_ghost) {
   CheckGhost(state);
   std::vector<int> columns;  // of the stores, 3 per recalled landmark
   std::vector<FeatureSlot> recalled;
@@ -97,53 +121,50 @@ std::size_t PassiveLandmarks::Recall(FilterState& state, const std::vector<std::
     recalled.push_back({id, FeatureKind::kLandmark, owned + 3 * static_cast<int>(recalled.size())});
     column_.erase(found);
   }
-  if (recalled.empty()) return 0;
+  if (recalled.empty() && !drop_ghost) return 0;
   const auto k = static_cast<Eigen::Index>(columns.size());
   const Eigen::Index g = ghost_dimension(), o = owned, n = state.dimension();
   Eigen::MatrixXd c_R(g, k);  // the recalled landmarks' coefficients
   for (Eigen::Index j = 0; j < k; ++j) c_R.col(j) = coefficients_.col(columns[j]);
   const Eigen::MatrixXd P_SR = state.covariance.rightCols(g) * c_R;  // P_SG c_b, over [owned; G]
+  // P_RR = P_RR(t0) + c_R^T P_GG c_R, on its lower triangle (half the product's work).
   Eigen::MatrixXd P_RR = Gather(parked_covariance_, columns, columns);
-  P_RR.noalias() += c_R.transpose() * P_SR.bottomRows(g);
+  P_RR.triangularView<Eigen::Lower>() += c_R.transpose() * P_SR.bottomRows(g);
   Eigen::VectorXd x_R(k);
   for (Eigen::Index j = 0; j < k; ++j) x_R(j) = parked_mean_(columns[j]);
   x_R.noalias() += c_R.transpose() * state.mean.tail(g);
-  // The new layout [owned | recalled | G | g_R], g_R the ghost's growth: P_{R g_R} = I.
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(n + 2 * k);
-  mean << state.mean.head(o), x_R, state.mean.tail(g), Eigen::VectorXd::Zero(k);
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n + 2 * k, n + 2 * k);
+  // The new layout [owned | recalled | G | g_R], g_R the ghost's growth with P_{R g_R} = I;
+  // or [owned | recalled] when the ghost is dropped (nothing stays parked).
+  const Eigen::Index size = drop_ghost ? o + k : n + 2 * k;
+  Eigen::VectorXd mean(size);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(size, size);
   const Eigen::MatrixXd& Q = state.covariance;
+  mean.head(o) = state.mean.head(o);
+  mean.segment(o, k) = x_R;
   P.topLeftCorner(o, o) = Q.topLeftCorner(o, o);
-  P.block(0, o + k, o, g) = Q.topRightCorner(o, g);
-  P.block(o + k, 0, g, o) = Q.bottomLeftCorner(g, o);
-  P.block(o + k, o + k, g, g) = Q.bottomRightCorner(g, g);
   P.block(0, o, o, k) = P_SR.topRows(o);
   P.block(o, 0, k, o) = P_SR.topRows(o).transpose();
-  P.block(o + k, o, g, k) = P_SR.bottomRows(g);
-  P.block(o, o + k, k, g) = P_SR.bottomRows(g).transpose();
-  P.block(o, o, k, k) = 0.5 * (P_RR + P_RR.transpose());
-  P.block(o, n + k, k, k).setIdentity();
-  P.block(n + k, o, k, k).setIdentity();
+  P.block(o, o, k, k) = P_RR.selfadjointView<Eigen::Lower>();
+  if (!drop_ghost) {
+    mean.segment(o + k, g) = state.mean.tail(g);
+    mean.tail(k).setZero();
+    P.block(0, o + k, o, g) = Q.topRightCorner(o, g);
+    P.block(o + k, 0, g, o) = Q.bottomLeftCorner(g, o);
+    P.block(o + k, o + k, g, g) = Q.bottomRightCorner(g, g);
+    P.block(o + k, o, g, k) = P_SR.bottomRows(g);
+    P.block(o, o + k, k, g) = P_SR.bottomRows(g).transpose();
+    P.block(o, n + k, k, k).setIdentity();
+    P.block(n + k, o, k, k).setIdentity();
+    // c_b' gains the rows P_Rb'(t0) for the landmarks still parked (the others' are unused).
+    Eigen::MatrixXd grown(g + k, coefficients_.cols());
+    grown.topRows(g) = coefficients_;
+    for (Eigen::Index j = 0; j < k; ++j) grown.row(g + j) = parked_covariance_.row(columns[j]);
+    coefficients_ = std::move(grown);
+  }
   state.mean = std::move(mean);
   state.covariance = std::move(P);
   state.features.insert(state.features.end(), recalled.begin(), recalled.end());
-  // c_b' gains the rows P_Rb'(t0) for the landmarks still parked (the others' are unused).
-  Eigen::MatrixXd grown(g + k, coefficients_.cols());
-  grown.topRows(g) = coefficients_;
-  for (Eigen::Index j = 0; j < k; ++j) grown.row(g + j) = parked_covariance_.row(columns[j]);
-  coefficients_ = std::move(grown);
   return recalled.size();
-}
-
-void PassiveLandmarks::Fold(FilterState& state) {
-  Recall(state, ids());
-  const int owned = state.owned_dimension();
-  state.mean.conservativeResize(owned);
-  state.covariance.conservativeResize(owned, owned);
-  column_.clear();
-  parked_mean_.resize(0);
-  parked_covariance_.resize(0, 0);
-  coefficients_.resize(0, 0);
 }
 
 FilterState PassiveLandmarks::Dense(const FilterState& state) const {

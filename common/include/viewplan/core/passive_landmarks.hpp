@@ -73,6 +73,9 @@ class PassiveLandmarks {
   int ghost_dimension() const { return static_cast<int>(coefficients_.rows()); }
 
  private:
+  /// Recall's and Fold's work: brings back the parked `ids` and grows the ghost, or, when
+  /// `drop_ghost` (`ids` every parked one), drops it.
+  std::size_t Unpark(FilterState& state, const std::vector<std::uint32_t>& ids, bool drop_ghost);
   /// Throws std::logic_error unless `state`'s rows after its features' are the ghost.
   void CheckGhost(const FilterState& state) const;
 
