@@ -76,6 +76,8 @@ target_link_libraries(ekf_large_test PRIVATE viewplan::core GTest::gtest_main)
 viewplan_set_warnings(ekf_large_test)
 add_test(NAME core_ekf_large COMMAND ekf_large_test)
 set_tests_properties(core_ekf_large PROPERTIES LABELS statistical TIMEOUT 900)
+target_compile_definitions(ekf_large_test PRIVATE
+  VIEWPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 # The paper's findings over 50 seeds: seconds in a normal build, so not in the sanitizer tree.
 add_executable(reproduction_test core/reproduction_test.cpp)
 target_link_libraries(reproduction_test PRIVATE viewplan::core GTest::gtest_main)

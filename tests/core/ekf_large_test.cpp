@@ -1,12 +1,20 @@
 // The estimator's update at scale (issue 15): 1 000 landmarks, 10 000 instants, and the
-// covariance stays symmetric positive definite. Minutes, so labelled statistical.
+// covariance stays symmetric positive definite; and S3's estimator on the 4 000-landmark
+// floor, parking what leaves reach (issue 38), the same of its filter and of the covariance
+// its parked landmarks stand for. Minutes, so labelled statistical.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "viewplan/core/ekf.hpp"
+#include "viewplan/core/estimator.hpp"
+#include "viewplan/core/scenario_yaml.hpp"
+#include "viewplan/core/world.hpp"
 
 namespace viewplan::core {
 namespace {
@@ -68,6 +76,54 @@ TEST(EkfLarge, CovarianceStaysSymmetricPositiveDefiniteOver10000InstantsAt1000La
   }
   EXPECT_EQ(used, 2 * kInstants);
   EXPECT_LT(state.robot_covariance()(0, 0), 4e-4);  // the landmarks did their work
+}
+
+/// Whether `covariance` is symmetric (to the last bit of its largest entry: a prediction
+/// leaves the robot's block so until the next correction mirrors it) and positive definite
+/// (Cholesky).
+::testing::AssertionResult SymmetricPositiveDefinite(const Eigen::MatrixXd& covariance) {
+  const double asymmetry = (covariance - covariance.transpose()).cwiseAbs().maxCoeff();
+  if (asymmetry > 1e-15 * covariance.cwiseAbs().maxCoeff()) {
+    return ::testing::AssertionFailure() << "asymmetric by " << asymmetry;
+  }
+  if (Eigen::LLT<Eigen::MatrixXd>(covariance).info() != Eigen::Success) {
+    return ::testing::AssertionFailure() << "not positive definite";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(EkfLarge, ParkingEstimatorStaysSymmetricPositiveDefiniteOn4000Landmarks) {
+  const std::string path = std::string(VIEWPLAN_SCENARIO_DIR) + "/floor_4000.yaml";
+  std::ifstream file(path);
+  ASSERT_TRUE(file) << path;
+  Scenario scenario = ParseScenario(
+      std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>()), path);
+  scenario.walk.steps = 700;  // 2 000 instants round the loop (the true walk drifts off it)
+  World world(scenario, 11);
+  Estimator estimator(scenario, Strategy::kS3, 1);
+  const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 2000; ++k) {
+    world.Advance();
+    estimator.Predict(world.schedule()[static_cast<std::size_t>(k)]);
+    for (const CameraIndex camera : CameraIndices(cameras.size())) {  // swept to and fro
+      const double phase = 2.0 * static_cast<double>(camera);
+      const ViewDirection direction{0.9 * std::sin(0.7 * k + phase),
+                                    -0.25 + 0.15 * std::cos(0.5 * k)};
+      estimator.Correct(camera, direction, world.Observe(cameras[camera], direction, rng));
+    }
+    if (k % 500 == 499) {  // the filter's own block, as the planners and the wire take it
+      const FilterState& filter = estimator.localization();
+      std::vector<int> features(filter.features.size());
+      for (std::size_t i = 0; i < features.size(); ++i) features[i] = static_cast<int>(i);
+      ASSERT_TRUE(SymmetricPositiveDefinite(MarginalOf(filter, features).covariance))
+          << "instant " << k;
+      ASSERT_TRUE(filter.mean.allFinite()) << "instant " << k;
+    }
+  }
+  EXPECT_GT(estimator.parked().epochs(), 1);
+  EXPECT_GT(estimator.parked().size(), 500U);
+  EXPECT_TRUE(SymmetricPositiveDefinite(estimator.unparked_localization().covariance));
 }
 
 }  // namespace
