@@ -435,7 +435,8 @@ struct CompareCommand {
 };
 
 CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
-  CLI::App* command = app.add_subcommand("compare", "run S1, S2 and S3 over many seeds");
+  CLI::App* command = app.add_subcommand(
+      "compare", "run strategies (S1, S2 and S3 unless --strategies) over many seeds");
   // Many runs, read for their means: no recording unless asked for.
   compare.common.settings.record = services::Record::kNone;
   AddCommon(*command, compare.common, services::CompareCommandSettings());

@@ -187,6 +187,16 @@ Vector3d PassiveLandmarks::Mean(const FilterState& state, std::uint32_t id) cons
          coefficients_.middleCols<3>(column).transpose() * state.mean.tail(ghost_dimension());
 }
 
+std::vector<FilterState::NewFeature> PassiveLandmarks::Snapshot(const FilterState& state) const {
+  std::vector<FilterState::NewFeature> parked;
+  for (const std::uint32_t id : ids()) {
+    const int column = column_.at(id);
+    parked.push_back({id, FeatureKind::kLandmark, Mean(state, id),
+                      parked_covariance_.block<3, 3>(column, column), std::nullopt, false});
+  }
+  return parked;
+}
+
 std::vector<std::uint32_t> PassiveLandmarks::ids() const {
   std::vector<std::pair<int, std::uint32_t>> by_column;
   for (const auto& [id, column] : column_) by_column.emplace_back(column, id);

@@ -207,8 +207,15 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
       ros::RobotTransforms(settings_.scenario.walk, robot.robot(), robot.support, stamp);
   ros_tf_.Write(transforms);
   const std::optional<core::FilterState> tracker = estimator_.tracker_estimate();
-  ros::MarkerArray markers = ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, instant,
-                                                  stamp, estimator_.deferred().held());
+  // The landmarks outside the filter (held at their priors, or parked) with the map's markers.
+  std::vector<core::FilterState::NewFeature> outside;
+  if (ros::MapMarkersAt(instant)) {
+    outside = estimator_.deferred().held();
+    const std::vector<core::FilterState::NewFeature> parked = estimator_.parked().Snapshot(robot);
+    outside.insert(outside.end(), parked.begin(), parked.end());
+  }
+  ros::MarkerArray markers =
+      ros::EstimateMarkers(robot, tracker ? &*tracker : nullptr, instant, stamp, outside);
   ros_markers_.Write(markers);
 
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {

@@ -6,6 +6,8 @@
 // the dense filter's means and covariance at every instant compared.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -86,6 +88,18 @@ bool SameAsDense(const FilterState& compressed, const PassiveLandmarks& passive,
     }
   }
   const double scale = dense.covariance.cwiseAbs().maxCoeff();
+  // A viewer's snapshot of the parked ones: their means now, and covariances that bound today's.
+  for (const FilterState::NewFeature& parked : passive.Snapshot(compressed)) {
+    const FeatureSlot* slot = dense.Find(parked.id);
+    const Matrix3d shrunk = parked.position_covariance - dense.position_covariance(*slot);
+    if ((parked.p_W - dense.position(*slot)).norm() >
+            tolerance * std::max(1.0, parked.p_W.norm()) ||
+        Eigen::SelfAdjointEigenSolver<Matrix3d>(shrunk).eigenvalues().minCoeff() <
+            -tolerance * scale) {
+      ADD_FAILURE() << what << ": parked landmark " << parked.id << "'s snapshot";
+      return false;
+    }
+  }
   for (int r = 0; r < dense.dimension(); ++r) {
     const int fr = of_dense[static_cast<std::size_t>(r)];
     if (std::abs(folded.mean(fr) - dense.mean(r)) >

@@ -62,6 +62,10 @@ class PassiveLandmarks {
   /// Its mean when it was parked.
   Vector3d ParkedMean(std::uint32_t id) const { return parked_mean_.segment<3>(column_.at(id)); }
 
+  /// Each parked landmark, in ids()'s order, with its mean now and its covariance when it
+  /// was parked: a bound of today's (P_bb(t) = P_bb(t0) - c_b^T ψ c_b, ψ positive
+  /// semidefinite), for a viewer's ellipsoid without the O(dim G²) each of the exact one.
+  std::vector<FilterState::NewFeature> Snapshot(const FilterState& state) const;
   /// Whether landmark `id` is parked.
   bool Parks(std::uint32_t id) const { return column_.count(id) > 0; }
   /// The parked landmarks' ids, in the order they were parked.

@@ -163,8 +163,8 @@ bool MapMarkersAt(int instant);
 /// landmarks (cubes) too.
 MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
 /// Estimated landmarks and objects of `instant`, each a 2-sigma covariance ellipsoid, and at
-/// MapMarkersAt(instant) the landmarks the localization filter holds out (`held`), at their
-/// priors, after its own.
+/// MapMarkersAt(instant) the landmarks outside the localization filter (`held`: those it
+/// holds out at their priors, and those it parks), after its own.
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
                             int instant, const Time& stamp,
                             const std::vector<core::FilterState::NewFeature>& held = {});
