@@ -127,9 +127,10 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
   Eigen::MatrixXd c_R(g, k);  // the recalled landmarks' coefficients
   for (Eigen::Index j = 0; j < k; ++j) c_R.col(j) = coefficients_.col(columns[j]);
   const Eigen::MatrixXd P_SR = state.covariance.rightCols(g) * c_R;  // P_SG c_b, over [owned; G]
-  // P_RR = P_RR(t0) + c_R^T P_GG c_R, on its lower triangle (half the product's work).
+  // P_RR = P_RR(t0) + c_R^T P_GG c_R, on its lower triangle (half the product's work; Eigen's
+  // triangular product reads an entry of an empty operand, hence the test).
   Eigen::MatrixXd P_RR = Gather(parked_covariance_, columns, columns);
-  P_RR.triangularView<Eigen::Lower>() += c_R.transpose() * P_SR.bottomRows(g);
+  if (k > 0 && g > 0) P_RR.triangularView<Eigen::Lower>() += c_R.transpose() * P_SR.bottomRows(g);
   Eigen::VectorXd x_R(k);
   for (Eigen::Index j = 0; j < k; ++j) x_R(j) = parked_mean_(columns[j]);
   x_R.noalias() += c_R.transpose() * state.mean.tail(g);

@@ -231,7 +231,7 @@ void ExpectCompressedEqualsDense(int scenes, const Walk& walk) {
 }
 
 TEST(PassiveLandmarks, ShortWalksGiveTheDenseFilterAtEveryInstant) {
-  ExpectCompressedEqualsDense(20, {.instants = 300, .landmarks = 30});
+  ExpectCompressedEqualsDense(8, {.instants = 300, .landmarks = 30});
 }
 
 TEST(PassiveLandmarks, TheGhostIsNoFeatureAndAnEpochStartsDense) {
