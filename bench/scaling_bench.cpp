@@ -46,6 +46,29 @@ ViewDirection SweepDirection(int instant, double phase) {
   return {0.9 * std::sin(0.7 * instant + phase), -0.25 + 0.15 * std::cos(0.5 * instant)};
 }
 
+/// One instant of the sweep: where each camera looks, and what it sees from the world.
+struct SweptInstant {
+  ViewDirection wide_view, tele_view;
+  std::vector<Observation> seen_wide, seen_tele;
+};
+
+/// Advances `world` to instant `k` and observes it with both cameras swept (SweepDirection).
+SweptInstant Sweep(World& world, int k, const StereoIntrinsics& wide, const StereoIntrinsics& tele,
+                   std::mt19937_64& rng) {
+  world.Advance();
+  SweptInstant swept{SweepDirection(k, 0.0), SweepDirection(k, 2.0), {}, {}};
+  swept.seen_wide = world.Observe(wide, swept.wide_view, rng);
+  swept.seen_tele = world.Observe(tele, swept.tele_view, rng);
+  return swept;
+}
+
+/// `estimator`'s prediction for `instant` and its corrections with what `swept` saw.
+void Filter(Estimator& estimator, const Instant& instant, const SweptInstant& swept) {
+  estimator.Predict(instant);
+  estimator.Correct(kWideCamera, swept.wide_view, swept.seen_wide);
+  estimator.Correct(kTeleCamera, swept.tele_view, swept.seen_tele);
+}
+
 WarmState Warm(const Scenario& scenario, int warm, bool with_dense) {
   WarmState state{World(scenario, 11),
                   Estimator(scenario, Strategy::kS3, 1),
@@ -59,17 +82,10 @@ WarmState Warm(const Scenario& scenario, int warm, bool with_dense) {
   const std::vector<Instant>& schedule = state.world.schedule();
   warm = std::min(warm, static_cast<int>(schedule.size()) - 2);
   for (int k = 0; k < warm; ++k) {
-    const Instant& instant = schedule[static_cast<std::size_t>(k)];
-    state.world.Advance();
-    const ViewDirection wide_view = SweepDirection(k, 0.0), tele_view = SweepDirection(k, 2.0);
-    const std::vector<Observation> seen_wide = state.world.Observe(wide, wide_view, rng);
-    const std::vector<Observation> seen_tele = state.world.Observe(tele, tele_view, rng);
+    const SweptInstant swept = Sweep(state.world, k, wide, tele, rng);
     for (Estimator* estimator :
          {&state.decoupled, &state.coupled, state.dense ? &*state.dense : nullptr}) {
-      if (estimator == nullptr) continue;
-      estimator->Predict(instant);
-      estimator->Correct(kWideCamera, wide_view, seen_wide);
-      estimator->Correct(kTeleCamera, tele_view, seen_tele);
+      if (estimator != nullptr) Filter(*estimator, schedule[static_cast<std::size_t>(k)], swept);
     }
   }
   state.next = schedule[static_cast<std::size_t>(warm)];
@@ -174,14 +190,9 @@ std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDe
   instants = std::min(instants, static_cast<int>(schedule.size()));
   std::vector<double> times_ms;
   for (int k = 0; k < instants; ++k) {
-    world.Advance();
-    const ViewDirection wide_view = SweepDirection(k, 0.0), tele_view = SweepDirection(k, 2.0);
-    const std::vector<Observation> seen_wide = world.Observe(wide, wide_view, rng);
-    const std::vector<Observation> seen_tele = world.Observe(tele, tele_view, rng);
+    const SweptInstant swept = Sweep(world, k, wide, tele, rng);
     const auto begin = std::chrono::steady_clock::now();
-    estimator.Predict(schedule[static_cast<std::size_t>(k)]);
-    estimator.Correct(kWideCamera, wide_view, seen_wide);
-    estimator.Correct(kTeleCamera, tele_view, seen_tele);
+    Filter(estimator, schedule[static_cast<std::size_t>(k)], swept);
     const auto end = std::chrono::steady_clock::now();
     if (k >= 12) times_ms.push_back(std::chrono::duration<double, std::milli>(end - begin).count());
   }

@@ -45,10 +45,7 @@ std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk
 
 FilterState ActiveBlockOf(const FilterState& state, const WalkConfig& walk, double reach) {
   const std::vector<int> active = ActiveFeatures(state, walk, reach);
-  if (active.size() == state.features.size() && state.dimension() == state.owned_dimension()) {
-    return state;  // no copy of a marginal that is the whole (a ghost block is not part of it)
-  }
-  return MarginalOf(state, active);
+  return ActiveIsWhole(state, active) ? state : MarginalOf(state, active);
 }
 
 }  // namespace viewplan::core

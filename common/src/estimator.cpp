@@ -98,7 +98,6 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t 
       cameras_(CameraIntrinsics(scenario)),
       priors_(PriorMeansOf(scenario, seed)),
       deferral_(deferral),
-      parking_policy_(parking),
       parking_(parking),
       reach_(LocalizationReach(cameras_, strategy)) {
   const FilterConfig& filter = scenario.filter;
@@ -198,10 +197,7 @@ void Estimator::FollowReach(bool may_park) {
   if (may_park) parking_.StartEpochIfDue(parked_, localization_, p_WH, reach_);
 }
 
-FilterState Estimator::unparked_localization() const {
-  return parked_.size() == 0 && parked_.ghost_dimension() == 0 ? localization_
-                                                               : parked_.Dense(localization_);
-}
+FilterState Estimator::unparked_localization() const { return parked_.Dense(localization_); }
 
 void Estimator::CorrectEveryTracker(const View& view,
                                     const std::vector<Observation>& observations) {
@@ -249,7 +245,7 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
   }
   localization_ = std::move(localization);
   parked_ = PassiveLandmarks();
-  parking_ = LandmarkParking(parking_policy_);
+  parking_ = LandmarkParking(parking_.policy());
   deferred_.HoldAllBut(LandmarkPriors(scenario_, priors_), localization_);
   if (!TrackerPerObject()) {
     tracker_ = std::move(tracker);

@@ -57,33 +57,35 @@ void PassiveLandmarks::Park(FilterState& state, const std::vector<std::uint32_t>
   }
   const std::unordered_set<std::uint32_t> parking(ids.begin(), ids.end());
   std::vector<int> kept;  // feature indices
-  std::vector<FeatureSlot> parked;
+  std::vector<FeatureSlot> kept_slots, parked;
   for (std::size_t i = 0; i < state.features.size(); ++i) {
     const FeatureSlot& slot = state.features[i];
     if (slot.kind == FeatureKind::kLandmark && parking.count(slot.id) > 0) {
       parked.push_back(slot);
     } else {
       kept.push_back(static_cast<int>(i));
+      kept_slots.push_back(slot);
     }
   }
   if (parked.empty()) return;
   const std::vector<int> parked_rows = RowsOf(parked);
-  FilterState active = MarginalOf(state, kept);
-  std::vector<int> active_rows;  // the state's rows that `active` keeps, in its order
+  std::vector<int> active_rows;  // the state's rows that MarginalOf(state, kept) keeps, in order
   for (int i = 0; i < (state.has_robot ? FilterState::kRobotDimension : 0); ++i) {
     active_rows.push_back(i);
   }
-  for (const int index : kept) {
-    const FeatureSlot& slot = state.features[static_cast<std::size_t>(index)];
-    for (int i = 0; i < slot.dimension; ++i) active_rows.push_back(slot.offset + i);
-  }
+  const std::vector<int> kept_rows = RowsOf(kept_slots);
+  active_rows.insert(active_rows.end(), kept_rows.begin(), kept_rows.end());
+  FilterState active = MarginalOf(state, kept);
   parked_covariance_ = Gather(state.covariance, parked_rows, parked_rows);
   coefficients_ = Gather(state.covariance, active_rows, parked_rows);  // c_b = P_Sb(t0)
   parked_mean_.resize(static_cast<Eigen::Index>(parked_rows.size()));
   for (std::size_t i = 0; i < parked_rows.size(); ++i) {
     parked_mean_(static_cast<Eigen::Index>(i)) = state.mean(parked_rows[i]);
   }
-  for (std::size_t j = 0; j < parked.size(); ++j) column_[parked[j].id] = 3 * static_cast<int>(j);
+  for (std::size_t j = 0; j < parked.size(); ++j) {
+    column_[parked[j].id] = 3 * static_cast<int>(j);
+    ids_.push_back(parked[j].id);
+  }
   ++epochs_;
   // [S; G] with P_SG = I, P_GG = 0, x_G = 0.
   const int n = active.dimension();
@@ -101,7 +103,8 @@ std::size_t PassiveLandmarks::Recall(FilterState& state, const std::vector<std::
 }
 
 void PassiveLandmarks::Fold(FilterState& state) {
-  Unpark(state, ids(), /*drop_ghost=*/true);
+  const std::vector<std::uint32_t> all = ids_;  // Unpark takes them out of ids_
+  Unpark(state, all, /*drop_ghost=*/true);
   column_.clear();
   parked_mean_.resize(0);
   parked_covariance_.resize(0, 0);
@@ -122,6 +125,9 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
     column_.erase(found);
   }
   if (recalled.empty() && !drop_ghost) return 0;
+  ids_.erase(std::remove_if(ids_.begin(), ids_.end(),
+                            [this](std::uint32_t id) { return column_.count(id) == 0; }),
+             ids_.end());
   const auto k = static_cast<Eigen::Index>(columns.size());
   const Eigen::Index g = ghost_dimension(), o = owned, n = state.dimension();
   Eigen::MatrixXd c_R(g, k);  // the recalled landmarks' coefficients
@@ -169,6 +175,7 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
 }
 
 FilterState PassiveLandmarks::Dense(const FilterState& state) const {
+  if (ids_.empty() && ghost_dimension() == 0) return state;
   FilterState dense = state;
   PassiveLandmarks copy = *this;
   copy.Fold(dense);
@@ -177,7 +184,7 @@ FilterState PassiveLandmarks::Dense(const FilterState& state) const {
 
 std::vector<Vector3d> PassiveLandmarks::Means(const FilterState& state) const {
   std::vector<Vector3d> means;
-  for (const std::uint32_t id : ids()) means.push_back(Mean(state, id));
+  for (const std::uint32_t id : ids_) means.push_back(Mean(state, id));
   return means;
 }
 
@@ -190,21 +197,12 @@ Vector3d PassiveLandmarks::Mean(const FilterState& state, std::uint32_t id) cons
 
 std::vector<FilterState::NewFeature> PassiveLandmarks::Snapshot(const FilterState& state) const {
   std::vector<FilterState::NewFeature> parked;
-  for (const std::uint32_t id : ids()) {
+  for (const std::uint32_t id : ids_) {
     const int column = column_.at(id);
     parked.push_back({id, FeatureKind::kLandmark, Mean(state, id),
                       parked_covariance_.block<3, 3>(column, column), std::nullopt, false});
   }
   return parked;
-}
-
-std::vector<std::uint32_t> PassiveLandmarks::ids() const {
-  std::vector<std::pair<int, std::uint32_t>> by_column;
-  for (const auto& [id, column] : column_) by_column.emplace_back(column, id);
-  std::sort(by_column.begin(), by_column.end());
-  std::vector<std::uint32_t> ids;
-  for (const auto& [column, id] : by_column) ids.push_back(id);
-  return ids;
 }
 
 }  // namespace viewplan::core

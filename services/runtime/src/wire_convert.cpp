@@ -199,7 +199,7 @@ msg::Estimate ToActiveEstimate(const core::FilterState& state, const core::WalkC
                                const core::PassiveLandmarks& parked) {
   const std::vector<int> active = core::ActiveFeatures(state, walk, reach);
   msg::Estimate estimate;
-  if (active.size() == state.features.size() && state.dimension() == state.owned_dimension()) {
+  if (core::ActiveIsWhole(state, active)) {
     estimate = ToEstimate(state, filter, instant, prior, std::nullopt);  // no copy of the state
   } else {
     estimate = ToEstimate(core::MarginalOf(state, active), filter, instant, prior, std::nullopt);

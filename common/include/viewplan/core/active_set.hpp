@@ -53,8 +53,14 @@ inline bool WithinReach(const Vector3d& p_W, const Vector3d& p_WH, double reach)
 /// for a state without the robot (a tracker holds objects only) or an infinite reach.
 std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach);
 
+/// Whether `active` (ActiveFeatures of `state`) is the whole state: every feature, and no
+/// ghost rows after them (passive_landmarks.hpp), so that its marginal is `state` itself.
+inline bool ActiveIsWhole(const FilterState& state, const std::vector<int>& active) {
+  return active.size() == state.features.size() && state.dimension() == state.owned_dimension();
+}
+
 /// The marginal over the robot and ActiveFeatures (MarginalOf), or `state` itself, copied,
-/// when every feature is active.
+/// when that is all of it (ActiveIsWhole).
 FilterState ActiveBlockOf(const FilterState& state, const WalkConfig& walk, double reach);
 
 }  // namespace viewplan::core

@@ -121,7 +121,6 @@ class Estimator {
   FilterState localization_;
   DeferredLandmarks deferred_;
   LandmarkDeferral deferral_;
-  ParkingPolicy parking_policy_;
   LandmarkParking parking_;
   double reach_;  // LocalizationReach
   PassiveLandmarks parked_;

@@ -40,6 +40,7 @@ struct ParkingPolicy {
 class LandmarkParking {
  public:
   explicit LandmarkParking(const ParkingPolicy& policy = {}) : policy_(policy) {}
+  const ParkingPolicy& policy() const { return policy_; }
 
   /// Brings back into `state` every landmark `passive` parks whose mean is within `reach` of
   /// the head at `p_WH`. Returns how many came back.

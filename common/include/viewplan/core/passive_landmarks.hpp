@@ -51,7 +51,8 @@ class PassiveLandmarks {
   /// dense filter's, its features in another order.
   void Fold(FilterState& state);
 
-  /// The dense filter's state: `state` folded, on a copy (O(parked² · dim G)).
+  /// The dense filter's state: `state` folded, on a copy (O(parked² · dim G); a plain copy
+  /// when nothing is parked).
   FilterState Dense(const FilterState& state) const;
 
   /// The mean of each parked landmark now, in ids()'s order (O(parked · dim G)).
@@ -69,7 +70,7 @@ class PassiveLandmarks {
   /// Whether landmark `id` is parked.
   bool Parks(std::uint32_t id) const { return column_.count(id) > 0; }
   /// The parked landmarks' ids, in the order they were parked.
-  std::vector<std::uint32_t> ids() const;
+  const std::vector<std::uint32_t>& ids() const { return ids_; }
   std::size_t size() const { return column_.size(); }
   /// How many epochs began: Park calls that parked something.
   int epochs() const { return epochs_; }
@@ -86,6 +87,7 @@ class PassiveLandmarks {
   // Each parked landmark's 3 columns in the stores below (a recalled one's stay, unused,
   // until the next Park).
   std::unordered_map<std::uint32_t, int> column_;
+  std::vector<std::uint32_t> ids_;     // column_'s keys, in their columns' order
   Eigen::VectorXd parked_mean_;        // x_B(t0)
   Eigen::MatrixXd parked_covariance_;  // P_BB(t0)
   Eigen::MatrixXd coefficients_;       // C = [c_b ...], dim G × dim B
