@@ -180,7 +180,10 @@ double Percentile(std::vector<double> values, double q) {
 /// first `instants` instants in turn (the cameras swept as in Warm), each instant timed; the
 /// times of the instants after the first 12. A dense filter grows along the walk with what
 /// it has seen; one that parks stays bounded but pays its folds at a few instants (p99, max).
-std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDeferral deferral) {
+/// With a `trace` path, each instant's time, filter dimension, parked landmarks and whether an
+/// epoch's fold was going on, as CSV (where the time goes).
+std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDeferral deferral,
+                              const std::string& trace) {
   World world(scenario, 11);
   Estimator estimator(scenario, Strategy::kS3, 1, deferral);
   const StereoIntrinsics wide = MakeIntrinsics(scenario.cameras[kWideCamera]);
@@ -189,12 +192,22 @@ std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDe
   const std::vector<Instant>& schedule = world.schedule();
   instants = std::min(instants, static_cast<int>(schedule.size()));
   std::vector<double> times_ms;
+  std::ofstream trace_file;
+  if (!trace.empty()) {
+    trace_file.open(trace);
+    trace_file << "instant,ms,dimension,parked,folding\n";
+  }
   for (int k = 0; k < instants; ++k) {
     const SweptInstant swept = Sweep(world, k, wide, tele, rng);
     const auto begin = std::chrono::steady_clock::now();
     Filter(estimator, schedule[static_cast<std::size_t>(k)], swept);
     const auto end = std::chrono::steady_clock::now();
-    if (k >= 12) times_ms.push_back(std::chrono::duration<double, std::milli>(end - begin).count());
+    const double ms = std::chrono::duration<double, std::milli>(end - begin).count();
+    if (k >= 12) times_ms.push_back(ms);
+    if (trace_file.is_open()) {
+      trace_file << k << ',' << ms << ',' << estimator.localization().dimension() << ','
+                 << estimator.parked().size() << ',' << estimator.parked().folding() << '\n';
+    }
   }
   std::fprintf(stderr,
                "after %d instants: %zu features in, %zu parked, %zu held out, dimension %d, "
@@ -211,7 +224,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Per-instant time of one part of the science core on a scaled scene (issue 15)"};
   int landmarks = 4, objects = 1, warm = 12, reps = 9;
   double resolution = 1.0, max_seconds = 30.0;
-  std::string part = "s3_planners", scenario_file;
+  std::string part = "s3_planners", scenario_file, trace;
   app.add_option("--landmarks", landmarks, "landmarks in the scene")->check(CLI::Range(1, 100000));
   app.add_option("--objects", objects, "objects in the scene")->check(CLI::Range(0, 10000));
   app.add_option("--part", part,
@@ -235,6 +248,9 @@ int main(int argc, char** argv) {
                  "s3_estimator_walk: compressed (landmarks parked once out of reach: the "
                  "estimator's), out_of_reach (held until in reach, then kept) or none (dense)")
       ->check(CLI::IsMember({"compressed", "out_of_reach", "none"}));
+  app.add_option("--trace", trace,
+                 "s3_estimator_walk: a CSV of each instant's time, filter dimension, parked "
+                 "landmarks and whether an epoch's fold goes on");
   app.add_option("--scenario", scenario_file,
                  "a scenario file instead of the scaled scene (its counts then label the line)")
       ->check(CLI::ExistingFile);
@@ -251,7 +267,7 @@ int main(int argc, char** argv) {
     const LandmarkDeferral kind = deferral == "compressed"     ? LandmarkDeferral::kCompressed
                                   : deferral == "out_of_reach" ? LandmarkDeferral::kOutOfReach
                                                                : LandmarkDeferral::kNone;
-    const std::vector<double> times_ms = WalkTimes(scenario, instants, kind);
+    const std::vector<double> times_ms = WalkTimes(scenario, instants, kind, trace);
     std::fprintf(stderr, "p99 %.6g ms, max %.6g ms\n", Percentile(times_ms, 0.99),
                  *std::max_element(times_ms.begin(), times_ms.end()));
     std::printf("%d,%d,%s_%s,%zu,%.6g,%.6g,%.6g\n", landmarks, objects, part.c_str(),

@@ -10,12 +10,13 @@ namespace viewplan::core {
 std::size_t LandmarkParking::RecallWithinReach(PassiveLandmarks& passive, FilterState& state,
                                                const Vector3d& p_WH, double reach) const {
   if (passive.size() == 0) return 0;
-  std::vector<std::uint32_t> coming;
+  std::vector<std::uint32_t> near, coming;
   for (const std::uint32_t id : passive.ids()) {
-    if (WithinReach(passive.ParkedMean(id), p_WH, reach + policy_.slack) &&
-        WithinReach(passive.Mean(state, id), p_WH, reach)) {
-      coming.push_back(id);
-    }
+    if (WithinReach(passive.ParkedMean(id), p_WH, reach + policy_.slack)) near.push_back(id);
+  }
+  const std::vector<Vector3d> means = passive.Means(state, near);
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    if (WithinReach(means[i], p_WH, reach)) coming.push_back(near[i]);
   }
   return passive.Recall(state, coming);
 }
@@ -23,6 +24,7 @@ std::size_t LandmarkParking::RecallWithinReach(PassiveLandmarks& passive, Filter
 bool LandmarkParking::StartEpochIfDue(PassiveLandmarks& passive, FilterState& state,
                                       const Vector3d& p_WH, double reach) {
   if (!state.has_robot || !std::isfinite(reach)) return false;
+  const bool folding = passive.ContinueFold(fold_pace_);  // the last epoch's, if any
   const double park_beyond = reach + policy_.margin;
   const auto parks = [&](const FeatureSlot& slot) {
     return slot.kind == FeatureKind::kLandmark &&
@@ -41,16 +43,18 @@ bool LandmarkParking::StartEpochIfDue(PassiveLandmarks& passive, FilterState& st
   growth_paid_ += std::max(0.0, dimension * dimension - 4.0 * staying * staying);
   const double parked = 3.0 * static_cast<double>(passive.size());
   const double fold_cost = policy_.fold_weight * parked * parked * passive.ghost_dimension();
-  if (!any_to_park || dimension <= policy_.growth * 2.0 * staying || growth_paid_ < fold_cost) {
+  if (folding || !any_to_park || dimension <= policy_.growth * 2.0 * staying ||
+      growth_paid_ < fold_cost) {
     return false;
   }
-  passive.Fold(state);
   std::vector<std::uint32_t> parking;
   for (const FeatureSlot& slot : state.features) {
     if (parks(slot)) parking.push_back(slot.id);
   }
   passive.Park(state, parking);
   growth_paid_ = 0.0;
+  fold_pace_ =
+      std::max(policy_.fold_work, passive.fold_work_left() / std::max(1, policy_.fold_instants));
   return true;
 }
 

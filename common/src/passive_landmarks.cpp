@@ -52,9 +52,10 @@ void PassiveLandmarks::CheckGhost(const FilterState& state) const {
 }
 
 void PassiveLandmarks::Park(FilterState& state, const std::vector<std::uint32_t>& ids) {
-  if (!column_.empty() || ghost_dimension() != 0 || state.dimension() != state.owned_dimension()) {
-    throw std::logic_error("PassiveLandmarks::Park: landmarks are parked already (Fold first)");
+  if (folding()) {
+    throw std::logic_error("PassiveLandmarks::Park: the last epoch's fold is unfinished");
   }
+  CheckGhost(state);
   const std::unordered_set<std::uint32_t> parking(ids.begin(), ids.end());
   std::vector<int> kept;  // feature indices
   std::vector<FeatureSlot> kept_slots, parked;
@@ -68,34 +69,142 @@ void PassiveLandmarks::Park(FilterState& state, const std::vector<std::uint32_t>
     }
   }
   if (parked.empty()) return;
-  const std::vector<int> parked_rows = RowsOf(parked);
-  std::vector<int> active_rows;  // the state's rows that MarginalOf(state, kept) keeps, in order
+  std::vector<int> z_rows = RowsOf(parked);  // Z = [N; G0]
+  for (int i = 0; i < ghost_dimension(); ++i) z_rows.push_back(state.owned_dimension() + i);
+  std::vector<int> kept_rows;  // the state's rows that MarginalOf(state, kept) keeps, in order
   for (int i = 0; i < (state.has_robot ? FilterState::kRobotDimension : 0); ++i) {
-    active_rows.push_back(i);
+    kept_rows.push_back(i);
   }
-  const std::vector<int> kept_rows = RowsOf(kept_slots);
-  active_rows.insert(active_rows.end(), kept_rows.begin(), kept_rows.end());
-  FilterState active = MarginalOf(state, kept);
-  parked_covariance_ = Gather(state.covariance, parked_rows, parked_rows);
-  coefficients_ = Gather(state.covariance, active_rows, parked_rows);  // c_b = P_Sb(t0)
-  parked_mean_.resize(static_cast<Eigen::Index>(parked_rows.size()));
-  for (std::size_t i = 0; i < parked_rows.size(); ++i) {
-    parked_mean_(static_cast<Eigen::Index>(i)) = state.mean(parked_rows[i]);
-  }
-  for (std::size_t j = 0; j < parked.size(); ++j) {
-    column_[parked[j].id] = 3 * static_cast<int>(j);
-    ids_.push_back(parked[j].id);
-  }
+  const std::vector<int> kept_feature_rows = RowsOf(kept_slots);
+  kept_rows.insert(kept_rows.end(), kept_feature_rows.begin(), kept_feature_rows.end());
+  const bool over_a_ghost = ghost_dimension() > 0;
+  StartStores(state, parked, z_rows, kept_rows);
   ++epochs_;
-  // [S; G] with P_SG = I, P_GG = 0, x_G = 0.
-  const int n = active.dimension();
-  state = std::move(active);
+  // [K; G1] with P_KG1 = I, P_G1G1 = 0, x_G1 = 0.
+  const int n = static_cast<int>(kept_rows.size());
+  state = MarginalOf(state, kept);
   state.mean.conservativeResize(2 * n);
   state.mean.tail(n).setZero();
   state.covariance.conservativeResize(2 * n, 2 * n);
   state.covariance.topRightCorner(n, n).setIdentity();
   state.covariance.bottomLeftCorner(n, n).setIdentity();
   state.covariance.bottomRightCorner(n, n).setZero();
+  if (!over_a_ghost) FinishFold();  // nothing parked before: gathers only
+}
+
+void PassiveLandmarks::StartStores(const FilterState& state, const std::vector<FeatureSlot>& parked,
+                                   const std::vector<int>& z_rows,
+                                   const std::vector<int>& kept_rows) {
+  const int old_ghost = ghost_dimension();
+  PendingFold fold;
+  fold.sigma = Gather(state.covariance, z_rows, z_rows);
+  fold.phi = Gather(state.covariance, kept_rows, z_rows);
+  // The new stores' columns: the landmarks parked before (B0, carried, in ids_'s order), then N.
+  for (const std::uint32_t id : ids_) {
+    for (int i = 0; i < 3; ++i) fold.old_rows.push_back(column_.at(id) + i);
+  }
+  const auto carried = static_cast<Eigen::Index>(fold.old_rows.size());
+  const auto parked_dimension = carried + 3 * static_cast<Eigen::Index>(parked.size());
+  Eigen::VectorXd mean(parked_dimension);  // x_B1(t1)
+  if (carried > 0) {
+    const Eigen::VectorXd moved = coefficients_.transpose() * state.mean.tail(old_ghost);
+    for (Eigen::Index r = 0; r < carried; ++r) {
+      mean(r) = parked_mean_(fold.old_rows[r]) + moved(fold.old_rows[r]);
+    }
+  }
+  for (Eigen::Index r = carried; r < parked_dimension; ++r)
+    mean(r) = state.mean(z_rows[r - carried]);
+  std::vector<int> ghost_rows(static_cast<std::size_t>(old_ghost));
+  for (int i = 0; i < old_ghost; ++i) ghost_rows[static_cast<std::size_t>(i)] = i;
+  fold.old_coefficients = Gather(coefficients_, ghost_rows, fold.old_rows);
+  fold.old_covariance = std::move(parked_covariance_);
+  fold.done.assign(static_cast<std::size_t>(parked_dimension / 3), false);
+  for (const FeatureSlot& slot : parked) ids_.push_back(slot.id);
+  column_.clear();
+  for (std::size_t j = 0; j < ids_.size(); ++j) column_[ids_[j]] = 3 * static_cast<int>(j);
+  parked_mean_ = std::move(mean);
+  parked_covariance_.resize(parked_dimension, parked_dimension);  // each column as it is done
+  coefficients_ = Eigen::MatrixXd::Zero(fold.phi.rows(), parked_dimension);
+  pending_ = std::move(fold);
+}
+
+bool PassiveLandmarks::ContinueFold(double work) {
+  if (!pending_) return false;
+  PendingFold& fold = *pending_;
+  const double each = fold.WorkOfEach();
+  std::vector<int> slice;
+  for (double spent = 0.0; fold.next < fold.done.size() && (slice.empty() || spent < work);
+       ++fold.next) {
+    if (fold.done[fold.next]) continue;
+    slice.push_back(static_cast<int>(fold.next));
+    spent += each;
+  }
+  Materialize(slice);
+  if (fold.next < fold.done.size()) return true;
+  pending_.reset();
+  return false;
+}
+
+double PassiveLandmarks::fold_work_left() const {
+  if (!pending_) return 0.0;
+  const auto left = std::count(pending_->done.begin(), pending_->done.end(), false);
+  return static_cast<double>(left) * pending_->WorkOfEach();
+}
+
+void PassiveLandmarks::FinishFold() {
+  if (!pending_) return;
+  std::vector<int> all(pending_->done.size());
+  for (std::size_t l = 0; l < all.size(); ++l) all[l] = static_cast<int>(l);
+  Materialize(all);
+  pending_.reset();
+}
+
+void PassiveLandmarks::Materialize(const std::vector<int>& landmarks) {
+  PendingFold& fold = *pending_;
+  std::vector<int> columns, z_columns;  // the carried ones first, then N's (their Z columns)
+  std::vector<int> carried_columns;
+  for (const int l : landmarks) {
+    if (fold.done[static_cast<std::size_t>(l)]) continue;
+    fold.done[static_cast<std::size_t>(l)] = true;
+    for (int c = 3 * l; c < 3 * l + 3; ++c) {
+      if (c < fold.carried()) {
+        carried_columns.push_back(c);
+      } else {
+        z_columns.push_back(c - fold.carried());
+      }
+    }
+  }
+  columns = carried_columns;
+  for (const int z : z_columns) columns.push_back(z + fold.carried());
+  const auto s = static_cast<Eigen::Index>(columns.size());
+  if (s == 0) return;
+  const auto sb = static_cast<Eigen::Index>(carried_columns.size());
+  const Eigen::Index g0 = fold.old_ghost(), n = fold.sigma.rows() - g0, b0 = fold.carried();
+  // D's columns: C0's over G0 for a carried landmark, a unit column over N for one of N.
+  Eigen::MatrixXd c_S(g0, sb);
+  for (Eigen::Index j = 0; j < sb; ++j) c_S.col(j) = fold.old_coefficients.col(carried_columns[j]);
+  Eigen::MatrixXd Y(n + g0, s), top(fold.phi.rows(), s);  // P_ZZ D, P_KZ D
+  if (sb > 0) {
+    Y.leftCols(sb).noalias() = fold.sigma.rightCols(g0) * c_S;
+    top.leftCols(sb).noalias() = fold.phi.rightCols(g0) * c_S;
+  }
+  for (Eigen::Index j = sb; j < s; ++j) {
+    Y.col(j) = fold.sigma.col(z_columns[j - sb]);
+    top.col(j) = fold.phi.col(z_columns[j - sb]);
+  }
+  // P_B1B1's columns = Base + D^T Y: C0^T Y_G0 and P_B0B0(t0) on B0's rows, Y_N on N's.
+  Eigen::MatrixXd P(parked_covariance_.rows(), s);
+  if (b0 > 0) {
+    P.topRows(b0).noalias() = fold.old_coefficients.transpose() * Y.bottomRows(g0);
+    std::vector<int> old_columns;
+    for (const int c : carried_columns) old_columns.push_back(fold.old_rows[c]);
+    P.topLeftCorner(b0, sb) += Gather(fold.old_covariance, fold.old_rows, old_columns);
+  }
+  P.bottomRows(n) = Y.topRows(n);
+  for (Eigen::Index j = 0; j < s; ++j) {
+    parked_covariance_.col(columns[j]) = P.col(j);
+    coefficients_.col(columns[j]).head(fold.phi.rows()) = top.col(j);
+  }
 }
 
 std::size_t PassiveLandmarks::Recall(FilterState& state, const std::vector<std::uint32_t>& ids) {
@@ -103,6 +212,7 @@ std::size_t PassiveLandmarks::Recall(FilterState& state, const std::vector<std::
 }
 
 void PassiveLandmarks::Fold(FilterState& state) {
+  FinishFold();
   const std::vector<std::uint32_t> all = ids_;  // Unpark takes them out of ids_
   Unpark(state, all, /*drop_ghost=*/true);
   column_.clear();
@@ -114,6 +224,14 @@ void PassiveLandmarks::Fold(FilterState& state) {
 std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::uint32_t>& ids,
                                      bool drop_ghost) {
   CheckGhost(state);
+  if (pending_) {  // their columns of the last epoch's fold first
+    std::vector<int> landmarks;
+    for (const std::uint32_t id : ids) {
+      const auto found = column_.find(id);
+      if (found != column_.end()) landmarks.push_back(found->second / 3);
+    }
+    Materialize(landmarks);
+  }
   std::vector<int> columns;  // of the stores, 3 per recalled landmark
   std::vector<FeatureSlot> recalled;
   const int owned = state.owned_dimension();
@@ -162,10 +280,13 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
     P.block(o, o + k, k, g) = P_SR.bottomRows(g).transpose();
     P.block(o, n + k, k, k).setIdentity();
     P.block(n + k, o, k, k).setIdentity();
-    // c_b' gains the rows P_Rb'(t0) for the landmarks still parked (the others' are unused).
+    // c_b' gains the rows P_Rb'(t0) for the landmarks still parked (the others' are unused):
+    // P_BB(t0)'s columns R, which are done when folding.
     Eigen::MatrixXd grown(g + k, coefficients_.cols());
     grown.topRows(g) = coefficients_;
-    for (Eigen::Index j = 0; j < k; ++j) grown.row(g + j) = parked_covariance_.row(columns[j]);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      grown.row(g + j) = parked_covariance_.col(columns[j]).transpose();
+    }
     coefficients_ = std::move(grown);
   }
   state.mean = std::move(mean);
@@ -182,25 +303,48 @@ FilterState PassiveLandmarks::Dense(const FilterState& state) const {
   return dense;
 }
 
-std::vector<Vector3d> PassiveLandmarks::Means(const FilterState& state) const {
+Vector3d PassiveLandmarks::PendingShare(int column, const Eigen::VectorXd& y) const {
+  const PendingFold& fold = *pending_;
+  if (column < fold.carried()) {
+    return fold.old_coefficients.middleCols<3>(column).transpose() * y.tail(fold.old_ghost());
+  }
+  return y.segment<3>(column - fold.carried());
+}
+
+std::vector<Vector3d> PassiveLandmarks::Means(const FilterState& state,
+                                              const std::vector<std::uint32_t>& ids) const {
+  CheckGhost(state);
+  const Eigen::Index g = ghost_dimension(), top = pending_ ? pending_->phi.rows() : 0;
+  const auto x_G = state.mean.tail(g);
+  Eigen::VectorXd y;  // while folding, the top rows' share goes through P_KZ(t1)
+  if (pending_) y = pending_->phi.transpose() * x_G.head(top);
   std::vector<Vector3d> means;
-  for (const std::uint32_t id : ids_) means.push_back(Mean(state, id));
+  for (const std::uint32_t id : ids) {
+    const int column = column_.at(id);
+    Vector3d mean = parked_mean_.segment<3>(column);
+    mean.noalias() += coefficients_.block(top, column, g - top, 3).transpose() * x_G.tail(g - top);
+    if (pending_) mean += PendingShare(column, y);
+    means.push_back(mean);
+  }
   return means;
 }
 
-Vector3d PassiveLandmarks::Mean(const FilterState& state, std::uint32_t id) const {
-  CheckGhost(state);
-  const int column = column_.at(id);
-  return parked_mean_.segment<3>(column) +
-         coefficients_.middleCols<3>(column).transpose() * state.mean.tail(ghost_dimension());
-}
-
 std::vector<FilterState::NewFeature> PassiveLandmarks::Snapshot(const FilterState& state) const {
+  const std::vector<Vector3d> means = Means(state);
   std::vector<FilterState::NewFeature> parked;
-  for (const std::uint32_t id : ids_) {
-    const int column = column_.at(id);
-    parked.push_back({id, FeatureKind::kLandmark, Mean(state, id),
-                      parked_covariance_.block<3, 3>(column, column), std::nullopt, false});
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    const int c = column_.at(ids_[i]);
+    Matrix3d bound;  // while folding, P_bb(t0) for B0, P_bb(t1) for N (in P_ZZ(t1))
+    if (!pending_) {
+      bound = parked_covariance_.block<3, 3>(c, c);
+    } else if (c < pending_->carried()) {
+      const int old = pending_->old_rows[static_cast<std::size_t>(c)];
+      bound = pending_->old_covariance.block<3, 3>(old, old);
+    } else {
+      const int z = c - pending_->carried();
+      bound = pending_->sigma.block<3, 3>(z, z);
+    }
+    parked.push_back({ids_[i], FeatureKind::kLandmark, means[i], bound, std::nullopt, false});
   }
   return parked;
 }

@@ -134,6 +134,8 @@ struct Walk {
 
 struct Counts {
   std::size_t parked = 0, recalled = 0, folds = 0;
+  std::size_t spread = 0;            // epochs started over the last one's ghost
+  std::size_t recalled_folding = 0;  // recalls before that epoch's fold was done
 };
 
 /// One instant of both filters: a step every other instant, object motion, one camera's
@@ -164,23 +166,32 @@ void Step(FilterState& dense, FilterState& compressed, PassiveLandmarks& passive
                               [&](std::uint32_t id) { return passive.Parks(id); }),
                seen.end());
   }
-  counts.recalled += passive.Recall(compressed, seen);
+  const bool folding = passive.folding();
+  const std::size_t recalled = passive.Recall(compressed, seen);
+  counts.recalled += recalled;
+  if (folding) counts.recalled_folding += recalled;
   const std::vector<Observation> observations = Observe(dense, scenario.walk, view, seen, rng);
   Update(dense, scenario.walk, view, observations);
   Update(compressed, scenario.walk, view, observations);
 }
 
-/// Folds and parks again at random: a random half of the landmarks parked.
+/// A new epoch: a random half of the landmarks parked (those parked already stay so).
+/// Either straight from the last epoch, its fold left to the instants after (ContinueFold),
+/// or after a Fold (for a long walk, from the dense filter's state: Walk::resync_at_fold).
 void NewEpoch(FilterState& dense, FilterState& compressed, PassiveLandmarks& passive,
               const Walk& walk, std::mt19937_64& rng, Counts& counts) {
-  passive.Fold(compressed);
-  ++counts.folds;
-  if (walk.resync_at_fold) compressed = dense;
+  if (passive.folding() || rng() % 2 == 0) {
+    passive.Fold(compressed);
+    ++counts.folds;
+    if (walk.resync_at_fold) compressed = dense;
+  }
+  const bool over_a_ghost = passive.ghost_dimension() > 0;
   std::vector<std::uint32_t> parking;
   for (int id = 1; id <= walk.landmarks; ++id) {
     if (rng() % 2 == 0) parking.push_back(static_cast<std::uint32_t>(id));
   }
   passive.Park(compressed, parking);
+  if (over_a_ghost && passive.folding()) ++counts.spread;
   counts.parked += passive.size();
 }
 
@@ -206,7 +217,8 @@ bool CompressedEqualsDense(std::uint64_t seed, const Walk& walk, Counts& counts)
     const View view{&cameras[static_cast<std::size_t>(rng() % cameras.size())], pan(rng),
                     tilt(rng)};
     Step(dense, compressed, passive, instant, walk, scenario, view, rng, counts);
-    if (rng() % 10 == 0 && passive.size() > 0) {  // one parked landmark comes back unseen
+    passive.ContinueFold(rng() % 8 == 0 ? 1e12 : 0.0);  // a landmark an instant, or the rest
+    if (rng() % 10 == 0 && passive.size() > 0) {        // one parked landmark comes back unseen
       const std::vector<std::uint32_t> parked = passive.ids();
       counts.recalled += passive.Recall(compressed, {parked[rng() % parked.size()]});
     }
@@ -228,6 +240,8 @@ void ExpectCompressedEqualsDense(int scenes, const Walk& walk) {
   EXPECT_GT(counts.parked, 0U);
   EXPECT_GT(counts.recalled, 0U);
   EXPECT_GT(counts.folds, static_cast<std::size_t>(scenes));
+  EXPECT_GT(counts.spread, static_cast<std::size_t>(scenes));
+  EXPECT_GT(counts.recalled_folding, 0U);
 }
 
 TEST(PassiveLandmarks, ShortWalksGiveTheDenseFilterAtEveryInstant) {
@@ -248,14 +262,27 @@ TEST(PassiveLandmarks, TheGhostIsNoFeatureAndAnEpochStartsDense) {
   std::vector<int> all(state.features.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   EXPECT_EQ(MarginalOf(state, all).dimension(), state.owned_dimension());  // no ghost rows
-  EXPECT_THROW(passive.Park(state, {4}), std::logic_error);
+  EXPECT_FALSE(passive.folding());               // nothing was parked before: nothing to fold
   EXPECT_EQ(passive.Recall(state, {3, 4}), 1U);  // 4 is in the state, not parked
   EXPECT_EQ(passive.ghost_dimension(), state.dimension() - state.owned_dimension());
+  // A new epoch over that ghost: 2 and 5 stay parked, their fold left to ContinueFold, and
+  // no epoch starts before it is done.
+  passive.Park(state, {4, 6});
+  EXPECT_EQ(passive.size(), 4U);
+  EXPECT_TRUE(passive.Parks(2) && passive.Parks(4) && !passive.Parks(3));
+  EXPECT_EQ(passive.ghost_dimension(), state.owned_dimension());
+  EXPECT_EQ(state.dimension(), 2 * state.owned_dimension());
+  EXPECT_TRUE(passive.folding());
+  EXPECT_THROW(passive.Park(state, {7}), std::logic_error);
+  int instants = 1;
+  while (passive.ContinueFold(0.0)) ++instants;  // one landmark an instant
+  EXPECT_EQ(instants, 4);
+  EXPECT_NO_THROW(passive.Park(state, {7}));
   passive.Fold(state);
+  EXPECT_FALSE(passive.folding());
   EXPECT_EQ(state.dimension(), dense_dimension);
   EXPECT_EQ(state.owned_dimension(), dense_dimension);
   EXPECT_EQ(passive.size(), 0U);
-  EXPECT_NO_THROW(passive.Park(state, {4}));
 }
 
 // Long walks (ctest label statistical), each epoch from the dense filter's state

@@ -5,12 +5,12 @@
 // filter always holds every landmark within reach, as the dense filter's active set does,
 // and the planners' active block is the same.
 //
-// A new epoch (a fold, then a park) costs O(parked² · dim G) at one instant (the fold is
-// not spread yet: docs/benchmarks.md), and the ghost doubles the filter it starts. So one
-// starts only when (1) the filter with its ghost has grown well beyond the one a new epoch
-// would start, and (2) what the instants since the last epoch paid for that growth, the sum
-// of dim² − (2 · staying)², has reached the fold's cost (a rent-or-buy rule: the folds
-// never cost more than the growth they end).
+// A new epoch parks at once, and leaves the old epoch's fold, O(parked² · dim G), to the
+// fold_instants after it, an even share each; no epoch starts before that fold is done.
+// The ghost doubles the filter an epoch starts, so one starts only when (1) the filter with its
+// ghost has grown well beyond the one a new epoch would start, and (2) what the instants since the
+// last epoch paid for that growth, the sum of dim² − (2 · staying)², has reached the fold's cost (a
+// rent-or-buy rule: the folds never cost more than the growth they end).
 #pragma once
 
 #include "viewplan/core/ekf.hpp"
@@ -35,6 +35,10 @@ struct ParkingPolicy {
   /// (which tests only those parked within reach + slack: the rest cost nothing to skip).
   /// Means move by their corrections' share, centimetres, never metres.
   double slack = 2.0;
+  /// The last epoch's fold is done within about this many instants, at an even pace ...
+  int fold_instants = 50;
+  /// ... of at least this many multiply-adds an instant (and a landmark's).
+  double fold_work = 3e6;
 };
 
 class LandmarkParking {
@@ -47,15 +51,16 @@ class LandmarkParking {
   std::size_t RecallWithinReach(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
                                 double reach) const;
 
-  /// Called once an instant: folds everything back and parks the landmarks farther than
-  /// `reach` + margin from the head at `p_WH` when an epoch is due (the rules above).
-  /// Returns whether it started one.
+  /// Called once an instant: goes on with the last epoch's fold, or, when an epoch is due
+  /// (the rules above), parks the landmarks farther than `reach` + margin from the head at
+  /// `p_WH`. Returns whether it started one.
   bool StartEpochIfDue(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
                        double reach);
 
  private:
   ParkingPolicy policy_;
   double growth_paid_ = 0.0;  // (2)'s sum since the last epoch
+  double fold_pace_ = 0.0;    // multiply-adds of the fold an instant
 };
 
 }  // namespace viewplan::core

@@ -22,12 +22,27 @@
 // A parked landmark brought back (recalled) gets its rows from the formulas above, and the
 // ghost grows by its 3 dimensions g with P_bg = I, zero elsewhere, and c_b'' gains the rows
 // P_bb'(t0), so that the formulas stay true of the landmarks still parked. Folding recalls
-// them all and drops the ghost: the dense filter's state, to rounding. A new epoch (Park)
-// starts from a folded state.
+// them all and drops the ghost: the dense filter's state, to rounding.
+//
+// A new epoch (Park at t1) needs no fold first. It parks landmarks N of the state S and keeps
+// K = S \ N; the ones parked before, B0, stay parked. With Z = [N; G0] (G0 the old ghost),
+// the new epoch's stores over B1 = [B0; N] are, exactly,
+//
+//   P_B1B1(t1) = Base + D^T P_ZZ(t1) D,  c_b(t1) = P_KB1(t1) = P_KZ(t1) D,
+//   Base = blockdiag(P_B0B0(t0), 0),     D = [0 I; C0 0]
+//
+// (D's columns: a landmark of B0 is C0's column over G0's rows, one of N its unit column),
+//
+// and x_B1(t1) = [x_B0(t0) + C0^T x_G0(t1); x_N(t1)], which Park computes at once (O(dim G0 ·
+// dim B0)). The rest, the old epoch's fold (O(dim B1² · dim G0)), is materialized a slice of
+// landmarks at a time (ContinueFold, at each instant), a recalled landmark's own columns
+// first (O(dim B1 · dim G0) each): meanwhile the filter runs its new epoch over [K; G1], and
+// a mean needs only P_KZ(t1) and C0. Issue 38's "never paid at one instant".
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -37,10 +52,19 @@ namespace viewplan::core {
 
 class PassiveLandmarks {
  public:
-  /// Parks the landmarks of `state` whose ids are in `ids` (unknown ids and objects are
-  /// ignored): takes them out and appends the ghost block. Throws std::logic_error if
-  /// anything is parked already (Fold first): an epoch starts from a dense state.
+  /// Starts an epoch: parks the landmarks of `state` whose ids are in `ids` (unknown ids and
+  /// objects are ignored) and replaces the ghost block by a new one over what `state` keeps.
+  /// Those parked already stay parked; their fold is left to ContinueFold (above). Throws
+  /// std::logic_error while the last epoch's fold is unfinished (folding()).
   void Park(FilterState& state, const std::vector<std::uint32_t>& ids);
+
+  /// Materializes about `work` multiply-adds of the last epoch's fold (at least one
+  /// landmark's): the next parked landmarks' rows. Returns whether any is left.
+  bool ContinueFold(double work);
+  /// Whether the last epoch's fold is unfinished (Park may not start another).
+  bool folding() const { return pending_.has_value(); }
+  /// About how many multiply-adds of it are left (0 when not folding).
+  double fold_work_left() const;
 
   /// Brings back into `state` the parked landmarks whose ids are in `ids` (the others are
   /// ignored), after its features and before its ghost, exactly where a dense filter has
@@ -48,7 +72,7 @@ class PassiveLandmarks {
   std::size_t Recall(FilterState& state, const std::vector<std::uint32_t>& ids);
 
   /// Recalls every parked landmark (in ids()'s order) and drops the ghost: `state` is the
-  /// dense filter's, its features in another order.
+  /// dense filter's, its features in another order (the last epoch's fold finished first).
   void Fold(FilterState& state);
 
   /// The dense filter's state: `state` folded, on a copy (O(parked² · dim G); a plain copy
@@ -56,20 +80,22 @@ class PassiveLandmarks {
   FilterState Dense(const FilterState& state) const;
 
   /// The mean of each parked landmark now, in ids()'s order (O(parked · dim G)).
-  std::vector<Vector3d> Means(const FilterState& state) const;
-  /// The mean of parked landmark `id` now (O(dim G)); throws std::out_of_range if it is
-  /// not parked.
-  Vector3d Mean(const FilterState& state, std::uint32_t id) const;
-  /// Its mean when it was parked.
+  std::vector<Vector3d> Means(const FilterState& state) const { return Means(state, ids_); }
+  /// The means now of the parked landmarks `ids`, in their order (O(dim G) each, and
+  /// O(dim K · dim Z) once while folding); throws std::out_of_range if one is not parked.
+  std::vector<Vector3d> Means(const FilterState& state,
+                              const std::vector<std::uint32_t>& ids) const;
+  Vector3d Mean(const FilterState& state, std::uint32_t id) const { return Means(state, {id})[0]; }
+  /// Its mean when its epoch began.
   Vector3d ParkedMean(std::uint32_t id) const { return parked_mean_.segment<3>(column_.at(id)); }
 
-  /// Each parked landmark, in ids()'s order, with its mean now and its covariance when it
-  /// was parked: a bound of today's (P_bb(t) = P_bb(t0) - c_b^T ψ c_b, ψ positive
-  /// semidefinite), for a viewer's ellipsoid without the O(dim G²) each of the exact one.
+  /// Each parked landmark, in ids()'s order, with its mean now and a bound of its covariance:
+  /// the one when it was parked (P_bb(t) = P_bb(t0) - c_b^T ψ c_b, ψ positive semidefinite),
+  /// for a viewer's ellipsoid without the O(dim G²) each of the exact one.
   std::vector<FilterState::NewFeature> Snapshot(const FilterState& state) const;
   /// Whether landmark `id` is parked.
   bool Parks(std::uint32_t id) const { return column_.count(id) > 0; }
-  /// The parked landmarks' ids, in the order they were parked.
+  /// The parked landmarks' ids, in their columns' order.
   const std::vector<std::uint32_t>& ids() const { return ids_; }
   std::size_t size() const { return column_.size(); }
   /// How many epochs began: Park calls that parked something.
@@ -78,6 +104,35 @@ class PassiveLandmarks {
   int ghost_dimension() const { return static_cast<int>(coefficients_.rows()); }
 
  private:
+  /// What a Park left to materialize (above): P_ZZ(t1), P_KZ(t1) and the old epoch's stores.
+  struct PendingFold {
+    Eigen::MatrixXd sigma;             // P_ZZ(t1), Z = [N; G0]
+    Eigen::MatrixXd phi;               // P_KZ(t1): the top dim K rows of the coefficients
+    Eigen::MatrixXd old_covariance;    // P_B0B0(t0), over the old stores' columns
+    Eigen::MatrixXd old_coefficients;  // C0, over the new stores' carried columns
+    std::vector<int> old_rows;         // each carried column's in old_covariance
+    std::vector<bool> done;            // each parked landmark's (its column / 3)
+    std::size_t next = 0;              // where ContinueFold goes on
+    int carried() const { return static_cast<int>(old_rows.size()); }  // B0's columns, first
+    int old_ghost() const { return static_cast<int>(old_coefficients.rows()); }
+    /// A landmark's 3 columns: P_ZZ D's (dim Z · dim G0), P_KZ D's (dim K · dim G0) and
+    /// C0^T Y's (dim B0 · dim G0).
+    double WorkOfEach() const {
+      return 3.0 * old_ghost() * static_cast<double>(sigma.rows() + phi.rows() + carried());
+    }
+  };
+
+  /// Park's new stores over the landmarks parked before and `parked`: the means at once, the
+  /// rest pending (the rows of `state` of Z = [N; G0] and of what it keeps, K).
+  void StartStores(const FilterState& state, const std::vector<FeatureSlot>& parked,
+                   const std::vector<int>& z_rows, const std::vector<int>& kept_rows);
+  /// Materializes the columns of the parked `landmarks` (indices: column / 3) not done yet.
+  void Materialize(const std::vector<int>& landmarks);
+  /// Materializes what is left, and the fold is over.
+  void FinishFold();
+  /// c_b(t1)^T y for the 3 columns from `column`, y = P_KZ(t1)^T x: the top rows' share of a
+  /// mean while folding.
+  Vector3d PendingShare(int column, const Eigen::VectorXd& y) const;
   /// Recall's and Fold's work: brings back the parked `ids` and grows the ghost, or, when
   /// `drop_ghost` (`ids` every parked one), drops it.
   std::size_t Unpark(FilterState& state, const std::vector<std::uint32_t>& ids, bool drop_ghost);
@@ -89,8 +144,10 @@ class PassiveLandmarks {
   std::unordered_map<std::uint32_t, int> column_;
   std::vector<std::uint32_t> ids_;     // column_'s keys, in their columns' order
   Eigen::VectorXd parked_mean_;        // x_B(t0)
-  Eigen::MatrixXd parked_covariance_;  // P_BB(t0)
-  Eigen::MatrixXd coefficients_;       // C = [c_b ...], dim G × dim B
+  Eigen::MatrixXd parked_covariance_;  // P_BB(t0): while folding, only the done columns
+  Eigen::MatrixXd coefficients_;       // C = [c_b ...], dim G × dim B: while folding, the top
+                                       // dim K rows only in the done columns
+  std::optional<PendingFold> pending_;
   int epochs_ = 0;
 };
 
