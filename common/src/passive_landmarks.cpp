@@ -43,6 +43,29 @@ Eigen::MatrixXd Gather(const Eigen::MatrixXd& matrix, const std::vector<int>& ro
   return block;
 }
 
+/// The symmetric matrix(rows, columns) of which `matrix` holds the lower triangle.
+Eigen::MatrixXd LowerGather(const Eigen::MatrixXd& matrix, const std::vector<int>& rows,
+                            const std::vector<int>& columns) {
+  Eigen::MatrixXd block(static_cast<Eigen::Index>(rows.size()),
+                        static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const int i = rows[r], j = columns[c];
+      block(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+          i >= j ? matrix(i, j) : matrix(j, i);
+    }
+  }
+  return block;
+}
+
+/// Column `c` of the symmetric matrix of which `matrix` holds the lower triangle.
+Eigen::VectorXd LowerColumn(const Eigen::MatrixXd& matrix, Eigen::Index c) {
+  Eigen::VectorXd column(matrix.rows());
+  column.head(c) = matrix.row(c).head(c).transpose();
+  column.tail(matrix.rows() - c) = matrix.col(c).tail(matrix.rows() - c);
+  return column;
+}
+
 }  // namespace
 
 void PassiveLandmarks::CheckGhost(const FilterState& state) const {
@@ -131,15 +154,14 @@ void PassiveLandmarks::StartStores(const FilterState& state, const std::vector<F
 bool PassiveLandmarks::ContinueFold(double work) {
   if (!pending_) return false;
   PendingFold& fold = *pending_;
-  const double each = fold.WorkOfEach();
   std::vector<int> slice;
   for (double spent = 0.0; fold.next < fold.done.size() && (slice.empty() || spent < work);
        ++fold.next) {
     if (fold.done[fold.next]) continue;
     slice.push_back(static_cast<int>(fold.next));
-    spent += each;
+    spent += fold.WorkOf(static_cast<int>(fold.next));
   }
-  Materialize(slice);
+  if (!slice.empty()) Materialize(slice, 3 * slice.front());  // the ones before are done
   if (fold.next < fold.done.size()) return true;
   pending_.reset();
   return false;
@@ -147,19 +169,22 @@ bool PassiveLandmarks::ContinueFold(double work) {
 
 double PassiveLandmarks::fold_work_left() const {
   if (!pending_) return 0.0;
-  const auto left = std::count(pending_->done.begin(), pending_->done.end(), false);
-  return static_cast<double>(left) * pending_->WorkOfEach();
+  double left = 0.0;
+  for (std::size_t l = 0; l < pending_->done.size(); ++l) {
+    if (!pending_->done[l]) left += pending_->WorkOf(static_cast<int>(l));
+  }
+  return left;
 }
 
 void PassiveLandmarks::FinishFold() {
   if (!pending_) return;
   std::vector<int> all(pending_->done.size());
   for (std::size_t l = 0; l < all.size(); ++l) all[l] = static_cast<int>(l);
-  Materialize(all);
+  Materialize(all, /*from_row=*/0);
   pending_.reset();
 }
 
-void PassiveLandmarks::Materialize(const std::vector<int>& landmarks) {
+void PassiveLandmarks::Materialize(const std::vector<int>& landmarks, int from_row) {
   PendingFold& fold = *pending_;
   std::vector<int> columns, z_columns;  // the carried ones first, then N's (their Z columns)
   std::vector<int> carried_columns;
@@ -192,18 +217,25 @@ void PassiveLandmarks::Materialize(const std::vector<int>& landmarks) {
     Y.col(j) = fold.sigma.col(z_columns[j - sb]);
     top.col(j) = fold.phi.col(z_columns[j - sb]);
   }
-  // P_B1B1's columns = Base + D^T Y: C0^T Y_G0 and P_B0B0(t0) on B0's rows, Y_N on N's.
-  Eigen::MatrixXd P(parked_covariance_.rows(), s);
-  if (b0 > 0) {
-    P.topRows(b0).noalias() = fold.old_coefficients.transpose() * Y.bottomRows(g0);
+  // P_B1B1's columns = Base + D^T Y from `from_row` on: C0^T Y_G0 and P_B0B0(t0) on B0's
+  // rows, Y_N on N's.
+  const Eigen::Index r0 = from_row, total = parked_covariance_.rows();
+  Eigen::MatrixXd P(total - r0, s);
+  if (r0 < b0) {
+    P.topRows(b0 - r0).noalias() =
+        fold.old_coefficients.middleCols(r0, b0 - r0).transpose() * Y.bottomRows(g0);
     std::vector<int> old_columns;
     for (const int c : carried_columns) old_columns.push_back(fold.old_rows[c]);
-    P.topLeftCorner(b0, sb) += Gather(fold.old_covariance, fold.old_rows, old_columns);
+    const std::vector<int> old_rows(fold.old_rows.begin() + r0, fold.old_rows.end());
+    P.topLeftCorner(b0 - r0, sb) += LowerGather(fold.old_covariance, old_rows, old_columns);
   }
-  P.bottomRows(n) = Y.topRows(n);
+  const Eigen::Index n0 = std::max(r0, b0) - b0;  // N's first row in P
+  P.bottomRows(n - n0) = Y.middleRows(n0, n - n0);
   for (Eigen::Index j = 0; j < s; ++j) {
-    parked_covariance_.col(columns[j]) = P.col(j);
-    coefficients_.col(columns[j]).head(fold.phi.rows()) = top.col(j);
+    const Eigen::Index c = columns[j];  // its rows from c on in its column, the rest in row c
+    parked_covariance_.col(c).tail(total - c) = P.col(j).tail(total - c);
+    parked_covariance_.row(c).segment(r0, c - r0) = P.col(j).head(c - r0).transpose();
+    coefficients_.col(c).head(fold.phi.rows()) = top.col(j);
   }
 }
 
@@ -230,7 +262,7 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
       const auto found = column_.find(id);
       if (found != column_.end()) landmarks.push_back(found->second / 3);
     }
-    Materialize(landmarks);
+    Materialize(landmarks, /*from_row=*/0);
   }
   std::vector<int> columns;  // of the stores, 3 per recalled landmark
   std::vector<FeatureSlot> recalled;
@@ -253,7 +285,7 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
   const Eigen::MatrixXd P_SR = state.covariance.rightCols(g) * c_R;  // P_SG c_b, over [owned; G]
   // P_RR = P_RR(t0) + c_R^T P_GG c_R, on its lower triangle (half the product's work; Eigen's
   // triangular product reads an entry of an empty operand, hence the test).
-  Eigen::MatrixXd P_RR = Gather(parked_covariance_, columns, columns);
+  Eigen::MatrixXd P_RR = LowerGather(parked_covariance_, columns, columns);
   if (k > 0 && g > 0) P_RR.triangularView<Eigen::Lower>() += c_R.transpose() * P_SR.bottomRows(g);
   Eigen::VectorXd x_R(k);
   for (Eigen::Index j = 0; j < k; ++j) x_R(j) = parked_mean_(columns[j]);
@@ -285,7 +317,7 @@ std::size_t PassiveLandmarks::Unpark(FilterState& state, const std::vector<std::
     Eigen::MatrixXd grown(g + k, coefficients_.cols());
     grown.topRows(g) = coefficients_;
     for (Eigen::Index j = 0; j < k; ++j) {
-      grown.row(g + j) = parked_covariance_.col(columns[j]).transpose();
+      grown.row(g + j) = LowerColumn(parked_covariance_, columns[j]).transpose();
     }
     coefficients_ = std::move(grown);
   }
@@ -336,7 +368,7 @@ std::vector<FilterState::NewFeature> PassiveLandmarks::Snapshot(const FilterStat
     const int c = column_.at(ids_[i]);
     Matrix3d bound;  // while folding, P_bb(t0) for B0, P_bb(t1) for N (in P_ZZ(t1))
     if (!pending_) {
-      bound = parked_covariance_.block<3, 3>(c, c);
+      bound = parked_covariance_.block<3, 3>(c, c).selfadjointView<Eigen::Lower>();
     } else if (c < pending_->carried()) {
       const int old = pending_->old_rows[static_cast<std::size_t>(c)];
       bound = pending_->old_covariance.block<3, 3>(old, old);

@@ -41,6 +41,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -115,10 +116,11 @@ class PassiveLandmarks {
     std::size_t next = 0;              // where ContinueFold goes on
     int carried() const { return static_cast<int>(old_rows.size()); }  // B0's columns, first
     int old_ghost() const { return static_cast<int>(old_coefficients.rows()); }
-    /// A landmark's 3 columns: P_ZZ D's (dim Z · dim G0), P_KZ D's (dim K · dim G0) and
-    /// C0^T Y's (dim B0 · dim G0).
-    double WorkOfEach() const {
-      return 3.0 * old_ghost() * static_cast<double>(sigma.rows() + phi.rows() + carried());
+    /// Landmark l's 3 columns in order: P_ZZ D's (dim Z · dim G0), P_KZ D's (dim K · dim G0)
+    /// and C0^T Y's below the diagonal (dim B0 from row 3 l on, · dim G0).
+    double WorkOf(int l) const {
+      const int below = std::max(0, carried() - 3 * l);
+      return 3.0 * old_ghost() * static_cast<double>(sigma.rows() + phi.rows() + below);
     }
   };
 
@@ -126,8 +128,10 @@ class PassiveLandmarks {
   /// rest pending (the rows of `state` of Z = [N; G0] and of what it keeps, K).
   void StartStores(const FilterState& state, const std::vector<FeatureSlot>& parked,
                    const std::vector<int>& z_rows, const std::vector<int>& kept_rows);
-  /// Materializes the columns of the parked `landmarks` (indices: column / 3) not done yet.
-  void Materialize(const std::vector<int>& landmarks);
+  /// Materializes the columns of the parked `landmarks` (indices: column / 3, ascending) not
+  /// done yet, from row `from_row` on (the rows before, symmetric, are done): the covariance
+  /// store's lower triangle, a column's upper part going to its row.
+  void Materialize(const std::vector<int>& landmarks, int from_row);
   /// Materializes what is left, and the fold is over.
   void FinishFold();
   /// c_b(t1)^T y for the 3 columns from `column`, y = P_KZ(t1)^T x: the top rows' share of a
@@ -144,7 +148,8 @@ class PassiveLandmarks {
   std::unordered_map<std::uint32_t, int> column_;
   std::vector<std::uint32_t> ids_;     // column_'s keys, in their columns' order
   Eigen::VectorXd parked_mean_;        // x_B(t0)
-  Eigen::MatrixXd parked_covariance_;  // P_BB(t0): while folding, only the done columns
+  Eigen::MatrixXd parked_covariance_;  // P_BB(t0), its lower triangle: while folding, entry
+                                       // (r, c), r >= c, once column c or r is done
   Eigen::MatrixXd coefficients_;       // C = [c_b ...], dim G × dim B: while folding, the top
                                        // dim K rows only in the done columns
   std::optional<PendingFold> pending_;
