@@ -37,7 +37,8 @@
 // dim B0)). The rest, the old epoch's fold (O(dim B1² · dim G0)), is materialized a slice of
 // landmarks at a time (ContinueFold, at each instant), a recalled landmark's own columns
 // first (O(dim B1 · dim G0) each): meanwhile the filter runs its new epoch over [K; G1], and
-// a mean needs only P_KZ(t1) and C0. Issue 38's "never paid at one instant".
+// a mean needs only P_KZ(t1) and C0. Issue 38's "never paid at one instant". The covariance
+// store holds P_BB's lower triangle only: half the fold's work.
 #pragma once
 
 #include <Eigen/Core>
