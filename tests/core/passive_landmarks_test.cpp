@@ -2,8 +2,10 @@
 // dense filter's state: on random filters (a robot, landmarks, a static object and a
 // moving one under either object model), both are predicted and corrected alike over many
 // instants, the compressed one parks landmarks, recalls some (observed again, or at
-// random) and folds at random epochs, and its dense state (PassiveLandmarks::Dense) holds
-// the dense filter's means and covariance at every instant compared.
+// random) and starts new epochs at random, after a fold or over the last epoch's ghost (its
+// fold then spread over the instants after, ContinueFold), and its dense state
+// (PassiveLandmarks::Dense) holds the dense filter's means and covariance at every instant
+// compared.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

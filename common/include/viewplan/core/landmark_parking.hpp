@@ -7,10 +7,11 @@
 //
 // A new epoch parks at once, and leaves the old epoch's fold, O(parked² · dim G), to the
 // fold_instants after it, an even share each; no epoch starts before that fold is done.
-// The ghost doubles the filter an epoch starts, so one starts only when (1) the filter with its
-// ghost has grown well beyond the one a new epoch would start, and (2) what the instants since the
-// last epoch paid for that growth, the sum of dim² − (2 · staying)², has reached the fold's cost (a
-// rent-or-buy rule: the folds never cost more than the growth they end).
+// The ghost doubles the filter an epoch starts, so one starts only when (1) the filter with
+// its ghost has grown well beyond the one a new epoch would start, and (2) what the
+// instants since the last epoch paid for that growth, the sum of dim² − (2 · staying)², has
+// reached the fold's cost (a rent-or-buy rule: the folds never cost more than the growth
+// they end).
 #pragma once
 
 #include "viewplan/core/ekf.hpp"
