@@ -20,6 +20,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -458,6 +459,18 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
   return command;
 }
 
+/// Cyclone DDS, in every process this one starts and its own: multicast for discovery only,
+/// user data by unicast. Over loopback multicast, each fragment of a large estimate went to
+/// every process of the domain, and floor_1000 at 100 Hz missed 14-16 % of its deadlines
+/// instead of 9 % (docs/benchmarks.md, "Sending the data by unicast"). A CYCLONEDDS_URI of
+/// the user's comes after this one, so what it sets wins; Fast DDS does not read it.
+void PreferUnicastData() {
+  const std::string ours = "<General><AllowMulticast>spdp</AllowMulticast></General>";
+  const char* theirs = std::getenv("CYCLONEDDS_URI");
+  const std::string uri = theirs != nullptr && *theirs != '\0' ? ours + "," + theirs : ours;
+  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -480,6 +493,7 @@ int main(int argc, char** argv) {
   CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
+  PreferUnicastData();
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   if (*latency) {
