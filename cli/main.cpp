@@ -463,8 +463,13 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
 /// user data by unicast. Over loopback multicast, each fragment of a large estimate went to
 /// every process of the domain, and floor_1000 at 100 Hz missed 14-16 % of its deadlines
 /// instead of 9 % (docs/benchmarks.md, "Sending the data by unicast"). A CYCLONEDDS_URI of
-/// the user's comes after this one, so what it sets wins; Fast DDS does not read it.
+/// the user's comes after this one, so what it sets wins; Fast DDS does not read it. Not
+/// when a ROS 2 discovery setting is given: its range decides multicast (docs/ros2.md).
 void PreferUnicastData() {
+  for (const char* ros :
+       {"ROS_AUTOMATIC_DISCOVERY_RANGE", "ROS_LOCALHOST_ONLY", "ROS_STATIC_PEERS"}) {
+    if (const char* value = std::getenv(ros); value != nullptr && *value != '\0') return;
+  }
   const std::string ours = "<General><AllowMulticast>spdp</AllowMulticast></General>";
   const char* theirs = std::getenv("CYCLONEDDS_URI");
   const std::string uri = theirs != nullptr && *theirs != '\0' ? ours + "," + theirs : ours;
