@@ -371,7 +371,7 @@ std::vector<FilterState::NewFeature> PassiveLandmarks::Snapshot(const FilterStat
       bound = parked_covariance_.block<3, 3>(c, c).selfadjointView<Eigen::Lower>();
     } else if (c < pending_->carried()) {
       const int old = pending_->old_rows[static_cast<std::size_t>(c)];
-      bound = pending_->old_covariance.block<3, 3>(old, old);
+      bound = pending_->old_covariance.block<3, 3>(old, old).selfadjointView<Eigen::Lower>();
     } else {
       const int z = c - pending_->carried();
       bound = pending_->sigma.block<3, 3>(z, z);
