@@ -177,11 +177,13 @@ double Percentile(std::vector<double> values, double q) {
 }
 
 /// `--part s3_estimator_walk`: S3's estimator with `deferral` filtering each of the walk's
-/// first `instants` instants in turn (the cameras swept as in Warm), each instant timed; the
-/// times of the instants after the first 12. A dense filter grows along the walk with what
-/// it has seen; one that parks stays bounded but pays its folds at a few instants (p99, max).
-/// With a `trace` path, each instant's time, filter dimension, parked landmarks and whether an
-/// epoch's fold was going on, as CSV (where the time goes).
+/// first `instants` instants in turn (the cameras swept as in Warm), each instant's estimate
+/// timed (its prediction and corrections: what the planners wait on); the times of the
+/// instants after the first 12. The fold's share of each instant, which the estimator
+/// service does once the estimate is sent, is timed apart. A dense filter grows along the
+/// walk with what it has seen; one that parks stays bounded. With a `trace` path, each
+/// instant's times, filter dimension, parked landmarks and whether an epoch's fold was going
+/// on at its start, as CSV (where the time goes).
 std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDeferral deferral,
                               const std::string& trace) {
   World world(scenario, 11);
@@ -195,20 +197,32 @@ std::vector<double> WalkTimes(const Scenario& scenario, int instants, LandmarkDe
   std::ofstream trace_file;
   if (!trace.empty()) {
     trace_file.open(trace);
-    trace_file << "instant,ms,dimension,parked,folding\n";
+    trace_file << "instant,ms,fold_ms,dimension,parked,folding\n";
   }
+  std::vector<double> with_fold_ms;
+  using Milliseconds = std::chrono::duration<double, std::milli>;
   for (int k = 0; k < instants; ++k) {
     const SweptInstant swept = Sweep(world, k, wide, tele, rng);
+    const bool folding = estimator.parked().folding();
     const auto begin = std::chrono::steady_clock::now();
     Filter(estimator, schedule[static_cast<std::size_t>(k)], swept);
+    const auto estimated = std::chrono::steady_clock::now();
+    estimator.ContinueFold();  // as the estimator service does, once the estimate is sent
     const auto end = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(end - begin).count();
-    if (k >= 12) times_ms.push_back(ms);
+    const double ms = Milliseconds(estimated - begin).count();
+    const double fold_ms = Milliseconds(end - estimated).count();
+    if (k >= 12) {
+      times_ms.push_back(ms);
+      with_fold_ms.push_back(ms + fold_ms);
+    }
     if (trace_file.is_open()) {
-      trace_file << k << ',' << ms << ',' << estimator.localization().dimension() << ','
-                 << estimator.parked().size() << ',' << estimator.parked().folding() << '\n';
+      trace_file << k << ',' << ms << ',' << fold_ms << ',' << estimator.localization().dimension()
+                 << ',' << estimator.parked().size() << ',' << folding << '\n';
     }
   }
+  std::fprintf(stderr, "with the fold's shares: median %.6g ms, p99 %.6g ms, max %.6g ms\n",
+               Percentile(with_fold_ms, 0.5), Percentile(with_fold_ms, 0.99),
+               *std::max_element(with_fold_ms.begin(), with_fold_ms.end()));
   std::fprintf(stderr,
                "after %d instants: %zu features in, %zu parked, %zu held out, dimension %d, "
                "%d epochs\n",
@@ -249,8 +263,8 @@ int main(int argc, char** argv) {
                  "estimator's), out_of_reach (held until in reach, then kept) or none (dense)")
       ->check(CLI::IsMember({"compressed", "out_of_reach", "none"}));
   app.add_option("--trace", trace,
-                 "s3_estimator_walk: a CSV of each instant's time, filter dimension, parked "
-                 "landmarks and whether an epoch's fold goes on");
+                 "s3_estimator_walk: a CSV of each instant's estimate time, its fold share's time, "
+                 "filter dimension, parked landmarks and whether an epoch's fold goes on");
   app.add_option("--scenario", scenario_file,
                  "a scenario file instead of the scaled scene (its counts then label the line)")
       ->check(CLI::ExistingFile);

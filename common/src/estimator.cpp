@@ -194,7 +194,15 @@ void Estimator::FollowReach(bool may_park) {
   if (deferral_ != LandmarkDeferral::kCompressed) return;
   const Vector3d p_WH = HeadInWorld(scenario_.walk, localization_.robot(), localization_.support);
   parking_.RecallWithinReach(parked_, localization_, p_WH, reach_);
-  if (may_park) parking_.StartEpochIfDue(parked_, localization_, p_WH, reach_);
+  if (!may_park) return;
+  if (!fold_continued_) parking_.ContinueFold(parked_);  // the last instant's, if not yet
+  fold_continued_ = false;
+  parking_.StartEpochIfDue(parked_, localization_, p_WH, reach_);
+}
+
+void Estimator::ContinueFold() {
+  if (!fold_continued_) parking_.ContinueFold(parked_);
+  fold_continued_ = true;
 }
 
 FilterState Estimator::unparked_localization() const { return parked_.Dense(localization_); }
@@ -246,6 +254,7 @@ void Estimator::Restore(FilterState localization, std::optional<FilterState> tra
   localization_ = std::move(localization);
   parked_ = PassiveLandmarks();
   parking_ = LandmarkParking(parking_.policy());
+  fold_continued_ = false;
   deferred_.HoldAllBut(LandmarkPriors(scenario_, priors_), localization_);
   if (!TrackerPerObject()) {
     tracker_ = std::move(tracker);

@@ -21,10 +21,13 @@ std::size_t LandmarkParking::RecallWithinReach(PassiveLandmarks& passive, Filter
   return passive.Recall(state, coming);
 }
 
+bool LandmarkParking::ContinueFold(PassiveLandmarks& passive) const {
+  return passive.ContinueFold(fold_pace_);
+}
+
 bool LandmarkParking::StartEpochIfDue(PassiveLandmarks& passive, FilterState& state,
                                       const Vector3d& p_WH, double reach) {
   if (!state.has_robot || !std::isfinite(reach)) return false;
-  const bool folding = passive.ContinueFold(fold_pace_);  // the last epoch's, if any
   const double park_beyond = reach + policy_.margin;
   const auto parks = [&](const FeatureSlot& slot) {
     return slot.kind == FeatureKind::kLandmark &&
@@ -43,7 +46,7 @@ bool LandmarkParking::StartEpochIfDue(PassiveLandmarks& passive, FilterState& st
   growth_paid_ += std::max(0.0, dimension * dimension - 4.0 * staying * staying);
   const double parked = 3.0 * static_cast<double>(passive.size());
   const double fold_cost = policy_.fold_weight * parked * parked * passive.ghost_dimension();
-  if (folding || !any_to_park || dimension <= policy_.growth * 2.0 * staying ||
+  if (passive.folding() || !any_to_park || dimension <= policy_.growth * 2.0 * staying ||
       growth_paid_ < fold_cost) {
     return false;
   }

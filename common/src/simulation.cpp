@@ -59,6 +59,7 @@ RunResult Simulate(const Scenario& scenario, Strategy strategy, std::uint64_t se
       plan =
           planner.PlanFor(estimator, schedule[static_cast<std::size_t>(instant.index + 1)], plan);
     }
+    estimator.ContinueFold();  // where the estimator service does it: after the estimate is used
   }
   SummarizeRun(result);
   return result;

@@ -189,6 +189,7 @@ void EstimatorService::EstimatePending(bool overdue) {
     ++next_instant_;
     timing_.Computed(k, compute_time);
     Publish(static_cast<int>(k), /*prior=*/false, compute_time);
+    estimator_.ContinueFold();  // off the path the planners wait on
     if (!settings_.checkpoint_path.empty()) WriteCheckpointOf(static_cast<int>(k));
   }
 }

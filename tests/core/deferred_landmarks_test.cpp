@@ -237,6 +237,9 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
       lazy.Correct(camera, direction, seen);
       dense.Correct(camera, direction, seen);
     }
+    // Every other four scenes (each strategy alike) take the fold's share after the
+    // corrections, as the estimator service does; the others leave it to the next Predict.
+    if ((seed / 4) % 2 == 1) lazy.ContinueFold();
     for (const std::uint32_t id : lazy.parked().ids()) {
       exercised.parked += std::count(parked_before.begin(), parked_before.end(), id) == 0 ? 1 : 0;
     }

@@ -49,7 +49,8 @@ class Estimator {
             const ParkingPolicy& parking = {});
 
   /// The prediction of eq. (5) for `instant`: the foot change with the nominal step, if
-  /// any, and one instant of object motion.
+  /// any, and one instant of object motion; then the last instant's ContinueFold, if it
+  /// was not called.
   void Predict(const Instant& instant);
   /// A camera's observations. Coupled: everything it saw corrects the joint state.
   /// Decoupled: the wide camera's landmarks and static objects correct the localization
@@ -60,6 +61,11 @@ class Estimator {
   /// own tracker (robot as a consider parameter): nothing is unused.
   void Correct(CameraIndex camera, const ViewDirection& direction,
                const std::vector<Observation>& observations);
+
+  /// The instant's share of the last epoch's fold (LandmarkParking), work no estimate of
+  /// this instant depends on: a service does it once the instant's estimate is sent, off
+  /// the path the planners wait on. Once an instant, after its corrections.
+  void ContinueFold();
 
   /// S3's decoupling: a localization filter and one object tracker.
   bool decoupled() const { return tracker_.has_value(); }
@@ -124,6 +130,7 @@ class Estimator {
   LandmarkParking parking_;
   double reach_;  // LocalizationReach
   PassiveLandmarks parked_;
+  bool fold_continued_ = false;  // ContinueFold was called since the last Predict
   std::optional<FilterState> tracker_;
   std::vector<FilterState> object_trackers_;
 };

@@ -52,9 +52,12 @@ class LandmarkParking {
   std::size_t RecallWithinReach(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
                                 double reach) const;
 
-  /// Called once an instant: goes on with the last epoch's fold, or, when an epoch is due
-  /// (the rules above), parks the landmarks farther than `reach` + margin from the head at
-  /// `p_WH`. Returns whether it started one.
+  /// Once an instant: the instant's share of the last epoch's fold, if one is going on.
+  /// Returns whether any is left.
+  bool ContinueFold(PassiveLandmarks& passive) const;
+  /// Called once an instant: when an epoch is due (the rules above, and no fold going on),
+  /// parks the landmarks farther than `reach` + margin from the head at `p_WH`. Returns
+  /// whether it started one.
   bool StartEpochIfDue(PassiveLandmarks& passive, FilterState& state, const Vector3d& p_WH,
                        double reach);
 
