@@ -459,23 +459,6 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
   return command;
 }
 
-/// Cyclone DDS, in every process this one starts and its own: multicast for discovery only,
-/// user data by unicast. Over loopback multicast, each fragment of a large estimate went to
-/// every process of the domain, and floor_1000 at 100 Hz missed 14-16 % of its deadlines
-/// instead of 9 % (docs/benchmarks.md, "Sending the data by unicast"). A CYCLONEDDS_URI of
-/// the user's comes after this one, so what it sets wins; Fast DDS does not read it. Not
-/// when a ROS 2 discovery setting is given: its range decides multicast (docs/ros2.md).
-void PreferUnicastData() {
-  for (const char* ros :
-       {"ROS_AUTOMATIC_DISCOVERY_RANGE", "ROS_LOCALHOST_ONLY", "ROS_STATIC_PEERS"}) {
-    if (const char* value = std::getenv(ros); value != nullptr && *value != '\0') return;
-  }
-  const std::string ours = "<General><AllowMulticast>spdp</AllowMulticast></General>";
-  const char* theirs = std::getenv("CYCLONEDDS_URI");
-  const std::string uri = theirs != nullptr && *theirs != '\0' ? ours + "," + theirs : ours;
-  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -498,7 +481,6 @@ int main(int argc, char** argv) {
   CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
-  PreferUnicastData();
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   if (*latency) {

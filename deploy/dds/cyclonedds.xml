@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS in the compose stack (CYCLONEDDS_URI): the container's network interface,
-     discovery by multicast on the compose network, no shared memory (off by default in
+     discovery by multicast on the compose network and data by unicast (viewplan's default
+     for ROS 2's SUBNET range, docs/ros2.md; this file comes after it), no shared memory (off by default in
      Cyclone; it would need an iceoryx RouDi daemon shared by the containers).
      cyclonedds-unicast.xml is the variant for networks without multicast. -->
 <CycloneDDS xmlns="https://cdds.io/config">
@@ -9,7 +10,7 @@
       <Interfaces>
         <NetworkInterface autodetermine="true" multicast="default"/>
       </Interfaces>
-      <AllowMulticast>default</AllowMulticast>
+      <AllowMulticast>spdp</AllowMulticast>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>

@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -264,16 +263,23 @@ class CycloneReader final : public detail::ReaderBackend {
 };
 
 /// The configuration fragment for ROS 2's discovery settings, as rmw_cyclonedds writes it
-/// (Jazzy); empty where Cyclone's own defaults are what ROS 2 asks for.
+/// (Jazzy), but for one thing: with SUBNET, multicast is for discovery only and user data
+/// goes by unicast (AllowMulticast spdp). Over loopback multicast each fragment of a large
+/// estimate went to every process of the domain, and floor_1000 at 100 Hz missed 14-16 % of
+/// its deadlines instead of 9 % (docs/benchmarks.md, "Sending the data by unicast"); a
+/// participant's locators tell its peers where to send, so ROS 2's nodes interoperate.
+/// Empty for SYSTEM_DEFAULT: Cyclone's own configuration, untouched.
 std::string DiscoveryFragment(const RosDiscovery& discovery) {
   using Range = RosDiscovery::Range;
+  if (discovery.range == Range::kSystemDefault) return "";
   const bool localhost = discovery.range == Range::kLocalhost;
   // RosDiscoveryFromEnvironment keeps static peers only where ROS 2 uses them.
   const bool peers = !discovery.static_peers.empty();
   const bool no_multicast = localhost || discovery.range == Range::kOff;
-  if (!peers && !no_multicast) return "";  // SUBNET without peers, SYSTEM_DEFAULT
-  std::string xml = "<CycloneDDS><Domain>";
-  if (no_multicast) xml += "<General><AllowMulticast>false</AllowMulticast></General>";
+  std::string xml = "<CycloneDDS><Domain><General><AllowMulticast>";
+  xml += no_multicast ? "false" : "spdp";
+  xml += "</AllowMulticast></General>";
+  if (!peers && !no_multicast) return xml + "</Domain></CycloneDDS>";  // SUBNET without peers
   if (discovery.range == Range::kOff) {
     // A tag no other process has: nobody is discovered, not even on this host.
     xml += "<Discovery><ParticipantIndex>none</ParticipantIndex><Tag>ros_discovery_off_" +
@@ -293,31 +299,57 @@ std::string DiscoveryFragment(const RosDiscovery& discovery) {
   return xml + "</Discovery></Domain></CycloneDDS>";
 }
 
+std::mutex& DomainMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+/// A domain this process made with a configuration of its own (ConfigureDomain), deleted
+/// with its last participant, as Cyclone deletes a domain it made implicitly. Left to the end
+/// of the process, its threads ran on after OpenSSL's exit handler had cleaned up, and DDS
+/// Security's crypto crashed them.
+class ConfiguredDomain {
+ public:
+  explicit ConfiguredDomain(dds_entity_t handle) : handle_(handle) {}
+  ConfiguredDomain(const ConfiguredDomain&) = delete;
+  ConfiguredDomain& operator=(const ConfiguredDomain&) = delete;
+  ~ConfiguredDomain() {
+    std::lock_guard lock(DomainMutex());  // not while ConfigureDomain makes it again
+    dds_delete(handle_);
+  }
+
+ private:
+  dds_entity_t handle_;
+};
+
 /// Cyclone reads its configuration once per domain and process, when the domain is made:
 /// the first participant of a domain makes it with the discovery fragment, then
-/// CYCLONEDDS_URI (which may refine it: rmw_cyclonedds's order); later ones share it.
-/// The environment is the process's, so every participant asks for the same.
-void ConfigureDomain(std::uint32_t domain_id) {
+/// CYCLONEDDS_URI (which may refine it: rmw_cyclonedds's order); later ones share it (null
+/// when Cyclone's own configuration applies). The environment is the process's, so every
+/// participant asks for the same.
+std::shared_ptr<ConfiguredDomain> ConfigureDomain(std::uint32_t domain_id) {
   const RosDiscovery discovery = RosDiscoveryForParticipant();
   const std::string fragment = DiscoveryFragment(discovery);
-  if (fragment.empty()) return;
-  static std::mutex mutex;
-  static std::set<std::uint32_t> configured;  // their domain entities live until exit
-  std::lock_guard lock(mutex);
-  if (!configured.insert(domain_id).second) return;
+  if (fragment.empty()) return nullptr;
+  static std::map<std::uint32_t, std::weak_ptr<ConfiguredDomain>> configured;
+  std::lock_guard lock(DomainMutex());
+  std::weak_ptr<ConfiguredDomain>& entry = configured[domain_id];
+  if (std::shared_ptr<ConfiguredDomain> domain = entry.lock()) return domain;
   const char* uri = std::getenv("CYCLONEDDS_URI");
   const std::string config = fragment + "," + (uri != nullptr ? uri : "");
   const dds_entity_t domain = dds_create_domain(domain_id, config.c_str());
-  if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not: made already
-    Check(domain, "dds_create_domain " + std::to_string(domain_id) + " for " +
-                      RangeName(discovery.range) + " discovery");
-  }
+  if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) return nullptr;  // made already, implicitly
+  Check(domain, "dds_create_domain " + std::to_string(domain_id) + " for " +
+                    RangeName(discovery.range) + " discovery");
+  auto made = std::make_shared<ConfiguredDomain>(domain);
+  entry = made;
+  return made;
 }
 
 class CycloneParticipant final : public Participant {
  public:
-  explicit CycloneParticipant(const ParticipantOptions& options) : Participant(options) {
-    ConfigureDomain(options.domain_id);
+  explicit CycloneParticipant(const ParticipantOptions& options)
+      : Participant(options), domain_(ConfigureDomain(options.domain_id)) {
     QosPtr qos(dds_create_qos());
     const std::string user_data = detail::RosParticipantUserData();
     dds_qset_userdata(qos.get(), user_data.data(), user_data.size());
@@ -357,6 +389,7 @@ class CycloneParticipant final : public Participant {
     return TypeFor(type);
   }
 
+  std::shared_ptr<ConfiguredDomain> domain_;  // deleted after participant_ (declared before it)
   Entity participant_;
   std::mutex mutex_;
   std::map<std::string, std::string> topic_types_;
