@@ -220,6 +220,27 @@ void Replayer::Publish(const mcap::MessageView& message) {
   }
 }
 
+/// A replay that would wait longer than this (its messages' span over --rate) is refused:
+/// a run's recording spans minutes, and a log time years after the first is a broken file.
+constexpr double kLongestReplay_s = 24 * 3600.0;
+
+/// Reads the whole file once before a participant exists: a malformed one fails at once,
+/// naming the byte (mcap::Reader), and one whose replay would not end in a day is refused.
+void CheckBeforeReplay(mcap::Reader& reader, const ReplayOptions& options) {
+  std::optional<std::uint64_t> first;
+  std::uint64_t latest = 0;
+  reader.ForEachMessage([&](const mcap::MessageView& message) {
+    if (!first) first = latest = message.log_time;
+    latest = std::max(latest, message.log_time);
+  });
+  const double span_s = first ? static_cast<double>(latest - *first) * 1e-9 : 0.0;
+  if (span_s / options.rate > kLongestReplay_s) {
+    throw std::runtime_error("mcap: " + options.file + ": a message logged " +
+                             std::to_string(span_s) + " s after the first: its replay at --rate " +
+                             std::to_string(options.rate) + " would take longer than a day");
+  }
+}
+
 }  // namespace
 
 CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
@@ -258,6 +279,7 @@ CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
 int Replay(const ReplayOptions& options, const std::atomic<bool>& interrupted) {
   try {
     mcap::Reader reader(options.file);
+    CheckBeforeReplay(reader, options);
     std::uint32_t domain = 0;
     if (options.domain) {
       domain = *options.domain;

@@ -117,6 +117,11 @@ target_link_libraries(mcap_writer_test PRIVATE viewplan::mcap viewplan::transpor
 viewplan_set_warnings(mcap_writer_test)
 add_test(NAME mcap_writer COMMAND mcap_writer_test)
 set_tests_properties(mcap_writer PROPERTIES LABELS unit TIMEOUT 30)
+add_executable(mcap_reader_mutations_test mcap/mcap_reader_mutations_test.cpp)
+target_link_libraries(mcap_reader_mutations_test PRIVATE viewplan::mcap GTest::gtest_main)
+viewplan_set_warnings(mcap_reader_mutations_test)
+add_test(NAME mcap_reader_mutations COMMAND mcap_reader_mutations_test)
+set_tests_properties(mcap_reader_mutations PROPERTIES LABELS "unit;robustness" TIMEOUT 60)
 
 add_executable(ros_discovery_test transport/ros_discovery_test.cpp)
 target_link_libraries(ros_discovery_test PRIVATE viewplan::transport GTest::gtest_main)
@@ -382,6 +387,14 @@ add_test(NAME robustness_bad_scenarios
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/robustness/bad_scenarios.py"
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
+
+# Hostile MCAP files given to `viewplan replay`: exit 1 or 2 within a second, naming the
+# file and the byte.
+viewplan_test_domain(domain)
+add_test(NAME robustness_hostile_mcap
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/robustness/hostile_mcap.py"
+          "${VIEWPLAN_BIN_DIR}" ${domain})
+set_tests_properties(robustness_hostile_mcap PROPERTIES LABELS "dds;robustness" TIMEOUT 120)
 
 # Bad command lines: exit code 2 and a line saying what was wrong; --bin-dir-for by service
 # or kind, nothing else.

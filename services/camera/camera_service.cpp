@@ -60,7 +60,7 @@ CameraService::CameraService(transport::Participant& participant, const RunSetti
     }
     image_camera_ = std::make_unique<const imaging::ImageCamera>(config, calibration);
     calibration_ = image_camera_->calibration();
-    image_source_ = OpenImageSource(settings.camera_source, name_);
+    image_source_ = OpenImageSource(settings.camera_source, name_, calibration_);
     images_.emplace(participant, settings, name_);
     for (const bool left : {true, false}) {
       if (const auto* writer = images_->raw(left)) WatchRosWriter(*writer);

@@ -8,16 +8,19 @@
 #include <memory>
 
 #include "stereo_image_source.hpp"
+#include "viewplan/core/camera_calibration.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/services/run_settings.hpp"
 
 namespace viewplan::services {
 
-/// The source `source` names for the camera `camera`; nullptr for "render". In a path,
+/// The source `source` names for the camera `camera`, whose images are `calibration`'s
+/// size (a PNG of another size fails, naming it); nullptr for "render". In a path,
 /// "{camera}" stands for the camera's name (video:/data/{camera}.mkv). Throws
 /// std::invalid_argument for a video file or device in a build without them
 /// (VIEWPLAN_VIDEOIO=OFF, as the container image is), std::runtime_error when it cannot be
 /// opened.
-std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, const std::string& camera);
+std::unique_ptr<ImageSource> OpenImageSource(const CameraSource& source, const std::string& camera,
+                                             const core::StereoCalibration& calibration);
 
 }  // namespace viewplan::services

@@ -58,11 +58,18 @@ std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
   return bytes;
 }
 
-cv::Mat ReadPng(const std::string& path) {
+cv::Mat ReadPng(const std::string& path, std::optional<cv::Size> size) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
     throw std::runtime_error("cannot read " + path + ": " + png.message);
+  }
+  if (size && (static_cast<int>(png.width) != size->width ||
+               static_cast<int>(png.height) != size->height)) {
+    png_image_free(&png);
+    throw std::runtime_error("cannot read " + path + ": " + std::to_string(png.width) + " x " +
+                             std::to_string(png.height) + " pixels, not the calibration's " +
+                             std::to_string(size->width) + " x " + std::to_string(size->height));
   }
   png.format = PNG_FORMAT_GRAY;
   cv::Mat image(static_cast<int>(png.height), static_cast<int>(png.width), CV_8UC1);

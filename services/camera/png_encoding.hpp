@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,10 @@ void RequireMono8(const cv::Mat& image);
 std::vector<std::uint8_t> EncodePng(const cv::Mat& image);
 
 /// The 8-bit grey image of the PNG file `path` (a colour one is converted to grey); throws
-/// std::runtime_error naming the file if it cannot be read or decoded.
-cv::Mat ReadPng(const std::string& path);
+/// std::runtime_error naming the file if it cannot be read or decoded, or, with `size`, if
+/// it is not that size (known from its header, before a pixel is allocated: a hostile
+/// header may claim a million pixels square).
+cv::Mat ReadPng(const std::string& path, std::optional<cv::Size> size = std::nullopt);
 
 /// Writes `bytes` to `path`; throws std::runtime_error if it cannot.
 void WriteFile(const std::vector<std::uint8_t>& bytes, const std::string& path);

@@ -2,10 +2,11 @@
 # --source video:DIR and video:FILE, the image model's cameras measuring recorded images: a
 # run that reads the images another run dumped (--image-dump) gives that run's results byte
 # for byte; with one image of the sequence blanked out they differ (so the images read are
-# the ones used); a missing sequence fails naming the file; an unknown source exits 2
-# naming it. With PACKER (tests/camera/pack_stereo_video.cpp; "none" in a build without
-# videoio), the same with a lossless side-by-side video per camera, made by the test from
-# a dump; a video too short and a device that is not there fail naming them.
+# the ones used); a missing sequence, and one with a hostile PNG in it, fails naming the
+# file; an unknown source exits 2 naming it. With PACKER (tests/camera/pack_stereo_video.cpp;
+# "none" in a build without videoio), the same with a lossless side-by-side video per
+# camera, made by the test from a dump; a video too short and a device that is not there
+# fail naming them.
 #   video_source_test.sh VIEWPLAN SCENARIO DOMAIN PACKER
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3 packer=$4
@@ -49,6 +50,25 @@ check $? "and its results differ from the rendered run's"
 run "$work/missing" --source "video:$work/none"
 [ $? -ne 0 ] && grep -rq "video:$work/none: no such directory or file" "$work/missing"
 check $? "a missing sequence fails, naming it"
+# Hostile PNGs (issue 41): a header claiming 900 000 pixels square, a file cut short and
+# random bytes each fail the camera at once, naming the file, never a signal.
+python3 - "$work/huge.png" <<'PY'
+import struct, sys, zlib
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 900000, 900000, 8, 0, 0, 0, 0))
+                              + chunk(b"IDAT", zlib.compress(b"\0" * 100)) + chunk(b"IEND", b""))
+PY
+head -c 300 "$work/dump/wide-3-left.png" >"$work/cut.png"
+head -c 3000 /dev/urandom >"$work/random.png"
+for bad in huge cut random; do
+  cp -r "$work/dump" "$work/dump-$bad"
+  cp "$work/$bad.png" "$work/dump-$bad/wide-3-left.png"
+  run "$work/$bad" --source "video:$work/dump-$bad"
+  code=$?
+  [ "$code" -eq 1 ] && grep -q "failed: cannot [a-z]* $work/dump-$bad/wide-3-left.png" "$work/$bad.log"
+  check $? "a sequence with a hostile PNG ($bad) fails with exit 1 (was $code), naming the file"
+done
 rm "$work/dump/tele-3-right.png"
 run "$work/gap" --source "video:$work/dump"
 [ $? -ne 0 ] && grep -rq "cannot read $work/dump/tele-3-right.png" "$work/gap"

@@ -34,11 +34,19 @@ struct MessageView {
   std::size_t size = 0;
 };
 
+namespace detail {
+class Cursor;
+}
+
 class Reader {
  public:
+  using MessageCallback = std::function<void(const MessageView&)>;
+
   /// Opens `path`, checks its magic at both ends and reads the schemas and channels of its
   /// summary (a file without a summary has them in its data section). Throws
-  /// std::runtime_error "mcap: <path>: <why>".
+  /// std::runtime_error "mcap: <path>: <why>", naming the byte where a record is not as
+  /// MCAP's specification has it (one that runs past the end, a channel or message that
+  /// points to a schema or channel no record before it defines, a chunk in a chunk).
   explicit Reader(const std::string& path);
 
   const std::map<std::uint16_t, Schema>& schemas() const { return schemas_; }
@@ -46,11 +54,19 @@ class Reader {
 
   /// Calls `on_message` for every message, in the order of the file; a schema or channel
   /// met in the data section is added first. Throws std::runtime_error as the constructor.
-  void ForEachMessage(const std::function<void(const MessageView&)>& on_message);
+  void ForEachMessage(const MessageCallback& on_message);
 
  private:
-  /// The records in `bytes` (a data section's or a chunk's), `on_message` for messages.
-  void Parse(const std::string& bytes, const std::function<void(const MessageView&)>& on_message);
+  /// The records in `bytes`, which start at byte `offset` of the file (a data section's
+  /// record, the summary or a chunk's records), `on_message` for messages (none: skipped,
+  /// and the chunks too).
+  void Parse(const std::string& bytes, std::uint64_t offset, const MessageCallback& on_message,
+             bool in_chunk);
+  /// One record's content (Parse's); false at the end of the data (Data End, Footer).
+  bool ParseRecord(std::uint8_t opcode, detail::Cursor& content, std::uint64_t offset,
+                   const MessageCallback& on_message, bool in_chunk);
+  void ReadMessage(detail::Cursor& content, const MessageCallback& on_message) const;
+  void ReadChunk(detail::Cursor& content, std::uint64_t offset, const MessageCallback& on_message);
   [[noreturn]] void Fail(const std::string& why) const;
 
   std::string path_;
