@@ -388,6 +388,15 @@ add_test(NAME robustness_bad_scenarios
           "${VIEWPLAN_BIN_DIR}" "${PROJECT_SOURCE_DIR}/scenarios/paper_static.yaml")
 set_tests_properties(robustness_bad_scenarios PROPERTIES LABELS robustness TIMEOUT 300)
 
+# A restarted estimator's predicted-through instants, listed in the run's .json by cause
+# and counted in summary.json (real time, 100 Hz, about 20 s).
+viewplan_test_domain(domain)
+add_test(NAME robustness_restart_predicted_through
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/restart_predicted_through.sh"
+          "${viewplan_exe}" "${paper_dynamic}" ${domain})
+set_tests_properties(robustness_restart_predicted_through PROPERTIES LABELS "dds;robustness"
+  TIMEOUT 120)
+
 # Hostile MCAP files given to `viewplan replay`: exit 1 or 2 within a second, naming the
 # file and the byte.
 viewplan_test_domain(domain)

@@ -144,6 +144,7 @@ void EstimatorService::SkipWhenBehind() {
     for (const core::CameraIndex camera : measurements_.cameras()) measurements_[camera].erase(k);
   }
   skipped_ += newest - first;
+  predicted_through_ += newest - first;  // the next estimate says so
   std::cerr << "estimator: " << newest - first << " instants behind its newest input (instant "
             << newest << "), more than its topics' history of " << topics::LockstepHistory()
             << ": predicted through instants " << first << "-" << newest - 1
@@ -175,6 +176,7 @@ void EstimatorService::EstimatePending(bool overdue) {
                    "walk's schedule, as is every other instant whose tick is lost\n";
     }
     estimator_.Predict(lost ? schedule_[k] : FromTick(tick->second));
+    std::uint32_t cameras_measured = 0;  // Estimate.cameras_measured
     for (const core::CameraIndex camera : measurements_.cameras()) {
       auto& pending = measurements_[camera];
       const auto measurement = pending.find(k);
@@ -182,13 +184,14 @@ void EstimatorService::EstimatePending(bool overdue) {
       estimator_.Correct(camera, {measurement->second.pan, measurement->second.tilt},
                          ObservationsOf(measurement->second));
       pending.erase(measurement);
+      if (camera < 32) cameras_measured |= 1U << camera;
     }
     const double compute_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!lost) ticks_.erase(tick);
     ++next_instant_;
     timing_.Computed(k, compute_time);
-    Publish(static_cast<int>(k), /*prior=*/false, compute_time);
+    Publish(static_cast<int>(k), /*prior=*/false, compute_time, cameras_measured);
     estimator_.ContinueFold();  // off the path the planners wait on
     if (!settings_.checkpoint_path.empty()) WriteCheckpointOf(static_cast<int>(k));
   }
@@ -199,7 +202,8 @@ bool EstimatorService::TickLost(std::uint32_t instant) const {
          ticks_.upper_bound(instant) != ticks_.end();
 }
 
-void EstimatorService::Publish(int instant, bool prior, double compute_time) {
+void EstimatorService::Publish(int instant, bool prior, double compute_time,
+                               std::uint32_t cameras_measured) {
   const auto stamp = StampFor(settings_, instant);
   const core::FilterState& robot = estimator_.localization();
   ros::PoseWithCovarianceStamped pose = ros::HeadPose(settings_.scenario.walk, robot, stamp);
@@ -222,19 +226,23 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time) {
   const auto send = [&](transport::Writer<msg::Estimate>& writer, msg::Estimate estimate) {
     estimate.header.stamp = stamp;
     estimate.compute_time = compute_time;
+    estimate.cameras_measured = cameras_measured;
+    estimate.predicted_through = predicted_through_;
     writer.Write(estimate);
   };
   if (coupled_writer_) {
     send(*coupled_writer_, ToActiveEstimate(estimator_.localization(), settings_.scenario.walk,
                                             reach_, msg::Estimate_Constants::FILTER_COUPLED,
                                             instant, prior, estimator_.parked()));
-    return;
+  } else {
+    send(*localization_writer_,
+         ToActiveEstimate(estimator_.localization(), settings_.scenario.walk, reach_,
+                          msg::Estimate_Constants::FILTER_LOCALIZATION, instant, prior,
+                          estimator_.parked()));
+    send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
+                                      prior, estimator_.robot()));
   }
-  send(*localization_writer_, ToActiveEstimate(estimator_.localization(), settings_.scenario.walk,
-                                               reach_, msg::Estimate_Constants::FILTER_LOCALIZATION,
-                                               instant, prior, estimator_.parked()));
-  send(*tracker_writer_, ToEstimate(*tracker, msg::Estimate_Constants::FILTER_TRACKER, instant,
-                                    prior, estimator_.robot()));
+  predicted_through_ = 0;  // said once, by this estimate
 }
 
 bool EstimatorService::Finished() const { return next_instant_ == instants_; }

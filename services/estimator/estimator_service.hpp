@@ -55,7 +55,8 @@ class EstimatorService final : public Service {
   /// Real time: more than LockstepHistory() instants behind its newest input, it predicts
   /// through to that instant without measurements and publishes none of them.
   void SkipWhenBehind();
-  void Publish(int instant, bool prior, double compute_time);
+  /// `cameras_measured`: Estimate.cameras_measured (bit c: camera c's measurement is in it).
+  void Publish(int instant, bool prior, double compute_time, std::uint32_t cameras_measured = 0);
 
   RunSettings settings_;
   SampleChecks checks_;  // of every sample it takes in
@@ -66,8 +67,9 @@ class EstimatorService final : public Service {
   std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;
   int next_instant_ = 0;
-  int lost_ticks_ = 0;  // instants estimated without their tick (TickLost)
-  int skipped_ = 0;     // instants predicted through, unpublished (SkipWhenBehind)
+  int lost_ticks_ = 0;                   // instants estimated without their tick (TickLost)
+  int skipped_ = 0;                      // instants predicted through, unpublished (SkipWhenBehind)
+  std::uint32_t predicted_through_ = 0;  // of them, those no estimate has said yet
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
   bool resumed_ = false;  // from its checkpoint: a restart

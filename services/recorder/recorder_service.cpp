@@ -29,6 +29,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       files_(out_dir, settings),
       gaps_{core::PerCamera<std::uint64_t>(settings.scenario.cameras.size()),
             core::PerCamera<std::uint64_t>(settings.scenario.cameras.size())},
+      unmeasured_(settings.scenario.cameras.size()),
       last_applied_(settings.scenario.cameras.size()),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
@@ -69,6 +70,10 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       auto* slot = inputs ? (tracker ? &inputs->tracker : &inputs->localization) : nullptr;
       if (Keep(topic, estimate.instant, slot)) {
         if (!tracker) newest_estimate_ = std::max<std::int64_t>(newest_estimate_, estimate.instant);
+        // Both of S3's filters say it; whichever comes first tells the instants before.
+        if (estimate.predicted_through > 0 && !predicted_.Contains(estimate.instant - 1)) {
+          predicted_.Add(estimate.instant - estimate.predicted_through, estimate.instant - 1);
+        }
         *slot = estimate;
         if (!inputs->estimated_at) inputs->estimated_at = std::chrono::steady_clock::now();
         RecordPending();
@@ -176,6 +181,7 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
       // Nothing to record an instant by: the estimator skipped it, or a sample was lost.
       if (found != inputs_.end()) inputs_.erase(found);
       ++skipped_.without_estimate;
+      CountNotEstimated(k);
       Advance();
       continue;
     }
@@ -237,10 +243,16 @@ void RecorderService::SkipWhenBehind() {
   const auto newest = static_cast<std::uint32_t>(newest_estimate_);
   // Those the estimator had skipped itself (no estimate of them came) count as such.
   std::uint64_t estimated = 0;
-  for (auto in = inputs_.begin(); in != inputs_.end() && in->first < newest;) {
-    if (in->second.localization) ++estimated;
-    in = inputs_.erase(in);
+  for (std::uint32_t k = next_; k < newest; ++k) {
+    const auto in = inputs_.find(k);
+    if (in != inputs_.end() && in->second.localization) {
+      ++estimated;
+      unmeasured_.recorder_behind.Add(k);
+    } else {
+      CountNotEstimated(k);
+    }
   }
+  inputs_.erase(inputs_.begin(), inputs_.lower_bound(newest));
   skipped_.recorder_behind += estimated;
   skipped_.without_estimate += newest - next_ - estimated;
   std::cerr << "recorder: " << behind << " instants behind the newest estimate, more than its "
@@ -249,6 +261,11 @@ void RecorderService::SkipWhenBehind() {
             << skipped_.recorder_behind + skipped_.without_estimate
             << " skipped so far; the run's .json counts them)\n";
   next_ = newest;
+}
+
+void RecorderService::CountNotEstimated(std::uint32_t instant) {
+  (predicted_.Contains(instant) ? unmeasured_.predicted_through : unmeasured_.estimate_lost)
+      .Add(instant);
 }
 
 core::Plan RecorderService::PlanOf(const InstantInputs& in, core::MeasuredIds& seen) {
@@ -328,6 +345,11 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   const bool decoupled = core::TraitsOf(settings_.strategy).planning == core::Planning::kPerCamera;
   times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
   times_.estimation.Add(in.localization->compute_time);
+  for (const core::CameraIndex c : unmeasured_.estimated_without.cameras()) {
+    if (c >= 32 || (in.localization->cameras_measured >> c & 1U) == 0) {
+      unmeasured_.estimated_without[c].Add(static_cast<std::uint32_t>(instant.index));
+    }
+  }
   for (const auto& measurement : in.measurement) {
     if (!measurement) continue;
     times_.measurement.Add(measurement->compute_time);
@@ -340,6 +362,7 @@ void RecorderService::WriteFiles() {
   statistics.deadline_misses = deadline_misses_;
   statistics.gaps = gaps_;
   statistics.skipped = skipped_;
+  statistics.unmeasured = unmeasured_;
   statistics.planning = times_.planning.Describe();
   statistics.estimation = times_.estimation.Describe();
   statistics.measurement = times_.measurement.Describe();

@@ -87,6 +87,8 @@ class RecorderService final : public Service {
   /// Real time: more than LockstepHistory() instants behind the newest estimate, it skips
   /// to that instant (its results count the instants skipped).
   void SkipWhenBehind();
+  /// Counts `instant`, of which no estimate came, by cause (UnmeasuredInstants).
+  void CountNotEstimated(std::uint32_t instant);
   void WriteFiles();
   bool Complete(const InstantInputs& inputs) const;
   bool Estimated(const InstantInputs& inputs) const;
@@ -105,6 +107,8 @@ class RecorderService final : public Service {
   } times_;
   bool written_ = false;
   GapCounts gaps_;
+  UnmeasuredInstants unmeasured_;
+  InstantRanges predicted_;  // what the estimates said the estimator predicted through
   core::PerCamera<core::ViewDirection> last_applied_;
   transport::Reader<msg::GroundTruth> truth_reader_;
   std::optional<transport::Reader<msg::Estimate>> coupled_reader_;

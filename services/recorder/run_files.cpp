@@ -157,6 +157,23 @@ json PerCameraJson(const core::Scenario& scenario, const core::PerCamera<std::ui
   return object;
 }
 
+json RangesJson(const InstantRanges& instants) {
+  json ranges = json::array();
+  for (const auto& [first, last] : instants.ranges()) ranges.push_back({first, last});
+  return ranges;
+}
+
+json UnmeasuredJson(const core::Scenario& scenario, const UnmeasuredInstants& unmeasured) {
+  json without = json::object();
+  for (const core::CameraIndex camera : unmeasured.estimated_without.cameras()) {
+    without[core::CameraName(scenario, camera)] = RangesJson(unmeasured.estimated_without[camera]);
+  }
+  return {{"predicted_through", RangesJson(unmeasured.predicted_through)},
+          {"estimate_lost", RangesJson(unmeasured.estimate_lost)},
+          {"recorder_behind", RangesJson(unmeasured.recorder_behind)},
+          {"estimated_without", without}};
+}
+
 /// Each object's means over the run (core::ObjectMeans), in the order they first came.
 json ObjectsJson(const core::RunMeans& means) {
   json objects = json::array();
@@ -259,6 +276,8 @@ void RunFiles::Finish(const RunStatistics& statistics) {
       {"instants_not_recorded",
        {{"without_estimate", statistics.skipped.without_estimate},
         {"recorder_behind", statistics.skipped.recorder_behind}}},
+      // by cause, as [first, last] ranges of instants (UnmeasuredInstants)
+      {"instants_not_fully_measured", UnmeasuredJson(settings_.scenario, statistics.unmeasured)},
       {"compute",
        {{"planning", StageJson(statistics.planning)},
         {"estimation", StageJson(statistics.estimation)},

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "instant_ranges.hpp"
 #include "viewplan/core/roles.hpp"
 #include "viewplan/core/run_record.hpp"
 #include "viewplan/core/world.hpp"
@@ -39,11 +40,24 @@ struct SkipCounts {
   std::uint64_t recorder_behind = 0;
 };
 
+/// Real time: every instant that was not a fully measured one, by cause. Not estimated:
+/// the estimator predicted through it (Estimate.predicted_through: behind, or restarted,
+/// by more than its topics' history), or no estimate of it came (a sample lost); estimated
+/// but not recorded (the recorder fell behind); estimated without a camera's measurement
+/// (Estimate.cameras_measured: the camera down, late or lost).
+struct UnmeasuredInstants {
+  UnmeasuredInstants() = default;
+  explicit UnmeasuredInstants(std::size_t cameras) : estimated_without(cameras) {}
+  InstantRanges predicted_through, estimate_lost, recorder_behind;
+  core::PerCamera<InstantRanges> estimated_without;
+};
+
 /// What a run's .json tells beside its means, known at the run's end.
 struct RunStatistics {
   std::uint64_t deadline_misses = 0;
   GapCounts gaps;
   SkipCounts skipped;
+  UnmeasuredInstants unmeasured;
   StageTime planning, estimation, measurement;
 };
 

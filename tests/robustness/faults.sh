@@ -2,10 +2,11 @@
 # A service dies and comes back (docs/reliability.md): during a real-time S3 run with
 # --restarts, kill -9 camera/tele, then planner/sl, then the estimator. The supervisor
 # starts each again; the run goes on and ends with complete results that count the gap
-# (instants without the tele camera's measurement, without the sl planner's command), the
-# estimator's uncertainty about the object grows while the tele camera is down, and the
-# restarted estimator carries on from its checkpoint (its head error stays small: had it
-# restarted from the prior, the robot would be metres from where it thinks).
+# (instants without the tele camera's measurement, listed as estimated without it, and
+# without the sl planner's command), the estimator's uncertainty about the object grows
+# while the tele camera is down, and the restarted estimator carries on from its checkpoint
+# (its head error stays small: had it restarted from the prior, the robot would be metres
+# from where it thinks).
 # In lockstep the same kill ends the run (run_kill_one_service).
 #   faults.sh VIEWPLAN SCENARIO DOMAIN
 # For the failure counts of docs/reliability.md (tools/reliability/repeat.sh): with
@@ -77,6 +78,13 @@ if run["instants_without_measurement"]["tele"] < 1:
     problems.append("no instant without the tele camera's measurement: the gap is not counted")
 if run["instants_without_command"]["wide"] < 1:
     problems.append("no instant without the sl planner's command: the gap is not counted")
+# The estimates made without the tele camera's measurement are listed by instant (issue 41):
+# at least the instants the recorder got no tele measurement of.
+without_tele = sum(last - first + 1 for first, last in
+                   run["instants_not_fully_measured"]["estimated_without"]["tele"])
+print("estimated without the tele camera's measurement:", without_tele, "instants")
+if without_tele < run["instants_without_measurement"]["tele"]:
+    problems.append("fewer instants estimated without the tele camera than recorded without it")
 # While the tele camera is down the tracker only predicts: v_ot rises over the instants
 # without its observations that follow its death (at the instant its last status gave,
 # which may lag by the 0.5 s between statuses).

@@ -21,3 +21,5 @@ uint32 dimension
 float64[] covariance
 float64[9] robot_covariance
 float64 compute_time
+uint32 cameras_measured
+uint32 predicted_through

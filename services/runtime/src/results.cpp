@@ -139,6 +139,36 @@ json ObjectSummaries(const std::vector<json>& runs) {
   return summaries;
 }
 
+// The instants of `ranges` ([first, last] pairs, a run's instants_not_fully_measured).
+std::uint64_t CountOf(const json& ranges) {
+  std::uint64_t count = 0;
+  for (const json& range : ranges) {
+    count += range.at(1).get<std::uint64_t>() - range.at(0).get<std::uint64_t>() + 1;
+  }
+  return count;
+}
+
+// The runs' instants not fully measured, counted by cause (services/recorder/run_files.hpp's
+// UnmeasuredInstants); runs' files older than it have none.
+json UnmeasuredCounts(const std::vector<json>& list) {
+  json counts = {{"predicted_through", 0},
+                 {"estimate_lost", 0},
+                 {"recorder_behind", 0},
+                 {"estimated_without", json::object()}};
+  for (const json& run : list) {
+    const auto unmeasured = run.find("instants_not_fully_measured");
+    if (unmeasured == run.end()) continue;
+    for (const char* cause : {"predicted_through", "estimate_lost", "recorder_behind"}) {
+      counts[cause] = counts[cause].get<std::uint64_t>() + CountOf(unmeasured->at(cause));
+    }
+    for (const auto& [camera, ranges] : unmeasured->at("estimated_without").items()) {
+      json& without = counts["estimated_without"][camera];
+      without = (without.is_null() ? 0 : without.get<std::uint64_t>()) + CountOf(ranges);
+    }
+  }
+  return counts;
+}
+
 // One strategy's entry of summary.json, from its runs.
 json StrategySummary(std::vector<json> list) {
   std::sort(list.begin(), list.end(),
@@ -172,6 +202,7 @@ json StrategySummary(std::vector<json> list) {
       {"object_nees", StatisticJson(object_nees)},
       {"deadline_misses", misses},
       {"instants_not_recorded", not_recorded},
+      {"instants_not_fully_measured", UnmeasuredCounts(list)},
       {"compute_median_s",
        {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
       {"objects", ObjectSummaries(list)},

@@ -266,6 +266,10 @@ Rejection SampleChecks::Estimate(const msg::Estimate& estimate, std::uint8_t fil
   if (estimate.prior && estimate.instant != 0)
     return "a prior of instant " + std::to_string(estimate.instant);
   if (Rejection why = InstantAndStamp(estimate.instant, estimate.header.stamp)) return why;
+  if (estimate.predicted_through > estimate.instant) {
+    return "predicted through " + std::to_string(estimate.predicted_through) +
+           " instants before instant " + std::to_string(estimate.instant);
+  }
   if (!IsFoot(estimate.support_foot)) {
     return "support foot code " + std::to_string(estimate.support_foot) + " is neither foot";
   }

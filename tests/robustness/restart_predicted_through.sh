@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Nothing lost silently (issue 41): the estimator of a real-time S3 run at 100 Hz is killed
+# and restarted 4 s later, more than its topics' history of 256 instants, so that the
+# restarted estimator predicts through the instants it missed without estimating them. The
+# run completes, and its .json lists exactly those instants (the ones the estimator's log
+# names) as predicted through, none as a lost estimate; summary.json counts them.
+#   restart_predicted_through.sh VIEWPLAN SCENARIO DOMAIN
+set -uo pipefail
+viewplan=$1 scenario=$2 domain=$3
+work=$(mktemp -d)
+trap 'pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null; rm -rf "$work"' EXIT
+# 400 steps, 1 199 instants: 12 s at 100 Hz.
+sed -E 's/^( *steps:) *[0-9]+/\1 400/' "$scenario" >"$work/scenario.yaml"
+grep -qE '^ *steps: 400' "$work/scenario.yaml" || { echo "FAIL: no steps set"; exit 1; }
+"$viewplan" run --scenario "$work/scenario.yaml" --strategy S3 --mode realtime --rate 100 \
+  --restarts 1 --restart-delay 4 --domain "$domain" --out "$work/out" --no-figures --quiet \
+  >"$work/stdout" 2>"$work/stderr" &
+run=$!
+for _ in $(seq 300); do [ -f "$work/out/logs/S3-seed1/estimator.checkpoint" ] && break; sleep 0.1; done
+sleep 3
+pid=$(pgrep -f -- "viewplan_estimator .*--domain $domain( |$)" | head -1)
+[ -n "$pid" ] || { echo "FAIL: no estimator to kill"; exit 1; }
+kill -KILL "$pid"
+wait "$run"; code=$?
+cat "$work/stderr"
+[ "$code" -eq 0 ] || { echo "FAIL: the run exited $code"; exit 1; }
+grep -q "estimator was restarted 1 time(s)" "$work/stderr" ||
+  { echo "FAIL: the run's message does not count the estimator's restart"; exit 1; }
+said=$(grep -ho "predicted through instants [0-9]*-[0-9]*" "$work/out/logs/S3-seed1/estimator.log")
+echo "estimator: $said"
+[ -n "$said" ] || { echo "FAIL: the restarted estimator predicted through nothing"; exit 1; }
+range=${said##* }
+python3 - "$work/out" "${range%-*}" "${range#*-}" <<'PY'
+import json, pathlib, sys
+out, first, last = pathlib.Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+run = json.loads((out / "runs" / "S3-seed1.json").read_text())
+unmeasured = run["instants_not_fully_measured"]
+print("instants_not_fully_measured:", json.dumps(unmeasured))
+problems = []
+if unmeasured["predicted_through"] != [[first, last]]:
+    problems.append(f"predicted_through is not [[{first}, {last}]]")
+if unmeasured["estimate_lost"]:
+    problems.append("instants the estimator predicted through are counted as lost estimates")
+if run["instants_not_recorded"]["without_estimate"] != last - first + 1:
+    problems.append("instants_not_recorded.without_estimate is not the predicted-through count")
+summary = json.loads((out / "summary.json").read_text())
+counted = summary["strategies"]["S3"]["instants_not_fully_measured"]["predicted_through"]
+if counted != last - first + 1:
+    problems.append(f"summary.json counts {counted} predicted through, not {last - first + 1}")
+for problem in problems:
+    print("FAIL:", problem)
+sys.exit(1 if problems else 0)
+PY
