@@ -19,7 +19,8 @@ target_compile_definitions(viewplan_supervisor
   PRIVATE VIEWPLAN_FIRST_LEASED_DOMAIN=${VIEWPLAN_FIRST_LEASED_DOMAIN})
 viewplan_set_warnings(viewplan_supervisor)
 
-add_executable(viewplan main.cpp bench_latency.cpp sweep.cpp replay.cpp bin_dirs.cpp services_list.cpp)
+add_executable(viewplan main.cpp bench_latency.cpp compare_runs.cpp sweep.cpp replay.cpp bin_dirs.cpp
+                        services_list.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan viewplan::mcap
                                        ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})

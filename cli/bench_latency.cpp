@@ -271,7 +271,7 @@ std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
 }  // namespace
 
 CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options) {
-  options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  options.scenario = services::kDefaultScenarioPath;
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
   bench->require_subcommand(1);
   CLI::App* latency = bench->add_subcommand(

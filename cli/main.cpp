@@ -33,6 +33,7 @@
 
 #include "bench_latency.hpp"
 #include "bin_dirs.hpp"
+#include "compare_runs.hpp"
 #include "process.hpp"
 #include "replay.hpp"
 #include "services_list.hpp"
@@ -288,9 +289,9 @@ struct CompareRun {
 
 // Every run of a compare, seed by seed, each strategy in turn: compare's own settings
 // (CompareCommandSettings), the run's strategy and seed, one results folder.
-std::vector<CompareRun> CompareRuns(const CommonOptions& common, const std::string& out_dir,
-                                    const std::vector<std::string>& strategies, int seeds,
-                                    std::uint64_t first_seed) {
+std::vector<CompareRun> CompareQueue(const CommonOptions& common, const std::string& out_dir,
+                                     const std::vector<std::string>& strategies, int seeds,
+                                     std::uint64_t first_seed) {
   std::vector<std::string> shared =
       services::SettingArguments(common.settings, services::CompareCommandSettings());
   for (const std::string& argument :
@@ -313,8 +314,7 @@ std::vector<CompareRun> CompareRuns(const CommonOptions& common, const std::stri
   return runs;
 }
 
-int Compare(const CommonOptions& common, const std::vector<std::string>& strategies, int seeds,
-            std::uint64_t first_seed, int jobs) {
+int Compare(const CommonOptions& common, const viewplan::cli::CompareRuns& runs) {
   core::Scenario scenario;
   try {
     scenario = services::LoadScenarioFile(common.settings.scenario_path);
@@ -322,7 +322,7 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
     std::cerr << "viewplan compare: " << error.what() << "\n";
     return 2;
   }
-  for (const std::string& name : strategies) {
+  for (const std::string& name : runs.strategies) {
     // Before any run: a strategy the scenario cannot take would fail every one of its runs.
     if (const auto refusal = core::StrategyRefusal(scenario, core::ParseStrategy(name))) {
       std::cerr << "viewplan compare: --strategies: " << *refusal << "\n";
@@ -337,14 +337,15 @@ int Compare(const CommonOptions& common, const std::vector<std::string>& strateg
   }
   std::error_code ignored;
   fs::remove_all(fs::path(out_dir) / "runs", ignored);
-  const std::vector<CompareRun> queue = CompareRuns(common, out_dir, strategies, seeds, first_seed);
+  const std::vector<CompareRun> queue =
+      CompareQueue(common, out_dir, runs.strategies, runs.seeds, runs.first_seed);
   std::vector<std::vector<std::string>> commands;
   for (const CompareRun& run : queue) commands.push_back(run.command);
   std::vector<std::string> failures;
   std::size_t done = 0;
   const bool tty = isatty(STDERR_FILENO);
   const bool finished = viewplan::cli::RunAtMost(
-      jobs, commands, g_interrupted, [&](std::size_t index, int exit_code) {
+      runs.jobs, commands, g_interrupted, [&](std::size_t index, int exit_code) {
         ++done;
         if (exit_code != 0) {
           failures.push_back(queue[index].name + (exit_code < 0
@@ -429,10 +430,7 @@ CLI::App* AddRunCommand(CLI::App& app, RunCommand& run) {
 
 struct CompareCommand {
   CommonOptions common;
-  int seeds = 20;
-  std::uint64_t first_seed = 1;
-  int jobs = 2;
-  std::vector<std::string> strategies = {"S1", "S2", "S3"};
+  viewplan::cli::CompareRuns runs;
 };
 
 CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
@@ -441,19 +439,7 @@ CLI::App* AddCompareCommand(CLI::App& app, CompareCommand& compare) {
   // Many runs, read for their means: no recording unless asked for.
   compare.common.settings.record = services::Record::kNone;
   AddCommon(*command, compare.common, services::CompareCommandSettings());
-  command->add_option("--seeds", compare.seeds, "seeds per strategy")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  command->add_option("--first-seed", compare.first_seed, "first seed")
-      ->check(services::NotNegative())
-      ->capture_default_str();
-  command->add_option("--jobs", compare.jobs, "runs at a time")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  command->add_option("--strategies", compare.strategies, "strategies to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
-      ->capture_default_str();
+  viewplan::cli::AddCompareRunOptions(*command, compare.runs, "strategy");
   command->add_option("--out", compare.common.out_dir,
                       "results folder (default results/<scenario>-compare)");
   return command;
@@ -490,8 +476,7 @@ int main(int argc, char** argv) {
   if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
   if (*services_command) return viewplan::cli::ListServices(services_options);
   if (*compare_command) {
-    return Compare(compare.common, compare.strategies, compare.seeds, compare.first_seed,
-                   compare.jobs);
+    return Compare(compare.common, compare.runs);
   }
   if (*sweep) return viewplan::cli::Sweep(sweep_options, g_interrupted);
   return Run(run.common, run.domain, run.bin_dir_for, run.no_report, run.quiet);

@@ -80,13 +80,17 @@ SweepPlan MakePlan(const SweepOptions& options, const std::string& base, const f
 
 /// Runs one job's `viewplan compare`; its exit code.
 int RunCompare(const SweepOptions& options, const SweepJob& job) {
-  const int pid =
-      Spawn({(fs::path(SelfDirectory()) / "viewplan").string(), "compare", "--scenario",
-             job.scenario_file, "--seeds", std::to_string(options.seeds), "--first-seed",
-             std::to_string(options.first_seed), "--jobs", std::to_string(options.jobs),
-             "--strategies", services::Joined(options.strategies, ","), "--transport",
-             options.transport, "--out", job.dir.string(), "--no-figures"},
-            /*quiet=*/true);  // its table goes to its report.md; progress to stderr
+  std::vector<std::string> command = {(fs::path(SelfDirectory()) / "viewplan").string(), "compare",
+                                      "--scenario", job.scenario_file};
+  for (std::string& argument : CompareRunArguments(options.runs)) {
+    command.push_back(std::move(argument));
+  }
+  for (const std::string& argument :
+       {std::string("--transport"), options.transport, std::string("--out"), job.dir.string(),
+        std::string("--no-figures")}) {
+    command.push_back(argument);
+  }
+  const int pid = Spawn(command, /*quiet=*/true);  // its table to its report.md, progress to stderr
   return pid < 0 ? 127 : WaitFor(pid);
 }
 
@@ -154,10 +158,14 @@ std::string SweepCsv(const json& summary) {
 }
 
 json Summary(const SweepOptions& options, const SweepPlan& plan) {
-  json summary = {{"scenario_file", options.scenario}, {"seeds", options.seeds},
-                  {"first_seed", options.first_seed},  {"transport", options.transport},
-                  {"strategies", options.strategies},  {"axes", json::array()},
-                  {"points", json::array()},           {"references", json::array()}};
+  json summary = {{"scenario_file", options.scenario},
+                  {"seeds", options.runs.seeds},
+                  {"first_seed", options.runs.first_seed},
+                  {"transport", options.transport},
+                  {"strategies", options.runs.strategies},
+                  {"axes", json::array()},
+                  {"points", json::array()},
+                  {"references", json::array()}};
   for (const SweepAxis& axis : plan.axes) {
     summary["axes"].push_back({{"key", axis.key}, {"values", axis.values}});
   }
@@ -184,7 +192,7 @@ json Summary(const SweepOptions& options, const SweepPlan& plan) {
 }  // namespace
 
 CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
-  options.scenario = VIEWPLAN_SOURCE_DIR "/scenarios/paper_dynamic.yaml";
+  options.scenario = services::kDefaultScenarioPath;
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "S1, S2 and S3 over the cross product of scenario values, each point a compare over DDS; "
@@ -200,19 +208,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
   sweep->add_option("--also", options.references,
                     "LABEL=FILE: another scenario run beside the sweep and drawn as a reference "
                     "line (e.g. constant=scenarios/dynamic_constant_velocity.yaml)");
-  sweep->add_option("--seeds", options.seeds, "seeds per strategy and point")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  sweep->add_option("--first-seed", options.first_seed, "first seed")
-      ->check(viewplan::services::NotNegative())
-      ->capture_default_str();
-  sweep->add_option("--jobs", options.jobs, "runs at a time")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  sweep->add_option("--strategies", options.strategies, "strategies to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
-      ->capture_default_str();
+  AddCompareRunOptions(*sweep, options.runs, "strategy and point");
   sweep
       ->add_option("--transport", options.transport,
                    "dds: every service its own process; inproc: threads in one process")

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "compare_runs.hpp"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -29,10 +31,7 @@ struct SweepOptions {
   std::vector<std::string> sets;
   /// LABEL=FILE: another scenario run beside the sweep and drawn as a reference line.
   std::vector<std::string> references;
-  std::vector<std::string> strategies = {"S1", "S2", "S3"};
-  int seeds = 20;
-  std::uint64_t first_seed = 1;
-  int jobs = 2;
+  CompareRuns runs;  ///< each point's compare's
   std::string transport = "dds";
   std::string out_dir;  ///< default results/<scenario name>-sweep
   bool no_figures = false;
