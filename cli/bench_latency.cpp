@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -283,8 +284,8 @@ CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options) {
       ->add_option("--scenario", options.scenario,
                    "scenario YAML file (its walk is lengthened to fill --duration)")
       ->capture_default_str();
-  latency->add_option("--strategy", options.strategy, "S1, S2 or S3")
-      ->check(CLI::IsMember({"S1", "S2", "S3"}))
+  latency->add_option("--strategy", options.strategy, "S1, S2, S3 or S4")
+      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
       ->capture_default_str();
   latency->add_option("--rate", options.rate_hz, "instants per second")
       ->check(CLI::Range(1.0, 10000.0))
@@ -356,7 +357,8 @@ struct Measured {
   // One estimate hop per receiver: S3's two filters' estimates differ in size by orders
   // of magnitude on a large map (4.8 MB against 3 kB at 256 landmarks).
   std::map<std::string, Hop> estimator_planner;
-  Hop planner_camera{"planner → camera (command)", {}, {}};
+  Hop planner_assigner{"planner → assigner (bid)", {}, {}};  // S4's
+  Hop planner_camera{"planner → camera (command)", {}, {}};  // S4: the assigner's
   std::vector<double> end_to_end_us;
   std::map<std::uint32_t, double> compute_s;  // estimator + planners, per instant
   std::size_t misses = 0, warmup_misses = 0;
@@ -364,6 +366,7 @@ struct Measured {
   std::vector<Hop*> Hops() {
     std::vector<Hop*> hops = {&world_camera, &camera_estimator};
     for (auto& [receiver, hop] : estimator_planner) hops.push_back(&hop);
+    if (!planner_assigner.latency_us.empty()) hops.push_back(&planner_assigner);
     hops.push_back(&planner_camera);
     return hops;
   }
@@ -373,8 +376,10 @@ Measured ReadTimingDir(const std::string& timing_dir, std::uint32_t first_counte
   Measured m;
   std::map<std::uint32_t, std::int64_t> truth_sent;
   std::map<std::uint32_t, std::vector<std::int64_t>> command_received;
+  std::size_t cameras = 0;
   for (const auto& entry : fs::directory_iterator(timing_dir)) {
     const std::string name = entry.path().stem().string();
+    cameras += name.rfind("camera", 0) == 0 ? 1 : 0;
     for (const TimingRow& row : ReadTiming(entry.path())) {
       if (row.instant < first_counted) {
         if (row.event == "deadline_miss") ++m.warmup_misses;
@@ -388,6 +393,8 @@ Measured ReadTimingDir(const std::string& timing_dir, std::uint32_t first_counte
         command_received[row.instant].push_back(row.receive_ns);
       } else if (row.event == "measurement") {
         m.camera_estimator.Add(row);
+      } else if (row.event == "bid") {
+        m.planner_assigner.Add(row);
       } else if (row.event == "estimate") {
         Hop& hop = m.estimator_planner[name];
         hop.name = "estimator → " + name + " (estimate)";
@@ -399,22 +406,39 @@ Measured ReadTimingDir(const std::string& timing_dir, std::uint32_t first_counte
       }
     }
   }
-  // End to end: the world sends instant k; both cameras hold their commands for k + 1.
+  if (!m.planner_assigner.latency_us.empty()) m.planner_camera.name = "assigner → camera (command)";
+  // End to end: the world sends instant k; every camera holds its command for k + 1.
   for (const auto& [instant, sent] : truth_sent) {
     const auto commands = command_received.find(instant + 1);
-    if (commands == command_received.end() || commands->second.size() != 2) continue;
-    const std::int64_t last = std::max(commands->second[0], commands->second[1]);
+    if (commands == command_received.end() || commands->second.size() != cameras) continue;
+    const std::int64_t last = *std::max_element(commands->second.begin(), commands->second.end());
     m.end_to_end_us.push_back(static_cast<double>(last - sent) / 1e3);
   }
   return m;
+}
+
+// S4: the late bids per task the run's .json counts ("sl 3, object_100 0"); empty otherwise.
+std::string LateBidsOf(const std::string& out_dir) {
+  std::string text;
+  for (const auto& entry : fs::directory_iterator(fs::path(out_dir) / "runs")) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream file(entry.path());
+    const nlohmann::json run = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
+    if (!run.is_object() || !run.contains("late_bids")) continue;
+    for (const auto& [task, count] : run.at("late_bids").items()) {
+      text += (text.empty() ? "" : ", ") + task + " " + std::to_string(count.get<std::uint64_t>());
+    }
+  }
+  return text;
 }
 
 // How the host ran the benchmark, for the report.
 struct Conditions {
   std::string vendor, cpus, scheduling;
   std::optional<int> load_cpu;
-  int instants = 0, counted = 0;
+  int instants = 0, counted = 0, cameras = 0;
   std::uint32_t first_counted = 0;
+  std::string late_bids;  ///< S4: the run's late bids per task, as its .json counts them
   double wall_s = 0.0;
 };
 
@@ -441,9 +465,10 @@ void HopTable(Measured& m, const std::vector<std::uint32_t>& sizes,
         << stats.jitter() << ',' << base.p50 << ',' << base.p99 << "\n";
   }
   const Stats e2e = Describe(m.end_to_end_us);
-  report << "| **end to end** (truth k sent → both commands for k+1 received) | " << e2e.count
-         << " | | " << Us(e2e.p50) << " | " << Us(e2e.p90) << " | " << Us(e2e.p99) << " | "
-         << Us(e2e.p999) << " | " << Us(e2e.max) << " | " << Us(e2e.jitter()) << " | | | | |\n\n";
+  report << "| **end to end** (truth k sent → every camera's command for k+1 received) | "
+         << e2e.count << " | | " << Us(e2e.p50) << " | " << Us(e2e.p90) << " | " << Us(e2e.p99)
+         << " | " << Us(e2e.p999) << " | " << Us(e2e.max) << " | " << Us(e2e.jitter())
+         << " | | | | |\n\n";
   csv << "\"end to end\"," << e2e.count << ",," << e2e.p50 << ',' << e2e.p90 << ',' << e2e.p99
       << ',' << e2e.p999 << ',' << e2e.max << ',' << e2e.jitter() << ",,\n";
 }
@@ -475,9 +500,15 @@ std::string Report(const LatencyBenchOptions& options, const Conditions& c, Meas
                 "instants, not counted.\n\n"
                 "Compute per instant (estimator update + planners), ms: p50 %.3f, p99 %.3f, "
                 "max %.3f.\n\n",
-                m.misses, 2 * c.counted, 100.0 * static_cast<double>(m.misses) / (2.0 * c.counted),
+                m.misses, c.cameras * c.counted,
+                100.0 * static_cast<double>(m.misses) / (c.cameras * c.counted),
                 1e3 / options.rate_hz, m.warmup_misses, c.first_counted, compute.p50, compute.p99,
                 compute.max);
+  if (!c.late_bids.empty()) {
+    report << "Late bids (a task's bid not in at the assigner's deadline: assigned from its last "
+              "bid), over the whole run: "
+           << c.late_bids << ".\n\n";
+  }
   report << line << "| process | CPU time [s] | CPU use (% of one core, over " << Us(c.wall_s)
          << " s) |\n|---|---|---|\n";
   for (const auto& [name, seconds] : cpu_seconds) {
@@ -496,6 +527,7 @@ int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>&
   c.vendor = transport::DdsVendorName();
   c.cpus = options.cpus;
   c.instants = static_cast<int>(core::Schedule(run.settings.scenario.walk).size());
+  c.cameras = static_cast<int>(run.settings.scenario.cameras.size());
   PinTo(cpus);
   std::optional<BusyLoop> load;
   if (options.load) {
@@ -521,6 +553,7 @@ int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>&
       std::min<long>(c.instants - 1, std::lround(options.rate_hz * options.warmup_s)));
   c.counted = c.instants - static_cast<int>(c.first_counted);
   Measured m = ReadTimingDir(run.settings.timing_dir, c.first_counted);
+  c.late_bids = LateBidsOf(run.out_dir);
   // The baseline, with each hop's median payload.
   std::vector<std::uint32_t> sizes;
   for (const Hop* hop : m.Hops()) sizes.push_back(static_cast<std::uint32_t>(Median(hop->bytes)));

@@ -266,6 +266,13 @@ add_test(NAME run_S4_three_cameras_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" S4 2 ${domain})
 set_tests_properties(run_S4_three_cameras_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+# S4 in real time at 100 Hz on the three-camera plaza (all four people move), then with its
+# bids held up past the assigner's deadline: late bids counted per task (issue 40).
+viewplan_test_domain(domain)
+add_test(NAME run_S4_realtime_late_bids
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/s4_realtime.sh"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" ${domain})
+set_tests_properties(run_S4_realtime_late_bids PROPERTIES LABELS dds TIMEOUT 120)
 foreach(strategy S1 S2 S3)
   viewplan_test_domain(domain)
   add_test(NAME run_${strategy}_dds_matches_inproc

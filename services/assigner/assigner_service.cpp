@@ -1,6 +1,8 @@
 #include "assigner_service.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +45,48 @@ AssignerService::AssignerService(transport::Participant& participant, const RunS
     throw std::invalid_argument(std::string("the assigner is S4's; this run is ") +
                                 core::StrategyName(settings.strategy));
   }
+  last_bids_.resize(tasks_.size());
+  if (settings.mode == Mode::kRealtime) {
+    tick_reader_.emplace(participant.CreateReader<msg::Tick>(
+        topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); }));
+  }
+}
+
+void AssignerService::OnTick(const msg::Tick& tick) {
+  if (!Accept(topics::kTick, checks_.Tick(tick))) return;
+  ticks_.try_emplace(tick.instant, std::chrono::steady_clock::now());
+  // Only the tick before the next instant to assign is of use, and those after it.
+  ticks_.erase(ticks_.begin(),
+               ticks_.lower_bound(static_cast<std::uint32_t>(std::max(0, next_instant_ - 1))));
+}
+
+std::optional<std::chrono::steady_clock::time_point> AssignerService::NextDue() const {
+  if (settings_.mode != Mode::kRealtime || Finished()) return std::nullopt;
+  for (const auto& last : last_bids_) {
+    if (!last) return std::nullopt;  // a task that never bid has nothing to be assigned from
+  }
+  if (next_instant_ == 0) {  // no tick before it: due when its own comes
+    const auto first = ticks_.lower_bound(0);
+    if (first == ticks_.end()) return std::nullopt;
+    return first->second;
+  }
+  const auto before = static_cast<std::uint32_t>(next_instant_ - 1);
+  const auto tick = ticks_.find(before);
+  if (tick != ticks_.end()) {
+    const std::chrono::duration<double> period(0.6 / settings_.rate_hz);
+    return tick->second + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+  }
+  // Lost from the history: due since a later one came; not yet come: not due.
+  const auto later = ticks_.upper_bound(before);
+  if (later != ticks_.end()) return later->second;
+  return std::nullopt;
+}
+
+void AssignerService::Poll(std::chrono::steady_clock::time_point now) {
+  for (auto due = NextDue(); due && now >= *due; due = NextDue()) {
+    AssignDue();
+    AssignPending();  // the instants after it whose bids are all in
+  }
 }
 
 std::optional<std::size_t> AssignerService::TaskOf(const msg::TaskBid& bid) const {
@@ -54,6 +98,7 @@ std::optional<std::size_t> AssignerService::TaskOf(const msg::TaskBid& bid) cons
 }
 
 void AssignerService::OnBid(const msg::TaskBid& bid) {
+  RecordReceived(TimingEvent::kBid, bid);
   if (!Accept(topics::kTaskBids, checks_.Bid(bid))) return;
   const std::optional<std::size_t> task = TaskOf(bid);
   if (!task) {
@@ -61,9 +106,13 @@ void AssignerService::OnBid(const msg::TaskBid& bid) {
                                   ", not a moving object of the scenario");
     return;
   }
+  // The task's newest word, what a late bid of it is assigned from (real time).
+  std::optional<msg::TaskBid>& last = last_bids_[*task];
+  if (!last || last->instant < bid.instant) last = bid;
   const auto pending = bids_.find(bid.instant);
-  if (static_cast<int>(bid.instant) < next_instant_ ||
-      (pending != bids_.end() && pending->second[*task])) {
+  const bool late = static_cast<int>(bid.instant) < next_instant_;
+  if (late || (pending != bids_.end() && pending->second[*task])) {
+    if (settings_.mode == Mode::kRealtime) return;  // its instant was assigned without it
     Accept(topics::kTaskBids, "a second bid of " + TaskName(tasks_[*task]) + " for instant " +
                                   std::to_string(bid.instant) + " (the first is kept)");
     return;
@@ -87,7 +136,30 @@ void AssignerService::AssignPending() {
   }
 }
 
-void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wire) {
+void AssignerService::AssignDue() {
+  std::vector<std::optional<msg::TaskBid>> bids(tasks_.size());
+  const auto found = bids_.find(static_cast<std::uint32_t>(next_instant_));
+  std::uint32_t late_tasks = 0;
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    if (found != bids_.end() && found->second[t]) {
+      bids[t] = found->second[t];
+      continue;
+    }
+    bids[t] = last_bids_[t];  // there is one: NextDue waits for every task's first bid
+    if (t < 32) late_tasks |= 1U << t;
+    if (late_bids_++ == 0) {
+      std::cerr << "assigner: planner/" << TaskName(tasks_[t]) << "'s bid for instant "
+                << next_instant_ << " was late at its deadline: assigned from its bid of instant "
+                << bids[t]->instant << ", as is every late bid (the run's .json counts them)\n";
+    }
+  }
+  Assign(bids, late_tasks);
+  if (found != bids_.end()) bids_.erase(found);
+  ++next_instant_;
+}
+
+void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wire,
+                             std::uint32_t late_tasks) {
   const auto started = std::chrono::steady_clock::now();
   std::vector<core::TaskBid> bids;
   int filter_updates = 0;
@@ -110,6 +182,7 @@ void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wir
         ToCommand(settings_.scenario, camera, next_instant_, assigned.directions[camera],
                   bid.duty.task, bid.duty.object, bid.information_before, assigned.gain,
                   filter_updates, planning_time + elapsed);
+    command.late_tasks = late_tasks;
     command.header.stamp = stamp;
     command_writers_[camera].Write(command);
   }
@@ -126,6 +199,11 @@ std::optional<std::string> AssignerService::WaitingFor() const {
     if (found != bids_.end() && found->second[t]) continue;
     if (!missing.empty()) missing += ", ";
     missing += "planner/" + TaskName(tasks_[t]);
+    if (settings_.mode == Mode::kRealtime) {  // what a deadline would assign it from
+      missing += last_bids_[t]
+                     ? " [newest bid: instant " + std::to_string(last_bids_[t]->instant) + "]"
+                     : " [no bid yet]";
+    }
   }
   return std::string(topics::kTaskBids) + " of instant " + std::to_string(next_instant_) +
          " (from " + missing + ")";

@@ -18,6 +18,16 @@ namespace {
 // Whether the run's estimator publishes a localization filter and a tracker (S3, S4).
 bool Decoupled(core::Strategy strategy) { return core::TraitsOf(strategy).decoupled(); }
 
+// S4's tasks in the order of ViewCommand.late_tasks' bits, each counting from 0; none else.
+std::vector<std::pair<std::string, std::uint64_t>> LateBidCounters(const RunSettings& settings) {
+  if (core::TraitsOf(settings.strategy).planning != core::Planning::kAssigned) return {};
+  std::vector<std::pair<std::string, std::uint64_t>> counters{{"sl", 0}};
+  for (const std::uint32_t object : core::MovingObjects(settings.scenario)) {
+    counters.emplace_back(ObjectPlannerName(object), 0);
+  }
+  return counters;
+}
+
 }  // namespace
 
 RecorderService::RecorderService(transport::Participant& participant, const RunSettings& settings,
@@ -30,6 +40,7 @@ RecorderService::RecorderService(transport::Participant& participant, const RunS
       gaps_{core::PerCamera<std::uint64_t>(settings.scenario.cameras.size()),
             core::PerCamera<std::uint64_t>(settings.scenario.cameras.size())},
       unmeasured_(settings.scenario.cameras.size()),
+      late_bids_(LateBidCounters(settings)),
       last_applied_(settings.scenario.cameras.size()),
       truth_reader_(participant.CreateReader<msg::GroundTruth>(
           topics::kTruth, topics::LockstepQos(),
@@ -345,6 +356,13 @@ void RecorderService::Record(const core::Instant& instant, const InstantInputs& 
   const bool decoupled = core::TraitsOf(settings_.strategy).planning == core::Planning::kPerCamera;
   times_.planning.Add(decoupled ? wide.planning_time + tele.planning_time : wide.planning_time);
   times_.estimation.Add(in.localization->compute_time);
+  for (const auto& command : in.command) {  // every command of an instant says the same
+    if (!command) continue;
+    for (std::size_t t = 0; t < late_bids_.size() && t < 32; ++t) {
+      late_bids_[t].second += command->late_tasks >> t & 1U;
+    }
+    break;
+  }
   for (const core::CameraIndex c : unmeasured_.estimated_without.cameras()) {
     if (c >= 32 || (in.localization->cameras_measured >> c & 1U) == 0) {
       unmeasured_.estimated_without[c].Add(static_cast<std::uint32_t>(instant.index));
@@ -363,6 +381,7 @@ void RecorderService::WriteFiles() {
   statistics.gaps = gaps_;
   statistics.skipped = skipped_;
   statistics.unmeasured = unmeasured_;
+  statistics.late_bids = late_bids_;
   statistics.planning = times_.planning.Describe();
   statistics.estimation = times_.estimation.Describe();
   statistics.measurement = times_.measurement.Describe();

@@ -108,6 +108,7 @@ class RecorderService final : public Service {
   bool written_ = false;
   GapCounts gaps_;
   UnmeasuredInstants unmeasured_;
+  std::vector<std::pair<std::string, std::uint64_t>> late_bids_;  // S4's tasks', in bid order
   InstantRanges predicted_;  // what the estimates said the estimator predicted through
   core::PerCamera<core::ViewDirection> last_applied_;
   transport::Reader<msg::GroundTruth> truth_reader_;

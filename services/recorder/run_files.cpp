@@ -174,6 +174,12 @@ json UnmeasuredJson(const core::Scenario& scenario, const UnmeasuredInstants& un
           {"estimated_without", without}};
 }
 
+json LateBidsJson(const std::vector<std::pair<std::string, std::uint64_t>>& late_bids) {
+  json object = json::object();
+  for (const auto& [task, count] : late_bids) object[task] = count;
+  return object;
+}
+
 /// Each object's means over the run (core::ObjectMeans), in the order they first came.
 json ObjectsJson(const core::RunMeans& means) {
   json objects = json::array();
@@ -278,6 +284,7 @@ void RunFiles::Finish(const RunStatistics& statistics) {
         {"recorder_behind", statistics.skipped.recorder_behind}}},
       // by cause, as [first, last] ranges of instants (UnmeasuredInstants)
       {"instants_not_fully_measured", UnmeasuredJson(settings_.scenario, statistics.unmeasured)},
+      {"late_bids", LateBidsJson(statistics.late_bids)},
       {"compute",
        {{"planning", StageJson(statistics.planning)},
         {"estimation", StageJson(statistics.estimation)},

@@ -58,6 +58,9 @@ struct RunStatistics {
   GapCounts gaps;
   SkipCounts skipped;
   UnmeasuredInstants unmeasured;
+  /// S4 in real time: per task (planner/sl, planner/object_<id>), the instants assigned
+  /// from its last bid, its bid of the instant being late (ViewCommand.late_tasks).
+  std::vector<std::pair<std::string, std::uint64_t>> late_bids;
   StageTime planning, estimation, measurement;
 };
 

@@ -33,7 +33,6 @@ TEST(Strategy, ThePapersThreeAndS4AreWhatTheirDescriptionsSay) {
   // Only S4 takes other than the paper's two cameras, and only it is lockstep-only.
   for (const StrategyTraits& row : kStrategies) {
     EXPECT_EQ(row.any_camera_count, row.strategy == Strategy::kS4) << row.name;
-    EXPECT_EQ(row.real_time, row.strategy != Strategy::kS4) << row.name;
   }
 }
 

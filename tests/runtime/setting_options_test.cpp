@@ -122,13 +122,14 @@ TEST(SettingOptions, ValuesNoOptionTypeCanCheckAreCheckedWithTheScenario) {
   EXPECT_THAT(refusal([](RunSettings& s) { s.ros_namespace = "no slash"; }), HasSubstr("no slash"));
   EXPECT_THAT(refusal([](RunSettings& s) { s.scenario_path = "/nonexistent.yaml"; }),
               HasSubstr("/nonexistent.yaml"));
-  // S4 (issue 20): lockstep only, and no slew limit (each task plans from its own bids).
+  // S4 (issues 20, 40): lockstep and real time, and no slew limit (each task plans from its
+  // own bids).
   EXPECT_EQ(refusal([](RunSettings& s) { s.strategy = core::Strategy::kS4; }), "accepted");
-  EXPECT_THAT(refusal([](RunSettings& s) {
-                s.strategy = core::Strategy::kS4;
-                s.mode = Mode::kRealtime;
-              }),
-              HasSubstr("S4 runs in lockstep only"));
+  EXPECT_EQ(refusal([](RunSettings& s) {
+              s.strategy = core::Strategy::kS4;
+              s.mode = Mode::kRealtime;
+            }),
+            "accepted");
   static const std::string slewed = ::testing::TempDir() + "/slewed.yaml";  // for a plain lambda
   std::ofstream(slewed) << "name: slewed\nplanner: {max_slew_deg: 30}\n";
   EXPECT_THAT(refusal([](RunSettings& s) {

@@ -17,3 +17,4 @@ uint32 filter_updates
 float64 information_before
 float64 predicted_gain
 float64 planning_time
+uint32 late_tasks

@@ -169,6 +169,20 @@ json UnmeasuredCounts(const std::vector<json>& list) {
   return counts;
 }
 
+// S4's late bids (a run's late_bids), summed per task over the runs.
+json LateBidCounts(const std::vector<json>& list) {
+  json counts = json::object();
+  for (const json& run : list) {
+    const auto late = run.find("late_bids");
+    if (late == run.end()) continue;
+    for (const auto& [task, count] : late->items()) {
+      json& sum = counts[task];
+      sum = (sum.is_null() ? 0 : sum.get<std::uint64_t>()) + count.get<std::uint64_t>();
+    }
+  }
+  return counts;
+}
+
 // One strategy's entry of summary.json, from its runs.
 json StrategySummary(std::vector<json> list) {
   std::sort(list.begin(), list.end(),
@@ -203,6 +217,7 @@ json StrategySummary(std::vector<json> list) {
       {"deadline_misses", misses},
       {"instants_not_recorded", not_recorded},
       {"instants_not_fully_measured", UnmeasuredCounts(list)},
+      {"late_bids", LateBidCounts(list)},
       {"compute_median_s",
        {{"planning", Describe(planning).median}, {"estimation", Describe(estimation).median}}},
       {"objects", ObjectSummaries(list)},

@@ -250,12 +250,6 @@ void LoadAndCheckSettings(RunSettings& settings) {
   if (const auto refusal = core::StrategyRefusal(settings.scenario, settings.strategy)) {
     refuse("strategy", *refusal);
   }
-  // S4's assignment waits for every task's bid of an instant; real time would need it to
-  // decide without a late one (issue 20).
-  if (!core::TraitsOf(settings.strategy).real_time && settings.mode == Mode::kRealtime) {
-    refuse("mode",
-           std::string(core::StrategyName(settings.strategy)) + " runs in lockstep only so far");
-  }
   if (settings.calibration_dir.empty()) return;
   for (const core::StereoCameraConfig& camera : settings.scenario.cameras) {
     if (camera.model != core::CameraModel::kImage) continue;

@@ -19,6 +19,8 @@ const char* TimingEventName(TimingEvent event) {
       return "measurement";
     case TimingEvent::kEstimate:
       return "estimate";
+    case TimingEvent::kBid:
+      return "bid";
     case TimingEvent::kCompute:
       return "compute";
     case TimingEvent::kDeadlineMiss:

@@ -59,8 +59,6 @@ struct StrategyTraits {
   bool rigid_cameras;
   /// Takes any number of cameras; the others take the paper's two (wide and tele).
   bool any_camera_count;
-  /// Runs in real time (`--mode realtime`); S4 does not yet (issue 40).
-  bool real_time;
 
   /// A localization filter with the tracker(s) beside it, not one joint state.
   bool decoupled() const { return object_filters != ObjectFilters::kJointState; }
@@ -68,13 +66,13 @@ struct StrategyTraits {
 
 inline constexpr std::array<StrategyTraits, 4> kStrategies{{
     {Strategy::kS1, "S1", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
-     ObjectCameras::kEvery, true, false, true},
+     ObjectCameras::kEvery, true, false},
     {Strategy::kS2, "S2", ObjectFilters::kJointState, Planning::kCoupled, LandmarkCameras::kEvery,
-     ObjectCameras::kEvery, false, false, true},
+     ObjectCameras::kEvery, false, false},
     {Strategy::kS3, "S3", ObjectFilters::kOneTracker, Planning::kPerCamera,
-     LandmarkCameras::kWideOnly, ObjectCameras::kTeleOnly, false, false, true},
+     LandmarkCameras::kWideOnly, ObjectCameras::kTeleOnly, false, false},
     {Strategy::kS4, "S4", ObjectFilters::kOnePerObject, Planning::kAssigned,
-     LandmarkCameras::kEvery, ObjectCameras::kEvery, false, true, false},
+     LandmarkCameras::kEvery, ObjectCameras::kEvery, false, true},
 }};
 
 /// Whether the localization (or coupled) filter takes `camera`'s landmark measurements.

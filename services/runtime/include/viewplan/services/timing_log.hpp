@@ -19,6 +19,7 @@ enum class TimingEvent : std::uint8_t {
   kCommand,      ///< a camera received its planner's command for an instant
   kMeasurement,  ///< the estimator received a camera's measurement
   kEstimate,     ///< a planner received the estimator's estimate
+  kBid,          ///< S4's assigner received a task planner's bid
   kCompute,      ///< the service's own work for an instant (value: seconds)
   kDeadlineMiss  ///< a camera measured an instant without that instant's command
 };
