@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -91,9 +92,12 @@ class ProcessLauncher final : public Launcher {
                  RunName(options.settings.strategy, options.settings.seed)) {
     fs::create_directories(log_dir_);
     if (options.restarts > 0 && options.settings.mode == Mode::kRealtime) {
-      // A restarted estimator resumes from its checkpoint; a new run starts without one.
-      checkpoint_ = (log_dir_ / "estimator.checkpoint").string();
-      fs::remove(checkpoint_);
+      // A restarted estimator or assigner resumes from its checkpoint; a new run starts
+      // without one.
+      for (const std::string service : {"estimator", "assigner"}) {
+        checkpoints_[service] = (log_dir_ / (service + ".checkpoint")).string();
+        fs::remove(checkpoints_[service]);
+      }
     }
   }
 
@@ -114,9 +118,9 @@ class ProcessLauncher final : public Launcher {
       arguments.push_back("--out");
       arguments.push_back(options_.out_dir);
     }
-    if (spec.name == "estimator" && !checkpoint_.empty()) {
+    if (const auto checkpoint = checkpoints_.find(spec.name); checkpoint != checkpoints_.end()) {
       arguments.push_back("--checkpoint");
-      arguments.push_back(checkpoint_);
+      arguments.push_back(checkpoint->second);
     }
     const std::string log = (log_dir_ / LogName(spec.name)).string();
     // A restarted service goes on with the log of its first life.
@@ -214,7 +218,7 @@ class ProcessLauncher final : public Launcher {
   ~ProcessLauncher() override { KillAll(); }
 
  private:
-  std::string checkpoint_;  // the estimator's, when it may be restarted
+  std::map<std::string, std::string> checkpoints_;  // by service, when they may be restarted
   struct Child {
     std::string name, executable, log;
     pid_t pid;

@@ -404,6 +404,15 @@ add_test(NAME robustness_restart_predicted_through
 set_tests_properties(robustness_restart_predicted_through PROPERTIES LABELS "dds;robustness"
   TIMEOUT 120)
 
+# S4 in real time with --restarts: an object's planner and the assigner killed and started
+# again; the run completes, the planner's task assigned from its last bid meanwhile, the
+# assigner resumed from its checkpoint (issue 40, item 2).
+viewplan_test_domain(domain)
+add_test(NAME robustness_s4_restarts
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/s4_restarts.sh"
+          "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_4_people.yaml" ${domain})
+set_tests_properties(robustness_s4_restarts PROPERTIES LABELS "dds;robustness" TIMEOUT 120)
+
 # Hostile MCAP files given to `viewplan replay`: exit 1 or 2 within a second, naming the
 # file and the byte.
 viewplan_test_domain(domain)

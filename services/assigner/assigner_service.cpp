@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "assigner_checkpoint.hpp"
 #include "viewplan/core/task_bids.hpp"
 #include "viewplan/services/service_registry.hpp"
 #include "viewplan/services/topics.hpp"
@@ -46,6 +47,15 @@ AssignerService::AssignerService(transport::Participant& participant, const RunS
                                 core::StrategyName(settings.strategy));
   }
   last_bids_.resize(tasks_.size());
+  if (!settings.checkpoint_path.empty()) {
+    if (const auto checkpoint = ReadAssignerCheckpoint(settings.checkpoint_path, settings)) {
+      // Started again: on from the last assignment its last life sent.
+      next_instant_ = checkpoint->instant + 1;
+      previous_ = checkpoint->task_of_camera;
+      std::cerr << "assigner: resumed from " << settings.checkpoint_path << " after instant "
+                << checkpoint->instant << "\n";
+    }
+  }
   if (settings.mode == Mode::kRealtime) {
     tick_reader_.emplace(participant.CreateReader<msg::Tick>(
         topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); }));
@@ -187,6 +197,9 @@ void AssignerService::Assign(const std::vector<std::optional<msg::TaskBid>>& wir
     command_writers_[camera].Write(command);
   }
   timing_.Computed(static_cast<std::uint32_t>(next_instant_), elapsed);
+  if (!settings_.checkpoint_path.empty()) {
+    WriteAssignerCheckpoint(settings_.checkpoint_path, settings_, {next_instant_, previous_});
+  }
 }
 
 bool AssignerService::Finished() const { return next_instant_ == instants_; }

@@ -6,16 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "viewplan/services/results.hpp"
+
 namespace viewplan::services {
 
 namespace {
 
 constexpr const char* kMagic = "viewplan-estimator-checkpoint-1";
-
-std::string RunLine(const RunSettings& settings) {
-  return std::string(core::StrategyName(settings.strategy)) + " " + std::to_string(settings.seed) +
-         " " + settings.scenario.name;
-}
 
 void WriteState(std::ostream& out, const core::FilterState& state) {
   out << state.has_robot << ' ' << static_cast<int>(state.support) << ' ' << state.dimension()
@@ -75,19 +72,11 @@ core::FilterState ReadState(std::istream& in) {
 void WriteCheckpoint(const std::string& path, const RunSettings& settings,
                      const EstimatorCheckpoint& checkpoint) {
   std::ostringstream out;
-  out << kMagic << '\n' << RunLine(settings) << '\n' << checkpoint.instant << '\n';
+  out << kMagic << '\n' << RunIdentity(settings) << '\n' << checkpoint.instant << '\n';
   WriteState(out, checkpoint.localization);
   out << (checkpoint.tracker ? 1 : 0) << '\n';
   if (checkpoint.tracker) WriteState(out, *checkpoint.tracker);
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::trunc);
-    file << out.str();
-    if (!file) throw std::runtime_error("cannot write the checkpoint " + temporary);
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot rename " + temporary + ": " + error.message());
+  WriteFileAtomically(path, out.str());
 }
 
 std::optional<EstimatorCheckpoint> ReadCheckpoint(const std::string& path,
@@ -99,8 +88,8 @@ std::optional<EstimatorCheckpoint> ReadCheckpoint(const std::string& path,
     std::getline(file, magic);
     std::getline(file, run);
     if (magic != kMagic) throw std::runtime_error("not a checkpoint");
-    if (run != RunLine(settings)) {
-      throw std::runtime_error("of the run '" + run + "', not '" + RunLine(settings) + "'");
+    if (run != RunIdentity(settings)) {
+      throw std::runtime_error("of the run '" + run + "', not '" + RunIdentity(settings) + "'");
     }
     EstimatorCheckpoint checkpoint;
     int has_tracker = 0;

@@ -46,6 +46,11 @@ std::chrono::nanoseconds StaleAfter(const RunSettings& settings) {
          std::chrono::milliseconds(20);
 }
 
+std::string RunIdentity(const RunSettings& settings) {
+  return std::string(core::StrategyName(settings.strategy)) + " " + std::to_string(settings.seed) +
+         " " + settings.scenario.name;
+}
+
 std::string ServiceFileStem(const std::string& service) {
   std::string stem = service;
   for (char& c : stem) {

@@ -81,8 +81,9 @@ struct RunSettings {
   /// Every service records its receive and compute times and writes them to
   /// <timing_dir>/<service>.csv when the run stops (`viewplan bench latency`); empty: off.
   std::string timing_dir;
-  /// The estimator's checkpoint file (real time with restarts,
-  /// services/estimator/estimator_checkpoint.hpp); empty: none.
+  /// The service's checkpoint file (real time with restarts: the estimator's,
+  /// services/estimator/estimator_checkpoint.hpp, and S4's assigner's,
+  /// services/assigner/assigner_checkpoint.hpp); empty: none.
   std::string checkpoint_path;
   /// DDS between the processes over UDP only, never shared memory (Fast DDS: a service
   /// restarted after a kill could otherwise be left deaf; `viewplan run --restarts` sets it).
@@ -147,8 +148,8 @@ struct RunSettings {
           "write each service's receive and compute times to DIR/<service>.csv when the run "
           "stops (viewplan bench latency)");
     visit("checkpoint", self.checkpoint_path,
-          "estimator: keep its filters in FILE after every instant and resume from it when "
-          "started again (real time; `viewplan run --restarts` gives it one)");
+          "estimator, assigner: keep its state in FILE after every instant and resume from it "
+          "when started again (real time; `viewplan run --restarts` gives them one)");
     visit("udp-only", self.udp_only,
           "DDS between processes over UDP only, never shared memory (Fast DDS; set by "
           "`viewplan run --restarts`, see docs/reliability.md)");
@@ -184,6 +185,10 @@ struct RunSettings {
 /// restarted service's backlog, a sample that was held up) is skipped: three instants,
 /// and 20 ms for the scheduling of a loaded host.
 std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
+
+/// The run a checkpoint is of, as its second line says: strategy, seed and scenario name
+/// ("S3 1 paper_dynamic"); a checkpoint of another run is refused.
+std::string RunIdentity(const RunSettings& settings);
 
 /// A service's name as a file name: "camera/wide" -> "camera-wide" (its log, its timing
 /// file, its DDS Security identity).
