@@ -3,7 +3,8 @@
 # and restarted 4 s later, more than its topics' history of 256 instants, so that the
 # restarted estimator predicts through the instants it missed without estimating them. The
 # run completes, and its .json lists exactly those instants (the ones the estimator's log
-# names) as predicted through, none as a lost estimate; summary.json counts them.
+# names) as predicted through, none as a lost estimate (but for the first, when the dead
+# estimator had sent it and the recorder skipped it); summary.json counts them.
 #   restart_predicted_through.sh VIEWPLAN SCENARIO DOMAIN
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3
@@ -36,17 +37,27 @@ out, first, last = pathlib.Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
 run = json.loads((out / "runs" / "S3-seed1.json").read_text())
 unmeasured = run["instants_not_fully_measured"]
 print("instants_not_fully_measured:", json.dumps(unmeasured))
+def instants(ranges):
+    return {k for a, b in ranges for k in range(a, b + 1)}
+predicted = instants(unmeasured["predicted_through"])
+behind = instants(unmeasured["recorder_behind"])
 problems = []
-if unmeasured["predicted_through"] != [[first, last]]:
-    problems.append(f"predicted_through is not [[{first}, {last}]]")
+# The restarted estimator predicted through first..last. A kill between an estimate sent
+# and its checkpoint written leaves the first of them estimated by the dead one: if the
+# recorder then skipped it, it is the recorder's (recorder_behind), not predicted through.
+said = set(range(first, last + 1))
+if predicted | behind != said or not predicted <= said:
+    problems.append(f"predicted_through and recorder_behind are not instants {first}-{last}")
+if len(behind) > 1:
+    problems.append(f"{len(behind)} instants recorder_behind: more than the dead one's last")
 if unmeasured["estimate_lost"]:
     problems.append("instants the estimator predicted through are counted as lost estimates")
-if run["instants_not_recorded"]["without_estimate"] != last - first + 1:
+if run["instants_not_recorded"]["without_estimate"] != len(predicted):
     problems.append("instants_not_recorded.without_estimate is not the predicted-through count")
 summary = json.loads((out / "summary.json").read_text())
 counted = summary["strategies"]["S3"]["instants_not_fully_measured"]["predicted_through"]
-if counted != last - first + 1:
-    problems.append(f"summary.json counts {counted} predicted through, not {last - first + 1}")
+if counted != len(predicted):
+    problems.append(f"summary.json counts {counted} predicted through, not {len(predicted)}")
 for problem in problems:
     print("FAIL:", problem)
 sys.exit(1 if problems else 0)
