@@ -4,7 +4,7 @@
 # restarted estimator predicts through the instants it missed without estimating them. The
 # run completes, and its .json lists exactly those instants (the ones the estimator's log
 # names) as predicted through, none as a lost estimate (but for the first, when the dead
-# estimator had sent it and the recorder skipped it); summary.json counts them.
+# estimator had sent it); summary.json counts them.
 #   restart_predicted_through.sh VIEWPLAN SCENARIO DOMAIN
 set -uo pipefail
 viewplan=$1 scenario=$2 domain=$3
@@ -43,13 +43,13 @@ predicted = instants(unmeasured["predicted_through"])
 behind = instants(unmeasured["recorder_behind"])
 problems = []
 # The restarted estimator predicted through first..last. A kill between an estimate sent
-# and its checkpoint written leaves the first of them estimated by the dead one: if the
-# recorder then skipped it, it is the recorder's (recorder_behind), not predicted through.
+# and its checkpoint written leaves the first of them estimated by the dead one: recorded
+# then, or skipped by the recorder (recorder_behind), not predicted through.
 said = set(range(first, last + 1))
-if predicted | behind != said or not predicted <= said:
-    problems.append(f"predicted_through and recorder_behind are not instants {first}-{last}")
-if len(behind) > 1:
-    problems.append(f"{len(behind)} instants recorder_behind: more than the dead one's last")
+if not predicted <= said or not said - predicted <= {first}:
+    problems.append(f"predicted_through is not instants {first}-{last} (or {first + 1}-{last})")
+if not behind <= {first}:
+    problems.append(f"instants {sorted(behind)} recorder_behind: more than the dead one's last")
 if unmeasured["estimate_lost"]:
     problems.append("instants the estimator predicted through are counted as lost estimates")
 if run["instants_not_recorded"]["without_estimate"] != len(predicted):
