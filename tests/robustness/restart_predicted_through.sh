@@ -27,13 +27,17 @@ cat "$work/stderr"
 [ "$code" -eq 0 ] || { echo "FAIL: the run exited $code"; exit 1; }
 grep -q "estimator was restarted 1 time(s)" "$work/stderr" ||
   { echo "FAIL: the run's message does not count the estimator's restart"; exit 1; }
-said=$(grep -ho "predicted through instants [0-9]*-[0-9]*" "$work/out/logs/S3-seed1/estimator.log")
-echo "estimator: $said"
+# Every skip it logs (a restarted one may fall behind again: Fast DDS's backlog comes slower).
+said=$(grep -ho "predicted through instants [0-9]*-[0-9]*" "$work/out/logs/S3-seed1/estimator.log" |
+  awk '{print $NF}' | paste -sd' ')
+echo "estimator: predicted through $said"
 [ -n "$said" ] || { echo "FAIL: the restarted estimator predicted through nothing"; exit 1; }
-range=${said##* }
-python3 - "$work/out" "${range%-*}" "${range#*-}" <<'PY'
+python3 - "$work/out" $said <<'PY'
 import json, pathlib, sys
-out, first, last = pathlib.Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+out = pathlib.Path(sys.argv[1])
+said = {k for window in sys.argv[2:] for k in range(int(window.split("-")[0]),
+                                                    int(window.split("-")[1]) + 1)}
+first, last = min(said), max(said)
 run = json.loads((out / "runs" / "S3-seed1.json").read_text())
 unmeasured = run["instants_not_fully_measured"]
 print("instants_not_fully_measured:", json.dumps(unmeasured))
@@ -42,12 +46,11 @@ def instants(ranges):
 predicted = instants(unmeasured["predicted_through"])
 behind = instants(unmeasured["recorder_behind"])
 problems = []
-# The restarted estimator predicted through first..last. A kill between an estimate sent
+# The restarted estimator predicted through what it says. A kill between an estimate sent
 # and its checkpoint written leaves the first of them estimated by the dead one: recorded
 # then, or skipped by the recorder (recorder_behind), not predicted through.
-said = set(range(first, last + 1))
 if not predicted <= said or not said - predicted <= {first}:
-    problems.append(f"predicted_through is not instants {first}-{last} (or {first + 1}-{last})")
+    problems.append(f"predicted_through is not the instants the log names, {sys.argv[2:]}")
 if not behind <= {first}:
     problems.append(f"instants {sorted(behind)} recorder_behind: more than the dead one's last")
 if unmeasured["estimate_lost"]:
