@@ -17,7 +17,7 @@ constexpr const char* kMagic = "viewplan-assigner-checkpoint-1";
 void WriteAssignerCheckpoint(const std::string& path, const RunSettings& settings,
                              const AssignerCheckpoint& checkpoint) {
   std::ostringstream out;
-  out << kMagic << '\n' << RunIdentity(settings) << '\n' << checkpoint.instant << '\n';
+  out << CheckpointHeader(kMagic, settings) << checkpoint.instant << '\n';
   out << checkpoint.task_of_camera.size();
   for (const int task : checkpoint.task_of_camera) out << ' ' << task;
   out << '\n';
@@ -29,13 +29,7 @@ std::optional<AssignerCheckpoint> ReadAssignerCheckpoint(const std::string& path
   std::ifstream file(path);
   if (!file) return std::nullopt;
   try {
-    std::string magic, run;
-    std::getline(file, magic);
-    std::getline(file, run);
-    if (magic != kMagic) throw std::runtime_error("not an assigner checkpoint");
-    if (run != RunIdentity(settings)) {
-      throw std::runtime_error("of the run '" + run + "', not '" + RunIdentity(settings) + "'");
-    }
+    ReadCheckpointHeader(file, kMagic, settings);
     AssignerCheckpoint checkpoint;
     std::size_t cameras = 0;
     if (!(file >> checkpoint.instant >> cameras) || checkpoint.instant < 0 ||

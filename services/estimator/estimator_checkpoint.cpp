@@ -72,7 +72,7 @@ core::FilterState ReadState(std::istream& in) {
 void WriteCheckpoint(const std::string& path, const RunSettings& settings,
                      const EstimatorCheckpoint& checkpoint) {
   std::ostringstream out;
-  out << kMagic << '\n' << RunIdentity(settings) << '\n' << checkpoint.instant << '\n';
+  out << CheckpointHeader(kMagic, settings) << checkpoint.instant << '\n';
   WriteState(out, checkpoint.localization);
   out << (checkpoint.tracker ? 1 : 0) << '\n';
   if (checkpoint.tracker) WriteState(out, *checkpoint.tracker);
@@ -84,13 +84,7 @@ std::optional<EstimatorCheckpoint> ReadCheckpoint(const std::string& path,
   std::ifstream file(path);
   if (!file) return std::nullopt;
   try {
-    std::string magic, run;
-    std::getline(file, magic);
-    std::getline(file, run);
-    if (magic != kMagic) throw std::runtime_error("not a checkpoint");
-    if (run != RunIdentity(settings)) {
-      throw std::runtime_error("of the run '" + run + "', not '" + RunIdentity(settings) + "'");
-    }
+    ReadCheckpointHeader(file, kMagic, settings);
     EstimatorCheckpoint checkpoint;
     int has_tracker = 0;
     if (!(file >> checkpoint.instant)) throw std::runtime_error("no instant");

@@ -41,7 +41,6 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       // Started again: the filters as its last life published them, then the backlog.
       estimator_.Restore(checkpoint->localization, checkpoint->tracker);
       next_instant_ = checkpoint->instant + 1;
-      resumed_ = true;
       resumed_after_ = checkpoint->instant;
       std::cerr << "estimator: resumed from " << settings.checkpoint_path << " after instant "
                 << checkpoint->instant << "\n";
@@ -60,11 +59,11 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
 
 void EstimatorService::Start() {
   started_ = std::chrono::steady_clock::now();
-  if (resumed_) {
+  if (resumed_after_) {
     // Where it resumes, unless it has estimated since (a backlog taken before the start):
     // the filter is then past that instant, and an estimate of it would be mislabelled.
-    if (next_instant_ == resumed_after_ + 1) {
-      Publish(resumed_after_, /*prior=*/next_instant_ == 0, 0.0);
+    if (next_instant_ == *resumed_after_ + 1) {
+      Publish(*resumed_after_, /*prior=*/next_instant_ == 0, 0.0);
     }
   } else {
     Publish(0, /*prior=*/true, 0.0);

@@ -72,8 +72,7 @@ class EstimatorService final : public Service {
   std::uint32_t predicted_through_ = 0;  // of them, those no estimate has said yet
   std::map<std::uint32_t, msg::Tick> ticks_;
   std::chrono::steady_clock::time_point started_;
-  bool resumed_ = false;    // from its checkpoint: a restart
-  int resumed_after_ = -1;  // the checkpoint's instant
+  std::optional<int> resumed_after_;  // a restart: the instant of the checkpoint resumed from
   core::PerCamera<std::map<std::uint32_t, msg::StereoMeasurement>> measurements_;
   std::optional<transport::Writer<msg::Estimate>> coupled_writer_;
   std::optional<transport::Writer<msg::Estimate>> localization_writer_;

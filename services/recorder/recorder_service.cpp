@@ -191,7 +191,6 @@ void RecorderService::RecordPending(std::optional<std::chrono::steady_clock::tim
     if (realtime && EstimateNotComing(k)) {
       // Nothing to record an instant by: the estimator skipped it, or a sample was lost.
       if (found != inputs_.end()) inputs_.erase(found);
-      ++skipped_.without_estimate;
       CountNotEstimated(k);
       Advance();
       continue;
@@ -264,13 +263,10 @@ void RecorderService::SkipWhenBehind() {
     }
   }
   inputs_.erase(inputs_.begin(), inputs_.lower_bound(newest));
-  skipped_.recorder_behind += estimated;
-  skipped_.without_estimate += newest - next_ - estimated;
   std::cerr << "recorder: " << behind << " instants behind the newest estimate, more than its "
             << "topics' history of " << topics::LockstepHistory() << ": skipped instants " << next_
             << "-" << newest - 1 << ", " << estimated << " of them estimated ("
-            << skipped_.recorder_behind + skipped_.without_estimate
-            << " skipped so far; the run's .json counts them)\n";
+            << unmeasured_.not_recorded() << " skipped so far; the run's .json counts them)\n";
   next_ = newest;
 }
 
@@ -379,7 +375,6 @@ void RecorderService::WriteFiles() {
   RunStatistics statistics;
   statistics.deadline_misses = deadline_misses_;
   statistics.gaps = gaps_;
-  statistics.skipped = skipped_;
   statistics.unmeasured = unmeasured_;
   statistics.late_bids = late_bids_;
   statistics.planning = times_.planning.Describe();

@@ -100,7 +100,6 @@ class RecorderService final : public Service {
   std::map<std::uint32_t, InstantInputs> inputs_;  // of instants not yet recorded
   std::uint32_t next_ = 0;                         // the next instant to record or skip
   std::int64_t newest_estimate_ = -1;              // the newest instant estimated
-  SkipCounts skipped_;
   RunFiles files_;
   struct StageTimes {
     StageSamples planning, estimation, measurement;

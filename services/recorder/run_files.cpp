@@ -280,8 +280,8 @@ void RunFiles::Finish(const RunStatistics& statistics) {
       {"instants_without_command",
        PerCameraJson(settings_.scenario, statistics.gaps.without_command)},
       {"instants_not_recorded",
-       {{"without_estimate", statistics.skipped.without_estimate},
-        {"recorder_behind", statistics.skipped.recorder_behind}}},
+       {{"without_estimate", statistics.unmeasured.not_estimated()},
+        {"recorder_behind", statistics.unmeasured.recorder_behind.count()}}},
       // by cause, as [first, last] ranges of instants (UnmeasuredInstants)
       {"instants_not_fully_measured", UnmeasuredJson(settings_.scenario, statistics.unmeasured)},
       {"late_bids", LateBidsJson(statistics.late_bids)},

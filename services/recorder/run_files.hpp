@@ -32,14 +32,6 @@ struct GapCounts {
   core::PerCamera<std::uint64_t> without_command;
 };
 
-/// Real time: instants not recorded at all (the run's means are of the others), because
-/// no estimate or truth of them came (the estimator skipped them, being behind, or a
-/// sample left the history), or because the recorder itself fell behind.
-struct SkipCounts {
-  std::uint64_t without_estimate = 0;
-  std::uint64_t recorder_behind = 0;
-};
-
 /// Real time: every instant that was not a fully measured one, by cause. Not estimated:
 /// the estimator predicted through it (Estimate.predicted_through: behind, or restarted,
 /// by more than its topics' history), or no estimate of it came (a sample lost); estimated
@@ -50,13 +42,16 @@ struct UnmeasuredInstants {
   explicit UnmeasuredInstants(std::size_t cameras) : estimated_without(cameras) {}
   InstantRanges predicted_through, estimate_lost, recorder_behind;
   core::PerCamera<InstantRanges> estimated_without;
+  /// Of them, those not recorded at all (the run's means are of the others): no estimate
+  /// came, or the recorder fell behind.
+  std::uint64_t not_estimated() const { return predicted_through.count() + estimate_lost.count(); }
+  std::uint64_t not_recorded() const { return not_estimated() + recorder_behind.count(); }
 };
 
 /// What a run's .json tells beside its means, known at the run's end.
 struct RunStatistics {
   std::uint64_t deadline_misses = 0;
   GapCounts gaps;
-  SkipCounts skipped;
   UnmeasuredInstants unmeasured;
   /// S4 in real time: per task (planner/sl, planner/object_<id>), the instants assigned
   /// from its last bid, its bid of the instant being late (ViewCommand.late_tasks).

@@ -191,7 +191,7 @@ json StrategySummary(std::vector<json> list) {
   std::vector<std::uint64_t> seeds;
   std::uint64_t misses = 0, not_recorded = 0;
   for (const json& run : list) {
-    // Real time: instants skipped (services/recorder/run_files.hpp's SkipCounts); absent in
+    // Real time: instants skipped (services/recorder/run_files.hpp's UnmeasuredInstants); absent in
     // older runs' files.
     if (const auto skipped = run.find("instants_not_recorded"); skipped != run.end()) {
       for (const json& count : *skipped) not_recorded += count.get<std::uint64_t>();

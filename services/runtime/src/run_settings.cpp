@@ -51,6 +51,20 @@ std::string RunIdentity(const RunSettings& settings) {
          " " + settings.scenario.name;
 }
 
+std::string CheckpointHeader(const std::string& magic, const RunSettings& settings) {
+  return magic + "\n" + RunIdentity(settings) + "\n";
+}
+
+void ReadCheckpointHeader(std::istream& in, const std::string& magic, const RunSettings& settings) {
+  std::string kind, run;
+  std::getline(in, kind);
+  std::getline(in, run);
+  if (kind != magic) throw std::runtime_error("not a " + magic + " file");
+  if (run != RunIdentity(settings)) {
+    throw std::runtime_error("of the run '" + run + "', not '" + RunIdentity(settings) + "'");
+  }
+}
+
 std::string ServiceFileStem(const std::string& service) {
   std::string stem = service;
   for (char& c : stem) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <istream>
 #include <string>
 
 #include "viewplan/core/camera_calibration.hpp"
@@ -189,6 +190,11 @@ std::chrono::nanoseconds StaleAfter(const RunSettings& settings);
 /// The run a checkpoint is of, as its second line says: strategy, seed and scenario name
 /// ("S3 1 paper_dynamic"); a checkpoint of another run is refused.
 std::string RunIdentity(const RunSettings& settings);
+
+/// A checkpoint file's first two lines: its kind (`magic`) and RunIdentity.
+std::string CheckpointHeader(const std::string& magic, const RunSettings& settings);
+/// Reads them from `in`; throws std::runtime_error if they are not `magic`'s of this run.
+void ReadCheckpointHeader(std::istream& in, const std::string& magic, const RunSettings& settings);
 
 /// A service's name as a file name: "camera/wide" -> "camera-wide" (its log, its timing
 /// file, its DDS Security identity).
