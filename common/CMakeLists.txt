@@ -4,6 +4,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(viewplan_core STATIC
   src/geometry.cpp
   src/walking.cpp
+  src/route_follower.cpp
   src/stereo_camera.cpp
   src/camera_calibration.cpp
   src/camera_assignment.cpp

@@ -56,6 +56,8 @@ void ReadWalk(MapReader& reader, WalkConfig& walk, const std::string& source) {
       "step_sigma_theta_deg", walk.step_sigma_theta * 180.0 / std::numbers::pi, 0.0, 180.0));
   walk.head_height = reader.Number("head_height", walk.head_height, 0.0, 100.0, false);
   if (reader.Has("route")) walk.route = ReadRoute(reader, source);
+  walk.follow_route = reader.Choice("follow_route", walk.follow_route ? "true" : "false",
+                                    {"true", "false"}) == "true";
   reader.RejectUnknownKeys();
 }
 

@@ -30,6 +30,13 @@ World::World(const Scenario& scenario, std::uint64_t seed)
   for (const FeatureSpec& feature : scenario.features) {
     truth_.features.push_back({feature.id, feature.kind, feature.position});
   }
+  if (scenario.walk.follow_route) follower_.emplace(scenario.walk);
+  CommandStep(0);
+}
+
+void World::CommandStep(std::size_t next) {
+  if (!follower_ || next >= schedule_.size() || !schedule_[next].foot_change) return;
+  schedule_[next].control = follower_->Command(truth_.X_WF, schedule_[next].step);
 }
 
 void World::Advance() {
@@ -40,6 +47,7 @@ void World::Advance() {
   truth_.X_WF = walk_.support_foot();
   truth_.support = walk_.support_side();
   truth_.head = walk_.head();
+  CommandStep(static_cast<std::size_t>(index) + 1);
   // Instant k happens (k + 1) / m steps after the start.
   const double steps_elapsed =
       static_cast<double>(index + 1) / scenario_.walk.measurements_per_step;

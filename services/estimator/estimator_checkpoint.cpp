@@ -12,7 +12,7 @@ namespace viewplan::services {
 
 namespace {
 
-constexpr const char* kMagic = "viewplan-estimator-checkpoint-1";
+constexpr const char* kMagic = "viewplan-estimator-checkpoint-2";
 
 void WriteState(std::ostream& out, const core::FilterState& state) {
   out << state.has_robot << ' ' << static_cast<int>(state.support) << ' ' << state.dimension()
@@ -72,7 +72,9 @@ core::FilterState ReadState(std::istream& in) {
 void WriteCheckpoint(const std::string& path, const RunSettings& settings,
                      const EstimatorCheckpoint& checkpoint) {
   std::ostringstream out;
-  out << CheckpointHeader(kMagic, settings) << checkpoint.instant << '\n';
+  out << CheckpointHeader(kMagic, settings) << checkpoint.instant << '\n'
+      << std::hexfloat << checkpoint.next_control.x << ' ' << checkpoint.next_control.y << ' '
+      << checkpoint.next_control.theta << std::defaultfloat << '\n';
   WriteState(out, checkpoint.localization);
   out << (checkpoint.tracker ? 1 : 0) << '\n';
   if (checkpoint.tracker) WriteState(out, *checkpoint.tracker);
@@ -88,6 +90,7 @@ std::optional<EstimatorCheckpoint> ReadCheckpoint(const std::string& path,
     EstimatorCheckpoint checkpoint;
     int has_tracker = 0;
     if (!(file >> checkpoint.instant)) throw std::runtime_error("no instant");
+    checkpoint.next_control = {ReadDouble(file), ReadDouble(file), ReadDouble(file)};
     checkpoint.localization = ReadState(file);
     if (!(file >> has_tracker)) throw std::runtime_error("ends early");
     if (has_tracker) checkpoint.tracker = ReadState(file);

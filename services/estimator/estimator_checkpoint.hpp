@@ -18,6 +18,7 @@ struct EstimatorCheckpoint {
   int instant = -1;  ///< the last instant estimated
   core::FilterState localization;
   std::optional<core::FilterState> tracker;
+  core::Pose2 next_control;  ///< the control of instant + 1 (Estimate.next_control)
 };
 
 /// Writes `checkpoint` of the run `settings` describes to `path` (temporary file, rename).

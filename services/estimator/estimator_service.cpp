@@ -20,6 +20,7 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       reach_(core::LocalizationReach(core::CameraIntrinsics(settings.scenario), settings.strategy)),
       schedule_(core::Schedule(settings.scenario.walk)),
       instants_(static_cast<int>(schedule_.size())),
+      next_control_(schedule_.front().control),
       measurements_(settings.scenario.cameras.size()),
       tick_reader_(participant.CreateReader<msg::Tick>(
           topics::kTick, topics::LockstepQos(), [this](const msg::Tick& tick) { OnTick(tick); })),
@@ -41,6 +42,7 @@ EstimatorService::EstimatorService(transport::Participant& participant, const Ru
       // Started again: the filters as its last life published them, then the backlog.
       estimator_.Restore(checkpoint->localization, checkpoint->tracker);
       next_instant_ = checkpoint->instant + 1;
+      next_control_ = checkpoint->next_control;
       resumed_after_ = checkpoint->instant;
       std::cerr << "estimator: resumed from " << settings.checkpoint_path << " after instant "
                 << checkpoint->instant << "\n";
@@ -75,6 +77,7 @@ void EstimatorService::WriteCheckpointOf(int instant) {
   checkpoint.instant = instant;
   checkpoint.localization = estimator_.unparked_localization();
   checkpoint.tracker = estimator_.tracker_estimate();
+  checkpoint.next_control = next_control_;
   WriteCheckpoint(settings_.checkpoint_path, settings_, checkpoint);
 }
 
@@ -143,7 +146,7 @@ void EstimatorService::SkipWhenBehind() {
   for (; next_instant_ < newest; ++next_instant_) {
     const auto k = static_cast<std::uint32_t>(next_instant_);
     const auto tick = ticks_.find(k);
-    estimator_.Predict(tick == ticks_.end() ? schedule_[k] : FromTick(tick->second));
+    PredictInstant(k, tick == ticks_.end() ? nullptr : &tick->second);
     if (tick != ticks_.end()) ticks_.erase(tick);
     for (const core::CameraIndex camera : measurements_.cameras()) measurements_[camera].erase(k);
   }
@@ -179,7 +182,7 @@ void EstimatorService::EstimatePending(bool overdue) {
                 << " had left its history before this estimator matched: estimated from the "
                    "walk's schedule, as is every other instant whose tick is lost\n";
     }
-    estimator_.Predict(lost ? schedule_[k] : FromTick(tick->second));
+    PredictInstant(k, lost ? nullptr : &tick->second);
     std::uint32_t cameras_measured = 0;  // Estimate.cameras_measured
     for (const core::CameraIndex camera : measurements_.cameras()) {
       auto& pending = measurements_[camera];
@@ -199,6 +202,18 @@ void EstimatorService::EstimatePending(bool overdue) {
     estimator_.ContinueFold();  // off the path the planners wait on
     if (!settings_.checkpoint_path.empty()) WriteCheckpointOf(static_cast<int>(k));
   }
+}
+
+void EstimatorService::PredictInstant(std::uint32_t k, const msg::Tick* tick) {
+  // A lost tick's control is the one the tick before it announced (the walk's nominal step
+  // if that one is lost too).
+  core::Instant instant = schedule_[k];
+  instant.control = next_control_;
+  estimator_.Predict(tick ? FromTick(*tick) : instant);
+  const std::size_t next = k + 1;
+  next_control_ = tick                      ? NextControlOf(*tick)
+                  : next < schedule_.size() ? schedule_[next].control
+                                            : core::Pose2{};
 }
 
 bool EstimatorService::TickLost(std::uint32_t instant) const {
@@ -232,6 +247,7 @@ void EstimatorService::Publish(int instant, bool prior, double compute_time,
     estimate.compute_time = compute_time;
     estimate.cameras_measured = cameras_measured;
     estimate.predicted_through = predicted_through_;
+    estimate.next_control = {next_control_.x, next_control_.y, next_control_.theta};
     writer.Write(estimate);
   };
   if (coupled_writer_) {

@@ -50,6 +50,8 @@ class EstimatorService final : public Service {
   /// come (one writer, in order): it left the world's history before this estimator's
   /// reader matched, after a restart slower than that history (256 instants) lasts.
   bool TickLost(std::uint32_t instant) const;
+  /// Instant k's prediction, from its tick (nullptr: lost); sets next_control_ from it.
+  void PredictInstant(std::uint32_t k, const msg::Tick* tick);
   /// The newest instant of any tick or measurement it holds (-1: none).
   int NewestInput() const;
   /// Real time: more than LockstepHistory() instants behind its newest input, it predicts
@@ -67,6 +69,7 @@ class EstimatorService final : public Service {
   std::vector<core::Instant> schedule_;  // what the world's ticks tell, instant by instant
   int instants_ = 0;
   int next_instant_ = 0;
+  core::Pose2 next_control_;             // of instant next_instant_: Estimate.next_control
   int lost_ticks_ = 0;                   // instants estimated without their tick (TickLost)
   int skipped_ = 0;                      // instants predicted through, unpublished (SkipWhenBehind)
   std::uint32_t predicted_through_ = 0;  // of them, those no estimate has said yet

@@ -173,7 +173,8 @@ void PlannerService::PlanFrom(const msg::Estimate& estimate) {
   ++next_estimate_;
   const auto next = static_cast<std::size_t>(index + 1);
   if (next >= schedule_.size()) return;  // the run is over: nothing left to plan
-  const core::Instant& instant = schedule_[next];
+  core::Instant instant = schedule_[next];
+  instant.control = NextControlOf(estimate);  // the world's command (walk.follow_route)
 
   const auto started = std::chrono::steady_clock::now();
   const auto elapsed = [&started] {

@@ -85,7 +85,6 @@ void WorldService::Advance() {
   world_.Advance();
   const core::Truth& truth = world_.truth();
   const auto index = static_cast<std::size_t>(truth.instant);
-  const bool last = index + 1 == world_.schedule().size();
   // Only what a camera could measure: the landmarks beyond every camera's reach are the
   // scenario's, which the recorder takes (core::CompletedTruth).
   msg::GroundTruth truth_message = ToGroundTruth(core::TruthWithinReach(truth, truth_reach_));
@@ -97,7 +96,7 @@ void WorldService::Advance() {
     ros_clock_->Write(clock);
   }
   truth_writer_.Write(truth_message);
-  msg::Tick tick = ToTick(world_.schedule()[index], last);
+  msg::Tick tick = ToTick(world_.schedule(), index);
   tick.header.stamp = truth_message.header.stamp;
   tick_writer_.Write(tick);
   ros::PoseStamped true_pose = ros::TrueHeadPose(truth, tick.header.stamp);

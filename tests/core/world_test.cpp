@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 
+#include "viewplan/core/route_follower.hpp"
 #include "viewplan/core/world.hpp"
 
 namespace viewplan::core {
@@ -24,6 +27,115 @@ TEST(World, TheTruthIsDeterministicForItsSeedAndDiffersBetweenSeeds) {
   EXPECT_EQ(first.truth().X_WF.x, again.truth().X_WF.x);
   EXPECT_EQ(first.truth().X_WF.y, again.truth().X_WF.y);
   EXPECT_NE(first.truth().X_WF.x, other.truth().X_WF.x);  // the step noise (walk stream)
+}
+
+// A corridor loop of 40 by 20 steps, walked for `steps` steps; follow_route as given.
+Scenario LoopWalk(int steps, bool follow_route) {
+  Scenario scenario = PaperStaticScenario();
+  scenario.walk.steps = steps;
+  scenario.walk.route = {{40, std::numbers::pi / 2}, {20, std::numbers::pi / 2}};
+  scenario.walk.route.insert(scenario.walk.route.end(), scenario.walk.route.begin(),
+                             scenario.walk.route.end());
+  scenario.walk.follow_route = follow_route;
+  return scenario;
+}
+
+// The route's footprints: the start foot, then each nominal step (no error).
+std::vector<Pose2> RouteFootprints(const WalkConfig& walk) {
+  std::vector<Pose2> footprints{walk.start_foot};
+  Foot side = walk.start_side;
+  for (int step = 1; step < walk.steps; ++step) {
+    footprints.push_back(
+        Compose(footprints.back(), NominalStep(walk, side, TurnOfStep(walk, step))));
+    side = OtherFoot(side);
+  }
+  return footprints;
+}
+
+// The largest distance of the true foot from the route's footprint of its step.
+double LargestDeparture(const Scenario& scenario, std::uint64_t seed) {
+  World world(scenario, seed);
+  const std::vector<Pose2> route = RouteFootprints(scenario.walk);
+  double largest = 0.0;
+  while (world.truth().instant + 1 < static_cast<int>(world.schedule().size())) {
+    world.Advance();
+    const Instant& instant = world.schedule()[static_cast<std::size_t>(world.truth().instant)];
+    const Pose2& footprint = route.at(static_cast<std::size_t>(instant.step));
+    largest = std::max(largest, std::hypot(world.truth().X_WF.x - footprint.x,
+                                           world.truth().X_WF.y - footprint.y));
+  }
+  return largest;
+}
+
+TEST(RouteFollower, OnTheRouteItCommandsTheNominalStepBitForBit) {
+  const WalkConfig walk = LoopWalk(200, true).walk;
+  RouteFollower follower(walk);
+  Pose2 foot = walk.start_foot;
+  Foot side = walk.start_side;
+  for (int step = 1; step < walk.steps; ++step) {
+    const Pose2 nominal = NominalStep(walk, side, TurnOfStep(walk, step));
+    const Pose2 command = follower.Command(foot, step);
+    ASSERT_EQ(command.x, nominal.x) << "step " << step;
+    ASSERT_EQ(command.y, nominal.y) << "step " << step;
+    ASSERT_EQ(command.theta, nominal.theta) << "step " << step;
+    foot = Compose(foot, command);
+    side = OtherFoot(side);
+  }
+}
+
+TEST(RouteFollower, ItStepsBackTowardsTheRouteByAtMostItsBounds) {
+  const WalkConfig walk = LoopWalk(10, true).walk;
+  const Pose2 nominal = NominalStep(walk, walk.start_side, 0.0);
+  // A little off (1 cm to the right, 1.1 degrees to the left): the footprint exactly.
+  RouteFollower near(walk);
+  const Pose2 off{walk.start_foot.x, walk.start_foot.y - 0.01, 0.02};
+  const Pose2 landed = Compose(off, near.Command(off, 1));
+  const Pose2 footprint = Compose(walk.start_foot, nominal);
+  EXPECT_NEAR(landed.x, footprint.x, 1e-12);
+  EXPECT_NEAR(landed.y, footprint.y, 1e-12);
+  EXPECT_NEAR(landed.theta, footprint.theta, 1e-12);
+  // Far off: the nominal step plus the largest correction, towards the route.
+  RouteFollower far(walk);
+  const Pose2 lost{walk.start_foot.x - 3.0, walk.start_foot.y + 2.0, -1.0};
+  const Pose2 command = far.Command(lost, 1);
+  EXPECT_NEAR(command.x, nominal.x + kMaxStepCorrectionXY, 1e-12);
+  EXPECT_NEAR(command.theta, nominal.theta + kMaxStepCorrectionTheta, 1e-12);
+  EXPECT_NEAR(std::abs(command.y - nominal.y), kMaxStepCorrectionXY, 1e-12);
+}
+
+TEST(World, TheRouteFollowerKeepsALongWalkOnItsRouteWhereOpenLoopDriftsOff) {
+  // 1 000 steps, five laps, with the paper's step errors.
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    EXPECT_LT(LargestDeparture(LoopWalk(1000, true), seed), 0.1) << "seed " << seed;
+    EXPECT_GT(LargestDeparture(LoopWalk(1000, false), seed), 2.0) << "seed " << seed;
+  }
+}
+
+TEST(World, ItsScheduleIsTheNominalOneWithoutTheFollowerAndItsCommandsWithIt) {
+  for (const bool follow : {false, true}) {
+    const Scenario scenario = LoopWalk(100, follow);
+    World world(scenario, 5);
+    const std::vector<Instant> nominal = Schedule(scenario.walk);
+    int steered = 0;
+    while (world.truth().instant + 1 < static_cast<int>(nominal.size())) {
+      world.Advance();
+      const auto k = static_cast<std::size_t>(world.truth().instant);
+      const Pose2& commanded = world.schedule()[k].control;
+      if (!follow) {
+        ASSERT_EQ(commanded.x, nominal[k].control.x);
+        ASSERT_EQ(commanded.theta, nominal[k].control.theta);
+        continue;
+      }
+      ASSERT_LE(std::abs(commanded.x - nominal[k].control.x), kMaxStepCorrectionXY + 1e-15);
+      ASSERT_LE(std::abs(commanded.y - nominal[k].control.y), kMaxStepCorrectionXY + 1e-15);
+      ASSERT_LE(std::abs(WrapAngle(commanded.theta - nominal[k].control.theta)),
+                kMaxStepCorrectionTheta + 1e-15);
+      if (nominal[k].foot_change && commanded.theta != nominal[k].control.theta) ++steered;
+    }
+    if (follow) {
+      EXPECT_GT(steered, 90);  // each step after the first is corrected
+    }
+  }
 }
 
 TEST(World, ACameraSeesExactlyTheFeaturesInItsFieldOfViewNearWhereTheyAre) {

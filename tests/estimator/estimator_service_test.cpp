@@ -41,7 +41,7 @@ TEST(Estimator, InRealTimeALostTickIsTakenFromTheSchedule) {
     estimator.Start();
     const std::vector<core::Instant> schedule = core::Schedule(settings.scenario.walk);
     for (std::size_t k = 3; k <= 5; ++k) {  // instants 0 to 2 are lost
-      msg::Tick tick = ToTick(schedule[k], false);
+      msg::Tick tick = ToTick(schedule, k);
       tick.header.stamp = StampFor(settings, static_cast<int>(k));
       ticks.Write(tick);
     }
@@ -89,7 +89,7 @@ TEST(Estimator, InRealTimeOneFallenBehindItsHistorySkipsToTheNewestInstant) {
     ASSERT_GT(static_cast<int>(schedule.size()), newest);
     ::testing::internal::CaptureStderr();
     for (int k = 0; k <= newest; ++k) {  // no camera measures: every instant waits for them
-      msg::Tick tick = ToTick(schedule[static_cast<std::size_t>(k)], false);
+      msg::Tick tick = ToTick(schedule, static_cast<std::size_t>(k));
       tick.header.stamp = StampFor(settings, k);
       ticks.Write(tick);
       if (k % 50 == 0) own->Dispatch(std::chrono::milliseconds(0));  // none left in a queue
@@ -135,10 +135,15 @@ TEST(Checkpoint, KeepsTheFiltersBitForBitAndOnlyForItsRun) {
   fs::create_directories(path);
   const std::string file = (path / "estimator.checkpoint").string();
   EXPECT_EQ(ReadCheckpoint(file, settings), std::nullopt);  // none yet
-  WriteCheckpoint(file, settings, {0, estimator.localization(), *estimator.tracker()});
+  const core::Pose2 next_control{0.3, -0.2, 1.0 / 3.0};     // a steered step: every bit kept
+  WriteCheckpoint(file, settings,
+                  {0, estimator.localization(), *estimator.tracker(), next_control});
   const std::optional<EstimatorCheckpoint> read = ReadCheckpoint(file, settings);
   ASSERT_TRUE(read.has_value());
   EXPECT_EQ(read->instant, 0);
+  EXPECT_EQ(read->next_control.x, next_control.x);
+  EXPECT_EQ(read->next_control.y, next_control.y);
+  EXPECT_EQ(read->next_control.theta, next_control.theta);
   for (const auto& [a, b] : {std::pair{&read->localization, &estimator.localization()},
                              std::pair{&*read->tracker, estimator.tracker()}}) {
     EXPECT_EQ(a->has_robot, b->has_robot);

@@ -5,11 +5,12 @@
 name: floor_1000_short
 walk:
   steps: 12
-  route:  # the first loop, anticlockwise, round and round (the true walk drifts off it)
+  route:  # the first loop, anticlockwise, round and round
     - {steps: 134, turn_deg: 90}
     - {steps: 75, turn_deg: 90}
     - {steps: 134, turn_deg: 90}
     - {steps: 75, turn_deg: 90}
+  follow_route: true  # each step steered back to the route (docs/model.md)
 cameras:
   wide: {max_range: 4.9}    # docs/model.md's rule: depth sigma 0.25 m
   tele: {max_range: 15.4}

@@ -147,9 +147,10 @@ class Rogue {
   }
 
   void SendTicksAndTruth(int k, const Stamp& stamp, bool huge) {
-    msg::Tick tick = services::ToTick(schedule_[k], k + 1 == static_cast<int>(schedule_.size()));
+    msg::Tick tick = services::ToTick(schedule_, static_cast<std::size_t>(k));
     tick.header.stamp = stamp;
     Send(ticks_, tick, [](msg::Tick& t) { t.control[0] = kNaN; });
+    Send(ticks_, tick, [](msg::Tick& t) { t.next_control[1] = kNaN; });
     Send(ticks_, tick, [](msg::Tick& t) { Future(t.header.stamp); });
     Send(ticks_, tick, [](msg::Tick& t) { Past(t.header.stamp); });
     Send(ticks_, tick, [](msg::Tick& t) { t.support_foot = 7; });

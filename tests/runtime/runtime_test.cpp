@@ -179,7 +179,7 @@ class SampleChecksTest : public ::testing::Test {
     world.Advance();  // instant 1
     truth_ = ToGroundTruth(world.truth());
     truth_.header.stamp = StampFor(settings_, 1);
-    tick_ = ToTick(world.schedule()[1], false);
+    tick_ = ToTick(world.schedule(), 1);
     tick_.header.stamp = truth_.header.stamp;
     const core::StereoIntrinsics camera =
         core::MakeIntrinsics(settings_.scenario.cameras[core::kWideCamera]);
@@ -260,6 +260,8 @@ TEST_F(SampleChecksTest, EachDefectOfATickTruthOrMeasurementIsRejectedWithItsRea
   const auto tick = [this](const msg::Tick& t) { return checks_.Tick(t); };
   EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.control[2] = kNaN; }),
               ::testing::HasSubstr("is not a step"));
+  EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.next_control[0] = 1e9; }),
+              ::testing::HasSubstr("next_control 1e+09 is not a step"));
   EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.header.stamp.sec += 3600; }),
               ::testing::HasSubstr("is not instant 1's"));
   EXPECT_THAT(Why(tick_, tick, [](msg::Tick& t) { t.instant = 5000; }),
@@ -333,6 +335,8 @@ TEST_F(SampleChecksTest, EachDefectOfACommandEstimateOrControlIsRejectedWithItsR
   const auto estimate = [this](const msg::Estimate& e) {
     return checks_.Estimate(e, msg::Estimate_Constants::FILTER_LOCALIZATION);
   };
+  EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.next_control[2] = kNaN; }),
+              ::testing::HasSubstr("next_control"));
   EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.covariance[7] = kNaN; }),
               ::testing::HasSubstr("covariance is not finite"));
   EXPECT_THAT(Why(estimate_, estimate, [](msg::Estimate& e) { e.features[0].position.x = kNaN; }),

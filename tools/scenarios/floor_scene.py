@@ -11,9 +11,10 @@ placed: a larger map adds loops, one every --spacing metres of wall to wall acro
 landmarks per metre, and maps of one seed share their first loops landmark for landmark,
 so that what the robot can reach is the same in each (the last loop may be partly
 filled). The robot starts on the first loop's centre line (y = 0.9, the paper's start),
-walks --steps steps, and its nominal route goes on round the loop (`walk.route`: a left
-turn at each corner) for as long as any run makes it walk; the true walk follows it open
-loop, so a long run drifts off it (docs/benchmarks.md). --people walk along and across its first leg near the
+walks --steps steps, and its route goes on round the loop (`walk.route`: a left turn at
+each corner) for as long as any run makes it walk; the world's route follower
+(`walk.follow_route`) steers each step back to it, so a long run stays on the loop
+(docs/model.md). --people walk along and across its first leg near the
 robot, at 1 to 4 cm per step; the filters' random walk is matched to them. The cameras
 get the range of docs/model.md's rule (depth sigma 0.25 m: wide 4.9 m, tele 15.4 m),
 which with the default spacing (18 m) reaches no other loop. Seeded: the file it writes
@@ -114,8 +115,9 @@ def main():
         f"name: {args.name or f'floor_{args.landmarks}'}",
         "walk:",
         f"  steps: {args.steps}",
-        f"  route:  # the first loop, anticlockwise, round and round (the true walk drifts off it)",
+        f"  route:  # the first loop, anticlockwise, round and round",
         *[f"    - {{steps: {n}, turn_deg: 90}}" for n in (*args.loop_steps, *args.loop_steps)],
+        "  follow_route: true  # each step steered back to the route (docs/model.md)",
         "cameras:",
         f"  wide: {{max_range: {args.wide_range:g}}}    # docs/model.md's rule: depth sigma 0.25 m",
         f"  tele: {{max_range: {args.tele_range:g}}}",

@@ -23,3 +23,4 @@ float64[9] robot_covariance
 float64 compute_time
 uint32 cameras_measured
 uint32 predicted_through
+float64[3] next_control

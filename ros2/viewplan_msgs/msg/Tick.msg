@@ -14,3 +14,4 @@ bool foot_change
 uint8 support_foot
 float64[3] control
 bool last_instant
+float64[3] next_control

@@ -126,16 +126,27 @@ Rejection SampleChecks::Feature(std::uint32_t id, std::uint8_t kind) const {
   return std::nullopt;
 }
 
+namespace {
+
+// A control u of eq. (5): a step, not a number out of range.
+Rejection StepControl(const std::string& name, const std::array<double, 3>& control) {
+  for (const double value : control) {
+    if (!Finite(value) || std::abs(value) > kLargestControl) {
+      return name + " " + Describe(value) + " is not a step";
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Rejection SampleChecks::Tick(const msg::Tick& tick) const {
   if (Rejection why = InstantAndStamp(tick.instant, tick.header.stamp)) return why;
   if (!IsFoot(tick.support_foot)) {
     return "support foot code " + std::to_string(tick.support_foot) + " is neither foot";
   }
-  for (const double value : tick.control) {
-    if (!Finite(value) || std::abs(value) > kLargestControl) {
-      return "control " + Describe(value) + " is not a step";
-    }
-  }
+  if (Rejection why = StepControl("control", tick.control)) return why;
+  if (Rejection why = StepControl("next_control", tick.next_control)) return why;
   if (tick.last_instant != (tick.instant + 1 == instants_)) {
     return "last_instant is " + std::string(tick.last_instant ? "set" : "unset") + " at instant " +
            std::to_string(tick.instant) + " of " + std::to_string(instants_);
@@ -277,6 +288,7 @@ Rejection SampleChecks::Estimate(const msg::Estimate& estimate, std::uint8_t fil
       !Finite(estimate.compute_time)) {
     return "the robot's pose or covariance is not finite";
   }
+  if (Rejection why = StepControl("next_control", estimate.next_control)) return why;
   if (estimate.dimension > largest_state_ || estimate.features.size() > feature_kinds_.size()) {
     return "a state of " + std::to_string(estimate.dimension) + " entries and " +
            std::to_string(estimate.features.size()) + " features, the scenario allows " +

@@ -76,7 +76,9 @@ std::chrono::nanoseconds AgeOf(const wire::builtin_interfaces::msg::Time& stamp)
                                   static_cast<std::int64_t>(stamp.nanosec));
 }
 
-msg::Tick ToTick(const core::Instant& instant, bool last_instant) {
+msg::Tick ToTick(const std::vector<core::Instant>& schedule, std::size_t index) {
+  const core::Instant& instant = schedule.at(index);
+  const bool last_instant = index + 1 == schedule.size();
   msg::Tick tick;
   tick.header.frame_id = "world";
   tick.instant = static_cast<std::uint32_t>(instant.index);
@@ -86,7 +88,19 @@ msg::Tick ToTick(const core::Instant& instant, bool last_instant) {
   tick.support_foot = FootCode(instant.support);
   tick.control = {instant.control.x, instant.control.y, instant.control.theta};
   tick.last_instant = last_instant;
+  if (!last_instant && schedule[index + 1].foot_change) {
+    const core::Pose2& next = schedule[index + 1].control;
+    tick.next_control = {next.x, next.y, next.theta};
+  }
   return tick;
+}
+
+core::Pose2 NextControlOf(const msg::Tick& tick) {
+  return {tick.next_control[0], tick.next_control[1], tick.next_control[2]};
+}
+
+core::Pose2 NextControlOf(const msg::Estimate& estimate) {
+  return {estimate.next_control[0], estimate.next_control[1], estimate.next_control[2]};
 }
 
 core::Instant FromTick(const msg::Tick& tick) {

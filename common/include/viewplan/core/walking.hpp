@@ -45,6 +45,9 @@ struct WalkConfig {
   /// The legs walked in order, again from the first after the last, so that a walk of any
   /// length stays on a closed route; empty: straight ahead (the paper's).
   std::vector<RouteLeg> route;
+  /// Steer each step back to the route's footprints (route_follower.hpp); false: the true
+  /// walk follows the nominal steps open loop, as in the paper.
+  bool follow_route = false;
 };
 
 /// One measurement instant.
@@ -54,7 +57,9 @@ struct Instant {
   int phase = 0;             ///< instant within its support phase
   bool foot_change = false;  ///< gamma of eq. (5): the support foot changed at this instant
   Foot support = Foot::kRight;
-  Pose2 control;  ///< u of eq. (5): nominal step, in the old foot's frame, if foot_change
+  /// u of eq. (5) if foot_change: the commanded step, in the old foot's frame (the nominal
+  /// step in Schedule; the route follower's in World::schedule()).
+  Pose2 control;
 };
 
 /// The run's instants, in order. Instant k belongs to support phase (k + 1) / m; the

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "viewplan/core/ekf.hpp"
+#include "viewplan/core/route_follower.hpp"
 #include "viewplan/core/scenario.hpp"
 #include "viewplan/core/walking.hpp"
 
@@ -37,8 +39,12 @@ class World {
  public:
   World(const Scenario& scenario, std::uint64_t seed);
 
+  /// The run's instants. With walk.follow_route, each foot change's control is the route
+  /// follower's command from the instant before it on (so up to the next instant: the
+  /// planners' plan for it takes its step), the nominal step beyond.
   const std::vector<Instant>& schedule() const { return schedule_; }
-  /// Moves the truth to the next instant (foot change, object motion).
+  /// Moves the truth to the next instant (foot change, object motion) and commands the
+  /// step of the instant after it.
   void Advance();
   const Truth& truth() const { return truth_; }
 
@@ -48,8 +54,12 @@ class World {
 
  private:
   Scenario scenario_;
+  /// The follower commands the step of instant `next` from the truth now.
+  void CommandStep(std::size_t next);
+
   std::vector<Instant> schedule_;
   TrueWalk walk_;
+  std::optional<RouteFollower> follower_;
   std::mt19937_64 rng_;
   Truth truth_;
 };

@@ -35,8 +35,12 @@ wire::builtin_interfaces::msg::Time StampFor(const RunSettings& settings, int in
 /// How long ago a wall-clock stamp was (real time), by this host's clock.
 std::chrono::nanoseconds AgeOf(const wire::builtin_interfaces::msg::Time& stamp);
 
-msg::Tick ToTick(const core::Instant& instant, bool last_instant);
+/// The tick of `schedule[index]`: its instant, and the control of the one after it.
+msg::Tick ToTick(const std::vector<core::Instant>& schedule, std::size_t index);
 core::Instant FromTick(const msg::Tick& tick);
+/// The control of the instant after the tick's (Tick.next_control), or the estimate's.
+core::Pose2 NextControlOf(const msg::Tick& tick);
+core::Pose2 NextControlOf(const msg::Estimate& estimate);
 
 msg::GroundTruth ToGroundTruth(const core::Truth& truth);
 core::Truth FromGroundTruth(const msg::GroundTruth& truth);
