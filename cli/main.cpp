@@ -4,6 +4,8 @@
 //                     (or as threads in this process with --transport inproc)
 //   viewplan compare  S1, S2 and S3 over many seeds, with a progress display
 //   viewplan sweep    compares over the cross product of scenario values (sweep.hpp)
+//   viewplan services, viewplan compose
+//                     the services a run has, and its compose file (compose_file.hpp)
 //   viewplan bench latency
 //                     the system in real time: per-hop latency and jitter against a raw
 //                     DDS baseline, deadline misses, CPU per process (bench_latency.hpp)
@@ -34,6 +36,7 @@
 #include "bench_latency.hpp"
 #include "bin_dirs.hpp"
 #include "compare_runs.hpp"
+#include "compose_file.hpp"
 #include "process.hpp"
 #include "replay.hpp"
 #include "services_list.hpp"
@@ -465,6 +468,8 @@ int main(int argc, char** argv) {
   CLI::App* replay = viewplan::cli::AddReplayCommand(app, replay_options);
   viewplan::cli::ServicesListOptions services_options;
   CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
+  viewplan::cli::ComposeOptions compose_options;
+  CLI::App* compose_command = viewplan::cli::AddComposeCommand(app, compose_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
@@ -475,6 +480,7 @@ int main(int argc, char** argv) {
   }
   if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
   if (*services_command) return viewplan::cli::ListServices(services_options);
+  if (*compose_command) return viewplan::cli::WriteComposeFile(compose_options);
   if (*compare_command) {
     return Compare(compare.common, compare.runs);
   }

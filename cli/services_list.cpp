@@ -9,23 +9,34 @@
 
 namespace viewplan::cli {
 
-CLI::App* AddServicesCommand(CLI::App& app, ServicesListOptions& options) {
-  CLI::App* command = app.add_subcommand(
-      "services",
-      "print the services a run has, one a line: NAME EXECUTABLE [ARGUMENTS...], in the order "
-      "`viewplan run` starts them (for scripts that start them themselves)");
-  services::AddSettingOptions(*command, options.settings, {"scenario", "strategy"},
+CLI::App* AddRunDescriptionCommand(CLI::App& app, const std::string& name, const std::string& help,
+                                   services::RunSettings& settings) {
+  CLI::App* command = app.add_subcommand(name, help);
+  services::AddSettingOptions(*command, settings, {"scenario", "strategy"},
                               /*from_environment=*/false);
   return command;
 }
 
-int ListServices(ServicesListOptions& options) {
+bool LoadRunDescription(const std::string& name, services::RunSettings& settings) {
   try {
-    services::LoadAndCheckSettings(options.settings);
+    services::LoadAndCheckSettings(settings);
+    return true;
   } catch (const std::exception& error) {
-    std::cerr << "viewplan services: " << error.what() << "\n";
-    return 2;
+    std::cerr << "viewplan " << name << ": " << error.what() << "\n";
+    return false;
   }
+}
+
+CLI::App* AddServicesCommand(CLI::App& app, ServicesListOptions& options) {
+  return AddRunDescriptionCommand(
+      app, "services",
+      "print the services a run has, one a line: NAME EXECUTABLE [ARGUMENTS...], in the order "
+      "`viewplan run` starts them (for scripts that start them themselves)",
+      options.settings);
+}
+
+int ListServices(ServicesListOptions& options) {
+  if (!LoadRunDescription("services", options.settings)) return 2;
   for (const services::ServiceSpec& spec :
        services::ServicesOf(options.settings.strategy, options.settings.scenario)) {
     std::cout << spec.name << ' ' << spec.executable;

@@ -7,6 +7,8 @@
 // instead of writing one.
 #pragma once
 
+#include <string>
+
 #include "viewplan/services/run_settings.hpp"
 
 namespace CLI {
@@ -18,6 +20,14 @@ namespace viewplan::cli {
 struct ServicesListOptions {
   services::RunSettings settings;  ///< its scenario and strategy (the one settings list)
 };
+
+/// Adds the subcommand `name`, which describes one run by its scenario and strategy (filling
+/// `settings`), to `app`: `viewplan services` and `viewplan compose`.
+CLI::App* AddRunDescriptionCommand(CLI::App& app, const std::string& name, const std::string& help,
+                                   services::RunSettings& settings);
+
+/// Loads and checks `settings`; false, said on stderr as "viewplan NAME: why", if they are bad.
+bool LoadRunDescription(const std::string& name, services::RunSettings& settings);
 
 /// Adds `viewplan services` and its options (filling `options`) to `app`.
 CLI::App* AddServicesCommand(CLI::App& app, ServicesListOptions& options);

@@ -1,21 +1,24 @@
-# DDS Security for the compose stack (docs/reliability.md): added to docker-compose.yml,
-# every container takes its own identity from a profile made for it:
+# DDS Security for the compose stack of
+#   viewplan compose --scenario scenarios/paper_dynamic.yaml --strategy S3
+# (docs/reliability.md), written by the same command with --secure: added to it, every
+# container takes its own identity, named as the container, from a profile made for
+# it (deploy/security/make-security.sh makes those of S1-S3's services):
 #
 #   deploy/security/make-security.sh deploy/security/profile --layout network \
 #     --path-in-config /etc/viewplan/security --owner 10001
-#   podman-compose -f deploy/docker-compose.yml -f deploy/docker-compose.secure.yml up
+#   podman-compose -f STACK_FILE -f THIS_FILE up
 #
 # Cyclone DDS image only: Fast DDS 2.9.1's secure discovery across containers stalls
 # (docs/reliability.md). VIEWPLAN_SECURITY: the profile's host folder (default
-# deploy/security/profile). A planner slot with --task none makes no participant and needs
-# no identity.
+# deploy/security/profile).
 x-profile: &profile ${VIEWPLAN_SECURITY:-./security/profile}:/etc/viewplan/security:ro
+# Each container's volumes are added to those the stack gives it.
 services:
   supervisor:
     environment:
       CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/supervisor.xml
       FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/supervisor.xml
-    volumes: [*profile]  # added to the stack's own
+    volumes: [*profile]
   world:
     environment:
       CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/world.xml
@@ -36,18 +39,18 @@ services:
       CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/estimator.xml
       FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/estimator.xml
     volumes: [*profile]
-  planner-1:
+  planner-sl:
     environment:
-      CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/planner-${VIEWPLAN_PLANNER_1:-sl}.xml
-      FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/planner-${VIEWPLAN_PLANNER_1:-sl}.xml
+      CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/planner-sl.xml
+      FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/planner-sl.xml
     volumes: [*profile]
-  planner-2:
+  planner-ot:
     environment:
-      CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/planner-${VIEWPLAN_PLANNER_2:-ot}.xml
-      FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/planner-${VIEWPLAN_PLANNER_2:-ot}.xml
+      CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/planner-ot.xml
+      FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/planner-ot.xml
     volumes: [*profile]
   recorder:
     environment:
       CYCLONEDDS_URI: file:///etc/viewplan/dds/cyclonedds.xml,file:///etc/viewplan/security/cyclonedds/recorder.xml
       FASTRTPS_DEFAULT_PROFILES_FILE: /etc/viewplan/security/fastdds/recorder.xml
-    volumes: [*profile]  # added to the stack's own
+    volumes: [*profile]

@@ -128,23 +128,30 @@ UBSAN_OPTIONS=print_stacktrace=1 run_ctest "tests: ASan+UBSan, unit" build/ci-as
 
 # The compose stack for real, with Podman: each vendor's image made of the executables its
 # tree above has built and tested (docker/Dockerfile's "prebuilt" target, checked by
-# SHA-256), a whole S3 run in eight containers, its results checked on the host against
-# the same run as plain processes. The self-contained image (the Dockerfile's default) is
-# checked by lint_dockerfile (its build stage against install-deps.sh and the tree).
+# SHA-256), whole runs in containers, their results checked on the host against the same
+# runs as plain processes: the checked-in deploy/docker-compose.yml (S3, eight containers)
+# on Cyclone DDS's image, and on both images the file `viewplan compose` writes for S4
+# with three cameras (thirteen containers). The self-contained image (the Dockerfile's
+# default) is checked by lint_dockerfile (its build stage against install-deps.sh and the
+# tree).
 step "compose: Podman, both vendors"
+compose_runs=("cyclonedds" "cyclonedds --scenario plaza_3_cameras.yaml --strategy S4"
+              "fastdds --scenario plaza_3_cameras.yaml --strategy S4")
 if bash scripts/prepare-podman.sh; then
-  for vendor in cyclonedds fastdds; do
+  for run in "${compose_runs[@]}"; do
+    read -r -a words <<<"$run"
+    vendor=${words[0]}
     if bash tests/compose/compose_smoke.sh "$vendor" "$top/build/ci-cyclonedds/bin/viewplan" \
-         --prebuilt "$top/build/ci-$vendor/bin"; then
+         --prebuilt "$top/build/ci-$vendor/bin" "${words[@]:1}"; then
       passed=$((passed + 1))
     else
-      echo "test-all: compose smoke test FAILED for $vendor"
+      echo "test-all: compose smoke test FAILED: $run"
       failed=$((failed + 1))
     fi
   done
 else
   echo "test-all: could not prepare Podman"
-  failed=$((failed + 2))
+  failed=$((failed + ${#compose_runs[@]}))
 fi
 end_step
 

@@ -246,8 +246,9 @@ set_tests_properties(sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
 # Integration: CTest starts the real executables. Every strategy, lockstep over DDS, as
 # separate processes, against the in-process run of the same seed.
 set(viewplan_exe "${VIEWPLAN_BIN_DIR}/viewplan")
-# The compose file's containers and the image's executables against what the services'
-# registrations say a run has (`viewplan services`): no hand-written list drifts.
+# The compose files (`viewplan compose`'s output, checked in for the paper's S3) and the
+# image's executables against what the services' registrations say a run has (`viewplan
+# services`): no hand-written list drifts.
 add_test(NAME lint_compose_services
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/compose/compose_services_check.py"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}")

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# The compose stack for real (issue 6): builds the image of VENDOR, runs
-# deploy/docker-compose.yml (paper_dynamic, S3, seed 1: eight containers), and checks that
-# the results reached the host: summary.json present, S3's robot error in the range the
-# 50-seed statistics give, and, with REFERENCE (a `viewplan` built on this host), the run's
-# CSV equal byte for byte to the same lockstep run as plain processes.
+# The compose stack for real (issues 6 and 40): builds the image of VENDOR and runs one run
+# in containers, one per service. By default deploy/docker-compose.yml (paper_dynamic, S3,
+# seed 1: eight containers); with --scenario and --strategy the compose file that
+# `REFERENCE compose` writes for them (S4 on plaza_3_cameras: thirteen). It checks that the
+# results reached the host: summary.json present, for the default run S3's robot error in
+# the range the 50-seed statistics give, and, with REFERENCE (a `viewplan` built on this
+# host; required with --scenario), the run's CSV equal byte for byte to the same lockstep
+# run as plain processes.
 #
 #   tests/compose/compose_smoke.sh VENDOR [REFERENCE] [--prebuilt BIN_DIR]
+#                                  [--scenario FILE_IN_SCENARIOS --strategy S]
 #
 # With --prebuilt the image is docker/Dockerfile's "prebuilt" target: the executables of
 # docker/executables.txt copied from BIN_DIR (a host build tree of VENDOR) instead of
@@ -20,12 +24,18 @@ vendor=$1
 shift
 reference=""
 prebuilt=""
+scenario=paper_dynamic.yaml
+strategy=S3
+generated=""
 while [ $# -gt 0 ]; do
   case $1 in
     --prebuilt) prebuilt=${2:?--prebuilt needs a bin folder}; shift 2 ;;
+    --scenario) scenario=${2:?--scenario needs a file name}; generated=1; shift 2 ;;
+    --strategy) strategy=${2:?--strategy needs S1-S4}; generated=1; shift 2 ;;
     *) reference=$1; shift ;;
   esac
 done
+[ -z "$generated" ] || [ -n "$reference" ] || { echo "compose_smoke: --scenario needs REFERENCE" >&2; exit 2; }
 top=$(cd "$(dirname "$0")/../.." && pwd)
 engine=${VIEWPLAN_ENGINE:-podman}
 read -r -a compose <<<"${VIEWPLAN_COMPOSE:-podman-compose}"
@@ -34,8 +44,19 @@ work=$(mktemp -d)
 results="$work/results"
 mkdir -p "$results"
 chmod 0777 "$results"  # the containers run as uid 10001
+compose_file="$top/deploy/docker-compose.yml"
+if [ -n "$generated" ]; then
+  # Its file beside the DDS configurations it mounts (./dds), the scenarios from the tree.
+  compose_file="$work/compose.yml"
+  cp -r "$top/deploy/dds" "$work/dds"
+  (cd "$top/scenarios" && "$reference" compose --scenario "$scenario" --strategy "$strategy" \
+     --vendor "$vendor") >"$compose_file"
+  export VIEWPLAN_SCENARIOS="$top/scenarios"
+  containers=$(sed -n '/^services:/,$p' "$compose_file" | grep -c '^  [a-z]')
+  echo "compose_smoke: $containers containers for $strategy on $scenario (viewplan compose)"
+fi
 cleanup() {
-  "${compose[@]}" -p "$project" -f "$top/deploy/docker-compose.yml" down >/dev/null 2>&1 || true
+  "${compose[@]}" -p "$project" -f "$compose_file" down >/dev/null 2>&1 || true
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -70,9 +91,9 @@ else
 fi
 echo "compose_smoke: image built ($(( $(date +%s) - start )) s); running the stack"
 
-export VIEWPLAN_DDS=$vendor VIEWPLAN_RESULTS=$results VIEWPLAN_STRATEGY=S3 VIEWPLAN_SEED=1
+export VIEWPLAN_DDS=$vendor VIEWPLAN_RESULTS=$results VIEWPLAN_SEED=1
 export VIEWPLAN_DOMAIN=$([ "$vendor" = cyclonedds ] && echo 5 || echo 6)
-timeout 600 "${compose[@]}" -p "$project" -f "$top/deploy/docker-compose.yml" up \
+timeout 600 "${compose[@]}" -p "$project" -f "$compose_file" up \
   >"$work/up.log" 2>&1 || { tail -n 40 "$work/up.log"; echo "FAIL: compose up"; exit 1; }
 code=$("$engine" inspect --format '{{.State.ExitCode}}' "${project}_supervisor_1" 2>/dev/null ||
        "$engine" inspect --format '{{.State.ExitCode}}' "${project}-supervisor-1")
@@ -83,10 +104,14 @@ if [ "$code" != 0 ]; then
 fi
 echo "compose_smoke: the run is complete ($(( $(date +%s) - start )) s)"
 
-python3 - "$results" <<'PY'
+python3 - "$results" "$strategy" "$generated" <<'PY'
 import json, pathlib, sys
-results = pathlib.Path(sys.argv[1])
+results, strategy, generated = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
 summary = json.loads((results / "summary.json").read_text())
+runs = summary["strategies"][strategy]["runs"]
+assert runs == 1, f"{runs} runs of {strategy} in summary.json, not 1"
+if generated:
+    sys.exit(0)  # the byte-for-byte comparison below is the check
 s3 = summary["strategies"]["S3"]
 error = s3["robot_head_error"]["mean"]
 print(f"S3 robot head error {error:.4f} m over {s3['runs']} run")
@@ -95,8 +120,8 @@ assert 0.002 < error < 0.03, f"S3's robot error {error} m is outside 0.002-0.03 
 PY
 
 if [ -n "$reference" ]; then
-  "$reference" run --scenario "$top/scenarios/paper_dynamic.yaml" --strategy S3 --seed 1 \
+  "$reference" run --scenario "$top/scenarios/$scenario" --strategy "$strategy" --seed 1 \
     --out "$work/reference" --no-figures --quiet >/dev/null
-  cmp "$results/runs/S3-seed1.csv" "$work/reference/runs/S3-seed1.csv"
+  cmp "$results/runs/$strategy-seed1.csv" "$work/reference/runs/$strategy-seed1.csv"
   echo "compose_smoke: the containers' run equals the same run as plain processes, byte for byte"
 fi
