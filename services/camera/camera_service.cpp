@@ -158,15 +158,18 @@ void CameraService::MeasurePending() {
     }
     core::ViewDirection direction;
     std::uint32_t command_instant = kNoCommand;
+    const msg::ViewCommand* applied = nullptr;  // the command it looks by
     if (settings_.mode == Mode::kLockstep) {
       const auto command = commands_.find(instant);
       if (command == commands_.end()) return;  // wait for it
-      direction = DirectionOf(command->second);
-      command_instant = instant;
+      applied = &command->second;
     } else if (latest_command_) {
       // Real time: the newest direction that has come; an older one is a deadline miss.
-      direction = DirectionOf(*latest_command_);
-      command_instant = latest_command_->instant;
+      applied = &*latest_command_;
+    }
+    if (applied) {
+      direction = DirectionOf(*applied);
+      command_instant = applied->instant;
     }
     if (command_instant != instant) {
       ++deadline_misses_;
@@ -184,7 +187,9 @@ void CameraService::MeasurePending() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     measurement_writer_.Write(measurement);
     timing_.Computed(instant, measurement.compute_time);
-    PublishForRos(direction, static_cast<int>(instant), measurement.header.stamp);
+    PublishForRos(
+        direction, static_cast<int>(instant), measurement.header.stamp,
+        ros::DutyOf(external_ ? nullptr : applied, external_ ? "external" : "no command"));
     last_instant_ = static_cast<int>(instant);
     pending_truth_.erase(pending_truth_.begin());
     commands_.erase(commands_.begin(), commands_.upper_bound(instant));
@@ -221,7 +226,7 @@ void CameraService::Stop() {
 }
 
 void CameraService::PublishForRos(const core::ViewDirection& direction, int instant,
-                                  const ros::Time& stamp) {
+                                  const ros::Time& stamp, const ros::CameraDuty& duty) {
   ros::TFMessage transform =
       ros::CameraTransform(name_, intrinsics_.mount_offset, direction, stamp);
   ros_tf_.Write(transform);
@@ -232,7 +237,7 @@ void CameraService::PublishForRos(const core::ViewDirection& direction, int inst
   ros::CameraInfo right = ros::CameraInfoOf(name_, calibration_.right, false, stamp);
   ros_right_info_.Write(right);
   if (images_) images_->Show(left_image_, right_image_, instant, stamp);
-  ros::MarkerArray markers = ros::CameraMarkers(name_, intrinsics_, stamp);
+  ros::MarkerArray markers = ros::CameraMarkers(name_, intrinsics_, stamp, duty);
   ros_markers_.Write(markers);
 }
 

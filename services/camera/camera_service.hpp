@@ -44,7 +44,9 @@ class CameraService final : public Service {
   std::vector<core::Observation> Observe(int instant, const core::Truth& truth,
                                          const core::ViewDirection& direction);
   /// Its frame, intrinsics and field of view, and the images of `instant` if it has them.
-  void PublishForRos(const core::ViewDirection& direction, int instant, const ros::Time& stamp);
+  /// The camera's tf, joint states, camera_info and markers (its frustum shows `duty`).
+  void PublishForRos(const core::ViewDirection& direction, int instant, const ros::Time& stamp,
+                     const ros::CameraDuty& duty);
   void OnExternalCommand(const ros::JointState& command);
 
   RunSettings settings_;

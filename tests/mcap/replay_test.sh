@@ -17,7 +17,10 @@ trap '[ -n "$listener_pid" ] && kill "$listener_pid" 2>/dev/null; rm -rf "$work"
 listener_pid=$!
 for _ in $(seq 100); do grep -q ready "$work/listener.out" && break; sleep 0.1; done
 status=0
-"$viewplan" replay "$work/run/runs/S3-seed1.mcap" --domain "$domain" --rate 0.5 --delay 2 ||
+# --delay: the listener's readers and the replay's writers must match before the first
+# (volatile) sample. 2 s was not always enough under ctest -j2 beside other DDS tests: the
+# first robot/pose was lost in 1 run of 5 there.
+"$viewplan" replay "$work/run/runs/S3-seed1.mcap" --domain "$domain" --rate 0.5 --delay 5 ||
   status=1
 mkdir -p "$work/replay/runs"
 cp "$work/run/runs/S3-seed1.csv" "$work/replay/runs/"

@@ -202,7 +202,7 @@ void CheckCamera(const Received& got, const std::vector<Row>& rows, const std::s
   }
 }
 
-// The tf tree, and each camera's static frames, joint states, camera_info and frustum.
+// The tf tree, and each camera's static frames, joint states, camera_info, frustum and duty.
 void CheckFramesAndCameras(const Received& got, const std::vector<Row>& rows) {
   const auto& edges = got.edges;
   const auto& static_edges = got.static_edges;
@@ -226,6 +226,12 @@ void CheckFramesAndCameras(const Received& got, const std::vector<Row>& rows) {
     const bool has = shown != markers.end() && shown->second.count({camera + "/frustum", 0}) == 1;
     Check(has && shown->second.at({camera + "/frustum", 0}).points.size() == 16,
           "markers/camera/" + camera + ": frustum of 8 lines");
+    // Its duty, from its last command: "wide: localization", "tele: object 100", ...
+    const bool labelled = shown != markers.end() && shown->second.count({camera + "/duty", 2}) == 1;
+    const std::string text = labelled ? shown->second.at({camera + "/duty", 2}).text : "";
+    Check(text.rfind(camera + ": ", 0) == 0 && text != camera + ": no command" &&
+              text.size() > camera.size() + 2,
+          "markers/camera/" + camera + ": duty label (got '" + text + "')");
   }
 }
 

@@ -290,16 +290,50 @@ MarkerArray EstimateMarkers(const core::FilterState& localization, const core::F
   return markers;
 }
 
+CameraDuty DutyOf(const wire::viewplan_msgs::msg::ViewCommand* command, const std::string& why) {
+  CameraDuty duty;
+  if (command == nullptr) {
+    duty.text = why;
+  } else if (command->task == wire::viewplan_msgs::msg::ViewCommand_Constants::TASK_SL) {
+    duty.text = "localization";
+    duty.localization = true;
+  } else if (command->has_target) {
+    duty.text = "object " + std::to_string(command->target_id);
+    duty.object = command->target_id;
+  } else {
+    duty.text = "tracking";  // object tracking with no object in view
+  }
+  return duty;
+}
+
+namespace {
+
+wire::std_msgs::msg::ColorRGBA DutyColour(const CameraDuty& duty) {
+  if (duty.localization) return Colour(0.0f, 0.7f, 0.0f);
+  if (!duty.object)
+    return duty.text == "tracking" ? Colour(0.6f, 0.0f, 0.8f) : Colour(0.5f, 0.5f, 0.5f);
+  // An object's hue from its id (golden-ratio steps: neighbouring ids far apart), kept
+  // off the localization green.
+  const double hue =
+      std::fmod(0.75 + 0.618033988749895 * static_cast<double>(*duty.object % 1000), 1.0);
+  const double shifted = hue > 0.25 && hue < 0.42 ? hue + 0.17 : hue;
+  const auto channel = [shifted](double offset) {
+    const double x = std::fabs(std::fmod(shifted * 6.0 + offset, 6.0) - 3.0) - 1.0;
+    return static_cast<float>(std::clamp(x, 0.0, 1.0));
+  };
+  return Colour(channel(0.0), channel(4.0), channel(2.0));
+}
+
+}  // namespace
+
 MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
-                          const Time& stamp, double range) {
+                          const Time& stamp, const CameraDuty& duty, double range) {
   MarkerArray markers;
   const std::string frame = CameraOpticalFrame(camera_name);
   auto frustum = MarkerAt(frame, camera_name + "/frustum", 0,
                           visualization::Marker_Constants::LINE_LIST, stamp);
   frustum.scale.x = 0.01;
-  frustum.color = camera_name == "wide"   ? Colour(0.0f, 0.7f, 0.0f)
-                  : camera_name == "tele" ? Colour(0.6f, 0.0f, 0.8f)
-                                          : Colour(0.9f, 0.5f, 0.0f);
+  frustum.color = DutyColour(duty);
   const double half = range * (camera.image_size / 2.0) / camera.focal_px;
   const geometry::Point apex{0.0, 0.0, 0.0};
   const geometry::Point corners[] = {
@@ -317,6 +351,13 @@ MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntr
   arrow.scale = {0.02, 0.05, 0.1};
   arrow.color = frustum.color;
   markers.markers.push_back(arrow);
+  auto label = MarkerAt(frame, camera_name + "/duty", 2,
+                        visualization::Marker_Constants::TEXT_VIEW_FACING, stamp);
+  label.pose.position = {0.0, -0.15, range};  // just above the arrow's tip (optical y is down)
+  label.scale.z = 0.15;                       // text height [m]
+  label.color = frustum.color;
+  label.text = camera_name + ": " + duty.text;
+  markers.markers.push_back(label);
   return markers;
 }
 

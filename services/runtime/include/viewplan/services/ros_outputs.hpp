@@ -10,6 +10,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "viewplan/wire/sensor_msgs/msg/Image.hpp"
 #include "viewplan/wire/sensor_msgs/msg/JointState.hpp"
 #include "viewplan/wire/tf2_msgs/msg/TFMessage.hpp"
+#include "viewplan/wire/viewplan_msgs/msg/ViewCommand.hpp"
 #include "viewplan/wire/visualization_msgs/msg/MarkerArray.hpp"
 
 namespace viewplan::services::ros {
@@ -168,8 +171,20 @@ MarkerArray TruthMarkers(const core::Truth& truth, const Time& stamp);
 MarkerArray EstimateMarkers(const core::FilterState& localization, const core::FilterState* tracker,
                             int instant, const Time& stamp,
                             const std::vector<core::FilterState::NewFeature>& held = {});
-/// The camera's field-of-view frustum (to `range` metres) and its view direction.
+/// What a camera's direction serves (issue 40): the command's task and target, or why
+/// there is none ("external": a ROS 2 command; "no command": none has come yet).
+struct CameraDuty {
+  std::string text;  ///< "localization", "object 100", "tracking", "external", "no command"
+  bool localization = false;
+  std::optional<std::uint32_t> object;
+};
+/// The duty `command` (its task and target) gives; without one, `why` ("no command", "external").
+CameraDuty DutyOf(const wire::viewplan_msgs::msg::ViewCommand* command, const std::string& why);
+
+/// The camera's field-of-view frustum (to `range` metres) and its view direction, coloured
+/// by its duty (localization green, an object by its id's hue, none grey), and a label at
+/// the arrow's tip, "<camera>: <duty>".
 MarkerArray CameraMarkers(const std::string& camera_name, const core::StereoIntrinsics& camera,
-                          const Time& stamp, double range = 3.0);
+                          const Time& stamp, const CameraDuty& duty, double range = 3.0);
 
 }  // namespace viewplan::services::ros
