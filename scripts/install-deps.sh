@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build git python3 pkg-config clang-format clang-tidy procps
   ccache mold                   # test-all.sh: one compile of the vendor-neutral code, fast links
+  clang-14 libclang-rt-14-dev   # scripts/fuzz.sh: libFuzzer with ASan and UBSan (tests/fuzz)
   cyclonedds-dev cyclonedds-tools                                 # Cyclone DDS 0.10, idlc, ddsperf
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools         # Fast DDS 2.9, fastddsgen 2.3
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev

@@ -126,6 +126,17 @@ ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
   run_ctest "tests: ASan+UBSan, dds and robustness" build/ci-asan -L "dds|robustness" -LE scale
 UBSAN_OPTIONS=print_stacktrace=1 run_ctest "tests: ASan+UBSan, unit" build/ci-asan -L unit
 
+# Coverage-guided fuzzing of the parsers of outside input (issue 41): every input that
+# once crashed a target again, then 20 s of fuzzing per target (tests/fuzz; clang's own
+# tree, build/fuzz). A crash fails the step; its input is in build/fuzz/crashes/.
+step "fuzz: 20 s a target"
+if bash scripts/fuzz.sh 20; then
+  passed=$((passed + 1))
+else
+  echo "test-all: fuzzing FAILED (scripts/fuzz.sh)"
+  failed=$((failed + 1))
+fi
+
 # The compose stack for real, with Podman: each vendor's image made of the executables its
 # tree above has built and tested (docker/Dockerfile's "prebuilt" target, checked by
 # SHA-256), whole runs in containers, their results checked on the host against the same

@@ -26,6 +26,14 @@ class YamlMapReader {
   YamlMapReader(const YAML::Node& node, std::string path, const std::string& source)
       : node_(node), path_(std::move(path)), source_(source) {
     if (!node_.IsMap()) Fail(path_.empty() ? "the document" : path_, node_, "must be a mapping");
+    // YAML allows a list or a mapping as a key ("? - a"); a key here is a name (found by
+    // scripts/fuzz.sh: Keys() and RejectUnknownKeys() threw yaml-cpp's bad conversion).
+    for (const auto& entry : node_) {
+      if (!entry.first.IsScalar()) {
+        Fail(path_.empty() ? "the document" : path_, entry.first,
+             "has a key that is a list or a mapping, not a name");
+      }
+    }
   }
 
   bool Has(const std::string& key) {

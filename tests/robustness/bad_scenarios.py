@@ -33,6 +33,11 @@ CASES = [
     ("empty file", "", ["empty"]),
     ("only a comment", "# nothing here\n", ["empty"]),
     ("a list, not a map", "- 1\n- 2\n", []),
+    # A YAML complex key (scripts/fuzz.sh found it: yaml-cpp's bad conversion escaped).
+    ("a key that is a list", replaced(r"^walk:\n", "? - a\n: 1\nwalk:\n"),
+     ["the document", "a list or a mapping, not a name"]),
+    ("a key that is a mapping", replaced(r"^walk:\n", "walk:\n  ? {a: 1}\n  : 2\n"),
+     ["walk", "a list or a mapping, not a name"]),
     ("landmark without id",
      replaced(r"\{id: 1, position", "{position"), ["landmarks[0].id", "required"]),
     ("landmark without position",
