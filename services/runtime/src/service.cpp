@@ -18,6 +18,7 @@ using Clock = std::chrono::steady_clock;
 
 /// How long a finished service waits for its samples to be acknowledged before DONE.
 constexpr std::chrono::seconds kDoneAcknowledgmentTimeout{2};
+constexpr std::chrono::seconds kFailedAcknowledgmentTimeout{1};
 
 class StatusReporter {
  public:
@@ -135,6 +136,11 @@ class ServiceLoop {
   int Fail(int code, const std::string& message) {
     std::cerr << options_.name << ": " << message << "\n";
     status_.Report(msg::ServiceStatus_Constants::FAILED, message);
+    // The FAILED sample, which carries the reason to the supervisor, delivered before the
+    // process ends: a Fast DDS participant destroyed right after a write can lose it, and
+    // the run's message then said only "exited with code 1" (run_video_source's hostile
+    // PNG, 1 fresh-clone run in 2). Bounded: a dead reader must not hold a failing service.
+    participant_.WaitForAcknowledgments(kFailedAcknowledgmentTimeout);
     return code;
   }
   bool Said(std::uint8_t command) const { return control_ && control_->command == command; }
