@@ -16,8 +16,9 @@ Pose2 Between(const Pose2& a, const Pose2& b) {
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.theta - a.theta)};
 }
 
-double Bounded(double value, double nominal, double bound) {
-  return nominal + std::clamp(value - nominal, -bound, bound);
+/// `nominal` corrected by `correction`, at most `bound` either way.
+double Corrected(double nominal, double correction, double bound) {
+  return nominal + std::clamp(correction, -bound, bound);
 }
 
 bool SamePose(const Pose2& a, const Pose2& b) {
@@ -36,10 +37,10 @@ Pose2 RouteFollower::Command(const Pose2& X_WF, int step) {
   side_ = OtherFoot(side_);
   if (on_route) return nominal;  // the start: nothing to steer, and no rounding either
   const Pose2 wanted = Between(X_WF, footprint_);
-  return {Bounded(wanted.x, nominal.x, kMaxStepCorrectionXY),
-          Bounded(wanted.y, nominal.y, kMaxStepCorrectionXY),
-          nominal.theta + std::clamp(WrapAngle(wanted.theta - nominal.theta),
-                                     -kMaxStepCorrectionTheta, kMaxStepCorrectionTheta)};
+  return {
+      Corrected(nominal.x, wanted.x - nominal.x, kMaxStepCorrectionXY),
+      Corrected(nominal.y, wanted.y - nominal.y, kMaxStepCorrectionXY),
+      Corrected(nominal.theta, WrapAngle(wanted.theta - nominal.theta), kMaxStepCorrectionTheta)};
 }
 
 }  // namespace viewplan::core

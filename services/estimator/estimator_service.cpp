@@ -207,9 +207,9 @@ void EstimatorService::EstimatePending(bool overdue) {
 void EstimatorService::PredictInstant(std::uint32_t k, const msg::Tick* tick) {
   // A lost tick's control is the one the tick before it announced (the walk's nominal step
   // if that one is lost too).
-  core::Instant instant = schedule_[k];
-  instant.control = next_control_;
-  estimator_.Predict(tick ? FromTick(*tick) : instant);
+  core::Instant instant = tick ? FromTick(*tick) : schedule_[k];
+  if (!tick) instant.control = next_control_;
+  estimator_.Predict(instant);
   const std::size_t next = k + 1;
   next_control_ = tick                      ? NextControlOf(*tick)
                   : next < schedule_.size() ? schedule_[next].control

@@ -291,31 +291,34 @@ MarkerArray EstimateMarkers(const core::FilterState& localization, const core::F
 }
 
 CameraDuty DutyOf(const wire::viewplan_msgs::msg::ViewCommand* command, const std::string& why) {
-  CameraDuty duty;
-  if (command == nullptr) {
-    duty.text = why;
-  } else if (command->task == wire::viewplan_msgs::msg::ViewCommand_Constants::TASK_SL) {
-    duty.text = "localization";
-    duty.localization = true;
-  } else if (command->has_target) {
-    duty.text = "object " + std::to_string(command->target_id);
-    duty.object = command->target_id;
-  } else {
-    duty.text = "tracking";  // object tracking with no object in view
+  using Serves = CameraDuty::Serves;
+  if (command == nullptr) return {Serves::kNothing, 0, why};
+  if (command->task == wire::viewplan_msgs::msg::ViewCommand_Constants::TASK_SL) {
+    return {Serves::kLocalization, 0, "localization"};
   }
-  return duty;
+  if (command->has_target) {
+    return {Serves::kObject, command->target_id, "object " + std::to_string(command->target_id)};
+  }
+  return {Serves::kTracking, 0, "tracking"};  // object tracking with no object in view
 }
 
 namespace {
 
 wire::std_msgs::msg::ColorRGBA DutyColour(const CameraDuty& duty) {
-  if (duty.localization) return Colour(0.0f, 0.7f, 0.0f);
-  if (!duty.object)
-    return duty.text == "tracking" ? Colour(0.6f, 0.0f, 0.8f) : Colour(0.5f, 0.5f, 0.5f);
+  switch (duty.serves) {
+    case CameraDuty::Serves::kLocalization:
+      return Colour(0.0f, 0.7f, 0.0f);
+    case CameraDuty::Serves::kTracking:
+      return Colour(0.6f, 0.0f, 0.8f);
+    case CameraDuty::Serves::kNothing:
+      return Colour(0.5f, 0.5f, 0.5f);
+    case CameraDuty::Serves::kObject:
+      break;
+  }
   // An object's hue from its id (golden-ratio steps: neighbouring ids far apart), kept
   // off the localization green.
   const double hue =
-      std::fmod(0.75 + 0.618033988749895 * static_cast<double>(*duty.object % 1000), 1.0);
+      std::fmod(0.75 + 0.618033988749895 * static_cast<double>(duty.object % 1000), 1.0);
   const double shifted = hue > 0.25 && hue < 0.42 ? hue + 0.17 : hue;
   const auto channel = [shifted](double offset) {
     const double x = std::fabs(std::fmod(shifted * 6.0 + offset, 6.0) - 3.0) - 1.0;

@@ -174,9 +174,10 @@ MarkerArray EstimateMarkers(const core::FilterState& localization, const core::F
 /// What a camera's direction serves (issue 40): the command's task and target, or why
 /// there is none ("external": a ROS 2 command; "no command": none has come yet).
 struct CameraDuty {
-  std::string text;  ///< "localization", "object 100", "tracking", "external", "no command"
-  bool localization = false;
-  std::optional<std::uint32_t> object;
+  /// Localization; an object (`object`); object tracking with no object in view; nothing.
+  enum class Serves { kLocalization, kObject, kTracking, kNothing } serves = Serves::kNothing;
+  std::uint32_t object = 0;  ///< kObject's id
+  std::string text;          ///< the label: "localization", "object 100", "tracking", or the `why`
 };
 /// The duty `command` (its task and target) gives; without one, `why` ("no command", "external").
 CameraDuty DutyOf(const wire::viewplan_msgs::msg::ViewCommand* command, const std::string& why);
