@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
   // What the planners plan over at this instant (bench/locality.sh reads it).
   std::fprintf(stderr, "active features: %zu\n",
                ActiveFeatures(state.coupled.localization(), scenario.walk,
-                              ReachOf(CameraIntrinsics(scenario)))
+                              ReachOf(CameraIntrinsics(scenario), scenario.walk))
                    .size());
   std::fprintf(stderr, "S3 localization filter: %zu features in, %zu held out\n",
                state.decoupled.localization().features.size(), state.decoupled.deferred().size());

@@ -3,25 +3,50 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+
+#include "viewplan/core/route_follower.hpp"
 
 namespace viewplan::core {
 
-double ReachOf(const StereoIntrinsics& camera) {
-  if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
-  return camera.max_range + camera.mount_offset.norm() + kActiveSetMargin;
+double HeadMotionBound(const WalkConfig& walk) {
+  constexpr double kSlack = 0.01;  // [m]
+  double largest_turn = 0.0;
+  for (const RouteLeg& leg : walk.route) largest_turn = std::max(largest_turn, std::abs(leg.turn));
+  if (walk.follow_route) largest_turn += kMaxStepCorrectionTheta;
+  largest_turn = std::min(largest_turn, std::numbers::pi);
+  // The nominal step's |(step, 0) + (I - R(t)) o| over the turns up to the largest, the sign
+  // of o taken towards the step (the other foot's is the same at -t).
+  const double a = 0.5 * walk.foot_separation;
+  double farthest = 0.0;
+  constexpr int kTurns = 360;
+  for (int i = 0; i <= kTurns; ++i) {
+    const double t = largest_turn * i / kTurns;
+    farthest =
+        std::max(farthest, std::hypot(walk.step_length + a * std::sin(t), a * (1.0 - std::cos(t))));
+  }
+  // The follower's correction of the foot's position, along and across the step.
+  if (walk.follow_route) farthest += std::numbers::sqrt2 * kMaxStepCorrectionXY;
+  return farthest + kSlack;
 }
 
-double ReachOf(const PerCamera<StereoIntrinsics>& cameras) {
+double ReachOf(const StereoIntrinsics& camera, const WalkConfig& walk) {
+  if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
+  return camera.max_range + camera.mount_offset.norm() + HeadMotionBound(walk);
+}
+
+double ReachOf(const PerCamera<StereoIntrinsics>& cameras, const WalkConfig& walk) {
   double reach = 0.0;
-  for (const StereoIntrinsics& camera : cameras) reach = std::max(reach, ReachOf(camera));
+  for (const StereoIntrinsics& camera : cameras) reach = std::max(reach, ReachOf(camera, walk));
   return reach;
 }
 
-double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy) {
+double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy,
+                         const WalkConfig& walk) {
   double reach = 0.0;  // the farthest of the cameras whose landmarks it takes
   for (const CameraIndex camera : cameras.cameras()) {
     if (TakesLandmarksOf(TraitsOf(strategy).landmark_cameras, camera)) {
-      reach = std::max(reach, ReachOf(cameras[camera]));
+      reach = std::max(reach, ReachOf(cameras[camera], walk));
     }
   }
   return reach;

@@ -99,7 +99,7 @@ Estimator::Estimator(const Scenario& scenario, Strategy strategy, std::uint64_t 
       priors_(PriorMeansOf(scenario, seed)),
       deferral_(deferral),
       parking_(parking),
-      reach_(LocalizationReach(cameras_, strategy)) {
+      reach_(LocalizationReach(cameras_, strategy, scenario.walk)) {
   const FilterConfig& filter = scenario.filter;
   Matrix3d robot = Matrix3d::Zero();
   robot.diagonal() << filter.robot_position_sigma * filter.robot_position_sigma,

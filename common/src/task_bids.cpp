@@ -45,7 +45,8 @@ TaskBid BidWith(PlanningProblem problem, const Scenario& scenario,
 TaskBid BidForSelfLocalization(const Scenario& scenario, const PerCamera<StereoIntrinsics>& cameras,
                                const FilterState& localization, const Instant& next,
                                const PerCamera<ViewDirection>& current) {
-  FilterState predicted = ActiveBlockOf(localization, scenario.walk, ReachOf(cameras));
+  FilterState predicted =
+      ActiveBlockOf(localization, scenario.walk, ReachOf(cameras, scenario.walk));
   PredictState(predicted, scenario, next);
   TaskBid bid =
       BidWith(SelfLocalizationProblem(predicted, scenario.walk), scenario, cameras, current);

@@ -15,7 +15,7 @@ ViewPlanner::ViewPlanner(const Scenario& scenario, Strategy strategy)
     : scenario_(scenario),
       strategy_(strategy),
       cameras_(CameraIntrinsics(scenario)),
-      localization_reach_(LocalizationReach(cameras_, strategy)),
+      localization_reach_(LocalizationReach(cameras_, strategy, scenario.walk)),
       selector_(scenario.nearest_object_hysteresis) {
   if (const auto refusal = StrategyRefusal(scenario, strategy)) {
     throw std::invalid_argument(*refusal);

@@ -85,7 +85,7 @@ double TruthReach(const Scenario& scenario) {
   for (const StereoCameraConfig& camera : scenario.cameras) {
     if (camera.model == CameraModel::kImage) return std::numeric_limits<double>::infinity();
   }
-  return ReachOf(CameraIntrinsics(scenario));
+  return ReachOf(CameraIntrinsics(scenario), scenario.walk);
 }
 
 namespace {

@@ -3,41 +3,83 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "random_scenes.hpp"
 #include "viewplan/core/active_set.hpp"
+#include "viewplan/core/route_follower.hpp"
 #include "viewplan/core/scenario.hpp"
 
 namespace viewplan::core {
 namespace {
 
-TEST(ActiveSet, TheReachIsTheFarthestCameraWithItsMountAndTheMargin) {
+TEST(ActiveSet, TheReachIsTheFarthestCameraWithItsMountAndTheHeadsMotion) {
+  const WalkConfig walk = PaperDynamicScenario().walk;
+  const double motion = HeadMotionBound(walk);
   PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(PaperDynamicScenario());
-  EXPECT_TRUE(std::isinf(ReachOf(cameras)));  // the paper's cameras see every distance
+  EXPECT_TRUE(std::isinf(ReachOf(cameras, walk)));  // the paper's cameras see every distance
   cameras[kWideCamera].max_range = 4.9;
-  EXPECT_TRUE(std::isinf(ReachOf(cameras)));  // the tele still does
+  EXPECT_TRUE(std::isinf(ReachOf(cameras, walk)));  // the tele still does
   cameras[kTeleCamera].max_range = 15.4;
   cameras[kWideCamera].mount_offset = Vector3d(0.0, 0.3, 0.4);
-  EXPECT_DOUBLE_EQ(ReachOf(cameras), 15.4 + kActiveSetMargin);
+  EXPECT_DOUBLE_EQ(ReachOf(cameras, walk), 15.4 + motion);
   cameras[kWideCamera].max_range = 15.0;
-  EXPECT_DOUBLE_EQ(ReachOf(cameras), 15.0 + 0.5 + kActiveSetMargin);
+  EXPECT_DOUBLE_EQ(ReachOf(cameras, walk), 15.0 + 0.5 + motion);
 }
 
 TEST(ActiveSet, TheLocalizationEstimateKeepsWhatItsPlannerCanMeasure) {
   // S3's sl planner points the wide camera only: its estimate needs no landmark beyond the
   // wide camera's reach. The coordinator (S1/S2) and S4's bids plan both cameras.
+  const WalkConfig walk = PaperDynamicScenario().walk;
   PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(PaperDynamicScenario());
-  EXPECT_TRUE(std::isinf(LocalizationReach(cameras, Strategy::kS3)));
+  EXPECT_TRUE(std::isinf(LocalizationReach(cameras, Strategy::kS3, walk)));
   cameras[kWideCamera].max_range = 4.9;
   cameras[kTeleCamera].max_range = 15.4;
-  const double wide = 4.9 + cameras[kWideCamera].mount_offset.norm() + kActiveSetMargin;
-  EXPECT_DOUBLE_EQ(ReachOf(cameras[kWideCamera]), wide);
-  EXPECT_DOUBLE_EQ(LocalizationReach(cameras, Strategy::kS3), wide);
+  const double wide = 4.9 + cameras[kWideCamera].mount_offset.norm() + HeadMotionBound(walk);
+  EXPECT_DOUBLE_EQ(ReachOf(cameras[kWideCamera], walk), wide);
+  EXPECT_DOUBLE_EQ(LocalizationReach(cameras, Strategy::kS3, walk), wide);
   for (const Strategy both : {Strategy::kS1, Strategy::kS2, Strategy::kS4}) {
-    EXPECT_DOUBLE_EQ(LocalizationReach(cameras, both), ReachOf(cameras));
+    EXPECT_DOUBLE_EQ(LocalizationReach(cameras, both, walk), ReachOf(cameras, walk));
   }
-  EXPECT_GT(ReachOf(cameras), wide);
+  EXPECT_GT(ReachOf(cameras, walk), wide);
+}
+
+// The bound the reach adds holds for every step the filters can predict: from either foot,
+// at any heading, nominal steps turning by anything up to the route's largest turn, and
+// each component corrected by the follower up to its bounds; and it is tight.
+TEST(ActiveSet, NoPredictedStepMovesTheHeadFartherThanTheBound) {
+  WalkConfig walk = PaperDynamicScenario().walk;
+  walk.route = {{40, 0.5 * std::numbers::pi}, {3, -0.7 * std::numbers::pi}, {10, 0.3}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const bool follow : {false, true}) {
+    walk.follow_route = follow;
+    const double bound = HeadMotionBound(walk);
+    const double corrections = follow ? 1.0 : 0.0;
+    double farthest = 0.0;
+    for (const Foot from : {Foot::kRight, Foot::kLeft}) {
+      const Foot to = from == Foot::kRight ? Foot::kLeft : Foot::kRight;
+      for (int turn = -70; turn <= 70; ++turn) {
+        for (int corner = 0; corner < 27; ++corner) {  // each correction -, 0 or + its bound
+          Pose2 control = NominalStep(walk, from, 0.01 * turn * std::numbers::pi);
+          control.x += corrections * (corner % 3 - 1) * kMaxStepCorrectionXY;
+          control.y += corrections * (corner / 3 % 3 - 1) * kMaxStepCorrectionXY;
+          control.theta += corrections * (corner / 9 - 1) * kMaxStepCorrectionTheta;
+          const Pose2 foot{10.0 * unit(rng), 10.0 * unit(rng), std::numbers::pi * unit(rng)};
+          const double moved =
+              (HeadInWorld(walk, Compose(foot, control), to) - HeadInWorld(walk, foot, from))
+                  .norm();
+          farthest = std::max(farthest, moved);
+          ASSERT_LE(moved, bound) << "turn " << turn << "% of pi, corner " << corner;
+        }
+      }
+    }
+    EXPECT_GT(farthest, bound - 0.02) << (follow ? "following" : "open loop");
+  }
+  walk.route.clear();  // a straight walk: the step's length
+  walk.follow_route = false;
+  EXPECT_NEAR(HeadMotionBound(walk), walk.step_length + 0.01, 1e-12);
 }
 
 TEST(ActiveSet, ObjectsAlwaysAndLandmarksInReachFromTheHead) {

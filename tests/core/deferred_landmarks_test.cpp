@@ -224,7 +224,8 @@ bool DeferringEqualsDense(std::uint64_t seed, Strategy strategy, const Compariso
   Estimator dense(scenario, strategy, 1, LandmarkDeferral::kNone);
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
   const std::size_t restart_at = world.schedule().size() / 2;
-  const double reach = LocalizationReach(cameras, strategy);  // what its planners plan over
+  // What its planners plan over.
+  const double reach = LocalizationReach(cameras, strategy, scenario.walk);
   exercised.most_held = std::max(exercised.most_held, lazy.deferred().size());
   for (const Instant& instant : world.schedule()) {
     world.Advance();
@@ -289,14 +290,14 @@ TEST(DeferredLandmarks, ShortWalksGiveTheDenseFilter) {
 // Landmarks parked once they leave reach, and recalled when they come back or are seen
 // (kCompressed, the estimator's default): the dense filter's too. An eager policy (an epoch
 // as soon as the filter outgrows the one it would start) parks and folds often; the
-// default one waits for a filter three times what it would start, which these small
-// scenes seldom reach.
+// default one waits for a filter 1.5 times what it would start, which these small scenes
+// seldom reach (the policy decides when, never what).
 TEST(DeferredLandmarks, ParkedLandmarksGiveTheDenseFilter) {
   ExpectDeferringEqualsDense({.scenes = 12,
                               .steps = 80,
                               .landmarks = 40,
                               .deferral = LandmarkDeferral::kCompressed,
-                              .parking = {.growth = 1.0, .fold_weight = 0.0},
+                              .parking = {.growth = 1.0},
                               .loops = true});
 }
 
@@ -313,8 +314,8 @@ TEST(DeferredLandmarks, S3HoldsWhatOnlyTheTeleCouldReach) {
   scenario.features = {
       {1, FeatureKind::kLandmark, p_WH + Vector3d(5.0, 0.0, 0.0), Vector3d::Zero()}};
   const PerCamera<StereoIntrinsics> cameras = CameraIntrinsics(scenario);
-  ASSERT_GT(5.0, ReachOf(cameras[kWideCamera]));
-  ASSERT_LT(5.0, ReachOf(cameras));
+  ASSERT_GT(5.0, ReachOf(cameras[kWideCamera], scenario.walk));
+  ASSERT_LT(5.0, ReachOf(cameras, scenario.walk));
   EXPECT_EQ(Estimator(scenario, Strategy::kS3, 1).deferred().size(), 1U);
   EXPECT_EQ(Estimator(scenario, Strategy::kS1, 1).deferred().size(), 0U);
   EXPECT_EQ(Estimator(scenario, Strategy::kS4, 1).deferred().size(), 0U);
@@ -334,7 +335,7 @@ TEST(DeferredLandmarksStatistical, TwoHundredLongWalksWithParkedLandmarksGiveThe
                               .landmarks = 60,
                               .resync = true,
                               .deferral = LandmarkDeferral::kCompressed,
-                              .parking = {.growth = 1.0, .fold_weight = 0.0},
+                              .parking = {.growth = 1.0},
                               .resync_every = 100,
                               .loops = true,
                               .compare_every = 10});

@@ -112,8 +112,8 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   core::Estimator estimator(scenario, core::Strategy::kS1, 1);
   ASSERT_GT(estimator.deferred().size(), 0U);
   core::Estimator dense(scenario, core::Strategy::kS1, 1, core::LandmarkDeferral::kNone);
-  const double reach = core::ReachOf(core::CameraIntrinsics(scenario));
-  EXPECT_DOUBLE_EQ(reach, 2.5 + core::kActiveSetMargin);
+  const double reach = core::ReachOf(core::CameraIntrinsics(scenario), scenario.walk);
+  EXPECT_DOUBLE_EQ(reach, 2.5 + core::HeadMotionBound(scenario.walk));
   const core::FilterState& full = dense.localization();
   const msg::Estimate estimate = ToActiveEstimate(estimator.localization(), scenario.walk, reach,
                                                   msg::Estimate_Constants::FILTER_COUPLED, 0, true);
@@ -140,7 +140,8 @@ TEST(WireConvert, ARangeLimitedEstimateCarriesTheActiveBlockAndEveryMean) {
   }
   // Without ranges every feature is active: the estimate is ToEstimate's, to the byte.
   core::Estimator paper(core::PaperDynamicScenario(), core::Strategy::kS1, 1);
-  const double unlimited = core::ReachOf(core::CameraIntrinsics(core::PaperDynamicScenario()));
+  const double unlimited =
+      core::ReachOf(core::CameraIntrinsics(core::PaperDynamicScenario()), scenario.walk);
   const msg::Estimate whole = ToActiveEstimate(paper.localization(), scenario.walk, unlimited,
                                                msg::Estimate_Constants::FILTER_COUPLED, 0, true);
   const msg::Estimate reference = ToEstimate(

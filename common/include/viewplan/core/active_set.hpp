@@ -19,17 +19,22 @@
 
 namespace viewplan::core {
 
-/// [m] What the active set's reach adds to the cameras' own, for the next instant's head:
-/// a step moves the support foot by 0.30 m ahead and 0.20 m across (the paper's walk), and
-/// the planners plan from the state before that step.
-inline constexpr double kActiveSetMargin = 1.0;
+/// [m] The most the head's estimate moves from one instant to the next: what the active
+/// set's reach adds to the cameras' own, since the planners plan the next instant from the
+/// state of this one. Only a support change moves it: the head sits half the foot
+/// separation towards the body (HeadInFoot, o = (0, ±sep / 2)), so in the old foot's frame
+/// a nominal step that turns by t moves it by (step, 0) + (I - R(t)) o. The bound is the
+/// largest of that over the route's turns, with the route follower's corrections added
+/// when it steers, and a slack of 1 cm: 0.31 m on the paper's straight walk, 0.50 m on the
+/// floors' (90° corners, with the follower).
+double HeadMotionBound(const WalkConfig& walk);
 
 /// How far from the head `camera` may measure at the next instant: its max_range plus the
-/// length of its mount offset, plus kActiveSetMargin; infinite without a max_range.
-double ReachOf(const StereoIntrinsics& camera);
+/// length of its mount offset, plus HeadMotionBound(walk); infinite without a max_range.
+double ReachOf(const StereoIntrinsics& camera, const WalkConfig& walk);
 /// How far from the head any of `cameras` may measure at the next instant (the largest of
 /// their ReachOf).
-double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
+double ReachOf(const PerCamera<StereoIntrinsics>& cameras, const WalkConfig& walk);
 
 /// How far from the head the localization (or coupled) filter may take a landmark's
 /// measurement at the next instant: the reach of the cameras whose landmarks it takes
@@ -40,7 +45,8 @@ double ReachOf(const PerCamera<StereoIntrinsics>& cameras);
 /// the estimate on the wire carries the covariance of: a landmark no camera of the planner
 /// can measure changes none of its gains (its rows of the update are those of a feature not
 /// seen).
-double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy);
+double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy,
+                         const WalkConfig& walk);
 
 /// Whether a landmark at `p_W` is within `reach` of the head at `p_WH`: the one test of
 /// the active set and of the landmarks held out of the filter (deferred_landmarks.hpp).

@@ -8,10 +8,13 @@
 // A new epoch parks at once, and leaves the old epoch's fold, O(parked² · dim G), to the
 // fold_instants after it, an even share each; no epoch starts before that fold is done.
 // The ghost doubles the filter an epoch starts, so one starts only when (1) the filter with
-// its ghost has grown well beyond the one a new epoch would start, and (2) what the
-// instants since the last epoch paid for that growth, the sum of dim² − (2 · staying)², has
-// reached the fold's cost (a rent-or-buy rule: the folds never cost more than the growth
-// they end).
+// its ghost has grown well beyond the one a new epoch would start. A second rule, (2), off by
+// default, also waits until what the instants since the last epoch paid for that growth, the
+// sum of dim² − (2 · staying)², has reached the fold's cost (rent or buy: the folds then never
+// cost more than the growth they end). It spends less in all, but lets the filter grow to
+// three times its size before an epoch, and each correction costs dim² · q: on the floors'
+// walk it made the estimator's p99 3-4 times longer (docs/benchmarks.md, "At ... the epochs"),
+// and a real-time run is held to its slowest instants.
 #pragma once
 
 #include "viewplan/core/ekf.hpp"
@@ -21,8 +24,9 @@ namespace viewplan::core {
 
 struct ParkingPolicy {
   /// [m] How far beyond the reach a landmark must be to be parked (hysteresis: one parked
-  /// at the reach's edge would come back the next step).
-  double margin = 1.0;
+  /// at the reach's edge would come back at the next step towards it; half a metre is
+  /// about a step of the head, HeadMotionBound: 0.56 m on the floors).
+  double margin = 0.5;
   /// (1): a new epoch once the filter with its ghost is more than this many times the one
   /// a new epoch would start, twice the dimensions within reach and margin (the ghost is
   /// as large as the state it is made over).
@@ -30,8 +34,8 @@ struct ParkingPolicy {
   /// (2): a fold's cost, in units of the growth's: (3 · parked)² · dim G times this against
   /// the sum of dim² − (2 · staying)². An instant's correction costs dim² · q / 2 for its q
   /// measurement rows (about 30 on the floor scenes), a fold (3 · parked)² · dim G: 2 / q.
-  /// 0: fold whenever (1) holds.
-  double fold_weight = 0.07;
+  /// 0 (the default): an epoch whenever (1) holds.
+  double fold_weight = 0.0;
   /// [m] How far a parked landmark's mean may move while parked for the recall test to see it
   /// (which tests only those parked within reach + slack: the rest cost nothing to skip).
   /// Means move by their corrections' share, centimetres, never metres.
