@@ -25,7 +25,7 @@ namespace viewplan::core {
 struct ParkingPolicy {
   /// [m] How far beyond the reach a landmark must be to be parked (hysteresis: one parked
   /// at the reach's edge would come back at the next step towards it; half a metre is
-  /// about a step of the head, HeadMotionBound: 0.56 m on the floors).
+  /// about a step of the head, HeadMotionBound: 0.50 m on the floors).
   double margin = 0.5;
   /// (1): a new epoch once the filter with its ghost is more than this many times the one
   /// a new epoch would start, twice the dimensions within reach and margin (the ghost is
