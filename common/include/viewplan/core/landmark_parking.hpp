@@ -13,7 +13,7 @@
 // sum of dim² − (2 · staying)², has reached the fold's cost (rent or buy: the folds then never
 // cost more than the growth they end). It spends less in all, but lets the filter grow to
 // three times its size before an epoch, and each correction costs dim² · q: on the floors'
-// walk it made the estimator's p99 3-4 times longer (docs/benchmarks.md, "At ... the epochs"),
+// walk it made the estimator's p99 3-4 times longer (docs/benchmarks.md, "At c9333bd"),
 // and a real-time run is held to its slowest instants.
 #pragma once
 
