@@ -248,6 +248,10 @@ void ReadPlanner(MapReader& planner, Scenario& scenario) {
       planner.Choice("task_policy", "relative_gain", {"relative_gain", "alternate"}) == "alternate"
           ? TaskPolicy::kAlternate
           : TaskPolicy::kRelativeGain;
+  scenario.s2_object_views = planner.Choice("s2_object_views", "independent",
+                                            {"independent", "both_on_object"}) == "independent"
+                                 ? S2ObjectViews::kIndependent
+                                 : S2ObjectViews::kBothOnObject;
   AssignmentConfig& assignment = scenario.assignment;
   assignment.rule =
       planner.Choice("camera_assignment", "best_gain", {"best_gain", "s3_wiring"}) == "best_gain"

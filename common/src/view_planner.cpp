@@ -101,21 +101,28 @@ Plan ViewPlanner::PlanCoupled(const FilterState& joint, const Instant& next, con
     plan.directions[kTeleCamera] = plan.directions[kWideCamera];
   } else {
     // S2: each camera plans its own direction for the task of the instant.
-    const auto both_for = [&](const PlanningProblem& problem) {
-      const PlanResult wide = plan_with(problem, kWideCamera, false, current_wide);
+    // `wide_follows_tele`: the ablation of S2ObjectViews::kBothOnObject, the gain of the
+    // views it takes.
+    const auto both_for = [&](const PlanningProblem& problem, bool wide_follows_tele) {
       const PlanResult tele = plan_with(problem, kTeleCamera, false, current_tele);
-      const double after = MeasureAfterViews(
-          problem, {{&wide_camera, wide.direction}, {&tele_camera, tele.direction}},
-          scenario_.grid.visibility_margin_deg);
-      const double before = wide.information_before;
-      return std::tuple{wide.direction, tele.direction, before - after,
+      const ViewDirection wide =
+          wide_follows_tele ? tele.direction
+                            : plan_with(problem, kWideCamera, false, current_wide).direction;
+      const double after =
+          MeasureAfterViews(problem, {{&wide_camera, wide}, {&tele_camera, tele.direction}},
+                            scenario_.grid.visibility_margin_deg);
+      const double before = tele.information_before;
+      return std::tuple{wide, tele.direction, before - after,
                         before > 0.0 ? (before - after) / before : 0.0};
     };
-    const auto [sl_wide, sl_tele, sl_gain, sl_relative] = both_for(sl);
+    const auto [sl_wide, sl_tele, sl_gain, sl_relative] = both_for(sl, false);
     plan.sl_gain = sl_gain;
     ViewDirection ot_wide, ot_tele;
     double ot_relative = 0.0;
-    if (ot) std::tie(ot_wide, ot_tele, plan.ot_gain, ot_relative) = both_for(*ot);
+    if (ot) {
+      std::tie(ot_wide, ot_tele, plan.ot_gain, ot_relative) =
+          both_for(*ot, scenario_.s2_object_views == S2ObjectViews::kBothOnObject);
+    }
     plan.task = decide(sl_relative, ot_relative);
     const bool tracking = plan.task == Task::kObjectTracking;
     plan.directions[kWideCamera] = tracking ? ot_wide : sl_wide;

@@ -39,6 +39,28 @@ TEST(Simulation, ARunIsDeterministicForItsSeed) {
   EXPECT_NE(first.means.head_error, other.means.head_error);
 }
 
+// Issue 39, item 5's ablation: with planner.s2_object_views both_on_object, S2's wide
+// camera looks where the tele does on every object instant; by default it plans its own
+// direction, and does not always take the tele's.
+TEST(Simulation, S2BothOnObjectPutsTheWideCameraWhereTheTeleLooks) {
+  Scenario scenario = Coarse(PaperDynamicScenario());
+  const auto object_instants_apart = [&] {
+    int apart = 0, object = 0;
+    for (const InstantRecord& instant : Simulate(scenario, Strategy::kS2, 3).instants) {
+      if (instant.task != Task::kObjectTracking) continue;
+      ++object;
+      const ViewDirection& wide = instant.directions[kWideCamera];
+      const ViewDirection& tele = instant.directions[kTeleCamera];
+      if (wide.pan != tele.pan || wide.tilt != tele.tilt) ++apart;
+    }
+    EXPECT_GT(object, 0);
+    return apart;
+  };
+  EXPECT_GT(object_instants_apart(), 0);
+  scenario.s2_object_views = S2ObjectViews::kBothOnObject;
+  EXPECT_EQ(object_instants_apart(), 0);
+}
+
 // Issue 20: any number of cameras. Three cameras and two moving objects: every camera
 // serves a task, the shoulder camera only within its own limits, and the estimator takes
 // every camera's measurement.

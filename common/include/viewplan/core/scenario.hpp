@@ -59,6 +59,15 @@ enum class TaskPolicy {
   kAlternate,
 };
 
+/// Where S2's wide camera looks on the instants its task decision gives the object (an
+/// ablation of issue 39, item 5; S1's cameras are rigid, S3's and S4's have their own tasks).
+enum class S2ObjectViews {
+  /// Each camera plans its own direction for the object task (the paper's S2).
+  kIndependent,
+  /// The wide camera takes the tele's direction: both cameras follow the object.
+  kBothOnObject,
+};
+
 /// How S4 weighs one object's tracking task against the others and against localization
 /// (its relative gain is multiplied by the weight; localization's weight is 1).
 enum class ObjectWeighting {
@@ -116,6 +125,7 @@ struct Scenario {
   ViewGrid grid;
   double nearest_object_hysteresis = 0.5;  ///< [m] (assumption)
   TaskPolicy task_policy = TaskPolicy::kRelativeGain;
+  S2ObjectViews s2_object_views = S2ObjectViews::kIndependent;
   AssignmentConfig assignment;
 };
 
