@@ -1,7 +1,7 @@
 #include "viewplan/core/block_posterior.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <cmath>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -42,6 +42,22 @@ BlockPosterior::BlockPosterior(const FilterState& state, const WalkConfig& walk,
   }
 }
 
+const Matrix3d& BlockPosterior::PairCovariance(const Item& k, const Item& l) const {
+  const std::size_t n = items_.size();
+  if (pairs_.empty()) {
+    pairs_.resize(n * n);
+    have_pair_.assign(n * n, false);
+  }
+  const auto at = static_cast<std::size_t>(&k - items_.data()) * n +
+                  static_cast<std::size_t>(&l - items_.data());
+  if (!have_pair_[at]) {
+    pairs_[at] = FeatureCovariance(k.offset, l.offset) + k.A * RobotFeatureCovariance(l.offset) +
+                 k.cov_y_robot * l.A.transpose();
+    have_pair_[at] = true;
+  }
+  return pairs_[at];
+}
+
 Matrix3d BlockPosterior::FeatureCovariance(int a, int b) const {
   return state_.covariance.block<3, 3>(a, b);
 }
@@ -73,6 +89,33 @@ std::vector<BlockPosterior::Observed> BlockPosterior::Merge(std::span<const int>
   return observed;
 }
 
+namespace {
+
+/// S = L L^T, L in place of S's lower triangle (the only one read), then B <- L^-1 B.
+/// Unblocked and left-looking: for the few dozen rows of a planned view, Eigen's blocked
+/// LLT spent more in setting up its block products than in arithmetic (docs/benchmarks.md,
+/// issue 38). Returns false unless S is positive definite.
+bool FactorAndSolve(Eigen::MatrixXd& S, Eigen::MatrixXd& B) {
+  const Eigen::Index n = S.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double pivot = S(j, j) - S.row(j).head(j).squaredNorm();
+    if (!(pivot > 0.0)) return false;
+    const double diagonal = std::sqrt(pivot);
+    S(j, j) = diagonal;
+    const Eigen::Index below = n - j - 1;
+    if (below == 0) continue;
+    S.col(j).tail(below).noalias() -= S.bottomLeftCorner(below, j) * S.row(j).head(j).transpose();
+    S.col(j).tail(below) /= diagonal;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {  // forward substitution, three columns at once
+    B.row(i).noalias() -= S.row(i).head(i) * B.topRows(i);
+    B.row(i) /= S(i, i);
+  }
+  return true;
+}
+
+}  // namespace
+
 Matrix3d BlockPosterior::After(std::span<const int> chosen) const {
   if (chosen.empty()) return Before();
   const std::vector<Observed> observed = Merge(chosen);
@@ -84,18 +127,18 @@ Matrix3d BlockPosterior::After(std::span<const int> chosen) const {
     B.middleRows<3>(3 * k) = yk.cov_y_block;
     for (int l = 0; l <= k; ++l) {  // the lower triangle is all the Cholesky factor reads
       const Item& yl = *observed[static_cast<std::size_t>(l)].item;
-      Matrix3d block = FeatureCovariance(yk.offset, yl.offset) +
-                       yk.A * RobotFeatureCovariance(yl.offset) + yk.cov_y_robot * yl.A.transpose();
-      if (k == l) block += observed[static_cast<std::size_t>(k)].noise;
-      S.block<3, 3>(3 * k, 3 * l) = block;
+      if (k == l) {
+        S.block<3, 3>(3 * k, 3 * l) =
+            PairCovariance(yk, yl) + observed[static_cast<std::size_t>(k)].noise;
+      } else {
+        S.block<3, 3>(3 * k, 3 * l) = PairCovariance(yk, yl);
+      }
     }
   }
-  const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky(S);
-  if (cholesky.info() != Eigen::Success) {
+  if (!FactorAndSolve(S, B)) {
     throw std::runtime_error("BlockPosterior: the innovation covariance is not positive definite");
   }
-  const Eigen::MatrixXd X = cholesky.matrixL().solve(B);  // L^-1 Cov(y, E)
-  Matrix3d after = Before() - X.transpose() * X;
+  Matrix3d after = Before() - B.transpose() * B;  // B is L^-1 Cov(y, E) now
   return 0.5 * (after + after.transpose());
 }
 

@@ -63,6 +63,10 @@ class BlockPosterior {
     Matrix3d noise;
   };
   std::vector<Observed> Merge(std::span<const int> chosen) const;
+  /// Cov(y_k, y_l) without the noise, for items k and l (in that order: the expression's
+  /// order, so that a set's S is the same to the bit however often a block is used),
+  /// computed once a plan: a search factors hundreds of sets that share most of their pairs.
+  const Matrix3d& PairCovariance(const Item& k, const Item& l) const;
   /// P[a, b] for two feature offsets, zero where the robot is a consider parameter.
   Matrix3d FeatureCovariance(int a, int b) const;
   Matrix3d RobotFeatureCovariance(int feature_offset) const;
@@ -72,6 +76,8 @@ class BlockPosterior {
   Matrix3d robot_covariance_;
   int measured_offset_ = 0;
   std::vector<Item> items_;
+  mutable std::vector<Matrix3d> pairs_;  ///< PairCovariance's, items() x items()
+  mutable std::vector<bool> have_pair_;
 };
 
 }  // namespace viewplan::core
