@@ -102,11 +102,11 @@ viewplan_set_warnings(imaging_test)
 add_test(NAME imaging_pipeline COMMAND imaging_test)
 set_tests_properties(imaging_pipeline PROPERTIES LABELS unit TIMEOUT 120)
 # The calibration check tool (issue 17): estimates the lens back from rendered checkerboards.
-add_test(NAME calibration_check
+add_test(NAME imaging_calibration_check
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/imaging/calibration_check_test.sh"
           "$<TARGET_FILE:viewplan_calibration_check>"
           "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
-set_tests_properties(calibration_check PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(imaging_calibration_check PROPERTIES LABELS unit TIMEOUT 120)
 
 # ---------------------------------------------------------------- transport
 # The tests above are the science's, whose time is their own computing; those below test
@@ -173,12 +173,12 @@ if(VIEWPLAN_PEER_BUILD)
   endif()
   set(peer_tests "${VIEWPLAN_PEER_BUILD}/tests")
   # This vendor writes first and reads the echo; the peer vendor echoes.
-  viewplan_add_dds_test(NAME cross_vendor_${VIEWPLAN_DDS}_to_${PEER_VIEWPLAN_DDS}
+  viewplan_add_dds_test(NAME transport_cross_vendor_${VIEWPLAN_DDS}_to_${PEER_VIEWPLAN_DDS}
     LABELS cross_vendor TIMEOUT 180
     COMMAND transport_process_test
     ENVIRONMENT "VIEWPLAN_ECHO_PEER=${peer_tests}/viewplan_echo_peer")
   # And the other way round.
-  viewplan_add_dds_test(NAME cross_vendor_${PEER_VIEWPLAN_DDS}_to_${VIEWPLAN_DDS}
+  viewplan_add_dds_test(NAME transport_cross_vendor_${PEER_VIEWPLAN_DDS}_to_${VIEWPLAN_DDS}
     LABELS cross_vendor TIMEOUT 180
     COMMAND "${peer_tests}/transport_process_test"
     ENVIRONMENT "VIEWPLAN_ECHO_PEER=$<TARGET_FILE:viewplan_echo_peer>")
@@ -191,6 +191,9 @@ add_test(NAME lint_function_length
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py" 80)
 add_test(NAME lint_unknown_vendor_fails_configure
   COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-unknown-vendor.sh" "${CMAKE_COMMAND}")
+add_test(NAME lint_test_names
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-test-names.py"
+          "${CMAKE_CTEST_COMMAND}" "${CMAKE_BINARY_DIR}")
 add_test(NAME lint_idlgen_rejects_unsupported_idl
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tests/idl/idlgen_test.py"
           "${VIEWPLAN_IDLGEN}")
@@ -200,7 +203,7 @@ add_test(NAME lint_dockerfile
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/compose/dockerfile_check.py"
           "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint_layers lint_format lint_function_length lint_unknown_vendor_fails_configure
-  lint_idlgen_rejects_unsupported_idl lint_dockerfile PROPERTIES LABELS lint TIMEOUT 120
+  lint_test_names lint_idlgen_rejects_unsupported_idl lint_dockerfile PROPERTIES LABELS lint TIMEOUT 120
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
 # ---------------------------------------------------------------- services
@@ -215,8 +218,16 @@ foreach(unit runtime/runtime_test planner/planner_service_test world/world_servi
                                          ${VIEWPLAN_SERVICE_LIBRARIES}
                                          nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
   viewplan_set_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
+  # The test is named <room>_<what> (tests/README.md): runtime_library, planner_service, ...
+  get_filename_component(room ${unit} DIRECTORY)
+  string(REGEX REPLACE "_test$" "" what ${name})
+  if(what STREQUAL room)
+    set(what ${room}_library)
+  elseif(NOT what MATCHES "^${room}_")
+    set(what ${room}_${what})
+  endif()
+  add_test(NAME ${what} COMMAND ${name})
+  set_tests_properties(${what} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
 
 # The run settings' one field list (services/runtime/include/viewplan/services/setting_options.hpp).
@@ -240,8 +251,8 @@ set_tests_properties(camera_images PROPERTIES LABELS unit TIMEOUT 60)
 add_executable(sweep_test cli/sweep_plan_test.cpp)
 target_link_libraries(sweep_test PRIVATE viewplan::sweep_plan GTest::gmock GTest::gtest_main)
 viewplan_set_warnings(sweep_test)
-add_test(NAME sweep_plan COMMAND sweep_test)
-set_tests_properties(sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME cli_sweep_plan COMMAND sweep_test)
+set_tests_properties(cli_sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
 
 # Integration: CTest starts the real executables. Every strategy, lockstep over DDS, as
 # separate processes, against the in-process run of the same seed.
@@ -256,48 +267,48 @@ set_tests_properties(lint_compose_services PROPERTIES LABELS lint TIMEOUT 60)
 set(paper_dynamic "${PROJECT_SOURCE_DIR}/scenarios/paper_dynamic.yaml")
 # S4 (issue 20) on the two-object scene: three task planners and the assignment process.
 viewplan_test_domain(domain)
-add_test(NAME run_S4_dds_matches_inproc
+add_test(NAME integration_S4_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/paper_multi_object.yaml" S4 2 ${domain})
-set_tests_properties(run_S4_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+set_tests_properties(integration_S4_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 # ... and with three cameras, one mounted off the head with its own limits, and four
 # people: twelve processes.
 viewplan_test_domain(domain)
-add_test(NAME run_S4_three_cameras_dds_matches_inproc
+add_test(NAME integration_S4_three_cameras_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" S4 2 ${domain})
-set_tests_properties(run_S4_three_cameras_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+set_tests_properties(integration_S4_three_cameras_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 # S4 in real time at 100 Hz on the three-camera plaza (all four people move), then with its
 # bids held up past the assigner's deadline: late bids counted per task (issue 40).
 viewplan_test_domain(domain)
-add_test(NAME run_S4_realtime_late_bids
+add_test(NAME integration_S4_realtime_late_bids
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/s4_realtime.sh"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" ${domain})
-set_tests_properties(run_S4_realtime_late_bids PROPERTIES LABELS dds TIMEOUT 120)
+set_tests_properties(integration_S4_realtime_late_bids PROPERTIES LABELS dds TIMEOUT 120)
 foreach(strategy S1 S2 S3)
   viewplan_test_domain(domain)
-  add_test(NAME run_${strategy}_dds_matches_inproc
+  add_test(NAME integration_${strategy}_dds_matches_inproc
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
             "${viewplan_exe}" "${paper_dynamic}" ${strategy} 2 ${domain})
-  set_tests_properties(run_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
+  set_tests_properties(integration_${strategy}_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 180)
 endforeach()
 # Issue 39: the filters started at a draw of their priors, with landmarks held out at them:
 # the estimator and the recorder draw them from the run's seed in their own processes.
 viewplan_test_domain(domain)
-add_test(NAME run_sampled_initial_error_dds_matches_inproc
+add_test(NAME integration_sampled_initial_error_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/sampled_initial_error.yaml"
           S3 2 ${domain})
-set_tests_properties(run_sampled_initial_error_dds_matches_inproc PROPERTIES LABELS dds
+set_tests_properties(integration_sampled_initial_error_dds_matches_inproc PROPERTIES LABELS dds
                      TIMEOUT 180)
 # The image model (issue 17): rendering and detection are deterministic, so its DDS run
 # too equals the in-process one byte for byte.
 viewplan_test_domain(domain)
-add_test(NAME run_image_model_dds_matches_inproc
+add_test(NAME integration_image_model_dds_matches_inproc
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" S3 1
           ${domain})
-set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
+set_tests_properties(integration_image_model_dds_matches_inproc PROPERTIES LABELS dds TIMEOUT 240)
 # Issue 38: a map of 1 000 landmarks with ranged cameras, whose estimates carry the active
 # block's covariance only: the coupled filter's (S1) and the localization filter's (S3) DDS
 # runs equal their in-process ones (tests/integration/floor_1000_short.yaml: 12 steps).
@@ -305,11 +316,11 @@ set_tests_properties(run_image_model_dds_matches_inproc PROPERTIES LABELS dds TI
 # longer than lockstep's 10 s a hop there).
 foreach(strategy S1 S3)
   viewplan_test_domain(domain)
-  add_test(NAME run_${strategy}_large_map_dds_matches_inproc
+  add_test(NAME integration_${strategy}_large_map_dds_matches_inproc
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
             "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/floor_1000_short.yaml"
             ${strategy} 1 ${domain})
-  set_tests_properties(run_${strategy}_large_map_dds_matches_inproc PROPERTIES
+  set_tests_properties(integration_${strategy}_large_map_dds_matches_inproc PROPERTIES
                        LABELS "dds;scale" TIMEOUT 300)
 endforeach()
 # --source video:DIR and video:FILE: a run that measures the images another run dumped, or
@@ -325,24 +336,24 @@ else()
   set(video_packer "none")
 endif()
 viewplan_test_domain(domain)
-add_test(NAME run_video_source_replays_dumped_images
+add_test(NAME integration_video_source_replays_dumped_images
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/video_source_test.sh"
           "${viewplan_exe}" "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml"
           ${domain} "${video_packer}")
-set_tests_properties(run_video_source_replays_dumped_images PROPERTIES LABELS dds TIMEOUT 240)
+set_tests_properties(integration_video_source_replays_dumped_images PROPERTIES LABELS dds TIMEOUT 240)
 # --calibration DIR: the cameras measure with ROS camera_info files; bad ones exit 2.
 viewplan_test_domain(domain)
-add_test(NAME run_calibration_file
+add_test(NAME integration_calibration_file
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/calibration_file_test.sh"
           "${viewplan_exe}" "$<TARGET_FILE:viewplan_calibration_check>"
           "${VIEWPLAN_BIN_DIR}/viewplan_camera"
           "${CMAKE_CURRENT_SOURCE_DIR}/integration/image_model_short.yaml" ${domain})
-set_tests_properties(run_calibration_file PROPERTIES LABELS dds TIMEOUT 240)
+set_tests_properties(integration_calibration_file PROPERTIES LABELS dds TIMEOUT 240)
 viewplan_test_domain(domain)
-add_test(NAME run_kill_one_service
+add_test(NAME integration_kill_one_service
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness/kill_one_service.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
-set_tests_properties(run_kill_one_service PROPERTIES LABELS "dds;robustness" TIMEOUT 120)
+set_tests_properties(integration_kill_one_service PROPERTIES LABELS "dds;robustness" TIMEOUT 120)
 
 if(VIEWPLAN_PEER_BUILD)
   # Mixed vendors: the cameras, the estimator and one planner (S3's ot planner, S1's
@@ -356,38 +367,38 @@ if(VIEWPLAN_PEER_BUILD)
       set(peer_planner "planner/decide")
     endif()
     viewplan_test_domain(domain)
-    add_test(NAME run_${strategy}_mixed_vendors_matches_inproc
+    add_test(NAME integration_${strategy}_mixed_vendors_matches_inproc
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
               "${viewplan_exe}" "${paper_dynamic}" ${strategy} 3 ${domain}
               --bin-dir-for "camera=${peer_bin}" --bin-dir-for "estimator=${peer_bin}"
               --bin-dir-for "${peer_planner}=${peer_bin}")
-    set_tests_properties(run_${strategy}_mixed_vendors_matches_inproc PROPERTIES
+    set_tests_properties(integration_${strategy}_mixed_vendors_matches_inproc PROPERTIES
       LABELS cross_vendor TIMEOUT 240)
   endforeach()
   # S4 with three cameras: the shoulder camera, one object's planner and the assignment
   # from the other vendor's tree.
   viewplan_test_domain(domain)
-  add_test(NAME run_S4_three_cameras_mixed_vendors_matches_inproc
+  add_test(NAME integration_S4_three_cameras_mixed_vendors_matches_inproc
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/run_dds_matches_inproc.sh"
             "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/plaza_3_cameras.yaml" S4 3 ${domain}
             --bin-dir-for "camera/shoulder=${peer_bin}" --bin-dir-for "assigner=${peer_bin}"
             --bin-dir-for "planner/object_101=${peer_bin}")
-  set_tests_properties(run_S4_three_cameras_mixed_vendors_matches_inproc PROPERTIES
+  set_tests_properties(integration_S4_three_cameras_mixed_vendors_matches_inproc PROPERTIES
     LABELS cross_vendor TIMEOUT 240)
 endif()
 viewplan_test_domain(domain)
-add_test(NAME run_realtime_counts_deadline_misses
+add_test(NAME integration_realtime_counts_deadline_misses
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_counts_misses.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
-set_tests_properties(run_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
+set_tests_properties(integration_realtime_counts_deadline_misses PROPERTIES LABELS dds TIMEOUT 120)
 
 # Services started elsewhere (one container each in deploy/docker-compose.yml), supervised
 # by `viewplan run --external-services`.
 viewplan_test_domain(domain)
-add_test(NAME run_external_services
+add_test(NAME integration_external_services
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration/external_services.sh"
           "${viewplan_exe}" "${paper_dynamic}" ${domain})
-set_tests_properties(run_external_services PROPERTIES LABELS dds TIMEOUT 120)
+set_tests_properties(integration_external_services PROPERTIES LABELS dds TIMEOUT 120)
 
 # ---------------------------------------------------------------- robustness (docs/reliability.md)
 # Bad scenario files: exit code 2, one error naming file, key and value, no results folder.
@@ -516,21 +527,21 @@ set_tests_properties(bench_latency_smoke PROPERTIES LABELS bench TIMEOUT 180)
 # The main job's claim, over DDS: 20 seeds of each strategy, every run its own processes
 # (about 30 s each). The paper's gap with the paper's filter (objects taken as static); no
 # gap with the matched random walk, the stronger baseline (docs/results.md explains both).
-add_test(NAME compare_dds_paper_dynamic_s3_2x_better
+add_test(NAME statistical_compare_dds_paper_dynamic_s3_2x_better
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/statistical/compare_summary_check.py"
           "${viewplan_exe}" "${paper_dynamic}" 20 gap)
-add_test(NAME compare_dds_matched_model_no_gap
+add_test(NAME statistical_compare_dds_matched_model_no_gap
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/statistical/compare_summary_check.py"
           "${viewplan_exe}" "${PROJECT_SOURCE_DIR}/scenarios/dynamic_matched_model.yaml" 20 no-gap)
-set_tests_properties(compare_dds_paper_dynamic_s3_2x_better compare_dds_matched_model_no_gap
+set_tests_properties(statistical_compare_dds_paper_dynamic_s3_2x_better statistical_compare_dds_matched_model_no_gap
   PROPERTIES LABELS statistical TIMEOUT 600)
 
 # `viewplan sweep` for real, over DDS: a small sweep whose summary.json is checked against
 # its runs, a point's run against the in-process run of its scenario, bad keys refused.
-add_test(NAME sweep_dds_small
+add_test(NAME integration_sweep_dds_small
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_check.py"
           "${viewplan_exe}" "${paper_dynamic}")
-set_tests_properties(sweep_dds_small PROPERTIES LABELS dds TIMEOUT 300)
+set_tests_properties(integration_sweep_dds_small PROPERTIES LABELS dds TIMEOUT 300)
 
 # ---------------------------------------------------------------- ROS 2 on the wire
 # ros2_listener uses types generated from the upstream ROS 2 .msg files (not from idl/),
@@ -608,10 +619,10 @@ add_test(NAME ros2_images
 set_tests_properties(ros2_images PROPERTIES LABELS dds TIMEOUT 180)
 # A replay of a run's run.mcap, received by the same listener (tests/mcap/replay_test.sh).
 viewplan_test_domain(domain)
-add_test(NAME ros2_replay
+add_test(NAME mcap_replay_to_ros2
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay_test.sh"
           "$<TARGET_FILE:ros2_listener>" "${viewplan_exe}" "${paper_dynamic}" ${domain})
-set_tests_properties(ros2_replay PROPERTIES LABELS dds TIMEOUT 180)
+set_tests_properties(mcap_replay_to_ros2 PROPERTIES LABELS dds TIMEOUT 180)
 add_executable(ros2_teleop ros2/ros2_teleop.cpp)
 target_link_libraries(ros2_teleop PRIVATE ros2ref_transport CLI11::CLI11)
 viewplan_set_warnings(ros2_teleop)
@@ -654,28 +665,28 @@ if(VIEWPLAN_DDS STREQUAL "cyclonedds")
     list(APPEND graph_labels cross_vendor)
   endif()
   viewplan_test_domain(domain)
-  add_test(NAME ros2_graph
+  add_test(NAME foreign_ros2_graph
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foreign/ros2_graph_test.sh"
             "${paper_dynamic}" ${domain} ${graph_checkers} -- ${graph_runs})
-  set_tests_properties(ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
+  set_tests_properties(foreign_ros2_graph PROPERTIES LABELS "${graph_labels}" TIMEOUT 400)
 
   # ROS 2's discovery variables honoured by the same runs (root: ip netns): LOCALHOST
   # with ROS_DOMAIN_ID in a network namespace with only loopback up, and OFF.
   viewplan_test_domain(domain)
-  add_test(NAME ros2_discovery_settings
+  add_test(NAME network_ros2_discovery_settings
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/network/ros_discovery_settings.sh"
             "$<TARGET_FILE:ros2_graph_check_jazzy>" "${paper_dynamic}" ${domain} ${domain}
             ${graph_runs})
-  set_tests_properties(ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
+  set_tests_properties(network_ros2_discovery_settings PROPERTIES LABELS "network;${graph_labels}"
                        TIMEOUT 400)
 
   # run.mcap of S1 and S3 runs of both vendors' builds, read in Node by @mcap/core and
   # @foxglove's ROS 2 decoders, checked against the runs' CSVs (tests/mcap/).
   viewplan_test_domain(domain)
-  add_test(NAME ros2_mcap_recording
+  add_test(NAME mcap_recording_read_by_foxglove
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mcap/mcap_recording_test.sh"
             "${paper_dynamic}" ${domain} ${graph_runs})
-  set_tests_properties(ros2_mcap_recording PROPERTIES LABELS "${graph_labels}" TIMEOUT 300)
+  set_tests_properties(mcap_recording_read_by_foxglove PROPERTIES LABELS "${graph_labels}" TIMEOUT 300)
 endif()
 
 # The ROS 2 type hashes generated from idl/ are ROS 2's: its published values, and an

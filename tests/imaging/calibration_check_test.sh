@@ -27,5 +27,5 @@ printf 'cameras:\n  wide: {distortion: [1, 2]}\n' >"$work/bad.yaml"
 expect 2 "cameras.wide.distortion" "a bad calibration key exits 2 naming it" -- --scenario "$work/bad.yaml"
 expect 2 "fish" "an unknown camera exits 2 naming it" -- --scenario "$scenario" --camera fish
 expect 2 "cannot read scenario" "a missing file exits 2" -- --scenario "$work/none.yaml"
-echo "calibration_check: $failures failed"
+echo "imaging_calibration_check: $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,7 +1,7 @@
 // The calibration check's parts (imaging/calibration.hpp): rendered checkerboard corners
 // are where the lens projects them, and the lens estimated from rendered views agrees with
 // the one that rendered them (tools/calibration_check runs the whole check, test
-// calibration_check).
+// imaging_calibration_check).
 #include "viewplan/imaging/calibration.hpp"
 
 #include <gtest/gtest.h>

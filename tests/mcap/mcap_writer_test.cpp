@@ -1,6 +1,7 @@
 // The MCAP writer's framing and the reader that reads it back (mcap/), and the CDR bytes
 // they carry (cdr_serialize.hpp, cdr_deserialize.hpp).
-// Whether real readers accept the files is mcap_check.mjs's question (ros2_mcap_recording).
+// Whether real readers accept the files is mcap_check.mjs's question
+// (mcap_recording_read_by_foxglove).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -7,7 +7,7 @@
 # while the tele camera is down, and the restarted estimator carries on from its checkpoint
 # (its head error stays small: had it restarted from the prior, the robot would be metres
 # from where it thinks).
-# In lockstep the same kill ends the run (run_kill_one_service).
+# In lockstep the same kill ends the run (integration_kill_one_service).
 #   faults.sh VIEWPLAN SCENARIO DOMAIN
 # For the failure counts of docs/reliability.md (tools/reliability/repeat.sh): with
 # FAULTS_AFTER_KILL set, that command runs after each kill, before the restart (e.g.

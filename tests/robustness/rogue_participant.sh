@@ -85,7 +85,7 @@ for service in world camera/wide camera/tele estimator planner/sl planner/ot rec
   expect "$service" run/control
 done
 # (Which defect is named depends on which sample came first each second: every kind is
-# checked, with its reason, by runtime_test's SampleChecks tests.)
+# checked, with its reason, by runtime_library's SampleChecks tests.)
 grep -q "ignored .* status sample(s) on rt/viewplan/run/status" "$work/stderr" ||
   { echo "FAIL: the supervisor did not say it ignored the made-up statuses"; fail=1; }
 grep -q "estimator rejected [0-9]\+ sample(s)" "$work/stdout" "$work/stderr" ||

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
         transport::CreateDdsParticipant({static_cast<std::uint32_t>(domain), "echo_peer"});
     std::vector<std::unique_ptr<EchoBase>> echoes;
     // Not a renamed type: it shares its wire name with another, which one participant cannot
-    // use at once (Humble's ros_discovery_info; ros2_graph carries it across vendors).
+    // use at once (Humble's ros_discovery_info; foreign_ros2_graph carries it across vendors).
 #define VIEWPLAN_ECHO(Type)                                               \
   if (!viewplan::testing::IsRenamed<Type>()) {                            \
     echoes.push_back(std::make_unique<Echo<Type>>(*participant, prefix)); \
