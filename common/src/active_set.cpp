@@ -30,26 +30,46 @@ double HeadMotionBound(const WalkConfig& walk) {
   return farthest + kSlack;
 }
 
-double ReachOf(const StereoIntrinsics& camera, const WalkConfig& walk) {
+namespace {
+
+/// How far from the head `camera` measures now: its max_range plus its mount offset's
+/// length; infinite without a max_range.
+double RangeOf(const StereoIntrinsics& camera) {
   if (!std::isfinite(camera.max_range)) return std::numeric_limits<double>::infinity();
-  return camera.max_range + camera.mount_offset.norm() + HeadMotionBound(walk);
+  return camera.max_range + camera.mount_offset.norm();
+}
+
+/// The largest RangeOf of the cameras `takes` accepts, plus HeadMotionBound once (0 for
+/// none).
+template <class Takes>
+double FarthestReach(const PerCamera<StereoIntrinsics>& cameras, const WalkConfig& walk,
+                     Takes takes) {
+  double range = 0.0;
+  bool any = false;
+  for (const CameraIndex camera : cameras.cameras()) {
+    if (!takes(camera)) continue;
+    range = std::max(range, RangeOf(cameras[camera]));
+    any = true;
+  }
+  return any ? range + HeadMotionBound(walk) : 0.0;
+}
+
+}  // namespace
+
+double ReachOf(const StereoIntrinsics& camera, const WalkConfig& walk) {
+  return RangeOf(camera) + HeadMotionBound(walk);
 }
 
 double ReachOf(const PerCamera<StereoIntrinsics>& cameras, const WalkConfig& walk) {
-  double reach = 0.0;
-  for (const StereoIntrinsics& camera : cameras) reach = std::max(reach, ReachOf(camera, walk));
-  return reach;
+  return FarthestReach(cameras, walk, [](CameraIndex) { return true; });
 }
 
 double LocalizationReach(const PerCamera<StereoIntrinsics>& cameras, Strategy strategy,
                          const WalkConfig& walk) {
-  double reach = 0.0;  // the farthest of the cameras whose landmarks it takes
-  for (const CameraIndex camera : cameras.cameras()) {
-    if (TakesLandmarksOf(TraitsOf(strategy).landmark_cameras, camera)) {
-      reach = std::max(reach, ReachOf(cameras[camera], walk));
-    }
-  }
-  return reach;
+  // The farthest of the cameras whose landmarks it takes.
+  return FarthestReach(cameras, walk, [strategy](CameraIndex camera) {
+    return TakesLandmarksOf(TraitsOf(strategy).landmark_cameras, camera);
+  });
 }
 
 std::vector<int> ActiveFeatures(const FilterState& state, const WalkConfig& walk, double reach) {
