@@ -53,15 +53,21 @@ identity() {  # the environment of a process with that identity ("" for none)
   echo "CYCLONEDDS_URI=file://$work/security/cyclonedds/$1.xml"
   echo "FASTRTPS_DEFAULT_PROFILES_FILE=$work/security/fastdds/$1.xml"
 }
+probes=()
 probe() {  # NAME IDENTITY
   # shellcheck disable=SC2046
-  env $(identity "$2") "$probe" --domain "$domain" --seconds 5 >"$work/probe-$1.out" 2>&1 &
+  env $(identity "$2") "$probe" --domain "$domain" --seconds 120 >"$work/probe-$1.out" 2>&1 &
+  probes+=($!)
 }
+# The probes listen for the whole run, and stop when it ends: on a loaded machine the
+# secure handshakes can take longer than a fixed few seconds (a 5 s probe once matched the
+# truth's writer without a sample yet).
 sleep 0.5
 probe stranger ""
 probe ot-planner planner-ot
 probe viewer viewer
 wait "$run"; code=$?
+kill -TERM "${probes[@]}" 2>/dev/null
 wait
 for name in stranger ot-planner viewer; do echo "$name: $(cat "$work/probe-$name.out")"; done
 [ "$code" -eq 0 ] || { echo "FAIL: the secure real-time run with outsiders exited $code"; cat "$work/live.err"; fail=1; }

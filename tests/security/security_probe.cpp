@@ -1,13 +1,15 @@
 // A participant that tries to take part in a secure run from outside (security.sh): with
 // whatever DDS Security identity its environment gives it (none, or one from the
-// profile), it listens to the truth and tries to command the wide camera, and says what
-// it got:
+// profile), it listens to the truth and tries to command the wide camera until SIGTERM or
+// SIGINT (or --seconds), and says what it got:
 //
-//   security_probe --domain D --seconds S
+//   security_probe --domain D [--seconds S]
 //   -> "received N truth samples; matched W truth writers; command writer: matched M readers"
 //   -> "truth reader: refused (<why>); command writer: refused (<why>)"
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -24,15 +26,21 @@ namespace topics = viewplan::services::topics;
 namespace transport = viewplan::transport;
 namespace msg = viewplan::wire::viewplan_msgs::msg;
 
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"viewplan's security probe: what an outside participant can read and write"};
   std::uint32_t domain = 0;
-  double seconds = 5.0;
+  double seconds = 60.0;
   app.add_option("--domain", domain, "DDS domain id of the run")->required();
-  app.add_option("--seconds", seconds, "how long to listen and write")->capture_default_str();
+  app.add_option("--seconds", seconds, "the most it listens and writes (SIGTERM ends it sooner)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnSignal);
 
   std::unique_ptr<transport::Participant> participant;
   try {
@@ -60,7 +68,7 @@ int main(int argc, char** argv) {
   }
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   std::uint32_t instant = 0;
-  while (std::chrono::steady_clock::now() < end) {
+  while (!g_stop && std::chrono::steady_clock::now() < end) {
     participant->Dispatch(std::chrono::milliseconds(50));
     if (writer) {
       // Well-formed commands, straight up: a camera that took one would say so.
