@@ -26,6 +26,7 @@
 #include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/core/walking.hpp"
 #include "viewplan/services/results.hpp"
+#include "viewplan/services/setting_options.hpp"
 #include "viewplan/transport/transport.hpp"
 
 namespace viewplan::cli {
@@ -102,46 +103,6 @@ std::string TryFifo() {
   if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) return "SCHED_FIFO, priority 10";
   return std::string("SCHED_OTHER: SCHED_FIFO was asked for but is not permitted here (") +
          std::strerror(errno) + ")";
-}
-
-// ---------------------------------------------------------------- the scenario
-
-/// The scenario's text with walk.steps set to `steps`, checked by parsing it back: the key
-/// replaced where the file sets it, added to its walk section, or a walk section added.
-std::string WithSteps(const std::string& path, int steps) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error("cannot read scenario file " + path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(file, line);) lines.push_back(line);
-  const std::string setting =
-      "steps: " + std::to_string(steps) + "  # set by viewplan bench latency";
-  bool in_walk = false, replaced = false;
-  std::optional<std::size_t> walk_line;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    std::string& line = lines[i];
-    if (!line.empty() && line[0] != ' ' && line[0] != '#') {
-      in_walk = line.rfind("walk:", 0) == 0;
-      if (in_walk) walk_line = i;
-    }
-    const auto key = line.find("steps:");
-    if (in_walk && !replaced && key != std::string::npos && line.find_first_not_of(' ') == key) {
-      line = line.substr(0, key) + setting;
-      replaced = true;
-    }
-  }
-  if (!replaced && walk_line) {
-    lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(*walk_line) + 1, "  " + setting);
-  } else if (!replaced) {
-    lines.push_back("walk:");
-    lines.push_back("  " + setting);
-  }
-  std::string text;
-  for (const std::string& line : lines) text += line + "\n";
-  if (core::ParseScenario(text, path).walk.steps != steps) {
-    throw std::runtime_error("cannot set walk.steps in " + path +
-                             " (the benchmark lengthens the walk to fill --duration)");
-  }
-  return text;
 }
 
 // ---------------------------------------------------------------- the numbers
@@ -236,7 +197,7 @@ std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
   std::string list;
   for (std::uint32_t size : sizes) list += (list.empty() ? "" : ",") + std::to_string(size);
   const int count =
-      std::max(1, static_cast<int>(std::lround(options.rate_hz * options.baseline_s)));
+      std::max(1, static_cast<int>(std::lround(options.settings.rate_hz * options.baseline_s)));
   const std::string probe = (fs::path(options.bin_dir) / "viewplan_latency_probe").string();
   const std::string csv = (out / "baseline.csv").string();
   const std::vector<std::string> common = {"--domain", std::to_string(domain), "--bytes", list,
@@ -244,7 +205,7 @@ std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
   std::vector<std::string> receive = {probe, "--role", "receive", "--out", csv};
   receive.insert(receive.end(), common.begin(), common.end());
   std::vector<std::string> send = {probe, "--role", "send", "--rate",
-                                   std::to_string(options.rate_hz)};
+                                   std::to_string(options.settings.rate_hz)};
   send.insert(send.end(), common.begin(), common.end());
   const int receiver = Spawn(receive, false, (out / "logs" / "probe-receive.log").string());
   const int sender = Spawn(send, false, (out / "logs" / "probe-send.log").string());
@@ -272,24 +233,16 @@ std::map<std::uint32_t, std::vector<double>> MeasureBaseline(
 }  // namespace
 
 CLI::App* AddBenchLatencyCommand(CLI::App& app, LatencyBenchOptions& options) {
-  options.scenario = services::kDefaultScenarioPath;
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (docs/benchmarks.md)");
   bench->require_subcommand(1);
   CLI::App* latency = bench->add_subcommand(
       "latency",
       "the whole system in real time on this build's DDS vendor: per-hop and end-to-end "
       "latency and jitter, each hop next to the vendor's raw one-way latency for the same "
-      "payload (measured in the same invocation), deadline misses, CPU per process");
-  latency
-      ->add_option("--scenario", options.scenario,
-                   "scenario YAML file (its walk is lengthened to fill --duration)")
-      ->capture_default_str();
-  latency->add_option("--strategy", options.strategy, "S1, S2, S3 or S4")
-      ->check(CLI::IsMember({"S1", "S2", "S3", "S4"}))
-      ->capture_default_str();
-  latency->add_option("--rate", options.rate_hz, "instants per second")
-      ->check(CLI::Range(1.0, 10000.0))
-      ->capture_default_str();
+      "payload (measured in the same invocation), deadline misses, CPU per process; the "
+      "scenario's walk is lengthened to fill --warmup and --duration at --rate");
+  services::AddSettingOptions(*latency, options.settings, {"scenario", "strategy", "rate"},
+                              /*from_environment=*/false);
   latency->add_option("--duration", options.duration_s, "seconds of the system run")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
@@ -325,22 +278,27 @@ namespace {
 // for bad options.
 SupervisorOptions BenchRun(const LatencyBenchOptions& options, const fs::path& out) {
   SupervisorOptions run;
-  run.settings.scenario_path = (out / "scenario.yaml").string();
-  const core::Scenario original = services::LoadScenarioFile(options.scenario);
-  const int wanted = std::max(
-      2, static_cast<int>(std::lround(options.rate_hz * (options.warmup_s + options.duration_s))));
-  const int per_step = original.walk.measurements_per_step;
-  const int steps = (wanted + 1 + per_step - 1) / per_step;
+  run.settings = options.settings;
+  core::Scenario scenario = services::LoadScenarioFile(options.settings.scenario_path);
+  const double rate_hz = options.settings.rate_hz;
+  if (!(rate_hz >= 1.0 && rate_hz <= 10000.0)) {
+    std::ostringstream why;
+    why << "--rate: " << rate_hz << " is not in [1, 10000] (instants per second)";
+    throw std::invalid_argument(why.str());
+  }
+  const int wanted =
+      std::max(2, static_cast<int>(std::lround(rate_hz * (options.warmup_s + options.duration_s))));
+  const int per_step = scenario.walk.measurements_per_step;
+  scenario.walk.steps = (wanted + 1 + per_step - 1) / per_step;
   fs::create_directories(out / "logs");
-  services::WriteFileAtomically(run.settings.scenario_path, WithSteps(options.scenario, steps));
+  run.settings.scenario_path = (out / "scenario.yaml").string();
+  services::WriteFileAtomically(run.settings.scenario_path, core::ScenarioYaml(scenario));
   run.settings.scenario = services::LoadScenarioFile(run.settings.scenario_path);
-  run.settings.strategy = services::ParseStrategy(options.strategy);
   run.settings.seed = 1;
   run.settings.mode = services::Mode::kRealtime;
   // The services' path as measured before recordings existed: the recorder's ROS 2
   // subscriptions would add a reader to every ROS 2 topic (docs/benchmarks.md).
   run.settings.record = services::Record::kNone;
-  run.settings.rate_hz = options.rate_hz;
   run.settings.timing_dir = (out / "timing").string();
   run.transport = TransportKind::kDds;
   run.out_dir = (out / "run").string();
@@ -479,15 +437,16 @@ std::string Report(const LatencyBenchOptions& options, const Conditions& c, Meas
                    std::map<std::uint32_t, std::vector<double>>& baseline,
                    const std::map<std::string, double>& cpu_seconds, std::ostream& csv) {
   std::ostringstream report;
-  report << "# Latency: " << c.vendor << ", " << options.strategy << ", " << options.rate_hz
-         << " Hz, " << c.counted << " instants counted after " << c.first_counted
-         << " of warm-up\n\n"
+  report << "# Latency: " << c.vendor << ", " << core::StrategyName(options.settings.strategy)
+         << ", " << options.settings.rate_hz << " Hz, " << c.counted << " instants counted after "
+         << c.first_counted << " of warm-up\n\n"
          << "CPUs " << c.cpus
          << (c.load_cpu ? " (busy loop on CPU " + std::to_string(*c.load_cpu) + ")" : "") << ", "
          << c.scheduling << ". Latencies in µs, from a message's send stamp to the "
          << "receiving service's handler (wall clock, one machine). Baseline: the same vendor, "
          << "QoS and payload between two otherwise idle probe processes, "
-         << std::lround(options.rate_hz * options.baseline_s) << " samples per size, measured "
+         << std::lround(options.settings.rate_hz * options.baseline_s)
+         << " samples per size, measured "
          << "right after the run.\n\n";
   HopTable(m, sizes, baseline, report, csv);
   std::vector<double> compute_ms;
@@ -502,8 +461,8 @@ std::string Report(const LatencyBenchOptions& options, const Conditions& c, Meas
                 "max %.3f.\n\n",
                 m.misses, c.cameras * c.counted,
                 100.0 * static_cast<double>(m.misses) / (c.cameras * c.counted),
-                1e3 / options.rate_hz, m.warmup_misses, c.first_counted, compute.p50, compute.p99,
-                compute.max);
+                1e3 / options.settings.rate_hz, m.warmup_misses, c.first_counted, compute.p50,
+                compute.p99, compute.max);
   if (!c.late_bids.empty()) {
     report << "Late bids (a task's bid not in at the assigner's deadline: assigned from its last "
               "bid), over the whole run: "
@@ -538,8 +497,9 @@ int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>&
   std::optional<DomainLease> lease;
   if (!options.domain) lease.emplace(LeaseFreeDomain());
   run.settings.domain = options.domain ? *options.domain : lease->domain;
-  std::cerr << "viewplan bench latency: " << c.vendor << ", " << options.strategy << ", "
-            << c.instants << " instants at " << options.rate_hz << " Hz, CPUs " << options.cpus
+  std::cerr << "viewplan bench latency: " << c.vendor << ", "
+            << core::StrategyName(options.settings.strategy) << ", " << c.instants
+            << " instants at " << options.settings.rate_hz << " Hz, CPUs " << options.cpus
             << (c.load_cpu ? " with a busy loop on CPU " + std::to_string(*c.load_cpu) : "") << ", "
             << c.scheduling << ", DDS domain " << run.settings.domain << "\n";
   const auto started = std::chrono::steady_clock::now();
@@ -550,7 +510,7 @@ int MeasureAndReport(const LatencyBenchOptions& options, const std::vector<int>&
   // The first instants are not counted: while DDS discovery settles, samples written
   // before a reader matched arrive late, as history.
   c.first_counted = static_cast<std::uint32_t>(
-      std::min<long>(c.instants - 1, std::lround(options.rate_hz * options.warmup_s)));
+      std::min<long>(c.instants - 1, std::lround(options.settings.rate_hz * options.warmup_s)));
   c.counted = c.instants - static_cast<int>(c.first_counted);
   Measured m = ReadTimingDir(run.settings.timing_dir, c.first_counted);
   c.late_bids = LateBidsOf(run.out_dir);

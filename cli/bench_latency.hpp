@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "viewplan/services/run_settings.hpp"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -17,9 +19,9 @@ class App;
 namespace viewplan::cli {
 
 struct LatencyBenchOptions {
-  std::string scenario;
-  std::string strategy = "S3";
-  double rate_hz = 100.0;
+  /// Its scenario, strategy and rate, from the one settings list (the rest are set for
+  /// the run it measures).
+  services::RunSettings settings;
   double duration_s = 10.0;  ///< of the system run
   double baseline_s = 10.0;  ///< of the raw-DDS baseline
   double warmup_s = 1.0;     ///< instants of the first seconds are not counted

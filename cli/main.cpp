@@ -42,6 +42,7 @@
 #include "services_list.hpp"
 #include "supervisor.hpp"
 #include "sweep.hpp"
+#include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
@@ -470,6 +471,10 @@ int main(int argc, char** argv) {
   CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
   viewplan::cli::ComposeOptions compose_options;
   CLI::App* compose_command = viewplan::cli::AddComposeCommand(app, compose_options);
+  CLI::App* keys_command = app.add_subcommand(
+      "scenario-keys",
+      "print every key of the scenario format with its default and meaning, as a Markdown "
+      "table (scenarios/README.md's)");
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
@@ -481,6 +486,10 @@ int main(int argc, char** argv) {
   if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
   if (*services_command) return viewplan::cli::ListServices(services_options);
   if (*compose_command) return viewplan::cli::WriteComposeFile(compose_options);
+  if (*keys_command) {
+    std::fputs(viewplan::core::ScenarioKeysMarkdown().c_str(), stdout);
+    return 0;
+  }
   if (*compare_command) {
     return Compare(compare.common, compare.runs);
   }

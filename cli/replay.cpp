@@ -14,6 +14,7 @@
 
 #include "viewplan/mcap/reader.hpp"
 #include "viewplan/services/ros_outputs.hpp"
+#include "viewplan/services/setting_options.hpp"
 #include "viewplan/services/wire_convert.hpp"
 #include "viewplan/transport/cdr_deserialize.hpp"
 #include "viewplan/transport/ros_discovery.hpp"
@@ -267,11 +268,8 @@ CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
                    "to acknowledge every message before exiting (0: do not wait)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  command
-      ->add_option("--ros-distro", options.ros_distro,
-                   "ROS 2 release whose ros_discovery_info layout its node is announced in")
-      ->check(CLI::IsMember({"humble", "iron", "jazzy", "rolling"}))
-      ->capture_default_str();
+  services::AddSettingOptions(*command, options.settings, {"ros-distro"},
+                              /*from_environment=*/false);
   command->add_flag("--quiet", options.quiet, "no summary line");
   return command;
 }
@@ -288,7 +286,7 @@ int Replay(const ReplayOptions& options, const std::atomic<bool>& interrupted) {
     }
     const auto participant = transport::CreateDdsParticipant({domain, "replay", true});
     const transport::RosGraphPresence node(*participant, {"replay", "/"},
-                                           transport::ParseRosDistro(options.ros_distro));
+                                           options.settings.ros_distro);
     Replayer replayer(options, reader, *participant);
     replayer.MakeWriters();
     const auto start = Clock::now();

@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "viewplan/services/run_settings.hpp"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -24,7 +26,9 @@ struct ReplayOptions {
   /// To wait at most after the last message for reliable subscribers' acknowledgments.
   double ack_timeout_s = 5.0;
   std::optional<std::uint32_t> domain;  ///< default ROS_DOMAIN_ID, else 0
-  std::string ros_distro = "jazzy";     ///< the layout of its node on ros_discovery_info
+  /// Its --ros-distro, the layout of its node on ros_discovery_info, from the one settings
+  /// list.
+  services::RunSettings settings;
   bool quiet = false;
 };
 

@@ -16,6 +16,7 @@
 #include "viewplan/services/joined.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/run_settings.hpp"
+#include "viewplan/services/setting_options.hpp"
 
 namespace viewplan::cli {
 
@@ -48,7 +49,7 @@ SweepPlan MakePlan(const SweepOptions& options, const std::string& base, const f
   plan.points = CrossProduct(plan.axes);
   std::vector<std::string> texts;
   for (const SweepPoint& point : plan.points) {
-    texts.push_back(PointScenario(base, options.scenario, plan.axes, point));
+    texts.push_back(PointScenario(base, options.settings.scenario_path, plan.axes, point));
   }
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     char name[24];
@@ -158,7 +159,7 @@ std::string SweepCsv(const json& summary) {
 }
 
 json Summary(const SweepOptions& options, const SweepPlan& plan) {
-  json summary = {{"scenario_file", options.scenario},
+  json summary = {{"scenario_file", options.settings.scenario_path},
                   {"seeds", options.runs.seeds},
                   {"first_seed", options.runs.first_seed},
                   {"transport", options.transport},
@@ -192,13 +193,12 @@ json Summary(const SweepOptions& options, const SweepPlan& plan) {
 }  // namespace
 
 CLI::App* AddSweepCommand(CLI::App& app, SweepOptions& options) {
-  options.scenario = services::kDefaultScenarioPath;
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "S1, S2 and S3 over the cross product of scenario values, each point a compare over DDS; "
       "sweep.csv, summary.json and an error-against-value figure (docs/results.md)");
-  sweep->add_option("--scenario", options.scenario, "base scenario YAML file")
-      ->capture_default_str();
+  // --scenario, the base scenario, from the one settings list.
+  services::AddSettingOptions(*sweep, options.settings, {"scenario"}, /*from_environment=*/false);
   sweep
       ->add_option("--set", options.sets,
                    "KEY=V1,V2,...: a scenario key by its dotted path (filter.random_walk_sigma, "
@@ -223,8 +223,8 @@ int Sweep(const SweepOptions& options, const std::atomic<bool>& interrupted) {
   fs::path out_dir;
   SweepPlan plan;
   try {
-    const std::string base = services::ReadScenarioText(options.scenario);
-    const std::string name = core::ParseScenario(base, options.scenario).name;
+    const std::string base = services::ReadScenarioText(options.settings.scenario_path);
+    const std::string name = core::ParseScenario(base, options.settings.scenario_path).name;
     out_dir = options.out_dir.empty() ? "results/" + name + "-sweep" : options.out_dir;
     std::error_code ignored;  // an earlier sweep's points are not mixed with this one's
     fs::remove_all(out_dir / "points", ignored);

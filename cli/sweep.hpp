@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "compare_runs.hpp"
+#include "viewplan/services/run_settings.hpp"
 
 namespace CLI {
 class App;
@@ -26,7 +27,8 @@ class App;
 namespace viewplan::cli {
 
 struct SweepOptions {
-  std::string scenario;  ///< the base scenario file
+  /// Its --scenario, the base scenario file, from the one settings list.
+  services::RunSettings settings;
   /// KEY=V1,V2,... (sweep_plan.hpp), one per swept key; at least one.
   std::vector<std::string> sets;
   /// LABEL=FILE: another scenario run beside the sweep and drawn as a reference line.

@@ -80,11 +80,16 @@ std::string Describe(const std::vector<SweepAxis>& axes, const SweepPoint& point
 
 std::string PointScenario(const std::string& base_text, const std::string& source,
                           const std::vector<SweepAxis>& axes, const SweepPoint& point) {
-  std::string text = base_text;
+  core::Scenario scenario = core::ParseScenario(base_text, source);
+  const std::string described = source + " with " + Describe(axes, point);
   for (std::size_t i = 0; i < axes.size(); ++i) {
-    text = core::WithValue(text, axes[i].key, point[i], source);
+    core::SetScenarioValue(scenario, axes[i].key, point[i], described);
   }
-  core::ParseScenario(text, source + " with " + Describe(axes, point));
+  std::string text = core::ScenarioYaml(scenario);
+  // The runs read the point's file: it must hold the very scenario that was set.
+  if (!(core::ParseScenario(text, described) == scenario)) {
+    throw std::logic_error("the scenario of " + described + " did not read back equal");
+  }
   return text;
 }
 

@@ -28,9 +28,10 @@ std::vector<SweepPoint> CrossProduct(const std::vector<SweepAxis>& axes);
 /// "filter.random_walk_sigma=0.001, walk.measurements_per_step=6": a point, for people.
 std::string Describe(const std::vector<SweepAxis>& axes, const SweepPoint& point);
 
-/// The scenario text of `point`: `base_text` with every axis's key set to its value, and
-/// parsed strictly, so that a key the format does not know or a value that does not fit
-/// it is a core::ScenarioError naming `source`, the key and the value.
+/// The scenario file of `point`: `base_text`'s scenario with every axis's key set to its
+/// value (core::SetScenarioValue: the fields are set, strictly, so that a key the format
+/// does not know or a value that does not fit it is a core::ScenarioError naming `source`,
+/// the key and the value), written out whole (core::ScenarioYaml).
 std::string PointScenario(const std::string& base_text, const std::string& source,
                           const std::vector<SweepAxis>& axes, const SweepPoint& point);
 

@@ -37,5 +37,6 @@ viewplan_set_warnings(viewplan_core)
 # YAML scenarios and camera calibrations: text in, structs out (reading the file is the
 # caller's job).
 find_package(yaml-cpp REQUIRED)
-target_sources(viewplan_core PRIVATE src/scenario_yaml.cpp src/camera_calibration_yaml.cpp)
+target_sources(viewplan_core PRIVATE src/scenario_yaml.cpp src/scenario_yaml_writer.cpp
+  src/scenario_keys.cpp src/camera_calibration_yaml.cpp)
 target_link_libraries(viewplan_core PRIVATE yaml-cpp)

@@ -54,6 +54,7 @@ class YamlMapReader {
 
   std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
 
   double Number(const std::string& key, double fallback, double min, double max,
                 bool min_inclusive = true) {

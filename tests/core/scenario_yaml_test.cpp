@@ -329,5 +329,116 @@ TEST(ScenarioYaml, TheImageModelTakesItsDistortionAndSettings) {
   EXPECT_DOUBLE_EQ(scenario.cameras[kWideCamera].image.marker_size, ImageModelConfig{}.marker_size);
 }
 
+// ---- the format's one field list (scenario_fields.hpp): writer, setter, key table
+
+// Every file of scenarios/, and a scenario with every optional part given (an added camera
+// of the image model, limits, a route, objects), written out and read back: the same.
+TEST(ScenarioYaml, WrittenOutEveryScenarioReadsBackEqual) {
+  for (const char* name :
+       {"paper_static.yaml", "paper_dynamic.yaml", "paper_dynamic_6.yaml",
+        "paper_multi_object.yaml", "dynamic_matched_model.yaml", "dynamic_constant_velocity.yaml",
+        "corridor_256.yaml", "floor_1000.yaml", "plaza_4_people.yaml", "plaza_3_cameras.yaml"}) {
+    const Scenario scenario = ParseScenario(ReadFile(name), name);
+    const std::string written = ScenarioYaml(scenario);
+    EXPECT_TRUE(ParseScenario(written, "written") == scenario) << name << ":\n" << written;
+  }
+  const Scenario every_part = ParseScenario(
+      "name: 'every part: 1'\n"
+      "walk: {step_sigma_theta_deg: 0.7, route: [{steps: 3, turn_deg: 33.3}, {steps: 2}],\n"
+      "       follow_route: true, start_foot: [0.1, 0.2, 0.3], start_side: left}\n"
+      "cameras:\n"
+      "  tele: {max_range: 12.5, pan_deg: [-20, 40.5], max_slew_deg: 7}\n"
+      "  side: {resolution_px: 320, aperture_deg: 45, model: image,\n"
+      "         distortion: [0.1, 0, 0, 0, 0], image: {plan_whole_tags: false},\n"
+      "         mount_offset: [0, -0.25, -0.15]}\n"
+      "landmarks: [{id: 3, position: [1, 2, 0.5]}]\n"
+      "objects: [{id: 9, position: [2, 3, 1], velocity_per_step: [0.01, 0, 0]}]\n"
+      "filter: {robot_heading_sigma_deg: 1.1, object_model: constant_velocity}\n"
+      "planner: {max_slew_deg: 20, camera_assignment: s3_wiring}\n",
+      "every_part.yaml");
+  EXPECT_TRUE(ParseScenario(ScenarioYaml(every_part), "written") == every_part)
+      << ScenarioYaml(every_part);
+  // A file's degrees whose radians, times 180 / pi, are another number of degrees
+  // (2.2100000000000004), whose radians are not the file's.
+  const double turn =
+      ParseScenario("walk: {route: [{steps: 1, turn_deg: 2.21}]}\n", "turn").walk.route[0].turn;
+  Scenario turned = every_part;
+  turned.walk.route[0].turn = turn;
+  EXPECT_EQ(ParseScenario(ScenarioYaml(turned), "written").walk.route[0].turn, turn);
+}
+
+TEST(ScenarioYaml, ASetValueChangesThatFieldOnly) {
+  Scenario scenario = ParseScenario(ReadFile("plaza_3_cameras.yaml"), "plaza");
+  Scenario expected = scenario;
+  SetScenarioValue(scenario, "cameras.tele.max_range", "9.5", "plaza --set");
+  expected.cameras[kTeleCamera].max_range = 9.5;
+  EXPECT_TRUE(scenario == expected);
+  // A camera the scenario has is changed, not added again; a new name adds one.
+  const std::size_t cameras = scenario.cameras.size();
+  SetScenarioValue(scenario, "cameras." + scenario.cameras.back().name + ".baseline", "0.3", "s");
+  EXPECT_EQ(scenario.cameras.size(), cameras);
+  EXPECT_EQ(scenario.cameras.back().baseline, 0.3);
+  SetScenarioValue(scenario, "cameras.rear.resolution_px", "640", "s");
+  ASSERT_EQ(scenario.cameras.size(), cameras + 1);
+  EXPECT_EQ(scenario.cameras.back().name, "rear");
+  // A list is replaced whole; the objects stay after the landmarks.
+  SetScenarioValue(scenario, "landmarks", "[{id: 900, position: [5, 5, 1]}]", "s");
+  EXPECT_EQ(scenario.features.front().id, 900u);
+  EXPECT_EQ(std::count_if(scenario.features.begin(), scenario.features.end(),
+                          [](const FeatureSpec& f) { return f.kind == FeatureKind::kLandmark; }),
+            1);
+  EXPECT_EQ(scenario.features.back().kind, FeatureKind::kObject);
+  EXPECT_THROW(SetScenarioValue(scenario, "objects", "[{id: 900, position: [6, 5, 1]}]", "s"),
+               ScenarioError);  // the landmark's id
+}
+
+TEST(ScenarioYaml, ASetValueIsCheckedAsAFileValueIs) {
+  Scenario scenario;
+  const auto error_of = [&scenario](const std::string& key, const std::string& value) {
+    try {
+      SetScenarioValue(scenario, key, value, "base.yaml with " + key + "=" + value);
+    } catch (const ScenarioError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("filter.landmark_sigma", "-1"),
+            "base.yaml with filter.landmark_sigma=-1: filter.landmark_sigma: must be in [0, 100] "
+            "(got '-1')");
+  EXPECT_EQ(error_of("walk.steps.count", "3"),
+            "base.yaml with walk.steps.count=3: walk.steps is "
+            "not a mapping");
+  EXPECT_EQ(error_of("cameras.tele.pan_deg.low", "3"),
+            "base.yaml with cameras.tele.pan_deg.low=3: cameras.tele.pan_deg is not a mapping");
+  EXPECT_NE(error_of("planner.nope", "3").find("planner.nope: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("cameras.wide.distortion", "[0, 0, 0, 0, 0]").find("applies to model: image"),
+            std::string::npos);
+  EXPECT_TRUE(scenario == Scenario{});  // every refused value left it as it was
+}
+
+// A name goes into results, file names and JSON, and must come back from a written file.
+TEST(ScenarioYaml, ANameIsPrintableUtf8) {
+  EXPECT_EQ(ParseScenario("name: Flur_3 \u00fcber\n", "n").name, "Flur_3 \u00fcber");
+  for (const std::string bad : {"name: \"a\\x18b\"\n",
+                                "name: a\xff"
+                                "b\n",
+                                "name: a\xc0\x80\n"}) {
+    EXPECT_THROW(ParseScenario(bad, "n"), ScenarioError) << bad;
+  }
+}
+
+// scenarios/README.md's table of keys is the field list's (ScenarioKeysMarkdown).
+TEST(ScenarioYaml, TheReadmeListsEveryKeyWithItsDefault) {
+  const std::string readme = ReadFile("README.md");
+  const std::string mark = "<!-- scenario-keys -->\n";
+  const auto begin = readme.find(mark);
+  ASSERT_NE(begin, std::string::npos) << "scenarios/README.md has no " << mark;
+  const auto end = readme.find(mark, begin + mark.size());
+  ASSERT_NE(end, std::string::npos) << "scenarios/README.md has one " << mark;
+  EXPECT_EQ(readme.substr(begin + mark.size(), end - begin - mark.size()), ScenarioKeysMarkdown())
+      << "scenarios/README.md's table is not the field list's (common/src/scenario_fields.hpp): "
+         "put `viewplan scenario-keys`'s output between its marks";
+}
+
 }  // namespace
 }  // namespace viewplan::core

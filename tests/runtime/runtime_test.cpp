@@ -453,13 +453,15 @@ TEST(Lockstep, AMissingMessageIsReportedByTopicAndSender) {
       topics::kRunControl, topics::ControlQos());
   wire::viewplan_msgs::msg::RunControl start;
   start.command = wire::viewplan_msgs::msg::RunControl_Constants::START;
+  start.strategy = "S3";  // the run's: a service takes run control for its own run only
+  start.seed = 1;
   control.Write(start);
 
-  CameraService camera(*camera_participant, PaperSettings(core::Strategy::kS3, 1),
-                       core::kTeleCamera);
-  LoopOptions loop;
-  loop.name = "camera/tele";
-  loop.timeout = std::chrono::milliseconds(300);
+  RunSettings settings = PaperSettings(core::Strategy::kS3, 1);
+  settings.timeout = std::chrono::milliseconds(300);
+  settings.record = Record::kNone;  // no recorder to wait for as a ROS 2 subscriber
+  CameraService camera(*camera_participant, settings, core::kTeleCamera);
+  const LoopOptions loop = LoopOptionsFor("camera/tele", settings);
   const std::atomic<bool> stop{false};
   const std::atomic<int> signal_number{0};
   const auto begun = std::chrono::steady_clock::now();

@@ -82,17 +82,13 @@ std::int32_t Service::fewest_ros_subscribers() const {
 }
 
 LoopOptions LoopOptionsFor(const std::string& name, const RunSettings& settings) {
-  LoopOptions loop;
-  loop.name = name;
-  loop.mode = settings.mode;
-  loop.timeout = settings.timeout;
-  loop.rate_hz = settings.rate_hz;
-  loop.settings = &settings;
   // The recorder subscribes to every ROS 2 topic when it writes run.mcap: it is one more
   // subscriber to wait for, so that the recording, too, holds the run from its first instant.
-  loop.ros_subscribers = settings.ros_subscribers + (settings.record == Record::kMcap ? 1 : 0);
-  loop.timing_path = TimingPath(settings, name);
-  return loop;
+  const int ros_subscribers = settings.ros_subscribers + (settings.record == Record::kMcap ? 1 : 0);
+  return {.name = name,
+          .settings = settings,
+          .timing_path = TimingPath(settings, name),
+          .ros_subscribers = ros_subscribers};
 }
 
 namespace {
@@ -110,7 +106,7 @@ class ServiceLoop {
         signal_number_(signal_number),
         status_(participant, options.name, service),
         start_deadline_(Clock::now() + options.start_timeout) {
-    if (options.settings != nullptr) checks_.emplace(*options.settings);
+    checks_.emplace(options.settings);
     control_reader_.emplace(participant.CreateReader<msg::RunControl>(
         topics::kRunControl, topics::ControlReaderQos(), [this](const msg::RunControl& command) {
           if (!checks_ || service_.Accept(topics::kRunControl, checks_->Control(command))) {
@@ -195,10 +191,11 @@ class ServiceLoop {
   }
 
   int RunUntilTheEnd() {
-    auto stall_limit = options_.timeout;
-    if (options_.mode == Mode::kRealtime && options_.rate_hz > 0) {
+    const RunSettings& settings = options_.settings;
+    auto stall_limit = settings.timeout;
+    if (settings.mode == Mode::kRealtime && settings.rate_hz > 0) {
       stall_limit = std::max(
-          stall_limit, std::chrono::milliseconds(static_cast<long>(3000.0 / options_.rate_hz)));
+          stall_limit, std::chrono::milliseconds(static_cast<long>(3000.0 / settings.rate_hz)));
     }
     bool reported_done = false;
     int last_instant = service_.last_instant();
@@ -244,7 +241,8 @@ class ServiceLoop {
       // Real time too: a wait longer than the timeout (and than three instants) means a
       // message is not coming; say which, instead of hanging.
       if (waiting && now - last_progress > stall_limit) {
-        return Fail(kExitTimedOut, "timed out after " + std::to_string(options_.timeout.count()) +
+        return Fail(kExitTimedOut, "timed out after " +
+                                       std::to_string(options_.settings.timeout.count()) +
                                        " ms waiting for " + *waiting);
       }
     }

@@ -109,6 +109,8 @@ struct ObjectMotionModel {
   /// Constant velocity: standard deviation of the velocity change per instant and axis
   /// [m per instant per instant].
   double acceleration_sigma = 0.002;
+
+  bool operator==(const ObjectMotionModel&) const = default;
 };
 
 /// Eq. (5) with gamma = 1: the support foot changes. x_F <- x_F (+) (u + w), where u is the

@@ -18,6 +18,8 @@ struct Pose2 {
 
   Vector3d AsVector() const { return {x, y, theta}; }
   static Pose2 FromVector(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+  bool operator==(const Pose2&) const = default;
 };
 
 /// The angle in (-pi, pi].

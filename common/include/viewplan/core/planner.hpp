@@ -25,6 +25,8 @@ struct ViewGrid {
   /// chosen direction at the edge of the directions that see a set; without a margin
   /// the smallest pose error then takes the feature out of view (assumption).
   double visibility_margin_deg = 2.0;
+
+  bool operator==(const ViewGrid&) const = default;
 };
 
 struct ViewDirection {

@@ -1,6 +1,6 @@
 // A scenario: the walk, the cameras, the features, the filter's models and the planner's
 // grid. Plain structs with defaults (the paper's values and DESIGN.md's assumptions);
-// loading them from YAML is scenario_file.hpp's job.
+// loading them from YAML is scenario_yaml.hpp's job.
 #pragma once
 
 #include <cstddef>
@@ -24,6 +24,8 @@ struct FeatureSpec {
   FeatureKind kind = FeatureKind::kLandmark;
   Vector3d position = Vector3d::Zero();           ///< at the start of the run [m]
   Vector3d velocity_per_step = Vector3d::Zero();  ///< true motion [m per robot step]
+
+  bool operator==(const FeatureSpec&) const = default;
 };
 
 /// Where the filters' means start (prior_means.hpp).
@@ -48,6 +50,8 @@ struct FilterConfig {
   ObjectMotionModel object_motion;  ///< random walk by default, as the paper
   /// Constant-velocity model: prior velocity uncertainty per axis [m per instant].
   double object_velocity_sigma = 0.01;
+
+  bool operator==(const FilterConfig&) const = default;
 };
 
 /// How S1 and S2 pick the one task of an instant.
@@ -95,6 +99,8 @@ struct AssignmentConfig {
   /// The last instant's assignment is kept unless the best one gains more than this much
   /// more, relative (KeepUnlessBeaten in camera_assignment.hpp) (assumption).
   double hysteresis = 0.1;
+
+  bool operator==(const AssignmentConfig&) const = default;
 };
 
 /// How the filters tell a static object from a moving one (DESIGN.md §7). A static object
@@ -108,6 +114,8 @@ enum class MotionClassification {
 
 struct PerceptionConfig {
   MotionClassification motion_classification = MotionClassification::kTruth;
+
+  bool operator==(const PerceptionConfig&) const = default;
 };
 
 /// Whether the filters take `feature` as a static object (truth classification).
@@ -127,6 +135,8 @@ struct Scenario {
   TaskPolicy task_policy = TaskPolicy::kRelativeGain;
   S2ObjectViews s2_object_views = S2ObjectViews::kIndependent;
   AssignmentConfig assignment;
+
+  bool operator==(const Scenario&) const = default;
 };
 
 /// The ids of the objects the filters take as moving, in the scenario's order: S4's

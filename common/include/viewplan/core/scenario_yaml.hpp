@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "viewplan/core/scenario.hpp"
 
@@ -20,13 +21,36 @@ class ScenarioError : public std::runtime_error {
 /// Parses a scenario. `source` names it in error messages (usually the file path).
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source);
 
-/// `yaml_text` with the value at `dotted_key` (mapping keys joined by dots, e.g.
-/// "filter.random_walk_sigma") set to `value`, read as YAML ("0.01", "constant_velocity",
-/// "[1, 2, 0.5]"); maps on the way are created if missing. Throws ScenarioError naming the
-/// key when a step of the path is not a mapping or the value is not YAML. Whether the key
-/// exists in the format, and the value fits it, is for ParseScenario to say afterwards.
+/// The scenario as YAML, every key of the format written out, which ParseScenario reads
+/// back equal to `scenario` (numbers in their shortest exact form; an angle in the degrees
+/// that give back its radians, which holds for every angle a file or a --set gave).
 /// Comments are not kept.
-std::string WithValue(const std::string& yaml_text, const std::string& dotted_key,
-                      const std::string& value, const std::string& source);
+std::string ScenarioYaml(const Scenario& scenario);
+
+/// Sets the key at `dotted_key` (mapping keys joined by dots, e.g.
+/// "filter.random_walk_sigma", "cameras.tele.max_range") of `scenario` to `value`, read as
+/// YAML ("0.01", "constant_velocity", "[1, 2, 0.5]") the way a file's value is; the rest is
+/// kept. A list ("landmarks", "walk.route") is replaced whole; a camera name the scenario
+/// lacks adds a camera. Throws ScenarioError naming `source` and the key when the key is
+/// not in the format, a step of its path is not a mapping, or the value does not fit.
+void SetScenarioValue(Scenario& scenario, const std::string& dotted_key, const std::string& value,
+                      const std::string& source);
+
+/// One key of the format, as scenarios/README.md lists it: "walk.steps",
+/// "cameras.<name>.baseline", "walk.route[].steps" (a key of each item of a list).
+struct ScenarioKey {
+  std::string key;
+  std::string default_value;  ///< as a file would write it; "none", "required"
+  std::string meaning;
+  bool is_mapping = false;  ///< a mapping or a list of them, whose keys follow
+};
+
+/// Every key of the format, in the order it is read, with its default (the paper's value
+/// or a documented assumption; a camera's key, an added camera's) and its meaning.
+std::vector<ScenarioKey> ScenarioKeys();
+
+/// ScenarioKeys as the Markdown table of scenarios/README.md (between its
+/// `<!-- scenario-keys -->` marks; a test checks that the two agree).
+std::string ScenarioKeysMarkdown();
 
 }  // namespace viewplan::core

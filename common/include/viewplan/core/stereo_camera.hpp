@@ -40,6 +40,8 @@ struct ImageModelConfig {
   /// to the planner's visibility margin (StereoIntrinsics::feature_extent). False plans for
   /// points, as the geometric model, and loses the tags the border cuts (docs/results.md).
   bool plan_whole_tags = true;
+
+  bool operator==(const ImageModelConfig&) const = default;
 };
 
 /// How far one camera turns, where it is not as far as the planner grid's directions
@@ -48,6 +50,8 @@ struct PanTiltLimits {
   std::optional<double> pan_min_deg, pan_max_deg;
   std::optional<double> tilt_min_deg, tilt_max_deg;
   std::optional<double> max_slew_deg;
+
+  bool operator==(const PanTiltLimits&) const = default;
 };
 
 /// A stereo camera as configured. Give the focal length and pixel pitch (the image size
@@ -75,6 +79,8 @@ struct StereoCameraConfig {
   /// forward, y left, z up) [m]. The paper's cameras sit at the head: zero.
   Vector3d mount_offset = Vector3d::Zero();
   PanTiltLimits limits;
+
+  bool operator==(const StereoCameraConfig&) const = default;
 };
 
 /// The paper's cameras: wide 60° / 2 mm, tele 30° / 20 mm, both with a 6 µm pitch.

@@ -18,6 +18,8 @@ inline Foot OtherFoot(Foot foot) { return foot == Foot::kLeft ? Foot::kRight : F
 struct RouteLeg {
   int steps = 1;
   double turn = 0.0;  ///< [rad], to the left positive
+
+  bool operator==(const RouteLeg&) const = default;
 };
 
 /// The walk. Defaults are the paper's values; the ones marked "assumption" fill its gaps
@@ -48,6 +50,8 @@ struct WalkConfig {
   /// Steer each step back to the route's footprints (route_follower.hpp); false: the true
   /// walk follows the nominal steps open loop, as in the paper.
   bool follow_route = false;
+
+  bool operator==(const WalkConfig&) const = default;
 };
 
 /// One measurement instant.

@@ -104,12 +104,14 @@ enum ExitCode : int {
   kExitAborted = 4,   ///< the supervisor sent ABORT
 };
 
+/// How a service's loop runs: the run's settings (its mode, timeout and rate, the run
+/// control it accepts) and what LoopOptionsFor works out from them for this service.
 struct LoopOptions {
   std::string name;  ///< "camera/wide"
-  Mode mode = Mode::kLockstep;
-  /// How long a wait for an expected message may last (real time: at least 3 instants).
-  std::chrono::milliseconds timeout{10000};
-  double rate_hz = 100.0;
+  /// The run it belongs to (which must outlive the loop): run control for another strategy
+  /// or seed is rejected; a wait for an expected message lasts settings.timeout (real time:
+  /// at least 3 instants at settings.rate_hz).
+  const RunSettings& settings;
   /// How long to wait for START (the supervisor may still be starting others).
   std::chrono::milliseconds start_timeout{60000};
   /// Where to write the service's TimingLog (CSV) when the run stops; empty: nowhere.
@@ -117,8 +119,6 @@ struct LoopOptions {
   /// Report READY only once every ROS 2 writer has matched this many readers (an RViz, a
   /// bag recorder, a test), so that they see the run from its first instant.
   int ros_subscribers = 0;
-  /// The run it belongs to: run control for another strategy or seed is rejected.
-  const RunSettings* settings = nullptr;
 };
 
 /// The loop of service `name` ("camera/wide") of the run `settings` (which must outlive it).
