@@ -20,7 +20,7 @@ target_compile_definitions(viewplan_supervisor
 viewplan_set_warnings(viewplan_supervisor)
 
 add_executable(viewplan main.cpp bench_latency.cpp compare_runs.cpp sweep.cpp replay.cpp bin_dirs.cpp
-                        services_list.cpp compose_file.cpp)
+                        services_list.cpp compose_file.cpp scenario_command.cpp)
 target_link_libraries(viewplan PRIVATE viewplan::supervisor viewplan::sweep_plan viewplan::mcap
                                        ${VIEWPLAN_SERVICE_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(viewplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VIEWPLAN_BIN_DIR})

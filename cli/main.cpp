@@ -39,10 +39,10 @@
 #include "compose_file.hpp"
 #include "process.hpp"
 #include "replay.hpp"
+#include "scenario_command.hpp"
 #include "services_list.hpp"
 #include "supervisor.hpp"
 #include "sweep.hpp"
-#include "viewplan/core/scenario_yaml.hpp"
 #include "viewplan/services/cli_parse.hpp"
 #include "viewplan/services/results.hpp"
 #include "viewplan/services/service_registry.hpp"
@@ -471,10 +471,8 @@ int main(int argc, char** argv) {
   CLI::App* services_command = viewplan::cli::AddServicesCommand(app, services_options);
   viewplan::cli::ComposeOptions compose_options;
   CLI::App* compose_command = viewplan::cli::AddComposeCommand(app, compose_options);
-  CLI::App* keys_command = app.add_subcommand(
-      "scenario-keys",
-      "print every key of the scenario format with its default and meaning, as a Markdown "
-      "table (scenarios/README.md's)");
+  viewplan::cli::ScenarioCommandOptions scenario_options;
+  CLI::App* scenario_command = viewplan::cli::AddScenarioCommand(app, scenario_options);
 
   VIEWPLAN_CLI_PARSE(app, argc, argv);
   std::signal(SIGINT, OnSignal);
@@ -486,10 +484,7 @@ int main(int argc, char** argv) {
   if (*replay) return viewplan::cli::Replay(replay_options, g_interrupted);
   if (*services_command) return viewplan::cli::ListServices(services_options);
   if (*compose_command) return viewplan::cli::WriteComposeFile(compose_options);
-  if (*keys_command) {
-    std::fputs(viewplan::core::ScenarioKeysMarkdown().c_str(), stdout);
-    return 0;
-  }
+  if (*scenario_command) return viewplan::cli::RunScenarioCommand(scenario_options);
   if (*compare_command) {
     return Compare(compare.common, compare.runs);
   }

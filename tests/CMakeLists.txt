@@ -254,6 +254,11 @@ viewplan_set_warnings(sweep_test)
 add_test(NAME cli_sweep_plan COMMAND sweep_test)
 set_tests_properties(cli_sweep_plan PROPERTIES LABELS unit TIMEOUT 60)
 
+add_test(NAME cli_scenario_command
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_command.sh" "${VIEWPLAN_BIN_DIR}/viewplan"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli_scenario_command PROPERTIES LABELS unit TIMEOUT 60)
+
 # Integration: CTest starts the real executables. Every strategy, lockstep over DDS, as
 # separate processes, against the in-process run of the same seed.
 set(viewplan_exe "${VIEWPLAN_BIN_DIR}/viewplan")

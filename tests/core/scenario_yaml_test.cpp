@@ -437,7 +437,7 @@ TEST(ScenarioYaml, TheReadmeListsEveryKeyWithItsDefault) {
   ASSERT_NE(end, std::string::npos) << "scenarios/README.md has one " << mark;
   EXPECT_EQ(readme.substr(begin + mark.size(), end - begin - mark.size()), ScenarioKeysMarkdown())
       << "scenarios/README.md's table is not the field list's (common/src/scenario_fields.hpp): "
-         "put `viewplan scenario-keys`'s output between its marks";
+         "put `viewplan scenario keys`'s output between its marks";
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$out" || exit 2
 rate=100
 steps=$(( (minutes * 60 * rate + 2) / 3 ))
-sed -E "s/^( *steps:) *[0-9]+/\1 $steps/" "$here/../../scenarios/paper_dynamic.yaml" >"$out/scenario.yaml"
-grep -q "steps: $steps" "$out/scenario.yaml" || { echo "soak: could not set walk.steps"; exit 1; }
+"$viewplan" scenario write --scenario "$here/../../scenarios/paper_dynamic.yaml" \
+  --set walk.steps="$steps" >"$out/scenario.yaml" || { echo "soak: could not set walk.steps"; exit 1; }
 
 "$viewplan" run --scenario "$out/scenario.yaml" --strategy S3 --mode realtime --rate "$rate" \
   --restarts 1000 --restart-delay 1 --domain "$domain" --out "$out/run" --no-figures --quiet \
