@@ -17,14 +17,19 @@ set(VIEWPLAN_ROSMSG "${CMAKE_CURRENT_LIST_DIR}/viewplan_rosmsg.py")  # imported 
 if(VIEWPLAN_DDS STREQUAL "cyclonedds")
   find_package(CycloneDDS 0.10 REQUIRED)
   find_program(VIEWPLAN_IDLC idlc REQUIRED)
-else()
+elseif(VIEWPLAN_DDS STREQUAL "fastdds")
   find_package(fastcdr REQUIRED)
   find_package(fastrtps 2.9 REQUIRED)
   find_program(VIEWPLAN_FASTDDSGEN fastddsgen REQUIRED)
-endif()
+endif()  # no vendor: the plain types only (the fuzz project, tests/fuzz/)
 
-function(viewplan_add_wire_types)
-  cmake_parse_arguments(ARG "" "IDL_ROOT;PREFIX" "FILES" ${ARGN})
+# viewplan_add_plain_wire_types(IDL_ROOT <dir> FILES <relative .idl paths> [PREFIX <name>]
+#                               [CONVERSIONS <file>])
+# defines <name> (default viewplan_wire), INTERFACE: the plain C++ structs, which need no
+# vendor; with CONVERSIONS, the same generator run also writes the VIEWPLAN_DDS vendor's
+# conversions to <file>.
+function(viewplan_add_plain_wire_types)
+  cmake_parse_arguments(ARG "" "IDL_ROOT;PREFIX;CONVERSIONS" "FILES" ${ARGN})
   if(NOT ARG_PREFIX)
     set(ARG_PREFIX viewplan_wire)
   endif()
@@ -38,15 +43,16 @@ function(viewplan_add_wire_types)
     string(REGEX REPLACE "\\.idl$" ".hpp" header "${rel}")
     list(APPEND plain_headers "${gen}/plain/viewplan/wire/${header}")
   endforeach()
-
-  # ---- plain structs and this vendor's conversions (one generator run for all files)
-  set(conversions "${gen}/${VIEWPLAN_DDS}_conversions.cpp")
+  set(vendor_out "")
+  if(ARG_CONVERSIONS)
+    set(vendor_out --${VIEWPLAN_DDS}-out "${ARG_CONVERSIONS}")
+  endif()
   add_custom_command(
-    OUTPUT ${plain_headers} ${conversions}
+    OUTPUT ${plain_headers} ${ARG_CONVERSIONS}
     COMMAND Python3::Interpreter "${VIEWPLAN_IDLGEN}" --idl-root "${ARG_IDL_ROOT}"
-            --plain-out "${gen}/plain" --${VIEWPLAN_DDS}-out "${conversions}" ${ARG_FILES}
+            --plain-out "${gen}/plain" ${vendor_out} ${ARG_FILES}
     DEPENDS "${VIEWPLAN_IDLGEN}" "${VIEWPLAN_TYPEHASH}" "${VIEWPLAN_ROSMSG}" ${idl_paths}
-    COMMENT "viewplan_idlgen: plain C++ wire types and ${VIEWPLAN_DDS} conversions"
+    COMMENT "viewplan_idlgen: plain C++ wire types ${vendor_out}"
     VERBATIM)
   add_custom_target(${ARG_PREFIX}_headers DEPENDS ${plain_headers})
   add_library(${ARG_PREFIX} INTERFACE)
@@ -55,6 +61,23 @@ function(viewplan_add_wire_types)
   endif()
   target_include_directories(${ARG_PREFIX} SYSTEM INTERFACE "${gen}/plain")
   add_dependencies(${ARG_PREFIX} ${ARG_PREFIX}_headers)
+endfunction()
+
+function(viewplan_add_wire_types)
+  cmake_parse_arguments(ARG "" "IDL_ROOT;PREFIX" "FILES" ${ARGN})
+  if(NOT ARG_PREFIX)
+    set(ARG_PREFIX viewplan_wire)
+  endif()
+  set(gen "${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_PREFIX}")
+  set(idl_paths "")
+  foreach(rel IN LISTS ARG_FILES)
+    list(APPEND idl_paths "${ARG_IDL_ROOT}/${rel}")
+  endforeach()
+
+  # ---- plain structs and this vendor's conversions (one generator run for all files)
+  set(conversions "${gen}/${VIEWPLAN_DDS}_conversions.cpp")
+  viewplan_add_plain_wire_types(IDL_ROOT "${ARG_IDL_ROOT}" PREFIX ${ARG_PREFIX}
+                                CONVERSIONS "${conversions}" FILES ${ARG_FILES})
 
   # ---- the vendor's own type support
   set(vendor_sources "")

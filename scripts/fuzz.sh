@@ -13,7 +13,7 @@ seconds=${1:-20}
 shift || true
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: scripts/fuzz.sh [SECONDS] [TARGET...]" >&2; exit 2; }
 targets=("$@")
-[ "${#targets[@]}" -gt 0 ] || targets=(scenario_yaml calibration_yaml mcap_reader png_reader)
+[ "${#targets[@]}" -gt 0 ] || targets=(scenario_yaml calibration_yaml mcap_reader png_reader wire_samples run_settings)
 build="$top/build/fuzz"
 cmake -S "$top/tests/fuzz" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
