@@ -70,6 +70,13 @@ add_subdirectory(services)
 add_subdirectory(cli)
 add_subdirectory(tools)
 add_subdirectory(bench)
+# The executables a container image carries, one a line (docker/Dockerfile builds and
+# copies these; the compose test copies these from a host's tree): `viewplan`, every
+# service's, and the latency probe `viewplan bench latency` runs beside them.
+list(TRANSFORM VIEWPLAN_SERVICES PREPEND viewplan_ OUTPUT_VARIABLE service_executables)
+list(JOIN service_executables "\n" service_lines)
+file(WRITE "${CMAKE_BINARY_DIR}/image_executables.txt"
+     "viewplan\n${service_lines}\nviewplan_latency_probe\n")
 
 if(VIEWPLAN_BUILD_TESTS)
   add_subdirectory(tests)

@@ -4,7 +4,8 @@
 #   (docker build works the same)
 #
 # The default is self-contained, two stages: "build" has the -dev packages and compiles the
-# executables of docker/executables.txt (no tests); the final stage is "runtime" (only the
+# executables of the image, those CMake lists in /build/image_executables.txt (`viewplan`,
+# every service's, the latency probe; no tests); the final stage is "runtime" (only the
 # libraries the executables link, an unprivileged user) with those executables and the
 # scenarios. No secrets are baked in: DDS configuration and scenarios come from mounts
 # (deploy/docker-compose.yml).
@@ -68,12 +69,11 @@ COPY cli cli
 COPY tools tools
 COPY bench bench
 COPY scenarios scenarios
-COPY docker/executables.txt docker/
 RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVIEWPLAN_DDS="$VIEWPLAN_DDS" \
       -DVIEWPLAN_BUILD_TESTS=OFF -DVIEWPLAN_VIDEOIO=OFF \
- && cmake --build /build -j2 --target $(grep -v '^#' docker/executables.txt) \
+ && cmake --build /build -j2 --target $(cat /build/image_executables.txt) \
  && mkdir /out \
- && for exe in $(grep -v '^#' docker/executables.txt); do cp "/build/bin/$exe" /out/; done
+ && for exe in $(cat /build/image_executables.txt); do cp "/build/bin/$exe" /out/; done
 
 # ---------------------------------------------------------------- prebuilt: from the context
 FROM runtime AS prebuilt

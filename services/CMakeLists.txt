@@ -44,7 +44,15 @@ function(viewplan_add_service name)
   viewplan_set_warnings(viewplan_${name})
 endfunction()
 
-set(VIEWPLAN_SERVICES world camera estimator planner assigner recorder)
+# The services are the folders here with a main.cpp (runtime/ is the layer under them):
+# a new service is a new folder, and nothing outside it names it.
+file(GLOB service_mains RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp")
+set(VIEWPLAN_SERVICES "")
+foreach(main IN LISTS service_mains)
+  get_filename_component(service "${main}" DIRECTORY)
+  list(APPEND VIEWPLAN_SERVICES ${service})
+endforeach()
 set(VIEWPLAN_SERVICE_LIBRARIES "")
 foreach(service IN LISTS VIEWPLAN_SERVICES)
   add_subdirectory(${service})

@@ -9,7 +9,8 @@
   planners, the assigner) has one container per service of that run, started with the
   same executable and arguments (the recorder's --out aside), and no other but the
   supervisor;
-- docker/executables.txt carries every executable that a run of any strategy starts.
+- the image's executables (image_executables.txt, which CMake writes beside the build's
+  bin/) carry every executable that a run of any strategy starts.
 
     compose_services_check.py VIEWPLAN TOP
 """
@@ -84,13 +85,13 @@ def container_problems(viewplan, top, scenario, strategy):
 
 
 def executables_problems(viewplan, top):
-    image = {line.strip() for line in (top / "docker" / "executables.txt").read_text().splitlines()
-             if line.strip() and not line.startswith("#")}
+    listing = pathlib.Path(viewplan).resolve().parent.parent / "image_executables.txt"
+    image = {line.strip() for line in listing.read_text().splitlines() if line.strip()}
     needed = set()
     for scenario in sorted((top / "scenarios").glob("paper_*.yaml")):
         for strategy in STRATEGIES:
             needed |= {executable for _, executable, *_ in listed(viewplan, scenario, strategy)}
-    return [f"docker/executables.txt lacks {name}, which a run starts" for name in sorted(needed - image)]
+    return [f"{listing} lacks {name}, which a run starts" for name in sorted(needed - image)]
 
 
 def main(argv):

@@ -11,9 +11,10 @@
 #   tests/compose/compose_smoke.sh VENDOR [REFERENCE] [--prebuilt BIN_DIR]
 #                                  [--scenario FILE_IN_SCENARIOS --strategy S]
 #
-# With --prebuilt the image is docker/Dockerfile's "prebuilt" target: the executables of
-# docker/executables.txt copied from BIN_DIR (a host build tree of VENDOR) instead of
-# compiled in the image, and checked by SHA-256 to be the same files inside the image.
+# With --prebuilt the image is docker/Dockerfile's "prebuilt" target: the executables that
+# the build tree's image_executables.txt (beside BIN_DIR) lists, copied from BIN_DIR (a
+# host build tree of VENDOR) instead of compiled in the image, and checked by SHA-256 to
+# be the same files inside the image.
 # Without it the image is the self-contained default, compiled in its build stage.
 #
 # Engine: podman-compose and podman by default; VIEWPLAN_COMPOSE="docker compose" and
@@ -62,9 +63,11 @@ cleanup() {
 trap cleanup EXIT
 
 image="localhost/viewplan:$vendor"
-mapfile -t executables < <(grep -v '^#' "$top/docker/executables.txt")
 start=$(date +%s)
 if [ -n "$prebuilt" ]; then
+  # The image's executables, as the host tree's CMake lists them (the top CMakeLists.txt).
+  mapfile -t executables <"$prebuilt/../image_executables.txt" ||
+    { echo "FAIL: no image_executables.txt beside $prebuilt"; exit 1; }
   # The build context: the executables and the scenarios, nothing else.
   context="$work/context"
   mkdir -p "$context/bin"

@@ -9,8 +9,8 @@ checked here without building it.
   tree builds with those on Debian 12: CI builds it so), for each vendor;
 - it copies every folder the top-level CMakeLists.txt adds, but tests/ (off there), and
   the files CMake reads beside them;
-- docker/executables.txt names executables that the tree defines, among them `viewplan`
-  and every service of services/CMakeLists.txt's VIEWPLAN_SERVICES;
+- it builds and copies the executables CMake lists in /build/image_executables.txt (the
+  top-level CMakeLists.txt writes it: `viewplan`, every service's, the latency probe);
 - both stages that install packages know both vendors.
 Exit 0 when all hold; 1 naming each that does not.
 """
@@ -49,17 +49,6 @@ def install_deps_packages(top):
     return {word for line in block.splitlines() for word in line.split("#", 1)[0].split()}
 
 
-def defined_executables(top):
-    names = set()
-    for cmake in top.rglob("CMakeLists.txt"):
-        if "build" not in cmake.relative_to(top).parts:
-            text = cmake.read_text()
-            names.update(re.findall(r"add_executable\((\w+)", text))
-            names.update("viewplan_" + name  # services/CMakeLists.txt's function
-                         for name in re.findall(r"viewplan_add_service\((\w+)\)", text))
-    return names
-
-
 def problems_of(top):
     dockerfile = (top / "docker" / "Dockerfile").read_text()
     found = stages(dockerfile)
@@ -80,18 +69,14 @@ def problems_of(top):
                             "which scripts/install-deps.sh does not")
     copied = set(re.findall(r"^COPY (?!--)(\S+)", found["build"], re.M))
     top_cmake = (top / "CMakeLists.txt").read_text()
-    needed = {"CMakeLists.txt", "cmake", "docker/executables.txt"}
+    needed = {"CMakeLists.txt", "cmake"}
     needed |= set(re.findall(r"add_subdirectory\((\w+)\)", top_cmake)) - {"tests"}
     for path in sorted(needed - copied):
         problems.append(f"build stage does not copy {path}, which the build reads")
-    listed = [line.strip() for line in (top / "docker" / "executables.txt").read_text().splitlines()
-              if line.strip() and not line.startswith("#")]
-    for name in sorted(set(listed) - defined_executables(top)):
-        problems.append(f"docker/executables.txt names {name}, which no CMakeLists.txt defines")
-    services = re.search(r"set\(VIEWPLAN_SERVICES ([^)]*)\)",
-                         (top / "services" / "CMakeLists.txt").read_text()).group(1).split()
-    for name in sorted({"viewplan", *(f"viewplan_{service}" for service in services)} - set(listed)):
-        problems.append(f"docker/executables.txt lacks {name}, which a run in containers needs")
+    if "image_executables.txt" not in top_cmake:
+        problems.append("the top-level CMakeLists.txt does not write image_executables.txt")
+    if found["build"].count("$(cat /build/image_executables.txt)") != 2:
+        problems.append("build stage does not build and copy $(cat /build/image_executables.txt)")
     return problems
 
 
