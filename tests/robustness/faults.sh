@@ -79,12 +79,19 @@ if run["instants_without_measurement"]["tele"] < 1:
 if run["instants_without_command"]["wide"] < 1:
     problems.append("no instant without the sl planner's command: the gap is not counted")
 # The estimates made without the tele camera's measurement are listed by instant (issue 41):
-# at least the instants the recorder got no tele measurement of.
-without_tele = sum(last - first + 1 for first, last in
-                   run["instants_not_fully_measured"]["estimated_without"]["tele"])
-print("estimated without the tele camera's measurement:", without_tele, "instants")
-if without_tele < run["instants_without_measurement"]["tele"]:
-    problems.append("fewer instants estimated without the tele camera than recorded without it")
+# at least half of the restart delay's instants (1 s at 10 Hz; half, for the status's lag)
+# among those the recorder got no tele measurement of. Not all of the recorder's gap: the
+# estimator and the recorder see the measurements apart, and on a loaded machine the
+# recorder's reader can match the restarted camera's writer after the estimator's does, so
+# that measurements the estimator used reach the recorder after it wrote their instants
+# (one Fast DDS run of test-all at c927aca: 8 estimated without, 28 recorded without).
+ranges = run["instants_not_fully_measured"]["estimated_without"]["tele"]
+listed = {k for first, last in ranges for k in range(first, last + 1)}
+unseen_instants = {int(r["instant"]) for r in rows if int(r["tele_observations"]) == 0}
+print("estimated without the tele camera's measurement:", len(listed), "instants,",
+      len(listed & unseen_instants), "of them in the recorder's gap")
+if len(listed & unseen_instants) < 5:
+    problems.append("fewer than 5 instants of the tele camera's gap listed as estimated without it")
 # While the tele camera is down the tracker only predicts: v_ot rises over the instants
 # without its observations that follow its death (at the instant its last status gave,
 # which may lag by the 0.5 s between statuses).

@@ -42,8 +42,14 @@ run = json.loads(open(sys.argv[1]).read())
 late = run["late_bids"]
 print("instants", run["instants"], "late bids", late, "deadline misses", run["deadline_misses"])
 problems = []
-if run["instants"] != 449:
-    problems.append(f"{run['instants']} instants recorded, not 449")
+# Every instant recorded, or counted as not recorded: under ASan with a test beside it the
+# recorder can fall more than its topics' history behind and skip to the newest estimate,
+# by design (SkipWhenBehind; one CI test-all at c927aca: 192 recorded, 257 skipped).
+skipped = run["instants_not_recorded"]
+if run["instants"] + skipped["without_estimate"] + skipped["recorder_behind"] != 449:
+    problems.append(f"{run['instants']} instants recorded and {skipped} not, not 449 in all")
+if run["instants"] < 100:
+    problems.append(f"only {run['instants']} instants recorded")
 # Down for half a second and more: 50 instants at 100 Hz, each a late bid of its task.
 if late["object_101"] < 40:
     problems.append("object_101's planner was down, yet its task counts few late bids")
