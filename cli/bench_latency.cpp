@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "process.hpp"
@@ -293,7 +294,7 @@ SupervisorOptions BenchRun(const LatencyBenchOptions& options, const fs::path& o
   fs::create_directories(out / "logs");
   run.settings.scenario_path = (out / "scenario.yaml").string();
   services::WriteFileAtomically(run.settings.scenario_path, core::ScenarioYaml(scenario));
-  run.settings.scenario = services::LoadScenarioFile(run.settings.scenario_path);
+  run.settings.scenario = std::move(scenario);  // what the file reads back as
   run.settings.seed = 1;
   run.settings.mode = services::Mode::kRealtime;
   // The services' path as measured before recordings existed: the recorder's ROS 2

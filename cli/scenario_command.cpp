@@ -36,7 +36,7 @@ int RunScenarioCommand(const ScenarioCommandOptions& options) {
   }
   try {
     const std::string& path = options.settings.scenario_path;
-    core::Scenario scenario = core::ParseScenario(services::ReadScenarioText(path), path);
+    core::Scenario scenario = services::LoadScenarioFile(path);
     for (const std::string& set : options.sets) {
       const auto equals = set.find('=');
       if (equals == std::string::npos || equals == 0) {

@@ -40,9 +40,10 @@ struct SweepPlan {
   std::vector<SweepJob> jobs;  ///< the points in order, then the references
 };
 
-/// Makes every point's scenario from the base file's text (throws naming the key or the
-/// file) and the jobs.
-SweepPlan MakePlan(const SweepOptions& options, const std::string& base, const fs::path& out_dir) {
+/// Makes every point's scenario from the base file's scenario (throws naming the key or
+/// the file) and the jobs.
+SweepPlan MakePlan(const SweepOptions& options, const core::Scenario& base,
+                   const fs::path& out_dir) {
   if (options.sets.empty()) throw std::invalid_argument("give at least one --set KEY=V1,V2,...");
   SweepPlan plan;
   for (const std::string& set : options.sets) plan.axes.push_back(ParseSweepAxis(set));
@@ -223,9 +224,8 @@ int Sweep(const SweepOptions& options, const std::atomic<bool>& interrupted) {
   fs::path out_dir;
   SweepPlan plan;
   try {
-    const std::string base = services::ReadScenarioText(options.settings.scenario_path);
-    const std::string name = core::ParseScenario(base, options.settings.scenario_path).name;
-    out_dir = options.out_dir.empty() ? "results/" + name + "-sweep" : options.out_dir;
+    const core::Scenario base = services::LoadScenarioFile(options.settings.scenario_path);
+    out_dir = options.out_dir.empty() ? "results/" + base.name + "-sweep" : options.out_dir;
     std::error_code ignored;  // an earlier sweep's points are not mixed with this one's
     fs::remove_all(out_dir / "points", ignored);
     fs::remove_all(out_dir / "references", ignored);

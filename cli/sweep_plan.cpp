@@ -78,9 +78,8 @@ std::string Describe(const std::vector<SweepAxis>& axes, const SweepPoint& point
   return text;
 }
 
-std::string PointScenario(const std::string& base_text, const std::string& source,
+std::string PointScenario(core::Scenario scenario, const std::string& source,
                           const std::vector<SweepAxis>& axes, const SweepPoint& point) {
-  core::Scenario scenario = core::ParseScenario(base_text, source);
   const std::string described = source + " with " + Describe(axes, point);
   for (std::size_t i = 0; i < axes.size(); ++i) {
     core::SetScenarioValue(scenario, axes[i].key, point[i], described);

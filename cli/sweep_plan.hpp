@@ -1,9 +1,11 @@
 // What `viewplan sweep` runs: scenario keys and the values each takes, their cross
-// product, and the scenario file of each point. Pure: text in, text out (sweep.hpp runs it).
+// product, and the scenario file of each point. Pure: no files (sweep.hpp runs it).
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "viewplan/core/scenario.hpp"
 
 namespace viewplan::cli {
 
@@ -28,11 +30,11 @@ std::vector<SweepPoint> CrossProduct(const std::vector<SweepAxis>& axes);
 /// "filter.random_walk_sigma=0.001, walk.measurements_per_step=6": a point, for people.
 std::string Describe(const std::vector<SweepAxis>& axes, const SweepPoint& point);
 
-/// The scenario file of `point`: `base_text`'s scenario with every axis's key set to its
-/// value (core::SetScenarioValue: the fields are set, strictly, so that a key the format
-/// does not know or a value that does not fit it is a core::ScenarioError naming `source`,
-/// the key and the value), written out whole (core::ScenarioYaml).
-std::string PointScenario(const std::string& base_text, const std::string& source,
+/// The scenario file of `point`: `base` (read from `source`) with every axis's key set to
+/// its value (core::SetScenarioValue: the fields are set, strictly, so that a key the
+/// format does not know or a value that does not fit it is a core::ScenarioError naming
+/// `source`, the key and the value), written out whole (core::ScenarioYaml).
+std::string PointScenario(core::Scenario base, const std::string& source,
                           const std::vector<SweepAxis>& axes, const SweepPoint& point);
 
 }  // namespace viewplan::cli

@@ -105,14 +105,13 @@ class KeyLister {
     StereoCameraConfig added;  // an added camera's defaults
     fields::CameraFields(sub, added);
   }
-  void Features(const std::string& key, FeatureKind kind, std::vector<FeatureSpec>& features,
+  void Features(const std::string& key, FeatureKind kind, std::vector<FeatureSpec>&,
                 const std::string& meaning) {
     std::vector<FeatureSpec> none;
     List(key, none, meaning, [kind](KeyLister& sub, FeatureSpec& feature) {
       feature.kind = kind;
       fields::FeatureFields(sub, feature);
     });
-    (void)features;
   }
 
  private:

@@ -304,12 +304,16 @@ YAML::Node Unmarked(const YAML::Node& node) {
   return copy;
 }
 
-/// "cameras.front.baseline" -> "cameras.<name>.baseline", as ScenarioKeys names it.
-std::string FormatKey(std::vector<std::string> path) {
-  if (path.size() > 1 && path[0] == "cameras") path[1] = "<name>";
+std::string Dotted(const std::vector<std::string>& path) {
   std::string key;
   for (const std::string& part : path) key += (key.empty() ? "" : ".") + part;
   return key;
+}
+
+/// "cameras.front.baseline" -> "cameras.<name>.baseline", as ScenarioKeys names it.
+std::string FormatKey(std::vector<std::string> path) {
+  if (path.size() > 1 && path[0] == "cameras") path[1] = "<name>";
+  return Dotted(path);
 }
 
 }  // namespace
@@ -330,9 +334,7 @@ void SetScenarioValue(Scenario& scenario, const std::string& dotted_key, const s
   for (std::size_t n = 1; n < path.size(); ++n) {
     const std::vector<std::string> prefix(path.begin(), path.begin() + static_cast<long>(n));
     if (leaves.count(FormatKey(prefix))) {
-      std::string shown;
-      for (const std::string& part : prefix) shown += (shown.empty() ? "" : ".") + part;
-      throw ScenarioError(source + ": " + shown + " is not a mapping");
+      throw ScenarioError(source + ": " + Dotted(prefix) + " is not a mapping");
     }
   }
   YAML::Node parsed;

@@ -22,7 +22,7 @@ constexpr char kBase[] =
 
 std::string ErrorOf(const std::vector<SweepAxis>& axes, const SweepPoint& point) {
   try {
-    PointScenario(kBase, "base.yaml", axes, point);
+    PointScenario(core::ParseScenario(kBase, "base.yaml"), "base.yaml", axes, point);
   } catch (const core::ScenarioError& error) {
     return error.what();
   }
@@ -57,7 +57,9 @@ TEST(SweepPlan, APointSetsItsValuesAndKeepsTheRest) {
                                        {"walk.measurements_per_step", {"6"}},
                                        {"cameras.wide.pixel_sigma", {"0.8"}}};
   const core::Scenario scenario =
-      core::ParseScenario(PointScenario(kBase, "base.yaml", axes, {"0.003", "6", "0.8"}), "p");
+      core::ParseScenario(PointScenario(core::ParseScenario(kBase, "base.yaml"), "base.yaml", axes,
+                                        {"0.003", "6", "0.8"}),
+                          "p");
   EXPECT_DOUBLE_EQ(scenario.filter.object_motion.random_walk_sigma, 0.003);
   EXPECT_EQ(scenario.walk.measurements_per_step, 6);  // set
   EXPECT_EQ(scenario.walk.steps, 4);                  // kept, in the same map

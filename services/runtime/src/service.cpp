@@ -105,11 +105,11 @@ class ServiceLoop {
         stop_(stop),
         signal_number_(signal_number),
         status_(participant, options.name, service),
-        start_deadline_(Clock::now() + options.start_timeout) {
-    checks_.emplace(options.settings);
+        start_deadline_(Clock::now() + options.start_timeout),
+        checks_(options.settings) {
     control_reader_.emplace(participant.CreateReader<msg::RunControl>(
         topics::kRunControl, topics::ControlReaderQos(), [this](const msg::RunControl& command) {
-          if (!checks_ || service_.Accept(topics::kRunControl, checks_->Control(command))) {
+          if (service_.Accept(topics::kRunControl, checks_.Control(command))) {
             control_ = command;
           }
         }));
@@ -256,7 +256,7 @@ class ServiceLoop {
   StatusReporter status_;
   const Clock::time_point start_deadline_;
   std::optional<msg::RunControl> control_;
-  std::optional<SampleChecks> checks_;
+  const SampleChecks checks_;  ///< run control for another run is rejected
   std::optional<transport::Reader<msg::RunControl>> control_reader_;
 };
 
